@@ -1,0 +1,50 @@
+//! `cgtc`: the command-line front of the workspace. It only parses arguments, calls the library
+//! crates and prints; every decision lives in a library.
+//!
+//! Exit codes: 0 success, 2 bad input (one line on stderr naming file, field and value), 3 a
+//! plan that failed. `clap` gives argument parsing with the same exit code 2 for usage errors;
+//! `anyhow` carries library errors up to the one place that prints them.
+
+mod mmg_cmd;
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+/// Circle Grid Trajectory Cell motion planning for unmanned surface vehicles.
+#[derive(Debug, Parser)]
+#[command(name = "cgtc", version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// The ship model: standard manoeuvres and free simulation.
+    #[command(subcommand)]
+    Mmg(mmg_cmd::MmgCommand),
+}
+
+/// Exit code for bad input.
+pub const EXIT_BAD_INPUT: u8 = 2;
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Mmg(c) => mmg_cmd::run(c),
+    };
+    match result {
+        Ok(code) => code,
+        Err(e) => {
+            // One line: the chain of causes joined.
+            let msg = e
+                .chain()
+                .map(|c| c.to_string())
+                .collect::<Vec<_>>()
+                .join(": ");
+            eprintln!("error: {msg}");
+            ExitCode::from(EXIT_BAD_INPUT)
+        }
+    }
+}

@@ -1,0 +1,24 @@
+//! End-to-end tests of the `cgtc` binary: the JSON contract, exit codes and error lines.
+
+mod mmg;
+
+use std::process::{Command, Output};
+
+/// Runs the binary with arguments.
+pub fn cgtc(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_cgtc"))
+        .args(args)
+        .output()
+        .expect("the cgtc binary runs")
+}
+
+/// Asserts exit code 2 and a single error line containing every `needle`.
+pub fn assert_bad_input(out: &Output, needles: &[&str]) {
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "stderr: {err}");
+    assert_eq!(err.trim_end().lines().count(), 1, "one line: {err}");
+    for n in needles {
+        assert!(err.contains(n), "`{n}` missing from: {err}");
+    }
+    assert!(!err.contains("panicked"), "{err}");
+}

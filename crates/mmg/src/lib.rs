@@ -1,0 +1,40 @@
+//! # cgtc-mmg — a 3-DOF MMG ship manoeuvring model
+//!
+//! The bottom layer of cgtc. It knows ships and water, nothing of planning: a vessel
+//! description ([`Vessel`], stored as RON and validated field by field), the forces of the MMG
+//! standard method (Yasukawa & Yoshimura 2015) in [`Ship`], the self-propulsion point and a speed
+//! governor ([`PropellerMode`]), a deterministic fixed-step RK4 [`Simulator`] with a rate-limited
+//! steering gear, the standard manoeuvres with their IMO MSC.137(76) verdicts, and the linear
+//! course-stability analysis ([`CourseStability`]).
+//!
+//! ## Why it is built this way
+//!
+//! * **Physics before convenience.** Forces follow the standard method term by term; the two
+//!   published propeller-wake variants are both available ([`WakeModel`]). No propeller rate is
+//!   typed in anywhere: the default is always the solved self-propulsion point.
+//! * **One frame.** Positions are in the world frame of the whole workspace (x east, y north,
+//!   headings clockwise from north); the body frame is MMG's (x forward, y starboard). The
+//!   conversion lives in [`frame`] only.
+//! * **Determinism.** Fixed steps, no adaptive control, no hidden state: the same inputs give the
+//!   same bits, which the cell library's byte-identical regeneration relies on.
+//!
+//! Dependencies: `nalgebra` (state vectors and geometry), `serde` + `ron` (vessel files),
+//! `thiserror` (the error enum).
+#![deny(missing_docs)]
+
+pub mod error;
+pub mod frame;
+pub mod manoeuvres;
+pub mod model;
+pub mod propulsion;
+pub mod sim;
+pub mod stability;
+pub mod vessel;
+
+pub use error::MmgError;
+pub use manoeuvres::{InitialTurningResult, TurningResult, ZigzagResult};
+pub use model::{Accelerations, Forces, Ship};
+pub use propulsion::{PropellerMode, SpeedGovernor};
+pub use sim::{Helm, RudderCommand, RudderSchedule, ShipState, Simulator};
+pub use stability::{CourseStability, LinearStability};
+pub use vessel::{Vessel, WakeModel};

@@ -1,0 +1,318 @@
+//! The MMG standard method's forces and equations of motion.
+//!
+//! Everything here is in the body frame (x forward, y starboard, r positive to starboard) at
+//! midship, exactly as in Yasukawa & Yoshimura (2015). [`Ship`] holds a validated [`Vessel`] and
+//! the dimensional constants derived from it once, so the force evaluation on the hot path does
+//! no repeated set-up.
+
+use crate::error::MmgError;
+use crate::vessel::{Vessel, WakeModel};
+
+/// Below this speed (m/s) the non-dimensional hull forces are undefined; the model treats the
+/// ship as at rest (a planning library never simulates a ship that has stopped).
+pub const MIN_SPEED_MPS: f64 = 1e-6;
+
+/// Forces (N) and yaw moment (N·m) on the ship, by component, in the body frame.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Forces {
+    /// Hull surge force X_H.
+    pub x_hull_n: f64,
+    /// Hull sway force Y_H.
+    pub y_hull_n: f64,
+    /// Hull yaw moment N_H.
+    pub n_hull_nm: f64,
+    /// Propeller thrust contribution X_P.
+    pub x_propeller_n: f64,
+    /// Rudder surge force X_R.
+    pub x_rudder_n: f64,
+    /// Rudder sway force Y_R.
+    pub y_rudder_n: f64,
+    /// Rudder yaw moment N_R.
+    pub n_rudder_nm: f64,
+}
+
+impl Forces {
+    /// Total surge force.
+    pub fn x_n(&self) -> f64 {
+        self.x_hull_n + self.x_propeller_n + self.x_rudder_n
+    }
+    /// Total sway force.
+    pub fn y_n(&self) -> f64 {
+        self.y_hull_n + self.y_rudder_n
+    }
+    /// Total yaw moment.
+    pub fn n_nm(&self) -> f64 {
+        self.n_hull_nm + self.n_rudder_nm
+    }
+}
+
+/// Body-frame accelerations.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Accelerations {
+    /// du/dt (m/s²).
+    pub u_dot: f64,
+    /// dv/dt (m/s²).
+    pub v_dot: f64,
+    /// dr/dt (rad/s²).
+    pub r_dot: f64,
+}
+
+/// A validated vessel with its derived dimensional constants.
+#[derive(Debug, Clone)]
+pub struct Ship {
+    vessel: Vessel,
+    /// Mass m (kg).
+    pub mass_kg: f64,
+    /// Surge added mass m_x (kg).
+    pub added_mass_x_kg: f64,
+    /// Sway added mass m_y (kg).
+    pub added_mass_y_kg: f64,
+    /// Yaw moment of inertia about the centre of gravity I_zG (kg·m²).
+    pub inertia_zg_kgm2: f64,
+    /// Added yaw moment of inertia J_z (kg·m²).
+    pub added_inertia_z_kgm2: f64,
+    half_rho_ld: f64,
+    half_rho_l2d: f64,
+    // The 2×2 sway–yaw mass matrix, inverted once.
+    inv_m11: f64,
+    inv_m12: f64,
+    inv_m21: f64,
+    inv_m22: f64,
+}
+
+impl Ship {
+    /// Builds the model of a vessel; the vessel is validated again (a `Vessel` may have been
+    /// built in code).
+    pub fn new(vessel: Vessel) -> Result<Ship, MmgError> {
+        vessel.validate(&format!("vessel `{}`", vessel.name))?;
+        let p = &vessel.particulars;
+        let rho = p.water_density_kgpm3;
+        let l = p.lpp_m;
+        let d = p.draft_m;
+        let mass = rho * p.displacement_m3;
+        let half_rho_l2d = 0.5 * rho * l * l * d;
+        let m_x = vessel.inertia.m_x * half_rho_l2d;
+        let m_y = vessel.inertia.m_y * half_rho_l2d;
+        let j_z = vessel.inertia.j_z * 0.5 * rho * l.powi(4) * d;
+        let k_zz = vessel.inertia.k_zz_over_lpp * l;
+        let i_zg = mass * k_zz * k_zz;
+        let x_g = p.lcg_m;
+        let m11 = mass + m_y;
+        let m12 = x_g * mass;
+        let m21 = x_g * mass;
+        let m22 = i_zg + x_g * x_g * mass + j_z;
+        let det = m11 * m22 - m12 * m21;
+        Ok(Ship {
+            mass_kg: mass,
+            added_mass_x_kg: m_x,
+            added_mass_y_kg: m_y,
+            inertia_zg_kgm2: i_zg,
+            added_inertia_z_kgm2: j_z,
+            half_rho_ld: 0.5 * rho * l * d,
+            half_rho_l2d,
+            inv_m11: m22 / det,
+            inv_m12: -m12 / det,
+            inv_m21: -m21 / det,
+            inv_m22: m11 / det,
+            vessel,
+        })
+    }
+
+    /// The vessel description.
+    pub fn vessel(&self) -> &Vessel {
+        &self.vessel
+    }
+
+    /// Length between perpendiculars (m).
+    pub fn lpp_m(&self) -> f64 {
+        self.vessel.particulars.lpp_m
+    }
+
+    /// Non-dimensional mass m' = m / (½ρL²d).
+    pub fn mass_nd(&self) -> f64 {
+        self.mass_kg / self.half_rho_l2d
+    }
+
+    /// Effective wake fraction factor (1 − w_P) at the propeller drift angle β_P.
+    fn one_minus_wake(&self, beta_p: f64) -> f64 {
+        let pr = &self.vessel.propeller;
+        match pr.wake_model {
+            WakeModel::Standard {
+                c1,
+                c2_plus,
+                c2_minus,
+            } => {
+                let c2 = if beta_p > 0.0 { c2_plus } else { c2_minus };
+                (1.0 - pr.w_p0) * (1.0 + (1.0 - (-c1 * beta_p.abs()).exp()) * (c2 - 1.0))
+            }
+            WakeModel::Exponential { k } => 1.0 - pr.w_p0 * (-k * beta_p * beta_p).exp(),
+        }
+    }
+
+    /// Propeller thrust coefficient K_T at advance ratio J (the quadratic of the vessel file).
+    pub fn k_t(&self, j: f64) -> f64 {
+        let k = &self.vessel.propeller.k_t;
+        k[0] + k[1] * j + k[2] * j * j
+    }
+
+    /// All force components at body velocities (`u`, `v` at midship, `r`), rudder angle
+    /// `delta_rad` (positive = starboard helm) and propeller rate `n_rps`.
+    pub fn forces(&self, u: f64, v: f64, r: f64, delta_rad: f64, n_rps: f64) -> Forces {
+        let vs = &self.vessel;
+        let l = vs.particulars.lpp_m;
+        let rho = vs.particulars.water_density_kgpm3;
+        let speed = (u * u + v * v).sqrt();
+        if speed < MIN_SPEED_MPS {
+            return Forces::default();
+        }
+        let vp = v / speed;
+        let rp = r * l / speed;
+        let beta = (-v).atan2(u);
+        let q_ld = self.half_rho_ld * speed * speed;
+        let q_l2d = self.half_rho_l2d * speed * speed;
+
+        // Hull.
+        let h = &vs.hull;
+        let (v2, r2) = (vp * vp, rp * rp);
+        let x_h =
+            q_ld * (-h.r0 + h.x_vv * v2 + h.x_vr * vp * rp + h.x_rr * r2 + h.x_vvvv * v2 * v2);
+        let y_h = q_ld
+            * (h.y_v * vp
+                + h.y_r * rp
+                + h.y_vvv * v2 * vp
+                + h.y_vvr * v2 * rp
+                + h.y_vrr * vp * r2
+                + h.y_rrr * r2 * rp);
+        let n_h = q_l2d
+            * (h.n_v * vp
+                + h.n_r * rp
+                + h.n_vvv * v2 * vp
+                + h.n_vvr * v2 * rp
+                + h.n_vrr * vp * r2
+                + h.n_rrr * r2 * rp);
+
+        // Propeller.
+        let pr = &vs.propeller;
+        let dp = pr.diameter_m;
+        let beta_p = beta - pr.x_p * rp;
+        let u_p = u * self.one_minus_wake(beta_p); // axial inflow u(1 − w_P)
+        let (k_t, x_p) = if n_rps > 0.0 {
+            let j = u_p / (n_rps * dp);
+            let k_t = self.k_t(j);
+            (k_t, (1.0 - pr.t_p) * rho * n_rps * n_rps * dp.powi(4) * k_t)
+        } else {
+            (0.0, 0.0)
+        };
+
+        // Rudder. u_R written without dividing by J so that it stays finite as J → 0:
+        // u_P·√(1 + 8K_T/(πJ²)) = √(u_P² + 8 K_T n² D²/π).
+        let rd = &vs.rudder;
+        let eta = (dp / rd.height_m).min(1.0);
+        let slip = (u_p * u_p
+            + 8.0 * k_t.max(0.0) * n_rps * n_rps * dp * dp / std::f64::consts::PI)
+            .max(0.0)
+            .sqrt();
+        let in_slip = u_p + rd.kappa * (slip - u_p);
+        let u_r = rd.epsilon * (eta * in_slip * in_slip + (1.0 - eta) * u_p * u_p).sqrt();
+        let beta_r = beta - rd.l_r * rp;
+        let gamma = if beta_r < 0.0 {
+            rd.gamma_minus
+        } else {
+            rd.gamma_plus
+        };
+        let v_r = speed * gamma * beta_r;
+        let alpha_r = delta_rad - v_r.atan2(u_r);
+        let f_n = 0.5 * rho * rd.area_m2 * (u_r * u_r + v_r * v_r) * rd.f_alpha * alpha_r.sin();
+        let (sd, cd) = delta_rad.sin_cos();
+        let x_r = -(1.0 - rd.t_r) * f_n * sd;
+        let y_r = -(1.0 + rd.a_h) * f_n * cd;
+        let n_r = -(rd.x_r * l + rd.a_h * rd.x_h * l) * f_n * cd;
+
+        Forces {
+            x_hull_n: x_h,
+            y_hull_n: y_h,
+            n_hull_nm: n_h,
+            x_propeller_n: x_p,
+            x_rudder_n: x_r,
+            y_rudder_n: y_r,
+            n_rudder_nm: n_r,
+        }
+    }
+
+    /// Solves the MMG equations of motion for the accelerations.
+    ///
+    /// (m + m_x) u̇ − (m + m_y) v r − x_G m r² = X;
+    /// (m + m_y) v̇ + x_G m ṙ = Y − (m + m_x) u r;
+    /// x_G m v̇ + (I_zG + x_G² m + J_z) ṙ = N − x_G m u r.
+    pub fn accelerations(
+        &self,
+        u: f64,
+        v: f64,
+        r: f64,
+        delta_rad: f64,
+        n_rps: f64,
+    ) -> Accelerations {
+        let f = self.forces(u, v, r, delta_rad, n_rps);
+        let m = self.mass_kg;
+        let x_g = self.vessel.particulars.lcg_m;
+        let u_dot = (f.x_n() + (m + self.added_mass_y_kg) * v * r + x_g * m * r * r)
+            / (m + self.added_mass_x_kg);
+        let rhs_y = f.y_n() - (m + self.added_mass_x_kg) * u * r;
+        let rhs_n = f.n_nm() - x_g * m * u * r;
+        Accelerations {
+            u_dot,
+            v_dot: self.inv_m11 * rhs_y + self.inv_m12 * rhs_n,
+            r_dot: self.inv_m21 * rhs_y + self.inv_m22 * rhs_n,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn ship() -> Ship {
+        Ship::new(Vessel::bundled("kvlcc2-l7").expect("bundled")).expect("valid")
+    }
+
+    #[test]
+    fn straight_run_has_no_side_force() {
+        let s = ship();
+        let f = s.forces(1.179, 0.0, 0.0, 0.0, 11.0);
+        assert_eq!(f.y_n(), 0.0);
+        assert_eq!(f.n_nm(), 0.0);
+        // Resistance is exactly −R'_0 ½ρLdU² with no drift or yaw.
+        let expected = -0.022 * 0.5 * 1025.0 * 7.0 * 0.46 * 1.179 * 1.179;
+        assert!((f.x_hull_n - expected).abs() < 1e-12 * expected.abs());
+    }
+
+    #[test]
+    fn starboard_helm_pushes_stern_to_port_and_bow_to_starboard() {
+        let s = ship();
+        let f = s.forces(1.179, 0.0, 0.0, 10f64.to_radians(), 11.8);
+        assert!(f.y_rudder_n < 0.0, "rudder side force to port");
+        assert!(f.n_rudder_nm > 0.0, "yaw moment to starboard");
+        assert!(f.x_rudder_n < 0.0, "rudder drag");
+    }
+
+    #[test]
+    fn rudder_force_matches_hand_calculation_in_straight_run() {
+        // δ = 10°, v = r = 0: β = 0, so w_P = w_P0 and v_R = 0 and α_R = δ.
+        let s = ship();
+        let (u, n, d) = (1.179, 11.8, 10f64.to_radians());
+        let dp = 0.216;
+        let up = u * (1.0 - 0.40);
+        let j = up / (n * dp);
+        let kt = 0.2931 - 0.2753 * j - 0.1385 * j * j;
+        let eta = dp / 0.345;
+        let pi = std::f64::consts::PI;
+        let term = 1.0 + 0.5 * ((1.0 + 8.0 * kt / (pi * j * j)).sqrt() - 1.0);
+        let ur = 1.09 * up * (eta * term * term + (1.0 - eta)).sqrt();
+        let fnorm = 0.5 * 1025.0 * 0.0539 * ur * ur * 2.747 * d.sin();
+        let f = s.forces(u, 0.0, 0.0, d, n);
+        let y_expected = -(1.0 + 0.312) * fnorm * d.cos();
+        assert!((f.y_rudder_n - y_expected).abs() < 1e-9 * y_expected.abs());
+        let n_expected = -(-0.5 * 7.0 + 0.312 * (-0.464) * 7.0) * fnorm * d.cos();
+        assert!((f.n_rudder_nm - n_expected).abs() < 1e-9 * n_expected.abs());
+    }
+}

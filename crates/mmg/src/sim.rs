@@ -1,0 +1,396 @@
+//! Fixed-step RK4 time integration with a rate-limited steering gear.
+//!
+//! Determinism is a feature: the step size is fixed, the integrator has no adaptive logic and no
+//! state outside [`ShipState`], so the same inputs give bit-identical tracks on every run.
+//!
+//! The steering gear is treated exactly rather than as an ODE with a discontinuous right-hand
+//! side: within a step the rudder angle is the analytic rate-limited ramp toward the command
+//! (and, for a time-based [`RudderSchedule`], toward each command in turn at its exact switching
+//! time), evaluated at the RK4 stage times. The rudder therefore never exceeds its rate or limit,
+//! and a schedule's switching times need not fall on step boundaries.
+
+use nalgebra::SVector;
+use serde::{Deserialize, Serialize};
+
+use crate::error::MmgError;
+use crate::frame::{body_to_world_velocity, deg_to_rad};
+use crate::model::Ship;
+use crate::propulsion::PropellerMode;
+
+/// Default integration step (s) for full-scale ships; [`Simulator::default_step_s`] scales it
+/// with the ship's length so model-scale ships get proportionally smaller steps.
+pub const DEFAULT_STEP_S: f64 = 0.1;
+
+/// The complete dynamic state of a ship. Positions and heading are in the world frame (x east,
+/// y north, heading clockwise from north, unwrapped: it keeps counting past ±180°).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ShipState {
+    /// Time (s).
+    pub t_s: f64,
+    /// Midship position east (m).
+    pub x_east_m: f64,
+    /// Midship position north (m).
+    pub y_north_m: f64,
+    /// Heading, clockwise from north (rad, unwrapped).
+    pub heading_rad: f64,
+    /// Surge speed at midship (m/s).
+    pub u_mps: f64,
+    /// Sway speed at midship, positive to starboard (m/s).
+    pub v_mps: f64,
+    /// Yaw rate, positive to starboard (rad/s).
+    pub r_radps: f64,
+    /// Rudder angle, positive = starboard helm (rad).
+    pub rudder_rad: f64,
+    /// Propeller rate (rps) set for this state.
+    pub propeller_rps: f64,
+}
+
+impl ShipState {
+    /// Steady straight running at `speed_mps` from a position and heading.
+    pub fn straight(x_east_m: f64, y_north_m: f64, heading_rad: f64, speed_mps: f64) -> Self {
+        ShipState {
+            t_s: 0.0,
+            x_east_m,
+            y_north_m,
+            heading_rad,
+            u_mps: speed_mps,
+            v_mps: 0.0,
+            r_radps: 0.0,
+            rudder_rad: 0.0,
+            propeller_rps: 0.0,
+        }
+    }
+
+    /// Speed over ground U = √(u² + v²).
+    pub fn speed_mps(&self) -> f64 {
+        (self.u_mps * self.u_mps + self.v_mps * self.v_mps).sqrt()
+    }
+
+    fn is_finite(&self) -> bool {
+        [
+            self.x_east_m,
+            self.y_north_m,
+            self.heading_rad,
+            self.u_mps,
+            self.v_mps,
+            self.r_radps,
+            self.rudder_rad,
+        ]
+        .iter()
+        .all(|x| x.is_finite())
+    }
+}
+
+/// A piecewise-constant rudder command: from each entry's time on, the gear steers toward its
+/// angle at its rate.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RudderSchedule {
+    /// Command changes, in increasing time order; before the first the command is 0.
+    pub commands: Vec<RudderCommand>,
+    /// How long to simulate (s).
+    pub duration_s: f64,
+}
+
+/// One command of a [`RudderSchedule`].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RudderCommand {
+    /// Time from which the command holds (s).
+    pub t_s: f64,
+    /// Commanded rudder angle (deg, positive = starboard).
+    pub rudder_deg: f64,
+}
+
+impl RudderSchedule {
+    /// Checks times (finite, non-negative, increasing) and angles (finite).
+    pub fn validate(&self) -> Result<(), MmgError> {
+        let bad = |field: String, value: f64, requirement: &str| MmgError::InvalidArgument {
+            field,
+            value,
+            requirement: requirement.to_string(),
+        };
+        if !(self.duration_s.is_finite() && self.duration_s > 0.0) {
+            return Err(bad(
+                "duration_s".into(),
+                self.duration_s,
+                "must be positive and finite",
+            ));
+        }
+        let mut last = f64::NEG_INFINITY;
+        for (i, c) in self.commands.iter().enumerate() {
+            if !(c.t_s.is_finite() && c.t_s >= 0.0) {
+                return Err(bad(
+                    format!("commands[{i}].t_s"),
+                    c.t_s,
+                    "must be finite and not negative",
+                ));
+            }
+            if c.t_s <= last {
+                return Err(bad(
+                    format!("commands[{i}].t_s"),
+                    c.t_s,
+                    "times must increase",
+                ));
+            }
+            if !c.rudder_deg.is_finite() {
+                return Err(bad(
+                    format!("commands[{i}].rudder_deg"),
+                    c.rudder_deg,
+                    "must be finite",
+                ));
+            }
+            last = c.t_s;
+        }
+        Ok(())
+    }
+
+    /// Commanded angle (rad) at time `t_s`.
+    pub fn command_rad(&self, t_s: f64) -> f64 {
+        self.commands
+            .iter()
+            .rev()
+            .find(|c| c.t_s <= t_s)
+            .map_or(0.0, |c| deg_to_rad(c.rudder_deg))
+    }
+
+    /// Switching times strictly inside (t0, t1).
+    fn switches_in(&self, t0: f64, t1: f64) -> impl Iterator<Item = f64> + '_ {
+        self.commands
+            .iter()
+            .map(|c| c.t_s)
+            .filter(move |&t| t > t0 && t < t1)
+    }
+}
+
+/// How the rudder is commanded during one step.
+#[derive(Debug, Clone, Copy)]
+pub enum Helm<'a> {
+    /// A constant command over the step (feedback steering samples once per step).
+    Hold(f64),
+    /// A time-based schedule, followed exactly within the step.
+    Schedule(&'a RudderSchedule),
+}
+
+/// Fixed-step RK4 simulator of one ship.
+#[derive(Debug, Clone)]
+pub struct Simulator {
+    ship: Ship,
+    step_s: f64,
+    mode: PropellerMode,
+    limit_rad: f64,
+    rate_radps: f64,
+}
+
+type Vec6 = SVector<f64, 6>;
+
+impl Simulator {
+    /// The default step for a ship: [`DEFAULT_STEP_S`] at 100 m length, scaled with √(L/100 m)
+    /// (Froude scaling of time).
+    pub fn default_step_s(ship: &Ship) -> f64 {
+        DEFAULT_STEP_S * (ship.lpp_m() / 100.0).sqrt()
+    }
+
+    /// A simulator with a given step and propeller mode.
+    pub fn new(ship: Ship, step_s: f64, mode: PropellerMode) -> Result<Simulator, MmgError> {
+        if !(step_s.is_finite() && step_s > 0.0) {
+            return Err(MmgError::InvalidArgument {
+                field: "step_s".into(),
+                value: step_s,
+                requirement: "must be positive and finite".into(),
+            });
+        }
+        if let PropellerMode::Constant { rps } = mode {
+            if !(rps.is_finite() && rps >= 0.0) {
+                return Err(MmgError::InvalidArgument {
+                    field: "propeller rps".into(),
+                    value: rps,
+                    requirement: "must be finite and not negative".into(),
+                });
+            }
+        }
+        let s = &ship.vessel().steering;
+        let limit_rad = deg_to_rad(s.limit_deg);
+        let rate_radps = deg_to_rad(s.rate_degps);
+        Ok(Simulator {
+            ship,
+            step_s,
+            mode,
+            limit_rad,
+            rate_radps,
+        })
+    }
+
+    /// A simulator at the vessel's service speed with the self-propulsion rate held constant.
+    pub fn constant_rate(ship: Ship) -> Result<Simulator, MmgError> {
+        let rps = ship.self_propulsion_rps(ship.vessel().service_speed_mps)?;
+        let dt = Self::default_step_s(&ship);
+        Self::new(ship, dt, PropellerMode::Constant { rps })
+    }
+
+    /// A simulator at the vessel's service speed with the speed governor.
+    pub fn governed(ship: Ship) -> Result<Simulator, MmgError> {
+        let gov = ship.speed_governor(ship.vessel().service_speed_mps)?;
+        let dt = Self::default_step_s(&ship);
+        Self::new(ship, dt, PropellerMode::Governor(gov))
+    }
+
+    /// The ship model.
+    pub fn ship(&self) -> &Ship {
+        &self.ship
+    }
+
+    /// The integration step (s).
+    pub fn step_s(&self) -> f64 {
+        self.step_s
+    }
+
+    /// The propeller mode.
+    pub fn mode(&self) -> PropellerMode {
+        self.mode
+    }
+
+    /// Same simulator with another step (for convergence studies).
+    pub fn with_step(&self, step_s: f64) -> Result<Simulator, MmgError> {
+        Self::new(self.ship.clone(), step_s, self.mode)
+    }
+
+    /// Rudder angle after the gear has followed `helm` from angle `start` at `t0` for `tau` s.
+    fn gear(&self, helm: Helm<'_>, start: f64, t0: f64, tau: f64) -> f64 {
+        let follow = |from: f64, cmd: f64, dt: f64| -> f64 {
+            let target = cmd.clamp(-self.limit_rad, self.limit_rad);
+            let max_move = self.rate_radps * dt;
+            from + (target - from).clamp(-max_move, max_move)
+        };
+        match helm {
+            Helm::Hold(cmd) => follow(start, cmd, tau),
+            Helm::Schedule(s) => {
+                let mut delta = start;
+                let mut t = t0;
+                let t_end = t0 + tau;
+                for ts in s.switches_in(t0, t_end) {
+                    delta = follow(delta, s.command_rad(t), ts - t);
+                    t = ts;
+                }
+                follow(delta, s.command_rad(t), t_end - t)
+            }
+        }
+    }
+
+    /// Propeller rate the mode sets at surge speed `u`.
+    pub fn propeller_rps(&self, u: f64) -> f64 {
+        match self.mode {
+            PropellerMode::Constant { rps } => rps,
+            PropellerMode::Governor(g) => g.rate(u),
+        }
+    }
+
+    /// y = [x_east, y_north, ψ, u, v, r]
+    fn derivative(&self, y: &Vec6, delta: f64) -> Vec6 {
+        let (u, v, r) = (y[3], y[4], y[5]);
+        let n = self.propeller_rps(u);
+        let acc = self.ship.accelerations(u, v, r, delta, n);
+        let vel = body_to_world_velocity(u, v, y[2]);
+        Vec6::from([vel.x, vel.y, r, acc.u_dot, acc.v_dot, acc.r_dot])
+    }
+
+    /// Advances one step.
+    pub fn step(&self, s: &ShipState, helm: Helm<'_>) -> ShipState {
+        let h = self.step_s;
+        let y = Vec6::from([
+            s.x_east_m,
+            s.y_north_m,
+            s.heading_rad,
+            s.u_mps,
+            s.v_mps,
+            s.r_radps,
+        ]);
+        let d0 = s.rudder_rad;
+        let d_half = self.gear(helm, d0, s.t_s, 0.5 * h);
+        let d1 = self.gear(helm, d0, s.t_s, h);
+        let k1 = self.derivative(&y, d0);
+        let k2 = self.derivative(&(y + k1 * (0.5 * h)), d_half);
+        let k3 = self.derivative(&(y + k2 * (0.5 * h)), d_half);
+        let k4 = self.derivative(&(y + k3 * h), d1);
+        let y1 = y + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0);
+        ShipState {
+            t_s: s.t_s + h,
+            x_east_m: y1[0],
+            y_north_m: y1[1],
+            heading_rad: y1[2],
+            u_mps: y1[3],
+            v_mps: y1[4],
+            r_radps: y1[5],
+            rudder_rad: d1,
+            propeller_rps: self.propeller_rps(y1[3]),
+        }
+    }
+
+    /// The state with the propeller rate the mode sets for it (for a fresh initial state).
+    pub fn prepare(&self, mut s: ShipState) -> ShipState {
+        s.propeller_rps = self.propeller_rps(s.u_mps);
+        s
+    }
+
+    fn check(&self, s: &ShipState) -> Result<(), MmgError> {
+        if !s.is_finite() {
+            return Err(MmgError::Diverged {
+                vessel: self.ship.vessel().name.clone(),
+                t_s: s.t_s,
+                what: "the state is no longer finite".into(),
+            });
+        }
+        if s.u_mps <= 0.0 {
+            return Err(MmgError::Diverged {
+                vessel: self.ship.vessel().name.clone(),
+                t_s: s.t_s,
+                what: format!("the surge speed fell to {} m/s", s.u_mps),
+            });
+        }
+        Ok(())
+    }
+
+    /// Runs until `stop` returns true (checked after every step, on the new state) or
+    /// `max_time_s` is reached, with the rudder commanded by `helm_at` (sampled each step).
+    /// Returns every state, the initial one first.
+    pub fn run<'a>(
+        &self,
+        initial: ShipState,
+        mut helm_at: impl FnMut(&ShipState) -> Helm<'a>,
+        mut stop: impl FnMut(&ShipState) -> bool,
+        max_time_s: f64,
+    ) -> Result<Vec<ShipState>, MmgError> {
+        let mut s = self.prepare(initial);
+        self.check(&s)?;
+        let steps = ((max_time_s - s.t_s) / self.step_s).ceil().max(0.0) as usize;
+        let mut track = Vec::with_capacity(steps + 1);
+        track.push(s);
+        for _ in 0..steps {
+            s = self.step(&s, helm_at(&s));
+            self.check(&s)?;
+            track.push(s);
+            if stop(&s) {
+                break;
+            }
+        }
+        Ok(track)
+    }
+
+    /// Simulates a rudder schedule from `initial` for the schedule's duration.
+    pub fn run_schedule(
+        &self,
+        initial: ShipState,
+        schedule: &RudderSchedule,
+    ) -> Result<Vec<ShipState>, MmgError> {
+        schedule.validate()?;
+        let end = initial.t_s + schedule.duration_s;
+        // Stop on the step that reaches the end time (to within rounding).
+        let eps = 1e-9 * self.step_s;
+        self.run(
+            initial,
+            |_| Helm::Schedule(schedule),
+            |s| s.t_s >= end - eps,
+            end + self.step_s,
+        )
+    }
+}

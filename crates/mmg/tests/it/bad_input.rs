@@ -1,0 +1,96 @@
+//! Bad input is refused with an error naming the problem, never a panic.
+
+use cgtc_mmg::{MmgError, Ship, Simulator, Vessel};
+
+fn l7_text() -> String {
+    Vessel::bundled("kvlcc2-l7").expect("bundled").to_ron()
+}
+
+fn check_field(edit: (&str, &str), field: &str) {
+    let text = l7_text();
+    assert!(
+        text.contains(edit.0),
+        "test set-up: `{}` not in the RON",
+        edit.0
+    );
+    let err = Vessel::from_ron(&text.replacen(edit.0, edit.1, 1), "test.ron").expect_err("refused");
+    match &err {
+        MmgError::InvalidField {
+            field: f, origin, ..
+        } => {
+            assert_eq!(f, field);
+            assert_eq!(origin, "test.ron");
+        }
+        other => panic!("expected InvalidField for {field}, got {other:?}"),
+    }
+    assert!(err.to_string().contains(field), "{err}");
+}
+
+#[test]
+fn nan_and_wrong_signs_name_the_field() {
+    check_field(("lpp_m: 7.0", "lpp_m: NaN"), "particulars.lpp_m");
+    check_field(("area_m2: 0.0539", "area_m2: -0.0539"), "rudder.area_m2");
+    check_field(("y_v: -0.315", "y_v: 0.315"), "hull.y_v");
+    check_field(("n_r: -0.049", "n_r: inf"), "hull.n_r");
+    check_field(
+        ("diameter_m: 0.216", "diameter_m: 0.0"),
+        "propeller.diameter_m",
+    );
+    check_field(
+        ("rate_degps: 15.8", "rate_degps: -1.0"),
+        "steering.rate_degps",
+    );
+    check_field(("t_p: 0.22", "t_p: 1.5"), "propeller.t_p");
+    check_field(
+        ("service_speed_mps: 1.179", "service_speed_mps: 0.0"),
+        "service_speed_mps",
+    );
+}
+
+#[test]
+fn malformed_ron_is_a_parse_error_with_a_position() {
+    let text = l7_text();
+    for broken in [
+        &text[..text.len() / 2],
+        "Vessel(name: 3)",
+        "",
+        "not ron at all",
+    ] {
+        match Vessel::from_ron(broken, "broken.ron") {
+            Err(MmgError::Parse { origin, message }) => {
+                assert_eq!(origin, "broken.ron");
+                assert!(!message.is_empty());
+            }
+            other => panic!("expected a parse error, got {other:?}"),
+        }
+    }
+    let unknown = text.replacen("lpp_m:", "lpp_metres:", 1);
+    assert!(matches!(
+        Vessel::from_ron(&unknown, "x"),
+        Err(MmgError::Parse { .. })
+    ));
+}
+
+#[test]
+fn unknown_vessel_lists_the_bundled_ones() {
+    let err = Vessel::load("titanic").expect_err("unknown");
+    let text = err.to_string();
+    assert!(
+        text.contains("titanic") && text.contains("paper-usv"),
+        "{text}"
+    );
+    let err = Vessel::load("/no/such/file.ron").expect_err("missing file");
+    assert!(matches!(err, MmgError::Io { .. }), "{err:?}");
+}
+
+#[test]
+fn bad_manoeuvre_arguments_are_refused() {
+    let ship = Ship::new(Vessel::bundled("kvlcc2-l7").expect("bundled")).expect("valid");
+    let s = Simulator::constant_rate(ship.clone()).expect("sim");
+    for bad in [f64::NAN, 0.0, 36.0, -90.0] {
+        assert!(s.turning_circle(bad).is_err(), "turning {bad}");
+        assert!(s.zigzag(bad).is_err(), "zigzag {bad}");
+    }
+    assert!(s.with_step(0.0).is_err());
+    assert!(s.with_step(f64::NAN).is_err());
+}
