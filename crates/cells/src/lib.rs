@@ -1,1 +1,88 @@
-//! placeholder
+//! # cgtc-cells — trajectory cells on a circle grid
+//!
+//! The middle layer of cgtc (the paper's Sections 3.3–3.5 and 4.1–4.2). It turns the MMG ship
+//! model of `cgtc-mmg` into a library of standardised *trajectory cells*: each starts and ends in
+//! the same steady straight-running state (rule 1), steers once (rule 2) and ends on the circle of
+//! radius R about its start (rule 3), so the reachable end points of one planning step form a
+//! continuous arc. It then fits the relational functions between rudder angle δ, heading change
+//! θ and central angle α with `cgtc-fit`, stores everything as RON with a fingerprint of the
+//! vessel and settings and a checksum of the content, and lays the cell of any δ at any pose
+//! (the on-line generator).
+//!
+//! Why it is built this way:
+//! * **Physics makes rule 1 hold, not tolerance.** The hold time is calibrated by root finding,
+//!   the propeller is on the speed governor (the paper's Assumption 3), and a vessel whose yaw or
+//!   speed has not settled at the circle is refused with the rule, the quantity and the margin
+//!   ([`CellError::RuleViolation`]) instead of being stored.
+//! * **Deterministic parallelism.** Cells are independent simulations run on rayon and collected
+//!   in order; no float is reduced across threads. The same settings give the same bytes.
+//! * **Files can be trusted.** A library refuses to load when its content does not match its
+//!   checksum, and refuses to serve a vessel it was not built from.
+//!
+//! Dependencies: `cgtc-mmg`, `cgtc-fit`, `nalgebra` (poses), `rayon` (parallel generation),
+//! `serde` + `ron` (storage), `thiserror`, `indicatif` (a progress bar on terminals only).
+#![deny(missing_docs)]
+
+pub mod cell;
+pub mod error;
+pub mod generator;
+pub mod library;
+pub mod relations;
+pub mod settings;
+
+pub use cell::{Cell, CellSimulator, CellTrack, Residuals};
+pub use error::CellError;
+pub use generator::{exact_cell, track_distance_m, Pose, WorldCell};
+pub use library::{
+    check_bundled, first_difference, regenerate_bundled_text, BuildOptions, CellLibrary,
+    FORMAT_VERSION, GENERATED_HEADER,
+};
+pub use relations::{Relation, RelationalFunctions};
+pub use settings::{CellSettings, Tolerances};
+
+/// The libraries committed in `crates/cells/libraries/` and embedded in the crate: name, vessel,
+/// radius (m), file name and text.
+pub const BUNDLED: &[BundledLibrary] = &[BundledLibrary {
+    name: "paper-usv-r600",
+    vessel: "paper-usv",
+    radius_m: 600.0,
+    file: "paper-usv-r600.ron",
+    text: include_str!("../libraries/paper-usv-r600.ron"),
+}];
+
+/// A committed, embedded library.
+#[derive(Debug, Clone, Copy)]
+pub struct BundledLibrary {
+    /// Name.
+    pub name: &'static str,
+    /// Vessel it is built for.
+    pub vessel: &'static str,
+    /// Circle radius (m).
+    pub radius_m: f64,
+    /// File name under `crates/cells/libraries/`.
+    pub file: &'static str,
+    /// File text.
+    pub text: &'static str,
+}
+
+impl BundledLibrary {
+    /// The settings it is built with: defaults at its radius with the vessel's default step.
+    pub fn settings(&self) -> Result<CellSettings, CellError> {
+        let v = cgtc_mmg::Vessel::bundled(self.vessel)?;
+        let ship = cgtc_mmg::Ship::new(v)?;
+        Ok(CellSettings::new(
+            self.radius_m,
+            cgtc_mmg::Simulator::default_step_s(&ship),
+        ))
+    }
+
+    /// Parses and checks the embedded text.
+    pub fn load(&self) -> Result<CellLibrary, CellError> {
+        CellLibrary::from_file_text(self.text, &format!("bundled library {}", self.name))
+    }
+}
+
+/// The default library: `paper-usv` with R = 600 m (the paper's own-ship domain).
+pub fn default_library() -> Result<CellLibrary, CellError> {
+    BUNDLED[0].load()
+}

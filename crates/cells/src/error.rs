@@ -1,0 +1,115 @@
+//! Errors of the cell layer.
+
+use cgtc_mmg::MmgError;
+
+/// Everything that can go wrong building, storing or using a cell library.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum CellError {
+    /// The ship model refused something.
+    #[error(transparent)]
+    Mmg(#[from] MmgError),
+    /// The fitter refused something.
+    #[error("relational function {relation}: {source}")]
+    Fit {
+        /// Which relation.
+        relation: String,
+        /// Why.
+        source: cgtc_fit::FitError,
+    },
+    /// A generator setting out of range.
+    #[error("setting `{field}` = {value}: {requirement}")]
+    InvalidSetting {
+        /// The setting.
+        field: &'static str,
+        /// Its value.
+        value: f64,
+        /// What it must satisfy.
+        requirement: &'static str,
+    },
+    /// A cell that breaks one of the paper's standardisation rules.
+    #[error("{vessel}: cell δ0 = {rudder_deg:+.2}° breaks rule {rule}: {what} = {value:.3e}, tolerance {tolerance:.1e}; {hint}")]
+    RuleViolation {
+        /// Vessel.
+        vessel: String,
+        /// The cell's rudder angle.
+        rudder_deg: f64,
+        /// Rule number (1: same steady state at both ends; 3: end on the circle).
+        rule: u8,
+        /// The quantity.
+        what: &'static str,
+        /// Its value.
+        value: f64,
+        /// Its tolerance.
+        tolerance: f64,
+        /// What to do about it.
+        hint: String,
+    },
+    /// The calibration of the hold time (or of the starboard cut) failed.
+    #[error("{vessel}: {what}")]
+    Calibration {
+        /// Vessel.
+        vessel: String,
+        /// What failed.
+        what: String,
+    },
+    /// A library file that cannot be parsed.
+    #[error("{origin}: not a cell library (malformed or truncated RON): {message}")]
+    Parse {
+        /// Where it came from.
+        origin: String,
+        /// Parser message.
+        message: String,
+    },
+    /// A library file whose content does not match its checksum.
+    #[error("{origin}: the library's content does not match its checksum (stored {stored}, computed {computed}): the file was edited or corrupted; rebuild it with `cargo xtask regenerate-cells` or `cgtc cells build`")]
+    Corrupted {
+        /// Where it came from.
+        origin: String,
+        /// Stored checksum.
+        stored: String,
+        /// Recomputed checksum.
+        computed: String,
+    },
+    /// A library built for another vessel or other settings.
+    #[error("cell library built for {built_for} (fingerprint {library_fingerprint}), planning with {planning_with} (fingerprint {vessel_fingerprint}): run `cargo xtask regenerate-cells` or `cgtc cells build`")]
+    Mismatch {
+        /// The library's vessel.
+        built_for: String,
+        /// The vessel in use.
+        planning_with: String,
+        /// Library's vessel fingerprint.
+        library_fingerprint: String,
+        /// The vessel's fingerprint.
+        vessel_fingerprint: String,
+    },
+    /// A library of an unsupported format version.
+    #[error(
+        "{origin}: library format version {found}, this build reads version {expected}: rebuild it"
+    )]
+    Version {
+        /// Where it came from.
+        origin: String,
+        /// Found version.
+        found: u32,
+        /// Supported version.
+        expected: u32,
+    },
+    /// A rudder angle outside the library.
+    #[error("rudder angle {rudder_deg}° is outside the library's range [{min_deg}°, {max_deg}°]")]
+    OutOfRange {
+        /// Asked.
+        rudder_deg: f64,
+        /// Library minimum.
+        min_deg: f64,
+        /// Library maximum.
+        max_deg: f64,
+    },
+    /// A file that could not be read or written.
+    #[error("{path}: {message}")]
+    Io {
+        /// Path.
+        path: String,
+        /// Reason.
+        message: String,
+    },
+}

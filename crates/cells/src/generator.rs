@@ -1,0 +1,204 @@
+//! The on-line trajectory generator (paper Fig. 12): the cell for any rudder angle, laid at any
+//! pose.
+//!
+//! Two modes. [`CellLibrary::generate`] interpolates between the two library cells that bracket
+//! δ (linear in δ at equal fractions of the cell's duration; the end point is put on the circle at
+//! the interpolated central angle), which costs microseconds. [`exact_cell`] simulates the cell
+//! with the MMG model, which costs a simulation. The interpolation error against the exact mode is
+//! measured by a test and reported in `docs/cgtc-model.md`.
+
+use cgtc_mmg::frame::{deg_to_rad, heading_unit};
+use cgtc_mmg::Ship;
+use nalgebra::{Point2, Vector2};
+use serde::{Deserialize, Serialize};
+
+use crate::cell::{Cell, CellSimulator, CellTrack};
+use crate::error::CellError;
+use crate::library::CellLibrary;
+
+/// A pose in the world frame.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Pose {
+    /// East (m).
+    pub x_east_m: f64,
+    /// North (m).
+    pub y_north_m: f64,
+    /// Heading, clockwise from north (deg).
+    pub heading_deg: f64,
+}
+
+impl Pose {
+    /// The position as a point.
+    pub fn point(&self) -> Point2<f64> {
+        Point2::new(self.x_east_m, self.y_north_m)
+    }
+
+    /// Maps a point of the cell frame (start at the origin heading north) into the world.
+    pub fn to_world(&self, x_m: f64, y_m: f64) -> Point2<f64> {
+        // The cell frame's north axis becomes the heading; its east axis the starboard side.
+        let fwd = heading_unit(deg_to_rad(self.heading_deg));
+        let stbd = Vector2::new(fwd.y, -fwd.x);
+        self.point() + fwd * y_m + stbd * x_m
+    }
+}
+
+/// A cell laid in the world.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct WorldCell {
+    /// Rudder angle δ₀ (deg).
+    pub rudder_deg: f64,
+    /// Heading change θ (deg).
+    pub heading_change_deg: f64,
+    /// Central angle α (deg, relative to the start heading).
+    pub central_angle_deg: f64,
+    /// Start pose.
+    pub start: Pose,
+    /// End pose.
+    pub end: Pose,
+    /// Duration (s).
+    pub duration_s: f64,
+    /// Time of the order back to zero, from the start of the cell (s).
+    pub release_s: f64,
+    /// Track samples in the world frame: (t from the cell start s, x east m, y north m, heading
+    /// deg, rudder deg).
+    pub track: Vec<[f64; 5]>,
+}
+
+fn lay(cell_like: &Cell, start: &Pose) -> WorldCell {
+    let tr: &CellTrack = &cell_like.track;
+    let track = (0..tr.len())
+        .map(|i| {
+            let p = start.to_world(tr.x_m[i], tr.y_m[i]);
+            [
+                tr.t_s[i],
+                p.x,
+                p.y,
+                start.heading_deg + tr.heading_deg[i],
+                tr.rudder_deg[i],
+            ]
+        })
+        .collect();
+    let end = start.to_world(cell_like.end_x_m, cell_like.end_y_m);
+    WorldCell {
+        rudder_deg: cell_like.rudder_deg,
+        heading_change_deg: cell_like.heading_change_deg,
+        central_angle_deg: cell_like.central_angle_deg,
+        start: *start,
+        end: Pose {
+            x_east_m: end.x,
+            y_north_m: end.y,
+            heading_deg: start.heading_deg + cell_like.heading_change_deg,
+        },
+        duration_s: cell_like.duration_s,
+        release_s: cell_like.release_s,
+        track,
+    }
+}
+
+fn mix(a: &[f64], b: &[f64], w: f64) -> Vec<f64> {
+    a.iter().zip(b).map(|(x, y)| x + (y - x) * w).collect()
+}
+
+impl CellLibrary {
+    /// The cell for `rudder_deg` in the cell frame, interpolated between its two neighbours.
+    pub fn interpolate(&self, rudder_deg: f64) -> Result<Cell, CellError> {
+        if !(rudder_deg.is_finite()
+            && rudder_deg >= self.rudder_min_deg - 1e-12
+            && rudder_deg <= self.rudder_max_deg + 1e-12)
+        {
+            return Err(CellError::OutOfRange {
+                rudder_deg,
+                min_deg: self.rudder_min_deg,
+                max_deg: self.rudder_max_deg,
+            });
+        }
+        let n = self.cells.len();
+        let i = self
+            .cells
+            .partition_point(|c| c.rudder_deg <= rudder_deg)
+            .clamp(1, n - 1);
+        let (a, b) = (&self.cells[i - 1], &self.cells[i]);
+        let w = ((rudder_deg - a.rudder_deg) / (b.rudder_deg - a.rudder_deg)).clamp(0.0, 1.0);
+        let alpha = a.central_angle_deg + (b.central_angle_deg - a.central_angle_deg) * w;
+        let r = self.settings.radius_m;
+        let (ta, tb) = (&a.track, &b.track);
+        let mut track = CellTrack {
+            t_s: mix(&ta.t_s, &tb.t_s, w),
+            x_m: mix(&ta.x_m, &tb.x_m, w),
+            y_m: mix(&ta.y_m, &tb.y_m, w),
+            heading_deg: mix(&ta.heading_deg, &tb.heading_deg, w),
+            u_mps: mix(&ta.u_mps, &tb.u_mps, w),
+            v_mps: mix(&ta.v_mps, &tb.v_mps, w),
+            r_degps: mix(&ta.r_degps, &tb.r_degps, w),
+            rudder_deg: mix(&ta.rudder_deg, &tb.rudder_deg, w),
+        };
+        let (ex, ey) = (r * deg_to_rad(alpha).sin(), r * deg_to_rad(alpha).cos());
+        if let (Some(x), Some(y)) = (track.x_m.last_mut(), track.y_m.last_mut()) {
+            *x = ex;
+            *y = ey;
+        }
+        let lerp = |x: f64, y: f64| x + (y - x) * w;
+        Ok(Cell {
+            rudder_deg,
+            heading_change_deg: lerp(a.heading_change_deg, b.heading_change_deg),
+            central_angle_deg: alpha,
+            end_x_m: ex,
+            end_y_m: ey,
+            duration_s: lerp(a.duration_s, b.duration_s),
+            release_s: rudder_deg.abs() / self.rudder_rate_degps + self.hold_time_s,
+            residuals: crate::cell::Residuals {
+                speed_error_ratio: lerp(
+                    a.residuals.speed_error_ratio,
+                    b.residuals.speed_error_ratio,
+                ),
+                sway_ratio: lerp(a.residuals.sway_ratio, b.residuals.sway_ratio),
+                yaw_rate_nd: lerp(a.residuals.yaw_rate_nd, b.residuals.yaw_rate_nd),
+                rudder_deg: 0.0,
+            },
+            track,
+        })
+    }
+
+    /// The on-line generator, interpolated mode: the cell for (δ, x, y, ψ) in the world frame.
+    pub fn generate(&self, start: &Pose, rudder_deg: f64) -> Result<WorldCell, CellError> {
+        Ok(lay(&self.interpolate(rudder_deg)?, start))
+    }
+}
+
+/// The on-line generator, exact mode: simulates the cell of `rudder_deg` with the MMG model of
+/// `ship` (which must be the library's vessel) and lays it at `start`.
+pub fn exact_cell(
+    library: &CellLibrary,
+    ship: &Ship,
+    start: &Pose,
+    rudder_deg: f64,
+) -> Result<WorldCell, CellError> {
+    library.check_vessel(ship.vessel())?;
+    if !(rudder_deg.is_finite()
+        && rudder_deg >= library.rudder_min_deg - 1e-12
+        && rudder_deg <= library.rudder_max_deg + 1e-12)
+    {
+        return Err(CellError::OutOfRange {
+            rudder_deg,
+            min_deg: library.rudder_min_deg,
+            max_deg: library.rudder_max_deg,
+        });
+    }
+    let cs = CellSimulator::new(ship.clone(), &library.settings)?;
+    Ok(lay(&cs.cell(rudder_deg, library.hold_time_s)?, start))
+}
+
+/// Position error (m) between two world cells at their common samples (same fractions of
+/// their durations) and at the end.
+pub fn track_distance_m(a: &WorldCell, b: &WorldCell) -> f64 {
+    let d = a
+        .track
+        .iter()
+        .zip(&b.track)
+        .map(|(p, q)| ((p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt())
+        .fold(0.0, f64::max);
+    let e = ((a.end.x_east_m - b.end.x_east_m).powi(2)
+        + (a.end.y_north_m - b.end.y_north_m).powi(2))
+    .sqrt();
+    d.max(e)
+}

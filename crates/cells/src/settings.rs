@@ -1,0 +1,137 @@
+//! Generator settings and the rule-1 tolerances.
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::CellError;
+
+/// Largest end-speed error |u − u₀|/u₀ a cell may have (rule 1). With the governor the measured
+/// worst is 2.2e-4 (paper-usv, R = 600 m). At 1e-3 a cell's speed error moves the next cell's end
+/// by < 0.1 m, which keeps the 6-cell splicing test within its 1 % of R.
+pub const END_SPEED_TOLERANCE_RATIO: f64 = 1e-3;
+/// Largest end sway |v|/u₀ (rule 1). Measured worst 3.6e-4.
+pub const END_SWAY_TOLERANCE_RATIO: f64 = 1e-3;
+/// Largest end yaw rate |r| L/U (rule 1). Measured worst 5.1e-4. At 1e-3 the residual yaw of a
+/// stable hull (T₁ ≈ 13 s) turns the next cell by at most ≈ 0.07°, so six spliced cells stay
+/// within the splicing test's 1°.
+pub const END_YAW_RATE_TOLERANCE_ND: f64 = 1e-3;
+/// Largest end rudder angle (deg): the rudder must be back at zero (rule 1).
+pub const END_RUDDER_TOLERANCE_DEG: f64 = 1e-9;
+
+/// Rule-1 tolerances, stored with every library.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Tolerances {
+    /// |u − u₀|/u₀.
+    pub speed_error_ratio: f64,
+    /// |v|/u₀.
+    pub sway_ratio: f64,
+    /// |r| L/U.
+    pub yaw_rate_nd: f64,
+    /// |δ| (deg).
+    pub rudder_deg: f64,
+}
+
+impl Default for Tolerances {
+    fn default() -> Self {
+        Tolerances {
+            speed_error_ratio: END_SPEED_TOLERANCE_RATIO,
+            sway_ratio: END_SWAY_TOLERANCE_RATIO,
+            yaw_rate_nd: END_YAW_RATE_TOLERANCE_ND,
+            rudder_deg: END_RUDDER_TOLERANCE_DEG,
+        }
+    }
+}
+
+/// Default rudder-angle spacing of the library (deg).
+pub const DEFAULT_RUDDER_STEP_DEG: f64 = 0.5;
+/// Default number of resampled track points per cell (uniform in time from start to end).
+pub const DEFAULT_TRACK_SAMPLES: usize = 61;
+/// Highest polynomial degree tried for the relational functions.
+pub const DEFAULT_MAX_DEGREE: usize = 7;
+/// Heading change of the port-limit cell that calibrates the hold time (deg).
+pub const MAX_HEADING_CHANGE_DEG: f64 = 90.0;
+
+/// What a library is built with. Part of the fingerprint.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CellSettings {
+    /// Circle grid radius R (m): every cell ends on the circle of this radius about its start.
+    pub radius_m: f64,
+    /// Largest spacing of the sampled rudder angles (deg).
+    pub rudder_step_deg: f64,
+    /// Integration step (s).
+    pub step_s: f64,
+    /// Resampled track points per cell.
+    pub track_samples: usize,
+    /// Highest degree tried for the relational functions.
+    pub max_degree: usize,
+    /// Rule-1 tolerances.
+    pub tolerances: Tolerances,
+}
+
+impl CellSettings {
+    /// Defaults for a radius, with the vessel's default integration step.
+    pub fn new(radius_m: f64, step_s: f64) -> Self {
+        CellSettings {
+            radius_m,
+            rudder_step_deg: DEFAULT_RUDDER_STEP_DEG,
+            step_s,
+            track_samples: DEFAULT_TRACK_SAMPLES,
+            max_degree: DEFAULT_MAX_DEGREE,
+            tolerances: Tolerances::default(),
+        }
+    }
+
+    /// Checks every setting.
+    pub fn validate(&self) -> Result<(), CellError> {
+        let bad = |field, value, requirement| {
+            Err(CellError::InvalidSetting {
+                field,
+                value,
+                requirement,
+            })
+        };
+        if !(self.radius_m.is_finite() && self.radius_m > 0.0) {
+            return bad("radius_m", self.radius_m, "must be positive and finite");
+        }
+        if !(self.rudder_step_deg.is_finite()
+            && self.rudder_step_deg > 0.0
+            && self.rudder_step_deg <= 10.0)
+        {
+            return bad(
+                "rudder_step_deg",
+                self.rudder_step_deg,
+                "must be in (0, 10] degrees",
+            );
+        }
+        if !(self.step_s.is_finite() && self.step_s > 0.0 && self.step_s <= 1.0) {
+            return bad("step_s", self.step_s, "must be in (0, 1] s");
+        }
+        if !(4..=10_000).contains(&self.track_samples) {
+            return bad(
+                "track_samples",
+                self.track_samples as f64,
+                "must be between 4 and 10000",
+            );
+        }
+        if !(1..=12).contains(&self.max_degree) {
+            return bad(
+                "max_degree",
+                self.max_degree as f64,
+                "must be between 1 and 12",
+            );
+        }
+        let t = &self.tolerances;
+        for (field, v) in [
+            ("tolerances.speed_error_ratio", t.speed_error_ratio),
+            ("tolerances.sway_ratio", t.sway_ratio),
+            ("tolerances.yaw_rate_nd", t.yaw_rate_nd),
+            ("tolerances.rudder_deg", t.rudder_deg),
+        ] {
+            if !(v.is_finite() && v > 0.0) {
+                return bad(field, v, "must be positive and finite");
+            }
+        }
+        Ok(())
+    }
+}

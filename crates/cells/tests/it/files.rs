@@ -1,0 +1,108 @@
+//! Storage: determinism, freshness of the committed file, and refusal of bad files.
+
+use cgtc_cells::{check_bundled, BuildOptions, CellError, CellLibrary, BUNDLED};
+
+#[test]
+fn the_committed_library_is_what_the_generator_writes() {
+    // Sequential here; the xtask builds in parallel: the bytes must be the same either way.
+    let b = &BUNDLED[0];
+    if let Err(msg) = check_bundled(b, b.text, BuildOptions::default()) {
+        panic!("{msg}");
+    }
+}
+
+#[test]
+fn parallel_and_sequential_builds_are_byte_identical() {
+    let b = &BUNDLED[0];
+    let v = cgtc_mmg::Vessel::bundled(b.vessel).expect("vessel");
+    let mut s = b.settings().expect("settings");
+    s.rudder_step_deg = 5.0; // a small library is enough to show determinism
+    let par = CellLibrary::build(
+        &v,
+        &s,
+        BuildOptions {
+            parallel: true,
+            progress: false,
+        },
+    )
+    .expect("par");
+    let seq = CellLibrary::build(
+        &v,
+        &s,
+        BuildOptions {
+            parallel: false,
+            progress: false,
+        },
+    )
+    .expect("seq");
+    let again = CellLibrary::build(
+        &v,
+        &s,
+        BuildOptions {
+            parallel: true,
+            progress: false,
+        },
+    )
+    .expect("par");
+    assert_eq!(par.to_file_text(), seq.to_file_text());
+    assert_eq!(par.to_file_text(), again.to_file_text());
+}
+
+fn edited(text: &str) -> String {
+    // Change one digit of the first stored heading change.
+    let key = "heading_change_deg: -89.99";
+    assert!(text.contains(key), "test set-up");
+    text.replacen(key, "heading_change_deg: -89.98", 1)
+}
+
+#[test]
+fn an_edited_copy_fails_the_check_and_is_refused_on_load() {
+    let b = &BUNDLED[0];
+    let dir = tempfile::tempdir().expect("tempdir");
+    let path = dir.path().join(b.file);
+    std::fs::write(&path, edited(b.text)).expect("write");
+    let copy = std::fs::read_to_string(&path).expect("read");
+    let msg = check_bundled(b, &copy, BuildOptions::default()).expect_err("stale");
+    assert!(
+        msg.contains("stale or edited") && msg.contains("regenerate-cells"),
+        "{msg}"
+    );
+    match CellLibrary::load(&path) {
+        Err(CellError::Corrupted { .. }) => {}
+        other => panic!("expected Corrupted, got {other:?}"),
+    }
+}
+
+#[test]
+fn a_truncated_file_is_a_parse_error() {
+    let text = BUNDLED[0].text;
+    for cut in [text.len() / 3, text.len() - 10, 100] {
+        match CellLibrary::from_file_text(&text[..cut], "cut.ron") {
+            Err(CellError::Parse { origin, .. }) => assert_eq!(origin, "cut.ron"),
+            other => panic!("expected a parse error, got {:?}", other.map(|l| l.vessel)),
+        }
+    }
+}
+
+#[test]
+fn a_library_for_another_vessel_is_refused() {
+    let lib = crate::default_lib();
+    let other = cgtc_mmg::Vessel::bundled("kvlcc2").expect("vessel");
+    let err = lib.check_vessel(&other).expect_err("mismatch");
+    let text = err.to_string();
+    assert!(
+        text.contains("built for paper-usv")
+            && text.contains("kvlcc2")
+            && text.contains("regenerate-cells"),
+        "{text}"
+    );
+    // The same name with one coefficient changed is another vessel too.
+    let mut tweaked = cgtc_mmg::Vessel::bundled("paper-usv").expect("vessel");
+    tweaked.rudder.area_m2 *= 1.01;
+    assert!(matches!(
+        lib.check_vessel(&tweaked),
+        Err(CellError::Mismatch { .. })
+    ));
+    lib.check_vessel(&cgtc_mmg::Vessel::bundled("paper-usv").expect("vessel"))
+        .expect("same vessel");
+}

@@ -1,0 +1,81 @@
+//! Rule 1 in action: cells laid end to end are what the ship sails when it is given their
+//! rudder schedules one after another without stopping.
+
+use cgtc_cells::{CellSimulator, Pose};
+use cgtc_mmg::frame::rad_to_deg;
+use cgtc_mmg::{RudderCommand, RudderSchedule, Ship, ShipState, Vessel};
+
+use crate::default_lib;
+
+/// Allowed end-position difference, as a fraction of R (the 1 %).
+const SPLICE_POSITION_FRACTION: f64 = 0.01;
+/// Allowed end-heading difference (deg).
+const SPLICE_HEADING_DEG: f64 = 1.0;
+
+#[test]
+fn six_spliced_cells_match_one_continuous_simulation() {
+    let lib = default_lib();
+    let vessel = Vessel::bundled(&lib.vessel).expect("vessel");
+    lib.check_vessel(&vessel).expect("same vessel");
+    let cs = CellSimulator::new(Ship::new(vessel).expect("ship"), &lib.settings).expect("sim");
+    // Mixed signs, both ±90° cells.
+    let rudders = [
+        lib.rudder_min_deg,
+        12.0,
+        -7.3,
+        lib.rudder_max_deg,
+        3.0,
+        -20.0,
+    ];
+    let mut pose = Pose {
+        x_east_m: 0.0,
+        y_north_m: 0.0,
+        heading_deg: 0.0,
+    };
+    let mut commands = Vec::new();
+    let mut t0 = 0.0;
+    for &d in &rudders {
+        let cell = cs.cell(d, lib.hold_time_s).expect("cell");
+        commands.push(RudderCommand {
+            t_s: t0,
+            rudder_deg: d,
+        });
+        commands.push(RudderCommand {
+            t_s: t0 + cell.release_s,
+            rudder_deg: 0.0,
+        });
+        let end = pose.to_world(cell.end_x_m, cell.end_y_m);
+        pose = Pose {
+            x_east_m: end.x,
+            y_north_m: end.y,
+            heading_deg: pose.heading_deg + cell.heading_change_deg,
+        };
+        t0 += cell.duration_s;
+    }
+    let schedule = RudderSchedule {
+        commands,
+        duration_s: t0,
+    };
+    let track = cs
+        .simulator()
+        .run_schedule(ShipState::straight(0.0, 0.0, 0.0, lib.speed_mps), &schedule)
+        .expect("continuous run");
+    // Interpolate the continuous run at exactly t0.
+    let k = track
+        .iter()
+        .position(|s| s.t_s >= t0)
+        .expect("reaches the end");
+    let (a, b) = (&track[k - 1], &track[k]);
+    let f = (t0 - a.t_s) / (b.t_s - a.t_s);
+    let x = a.x_east_m + (b.x_east_m - a.x_east_m) * f;
+    let y = a.y_north_m + (b.y_north_m - a.y_north_m) * f;
+    let h = rad_to_deg(a.heading_rad + (b.heading_rad - a.heading_rad) * f);
+    let dp = ((x - pose.x_east_m).powi(2) + (y - pose.y_north_m).powi(2)).sqrt();
+    let dh = (h - pose.heading_deg).abs();
+    eprintln!("splicing: 6 cells, {t0:.1} s: end position differs by {dp:.3} m ({:.4} % of R), heading by {dh:.4}°", 100.0 * dp / lib.settings.radius_m);
+    assert!(
+        dp < SPLICE_POSITION_FRACTION * lib.settings.radius_m,
+        "position {dp} m"
+    );
+    assert!(dh < SPLICE_HEADING_DEG, "heading {dh}°");
+}
