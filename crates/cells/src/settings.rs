@@ -5,12 +5,12 @@ use serde::{Deserialize, Serialize};
 use crate::error::CellError;
 
 /// Largest end-speed error |u − u₀|/u₀ a cell may have (rule 1). With the governor the measured
-/// worst is 2.2e-4 (paper-usv, R = 600 m). At 1e-3 a cell's speed error moves the next cell's end
+/// worst is 2.4e-4 (paper-usv, R = 600 m). At 1e-3 a cell's speed error moves the next cell's end
 /// by < 0.1 m, which keeps the 6-cell splicing test within its 1 % of R.
 pub const END_SPEED_TOLERANCE_RATIO: f64 = 1e-3;
-/// Largest end sway |v|/u₀ (rule 1). Measured worst 3.6e-4.
+/// Largest end sway |v|/u₀ (rule 1). Measured worst 4.2e-4.
 pub const END_SWAY_TOLERANCE_RATIO: f64 = 1e-3;
-/// Largest end yaw rate |r| L/U (rule 1). Measured worst 5.1e-4. At 1e-3 the residual yaw of a
+/// Largest end yaw rate |r| L/U (rule 1). Measured worst 6.2e-4. At 1e-3 the residual yaw of a
 /// stable hull (T₁ ≈ 13 s) turns the next cell by at most ≈ 0.07°, so six spliced cells stay
 /// within the splicing test's 1°.
 pub const END_YAW_RATE_TOLERANCE_ND: f64 = 1e-3;

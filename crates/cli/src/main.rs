@@ -5,6 +5,8 @@
 //! plan that failed. `clap` gives argument parsing with the same exit code 2 for usage errors;
 //! `anyhow` carries library errors up to the one place that prints them.
 
+mod cells_cmd;
+mod figures;
 mod mmg_cmd;
 
 use std::process::ExitCode;
@@ -24,6 +26,9 @@ enum Command {
     /// The ship model: standard manoeuvres and free simulation.
     #[command(subcommand)]
     Mmg(mmg_cmd::MmgCommand),
+    /// Trajectory-cell libraries: build, describe.
+    #[command(subcommand)]
+    Cells(cells_cmd::CellsCommand),
 }
 
 /// Exit code for bad input.
@@ -33,6 +38,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Mmg(c) => mmg_cmd::run(c),
+        Command::Cells(c) => cells_cmd::run(c),
     };
     match result {
         Ok(code) => code,

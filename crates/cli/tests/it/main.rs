@@ -1,5 +1,6 @@
 //! End-to-end tests of the `cgtc` binary: the JSON contract, exit codes and error lines.
 
+mod cells;
 mod mmg;
 
 use std::process::{Command, Output};

@@ -1,0 +1,184 @@
+//! `cgtc cells …`: build a cell library, describe one.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use anyhow::{Context, Result};
+use cgtc_cells::{BuildOptions, CellLibrary, CellSettings};
+use cgtc_mmg::{Ship, Simulator, Vessel};
+use clap::Subcommand;
+use serde_json::{json, Value};
+
+#[derive(Debug, Subcommand)]
+pub enum CellsCommand {
+    /// Generate a cell library (in parallel) and write it as RON.
+    Build {
+        /// Bundled vessel name or a vessel .ron file.
+        #[arg(long)]
+        vessel: String,
+        /// Circle grid radius R in metres.
+        #[arg(long, allow_hyphen_values = true)]
+        radius: f64,
+        /// Largest spacing of the sampled rudder angles in degrees.
+        #[arg(long, allow_hyphen_values = true, default_value_t = cgtc_cells::settings::DEFAULT_RUDDER_STEP_DEG)]
+        rudder_step: f64,
+        /// Output file.
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// Draw the library's figures (cell fan, θ(δ) fit, std by degree) as SVG into a folder.
+    Figures {
+        /// A library file; default: the embedded default library.
+        #[arg(long)]
+        library: Option<PathBuf>,
+        /// Output folder.
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// Describe a cell library (the embedded default without --library).
+    Info {
+        /// A library file; default: the embedded paper-usv library, R = 600 m.
+        #[arg(long)]
+        library: Option<PathBuf>,
+        /// Print JSON instead of a table.
+        #[arg(long)]
+        json: bool,
+    },
+}
+
+/// Loads a library file, or the embedded default.
+pub fn load_library(path: Option<&PathBuf>) -> Result<CellLibrary> {
+    Ok(match path {
+        Some(p) => CellLibrary::load(p)?,
+        None => cgtc_cells::default_library()?,
+    })
+}
+
+/// The `cells info --json` document.
+pub fn info_json(lib: &CellLibrary) -> Value {
+    let (speed, sway, yaw) = lib.max_residuals();
+    let (hmin, hmax) = lib.heading_range_deg();
+    let mut fit = serde_json::Map::new();
+    for r in lib.fits.all() {
+        fit.insert(
+            r.name.clone(),
+            json!({
+                "degree": r.degree(),
+                "coefficients": r.fit.polynomial.power_coefficients(),
+                "std_deg": r.fit.residual_std,
+                "std_by_degree_deg": r.std_by_degree_deg,
+                "correlation": r.correlation,
+                "domain": [r.fit.domain.0, r.fit.domain.1],
+            }),
+        );
+    }
+    json!({
+        "vessel": lib.vessel,
+        "radius_m": lib.settings.radius_m,
+        "count": lib.cells.len(),
+        "hold_time_s": lib.hold_time_s,
+        "rudder_min_deg": lib.rudder_min_deg,
+        "rudder_max_deg": lib.rudder_max_deg,
+        "heading_min_deg": hmin,
+        "heading_max_deg": hmax,
+        "max_end_speed_error_ratio": speed,
+        "max_end_sway_ratio": sway,
+        "max_end_yaw_rate_nondim": yaw,
+        "fit": fit,
+        "fingerprint": lib.fingerprint,
+    })
+}
+
+pub fn run(cmd: CellsCommand) -> Result<ExitCode> {
+    match cmd {
+        CellsCommand::Build {
+            vessel,
+            radius,
+            rudder_step,
+            out,
+        } => {
+            let v = Vessel::load(&vessel)?;
+            let step = Simulator::default_step_s(&Ship::new(v.clone())?);
+            let mut settings = CellSettings::new(radius, step);
+            settings.rudder_step_deg = rudder_step;
+            let lib = CellLibrary::build(
+                &v,
+                &settings,
+                BuildOptions {
+                    parallel: true,
+                    progress: true,
+                },
+            )?;
+            std::fs::write(&out, lib.to_file_text())
+                .with_context(|| format!("cannot write {}", out.display()))?;
+            println!(
+                "wrote {} cells for {} (R = {} m, T_h = {:.3} s, rudder {:.2}° … {:.2}°) to {}",
+                lib.cells.len(),
+                lib.vessel,
+                radius,
+                lib.hold_time_s,
+                lib.rudder_min_deg,
+                lib.rudder_max_deg,
+                out.display()
+            );
+        }
+        CellsCommand::Figures { library, out } => {
+            let lib = load_library(library.as_ref())?;
+            std::fs::create_dir_all(&out)
+                .with_context(|| format!("cannot create {}", out.display()))?;
+            for (name, svg) in crate::figures::cell_figures(&lib) {
+                let path = out.join(name);
+                std::fs::write(&path, svg)
+                    .with_context(|| format!("cannot write {}", path.display()))?;
+                println!("wrote {}", path.display());
+            }
+        }
+        CellsCommand::Info { library, json } => {
+            let lib = load_library(library.as_ref())?;
+            let doc = info_json(&lib);
+            if json {
+                println!("{}", serde_json::to_string_pretty(&doc)?);
+            } else {
+                println!(
+                    "cell library for {} (fingerprint {})",
+                    lib.vessel, lib.fingerprint
+                );
+                println!("  radius R             {:.1} m", lib.settings.radius_m);
+                println!(
+                    "  cells                {} (rudder step ≤ {}°)",
+                    lib.cells.len(),
+                    lib.settings.rudder_step_deg
+                );
+                println!("  hold time T_h        {:.3} s", lib.hold_time_s);
+                println!(
+                    "  rudder range         {:+.3}° … {:+.3}°",
+                    lib.rudder_min_deg, lib.rudder_max_deg
+                );
+                println!(
+                    "  heading change range {:+.3}° … {:+.3}°",
+                    doc["heading_min_deg"].as_f64().unwrap_or(f64::NAN),
+                    doc["heading_max_deg"].as_f64().unwrap_or(f64::NAN)
+                );
+                println!(
+                    "  worst end residuals  |u−u0|/u0 {:.2e}  |v|/u0 {:.2e}  |r|L/U {:.2e}",
+                    doc["max_end_speed_error_ratio"]
+                        .as_f64()
+                        .unwrap_or(f64::NAN),
+                    doc["max_end_sway_ratio"].as_f64().unwrap_or(f64::NAN),
+                    doc["max_end_yaw_rate_nondim"].as_f64().unwrap_or(f64::NAN)
+                );
+                println!("  relational functions (degree, residual std, correlation):");
+                for r in lib.fits.all() {
+                    println!(
+                        "    {:16} degree {}  std {:.4}°  r {:.5}",
+                        r.name,
+                        r.degree(),
+                        r.fit.residual_std,
+                        r.correlation
+                    );
+                }
+            }
+        }
+    }
+    Ok(ExitCode::SUCCESS)
+}
