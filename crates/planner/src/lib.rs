@@ -1,1 +1,47 @@
-//! placeholder
+//! # cgtc-planner — CGTC motion planning with static and moving obstacles, audited
+//!
+//! The top library layer (the paper's Sections 4.3–4.5). A [`Scenario`] (RON) says where the
+//! own ship starts, where it goes, which circles to keep out of and which ships move where; the
+//! [`Planner`] chooses each step's heading in closed form, turns it into a rudder angle through
+//! the relational functions of a `cgtc-cells` library and lays the matching cell; [`audit`]
+//! re-simulates the plan's whole rudder schedule as one continuous MMG run and measures it
+//! against every obstacle and ship. A plan is returned as reached only when its audit passes;
+//! otherwise the planner tries its alternatives (the other tangent side, larger virtual discs)
+//! and, if none passes, returns a failure with the reason. Never a false "safe".
+//!
+//! Why it is built this way: the heading rules are the paper's, so a plan can be explained step
+//! by step (each [`Step`] carries its [`StepReason`]); safety is not left to the rules, but
+//! checked twice — per cell against the library track, and per plan against an independent
+//! re-simulation that uses only the ship model and the scenario.
+//!
+//! Dependencies: `cgtc-mmg`, `cgtc-cells`, `cgtc-fit` (root finding), `nalgebra` (geometry),
+//! `serde` + `ron` (scenarios), `thiserror`.
+#![deny(missing_docs)]
+
+pub mod audit;
+pub mod error;
+pub mod plan;
+pub mod planner;
+pub mod scenario;
+
+pub use audit::audit;
+pub use error::PlanError;
+pub use plan::{AuditReport, Plan, Side, Status, Step, StepReason, Summary};
+pub use planner::{PlanOptions, Planner, SidePolicy, ALTERNATIVES};
+pub use scenario::{Destination, MovingShip, Obstacle, OwnShip, PlannerSettings, Scenario};
+
+/// Loads the library a scenario names (or the embedded default) and plans.
+pub fn plan_scenario(
+    scenario: Scenario,
+    library: Option<cgtc_cells::CellLibrary>,
+    origin: &str,
+) -> Result<Plan, PlanError> {
+    let library = match library {
+        Some(l) => l,
+        None => match &scenario.settings.library {
+            Some(path) => cgtc_cells::CellLibrary::load(std::path::Path::new(path))?,
+            None => cgtc_cells::default_library()?,
+        },
+    };
+    Planner::new(scenario, library, origin)?.plan()
+}

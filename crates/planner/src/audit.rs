@@ -1,0 +1,148 @@
+//! The audit: a plan is checked, not trusted.
+//!
+//! Independent of the planner's internals: it takes only the scenario, the vessel and the plan's
+//! rudder schedule and step end poses. It re-simulates the whole schedule as one continuous MMG
+//! run (the speed governor at the service speed, as the cells were made), moves the other ships
+//! along their courses on the same clock, and measures the real track against every obstacle
+//! and every ship, the stitching error between planned and re-simulated poses at every step end,
+//! and the arrival.
+
+use cgtc_mmg::frame::{deg_to_rad, heading_unit, rad_to_deg, wrap_180_deg};
+use cgtc_mmg::{Ship, ShipState, Simulator, Vessel};
+
+use crate::error::PlanError;
+use crate::plan::{AuditReport, Plan};
+use crate::scenario::Scenario;
+
+/// Stitching error the audit accepts at a step end, fixed part, as a fraction of the circle
+/// radius (the splicing test of the cell layer measures 0.09 % of R over six cells).
+pub const MAX_STITCH_ERROR_RATIO: f64 = 0.01;
+
+/// Stitching error the audit accepts, growing part, as a fraction of the distance sailed. A
+/// cell ends with a small residual yaw rate (rule 1, |r| L/U ≤ 1e-3); decaying, it turns the
+/// real ship by up to ≈ 0.05° more than the stitched cells, and a heading offset displaces the
+/// track in proportion to the distance sailed after it (0.1° ≈ 0.17 % of the distance). The
+/// real track is what the safety margins are measured on; this bound only says the plan and the
+/// real track are the same path.
+pub const STITCH_DRIFT_RATIO: f64 = 0.002;
+
+/// Re-simulates `plan` and measures it. `domain_m` is the own ship's domain radius and
+/// `radius_m` the cells' circle radius (for the stitching tolerance).
+pub fn audit(
+    scenario: &Scenario,
+    vessel: &Vessel,
+    plan: &Plan,
+    domain_m: f64,
+    radius_m: f64,
+) -> Result<AuditReport, PlanError> {
+    let ship = Ship::new(vessel.clone())?;
+    let sim = Simulator::governed(ship)?;
+    let o = &scenario.own_ship;
+    let start = ShipState::straight(
+        o.x_east_m,
+        o.y_north_m,
+        deg_to_rad(o.heading_deg),
+        vessel.service_speed_mps,
+    );
+    let schedule = plan.rudder_schedule();
+    let track = sim.run_schedule(start, &schedule)?;
+    let clearance = scenario.settings.clearance_m;
+    let mut clear: Vec<f64> = vec![f64::INFINITY; scenario.obstacles.len()];
+    let mut dist: Vec<f64> = vec![f64::INFINITY; scenario.ships.len()];
+    let mut min_margin = f64::INFINITY;
+    let mut failures = Vec::new();
+    for s in &track {
+        for (k, ob) in scenario.obstacles.iter().enumerate() {
+            let d = ((s.x_east_m - ob.x_east_m).powi(2) + (s.y_north_m - ob.y_north_m).powi(2))
+                .sqrt()
+                - ob.radius_m;
+            clear[k] = clear[k].min(d);
+            min_margin = min_margin.min(d - clearance);
+        }
+        for (j, sh) in scenario.ships.iter().enumerate() {
+            let v = heading_unit(deg_to_rad(sh.course_deg)) * sh.speed_mps;
+            let px = sh.x_east_m + v.x * s.t_s;
+            let py = sh.y_north_m + v.y * s.t_s;
+            let d = ((s.x_east_m - px).powi(2) + (s.y_north_m - py).powi(2)).sqrt();
+            dist[j] = dist[j].min(d);
+            min_margin = min_margin.min(d - (domain_m + sh.domain_radius_m));
+        }
+    }
+    for (k, c) in clear.iter().enumerate() {
+        if *c < clearance {
+            failures.push(format!(
+                "the re-simulated track comes within {c:.1} m of obstacle {k} (clearance {clearance} m)"
+            ));
+        }
+    }
+    for (j, d) in dist.iter().enumerate() {
+        let need = domain_m + scenario.ships[j].domain_radius_m;
+        if *d < need {
+            failures.push(format!(
+                "the re-simulated track comes within {d:.1} m of ship {j} (domains need {need} m)"
+            ));
+        }
+    }
+    // Stitching: planned end pose of each step against the continuous run at that time.
+    let at = |t: f64| -> ShipState {
+        let k = track
+            .partition_point(|s| s.t_s < t)
+            .clamp(1, track.len() - 1);
+        let (a, b) = (&track[k - 1], &track[k]);
+        let f = if b.t_s > a.t_s {
+            ((t - a.t_s) / (b.t_s - a.t_s)).clamp(0.0, 1.0)
+        } else {
+            1.0
+        };
+        ShipState {
+            x_east_m: a.x_east_m + (b.x_east_m - a.x_east_m) * f,
+            y_north_m: a.y_north_m + (b.y_north_m - a.y_north_m) * f,
+            heading_rad: a.heading_rad + (b.heading_rad - a.heading_rad) * f,
+            ..*b
+        }
+    };
+    let (mut max_stitch, mut max_heading) = (0.0f64, 0.0f64);
+    let mut sailed = 0.0;
+    let mut worst: Option<(f64, f64, usize)> = None;
+    for (k, step) in plan.steps.iter().enumerate() {
+        for w in step.track.windows(2) {
+            sailed += ((w[1][1] - w[0][1]).powi(2) + (w[1][2] - w[0][2]).powi(2)).sqrt();
+        }
+        let s = at(step.end_t_s);
+        let e = ((s.x_east_m - step.end.x_east_m).powi(2)
+            + (s.y_north_m - step.end.y_north_m).powi(2))
+        .sqrt();
+        max_stitch = max_stitch.max(e);
+        max_heading =
+            max_heading.max(wrap_180_deg(rad_to_deg(s.heading_rad) - step.end.heading_deg).abs());
+        let limit = MAX_STITCH_ERROR_RATIO * radius_m + STITCH_DRIFT_RATIO * sailed;
+        if e > limit && worst.is_none() {
+            worst = Some((e, limit, k));
+        }
+    }
+    if let Some((e, limit, k)) = worst {
+        failures.push(format!(
+            "planned and re-simulated poses differ by {e:.2} m at the end of step {k} (limit {limit:.1} m)"
+        ));
+    }
+    let end = track.last().copied().unwrap_or(start);
+    let d = &scenario.destination;
+    let final_distance =
+        ((end.x_east_m - d.x_east_m).powi(2) + (end.y_north_m - d.y_north_m).powi(2)).sqrt();
+    if final_distance > d.arrival_tolerance_m {
+        failures.push(format!(
+            "the re-simulated track ends {final_distance:.1} m from the destination (tolerance {} m)",
+            d.arrival_tolerance_m
+        ));
+    }
+    Ok(AuditReport {
+        passed: failures.is_empty(),
+        min_margin_m: min_margin.is_finite().then_some(min_margin),
+        max_stitch_error_m: max_stitch,
+        max_stitch_heading_error_deg: max_heading,
+        clearance_per_obstacle_m: clear,
+        distance_per_ship_m: dist,
+        final_distance_m: final_distance,
+        failures,
+    })
+}

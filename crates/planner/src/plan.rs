@@ -1,0 +1,218 @@
+//! What a plan is: its steps, the reason for each, its summary and its audit.
+
+use cgtc_cells::Pose;
+use serde::{Deserialize, Serialize};
+
+/// Port or starboard.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Side {
+    /// To port (left, negative angles).
+    Port,
+    /// To starboard (right, positive angles).
+    Starboard,
+}
+
+impl Side {
+    /// +1 for starboard, −1 for port.
+    pub fn sign(self) -> f64 {
+        match self {
+            Side::Port => -1.0,
+            Side::Starboard => 1.0,
+        }
+    }
+    /// The side of a signed angle (zero counts as starboard).
+    pub fn of(angle: f64) -> Side {
+        if angle < 0.0 {
+            Side::Port
+        } else {
+            Side::Starboard
+        }
+    }
+}
+
+/// Why a step was chosen.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", tag = "kind")]
+pub enum StepReason {
+    /// Heading toward the destination (eq. 8).
+    Goal,
+    /// The largest cell on one side first: the destination needs more than the 90° a cell gives.
+    MaxTurn {
+        /// Side of the turn.
+        side: Side,
+    },
+    /// Along the tangent of a static obstacle.
+    Tangent {
+        /// Index into the scenario's obstacles.
+        obstacle: usize,
+        /// Side of the obstacle the ship passes on (the tangent's side).
+        side: Side,
+    },
+    /// Along the tangent of the virtual static disc standing in for a moving ship.
+    VirtualObstacle {
+        /// Index into the scenario's ships.
+        ship: usize,
+        /// Side of the disc the ship passes on.
+        side: Side,
+        /// Centre of the disc (the crossing point M), east (m).
+        x_east_m: f64,
+        /// Centre north (m).
+        y_north_m: f64,
+        /// Radius R_x (m).
+        radius_m: f64,
+    },
+    /// The heading the rule asked for would have entered an obstacle or a ship domain; the
+    /// nearest safe rudder angle on the same side (or else the other) was taken.
+    SafetyOverride {
+        /// What the rule had chosen.
+        wanted: Box<StepReason>,
+    },
+    /// The last, partial cell that reaches the destination.
+    Arrival,
+}
+
+impl StepReason {
+    /// A short label for tables and CSV.
+    pub fn label(&self) -> String {
+        match self {
+            StepReason::Goal => "goal".into(),
+            StepReason::MaxTurn { side } => format!("max_turn_{side:?}").to_lowercase(),
+            StepReason::Tangent { obstacle, side } => {
+                format!("tangent_obstacle_{obstacle}_{side:?}").to_lowercase()
+            }
+            StepReason::VirtualObstacle { ship, side, .. } => {
+                format!("virtual_obstacle_ship_{ship}_{side:?}").to_lowercase()
+            }
+            StepReason::SafetyOverride { wanted } => format!("safety_override({})", wanted.label()),
+            StepReason::Arrival => "arrival".into(),
+        }
+    }
+}
+
+/// One step of a plan: one cell (the last may be partial).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Step {
+    /// Rudder command δ₀ (deg).
+    pub rudder_deg: f64,
+    /// Heading change over the step (deg).
+    pub heading_change_deg: f64,
+    /// Central angle of the cell (deg).
+    pub central_angle_deg: f64,
+    /// Pose at the start.
+    pub start: Pose,
+    /// Pose at the end.
+    pub end: Pose,
+    /// Time at the start (s).
+    pub start_t_s: f64,
+    /// Time at the end (s).
+    pub end_t_s: f64,
+    /// Time of the order back to zero (s, absolute).
+    pub release_t_s: f64,
+    /// True for a final cell cut short at the destination.
+    pub partial: bool,
+    /// Why.
+    pub reason: StepReason,
+    /// Track in the world: (t s absolute, x east m, y north m, heading deg, rudder deg).
+    pub track: Vec<[f64; 5]>,
+}
+
+/// Whether the plan arrived.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Status {
+    /// Arrived, and the audit passed.
+    Reached,
+    /// Did not arrive, or the audit failed.
+    Failed,
+}
+
+/// Plan-wide figures.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Summary {
+    /// Length of the track (m).
+    pub distance_m: f64,
+    /// Time at the end (s).
+    pub time_s: f64,
+    /// Cells with |δ| at least the steering threshold.
+    pub steering_count: usize,
+    /// Σ|δ| (deg).
+    pub steering_cost_deg: f64,
+    /// Σ|θ| (deg).
+    pub total_heading_change_deg: f64,
+    /// Smallest distance of the planned track to each obstacle's circle (m), in scenario order.
+    pub min_clearance_per_obstacle_m: Vec<f64>,
+    /// Smallest distance between the own ship and each moving ship (m), in scenario order.
+    pub min_distance_per_ship_m: Vec<f64>,
+    /// Distance from the end of the track to the destination (m).
+    pub final_distance_m: f64,
+}
+
+/// The result of re-simulating a plan as one continuous MMG run.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct AuditReport {
+    /// All checks held.
+    pub passed: bool,
+    /// Smallest margin over every obstacle (distance − radius − clearance) and every ship
+    /// (distance − sum of domain radii), m. Negative: violated. `None` with nothing to avoid.
+    pub min_margin_m: Option<f64>,
+    /// Largest distance between the planned and the re-simulated pose at a step's end (m).
+    pub max_stitch_error_m: f64,
+    /// Largest heading difference there (deg).
+    pub max_stitch_heading_error_deg: f64,
+    /// Smallest distance of the re-simulated track to each obstacle's circle (m).
+    pub clearance_per_obstacle_m: Vec<f64>,
+    /// Smallest distance to each ship (m).
+    pub distance_per_ship_m: Vec<f64>,
+    /// Distance of the re-simulated end from the destination (m).
+    pub final_distance_m: f64,
+    /// What failed, one line each.
+    pub failures: Vec<String>,
+}
+
+/// A plan.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Plan {
+    /// Scenario name.
+    pub scenario: String,
+    /// Vessel.
+    pub vessel: String,
+    /// Reached or failed.
+    pub status: Status,
+    /// Why it ended so.
+    pub reason: String,
+    /// The steps.
+    pub steps: Vec<Step>,
+    /// Summary.
+    pub summary: Summary,
+    /// The audit of the returned steps (`None` only if there are no steps).
+    pub audit: Option<AuditReport>,
+    /// Wall-clock planning time including the audit and any alternatives (µs).
+    pub plan_time_us: u128,
+    /// The planning alternatives tried, in order, with their outcomes.
+    pub attempts: Vec<String>,
+}
+
+impl Plan {
+    /// The plan's rudder schedule: δ₀ at each step's start, 0 at its release.
+    pub fn rudder_schedule(&self) -> cgtc_mmg::RudderSchedule {
+        let mut commands = Vec::new();
+        for s in &self.steps {
+            commands.push(cgtc_mmg::RudderCommand {
+                t_s: s.start_t_s,
+                rudder_deg: s.rudder_deg,
+            });
+            if s.release_t_s < s.end_t_s {
+                commands.push(cgtc_mmg::RudderCommand {
+                    t_s: s.release_t_s,
+                    rudder_deg: 0.0,
+                });
+            }
+        }
+        let end = self.steps.last().map_or(0.0, |s| s.end_t_s);
+        cgtc_mmg::RudderSchedule {
+            commands,
+            duration_s: end.max(1e-9),
+        }
+    }
+}

@@ -1,0 +1,831 @@
+//! The CGTC planner (the paper's Sections 4.3–4.5), step by step.
+//!
+//! Each step starts at the end pose of the last one. The heading is chosen in closed form:
+//! toward the destination by solving eq. 8 for the central angle (the largest cell on that side
+//! first when more than 90° is needed); along the tangent of an obstacle circle when the way to
+//! the destination is blocked — the side closer to the destination bearing, kept while the same
+//! obstacle stays in focus (continuous tracking), the extreme tangent over every blocking circle,
+//! obstacles dropped once they no longer block; and for a moving ship on a conflicting course
+//! (eqs. 12–13 fail, or its closest approach on the current courses would break the domains), a
+//! virtual static disc at the crossing point M of minimal radius R_x (eqs. 14–20, solved
+//! numerically), passed astern of the ship. The heading becomes a rudder angle through the
+//! relational functions; the cell of that rudder angle is laid at the pose by the on-line
+//! generator and checked against every obstacle and ship before it is accepted.
+
+use std::time::Instant;
+
+use cgtc_cells::{CellLibrary, Pose, WorldCell};
+use cgtc_fit::find_root;
+use cgtc_mmg::frame::{deg_to_rad, heading_unit, rad_to_deg, wrap_180_deg};
+use cgtc_mmg::Vessel;
+use nalgebra::{Point2, Vector2};
+
+use crate::audit::audit;
+use crate::error::PlanError;
+use crate::plan::{Plan, Side, Status, Step, StepReason, Summary};
+use crate::scenario::Scenario;
+
+/// Extra distance the planner keeps beyond the clearance and the ship domains in its own checks,
+/// so that the difference between library cells and the continuous re-simulation cannot turn a
+/// safe plan unsafe: the audit's stitching bound, 1 % of R plus 0.2 % of the distance sailed
+/// ([`crate::audit::MAX_STITCH_ERROR_RATIO`], [`crate::audit::STITCH_DRIFT_RATIO`]).
+pub const PLANNING_BUFFER_RATIO: f64 = crate::audit::MAX_STITCH_ERROR_RATIO;
+
+/// The last cell is cut at the destination when its track passes within this fraction of the
+/// arrival tolerance (the rest is margin for the re-simulation).
+pub const ARRIVAL_FRACTION: f64 = 0.9;
+
+/// Which side tangents take.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SidePolicy {
+    /// The paper's rule: the side closer to the destination bearing, kept while in focus.
+    Auto,
+    /// Always pass static obstacles to port.
+    Port,
+    /// Always pass static obstacles to starboard.
+    Starboard,
+}
+
+/// One planning alternative.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PlanOptions {
+    /// Tangent side policy.
+    pub side: SidePolicy,
+    /// Factor on the virtual discs' radii.
+    pub virtual_scale: f64,
+}
+
+/// The alternatives tried in order until one plan passes its audit.
+pub const ALTERNATIVES: [PlanOptions; 5] = [
+    PlanOptions {
+        side: SidePolicy::Auto,
+        virtual_scale: 1.0,
+    },
+    PlanOptions {
+        side: SidePolicy::Auto,
+        virtual_scale: 1.25,
+    },
+    PlanOptions {
+        side: SidePolicy::Port,
+        virtual_scale: 1.0,
+    },
+    PlanOptions {
+        side: SidePolicy::Starboard,
+        virtual_scale: 1.0,
+    },
+    PlanOptions {
+        side: SidePolicy::Auto,
+        virtual_scale: 1.6,
+    },
+];
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Owner {
+    Obstacle(usize),
+    Ship(usize),
+}
+
+#[derive(Debug, Clone, Copy)]
+struct Disc {
+    center: Point2<f64>,
+    radius_m: f64,
+    owner: Owner,
+    forced: Option<Side>,
+    /// R_x for a virtual disc (the radius of the paper; `radius_m` is the equivalent radius of
+    /// the heading eq. 17 gives).
+    rx_m: f64,
+}
+
+/// A planner bound to one scenario and one library.
+#[derive(Debug, Clone)]
+pub struct Planner {
+    scenario: Scenario,
+    library: CellLibrary,
+    vessel: Vessel,
+    domain_m: f64,
+    radius_m: f64,
+    speed_mps: f64,
+    buffer_m: f64,
+}
+
+fn bearing_deg(from: &Point2<f64>, to: &Point2<f64>) -> f64 {
+    let d = to - from;
+    rad_to_deg(d.x.atan2(d.y))
+}
+
+fn dir(heading_deg: f64) -> Vector2<f64> {
+    heading_unit(deg_to_rad(heading_deg))
+}
+
+/// Distance from `p` to the segment a–b and the fraction along it of the closest point.
+fn segment_distance(a: &Point2<f64>, b: &Point2<f64>, p: &Point2<f64>) -> (f64, f64) {
+    let ab = b - a;
+    let l2 = ab.norm_squared();
+    let f = if l2 > 0.0 {
+        ((p - a).dot(&ab) / l2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    ((a + ab * f - p).norm(), f)
+}
+
+fn track_length(track: &[[f64; 5]]) -> f64 {
+    track
+        .windows(2)
+        .map(|w| ((w[1][1] - w[0][1]).powi(2) + (w[1][2] - w[0][2]).powi(2)).sqrt())
+        .sum()
+}
+
+struct Focus {
+    owner: Owner,
+    side: Side,
+}
+
+impl Planner {
+    /// Checks the scenario against the library and the vessel.
+    pub fn new(
+        scenario: Scenario,
+        library: CellLibrary,
+        origin: &str,
+    ) -> Result<Planner, PlanError> {
+        scenario.validate(origin)?;
+        let vessel = Vessel::load(&scenario.own_ship.vessel)?;
+        library.check_vessel(&vessel)?;
+        let radius_m = library.settings.radius_m;
+        let speed_mps = library.speed_mps;
+        let infeasible = |message: String| PlanError::Infeasible {
+            origin: origin.to_string(),
+            message,
+        };
+        if let Some(v) = scenario.own_ship.speed_mps {
+            if (v - speed_mps).abs() > 1e-6 * speed_mps {
+                return Err(PlanError::InvalidField {
+                    origin: origin.to_string(),
+                    field: "own_ship.speed_mps".into(),
+                    value: v,
+                    requirement: format!(
+                        "the cell library is built for {speed_mps} m/s (the vessel's service speed): omit the field or build a library for this speed"
+                    ),
+                });
+            }
+        }
+        let domain_m = scenario.own_ship.domain_radius_m.unwrap_or(radius_m);
+        let o = &scenario.own_ship;
+        for (j, sh) in scenario.ships.iter().enumerate() {
+            let d =
+                ((o.x_east_m - sh.x_east_m).powi(2) + (o.y_north_m - sh.y_north_m).powi(2)).sqrt();
+            let need = domain_m + sh.domain_radius_m;
+            if d < need {
+                return Err(infeasible(format!(
+                    "the own ship's domain ({domain_m} m) overlaps the domain of ships[{j}] ({} m) at the start: distance {d:.1} m < {need} m",
+                    sh.domain_radius_m
+                )));
+            }
+        }
+        Ok(Planner {
+            buffer_m: PLANNING_BUFFER_RATIO * radius_m,
+            scenario,
+            library,
+            vessel,
+            domain_m,
+            radius_m,
+            speed_mps,
+        })
+    }
+
+    /// The scenario.
+    pub fn scenario(&self) -> &Scenario {
+        &self.scenario
+    }
+
+    /// The own ship's domain radius (m).
+    pub fn domain_m(&self) -> f64 {
+        self.domain_m
+    }
+
+    fn destination(&self) -> Point2<f64> {
+        Point2::new(
+            self.scenario.destination.x_east_m,
+            self.scenario.destination.y_north_m,
+        )
+    }
+
+    fn ship_at(&self, j: usize, t_s: f64) -> (Point2<f64>, Vector2<f64>) {
+        let sh = &self.scenario.ships[j];
+        let v = dir(sh.course_deg) * sh.speed_mps;
+        (Point2::new(sh.x_east_m, sh.y_north_m) + v * t_s, v)
+    }
+
+    /// Plans with the alternatives in turn; returns the first plan whose audit passes, or the
+    /// first attempt's failure.
+    pub fn plan(&self) -> Result<Plan, PlanError> {
+        let started = Instant::now();
+        let mut attempts = Vec::new();
+        let mut first: Option<Plan> = None;
+        for opts in ALTERNATIVES {
+            let mut plan = self.attempt(opts);
+            let label = format!(
+                "side {:?}, virtual disc × {}",
+                opts.side, opts.virtual_scale
+            );
+            if !plan.steps.is_empty() {
+                let report = audit(
+                    &self.scenario,
+                    &self.vessel,
+                    &plan,
+                    self.domain_m,
+                    self.radius_m,
+                )?;
+                if plan.status == Status::Reached && !report.passed {
+                    plan.status = Status::Failed;
+                    plan.reason = format!("the audit failed: {}", report.failures.join("; "));
+                }
+                plan.audit = Some(report);
+            }
+            attempts.push(format!("{label}: {:?} ({})", plan.status, plan.reason));
+            if plan.status == Status::Reached {
+                plan.attempts = attempts;
+                plan.plan_time_us = started.elapsed().as_micros();
+                return Ok(plan);
+            }
+            // A plan that could not even start is the same for every alternative.
+            let stop = plan.steps.is_empty();
+            first.get_or_insert(plan);
+            if stop {
+                break;
+            }
+        }
+        let mut plan = first.unwrap_or_else(|| self.empty_plan("no alternative was tried".into()));
+        plan.attempts = attempts;
+        plan.plan_time_us = started.elapsed().as_micros();
+        Ok(plan)
+    }
+
+    fn empty_plan(&self, reason: String) -> Plan {
+        Plan {
+            scenario: self.scenario.name.clone(),
+            vessel: self.vessel.name.clone(),
+            status: Status::Failed,
+            reason,
+            steps: Vec::new(),
+            summary: self.summary(&[]),
+            audit: None,
+            plan_time_us: 0,
+            attempts: Vec::new(),
+        }
+    }
+
+    /// One planning run with fixed options (no audit).
+    pub fn attempt(&self, opts: PlanOptions) -> Plan {
+        let o = &self.scenario.own_ship;
+        let mut pose = Pose {
+            x_east_m: o.x_east_m,
+            y_north_m: o.y_north_m,
+            heading_deg: o.heading_deg,
+        };
+        let mut t = 0.0;
+        let mut steps: Vec<Step> = Vec::new();
+        let mut focus: Option<Focus> = None;
+        let mut sailed = 0.0;
+        let dest = self.destination();
+        let tol = self.scenario.destination.arrival_tolerance_m;
+        let finish = |steps: Vec<Step>, status: Status, reason: String| Plan {
+            scenario: self.scenario.name.clone(),
+            vessel: self.vessel.name.clone(),
+            status,
+            reason,
+            summary: self.summary(&steps),
+            steps,
+            audit: None,
+            plan_time_us: 0,
+            attempts: Vec::new(),
+        };
+        for _ in 0..self.scenario.settings.max_steps {
+            let here = pose.point();
+            if (dest - here).norm() <= ARRIVAL_FRACTION * tol {
+                return finish(steps, Status::Reached, "at the destination".into());
+            }
+            let buffer =
+                self.buffer_m + crate::audit::STITCH_DRIFT_RATIO * (sailed + 2.0 * self.radius_m);
+            if let Some(step) = self.try_arrival(&pose, t, buffer) {
+                steps.push(step);
+                return finish(steps, Status::Reached, "arrived".into());
+            }
+            let (rudder, reason) = self.decide(&pose, t, opts, &mut focus, buffer);
+            let Some((cell, reason)) = self.choose_safe(&pose, t, rudder, reason, buffer) else {
+                return finish(
+                    steps,
+                    Status::Failed,
+                    format!(
+                        "no safe cell from ({:.0}, {:.0}) heading {:.1}° at t = {t:.0} s: every rudder angle enters an obstacle or a ship domain",
+                        pose.x_east_m, pose.y_north_m, pose.heading_deg
+                    ),
+                );
+            };
+            let step = self.step_from(&cell, t, reason, false);
+            sailed += track_length(&step.track);
+            pose = cell.end;
+            t = step.end_t_s;
+            steps.push(step);
+        }
+        finish(
+            steps,
+            Status::Failed,
+            format!(
+                "not at the destination after the step limit of {} cells",
+                self.scenario.settings.max_steps
+            ),
+        )
+    }
+
+    fn step_from(&self, cell: &WorldCell, t0: f64, reason: StepReason, partial: bool) -> Step {
+        Step {
+            rudder_deg: cell.rudder_deg,
+            heading_change_deg: cell.end.heading_deg - cell.start.heading_deg,
+            central_angle_deg: cell.central_angle_deg,
+            start: cell.start,
+            end: cell.end,
+            start_t_s: t0,
+            end_t_s: t0 + cell.duration_s,
+            release_t_s: t0 + cell.release_s,
+            partial,
+            reason,
+            track: cell
+                .track
+                .iter()
+                .map(|p| [t0 + p[0], p[1], p[2], p[3], p[4]])
+                .collect(),
+        }
+    }
+
+    /// Rudder angle for a relative heading change, through δ(θ); beyond the library's range the
+    /// largest cell on that side.
+    fn rudder_for_heading(&self, rel_deg: f64) -> (f64, Option<Side>) {
+        let lib = &self.library;
+        let (lo, hi) = lib.heading_range_deg();
+        if rel_deg >= hi {
+            (lib.rudder_max_deg, Some(Side::Starboard))
+        } else if rel_deg <= lo {
+            (lib.rudder_min_deg, Some(Side::Port))
+        } else {
+            let d = lib.fits.delta_of_theta.eval(rel_deg);
+            (d.clamp(lib.rudder_min_deg, lib.rudder_max_deg), None)
+        }
+    }
+
+    /// Eq. 8: the central angle α whose end point T(α) looks at the destination with the heading
+    /// θ(α) the cell arrives with. `None` when no α in the library's range does.
+    fn goal_alpha(&self, pose: &Pose) -> Option<f64> {
+        let lib = &self.library;
+        let f = &lib.fits.theta_of_alpha;
+        let (a_lo, a_hi) = f.fit.domain;
+        let dest = self.destination();
+        let r = self.radius_m;
+        let g = |a: f64| {
+            let t = pose.to_world(r * deg_to_rad(a).sin(), r * deg_to_rad(a).cos());
+            let want = wrap_180_deg(bearing_deg(&t, &dest) - pose.heading_deg);
+            f.eval(a) - want
+        };
+        const PIECES: usize = 36;
+        let mut prev = (a_lo, g(a_lo));
+        for i in 1..=PIECES {
+            let a = a_lo + (a_hi - a_lo) * i as f64 / PIECES as f64;
+            let ga = g(a);
+            // A sign change across the ±180° wrap is a jump, not a root.
+            if prev.1.signum() != ga.signum() && (prev.1 - ga).abs() < 180.0 {
+                if let Ok(root) = find_root(g, prev.0, a, 1e-9) {
+                    if g(root).abs() < 1.0 {
+                        return Some(root);
+                    }
+                }
+            }
+            prev = (a, ga);
+        }
+        None
+    }
+
+    /// The free-water choice: (rudder, reason, heading the ship will have, world deg).
+    fn goal_choice(&self, pose: &Pose) -> (f64, StepReason, f64) {
+        let lib = &self.library;
+        if let Some(alpha) = self.goal_alpha(pose) {
+            let d = lib
+                .fits
+                .delta_of_alpha
+                .eval(alpha)
+                .clamp(lib.rudder_min_deg, lib.rudder_max_deg);
+            let theta = lib.fits.theta_of_alpha.eval(alpha);
+            return (d, StepReason::Goal, pose.heading_deg + theta);
+        }
+        // The destination needs more than a cell's 90°: the largest cell on its side first.
+        let rel = wrap_180_deg(bearing_deg(&pose.point(), &self.destination()) - pose.heading_deg);
+        let (d, side) = if rel >= 0.0 {
+            (lib.rudder_max_deg, Side::Starboard)
+        } else {
+            (lib.rudder_min_deg, Side::Port)
+        };
+        let theta = if rel >= 0.0 {
+            lib.heading_range_deg().1
+        } else {
+            lib.heading_range_deg().0
+        };
+        (d, StepReason::MaxTurn { side }, pose.heading_deg + theta)
+    }
+
+    /// Eqs. 12–20 for ship `j`: `None` when the own ship may keep the heading `heading_deg`.
+    fn virtual_disc(
+        &self,
+        j: usize,
+        pose: &Pose,
+        t: f64,
+        heading_deg: f64,
+        scale: f64,
+    ) -> Option<Disc> {
+        let sh = &self.scenario.ships[j];
+        let c = pose.point();
+        let u = dir(heading_deg);
+        let vs = self.speed_mps;
+        let (o, vo) = self.ship_at(j, t);
+        let v_o = sh.speed_mps;
+        let p = o - c;
+        let w = vo - u * vs;
+        if p.dot(&w) >= 0.0 {
+            return None; // past and opening
+        }
+        let rsum = self.domain_m + sh.domain_radius_m;
+        let tcpa = -p.dot(&w) / w.norm_squared().max(1e-12);
+        let dcpa = (p + w * tcpa).norm();
+        // Crossing point M of the own heading line and the ship's course line, both ahead.
+        let m = {
+            let oh = if v_o > 0.0 {
+                vo / v_o
+            } else {
+                Vector2::zeros()
+            };
+            let det = -u.x * oh.y + oh.x * u.y;
+            let crossing = if det.abs() > 1e-9 {
+                let s = (-(p.x) * oh.y + oh.x * p.y) / det;
+                let q = (u.x * p.y - u.y * p.x) / det;
+                (s > 0.0 && q > 0.0).then(|| c + u * s)
+            } else {
+                None
+            };
+            match crossing {
+                Some(m) => m,
+                // Parallel or diverging lines: the own position at the closest approach.
+                None if dcpa < rsum => c + u * (vs * tcpa),
+                None => return None,
+            }
+        };
+        let l_cm = (m - c).norm();
+        let l_om = (m - o).norm();
+        let keep12 = v_o <= (l_om - rsum) / l_cm * vs;
+        let keep13 = l_cm > rsum && v_o >= l_om / (l_cm - rsum) * vs;
+        if (keep12 || keep13) && dcpa >= rsum {
+            return None;
+        }
+        // Pass astern: turn toward the side the ship comes from.
+        let stbd = Vector2::new(u.y, -u.x);
+        let across = vo.dot(&stbd);
+        let side = if across > 1e-9 {
+            Side::Port
+        } else {
+            Side::Starboard
+        };
+        let r = self.domain_m;
+        let beta_cm = bearing_deg(&c, &m);
+        let heading_for = |rx: f64| -> (f64, f64) {
+            let ls = (l_cm * l_cm - rx * rx + r * r).max(0.0).sqrt();
+            let ang =
+                rad_to_deg((rx / l_cm).clamp(-1.0, 1.0).asin() + (r / ls).clamp(-1.0, 1.0).asin());
+            (ls, ang)
+        };
+        let h = |rx: f64| -> f64 {
+            let (ls, ang) = heading_for(rx);
+            let cx = c + dir(beta_cm + side.sign() * ang) * ls;
+            let ox = o + vo * (ls / vs);
+            (ox - cx).norm() - rsum
+        };
+        let top = 0.999 * l_cm;
+        const SCAN: usize = 400;
+        let mut rx = top;
+        let mut prev = (0.0, h(0.0));
+        if prev.1 >= 0.0 {
+            rx = 0.0;
+        } else {
+            for i in 1..=SCAN {
+                let x = top * i as f64 / SCAN as f64;
+                let hx = h(x);
+                if hx >= 0.0 {
+                    rx = find_root(h, prev.0, x, 1e-6).unwrap_or(x);
+                    break;
+                }
+                prev = (x, hx);
+            }
+        }
+        let rx = (rx * scale).min(top);
+        let (_, ang) = heading_for(rx);
+        Some(Disc {
+            center: m,
+            radius_m: l_cm * deg_to_rad(ang.min(89.9)).sin(),
+            owner: Owner::Ship(j),
+            forced: Some(side),
+            rx_m: rx,
+        })
+    }
+
+    /// The heading rule of one step.
+    fn decide(
+        &self,
+        pose: &Pose,
+        t: f64,
+        opts: PlanOptions,
+        focus: &mut Option<Focus>,
+        buffer: f64,
+    ) -> (f64, StepReason) {
+        let (goal_rudder, goal_reason, goal_heading) = self.goal_choice(pose);
+        let c = pose.point();
+        let dest = self.destination();
+        let margin = self.scenario.settings.clearance_m + buffer;
+        let mut discs: Vec<Disc> = self
+            .scenario
+            .obstacles
+            .iter()
+            .enumerate()
+            .map(|(k, ob)| Disc {
+                center: Point2::new(ob.x_east_m, ob.y_north_m),
+                radius_m: ob.radius_m + margin,
+                owner: Owner::Obstacle(k),
+                forced: None,
+                rx_m: 0.0,
+            })
+            .collect();
+        let direct = bearing_deg(&c, &dest);
+        for j in 0..self.scenario.ships.len() {
+            if let Some(d) = self.virtual_disc(j, pose, t, goal_heading, opts.virtual_scale) {
+                discs.push(d);
+            }
+        }
+        // Blocking set: discs on the way to the destination, and (closure) discs on the chosen
+        // tangent.
+        let mut blocking: Vec<bool> = discs
+            .iter()
+            .map(|d| {
+                matches!(d.owner, Owner::Ship(_))
+                    || segment_distance(&c, &dest, &d.center).0 < d.radius_m
+            })
+            .collect();
+        if !blocking.iter().any(|b| *b) {
+            *focus = None;
+            return (goal_rudder, goal_reason);
+        }
+        let reach = (dest - c).norm();
+        let mut chosen: (f64, Owner, Side) = (0.0, Owner::Obstacle(0), Side::Starboard);
+        for _ in 0..=discs.len() {
+            // Extreme tangents relative to the destination bearing.
+            let mut port: Option<(f64, Owner)> = None;
+            let mut stbd: Option<(f64, Owner)> = None;
+            let mut forced: Option<Side> = None;
+            for (d, _) in discs.iter().zip(&blocking).filter(|(_, b)| **b) {
+                let dist = (d.center - c).norm();
+                let half = if dist <= d.radius_m {
+                    90.0
+                } else {
+                    rad_to_deg((d.radius_m / dist).asin())
+                };
+                let b = wrap_180_deg(bearing_deg(&c, &d.center) - direct);
+                let lo = b - half;
+                let hi = b + half;
+                if port.is_none_or(|p| lo < p.0) {
+                    port = Some((lo, d.owner));
+                }
+                if stbd.is_none_or(|s| hi > s.0) {
+                    stbd = Some((hi, d.owner));
+                }
+                forced = forced.or(d.forced);
+            }
+            let (Some(p), Some(s)) = (port, stbd) else {
+                break;
+            };
+            let side = if let Some(f) = forced {
+                f
+            } else {
+                match opts.side {
+                    SidePolicy::Port => Side::Port,
+                    SidePolicy::Starboard => Side::Starboard,
+                    SidePolicy::Auto => match focus {
+                        Some(f) if f.owner == p.1 || f.owner == s.1 => {
+                            if f.owner == p.1 && f.owner != s.1 {
+                                Side::Port
+                            } else if f.owner == s.1 && f.owner != p.1 {
+                                Side::Starboard
+                            } else {
+                                f.side
+                            }
+                        }
+                        _ => {
+                            if p.0.abs() < s.0.abs() {
+                                Side::Port
+                            } else {
+                                Side::Starboard
+                            }
+                        }
+                    },
+                }
+            };
+            chosen = match side {
+                Side::Port => (p.0, p.1, side),
+                Side::Starboard => (s.0, s.1, side),
+            };
+            // Closure: a disc on the chosen tangent line joins the blocking set.
+            let far = c + dir(direct + chosen.0) * reach;
+            let mut grew = false;
+            for (d, b) in discs.iter().zip(blocking.iter_mut()) {
+                if !*b && segment_distance(&c, &far, &d.center).0 < d.radius_m {
+                    *b = true;
+                    grew = true;
+                }
+            }
+            if !grew {
+                break;
+            }
+        }
+        let (rel_to_dest, owner, side) = chosen;
+        *focus = Some(Focus { owner, side });
+        let heading = direct + rel_to_dest;
+        let (rudder, limited) = self.rudder_for_heading(wrap_180_deg(heading - pose.heading_deg));
+        let reason = match (limited, owner) {
+            (Some(s), _) => StepReason::MaxTurn { side: s },
+            (None, Owner::Obstacle(k)) => StepReason::Tangent { obstacle: k, side },
+            (None, Owner::Ship(j)) => {
+                let d = discs
+                    .iter()
+                    .find(|d| d.owner == Owner::Ship(j))
+                    .copied()
+                    .unwrap_or(Disc {
+                        center: c,
+                        radius_m: 0.0,
+                        owner,
+                        forced: None,
+                        rx_m: 0.0,
+                    });
+                StepReason::VirtualObstacle {
+                    ship: j,
+                    side,
+                    x_east_m: d.center.x,
+                    y_north_m: d.center.y,
+                    radius_m: d.rx_m,
+                }
+            }
+        };
+        (rudder, reason)
+    }
+
+    /// True when every sample of the cell (laid from time `t0`) keeps out of every obstacle by
+    /// the clearance plus the buffer, and out of every ship domain by the buffer.
+    fn safe(&self, track: &[[f64; 5]], t0: f64, buffer: f64) -> bool {
+        let keep = self.scenario.settings.clearance_m + buffer;
+        track.iter().all(|p| {
+            let here = Point2::new(p[1], p[2]);
+            self.scenario.obstacles.iter().all(|ob| {
+                (here - Point2::new(ob.x_east_m, ob.y_north_m)).norm() >= ob.radius_m + keep
+            }) && (0..self.scenario.ships.len()).all(|j| {
+                let (o, _) = self.ship_at(j, t0 + p[0]);
+                (here - o).norm() >= self.domain_m + self.scenario.ships[j].domain_radius_m + buffer
+            })
+        })
+    }
+
+    /// The wanted cell if it is safe; else the nearest safe rudder angle.
+    fn choose_safe(
+        &self,
+        pose: &Pose,
+        t0: f64,
+        rudder: f64,
+        reason: StepReason,
+        buffer: f64,
+    ) -> Option<(WorldCell, StepReason)> {
+        let lib = &self.library;
+        let try_cell = |d: f64| {
+            lib.generate(pose, d)
+                .ok()
+                .filter(|c| self.safe(&c.track, t0, buffer))
+        };
+        if let Some(c) = try_cell(rudder) {
+            return Some((c, reason));
+        }
+        let step = lib.settings.rudder_step_deg;
+        let span = lib.rudder_max_deg - lib.rudder_min_deg;
+        let n = (span / step).ceil() as usize + 1;
+        for k in 1..=n {
+            for sign in [1.0, -1.0] {
+                let d = rudder + sign * step * k as f64;
+                if d < lib.rudder_min_deg - 1e-9 || d > lib.rudder_max_deg + 1e-9 {
+                    continue;
+                }
+                if let Some(c) = try_cell(d.clamp(lib.rudder_min_deg, lib.rudder_max_deg)) {
+                    return Some((
+                        c,
+                        StepReason::SafetyOverride {
+                            wanted: Box::new(reason),
+                        },
+                    ));
+                }
+            }
+        }
+        None
+    }
+
+    /// A final partial cell whose track passes the destination, if one exists from this pose:
+    /// among the cells that pass within the arrival tolerance (× [`ARRIVAL_FRACTION`]) the one
+    /// with the smallest rudder angle, cut at its closest approach.
+    fn try_arrival(&self, pose: &Pose, t0: f64, buffer: f64) -> Option<Step> {
+        let dest = self.destination();
+        let tol = ARRIVAL_FRACTION * self.scenario.destination.arrival_tolerance_m;
+        if (dest - pose.point()).norm() > self.radius_m + tol {
+            return None;
+        }
+        let lib = &self.library;
+        let mut best: Option<(f64, WorldCell, usize, f64, f64)> = None;
+        for cell in &lib.cells {
+            let Ok(w) = lib.generate(pose, cell.rudder_deg) else {
+                continue;
+            };
+            let (mut dmin, mut at, mut frac) = (f64::INFINITY, 0, 0.0);
+            for i in 0..w.track.len() - 1 {
+                let a = Point2::new(w.track[i][1], w.track[i][2]);
+                let b = Point2::new(w.track[i + 1][1], w.track[i + 1][2]);
+                let (d, f) = segment_distance(&a, &b, &dest);
+                if d < dmin {
+                    (dmin, at, frac) = (d, i, f);
+                }
+            }
+            if dmin > tol {
+                continue;
+            }
+            let better = match &best {
+                None => true,
+                Some((bd, ..)) => cell.rudder_deg.abs() < bd.abs(),
+            };
+            if better {
+                best = Some((cell.rudder_deg, w, at, frac, dmin));
+            }
+        }
+        let (_, mut w, at, frac, _) = best?;
+        // Cut at the closest approach.
+        let (a, b) = (w.track[at], w.track[at + 1]);
+        let mut cut = a;
+        for k in 0..5 {
+            cut[k] = a[k] + (b[k] - a[k]) * frac;
+        }
+        w.track.truncate(at + 1);
+        w.track.push(cut);
+        w.duration_s = cut[0];
+        w.end = Pose {
+            x_east_m: cut[1],
+            y_north_m: cut[2],
+            heading_deg: cut[3],
+        };
+        if !self.safe(&w.track, t0, buffer) {
+            return None;
+        }
+        Some(self.step_from(&w, t0, StepReason::Arrival, true))
+    }
+
+    /// Plan-wide figures of a list of steps.
+    pub fn summary(&self, steps: &[Step]) -> Summary {
+        let thr = self.scenario.settings.steering_threshold_deg;
+        let mut distance = 0.0;
+        let mut clear = vec![f64::INFINITY; self.scenario.obstacles.len()];
+        let mut dist = vec![f64::INFINITY; self.scenario.ships.len()];
+        for s in steps {
+            distance += track_length(&s.track);
+            for p in &s.track {
+                let here = Point2::new(p[1], p[2]);
+                for (k, ob) in self.scenario.obstacles.iter().enumerate() {
+                    clear[k] = clear[k]
+                        .min((here - Point2::new(ob.x_east_m, ob.y_north_m)).norm() - ob.radius_m);
+                }
+                for (j, d) in dist.iter_mut().enumerate() {
+                    *d = d.min((here - self.ship_at(j, p[0]).0).norm());
+                }
+            }
+        }
+        let end = steps.last().map_or(
+            Point2::new(
+                self.scenario.own_ship.x_east_m,
+                self.scenario.own_ship.y_north_m,
+            ),
+            |s| s.end.point(),
+        );
+        Summary {
+            distance_m: distance,
+            time_s: steps.last().map_or(0.0, |s| s.end_t_s),
+            steering_count: steps.iter().filter(|s| s.rudder_deg.abs() >= thr).count(),
+            steering_cost_deg: steps.iter().map(|s| s.rudder_deg.abs()).sum(),
+            total_heading_change_deg: steps.iter().map(|s| s.heading_change_deg.abs()).sum(),
+            min_clearance_per_obstacle_m: clear,
+            min_distance_per_ship_m: dist,
+            final_distance_m: (self.destination() - end).norm(),
+        }
+    }
+}

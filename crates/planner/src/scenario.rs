@@ -1,0 +1,265 @@
+//! The scenario format (RON): own ship, destination, static obstacles, moving ships, settings.
+//! Documented in `docs/scenario-format.md`; loading validates everything and names the field.
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::PlanError;
+
+/// A planning problem.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scenario {
+    /// Short name.
+    pub name: String,
+    /// What the scenario shows.
+    #[serde(default)]
+    pub description: String,
+    /// The own ship.
+    pub own_ship: OwnShip,
+    /// Where to go.
+    pub destination: Destination,
+    /// Static obstacles (circles to keep out of).
+    #[serde(default)]
+    pub obstacles: Vec<Obstacle>,
+    /// Other ships on constant course and speed.
+    #[serde(default)]
+    pub ships: Vec<MovingShip>,
+    /// Planner settings.
+    #[serde(default)]
+    pub settings: PlannerSettings,
+}
+
+/// The own ship at the start.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OwnShip {
+    /// Bundled vessel name or vessel file.
+    pub vessel: String,
+    /// Start east (m).
+    pub x_east_m: f64,
+    /// Start north (m).
+    pub y_north_m: f64,
+    /// Start heading, clockwise from north (deg).
+    pub heading_deg: f64,
+    /// Speed (m/s); must be the cell library's speed. Omitted: the library's speed.
+    #[serde(default)]
+    pub speed_mps: Option<f64>,
+    /// Ship-domain radius (m); the circle grid radius of the library by default.
+    #[serde(default)]
+    pub domain_radius_m: Option<f64>,
+}
+
+/// The destination.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Destination {
+    /// East (m).
+    pub x_east_m: f64,
+    /// North (m).
+    pub y_north_m: f64,
+    /// The plan has arrived when the track passes within this distance (m).
+    pub arrival_tolerance_m: f64,
+}
+
+/// A static obstacle: a circle the track must keep out of (by the clearance).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Obstacle {
+    /// Name for reports.
+    #[serde(default)]
+    pub name: String,
+    /// Centre east (m).
+    pub x_east_m: f64,
+    /// Centre north (m).
+    pub y_north_m: f64,
+    /// Radius (m).
+    pub radius_m: f64,
+}
+
+/// Another ship on a constant course and speed.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MovingShip {
+    /// Name for reports.
+    #[serde(default)]
+    pub name: String,
+    /// Position east at t = 0 (m).
+    pub x_east_m: f64,
+    /// Position north at t = 0 (m).
+    pub y_north_m: f64,
+    /// Course, clockwise from north (deg).
+    pub course_deg: f64,
+    /// Speed (m/s).
+    pub speed_mps: f64,
+    /// Ship-domain radius (m).
+    pub domain_radius_m: f64,
+}
+
+/// Planner settings.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct PlannerSettings {
+    /// Cell library file; `None` for the embedded default.
+    pub library: Option<String>,
+    /// Distance the track must keep outside every static obstacle circle (m).
+    pub clearance_m: f64,
+    /// Largest number of cells.
+    pub max_steps: usize,
+    /// A cell with |δ| at least this counts as a steering action (deg).
+    pub steering_threshold_deg: f64,
+}
+
+impl Default for PlannerSettings {
+    fn default() -> Self {
+        PlannerSettings {
+            library: None,
+            clearance_m: 50.0,
+            max_steps: 200,
+            steering_threshold_deg: 1.0,
+        }
+    }
+}
+
+struct Check<'a> {
+    origin: &'a str,
+}
+
+impl Check<'_> {
+    fn err(&self, field: String, value: f64, requirement: &str) -> PlanError {
+        PlanError::InvalidField {
+            origin: self.origin.to_string(),
+            field,
+            value,
+            requirement: requirement.to_string(),
+        }
+    }
+    fn finite(&self, field: String, v: f64) -> Result<(), PlanError> {
+        if v.is_finite() {
+            Ok(())
+        } else {
+            Err(self.err(field, v, "must be a finite number"))
+        }
+    }
+    fn positive(&self, field: String, v: f64) -> Result<(), PlanError> {
+        self.finite(field.clone(), v)?;
+        if v > 0.0 {
+            Ok(())
+        } else {
+            Err(self.err(field, v, "must be positive"))
+        }
+    }
+    fn non_negative(&self, field: String, v: f64) -> Result<(), PlanError> {
+        self.finite(field.clone(), v)?;
+        if v >= 0.0 {
+            Ok(())
+        } else {
+            Err(self.err(field, v, "must not be negative"))
+        }
+    }
+}
+
+impl Scenario {
+    /// Parses and validates a scenario; `origin` names it in errors.
+    pub fn from_ron(text: &str, origin: &str) -> Result<Scenario, PlanError> {
+        let s: Scenario = ron::from_str(text).map_err(|e| PlanError::Parse {
+            origin: origin.to_string(),
+            message: format!("malformed scenario RON: {e}"),
+        })?;
+        s.validate(origin)?;
+        Ok(s)
+    }
+
+    /// Reads a scenario file.
+    pub fn load(path: &std::path::Path) -> Result<Scenario, PlanError> {
+        let origin = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|e| PlanError::Parse {
+            origin: origin.clone(),
+            message: format!("cannot read: {e}"),
+        })?;
+        Self::from_ron(&text, &origin)
+    }
+
+    /// The scenario as pretty RON.
+    pub fn to_ron(&self) -> String {
+        let config = ron::ser::PrettyConfig::new().struct_names(true);
+        ron::ser::to_string_pretty(self, config).unwrap_or_default()
+    }
+
+    /// Field-by-field checks, then the geometric consistency checks that need no cell library.
+    pub fn validate(&self, origin: &str) -> Result<(), PlanError> {
+        let c = Check { origin };
+        let o = &self.own_ship;
+        c.finite("own_ship.x_east_m".into(), o.x_east_m)?;
+        c.finite("own_ship.y_north_m".into(), o.y_north_m)?;
+        c.finite("own_ship.heading_deg".into(), o.heading_deg)?;
+        if let Some(v) = o.speed_mps {
+            c.positive("own_ship.speed_mps".into(), v)?;
+        }
+        if let Some(r) = o.domain_radius_m {
+            c.positive("own_ship.domain_radius_m".into(), r)?;
+        }
+        let d = &self.destination;
+        c.finite("destination.x_east_m".into(), d.x_east_m)?;
+        c.finite("destination.y_north_m".into(), d.y_north_m)?;
+        c.positive(
+            "destination.arrival_tolerance_m".into(),
+            d.arrival_tolerance_m,
+        )?;
+        for (i, ob) in self.obstacles.iter().enumerate() {
+            c.finite(format!("obstacles[{i}].x_east_m"), ob.x_east_m)?;
+            c.finite(format!("obstacles[{i}].y_north_m"), ob.y_north_m)?;
+            c.positive(format!("obstacles[{i}].radius_m"), ob.radius_m)?;
+        }
+        for (i, sh) in self.ships.iter().enumerate() {
+            c.finite(format!("ships[{i}].x_east_m"), sh.x_east_m)?;
+            c.finite(format!("ships[{i}].y_north_m"), sh.y_north_m)?;
+            c.finite(format!("ships[{i}].course_deg"), sh.course_deg)?;
+            c.non_negative(format!("ships[{i}].speed_mps"), sh.speed_mps)?;
+            c.positive(format!("ships[{i}].domain_radius_m"), sh.domain_radius_m)?;
+        }
+        let st = &self.settings;
+        c.non_negative("settings.clearance_m".into(), st.clearance_m)?;
+        c.non_negative(
+            "settings.steering_threshold_deg".into(),
+            st.steering_threshold_deg,
+        )?;
+        if st.max_steps == 0 || st.max_steps > 100_000 {
+            return Err(c.err(
+                "settings.max_steps".into(),
+                st.max_steps as f64,
+                "must be between 1 and 100000",
+            ));
+        }
+        let infeasible = |message: String| PlanError::Infeasible {
+            origin: origin.to_string(),
+            message,
+        };
+        let label = |name: &str, i: usize, what: &str| {
+            if name.is_empty() {
+                format!("{what}[{i}]")
+            } else {
+                format!("{what}[{i}] `{name}`")
+            }
+        };
+        for (i, ob) in self.obstacles.iter().enumerate() {
+            let keep = ob.radius_m + st.clearance_m;
+            let ds =
+                ((o.x_east_m - ob.x_east_m).powi(2) + (o.y_north_m - ob.y_north_m).powi(2)).sqrt();
+            if ds < keep {
+                return Err(infeasible(format!(
+                    "the start ({}, {}) is inside {} (centre ({}, {}), radius {} m + clearance {} m): distance {ds:.1} m",
+                    o.x_east_m, o.y_north_m, label(&ob.name, i, "obstacles"), ob.x_east_m, ob.y_north_m, ob.radius_m, st.clearance_m
+                )));
+            }
+            let dd =
+                ((d.x_east_m - ob.x_east_m).powi(2) + (d.y_north_m - ob.y_north_m).powi(2)).sqrt();
+            if dd < keep {
+                return Err(infeasible(format!(
+                    "the destination ({}, {}) is inside {} (radius {} m + clearance {} m): distance {dd:.1} m",
+                    d.x_east_m, d.y_north_m, label(&ob.name, i, "obstacles"), ob.radius_m, st.clearance_m
+                )));
+            }
+        }
+        Ok(())
+    }
+}

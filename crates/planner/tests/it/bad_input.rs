@@ -1,0 +1,1 @@
+//! Bad input is an error naming the problem.

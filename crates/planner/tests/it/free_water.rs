@@ -1,0 +1,84 @@
+//! Free water: every initial heading reaches a destination 8 R away.
+
+use cgtc_planner::{plan_scenario, Status, StepReason};
+
+use crate::{free, lib};
+
+#[test]
+fn every_initial_heading_reaches_a_destination_8r_away() {
+    let l = lib();
+    let r = l.settings.radius_m;
+    // Destination at bearing 37° (the paper's Table 1 geometry), 8 R away.
+    let b = 37f64.to_radians();
+    let dest = (8.0 * r * b.sin(), 8.0 * r * b.cos());
+    for k in 0..36 {
+        let h = 10.0 * k as f64;
+        let plan = plan_scenario(free(h, dest), Some(l.clone()), "free").expect("plan");
+        let audit = plan.audit.as_ref().expect("audited");
+        assert_eq!(
+            plan.status,
+            Status::Reached,
+            "heading {h}: {} / {:?}",
+            plan.reason,
+            plan.attempts
+        );
+        assert!(audit.passed, "heading {h}: {:?}", audit.failures);
+        for s in &plan.steps {
+            assert!(
+                s.heading_change_deg.abs() <= 90.0 + 1e-6,
+                "heading {h}: a cell beyond 90°"
+            );
+            assert!(
+                s.rudder_deg >= l.rudder_min_deg - 1e-9 && s.rudder_deg <= l.rudder_max_deg + 1e-9
+            );
+        }
+        // Arrival within the tolerance, and a sane number of steps (8 R needs about 8 cells,
+        // plus at most two 90° turns to face the destination).
+        assert!(plan.summary.final_distance_m <= 300.0);
+        assert!(
+            plan.steps.len() <= 12,
+            "heading {h}: {} steps",
+            plan.steps.len()
+        );
+        let turns = plan
+            .steps
+            .iter()
+            .filter(|s| matches!(s.reason, StepReason::MaxTurn { .. }))
+            .count();
+        let rel = ((37.0 - h + 540.0) % 360.0) - 180.0;
+        if rel.abs() < 80.0 {
+            assert_eq!(turns, 0, "heading {h}: no maximum turn needed");
+        }
+        eprintln!(
+            "h {h:5.0}: {} steps, {:.0} m, steering {} ({:.1}°), audit margin {:?} stitch {:.2} m",
+            plan.steps.len(),
+            plan.summary.distance_m,
+            plan.summary.steering_count,
+            plan.summary.steering_cost_deg,
+            audit.min_margin_m,
+            audit.max_stitch_error_m
+        );
+    }
+}
+
+#[test]
+#[ignore]
+fn debug_stitch() {
+    let l = lib();
+    let r = l.settings.radius_m;
+    let b = 37f64.to_radians();
+    let dest = (8.0 * r * b.sin(), 8.0 * r * b.cos());
+    let plan = plan_scenario(free(260.0, dest), Some(l.clone()), "free").expect("plan");
+    let v = cgtc_mmg::Vessel::bundled("paper-usv").unwrap();
+    let sim = cgtc_mmg::Simulator::governed(cgtc_mmg::Ship::new(v.clone()).unwrap()).unwrap();
+    let start = cgtc_mmg::ShipState::straight(0.0, 0.0, 260f64.to_radians(), v.service_speed_mps);
+    let tr = sim.run_schedule(start, &plan.rudder_schedule()).unwrap();
+    for s in &plan.steps {
+        let k = tr
+            .iter()
+            .position(|x| x.t_s >= s.end_t_s)
+            .unwrap_or(tr.len() - 1);
+        let x = &tr[k];
+        eprintln!("δ {:7.2} t {:7.1} rel {:6.1} planned ({:8.1},{:8.1},{:7.2}) sim ({:8.1},{:8.1},{:7.2}) u {:.4} r {:.5}", s.rudder_deg, s.end_t_s, s.release_t_s - s.start_t_s, s.end.x_east_m, s.end.y_north_m, s.end.heading_deg, x.x_east_m, x.y_north_m, x.heading_rad.to_degrees(), x.u_mps, x.r_radps.to_degrees());
+    }
+}
