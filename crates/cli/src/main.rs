@@ -8,6 +8,7 @@
 mod cells_cmd;
 mod figures;
 mod mmg_cmd;
+mod plan_cmd;
 
 use std::process::ExitCode;
 
@@ -29,6 +30,8 @@ enum Command {
     /// Trajectory-cell libraries: build, describe.
     #[command(subcommand)]
     Cells(cells_cmd::CellsCommand),
+    /// Plan a scenario: exit 0 reached, 3 failed, 2 bad input.
+    Plan(plan_cmd::PlanArgs),
 }
 
 /// Exit code for bad input.
@@ -39,6 +42,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Mmg(c) => mmg_cmd::run(c),
         Command::Cells(c) => cells_cmd::run(c),
+        Command::Plan(a) => plan_cmd::run(a),
     };
     match result {
         Ok(code) => code,

@@ -286,6 +286,7 @@ impl Planner {
         let mut t = 0.0;
         let mut steps: Vec<Step> = Vec::new();
         let mut focus: Option<Focus> = None;
+        let mut virtuals: Vec<Option<Disc>> = vec![None; self.scenario.ships.len()];
         let mut sailed = 0.0;
         let dest = self.destination();
         let tol = self.scenario.destination.arrival_tolerance_m;
@@ -311,7 +312,7 @@ impl Planner {
                 steps.push(step);
                 return finish(steps, Status::Reached, "arrived".into());
             }
-            let (rudder, reason) = self.decide(&pose, t, opts, &mut focus, buffer);
+            let (rudder, reason) = self.decide(&pose, t, opts, &mut focus, &mut virtuals, buffer);
             let Some((cell, reason)) = self.choose_safe(&pose, t, rudder, reason, buffer) else {
                 return finish(
                     steps,
@@ -431,6 +432,13 @@ impl Planner {
         (d, StepReason::MaxTurn { side }, pose.heading_deg + theta)
     }
 
+    /// True when ship `j` is behind the closest point of approach and the distance is opening.
+    fn past_and_opening(&self, j: usize, pose: &Pose, t: f64) -> bool {
+        let (o, vo) = self.ship_at(j, t);
+        let w = vo - dir(pose.heading_deg) * self.speed_mps;
+        (o - pose.point()).dot(&w) >= 0.0
+    }
+
     /// Eqs. 12–20 for ship `j`: `None` when the own ship may keep the heading `heading_deg`.
     fn virtual_disc(
         &self,
@@ -540,6 +548,7 @@ impl Planner {
         t: f64,
         opts: PlanOptions,
         focus: &mut Option<Focus>,
+        virtuals: &mut [Option<Disc>],
         buffer: f64,
     ) -> (f64, StepReason) {
         let (goal_rudder, goal_reason, goal_heading) = self.goal_choice(pose);
@@ -560,9 +569,17 @@ impl Planner {
             })
             .collect();
         let direct = bearing_deg(&c, &dest);
-        for j in 0..self.scenario.ships.len() {
-            if let Some(d) = self.virtual_disc(j, pose, t, goal_heading, opts.virtual_scale) {
-                discs.push(d);
+        // A moving ship in conflict becomes a virtual static disc, kept (and avoided like a
+        // static obstacle, with continuous tracking) until the ship is past and opening.
+        for (j, v) in virtuals.iter_mut().enumerate() {
+            if v.is_some() && self.past_and_opening(j, pose, t) {
+                *v = None;
+            }
+            if v.is_none() {
+                *v = self.virtual_disc(j, pose, t, goal_heading, opts.virtual_scale);
+            }
+            if let Some(d) = v {
+                discs.push(*d);
             }
         }
         // Blocking set: discs on the way to the destination, and (closure) discs on the chosen

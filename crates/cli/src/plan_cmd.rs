@@ -1,0 +1,365 @@
+//! `cgtc plan SCENARIO`: plan, audit, and write plan.json, trajectory.csv and plot.svg.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use anyhow::{Context, Result};
+use cgtc_cells::CellLibrary;
+use cgtc_planner::{Plan, Scenario, Status};
+use cgtc_plot::{diverging_color, Figure, Style};
+use clap::Args;
+use serde_json::{json, Value};
+
+/// Exit code of a plan that failed.
+pub const EXIT_PLAN_FAILED: u8 = 3;
+
+#[derive(Debug, Args)]
+pub struct PlanArgs {
+    /// The scenario file (RON, see docs/scenario-format.md).
+    pub scenario: PathBuf,
+    /// A cell library file (default: the scenario's, else the embedded default).
+    #[arg(long)]
+    pub library: Option<PathBuf>,
+    /// Write plan.json, trajectory.csv and plot.svg into this folder.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Print plan.json to stdout instead of a table.
+    #[arg(long)]
+    pub json: bool,
+    /// Write 0 as plan_time_us (for byte-identical outputs).
+    #[arg(long)]
+    pub no_timing: bool,
+}
+
+fn finite(v: f64) -> Value {
+    if v.is_finite() {
+        json!(v)
+    } else {
+        Value::Null
+    }
+}
+
+/// The plan.json document.
+pub fn plan_json(plan: &Plan, scenario: &Scenario) -> Value {
+    let steps: Vec<Value> = plan
+        .steps
+        .iter()
+        .map(|s| {
+            json!({
+                "rudder_deg": s.rudder_deg,
+                "heading_deg": s.start.heading_deg,
+                "x_m": s.start.x_east_m,
+                "y_m": s.start.y_north_m,
+                "t_s": s.start_t_s,
+                "reason": s.reason.label(),
+                "reason_detail": s.reason,
+                "heading_change_deg": s.heading_change_deg,
+                "central_angle_deg": s.central_angle_deg,
+                "release_t_s": s.release_t_s,
+                "end_x_m": s.end.x_east_m,
+                "end_y_m": s.end.y_north_m,
+                "end_heading_deg": s.end.heading_deg,
+                "end_t_s": s.end_t_s,
+                "partial": s.partial,
+            })
+        })
+        .collect();
+    let min = |v: &[f64]| v.iter().copied().fold(f64::INFINITY, f64::min);
+    let audit = plan.audit.as_ref().map(|a| {
+        json!({
+            "passed": a.passed,
+            "min_margin_m": a.min_margin_m,
+            "max_stitch_error_m": a.max_stitch_error_m,
+            "max_stitch_heading_error_deg": a.max_stitch_heading_error_deg,
+            "clearance_per_obstacle_m": a.clearance_per_obstacle_m.iter().map(|v| finite(*v)).collect::<Vec<_>>(),
+            "distance_per_ship_m": a.distance_per_ship_m.iter().map(|v| finite(*v)).collect::<Vec<_>>(),
+            "final_distance_m": a.final_distance_m,
+            "failures": a.failures,
+        })
+    });
+    let s = &plan.summary;
+    json!({
+        "scenario": plan.scenario,
+        "vessel": plan.vessel,
+        "status": match plan.status { Status::Reached => "reached", Status::Failed => "failed" },
+        "reason": plan.reason,
+        "steps": steps,
+        "distance_m": s.distance_m,
+        "time_s": s.time_s,
+        "steering_count": s.steering_count,
+        "steering_threshold_deg": scenario.settings.steering_threshold_deg,
+        "steering_cost_deg": s.steering_cost_deg,
+        "total_heading_change_deg": s.total_heading_change_deg,
+        "min_clearance_m": finite(min(&s.min_clearance_per_obstacle_m)),
+        "min_clearance_per_obstacle_m": s.min_clearance_per_obstacle_m.iter().map(|v| finite(*v)).collect::<Vec<_>>(),
+        "min_ship_distance_m": finite(min(&s.min_distance_per_ship_m)),
+        "min_distance_per_ship_m": s.min_distance_per_ship_m.iter().map(|v| finite(*v)).collect::<Vec<_>>(),
+        "final_distance_m": s.final_distance_m,
+        "plan_time_us": plan.plan_time_us,
+        "audit": audit,
+        "attempts": plan.attempts,
+    })
+}
+
+/// trajectory.csv: every track sample of every step.
+pub fn trajectory_csv(plan: &Plan) -> String {
+    let mut csv = String::from("step,t_s,x_east_m,y_north_m,heading_deg,rudder_deg\n");
+    for (k, s) in plan.steps.iter().enumerate() {
+        for p in &s.track {
+            let _ = writeln!(
+                csv,
+                "{k},{:.3},{:.3},{:.3},{:.4},{:.4}",
+                p[0], p[1], p[2], p[3], p[4]
+            );
+        }
+    }
+    csv
+}
+
+/// plot.svg: obstacles, domains, cell circles, the track coloured by rudder, ships with time marks.
+pub fn plot_svg(plan: &Plan, scenario: &Scenario, radius_m: f64, domain_m: f64) -> String {
+    let o = &scenario.own_ship;
+    let d = &scenario.destination;
+    let mut xs = vec![o.x_east_m, d.x_east_m];
+    let mut ys = vec![o.y_north_m, d.y_north_m];
+    for s in &plan.steps {
+        for p in &s.track {
+            xs.push(p[1]);
+            ys.push(p[2]);
+        }
+    }
+    for ob in &scenario.obstacles {
+        xs.extend([ob.x_east_m - ob.radius_m, ob.x_east_m + ob.radius_m]);
+        ys.extend([ob.y_north_m - ob.radius_m, ob.y_north_m + ob.radius_m]);
+    }
+    let end_t = plan.summary.time_s;
+    let ship_pos = |sh: &cgtc_planner::MovingShip, t: f64| {
+        let c = sh.course_deg.to_radians();
+        (
+            sh.x_east_m + sh.speed_mps * t * c.sin(),
+            sh.y_north_m + sh.speed_mps * t * c.cos(),
+        )
+    };
+    for sh in &scenario.ships {
+        for t in [0.0, end_t] {
+            let (x, y) = ship_pos(sh, t);
+            xs.push(x);
+            ys.push(y);
+        }
+    }
+    let pad = 0.6 * radius_m;
+    let lo = |v: &[f64]| v.iter().copied().fold(f64::INFINITY, f64::min) - pad;
+    let hi = |v: &[f64]| v.iter().copied().fold(f64::NEG_INFINITY, f64::max) + pad;
+    let mut f = Figure::new(900.0, 760.0, (lo(&xs), hi(&xs)), (lo(&ys), hi(&ys)), true);
+    let title = format!(
+        "{}: {:?}, {} cells, {:.0} m, {} steering actions",
+        plan.scenario,
+        plan.status,
+        plan.steps.len(),
+        plan.summary.distance_m,
+        plan.summary.steering_count
+    );
+    f.labels(&title, "east (m)", "north (m)");
+    for ob in &scenario.obstacles {
+        f.circle(
+            ob.x_east_m,
+            ob.y_north_m,
+            ob.radius_m,
+            Style::filled("#555", "#999", 0.5),
+        );
+        if scenario.settings.clearance_m > 0.0 {
+            f.circle(
+                ob.x_east_m,
+                ob.y_north_m,
+                ob.radius_m + scenario.settings.clearance_m,
+                Style::dashed("#999", 0.8),
+            );
+        }
+    }
+    for s in &plan.steps {
+        f.circle(
+            s.start.x_east_m,
+            s.start.y_north_m,
+            radius_m,
+            Style::dashed("#cde", 0.6),
+        );
+        if let cgtc_planner::StepReason::VirtualObstacle {
+            x_east_m,
+            y_north_m,
+            radius_m: rx,
+            ..
+        } = s.reason
+        {
+            f.circle(
+                x_east_m,
+                y_north_m,
+                rx.max(1.0),
+                Style {
+                    color: "#d62728",
+                    width: 1.0,
+                    dash: "3 3",
+                    fill: "#d62728",
+                    opacity: 0.08,
+                },
+            );
+        }
+    }
+    let span = 35.0;
+    for s in &plan.steps {
+        for w in s.track.windows(2) {
+            f.polyline(
+                &[(w[0][1], w[0][2]), (w[1][1], w[1][2])],
+                Style::line(&diverging_color(w[0][4] / span), 2.0),
+            );
+        }
+        f.dot(s.start.x_east_m, s.start.y_north_m, 2.5, "#000");
+    }
+    // Ships: course line, domain at t = 0 and at the own ship's closest approach, time marks.
+    let marks = 6;
+    for (j, sh) in scenario.ships.iter().enumerate() {
+        let (x0, y0) = ship_pos(sh, 0.0);
+        let (x1, y1) = ship_pos(sh, end_t);
+        f.polyline(&[(x0, y0), (x1, y1)], Style::line("#8c564b", 1.0));
+        for m in 0..=marks {
+            let t = end_t * m as f64 / marks as f64;
+            let (x, y) = ship_pos(sh, t);
+            f.dot(x, y, 2.0, "#8c564b");
+            f.text(
+                x,
+                y,
+                &format!(
+                    "{}: {:.0} s",
+                    if sh.name.is_empty() {
+                        format!("ship {j}")
+                    } else {
+                        sh.name.clone()
+                    },
+                    t
+                ),
+                "#8c564b",
+            );
+            // The own ship at the same time.
+            if let Some(p) = plan
+                .steps
+                .iter()
+                .flat_map(|s| s.track.iter())
+                .find(|p| p[0] >= t)
+            {
+                f.dot(p[1], p[2], 2.0, "#1f77b4");
+                f.text(p[1], p[2], &format!("{t:.0} s"), "#1f77b4");
+            }
+        }
+        f.circle(x0, y0, sh.domain_radius_m, Style::dashed("#8c564b", 0.8));
+    }
+    f.circle(
+        o.x_east_m,
+        o.y_north_m,
+        domain_m,
+        Style::dashed("#1f77b4", 0.8),
+    );
+    f.circle(
+        d.x_east_m,
+        d.y_north_m,
+        d.arrival_tolerance_m,
+        Style::line("#2ca02c", 1.5),
+    );
+    f.text(d.x_east_m, d.y_north_m, "destination", "#2ca02c");
+    f.legend(&diverging_color(-1.0), "track, port rudder");
+    f.legend(&diverging_color(1.0), "track, starboard rudder");
+    f.legend("#999", "obstacle (dashed: clearance)");
+    f.legend("#8c564b", "moving ship, time marks");
+    f.to_svg()
+}
+
+fn write(dir: &Path, name: &str, text: &str) -> Result<()> {
+    let p = dir.join(name);
+    std::fs::write(&p, text).with_context(|| format!("cannot write {}", p.display()))
+}
+
+pub fn run(args: PlanArgs) -> Result<ExitCode> {
+    let scenario = Scenario::load(&args.scenario)?;
+    let library = match &args.library {
+        Some(p) => Some(CellLibrary::load(p)?),
+        None => None,
+    };
+    let origin = args.scenario.display().to_string();
+    let lib_for_plot = match &library {
+        Some(l) => l.settings.radius_m,
+        None => 0.0,
+    };
+    let mut plan = cgtc_planner::plan_scenario(scenario.clone(), library, &origin)?;
+    if args.no_timing {
+        plan.plan_time_us = 0;
+    }
+    let radius = if lib_for_plot > 0.0 {
+        lib_for_plot
+    } else {
+        match &scenario.settings.library {
+            Some(p) => CellLibrary::load(Path::new(p))?.settings.radius_m,
+            None => cgtc_cells::BUNDLED[0].radius_m,
+        }
+    };
+    let domain = scenario.own_ship.domain_radius_m.unwrap_or(radius);
+    let doc = plan_json(&plan, &scenario);
+    let text = serde_json::to_string_pretty(&doc)?;
+    if let Some(dir) = &args.out {
+        std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+        write(dir, "plan.json", &text)?;
+        write(dir, "trajectory.csv", &trajectory_csv(&plan))?;
+        write(dir, "plot.svg", &plot_svg(&plan, &scenario, radius, domain))?;
+    }
+    if args.json {
+        println!("{text}");
+    } else {
+        println!(
+            "{}: {} ({})",
+            plan.scenario,
+            doc["status"].as_str().unwrap_or("?"),
+            plan.reason
+        );
+        println!(
+            "  {:>4} {:>9} {:>9} {:>9} {:>10} {:>10}  reason",
+            "step", "t (s)", "rudder°", "Δheading°", "x (m)", "y (m)"
+        );
+        for (k, s) in plan.steps.iter().enumerate() {
+            println!(
+                "  {k:>4} {:>9.1} {:>9.3} {:>9.2} {:>10.1} {:>10.1}  {}",
+                s.start_t_s,
+                s.rudder_deg,
+                s.heading_change_deg,
+                s.start.x_east_m,
+                s.start.y_north_m,
+                s.reason.label()
+            );
+        }
+        let sm = &plan.summary;
+        println!(
+            "  distance {:.0} m, time {:.0} s, steering {} (Σ|δ| {:.1}°), heading change Σ {:.1}°",
+            sm.distance_m,
+            sm.time_s,
+            sm.steering_count,
+            sm.steering_cost_deg,
+            sm.total_heading_change_deg
+        );
+        if let Some(a) = &plan.audit {
+            println!(
+                "  audit: {} (min margin {}, stitch ≤ {:.2} m)",
+                if a.passed { "passed" } else { "FAILED" },
+                a.min_margin_m.map_or("n/a".into(), |m| format!("{m:.1} m")),
+                a.max_stitch_error_m
+            );
+        }
+        println!("  planned in {} µs", plan.plan_time_us);
+        if let Some(dir) = &args.out {
+            println!(
+                "  wrote plan.json, trajectory.csv, plot.svg to {}",
+                dir.display()
+            );
+        }
+    }
+    Ok(match plan.status {
+        Status::Reached => ExitCode::SUCCESS,
+        Status::Failed => ExitCode::from(EXIT_PLAN_FAILED),
+    })
+}
