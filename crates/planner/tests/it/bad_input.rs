@@ -1,1 +1,106 @@
 //! Bad input is an error naming the problem.
+
+use cgtc_planner::{plan_scenario, MovingShip, Obstacle, PlanError, Planner, Scenario};
+
+use crate::{free, lib};
+
+fn check(s: Scenario, needles: &[&str]) {
+    let err = plan_scenario(s, Some(lib()), "bad.ron").expect_err("refused");
+    let text = err.to_string();
+    for n in needles {
+        assert!(text.contains(n), "`{n}` missing from: {text}");
+    }
+}
+
+fn ob(x: f64, y: f64, r: f64) -> Obstacle {
+    Obstacle {
+        name: "rock".into(),
+        x_east_m: x,
+        y_north_m: y,
+        radius_m: r,
+    }
+}
+
+#[test]
+fn start_or_destination_inside_an_obstacle() {
+    let mut s = free(0.0, (0.0, 5000.0));
+    s.obstacles.push(ob(100.0, 0.0, 300.0));
+    check(s, &["start", "obstacles[0] `rock`"]);
+    let mut s = free(0.0, (0.0, 5000.0));
+    s.obstacles.push(ob(0.0, 5100.0, 300.0));
+    check(s, &["destination", "inside"]);
+}
+
+#[test]
+fn overlapping_start_domain() {
+    let mut s = free(0.0, (0.0, 5000.0));
+    s.ships.push(MovingShip {
+        name: "x".into(),
+        x_east_m: 1000.0,
+        y_north_m: 0.0,
+        course_deg: 0.0,
+        speed_mps: 3.0,
+        domain_radius_m: 900.0,
+    });
+    check(s, &["overlaps", "ships[0]"]);
+}
+
+#[test]
+fn nan_zero_and_negative_values_name_the_field() {
+    let mut s = free(f64::NAN, (0.0, 5000.0));
+    check(s.clone(), &["own_ship.heading_deg", "finite"]);
+    s = free(0.0, (0.0, 5000.0));
+    s.obstacles.push(ob(3000.0, 3000.0, 0.0));
+    check(s.clone(), &["obstacles[0].radius_m", "positive"]);
+    s.obstacles[0].radius_m = -5.0;
+    check(s.clone(), &["obstacles[0].radius_m"]);
+    s = free(0.0, (0.0, 5000.0));
+    s.destination.arrival_tolerance_m = 0.0;
+    check(s.clone(), &["destination.arrival_tolerance_m"]);
+    s = free(0.0, (0.0, 5000.0));
+    s.own_ship.domain_radius_m = Some(-600.0);
+    check(s.clone(), &["own_ship.domain_radius_m"]);
+    s = free(0.0, (0.0, 5000.0));
+    s.own_ship.speed_mps = Some(9.0);
+    check(s.clone(), &["own_ship.speed_mps", "6.1733"]);
+    s = free(0.0, (0.0, 5000.0));
+    s.ships.push(MovingShip {
+        name: String::new(),
+        x_east_m: 9000.0,
+        y_north_m: 0.0,
+        course_deg: 0.0,
+        speed_mps: f64::INFINITY,
+        domain_radius_m: 900.0,
+    });
+    check(s, &["ships[0].speed_mps"]);
+}
+
+#[test]
+fn unknown_vessel_and_library_for_another_vessel() {
+    let mut s = free(0.0, (0.0, 5000.0));
+    s.own_ship.vessel = "titanic".into();
+    check(s, &["unknown vessel", "titanic"]);
+    let mut s = free(0.0, (0.0, 5000.0));
+    s.own_ship.vessel = "kvlcc2".into();
+    let err = Planner::new(s, lib(), "x").expect_err("mismatch");
+    assert!(
+        matches!(
+            err,
+            PlanError::Cells(cgtc_cells::CellError::Mismatch { .. })
+        ),
+        "{err}"
+    );
+}
+
+#[test]
+fn malformed_scenario_files() {
+    for text in ["Scenario(", "Scenario(name: 3)", "", "Scenario(name: \"x\", own_ship: OwnShip(vessel: \"paper-usv\", x_east_m: 0.0, y_north_m: 0.0, heading_deg: 0.0), destination: Destination(x_east_m: 0.0, y_north_m: 1.0, arrival_tolerance_m: 10.0), bogus: 1)"] {
+        match Scenario::from_ron(text, "m.ron") {
+            Err(PlanError::Parse { origin, message }) => {
+                assert_eq!(origin, "m.ron");
+                assert!(message.contains("malformed"), "{message}");
+            }
+            other => panic!("expected a parse error, got {other:?}"),
+        }
+    }
+}

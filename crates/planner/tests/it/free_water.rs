@@ -60,25 +60,3 @@ fn every_initial_heading_reaches_a_destination_8r_away() {
         );
     }
 }
-
-#[test]
-#[ignore]
-fn debug_stitch() {
-    let l = lib();
-    let r = l.settings.radius_m;
-    let b = 37f64.to_radians();
-    let dest = (8.0 * r * b.sin(), 8.0 * r * b.cos());
-    let plan = plan_scenario(free(260.0, dest), Some(l.clone()), "free").expect("plan");
-    let v = cgtc_mmg::Vessel::bundled("paper-usv").unwrap();
-    let sim = cgtc_mmg::Simulator::governed(cgtc_mmg::Ship::new(v.clone()).unwrap()).unwrap();
-    let start = cgtc_mmg::ShipState::straight(0.0, 0.0, 260f64.to_radians(), v.service_speed_mps);
-    let tr = sim.run_schedule(start, &plan.rudder_schedule()).unwrap();
-    for s in &plan.steps {
-        let k = tr
-            .iter()
-            .position(|x| x.t_s >= s.end_t_s)
-            .unwrap_or(tr.len() - 1);
-        let x = &tr[k];
-        eprintln!("δ {:7.2} t {:7.1} rel {:6.1} planned ({:8.1},{:8.1},{:7.2}) sim ({:8.1},{:8.1},{:7.2}) u {:.4} r {:.5}", s.rudder_deg, s.end_t_s, s.release_t_s - s.start_t_s, s.end.x_east_m, s.end.y_north_m, s.end.heading_deg, x.x_east_m, x.y_north_m, x.heading_rad.to_degrees(), x.u_mps, x.r_radps.to_degrees());
-    }
-}

@@ -2,6 +2,8 @@
 
 mod bad_input;
 mod free_water;
+mod properties;
+mod scenarios;
 
 use cgtc_planner::{Destination, OwnShip, PlannerSettings, Scenario};
 
@@ -32,4 +34,55 @@ pub fn free(heading_deg: f64, dest: (f64, f64)) -> Scenario {
 /// The embedded default library.
 pub fn lib() -> cgtc_cells::CellLibrary {
     cgtc_cells::default_library().expect("library")
+}
+
+/// Independent check of a plan (a second method, not the planner's audit): re-simulates the
+/// rudder schedule with the MMG model and measures obstacles, ships and arrival. Returns the
+/// failures found.
+pub fn independent_check(s: &Scenario, plan: &cgtc_planner::Plan, domain_m: f64) -> Vec<String> {
+    use cgtc_mmg::{Ship, ShipState, Simulator, Vessel};
+    let v = Vessel::load(&s.own_ship.vessel).expect("vessel");
+    let sim = Simulator::governed(Ship::new(v.clone()).expect("ship")).expect("sim");
+    let start = ShipState::straight(
+        s.own_ship.x_east_m,
+        s.own_ship.y_north_m,
+        s.own_ship.heading_deg.to_radians(),
+        v.service_speed_mps,
+    );
+    let track = sim
+        .run_schedule(start, &plan.rudder_schedule())
+        .expect("re-simulation");
+    let mut bad = Vec::new();
+    for p in &track {
+        for (k, ob) in s.obstacles.iter().enumerate() {
+            let d =
+                ((p.x_east_m - ob.x_east_m).powi(2) + (p.y_north_m - ob.y_north_m).powi(2)).sqrt();
+            if d < ob.radius_m + s.settings.clearance_m {
+                bad.push(format!(
+                    "t {:.0}: {d:.1} m from obstacle {k} (r {})",
+                    p.t_s, ob.radius_m
+                ));
+            }
+        }
+        for (j, sh) in s.ships.iter().enumerate() {
+            let c = sh.course_deg.to_radians();
+            let (x, y) = (
+                sh.x_east_m + sh.speed_mps * p.t_s * c.sin(),
+                sh.y_north_m + sh.speed_mps * p.t_s * c.cos(),
+            );
+            let d = ((p.x_east_m - x).powi(2) + (p.y_north_m - y).powi(2)).sqrt();
+            if d < domain_m + sh.domain_radius_m {
+                bad.push(format!("t {:.0}: {d:.1} m from ship {j}", p.t_s));
+            }
+        }
+    }
+    let e = track.last().expect("track");
+    let d = ((e.x_east_m - s.destination.x_east_m).powi(2)
+        + (e.y_north_m - s.destination.y_north_m).powi(2))
+    .sqrt();
+    if d > s.destination.arrival_tolerance_m {
+        bad.push(format!("ends {d:.1} m from the destination"));
+    }
+    bad.truncate(3);
+    bad
 }
