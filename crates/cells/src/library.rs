@@ -82,7 +82,7 @@ pub struct CellLibrary {
     pub cells: Vec<Cell>,
     /// The relational functions.
     pub fits: RelationalFunctions,
-    /// Checksum (FNV-1a 64) of the RON of `cells` and `fits`.
+    /// Checksum (FNV-1a 64) of the RON of every other field.
     pub content_checksum: String,
 }
 
@@ -114,9 +114,11 @@ fn library_fingerprint(vessel: &Vessel, settings: &CellSettings) -> String {
     fnv1a_hex(text.as_bytes())
 }
 
-fn content_checksum(cells: &[Cell], fits: &RelationalFunctions) -> String {
-    let text = format!("{}|{}", ron_compact(&cells), ron_compact(fits));
-    fnv1a_hex(text.as_bytes())
+/// Checksum of everything in the library but the checksum itself.
+fn content_checksum(lib: &CellLibrary) -> String {
+    let mut copy = lib.clone();
+    copy.content_checksum = String::new();
+    fnv1a_hex(ron_compact(&copy).as_bytes())
 }
 
 /// Sampled rudder angles: multiples of the step from the port limit, then the starboard cut.
@@ -289,7 +291,7 @@ impl CellLibrary {
                 ))
             }
         };
-        Ok(CellLibrary {
+        let mut lib = CellLibrary {
             format_version: FORMAT_VERSION,
             vessel: vessel.name.clone(),
             vessel_fingerprint: vessel_fingerprint(vessel),
@@ -308,10 +310,12 @@ impl CellLibrary {
             },
             rudder_min_deg: -limit,
             rudder_max_deg: rudder_max,
-            content_checksum: content_checksum(&cells, &fits),
+            content_checksum: String::new(),
             cells,
             fits,
-        })
+        };
+        lib.content_checksum = content_checksum(&lib);
+        Ok(lib)
     }
 
     /// The library as the text of a library file (header line, then pretty RON).
@@ -338,7 +342,7 @@ impl CellLibrary {
                 expected: FORMAT_VERSION,
             });
         }
-        let computed = content_checksum(&lib.cells, &lib.fits);
+        let computed = content_checksum(&lib);
         if computed != lib.content_checksum {
             return Err(CellError::Corrupted {
                 origin: origin.to_string(),

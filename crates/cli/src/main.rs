@@ -6,6 +6,7 @@
 //! `anyhow` carries library errors up to the one place that prints them.
 
 mod cells_cmd;
+mod demo;
 mod figures;
 mod mmg_cmd;
 mod plan_cmd;
@@ -32,6 +33,8 @@ enum Command {
     Cells(cells_cmd::CellsCommand),
     /// Plan a scenario: exit 0 reached, 3 failed, 2 bad input.
     Plan(plan_cmd::PlanArgs),
+    /// The main job: plan every bundled scenario with the embedded library into a folder.
+    Demo(demo::DemoArgs),
 }
 
 /// Exit code for bad input.
@@ -43,6 +46,7 @@ fn main() -> ExitCode {
         Command::Mmg(c) => mmg_cmd::run(c),
         Command::Cells(c) => cells_cmd::run(c),
         Command::Plan(a) => plan_cmd::run(a),
+        Command::Demo(a) => demo::run(a),
     };
     match result {
         Ok(code) => code,

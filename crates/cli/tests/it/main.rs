@@ -2,6 +2,7 @@
 
 mod cells;
 mod mmg;
+mod plan;
 
 use std::process::{Command, Output};
 

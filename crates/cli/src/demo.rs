@@ -1,0 +1,124 @@
+//! `cgtc demo`: the main job on the embedded defaults. Plans every bundled scenario with the
+//! embedded cell library and writes each plan's files and an index into a folder.
+
+use std::fmt::Write as _;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use anyhow::{Context, Result};
+use cgtc_planner::{Scenario, Status};
+use clap::Args;
+
+/// The scenarios of `scenarios/`, embedded so the demo runs from anywhere.
+pub const SCENARIOS: &[(&str, &str)] = &[
+    (
+        "small-obstacle",
+        include_str!("../../../scenarios/small-obstacle.ron"),
+    ),
+    (
+        "large-obstacle",
+        include_str!("../../../scenarios/large-obstacle.ron"),
+    ),
+    (
+        "multi-obstacle",
+        include_str!("../../../scenarios/multi-obstacle.ron"),
+    ),
+    (
+        "situation-1",
+        include_str!("../../../scenarios/situation-1.ron"),
+    ),
+    (
+        "situation-2",
+        include_str!("../../../scenarios/situation-2.ron"),
+    ),
+    (
+        "situation-3",
+        include_str!("../../../scenarios/situation-3.ron"),
+    ),
+    (
+        "two-ships",
+        include_str!("../../../scenarios/two-ships.ron"),
+    ),
+    (
+        "three-ships",
+        include_str!("../../../scenarios/three-ships.ron"),
+    ),
+];
+
+#[derive(Debug, Args)]
+pub struct DemoArgs {
+    /// Output folder.
+    #[arg(long, default_value = "cgtc-demo")]
+    pub out: PathBuf,
+}
+
+pub fn run(args: DemoArgs) -> Result<ExitCode> {
+    let lib = cgtc_cells::default_library()?;
+    let radius = lib.settings.radius_m;
+    std::fs::create_dir_all(&args.out)
+        .with_context(|| format!("cannot create {}", args.out.display()))?;
+    let mut index = String::from("# cgtc demo\n\nEvery bundled scenario planned with the embedded `paper-usv` library (R = 600 m) and audited by an independent MMG re-simulation.\n\n| scenario | status | cells | distance (m) | steering | min clearance (m) | min ship distance (m) | audit | plot |\n|---|---|---|---|---|---|---|---|---|\n");
+    let mut all_reached = true;
+    println!(
+        "{:16} {:8} {:>5} {:>10} {:>8} {:>10} {:>10} {:>7}",
+        "scenario", "status", "cells", "distance", "steering", "clearance", "ship dist", "audit"
+    );
+    for (name, text) in SCENARIOS {
+        let scenario = Scenario::from_ron(text, &format!("bundled scenario {name}"))?;
+        let plan = cgtc_planner::plan_scenario(scenario.clone(), Some(lib.clone()), name)?;
+        let dir = args.out.join(name);
+        std::fs::create_dir_all(&dir)
+            .with_context(|| format!("cannot create {}", dir.display()))?;
+        let domain = scenario.own_ship.domain_radius_m.unwrap_or(radius);
+        let doc = crate::plan_cmd::plan_json(&plan, &scenario);
+        std::fs::write(dir.join("plan.json"), serde_json::to_string_pretty(&doc)?)?;
+        std::fs::write(
+            dir.join("trajectory.csv"),
+            crate::plan_cmd::trajectory_csv(&plan),
+        )?;
+        std::fs::write(
+            dir.join("plot.svg"),
+            crate::plan_cmd::plot_svg(&plan, &scenario, radius, domain),
+        )?;
+        let fmt = |v: &serde_json::Value| v.as_f64().map_or("-".to_string(), |x| format!("{x:.0}"));
+        let status = if plan.status == Status::Reached {
+            "reached"
+        } else {
+            "failed"
+        };
+        all_reached &= plan.status == Status::Reached;
+        let audit = plan
+            .audit
+            .as_ref()
+            .map_or("none", |a| if a.passed { "passed" } else { "FAILED" });
+        println!(
+            "{name:16} {status:8} {:>5} {:>10.0} {:>8} {:>10} {:>10} {audit:>7}",
+            plan.steps.len(),
+            plan.summary.distance_m,
+            plan.summary.steering_count,
+            fmt(&doc["min_clearance_m"]),
+            fmt(&doc["min_ship_distance_m"])
+        );
+        let _ = writeln!(
+            index,
+            "| {name} | {status} | {} | {:.0} | {} | {} | {} | {audit} | [plot]({name}/plot.svg) |",
+            plan.steps.len(),
+            plan.summary.distance_m,
+            plan.summary.steering_count,
+            fmt(&doc["min_clearance_m"]),
+            fmt(&doc["min_ship_distance_m"])
+        );
+    }
+    std::fs::write(args.out.join("index.md"), index)?;
+    println!(
+        "wrote plans and plots for {} scenarios to {} (open {}/index.md)",
+        SCENARIOS.len(),
+        args.out.display(),
+        args.out.display()
+    );
+    Ok(if all_reached {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(crate::plan_cmd::EXIT_PLAN_FAILED)
+    })
+}

@@ -1,0 +1,165 @@
+//! `cgtc plan` and `cgtc demo`.
+
+use crate::{assert_bad_input, cgtc};
+
+fn scenario(name: &str) -> String {
+    format!("{}/../../scenarios/{name}.ron", env!("CARGO_MANIFEST_DIR"))
+}
+
+#[test]
+fn plan_writes_the_three_files_and_the_json_contract() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = cgtc(&[
+        "plan",
+        &scenario("situation-3"),
+        "--out",
+        dir.path().to_str().expect("utf8"),
+        "--json",
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("json");
+    for key in [
+        "status",
+        "reason",
+        "steps",
+        "distance_m",
+        "steering_count",
+        "steering_cost_deg",
+        "min_clearance_m",
+        "min_ship_distance_m",
+        "plan_time_us",
+        "audit",
+    ] {
+        assert!(v.get(key).is_some(), "missing {key}");
+    }
+    for key in ["rudder_deg", "heading_deg", "x_m", "y_m", "t_s", "reason"] {
+        assert!(v["steps"][0].get(key).is_some(), "missing steps[0].{key}");
+    }
+    for key in ["passed", "min_margin_m", "max_stitch_error_m"] {
+        assert!(v["audit"].get(key).is_some(), "missing audit.{key}");
+    }
+    assert_eq!(v["status"], "reached");
+    assert_eq!(v["audit"]["passed"], true);
+    for f in ["plan.json", "trajectory.csv", "plot.svg"] {
+        let text = std::fs::read_to_string(dir.path().join(f)).expect(f);
+        assert!(text.len() > 100, "{f}");
+    }
+    let svg = std::fs::read_to_string(dir.path().join("plot.svg")).expect("svg");
+    assert!(svg.starts_with("<svg") && svg.contains("polyline"));
+}
+
+#[test]
+fn plans_are_byte_identical_without_timing() {
+    let a = cgtc(&["plan", &scenario("two-ships"), "--json", "--no-timing"]);
+    let b = cgtc(&["plan", &scenario("two-ships"), "--json", "--no-timing"]);
+    assert!(a.status.success());
+    assert_eq!(a.stdout, b.stdout);
+}
+
+#[test]
+fn a_failed_plan_exits_3() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let p = dir.path().join("s.ron");
+    let text = std::fs::read_to_string(scenario("small-obstacle")).expect("read");
+    let text = text.replacen(
+        "obstacles:",
+        "settings: PlannerSettings(max_steps: 2),\n    obstacles:",
+        1,
+    );
+    std::fs::write(&p, text).expect("write");
+    let out = cgtc(&["plan", p.to_str().expect("utf8"), "--json"]);
+    assert_eq!(
+        out.status.code(),
+        Some(3),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("json");
+    assert_eq!(v["status"], "failed");
+    assert!(v["reason"].as_str().expect("reason").contains("step limit"));
+}
+
+#[test]
+fn bad_scenarios_exit_2() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let p = dir.path().join("s.ron");
+    let ps = p.to_str().expect("utf8");
+    let base = std::fs::read_to_string(scenario("small-obstacle")).expect("read");
+    for (from, to, needles) in [
+        (
+            "radius_m: 300.0",
+            "radius_m: 0.0",
+            vec!["obstacles[0].radius_m", "positive"],
+        ),
+        (
+            "radius_m: 300.0",
+            "radius_m: -1.0",
+            vec!["obstacles[0].radius_m"],
+        ),
+        (
+            "x_east_m: 150.0",
+            "x_east_m: NaN",
+            vec!["obstacles[0].x_east_m", "finite"],
+        ),
+        (
+            "y_north_m: 8000.0",
+            "y_north_m: 4100.0",
+            vec!["destination", "inside"],
+        ),
+        (
+            "y_north_m: 4000.0",
+            "y_north_m: 100.0",
+            vec!["start", "inside"],
+        ),
+        ("\"paper-usv\"", "\"titanic\"", vec!["unknown vessel"]),
+        ("Scenario(", "Scenario(((", vec!["malformed"]),
+    ] {
+        assert!(base.contains(from), "test set-up: {from}");
+        std::fs::write(&p, base.replacen(from, to, 1)).expect("write");
+        assert_bad_input(&cgtc(&["plan", ps]), &needles);
+    }
+    // A library for another vessel (a tweaked copy of paper-usv under its own name).
+    let vessel = dir.path().join("tweaked.ron");
+    let mut v = cgtc_mmg::Vessel::bundled("paper-usv").expect("vessel");
+    v.name = "tweaked-usv".into();
+    v.rudder.area_m2 = 17.0;
+    std::fs::write(&vessel, v.to_ron()).expect("write");
+    let lib = dir.path().join("k.ron");
+    let b = cgtc(&[
+        "cells",
+        "build",
+        "--vessel",
+        vessel.to_str().expect("utf8"),
+        "--radius",
+        "600",
+        "--rudder-step",
+        "5",
+        "--out",
+        lib.to_str().expect("utf8"),
+    ]);
+    assert!(b.status.success(), "{}", String::from_utf8_lossy(&b.stderr));
+    std::fs::write(&p, &base).expect("write");
+    assert_bad_input(
+        &cgtc(&["plan", ps, "--library", lib.to_str().expect("utf8")]),
+        &["built for tweaked-usv", "paper-usv", "regenerate-cells"],
+    );
+    assert_bad_input(
+        &cgtc(&["plan", "/no/such/scenario.ron"]),
+        &["/no/such/scenario.ron"],
+    );
+}
+
+#[test]
+fn demo_plans_every_bundled_scenario() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = cgtc(&["demo", "--out", dir.path().to_str().expect("utf8")]);
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stdout));
+    let index = std::fs::read_to_string(dir.path().join("index.md")).expect("index");
+    assert_eq!(index.matches("| reached |").count(), 8, "{index}");
+    assert!(dir.path().join("situation-3/plot.svg").exists());
+}
