@@ -712,7 +712,22 @@ impl Planner {
         })
     }
 
-    /// The wanted cell if it is safe; else the nearest safe rudder angle.
+    /// True when, from the end of `cell`, at least one escape cell (the largest turn to each
+    /// side, or straight on) is safe too: a one-step look-ahead that keeps the planner out of
+    /// corners where every next cell would break a clearance or a domain.
+    fn has_escape(&self, cell: &WorldCell, t0: f64, buffer: f64) -> bool {
+        let lib = &self.library;
+        let t1 = t0 + cell.duration_s;
+        [0.0, lib.rudder_max_deg, lib.rudder_min_deg]
+            .iter()
+            .any(|d| {
+                lib.generate(&cell.end, *d)
+                    .is_ok_and(|c| self.safe(&c.track, t1, buffer))
+            })
+    }
+
+    /// The wanted cell if it is safe and leaves an escape; else the nearest rudder angle that
+    /// is; else the nearest that is at least safe itself.
     fn choose_safe(
         &self,
         pose: &Pose,
@@ -722,34 +737,49 @@ impl Planner {
         buffer: f64,
     ) -> Option<(WorldCell, StepReason)> {
         let lib = &self.library;
-        let try_cell = |d: f64| {
-            lib.generate(pose, d)
-                .ok()
-                .filter(|c| self.safe(&c.track, t0, buffer))
-        };
-        if let Some(c) = try_cell(rudder) {
-            return Some((c, reason));
-        }
         let step = lib.settings.rudder_step_deg;
         let span = lib.rudder_max_deg - lib.rudder_min_deg;
         let n = (span / step).ceil() as usize + 1;
+        let mut candidates = vec![rudder];
         for k in 1..=n {
             for sign in [1.0, -1.0] {
                 let d = rudder + sign * step * k as f64;
-                if d < lib.rudder_min_deg - 1e-9 || d > lib.rudder_max_deg + 1e-9 {
-                    continue;
-                }
-                if let Some(c) = try_cell(d.clamp(lib.rudder_min_deg, lib.rudder_max_deg)) {
-                    return Some((
-                        c,
-                        StepReason::SafetyOverride {
-                            wanted: Box::new(reason),
-                        },
-                    ));
+                if d >= lib.rudder_min_deg - 1e-9 && d <= lib.rudder_max_deg + 1e-9 {
+                    candidates.push(d.clamp(lib.rudder_min_deg, lib.rudder_max_deg));
                 }
             }
         }
-        None
+        let mut fallback: Option<WorldCell> = None;
+        for (i, d) in candidates.iter().enumerate() {
+            let Ok(c) = lib.generate(pose, *d) else {
+                continue;
+            };
+            if !self.safe(&c.track, t0, buffer) {
+                continue;
+            }
+            if self.has_escape(&c, t0, buffer) {
+                let reason = if i == 0 {
+                    reason
+                } else {
+                    StepReason::SafetyOverride {
+                        wanted: Box::new(reason),
+                    }
+                };
+                return Some((c, reason));
+            }
+            fallback.get_or_insert(c);
+        }
+        fallback.map(|c| {
+            let same = (c.rudder_deg - rudder).abs() < 1e-12;
+            let reason = if same {
+                reason
+            } else {
+                StepReason::SafetyOverride {
+                    wanted: Box::new(reason),
+                }
+            };
+            (c, reason)
+        })
     }
 
     /// A final partial cell whose track passes the destination, if one exists from this pose:

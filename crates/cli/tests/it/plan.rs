@@ -158,7 +158,12 @@ fn bad_scenarios_exit_2() {
 fn demo_plans_every_bundled_scenario() {
     let dir = tempfile::tempdir().expect("tempdir");
     let out = cgtc(&["demo", "--out", dir.path().to_str().expect("utf8")]);
-    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stdout));
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stdout)
+    );
     let index = std::fs::read_to_string(dir.path().join("index.md")).expect("index");
     assert_eq!(index.matches("| reached |").count(), 8, "{index}");
     assert!(dir.path().join("situation-3/plot.svg").exists());
