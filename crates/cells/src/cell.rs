@@ -6,10 +6,11 @@
 //! rudder is ordered back to 0 and kept there (one steering action: rule 2) → the run ends where
 //! the track first crosses the circle of radius R about the start (rule 3), and the state there
 //! is measured against State A (rule 1). The propeller is on the speed governor throughout
-//! (Assumption 3 of the paper).
+//! (Assumption 3 of the paper). In the optional checking-helm mode the helm applies the
+//! counter-rudder δ = −k r after the release instead of holding zero (a departure from rule 2).
 
 use cgtc_mmg::frame::rad_to_deg;
-use cgtc_mmg::{Helm, RudderCommand, RudderSchedule, ShipState, Simulator};
+use cgtc_mmg::{checking_helm, Helm, RudderCommand, RudderSchedule, ShipState, Simulator};
 use serde::{Deserialize, Serialize};
 
 use crate::error::CellError;
@@ -99,6 +100,7 @@ pub struct CellSimulator {
     sim: Simulator,
     radius_m: f64,
     samples: usize,
+    checking_helm_gain_s: Option<f64>,
 }
 
 fn lerp(a: f64, b: f64, f: f64) -> f64 {
@@ -133,6 +135,7 @@ impl CellSimulator {
             sim,
             radius_m: settings.radius_m,
             samples: settings.track_samples,
+            checking_helm_gain_s: settings.checking_helm_gain_s,
         })
     }
 
@@ -177,9 +180,14 @@ impl CellSimulator {
         let max_t = MAX_CELL_TIME_FACTOR * self.radius_m / u0 + self.release_s(rudder_deg, hold_s);
         let sched = self.schedule(rudder_deg, hold_s, 0.0, max_t);
         let r2 = self.radius_m * self.radius_m;
+        let release = self.release_s(rudder_deg, hold_s);
+        let gain = self.checking_helm_gain_s;
         let mut track = self.sim.run(
             ShipState::straight(0.0, 0.0, 0.0, u0),
-            |_| Helm::Schedule(&sched),
+            |s| match gain {
+                Some(k) if s.t_s >= release => checking_helm(k, s),
+                _ => Helm::Schedule(&sched),
+            },
             |s| s.x_east_m * s.x_east_m + s.y_north_m * s.y_north_m >= r2,
             max_t,
         )?;

@@ -17,6 +17,10 @@ pub const END_YAW_RATE_TOLERANCE_ND: f64 = 1e-3;
 /// Largest end rudder angle (deg): the rudder must be back at zero (rule 1).
 pub const END_RUDDER_TOLERANCE_DEG: f64 = 1e-9;
 
+/// End rudder tolerance (deg) in the checking-helm mode: the counter-rudder −k r is not exactly
+/// zero at the circle; 0.05° is below any steering gear's resolution.
+pub const CHECKING_HELM_RUDDER_TOLERANCE_DEG: f64 = 0.05;
+
 /// Rule-1 tolerances, stored with every library.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -67,6 +71,11 @@ pub struct CellSettings {
     pub max_degree: usize,
     /// Rule-1 tolerances.
     pub tolerances: Tolerances,
+    /// Checking-helm stabilisation: after the release the helm applies δ = −k r with this k (s)
+    /// instead of holding the rudder at zero. A departure from rule 2 (a second, feedback
+    /// steering action) for hulls whose yaw does not decay by itself; `None` keeps rule 2.
+    #[serde(default)]
+    pub checking_helm_gain_s: Option<f64>,
 }
 
 impl CellSettings {
@@ -79,7 +88,16 @@ impl CellSettings {
             track_samples: DEFAULT_TRACK_SAMPLES,
             max_degree: DEFAULT_MAX_DEGREE,
             tolerances: Tolerances::default(),
+            checking_helm_gain_s: None,
         }
+    }
+
+    /// The same settings in the checking-helm mode with gain `gain_s` (and the end-rudder
+    /// tolerance that mode needs).
+    pub fn with_checking_helm(mut self, gain_s: f64) -> Self {
+        self.checking_helm_gain_s = Some(gain_s);
+        self.tolerances.rudder_deg = CHECKING_HELM_RUDDER_TOLERANCE_DEG;
+        self
     }
 
     /// Checks every setting.
@@ -120,6 +138,11 @@ impl CellSettings {
                 self.max_degree as f64,
                 "must be between 1 and 12",
             );
+        }
+        if let Some(k) = self.checking_helm_gain_s {
+            if !(k.is_finite() && k > 0.0) {
+                return bad("checking_helm_gain_s", k, "must be positive and finite");
+            }
         }
         let t = &self.tolerances;
         for (field, v) in [

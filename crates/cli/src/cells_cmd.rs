@@ -25,6 +25,10 @@ pub enum CellsCommand {
         /// Output file.
         #[arg(long)]
         out: PathBuf,
+        /// Checking-helm stabilisation with this yaw gain k in seconds (δ = −k r after the
+        /// release): a departure from the paper's rule 2 for course-unstable hulls.
+        #[arg(long)]
+        checking_helm: Option<f64>,
     },
     /// Draw the library's figures (cell fan, θ(δ) fit, std by degree) as SVG into a folder.
     Figures {
@@ -96,11 +100,15 @@ pub fn run(cmd: CellsCommand) -> Result<ExitCode> {
             radius,
             rudder_step,
             out,
+            checking_helm,
         } => {
             let v = Vessel::load(&vessel)?;
             let step = Simulator::default_step_s(&Ship::new(v.clone())?);
             let mut settings = CellSettings::new(radius, step);
             settings.rudder_step_deg = rudder_step;
+            if let Some(k) = checking_helm {
+                settings = settings.with_checking_helm(k);
+            }
             let lib = CellLibrary::build(
                 &v,
                 &settings,

@@ -35,6 +35,6 @@ pub use error::MmgError;
 pub use manoeuvres::{InitialTurningResult, TurningResult, ZigzagResult};
 pub use model::{Accelerations, Forces, Ship};
 pub use propulsion::{PropellerMode, SpeedGovernor};
-pub use sim::{Helm, RudderCommand, RudderSchedule, ShipState, Simulator};
+pub use sim::{checking_helm, Helm, RudderCommand, RudderSchedule, ShipState, Simulator};
 pub use stability::{CourseStability, LinearStability};
 pub use vessel::{Vessel, WakeModel};

@@ -172,6 +172,14 @@ pub enum Helm<'a> {
     Schedule(&'a RudderSchedule),
 }
 
+/// The checking-helm law: counter-rudder proportional to the yaw rate, δ = −k r (the gear clamps
+/// it to its limit and rate). Used after the release of a cell when a library is built in the
+/// checking-helm stabilisation mode, a documented departure from the paper's rule 2 that lets a
+/// course-unstable hull settle.
+pub fn checking_helm(gain_s: f64, state: &ShipState) -> Helm<'static> {
+    Helm::Hold(-gain_s * state.r_radps)
+}
+
 /// Fixed-step RK4 simulator of one ship.
 #[derive(Debug, Clone)]
 pub struct Simulator {

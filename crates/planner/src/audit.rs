@@ -1,14 +1,15 @@
 //! The audit: a plan is checked, not trusted.
 //!
 //! Independent of the planner's internals: it takes only the scenario, the vessel and the plan's
-//! rudder schedule and step end poses. It re-simulates the whole schedule as one continuous MMG
+//! rudder schedule and step end poses (and, for a library built in the checking-helm mode, the
+//! helm law the plan names). It re-simulates the whole schedule as one continuous MMG
 //! run (the speed governor at the service speed, as the cells were made), moves the other ships
 //! along their courses on the same clock, and measures the real track against every obstacle
 //! and every ship, the stitching error between planned and re-simulated poses at every step end,
 //! and the arrival.
 
 use cgtc_mmg::frame::{deg_to_rad, heading_unit, rad_to_deg, wrap_180_deg};
-use cgtc_mmg::{Ship, ShipState, Simulator, Vessel};
+use cgtc_mmg::{checking_helm, Helm, Ship, ShipState, Simulator, Vessel};
 
 use crate::error::PlanError;
 use crate::plan::{AuditReport, Plan};
@@ -45,7 +46,26 @@ pub fn audit(
         vessel.service_speed_mps,
     );
     let schedule = plan.rudder_schedule();
-    let track = sim.run_schedule(start, &schedule)?;
+    let track = match plan.checking_helm_gain_s {
+        None => sim.run_schedule(start, &schedule)?,
+        Some(k) => {
+            // The checking helm from each step's release to its end, the schedule otherwise.
+            let end = schedule.duration_s;
+            let eps = 1e-9 * sim.step_s();
+            sim.run(
+                start,
+                |s| {
+                    let k_step = plan.steps.partition_point(|st| st.end_t_s <= s.t_s);
+                    match plan.steps.get(k_step) {
+                        Some(st) if s.t_s >= st.release_t_s => checking_helm(k, s),
+                        _ => Helm::Schedule(&schedule),
+                    }
+                },
+                |s| s.t_s >= end - eps,
+                end + sim.step_s(),
+            )?
+        }
+    };
     let clearance = scenario.settings.clearance_m;
     let mut clear: Vec<f64> = vec![f64::INFINITY; scenario.obstacles.len()];
     let mut dist: Vec<f64> = vec![f64::INFINITY; scenario.ships.len()];

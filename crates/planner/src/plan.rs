@@ -191,6 +191,9 @@ pub struct Plan {
     pub plan_time_us: u128,
     /// The planning alternatives tried, in order, with their outcomes.
     pub attempts: Vec<String>,
+    /// The checking-helm gain k (s) of the library's cells, if it was built in that mode: after
+    /// each step's release the helm applies δ = −k r instead of holding zero.
+    pub checking_helm_gain_s: Option<f64>,
 }
 
 impl Plan {

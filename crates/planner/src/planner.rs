@@ -272,6 +272,7 @@ impl Planner {
             audit: None,
             plan_time_us: 0,
             attempts: Vec::new(),
+            checking_helm_gain_s: self.library.settings.checking_helm_gain_s,
         }
     }
 
@@ -300,6 +301,7 @@ impl Planner {
             audit: None,
             plan_time_us: 0,
             attempts: Vec::new(),
+            checking_helm_gain_s: self.library.settings.checking_helm_gain_s,
         };
         for _ in 0..self.scenario.settings.max_steps {
             let here = pose.point();

@@ -113,3 +113,32 @@ fn bad_settings_are_refused() {
         );
     }
 }
+
+#[test]
+fn checking_helm_mode_makes_cells_for_a_course_unstable_hull() {
+    // KVLCC2 L7 is refused under rule 2 (test above); with the checking helm (δ = −k r after the
+    // release, a departure from rule 2) its yaw is damped and every cell meets rule 1.
+    let v = cgtc_mmg::Vessel::bundled("kvlcc2-l7").expect("bundled");
+    let ship = cgtc_mmg::Ship::new(v.clone()).expect("valid");
+    let mut s = cgtc_cells::CellSettings::new(100.0, cgtc_mmg::Simulator::default_step_s(&ship))
+        .with_checking_helm(10.0);
+    s.rudder_step_deg = 5.0;
+    let lib = cgtc_cells::CellLibrary::build(&v, &s, Default::default()).expect("builds");
+    assert!((lib.cells[0].heading_change_deg + 90.0).abs() < 0.05);
+    let (speed, sway, yaw) = lib.max_residuals();
+    assert!(
+        speed <= 1e-3 && sway <= 1e-3 && yaw <= 1e-3,
+        "{speed} {sway} {yaw}"
+    );
+    // The counter-rudder really acts: some cell's rudder crosses to the other side after release.
+    let c = &lib.cells[0];
+    assert!(
+        c.track.rudder_deg.iter().any(|d| *d > 0.1),
+        "no counter-rudder in a port cell"
+    );
+    // Without the checking helm the same settings are refused.
+    let mut plain = s.clone();
+    plain.checking_helm_gain_s = None;
+    plain.tolerances = cgtc_cells::Tolerances::default();
+    assert!(cgtc_cells::CellLibrary::build(&v, &plain, Default::default()).is_err());
+}

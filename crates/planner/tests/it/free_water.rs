@@ -60,3 +60,33 @@ fn every_initial_heading_reaches_a_destination_8r_away() {
         );
     }
 }
+
+#[test]
+fn a_checking_helm_library_plans_for_a_course_unstable_hull() {
+    let v = cgtc_mmg::Vessel::bundled("kvlcc2-l7").expect("bundled");
+    let ship = cgtc_mmg::Ship::new(v.clone()).expect("valid");
+    let mut s = cgtc_cells::CellSettings::new(100.0, cgtc_mmg::Simulator::default_step_s(&ship))
+        .with_checking_helm(10.0);
+    s.rudder_step_deg = 1.0;
+    let l = cgtc_cells::CellLibrary::build(&v, &s, Default::default()).expect("library");
+    let mut sc = free(60.0, (300.0, 700.0));
+    sc.own_ship.vessel = "kvlcc2-l7".into();
+    sc.destination.arrival_tolerance_m = 30.0;
+    let plan = plan_scenario(sc.clone(), Some(l), "kvlcc2").expect("plan");
+    assert_eq!(
+        plan.status,
+        Status::Reached,
+        "{} {:?}",
+        plan.reason,
+        plan.attempts
+    );
+    assert_eq!(plan.checking_helm_gain_s, Some(10.0));
+    let bad = crate::independent_check(&sc, &plan, 100.0);
+    assert!(
+        bad.is_empty(),
+        "{bad:?} {} steps, end t {:?}, audit {:?}",
+        plan.steps.len(),
+        plan.steps.last().map(|s| (s.end_t_s, s.end)),
+        plan.audit
+    );
+}

@@ -49,9 +49,27 @@ pub fn independent_check(s: &Scenario, plan: &cgtc_planner::Plan, domain_m: f64)
         s.own_ship.heading_deg.to_radians(),
         v.service_speed_mps,
     );
-    let track = sim
-        .run_schedule(start, &plan.rudder_schedule())
-        .expect("re-simulation");
+    let schedule = plan.rudder_schedule();
+    let track = match plan.checking_helm_gain_s {
+        None => sim.run_schedule(start, &schedule).expect("re-simulation"),
+        Some(k) => {
+            // The helm law written out again: −k r from each step's release to its end.
+            let end = schedule.duration_s;
+            sim.run(
+                start,
+                |x| {
+                    let st = plan.steps.iter().find(|st| x.t_s < st.end_t_s);
+                    match st {
+                        Some(st) if x.t_s >= st.release_t_s => cgtc_mmg::Helm::Hold(-k * x.r_radps),
+                        _ => cgtc_mmg::Helm::Schedule(&schedule),
+                    }
+                },
+                |x| x.t_s >= end - 1e-9,
+                end + 1.0,
+            )
+            .expect("re-simulation")
+        }
+    };
     let mut bad = Vec::new();
     for p in &track {
         for (k, ob) in s.obstacles.iter().enumerate() {
