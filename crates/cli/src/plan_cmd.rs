@@ -30,6 +30,35 @@ pub struct PlanArgs {
     /// Write 0 as plan_time_us (for byte-identical outputs).
     #[arg(long)]
     pub no_timing: bool,
+    /// `cgtc` (the circle grid, default) or `grid` (the grid-based baseline, docs/baseline.md).
+    #[arg(long, value_enum, default_value_t = PlannerKind::Cgtc)]
+    pub planner: PlannerKind,
+}
+
+/// Which planner.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum PlannerKind {
+    /// The circle grid trajectory cell planner.
+    Cgtc,
+    /// The grid-based trajectory-unit baseline.
+    Grid,
+}
+
+/// Plans `scenario` with the chosen planner.
+pub fn plan_with(
+    kind: PlannerKind,
+    scenario: Scenario,
+    library: CellLibrary,
+    origin: &str,
+) -> Result<Plan> {
+    let planner = cgtc_planner::Planner::new(scenario.clone(), library.clone(), origin)?;
+    Ok(match kind {
+        PlannerKind::Cgtc => planner.plan()?,
+        PlannerKind::Grid => {
+            let units = cgtc_planner::GridUnits::build(planner.vessel(), &library)?;
+            planner.plan_grid(&units)?
+        }
+    })
 }
 
 fn finite(v: f64) -> Value {
@@ -284,22 +313,18 @@ pub fn run(args: PlanArgs) -> Result<ExitCode> {
         None => None,
     };
     let origin = args.scenario.display().to_string();
-    let lib_for_plot = match &library {
-        Some(l) => l.settings.radius_m,
-        None => 0.0,
+    let library = match library {
+        Some(l) => l,
+        None => match &scenario.settings.library {
+            Some(p) => CellLibrary::load(Path::new(p))?,
+            None => cgtc_cells::default_library()?,
+        },
     };
-    let mut plan = cgtc_planner::plan_scenario(scenario.clone(), library, &origin)?;
+    let radius = library.settings.radius_m;
+    let mut plan = plan_with(args.planner, scenario.clone(), library, &origin)?;
     if args.no_timing {
         plan.plan_time_us = 0;
     }
-    let radius = if lib_for_plot > 0.0 {
-        lib_for_plot
-    } else {
-        match &scenario.settings.library {
-            Some(p) => CellLibrary::load(Path::new(p))?.settings.radius_m,
-            None => cgtc_cells::BUNDLED[0].radius_m,
-        }
-    };
     let domain = scenario.own_ship.domain_radius_m.unwrap_or(radius);
     let doc = plan_json(&plan, &scenario);
     let text = serde_json::to_string_pretty(&doc)?;

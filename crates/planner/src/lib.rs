@@ -20,12 +20,14 @@
 
 pub mod audit;
 pub mod error;
+pub mod grid;
 pub mod plan;
 pub mod planner;
 pub mod scenario;
 
 pub use audit::audit;
 pub use error::PlanError;
+pub use grid::{GridUnit, GridUnits};
 pub use plan::{AuditReport, Plan, Side, Status, Step, StepReason, Summary};
 pub use planner::{PlanOptions, Planner, SidePolicy, ALTERNATIVES};
 pub use scenario::{Destination, MovingShip, Obstacle, OwnShip, PlannerSettings, Scenario};

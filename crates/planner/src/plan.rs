@@ -70,6 +70,11 @@ pub enum StepReason {
     },
     /// The last, partial cell that reaches the destination.
     Arrival,
+    /// A trajectory unit of the grid-based baseline, turning by `turn_deg`.
+    GridUnit {
+        /// Heading change of the unit (a multiple of 45°).
+        turn_deg: f64,
+    },
 }
 
 impl StepReason {
@@ -86,6 +91,7 @@ impl StepReason {
             }
             StepReason::SafetyOverride { wanted } => format!("safety_override({})", wanted.label()),
             StepReason::Arrival => "arrival".into(),
+            StepReason::GridUnit { turn_deg } => format!("grid_unit_{turn_deg:+.0}"),
         }
     }
 }
@@ -105,6 +111,9 @@ pub struct Step {
     pub end: Pose,
     /// Time at the start (s).
     pub start_t_s: f64,
+    /// Time of the rudder order δ₀ (s, absolute): the start for a cell; after a straight
+    /// lead-in for a grid trajectory unit.
+    pub command_t_s: f64,
     /// Time at the end (s).
     pub end_t_s: f64,
     /// Time of the order back to zero (s, absolute).
@@ -201,8 +210,11 @@ impl Plan {
     pub fn rudder_schedule(&self) -> cgtc_mmg::RudderSchedule {
         let mut commands = Vec::new();
         for s in &self.steps {
+            if s.rudder_deg == 0.0 {
+                continue;
+            }
             commands.push(cgtc_mmg::RudderCommand {
-                t_s: s.start_t_s,
+                t_s: s.command_t_s,
                 rudder_deg: s.rudder_deg,
             });
             if s.release_t_s < s.end_t_s {

@@ -31,6 +31,12 @@ use crate::scenario::Scenario;
 /// ([`crate::audit::MAX_STITCH_ERROR_RATIO`], [`crate::audit::STITCH_DRIFT_RATIO`]).
 pub const PLANNING_BUFFER_RATIO: f64 = crate::audit::MAX_STITCH_ERROR_RATIO;
 
+/// Tangents are taken to the obstacle circle grown by the clearance, the buffer and this
+/// fraction of R more than the per-cell safety check uses: a cell's track bulges toward the
+/// obstacle while it turns onto the tangent, and aiming exactly at the check's circle makes the
+/// check override the next cell and the rule correct it back (a needless steering pair).
+pub const TANGENT_MARGIN_RATIO: f64 = 0.1;
+
 /// The last cell is cut at the destination when its track passes within this fraction of the
 /// arrival tolerance (the rest is margin for the re-simulation).
 pub const ARRIVAL_FRACTION: f64 = 0.9;
@@ -262,18 +268,43 @@ impl Planner {
     }
 
     fn empty_plan(&self, reason: String) -> Plan {
+        self.finish_plan(Vec::new(), Status::Failed, reason)
+    }
+
+    /// A plan of these steps (summary filled in, no audit yet).
+    pub(crate) fn finish_plan(&self, steps: Vec<Step>, status: Status, reason: String) -> Plan {
         Plan {
             scenario: self.scenario.name.clone(),
             vessel: self.vessel.name.clone(),
-            status: Status::Failed,
+            status,
             reason,
-            steps: Vec::new(),
-            summary: self.summary(&[]),
+            summary: self.summary(&steps),
+            steps,
             audit: None,
             plan_time_us: 0,
             attempts: Vec::new(),
             checking_helm_gain_s: self.library.settings.checking_helm_gain_s,
         }
+    }
+
+    /// The own vessel.
+    pub fn vessel(&self) -> &Vessel {
+        &self.vessel
+    }
+
+    /// The planning buffer for a whole route to the destination (fixed part plus drift over
+    /// 1.5 times the straight distance).
+    pub(crate) fn planning_buffer_m(&self) -> f64 {
+        let o = &self.scenario.own_ship;
+        let d = ((self.scenario.destination.x_east_m - o.x_east_m).powi(2)
+            + (self.scenario.destination.y_north_m - o.y_north_m).powi(2))
+        .sqrt();
+        self.buffer_m + crate::audit::STITCH_DRIFT_RATIO * 1.5 * d
+    }
+
+    /// [`Self::safe`] for other layers of the crate.
+    pub(crate) fn track_is_safe(&self, track: &[[f64; 5]], t0: f64, buffer: f64) -> bool {
+        self.safe(track, t0, buffer)
     }
 
     /// One planning run with fixed options (no audit).
@@ -291,17 +322,8 @@ impl Planner {
         let mut sailed = 0.0;
         let dest = self.destination();
         let tol = self.scenario.destination.arrival_tolerance_m;
-        let finish = |steps: Vec<Step>, status: Status, reason: String| Plan {
-            scenario: self.scenario.name.clone(),
-            vessel: self.vessel.name.clone(),
-            status,
-            reason,
-            summary: self.summary(&steps),
-            steps,
-            audit: None,
-            plan_time_us: 0,
-            attempts: Vec::new(),
-            checking_helm_gain_s: self.library.settings.checking_helm_gain_s,
+        let finish = |steps: Vec<Step>, status: Status, reason: String| {
+            self.finish_plan(steps, status, reason)
         };
         for _ in 0..self.scenario.settings.max_steps {
             let here = pose.point();
@@ -349,6 +371,7 @@ impl Planner {
             start: cell.start,
             end: cell.end,
             start_t_s: t0,
+            command_t_s: t0,
             end_t_s: t0 + cell.duration_s,
             release_t_s: t0 + cell.release_s,
             partial,
@@ -556,7 +579,8 @@ impl Planner {
         let (goal_rudder, goal_reason, goal_heading) = self.goal_choice(pose);
         let c = pose.point();
         let dest = self.destination();
-        let margin = self.scenario.settings.clearance_m + buffer;
+        let margin =
+            self.scenario.settings.clearance_m + buffer + TANGENT_MARGIN_RATIO * self.radius_m;
         let mut discs: Vec<Disc> = self
             .scenario
             .obstacles
@@ -870,8 +894,13 @@ impl Planner {
             distance_m: distance,
             time_s: steps.last().map_or(0.0, |s| s.end_t_s),
             steering_count: steps.iter().filter(|s| s.rudder_deg.abs() >= thr).count(),
-            steering_cost_deg: steps.iter().map(|s| s.rudder_deg.abs()).sum(),
-            total_heading_change_deg: steps.iter().map(|s| s.heading_change_deg.abs()).sum(),
+            // `+ 0.0` turns the empty sum's −0 into 0.
+            steering_cost_deg: steps.iter().map(|s| s.rudder_deg.abs()).sum::<f64>() + 0.0,
+            total_heading_change_deg: steps
+                .iter()
+                .map(|s| s.heading_change_deg.abs())
+                .sum::<f64>()
+                + 0.0,
             min_clearance_per_obstacle_m: clear,
             min_distance_per_ship_m: dist,
             final_distance_m: (self.destination() - end).norm(),
