@@ -5,6 +5,9 @@
 //!   the generator writes (a plain test in `cgtc-cells` runs the same check).
 //! - `generate-fields`: write the 20 seeded multi-obstacle fields of `scenarios/fields/` (the
 //!   Table 2 comparison of the experiments; generated once, before looking at any result).
+//! - `experiments [--check]`: write the paper's experiments into `docs/experiments/` with
+//!   `cgtc experiments`; with `--check`, fail if the committed copy differs (a test in the `cgtc`
+//!   crate runs the same check).
 //! - `ci`: format check, clippy with warnings as errors, the library check, and the tests with
 //!   insta in check mode.
 
@@ -133,6 +136,46 @@ fn generate_fields() -> Result<()> {
     Ok(())
 }
 
+fn experiments(check: bool) -> Result<()> {
+    let target = root().join("docs/experiments");
+    let tmp = std::env::temp_dir().join(format!("cgtc-experiments-{}", std::process::id()));
+    let out = if check { tmp.clone() } else { target.clone() };
+    let out_s = out.display().to_string();
+    cargo(
+        &[
+            "run",
+            "--quiet",
+            "--release",
+            "-p",
+            "cgtc",
+            "--",
+            "experiments",
+            "--out",
+            &out_s,
+        ],
+        &[],
+    )?;
+    if check {
+        let mut files = vec![PathBuf::from("report.md"), PathBuf::from("results.json")];
+        for e in std::fs::read_dir(tmp.join("figures"))? {
+            files.push(PathBuf::from("figures").join(e?.file_name()));
+        }
+        for f in files {
+            let fresh = std::fs::read_to_string(tmp.join(&f))?;
+            let committed = std::fs::read_to_string(target.join(&f)).unwrap_or_default();
+            if fresh != committed {
+                bail!(
+                    "docs/experiments/{} is stale: run `cargo xtask experiments`",
+                    f.display()
+                );
+            }
+        }
+        let _ = std::fs::remove_dir_all(&tmp);
+        eprintln!("docs/experiments: up to date");
+    }
+    Ok(())
+}
+
 fn ci() -> Result<()> {
     cargo(&["fmt", "--all", "--", "--check"], &[])?;
     cargo(
@@ -147,6 +190,7 @@ fn ci() -> Result<()> {
         &[],
     )?;
     regenerate_cells(true)?;
+    experiments(true)?;
     cargo(&["test", "--workspace"], &[("INSTA_UPDATE", "no")])
 }
 
@@ -156,9 +200,10 @@ fn main() -> Result<()> {
     match args.first().map(String::as_str) {
         Some("regenerate-cells") => regenerate_cells(flag("--check")),
         Some("generate-fields") => generate_fields(),
+        Some("experiments") => experiments(flag("--check")),
         Some("ci") => ci(),
         other => {
-            bail!("unknown task {other:?}; tasks: regenerate-cells [--check], generate-fields, ci")
+            bail!("unknown task {other:?}; tasks: regenerate-cells [--check], experiments [--check], generate-fields, ci")
         }
     }
 }

@@ -159,6 +159,33 @@ impl CellLibrary {
         })
     }
 
+    /// Heading change θ and central angle α (deg) of the cell for `rudder_deg`, interpolated
+    /// between its two neighbours exactly as [`Self::interpolate`] does, without building the
+    /// track: the exact relation behind the fitted relational functions.
+    pub fn angles(&self, rudder_deg: f64) -> Result<(f64, f64), CellError> {
+        if !(rudder_deg.is_finite()
+            && rudder_deg >= self.rudder_min_deg - 1e-12
+            && rudder_deg <= self.rudder_max_deg + 1e-12)
+        {
+            return Err(CellError::OutOfRange {
+                rudder_deg,
+                min_deg: self.rudder_min_deg,
+                max_deg: self.rudder_max_deg,
+            });
+        }
+        let n = self.cells.len();
+        let i = self
+            .cells
+            .partition_point(|c| c.rudder_deg <= rudder_deg)
+            .clamp(1, n - 1);
+        let (a, b) = (&self.cells[i - 1], &self.cells[i]);
+        let w = ((rudder_deg - a.rudder_deg) / (b.rudder_deg - a.rudder_deg)).clamp(0.0, 1.0);
+        Ok((
+            a.heading_change_deg + (b.heading_change_deg - a.heading_change_deg) * w,
+            a.central_angle_deg + (b.central_angle_deg - a.central_angle_deg) * w,
+        ))
+    }
+
     /// The on-line generator, interpolated mode: the cell for (δ, x, y, ψ) in the world frame.
     pub fn generate(&self, start: &Pose, rudder_deg: f64) -> Result<WorldCell, CellError> {
         Ok(lay(&self.interpolate(rudder_deg)?, start))

@@ -1,5 +1,6 @@
-//! `cgtc demo`: the main job on the embedded defaults. Plans every bundled scenario with the
-//! embedded cell library and writes each plan's files and an index into a folder.
+//! `cgtc demo`: the main job on the embedded defaults. Runs the paper's experiments
+//! (`cgtc experiments`) and plans every bundled scenario with the embedded cell library, writing
+//! the report, the figures, each plan's files and an index into one folder.
 
 use std::fmt::Write as _;
 use std::path::PathBuf;
@@ -54,6 +55,8 @@ pub struct DemoArgs {
 
 pub fn run(args: DemoArgs) -> Result<ExitCode> {
     let lib = cgtc_cells::default_library()?;
+    let exp = crate::experiments::run_all(&lib)?;
+    crate::experiments::write_outputs(&exp, &args.out)?;
     let radius = lib.settings.radius_m;
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("cannot create {}", args.out.display()))?;
@@ -66,7 +69,7 @@ pub fn run(args: DemoArgs) -> Result<ExitCode> {
     for (name, text) in SCENARIOS {
         let scenario = Scenario::from_ron(text, &format!("bundled scenario {name}"))?;
         let plan = cgtc_planner::plan_scenario(scenario.clone(), Some(lib.clone()), name)?;
-        let dir = args.out.join(name);
+        let dir = args.out.join("scenarios").join(name);
         std::fs::create_dir_all(&dir)
             .with_context(|| format!("cannot create {}", dir.display()))?;
         let domain = scenario.own_ship.domain_radius_m.unwrap_or(radius);
@@ -101,7 +104,7 @@ pub fn run(args: DemoArgs) -> Result<ExitCode> {
         );
         let _ = writeln!(
             index,
-            "| {name} | {status} | {} | {:.0} | {} | {} | {} | {audit} | [plot]({name}/plot.svg) |",
+            "| {name} | {status} | {} | {:.0} | {} | {} | {} | {audit} | [plot](scenarios/{name}/plot.svg) |",
             plan.steps.len(),
             plan.summary.distance_m,
             plan.summary.steering_count,
@@ -109,12 +112,13 @@ pub fn run(args: DemoArgs) -> Result<ExitCode> {
             fmt(&doc["min_ship_distance_m"])
         );
     }
+    index.push_str("\nThe paper's experiments reproduced: [report.md](report.md) (figures in `figures/`, numbers in `results.json`).\n");
     std::fs::write(args.out.join("index.md"), index)?;
     println!(
-        "wrote plans and plots for {} scenarios to {} (open {}/index.md)",
-        SCENARIOS.len(),
+        "\nthe paper's experiments: {0}/report.md ({1} figures in {0}/figures, numbers in {0}/results.json)\nthe {2} bundled scenarios: {0}/index.md (plans and plots in {0}/scenarios/)",
         args.out.display(),
-        args.out.display()
+        exp.figures.len(),
+        SCENARIOS.len()
     );
     Ok(if all_reached {
         ExitCode::SUCCESS

@@ -7,6 +7,7 @@
 
 mod cells_cmd;
 mod demo;
+mod experiments;
 mod figures;
 mod mmg_cmd;
 mod plan_cmd;
@@ -33,6 +34,8 @@ enum Command {
     Cells(cells_cmd::CellsCommand),
     /// Plan a scenario: exit 0 reached, 3 failed, 2 bad input.
     Plan(plan_cmd::PlanArgs),
+    /// The paper's experiments (Section 5) reproduced: report.md, results.json, figures.
+    Experiments(experiments::ExperimentsArgs),
     /// The main job: plan every bundled scenario with the embedded library into a folder.
     Demo(demo::DemoArgs),
 }
@@ -47,6 +50,7 @@ fn main() -> ExitCode {
         Command::Cells(c) => cells_cmd::run(c),
         Command::Plan(a) => plan_cmd::run(a),
         Command::Demo(a) => demo::run(a),
+        Command::Experiments(a) => experiments::run(a),
     };
     match result {
         Ok(code) => code,

@@ -30,7 +30,9 @@ pub use error::PlanError;
 pub use grid::{GridUnit, GridUnits};
 pub use plan::{AuditReport, Plan, Side, Status, Step, StepReason, Summary};
 pub use planner::{PlanOptions, Planner, SidePolicy, ALTERNATIVES};
-pub use scenario::{Destination, MovingShip, Obstacle, OwnShip, PlannerSettings, Scenario};
+pub use scenario::{
+    Destination, MovingShip, Obstacle, OwnShip, PlannerSettings, Relations, Scenario,
+};
 
 /// Loads the library a scenario names (or the embedded default) and plans.
 pub fn plan_scenario(

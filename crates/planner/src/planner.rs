@@ -23,7 +23,7 @@ use nalgebra::{Point2, Vector2};
 use crate::audit::audit;
 use crate::error::PlanError;
 use crate::plan::{Plan, Side, Status, Step, StepReason, Summary};
-use crate::scenario::Scenario;
+use crate::scenario::{Relations, Scenario};
 
 /// Extra distance the planner keeps beyond the clearance and the ship domains in its own checks,
 /// so that the difference between library cells and the continuous re-simulation cannot turn a
@@ -394,9 +394,50 @@ impl Planner {
         } else if rel_deg <= lo {
             (lib.rudder_min_deg, Some(Side::Port))
         } else {
-            let d = lib.fits.delta_of_theta.eval(rel_deg);
+            let d = match self.scenario.settings.relations {
+                Relations::Fitted => lib.fits.delta_of_theta.eval(rel_deg),
+                Relations::Cells => find_root(
+                    |d| lib.angles(d).map_or(f64::NAN, |(t, _)| t - rel_deg),
+                    lib.rudder_min_deg,
+                    lib.rudder_max_deg,
+                    1e-9,
+                )
+                .unwrap_or_else(|_| lib.fits.delta_of_theta.eval(rel_deg)),
+            };
             (d.clamp(lib.rudder_min_deg, lib.rudder_max_deg), None)
         }
+    }
+
+    /// Eq. 8 solved on the cells themselves: the rudder angle δ whose cell ends at T(α(δ))
+    /// looking at the destination with its end heading θ(δ); returns (δ, θ).
+    fn goal_rudder_exact(&self, pose: &Pose) -> Option<(f64, f64)> {
+        let lib = &self.library;
+        let dest = self.destination();
+        let r = self.radius_m;
+        let g = |d: f64| {
+            let Ok((theta, a)) = lib.angles(d) else {
+                return f64::NAN;
+            };
+            let t = pose.to_world(r * deg_to_rad(a).sin(), r * deg_to_rad(a).cos());
+            theta - wrap_180_deg(bearing_deg(&t, &dest) - pose.heading_deg)
+        };
+        const PIECES: usize = 36;
+        let (lo, hi) = (lib.rudder_min_deg, lib.rudder_max_deg);
+        let mut prev = (lo, g(lo));
+        for i in 1..=PIECES {
+            let d = lo + (hi - lo) * i as f64 / PIECES as f64;
+            let gd = g(d);
+            if prev.1.signum() != gd.signum() && (prev.1 - gd).abs() < 180.0 {
+                if let Ok(root) = find_root(g, prev.0, d, 1e-9) {
+                    if g(root).abs() < 1.0 {
+                        let theta = lib.angles(root).map_or(f64::NAN, |x| x.0);
+                        return Some((root, theta));
+                    }
+                }
+            }
+            prev = (d, gd);
+        }
+        None
     }
 
     /// Eq. 8: the central angle α whose end point T(α) looks at the destination with the heading
@@ -433,7 +474,11 @@ impl Planner {
     /// The free-water choice: (rudder, reason, heading the ship will have, world deg).
     fn goal_choice(&self, pose: &Pose) -> (f64, StepReason, f64) {
         let lib = &self.library;
-        if let Some(alpha) = self.goal_alpha(pose) {
+        if self.scenario.settings.relations == Relations::Cells {
+            if let Some((d, theta)) = self.goal_rudder_exact(pose) {
+                return (d, StepReason::Goal, pose.heading_deg + theta);
+            }
+        } else if let Some(alpha) = self.goal_alpha(pose) {
             let d = lib
                 .fits
                 .delta_of_alpha

@@ -107,6 +107,21 @@ pub struct PlannerSettings {
     pub max_steps: usize,
     /// A cell with |δ| at least this counts as a steering action (deg).
     pub steering_threshold_deg: f64,
+    /// How headings become rudder angles: through the library's cells themselves (default) or
+    /// through the fitted polynomials, as the paper does.
+    pub relations: Relations,
+}
+
+/// How the planner turns a wanted heading (or eq. 8) into a rudder angle.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+pub enum Relations {
+    /// Invert the library's cells (interpolated in δ): the cell laid then turns exactly to the
+    /// wanted heading, so no later step has to correct a fit error.
+    #[default]
+    Cells,
+    /// The fitted relational functions δ(θ), θ(α), δ(α) (the paper's Section 4.2); their
+    /// residuals (≈ 0.3–0.5°) leave small corrections for later steps.
+    Fitted,
 }
 
 impl Default for PlannerSettings {
@@ -116,6 +131,7 @@ impl Default for PlannerSettings {
             clearance_m: 50.0,
             max_steps: 200,
             steering_threshold_deg: 1.0,
+            relations: Relations::Cells,
         }
     }
 }

@@ -166,5 +166,74 @@ fn demo_plans_every_bundled_scenario() {
     );
     let index = std::fs::read_to_string(dir.path().join("index.md")).expect("index");
     assert_eq!(index.matches("| reached |").count(), 8, "{index}");
-    assert!(dir.path().join("situation-3/plot.svg").exists());
+    assert!(dir.path().join("scenarios/situation-3/plot.svg").exists());
+    assert!(dir.path().join("report.md").exists() && dir.path().join("results.json").exists());
+}
+
+#[test]
+fn the_committed_experiments_report_is_fresh() {
+    // docs/experiments/ is generated: regenerate into a temporary folder and compare every file.
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = cgtc(&["experiments", "--out", dir.path().to_str().expect("utf8")]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let docs = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/experiments");
+    let mut files = vec!["report.md".to_string(), "results.json".to_string()];
+    for e in std::fs::read_dir(dir.path().join("figures")).expect("figures") {
+        files.push(format!(
+            "figures/{}",
+            e.expect("entry").file_name().to_string_lossy()
+        ));
+    }
+    for f in files {
+        let fresh = std::fs::read_to_string(dir.path().join(&f)).expect("generated");
+        let committed = std::fs::read_to_string(docs.join(&f)).unwrap_or_default();
+        assert!(
+            fresh == committed,
+            "docs/experiments/{f} is stale: run `cargo xtask experiments`"
+        );
+    }
+}
+
+#[test]
+fn experiments_results_have_the_contract_keys() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = cgtc(&[
+        "experiments",
+        "--out",
+        dir.path().to_str().expect("utf8"),
+        "--json",
+    ]);
+    assert!(out.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("json");
+    assert_eq!(v["table1"].as_array().expect("table1").len(), 10);
+    assert!(
+        v["table1"][0].get("initial_heading_deg").is_some()
+            && v["table1"][0]["rudder_deg"].as_array().expect("5").len() == 5
+    );
+    for side in ["grid", "circle"] {
+        for key in ["distance_units", "distance_m", "steering_count"] {
+            assert!(v["table2"][side].get(key).is_some(), "table2.{side}.{key}");
+        }
+    }
+    let dynamic = v["dynamic"].as_array().expect("dynamic");
+    assert_eq!(dynamic.len(), 3);
+    for (k, d) in dynamic.iter().enumerate() {
+        assert!(
+            d["min_distance_m"].as_f64().expect("distance")
+                > d["domain_sum_m"].as_f64().expect("sum")
+        );
+        assert_eq!(
+            d["steered"].as_bool(),
+            Some(k == 2),
+            "only situation 3 steers"
+        );
+    }
+    assert!(v.get("fit").is_some());
+    // Table 1's shape: δ1 changes sign between 30° and 40°.
+    let d1 = |k: usize| v["table1"][k]["rudder_deg"][0].as_f64().expect("d1");
+    assert!(d1(3) > 0.0 && d1(4) < 0.0);
 }

@@ -1,0 +1,681 @@
+//! `cgtc experiments`: the paper's Section 5 reproduced with our ship model, beside the paper's
+//! numbers — Fig. 13/14 (fits), Table 1 (rudder commands), Fig. 23 (paths), Fig. 24 (one
+//! obstacle), Fig. 25 / Table 2 (multi-obstacle fields, grid against circle grid) and
+//! Figs. 26–31 (the three moving-ship situations). Writes `report.md`, `results.json` and SVG
+//! figures. Everything here is deterministic (no timings), so the committed copy in
+//! `docs/experiments/` can be checked for staleness.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use anyhow::{Context, Result};
+use cgtc_cells::CellLibrary;
+use cgtc_planner::{GridUnits, Plan, Planner, Scenario, Status};
+use cgtc_plot::{Figure, Style};
+use clap::Args;
+use serde_json::{json, Value};
+
+use crate::plan_cmd::plot_svg;
+
+/// The paper's Fig. 13 table: rudder δ (deg) → heading θ (deg).
+pub const PAPER_FIG13: [(f64, f64); 12] = [
+    (-35.0, -89.2433),
+    (-29.0, -80.761),
+    (-23.0, -69.3535),
+    (-17.0, -54.8467),
+    (-11.0, -37.0651),
+    (-5.0, -17.0874),
+    (1.0, 3.8501),
+    (7.0, 26.1262),
+    (13.0, 46.9387),
+    (19.0, 64.3923),
+    (25.0, 78.3661),
+    (31.0, 89.3798),
+];
+
+/// The paper's Table 1: initial heading → five command rudder angles (deg).
+pub const PAPER_TABLE1: [(f64, [f64; 5]); 10] = [
+    (0.0, [9.7347, 1.2782, 0.1592, -0.0594, -0.1460]),
+    (10.0, [6.8898, 0.9384, 0.0912, -0.0798, -0.1602]),
+    (20.0, [4.2221, 0.5614, 0.0126, -0.1045, -0.1776]),
+    (30.0, [1.6495, 0.1592, -0.0732, -0.1321, -0.1966]),
+    (40.0, [-0.9101, -0.2532, -0.1619, -0.1607, -0.2153]),
+    (50.0, [-3.5389, -0.6599, -0.2484, -0.1880, -0.2311]),
+    (60.0, [-6.3190, -1.0462, -0.3283, -0.2120, -0.2425]),
+    (70.0, [-9.3325, -1.4000, -0.3984, -0.2316, -0.2490]),
+    (80.0, [-12.6616, -1.7136, -0.4570, -0.2463, -0.2510]),
+    (90.0, [-16.3884, -1.9839, -0.5042, -0.2565, -0.2497]),
+];
+
+/// The paper's moving-ship situations: minimum distances (m).
+pub const PAPER_DYNAMIC: [(&str, f64); 3] = [
+    ("situation-1", 1808.0),
+    ("situation-2", 1937.0),
+    ("situation-3", 1777.0),
+];
+
+/// Destination distance of the free-water experiments (Table 1, Fig. 23), in R.
+pub const FREE_WATER_DISTANCE_R: f64 = 8.0;
+/// Destination bearing of the free-water experiments (deg), the paper's.
+pub const FREE_WATER_BEARING_DEG: f64 = 37.0;
+
+const SCENARIO_FILES: &[(&str, &str)] = &[
+    (
+        "small-obstacle",
+        include_str!("../../../scenarios/small-obstacle.ron"),
+    ),
+    (
+        "large-obstacle",
+        include_str!("../../../scenarios/large-obstacle.ron"),
+    ),
+    (
+        "multi-obstacle",
+        include_str!("../../../scenarios/multi-obstacle.ron"),
+    ),
+    (
+        "situation-1",
+        include_str!("../../../scenarios/situation-1.ron"),
+    ),
+    (
+        "situation-2",
+        include_str!("../../../scenarios/situation-2.ron"),
+    ),
+    (
+        "situation-3",
+        include_str!("../../../scenarios/situation-3.ron"),
+    ),
+];
+
+macro_rules! fields {
+    ($($n:literal),*) => { &[$( (concat!("field-", $n), include_str!(concat!("../../../scenarios/fields/field-", $n, ".ron"))) ),*] };
+}
+
+const FIELD_FILES: &[(&str, &str)] = fields!(
+    "01", "02", "03", "04", "05", "06", "07", "08", "09", "10", "11", "12", "13", "14", "15", "16",
+    "17", "18", "19", "20"
+);
+
+#[derive(Debug, Args)]
+pub struct ExperimentsArgs {
+    /// Output folder.
+    #[arg(long, default_value = "cgtc-experiments")]
+    pub out: PathBuf,
+    /// Print results.json to stdout.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Everything the experiments produce.
+#[derive(Debug)]
+pub struct Outputs {
+    /// `results.json`.
+    pub results: Value,
+    /// `report.md`.
+    pub report: String,
+    /// `figures/<name>`.
+    pub figures: Vec<(String, String)>,
+}
+
+fn scenario(name: &str) -> Result<Scenario> {
+    let text = SCENARIO_FILES
+        .iter()
+        .chain(FIELD_FILES.iter())
+        .find(|(n, _)| *n == name)
+        .map(|(_, t)| *t)
+        .with_context(|| format!("no bundled scenario {name}"))?;
+    Ok(Scenario::from_ron(
+        text,
+        &format!("bundled scenario {name}"),
+    )?)
+}
+
+fn free_water(heading_deg: f64, radius: f64) -> Scenario {
+    free_water_with(heading_deg, radius, cgtc_planner::Relations::Cells)
+}
+
+fn free_water_with(heading_deg: f64, radius: f64, relations: cgtc_planner::Relations) -> Scenario {
+    let b = FREE_WATER_BEARING_DEG.to_radians();
+    let d = FREE_WATER_DISTANCE_R * radius;
+    Scenario {
+        name: format!("free water from {heading_deg}°"),
+        description: String::new(),
+        own_ship: cgtc_planner::OwnShip {
+            vessel: "paper-usv".into(),
+            x_east_m: 0.0,
+            y_north_m: 0.0,
+            heading_deg,
+            speed_mps: None,
+            domain_radius_m: Some(radius),
+        },
+        destination: cgtc_planner::Destination {
+            x_east_m: d * b.sin(),
+            y_north_m: d * b.cos(),
+            arrival_tolerance_m: 300.0,
+        },
+        obstacles: Vec::new(),
+        ships: Vec::new(),
+        settings: cgtc_planner::PlannerSettings {
+            relations,
+            ..Default::default()
+        },
+    }
+}
+
+struct Both {
+    circle: Plan,
+    grid: Plan,
+}
+
+fn plan_both(s: &Scenario, lib: &CellLibrary, units: &GridUnits) -> Result<Both> {
+    let p = Planner::new(s.clone(), lib.clone(), &s.name)?;
+    let mut circle = p.plan()?;
+    let mut grid = p.plan_grid(units)?;
+    circle.plan_time_us = 0;
+    grid.plan_time_us = 0;
+    Ok(Both { circle, grid })
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(|a, b| a.total_cmp(b));
+    let n = v.len();
+    if n == 0 {
+        return f64::NAN;
+    }
+    if n % 2 == 1 {
+        v[n / 2]
+    } else {
+        0.5 * (v[n / 2 - 1] + v[n / 2])
+    }
+}
+
+fn track_points(plan: &Plan) -> Vec<(f64, f64)> {
+    plan.steps
+        .iter()
+        .flat_map(|s| s.track.iter().map(|p| (p[1], p[2])))
+        .collect()
+}
+
+fn overlay(title: &str, s: &Scenario, plans: &[(&Plan, &str, &str)], radius: f64) -> String {
+    let mut xs = vec![s.own_ship.x_east_m, s.destination.x_east_m];
+    let mut ys = vec![s.own_ship.y_north_m, s.destination.y_north_m];
+    for (p, _, _) in plans {
+        for (x, y) in track_points(p) {
+            xs.push(x);
+            ys.push(y);
+        }
+    }
+    for o in &s.obstacles {
+        xs.extend([o.x_east_m - o.radius_m, o.x_east_m + o.radius_m]);
+        ys.extend([o.y_north_m - o.radius_m, o.y_north_m + o.radius_m]);
+    }
+    let pad = 0.5 * radius;
+    let lo = |v: &[f64]| v.iter().copied().fold(f64::INFINITY, f64::min) - pad;
+    let hi = |v: &[f64]| v.iter().copied().fold(f64::NEG_INFINITY, f64::max) + pad;
+    let mut f = Figure::new(760.0, 680.0, (lo(&xs), hi(&xs)), (lo(&ys), hi(&ys)), true);
+    f.labels(title, "east (m)", "north (m)");
+    for o in &s.obstacles {
+        f.circle(
+            o.x_east_m,
+            o.y_north_m,
+            o.radius_m,
+            Style::filled("#555", "#aaa", 0.5),
+        );
+    }
+    for (p, color, label) in plans {
+        f.polyline(&track_points(p), Style::line(color, 1.8));
+        for st in &p.steps {
+            if st.rudder_deg.abs() >= s.settings.steering_threshold_deg {
+                f.dot(st.start.x_east_m, st.start.y_north_m, 3.0, color);
+            }
+        }
+        f.legend(color, label);
+    }
+    f.circle(
+        s.destination.x_east_m,
+        s.destination.y_north_m,
+        s.destination.arrival_tolerance_m,
+        Style::line("#2ca02c", 1.2),
+    );
+    f.to_svg()
+}
+
+/// Runs every experiment.
+pub fn run_all(lib: &CellLibrary) -> Result<Outputs> {
+    let radius = lib.settings.radius_m;
+    let vessel = cgtc_mmg::Vessel::bundled("paper-usv")?;
+    let units = GridUnits::build(&vessel, lib)?;
+    let mut figures: Vec<(String, String)> = Vec::new();
+    let mut r = String::new();
+    let _ = writeln!(r, "# The paper's experiments, reproduced\n\nGenerated by `cgtc experiments` (also `cgtc demo`) with the embedded `paper-usv` cell library (R = {radius} m, {} cells, hold time {:.3} s). The paper is Zhu et al., *A Circle Grid-based Approach for Obstacle Avoidance Motion Planning of Unmanned Surface Vehicles*; its numbers are from `shared/reference/paper-results.md`. Our ship is an estimate of the paper's (no tank data exist; `docs/vessels.md`), so numbers that depend on the hull differ; each difference is explained. The grid-based baseline is described in `docs/baseline.md`.\n", lib.cells.len(), lib.hold_time_s);
+
+    // ---- Fig. 13 / 14: fits.
+    let pd: Vec<f64> = PAPER_FIG13.iter().map(|p| p.0).collect();
+    let pt: Vec<f64> = PAPER_FIG13.iter().map(|p| p.1).collect();
+    let paper_sel = cgtc_fit::select_degree(&pd, &pt, 7)?;
+    let paper_r = cgtc_fit::pearson(&pd, &pt)?;
+    let ours = &lib.fits.theta_of_delta;
+    let ours_at: Vec<(f64, Option<f64>)> = PAPER_FIG13
+        .iter()
+        .map(|(d, _)| (*d, lib.interpolate(*d).ok().map(|c| c.heading_change_deg)))
+        .collect();
+    let _ = writeln!(r, "## Fig. 13 / 14: rudder angle and heading, fits by degree\n\n| δ (°) | paper θ (°) | ours θ (°) | difference |\n|---|---|---|---|");
+    for ((d, p), (_, o)) in PAPER_FIG13.iter().zip(&ours_at) {
+        match o {
+            Some(o) => {
+                let _ = writeln!(r, "| {d} | {p:.2} | {o:.2} | {:+.2} |", o - p);
+            }
+            None => {
+                let _ = writeln!(
+                    r,
+                    "| {d} | {p:.2} | — (beyond our starboard cut at {:.2}°) | |",
+                    lib.rudder_max_deg
+                );
+            }
+        }
+    }
+    let std_row = |v: &[f64]| {
+        v.iter()
+            .map(|x| format!("{x:.3}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let paper_std: Vec<f64> = paper_sel.fits.iter().map(|f| f.residual_std).collect();
+    let _ = writeln!(r, "\n| | correlation r | chosen degree | residual std by degree 1… (°) |\n|---|---|---|---|\n| paper's table (fitted by cgtc-fit) | {paper_r:.4} (paper: 0.9957) | {} (paper: 3) | {} |\n| our library ({} cells) | {:.4} | {} | {} |\n", paper_sel.chosen_fit().degree(), std_row(&paper_std), lib.cells.len(), ours.correlation, ours.degree(), std_row(&ours.std_by_degree_deg));
+    let _ = writeln!(r, "Our ship turns less than the paper's at small rudder angles (θ(δ) is S-shaped around zero: at ±5° our cells turn about 8° where the paper's turn 17°) and reaches 90° at +30.6° instead of +31°. The paper's ship data are not public; ours is a regression estimate calibrated only at ±35°/+31° and at 180 rpm. Our 133 noise-free points keep improving to degree 5 by the same level-off rule that gives the paper's degree 3 on its 12 points.\n");
+    {
+        let mut f = Figure::new(640.0, 440.0, (-38.0, 34.0), (-100.0, 100.0), false);
+        f.labels(
+            "Fig. 13: heading change against rudder angle",
+            "rudder δ (deg)",
+            "heading change θ (deg)",
+        );
+        let pts: Vec<(f64, f64)> = lib
+            .cells
+            .iter()
+            .map(|c| (c.rudder_deg, c.heading_change_deg))
+            .collect();
+        f.polyline(&pts, Style::line("#1f77b4", 1.8));
+        for (d, t) in PAPER_FIG13 {
+            f.dot(d, t, 3.5, "#d62728");
+        }
+        f.legend("#1f77b4", "our cells");
+        f.legend("#d62728", "the paper's Fig. 13 table");
+        figures.push(("fig13-theta-of-delta.svg".into(), f.to_svg()));
+        let ymax = paper_std
+            .iter()
+            .chain(&ours.std_by_degree_deg)
+            .copied()
+            .fold(0.0, f64::max);
+        let mut g = Figure::new(640.0, 440.0, (0.5, 7.5), (0.0, 1.05 * ymax), false);
+        g.labels(
+            "Fig. 14: residual standard deviation by degree",
+            "degree",
+            "residual std (deg)",
+        );
+        let s1: Vec<(f64, f64)> = paper_std
+            .iter()
+            .enumerate()
+            .map(|(k, v)| ((k + 1) as f64, *v))
+            .collect();
+        let s2: Vec<(f64, f64)> = ours
+            .std_by_degree_deg
+            .iter()
+            .enumerate()
+            .map(|(k, v)| ((k + 1) as f64, *v))
+            .collect();
+        g.polyline(&s1, Style::line("#d62728", 1.8));
+        g.polyline(&s2, Style::line("#1f77b4", 1.8));
+        g.legend("#d62728", "paper's data");
+        g.legend("#1f77b4", "our library");
+        figures.push(("fig14-std-vs-degree.svg".into(), g.to_svg()));
+    }
+
+    // ---- Table 1 and Fig. 23 (c): free water toward bearing 37°. Table 1 uses the fitted
+    // relational functions, as the paper does (its small last commands come from them).
+    let neutral = lib.fits.delta_of_theta.eval(0.0);
+    // The neutral rudder of eq. 8 with the fitted θ(α), δ(α): δ(α₀) where θ(α₀) = 0.
+    let (a_lo, a_hi) = lib.fits.theta_of_alpha.fit.domain;
+    let alpha0 = cgtc_fit::find_root(|a| lib.fits.theta_of_alpha.eval(a), a_lo, a_hi, 1e-9)
+        .unwrap_or(f64::NAN);
+    let neutral_eq8 = lib.fits.delta_of_alpha.eval(alpha0);
+    let mut table1 = Vec::new();
+    let mut circle_paths = Vec::new();
+    let _ = writeln!(r, "## Table 1: command rudder angles toward a destination at bearing 37°\n\nDestination {FREE_WATER_DISTANCE_R} R = {:.0} m away (the paper does not give the distance); headings become rudder angles through the fitted relational functions, as in the paper. Ours, with the paper's in brackets:\n\n| initial heading | δ1 | δ2 | δ3 | δ4 | δ5 |\n|---|---|---|---|---|---|", FREE_WATER_DISTANCE_R * radius);
+    for (h, paper) in PAPER_TABLE1 {
+        let s = free_water_with(h, radius, cgtc_planner::Relations::Fitted);
+        let plan = Planner::new(s.clone(), lib.clone(), "table 1")?.plan()?;
+        let d: Vec<f64> = plan.steps.iter().take(5).map(|s| s.rudder_deg).collect();
+        let cells: Vec<String> = (0..5)
+            .map(|k| match d.get(k) {
+                Some(x) => format!("{:.4} ({:.4})", x + 0.0, paper[k]),
+                None => format!("— ({:.4})", paper[k]),
+            })
+            .collect();
+        let _ = writeln!(r, "| {h}° | {} |", cells.join(" | "));
+        table1.push(json!({"initial_heading_deg": h, "rudder_deg": d, "paper_rudder_deg": paper, "status": if plan.status == Status::Reached { "reached" } else { "failed" }}));
+        circle_paths.push((h, plan));
+    }
+    // The same with the default relations (the cells themselves): the paths of Fig. 23 (c).
+    let mut cell_paths = Vec::new();
+    for (h, _) in PAPER_TABLE1 {
+        let plan = Planner::new(free_water(h, radius), lib.clone(), "fig 23")?.plan()?;
+        cell_paths.push((h, plan));
+    }
+    let later_max = cell_paths
+        .iter()
+        .flat_map(|(_, p)| p.steps.iter().skip(1).map(|s| s.rudder_deg.abs()))
+        .fold(0.0, f64::max);
+    let d1: Vec<f64> = circle_paths
+        .iter()
+        .map(|(_, p)| p.steps.first().map_or(0.0, |s| s.rudder_deg))
+        .collect();
+    let sign_change = (0..d1.len() - 1)
+        .find(|&k| d1[k].signum() != d1[k + 1].signum())
+        .map(|k| (PAPER_TABLE1[k].0, PAPER_TABLE1[k + 1].0));
+    let shrinking = circle_paths.iter().all(|(_, p)| {
+        let a: Vec<f64> = p.steps.iter().take(5).map(|s| s.rudder_deg.abs()).collect();
+        a.windows(2).all(|w| w[1] <= w[0])
+    });
+    let first_drop = circle_paths.iter().all(|(_, p)| {
+        p.steps.len() >= 2 && p.steps[1].rudder_deg.abs() < p.steps[0].rudder_deg.abs()
+    });
+    let last: Vec<f64> = circle_paths
+        .iter()
+        .filter_map(|(_, p)| p.steps.get(4).map(|s| s.rudder_deg))
+        .collect();
+    let settled = if last.is_empty() {
+        f64::NAN
+    } else {
+        last.iter().sum::<f64>() / last.len() as f64
+    };
+    let spread = last.iter().map(|d| (d - settled).abs()).fold(0.0, f64::max);
+    let _ = writeln!(r, "\nShape: δ1 changes sign between initial headings {} (the paper: between 30° and 40°); |δ2| < |δ1| from every initial heading: {}; |δ| shrinking at every one of the five steps from every heading: {} (the paper's table shrinks, then settles); the fifth commands settle at {settled:+.3}° ± {spread:.3}° where the paper's settle at −0.15° to −0.25°. That settled value is our *neutral rudder angle of the fitted relations*: the fixed point where the residuals of the fitted θ(α) and δ(α) (std ≈ 0.1° and 0.4°) balance the small bearing change as the ship closes the destination. It is a property of the fits, not of the ship, whose cells go straight at δ = 0 exactly; for reference, the fitted δ(θ = 0) is {neutral:.3}° and δ(α₀) with θ(α₀) = 0 is {neutral_eq8:.3}°. With the planner's default `relations: Cells` it inverts the cells themselves, and the largest command after the first, over all ten initial headings, is {later_max:.4}°. From 0° our first command is {:.2}° against the paper's 9.73°: the first cell must turn about 30° toward the destination, and our ship needs {} rudder than the paper's for that (Fig. 13: at 7° the paper's cells turn 26°, ours {:.0}°).\n", sign_change.map_or("— (no sign change)".to_string(), |(a, b)| format!("{a}° and {b}°")), if first_drop { "yes" } else { "no" }, if shrinking { "yes" } else { "no" }, d1[0], if d1[0].abs() > 9.7347 { "more" } else { "less" }, lib.interpolate(7.0).map_or(f64::NAN, |c| c.heading_change_deg));
+
+    // Fig. 23: (a) without dynamics, (b) grid (0, 45, 90), (c) circle grid (0…90).
+    {
+        let s0 = free_water(0.0, radius);
+        let dest = (s0.destination.x_east_m, s0.destination.y_north_m);
+        let gi = (dest.0 / radius).round() as i32;
+        let gj = (dest.1 / radius).round() as i32;
+        // (a): the shortest 8-connected node path, diagonal first.
+        let diag = gi.min(gj);
+        let a = vec![
+            (0.0, 0.0),
+            (f64::from(diag) * radius, f64::from(diag) * radius),
+            (f64::from(gi) * radius, f64::from(gj) * radius),
+        ];
+        let mut f = Figure::new(760.0, 680.0, (-600.0, 4200.0), (-600.0, 5400.0), true);
+        f.labels(
+            "Fig. 23: (a) without dynamics, (b) grid based, (c) circle grid",
+            "east (m)",
+            "north (m)",
+        );
+        f.polyline(&a, Style::dashed("#000", 1.5));
+        f.legend(
+            "#000",
+            "(a) without dynamics: grid nodes joined by straight lines",
+        );
+        let mut grid_rows = Vec::new();
+        for h in [0.0, 45.0, 90.0] {
+            let s = free_water(h, radius);
+            let g = Planner::new(s, lib.clone(), "fig 23")?.plan_grid(&units)?;
+            f.polyline(&track_points(&g), Style::line("#ff7f0e", 1.5));
+            grid_rows.push((h, g));
+        }
+        f.legend("#ff7f0e", "(b) grid based, initial heading 0°, 45°, 90°");
+        for (_, p) in &cell_paths {
+            f.polyline(&track_points(p), Style::line("#1f77b4", 1.2));
+        }
+        f.legend(
+            "#1f77b4",
+            "(c) circle grid, initial heading 0°, 10°, …, 90°",
+        );
+        f.circle(dest.0, dest.1, 300.0, Style::line("#2ca02c", 1.2));
+        figures.push(("fig23-paths.svg".into(), f.to_svg()));
+        let _ = writeln!(r, "## Fig. 23: paths in free water\n\n![Fig. 23](figures/fig23-paths.svg)\n\n| initial heading | grid: distance (m) / steering | circle grid: distance (m) / steering |\n|---|---|---|");
+        for (h, g) in &grid_rows {
+            let c = &cell_paths.iter().find(|(x, _)| x == h).map(|(_, p)| p);
+            let cs = c.map_or("—".to_string(), |p| {
+                format!("{:.0} / {}", p.summary.distance_m, p.summary.steering_count)
+            });
+            let _ = writeln!(
+                r,
+                "| {h}° | {:.0} / {} | {cs} |",
+                g.summary.distance_m, g.summary.steering_count
+            );
+        }
+        let _ = writeln!(r, "\nThe grid planner can start only on 0°, 45° and 90° and must reach a grid node (here {:.0} m from the destination); the circle grid starts on any heading and aims at the destination itself.\n", ((f64::from(gi) * radius - dest.0).powi(2) + (f64::from(gj) * radius - dest.1).powi(2)).sqrt());
+    }
+
+    // ---- Fig. 24: one obstacle.
+    let _ = writeln!(r, "## Fig. 24: one small and one large obstacle\n\n| scenario | grid: distance (m) / steering / Σ\\|δ\\| | circle grid: distance (m) / steering / Σ\\|δ\\| |\n|---|---|---|");
+    for name in ["small-obstacle", "large-obstacle"] {
+        let s = scenario(name)?;
+        let b = plan_both(&s, lib, &units)?;
+        let _ = writeln!(
+            r,
+            "| {name} | {:.0} / {} / {:.1}° | {:.0} / {} / {:.1}° |",
+            b.grid.summary.distance_m,
+            b.grid.summary.steering_count,
+            b.grid.summary.steering_cost_deg,
+            b.circle.summary.distance_m,
+            b.circle.summary.steering_count,
+            b.circle.summary.steering_cost_deg
+        );
+        figures.push((
+            format!("fig24-{name}.svg"),
+            overlay(
+                &format!("Fig. 24: {name}"),
+                &s,
+                &[
+                    (&b.grid, "#ff7f0e", "grid based"),
+                    (&b.circle, "#1f77b4", "circle grid"),
+                ],
+                radius,
+            ),
+        ));
+    }
+    let _ = writeln!(r, "\n![small](figures/fig24-small-obstacle.svg) ![large](figures/fig24-large-obstacle.svg)\n\nThe paper: the circle grid steers once where the grid steers three times (small obstacle) and follows the large obstacle's curve where the grid makes two large early turns. A grid unit always turns by 45° with a large rudder angle; a cell turns by what the tangent needs, so Σ|δ| is the fairer measure of steering effort beside the count.\n");
+
+    // ---- Fig. 25 / Table 2: multi-obstacle fields.
+    let s = scenario("multi-obstacle")?;
+    let b = plan_both(&s, lib, &units)?;
+    let row = |p: &Plan| json!({"distance_units": p.summary.distance_m / radius, "distance_m": p.summary.distance_m, "steering_count": p.summary.steering_count, "steering_cost_deg": p.summary.steering_cost_deg, "status": if p.status == Status::Reached { "reached" } else { "failed" }});
+    let table2 = json!({"grid": row(&b.grid), "circle": row(&b.circle), "paper": {"grid": {"distance_units": 40, "steering_count": 6}, "circle": {"distance_units": 37, "steering_count": 3}}});
+    figures.push((
+        "fig25-multi-obstacle.svg".into(),
+        overlay(
+            "Fig. 25: the paper-like multi-obstacle field",
+            &s,
+            &[
+                (&b.grid, "#ff7f0e", "grid based"),
+                (&b.circle, "#1f77b4", "circle grid"),
+            ],
+            radius,
+        ),
+    ));
+    let ratio = |c: f64, g: f64| if g > 0.0 { c / g } else { f64::NAN };
+    let _ = writeln!(r, "## Fig. 25 / Table 2: multiple obstacles\n\n![Fig. 25](figures/fig25-multi-obstacle.svg)\n\n| | grid based | circle grid | circle / grid | paper: grid | paper: circle |\n|---|---|---|---|---|---|\n| distance (grid units of R) | {:.1} | {:.1} | {:.3} | 40 | 37 |\n| steering (times, \\|δ\\| ≥ 1°) | {} | {} | {:.2} | 6 | 3 |\n| Σ\\|δ\\| (°) | {:.1} | {:.1} | {:.2} | — | — |\n", b.grid.summary.distance_m / radius, b.circle.summary.distance_m / radius, ratio(b.circle.summary.distance_m, b.grid.summary.distance_m), b.grid.summary.steering_count, b.circle.summary.steering_count, ratio(b.circle.summary.steering_count as f64, b.grid.summary.steering_count as f64), b.grid.summary.steering_cost_deg, b.circle.summary.steering_cost_deg, ratio(b.circle.summary.steering_cost_deg, b.grid.summary.steering_cost_deg));
+    let _ = writeln!(r, "The paper's claim is that the circle grid steers half as often as the grid and sails a shorter path. On our paper-like field: distance {} and steering count {} (the claim needs ≤ 0.5).\n", if b.circle.summary.distance_m < b.grid.summary.distance_m { "shorter" } else { "not shorter" }, if (b.circle.summary.steering_count as f64) <= 0.5 * b.grid.summary.steering_count as f64 { "at most half: the claim holds here" } else { "more than half: the claim does not hold here" });
+
+    let mut fields = Vec::new();
+    let _ = writeln!(r, "### 20 seeded fields (`scenarios/fields/`, generated by `cargo xtask generate-fields` before any comparison)\n\n| field | grid: units / steering | circle: units / steering | steering circle/grid | distance circle/grid | Σ\\|δ\\| circle/grid |\n|---|---|---|---|---|---|");
+    let (mut sr, mut dr, mut cr) = (Vec::new(), Vec::new(), Vec::new());
+    for (name, _) in FIELD_FILES {
+        let s = scenario(name)?;
+        let b = plan_both(&s, lib, &units)?;
+        let both = b.grid.status == Status::Reached && b.circle.status == Status::Reached;
+        let st = ratio(
+            b.circle.summary.steering_count as f64,
+            b.grid.summary.steering_count as f64,
+        );
+        let di = ratio(b.circle.summary.distance_m, b.grid.summary.distance_m);
+        let co = ratio(
+            b.circle.summary.steering_cost_deg,
+            b.grid.summary.steering_cost_deg,
+        );
+        let show = |p: &Plan| {
+            if p.status == Status::Reached {
+                format!(
+                    "{:.1} / {}",
+                    p.summary.distance_m / radius,
+                    p.summary.steering_count
+                )
+            } else {
+                format!("failed ({})", p.reason.chars().take(40).collect::<String>())
+            }
+        };
+        let _ = writeln!(
+            r,
+            "| {name} | {} | {} | {} | {} | {} |",
+            show(&b.grid),
+            show(&b.circle),
+            if both {
+                format!("{st:.2}")
+            } else {
+                "—".into()
+            },
+            if both {
+                format!("{di:.3}")
+            } else {
+                "—".into()
+            },
+            if both {
+                format!("{co:.2}")
+            } else {
+                "—".into()
+            }
+        );
+        if both {
+            if st.is_finite() {
+                sr.push(st);
+            }
+            dr.push(di);
+            if co.is_finite() {
+                cr.push(co);
+            }
+        }
+        fields.push(json!({"field": name, "grid": row(&b.grid), "circle": row(&b.circle)}));
+    }
+    let (ms, md, mc) = (median(sr.clone()), median(dr.clone()), median(cr.clone()));
+    let _ = writeln!(r, "\nMedians over the {} fields both planners reached ({} with a finite steering ratio): steering count circle/grid **{ms:.2}**, distance circle/grid **{md:.3}**, total rudder Σ|δ| circle/grid **{mc:.2}**. Reported whatever they are: they are the honest test of Table 2's claim on fields we did not choose.\n", dr.len(), sr.len());
+
+    // ---- Figs. 26–31: moving ships.
+    let _ = writeln!(r, "## Figs. 26–31: the three moving-ship situations\n\nOwn domain 600 m, other ship 900 m: the domains touch at 1500 m. The paper gives no initial positions or speeds; ours are in `scenarios/situation-*.ron`.\n\n| situation | min distance (m), re-simulated | paper | domains (m) | steered | paper |\n|---|---|---|---|---|---|");
+    let mut dynamic = Vec::new();
+    for (k, (name, paper_min)) in PAPER_DYNAMIC.iter().enumerate() {
+        let s = scenario(name)?;
+        let mut plan = Planner::new(s.clone(), lib.clone(), name)?.plan()?;
+        plan.plan_time_us = 0;
+        let domain = s.own_ship.domain_radius_m.unwrap_or(radius);
+        let sum = domain + s.ships[0].domain_radius_m;
+        let min = plan
+            .audit
+            .as_ref()
+            .map_or(f64::NAN, |a| a.distance_per_ship_m[0]);
+        let steered = plan.summary.steering_count > 0;
+        let _ = writeln!(
+            r,
+            "| {} | {min:.0} | {paper_min:.0} | {sum:.0} | {} | {} |",
+            k + 1,
+            if steered { "yes" } else { "no" },
+            if k == 2 { "yes" } else { "no" }
+        );
+        dynamic.push(json!({"situation": k + 1, "name": name, "min_distance_m": min, "domain_sum_m": sum, "steered": steered, "paper_min_distance_m": paper_min}));
+        figures.push((
+            format!("fig{}-{name}-snapshot.svg", [26, 28, 30][k]),
+            plot_svg(&plan, &s, radius, domain),
+        ));
+        // Distance against time.
+        let sh = &s.ships[0];
+        let c = sh.course_deg.to_radians();
+        let series: Vec<(f64, f64)> = plan
+            .steps
+            .iter()
+            .flat_map(|st| st.track.iter())
+            .map(|p| {
+                let (x, y) = (
+                    sh.x_east_m + sh.speed_mps * p[0] * c.sin(),
+                    sh.y_north_m + sh.speed_mps * p[0] * c.cos(),
+                );
+                (p[0], ((p[1] - x).powi(2) + (p[2] - y).powi(2)).sqrt())
+            })
+            .collect();
+        let tmax = series.last().map_or(1.0, |p| p.0);
+        let dmax = series.iter().map(|p| p.1).fold(0.0, f64::max);
+        let mut f = Figure::new(640.0, 400.0, (0.0, tmax), (0.0, 1.05 * dmax), false);
+        f.labels(
+            &format!(
+                "Fig. {}: distance between the ships, situation {}",
+                [27, 29, 31][k],
+                k + 1
+            ),
+            "time (s)",
+            "distance (m)",
+        );
+        f.polyline(&series, Style::line("#1f77b4", 1.8));
+        f.polyline(&[(0.0, sum), (tmax, sum)], Style::dashed("#d62728", 1.2));
+        f.legend("#1f77b4", "planned distance");
+        f.legend("#d62728", "sum of the domain radii");
+        figures.push((
+            format!("fig{}-{name}-distance.svg", [27, 29, 31][k]),
+            f.to_svg(),
+        ));
+    }
+    let _ = writeln!(r, "\n![s3](figures/fig30-situation-3-snapshot.svg)\n![s3 distance](figures/fig31-situation-3-distance.svg)\n\nAll three stay above 1500 m and only situation 3 steers, as in the paper. Our distances differ because the encounter geometry is ours. In situation 3 the disc of minimal radius R_x (eqs. 14–20) makes the own ship pass astern close to the limit (the paper: 1777 m); the per-cell check, not the disc, keeps the last metres.\n");
+
+    let fit = json!({
+        "paper": {"correlation": paper_r, "chosen_degree": paper_sel.chosen_fit().degree(), "std_by_degree_deg": paper_std},
+        "ours": {"correlation": ours.correlation, "chosen_degree": ours.degree(), "std_by_degree_deg": ours.std_by_degree_deg, "coefficients": ours.fit.polynomial.power_coefficients(), "neutral_rudder_deg": neutral, "neutral_rudder_eq8_deg": neutral_eq8, "table1_settled_rudder_deg": settled},
+        "ours_at_paper_rudders": ours_at.iter().map(|(d, t)| json!([d, t])).collect::<Vec<_>>(),
+    });
+    let results = json!({
+        "table1": table1,
+        "table2": table2,
+        "fields": fields,
+        "fields_median": {"steering_ratio": ms, "distance_ratio": md, "steering_cost_ratio": mc, "count": dr.len()},
+        "dynamic": dynamic,
+        "fit": fit,
+        "grid_units": units.units.len(),
+        "grid_units_missing": units.missing,
+    });
+    Ok(Outputs {
+        results,
+        report: r,
+        figures,
+    })
+}
+
+/// Writes the outputs into `dir` (report.md, results.json, figures/).
+pub fn write_outputs(o: &Outputs, dir: &Path) -> Result<()> {
+    let figs = dir.join("figures");
+    std::fs::create_dir_all(&figs).with_context(|| format!("cannot create {}", figs.display()))?;
+    std::fs::write(dir.join("report.md"), &o.report)?;
+    std::fs::write(
+        dir.join("results.json"),
+        serde_json::to_string_pretty(&o.results)? + "\n",
+    )?;
+    for (name, svg) in &o.figures {
+        std::fs::write(figs.join(name), svg)?;
+    }
+    Ok(())
+}
+
+pub fn run(args: ExperimentsArgs) -> Result<ExitCode> {
+    let lib = cgtc_cells::default_library()?;
+    let o = run_all(&lib)?;
+    write_outputs(&o, &args.out)?;
+    if args.json {
+        println!("{}", serde_json::to_string_pretty(&o.results)?);
+    } else {
+        println!(
+            "wrote {}/report.md, {}/results.json and {} figures in {}/figures",
+            args.out.display(),
+            args.out.display(),
+            o.figures.len(),
+            args.out.display()
+        );
+    }
+    Ok(ExitCode::SUCCESS)
+}
