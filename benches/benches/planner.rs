@@ -34,5 +34,44 @@ fn planning(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, planning);
+/// Grid baseline against the circle grid on the same fields (both with their audit), and the
+/// one-off cost of shooting the grid's trajectory units.
+fn grid_vs_cgtc(c: &mut Criterion) {
+    let lib = cgtc_cells::default_library().expect("library");
+    let vessel = cgtc_mmg::Vessel::bundled("paper-usv").expect("vessel");
+    let mut g = c.benchmark_group("grid_vs_cgtc");
+    g.sample_size(10);
+    g.bench_function("grid_units_build", |b| {
+        b.iter(|| cgtc_planner::GridUnits::build(&vessel, &lib).expect("units"))
+    });
+    let units = cgtc_planner::GridUnits::build(&vessel, &lib).expect("units");
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios");
+    for name in [
+        "multi-obstacle",
+        "fields/field-01",
+        "fields/field-05",
+        "fields/field-10",
+        "fields/field-15",
+        "fields/field-20",
+    ] {
+        let s = Scenario::load(&root.join(format!("{name}.ron"))).expect("scenario");
+        let planner = Planner::new(s, lib.clone(), name).expect("planner");
+        let label = name.trim_start_matches("fields/");
+        g.bench_function(format!("{label}/cgtc_with_audit"), |b| {
+            b.iter(|| planner.plan().expect("plan"))
+        });
+        g.bench_function(format!("{label}/grid_with_audit"), |b| {
+            b.iter(|| planner.plan_grid(&units).expect("plan"))
+        });
+        g.bench_function(format!("{label}/cgtc_search"), |b| {
+            b.iter(|| planner.attempt(ALTERNATIVES[0]))
+        });
+        g.bench_function(format!("{label}/grid_search"), |b| {
+            b.iter(|| planner.attempt_grid(&units))
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, planning, grid_vs_cgtc);
 criterion_main!(benches);

@@ -119,7 +119,7 @@ pub fn run(cmd: CellsCommand) -> Result<ExitCode> {
             )?;
             std::fs::write(&out, lib.to_file_text())
                 .with_context(|| format!("cannot write {}", out.display()))?;
-            println!(
+            outln!(
                 "wrote {} cells for {} (R = {} m, T_h = {:.3} s, rudder {:.2}° … {:.2}°) to {}",
                 lib.cells.len(),
                 lib.vessel,
@@ -138,36 +138,38 @@ pub fn run(cmd: CellsCommand) -> Result<ExitCode> {
                 let path = out.join(name);
                 std::fs::write(&path, svg)
                     .with_context(|| format!("cannot write {}", path.display()))?;
-                println!("wrote {}", path.display());
+                outln!("wrote {}", path.display());
             }
         }
         CellsCommand::Info { library, json } => {
             let lib = load_library(library.as_ref())?;
             let doc = info_json(&lib);
             if json {
-                println!("{}", serde_json::to_string_pretty(&doc)?);
+                outln!("{}", serde_json::to_string_pretty(&doc)?);
             } else {
-                println!(
+                outln!(
                     "cell library for {} (fingerprint {})",
-                    lib.vessel, lib.fingerprint
+                    lib.vessel,
+                    lib.fingerprint
                 );
-                println!("  radius R             {:.1} m", lib.settings.radius_m);
-                println!(
+                outln!("  radius R             {:.1} m", lib.settings.radius_m);
+                outln!(
                     "  cells                {} (rudder step ≤ {}°)",
                     lib.cells.len(),
                     lib.settings.rudder_step_deg
                 );
-                println!("  hold time T_h        {:.3} s", lib.hold_time_s);
-                println!(
+                outln!("  hold time T_h        {:.3} s", lib.hold_time_s);
+                outln!(
                     "  rudder range         {:+.3}° … {:+.3}°",
-                    lib.rudder_min_deg, lib.rudder_max_deg
+                    lib.rudder_min_deg,
+                    lib.rudder_max_deg
                 );
-                println!(
+                outln!(
                     "  heading change range {:+.3}° … {:+.3}°",
                     doc["heading_min_deg"].as_f64().unwrap_or(f64::NAN),
                     doc["heading_max_deg"].as_f64().unwrap_or(f64::NAN)
                 );
-                println!(
+                outln!(
                     "  worst end residuals  |u−u0|/u0 {:.2e}  |v|/u0 {:.2e}  |r|L/U {:.2e}",
                     doc["max_end_speed_error_ratio"]
                         .as_f64()
@@ -175,9 +177,9 @@ pub fn run(cmd: CellsCommand) -> Result<ExitCode> {
                     doc["max_end_sway_ratio"].as_f64().unwrap_or(f64::NAN),
                     doc["max_end_yaw_rate_nondim"].as_f64().unwrap_or(f64::NAN)
                 );
-                println!("  relational functions (degree, residual std, correlation):");
+                outln!("  relational functions (degree, residual std, correlation):");
                 for r in lib.fits.all() {
-                    println!(
+                    outln!(
                         "    {:16} degree {}  std {:.4}°  r {:.5}",
                         r.name,
                         r.degree(),

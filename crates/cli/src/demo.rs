@@ -62,9 +62,16 @@ pub fn run(args: DemoArgs) -> Result<ExitCode> {
         .with_context(|| format!("cannot create {}", args.out.display()))?;
     let mut index = String::from("# cgtc demo\n\nEvery bundled scenario planned with the embedded `paper-usv` library (R = 600 m) and audited by an independent MMG re-simulation.\n\n| scenario | status | cells | distance (m) | steering | min clearance (m) | min ship distance (m) | audit | plot |\n|---|---|---|---|---|---|---|---|---|\n");
     let mut all_reached = true;
-    println!(
+    outln!(
         "{:16} {:8} {:>5} {:>10} {:>8} {:>10} {:>10} {:>7}",
-        "scenario", "status", "cells", "distance", "steering", "clearance", "ship dist", "audit"
+        "scenario",
+        "status",
+        "cells",
+        "distance",
+        "steering",
+        "clearance",
+        "ship dist",
+        "audit"
     );
     for (name, text) in SCENARIOS {
         let scenario = Scenario::from_ron(text, &format!("bundled scenario {name}"))?;
@@ -94,7 +101,7 @@ pub fn run(args: DemoArgs) -> Result<ExitCode> {
             .audit
             .as_ref()
             .map_or("none", |a| if a.passed { "passed" } else { "FAILED" });
-        println!(
+        outln!(
             "{name:16} {status:8} {:>5} {:>10.0} {:>8} {:>10} {:>10} {audit:>7}",
             plan.steps.len(),
             plan.summary.distance_m,
@@ -114,7 +121,7 @@ pub fn run(args: DemoArgs) -> Result<ExitCode> {
     }
     index.push_str("\nThe paper's experiments reproduced: [report.md](report.md) (figures in `figures/`, numbers in `results.json`).\n");
     std::fs::write(args.out.join("index.md"), index)?;
-    println!(
+    outln!(
         "\nthe paper's experiments: {0}/report.md ({1} figures in {0}/figures, numbers in {0}/results.json)\nthe {2} bundled scenarios: {0}/index.md (plans and plots in {0}/scenarios/)",
         args.out.display(),
         exp.figures.len(),

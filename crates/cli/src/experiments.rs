@@ -667,9 +667,9 @@ pub fn run(args: ExperimentsArgs) -> Result<ExitCode> {
     let o = run_all(&lib)?;
     write_outputs(&o, &args.out)?;
     if args.json {
-        println!("{}", serde_json::to_string_pretty(&o.results)?);
+        outln!("{}", serde_json::to_string_pretty(&o.results)?);
     } else {
-        println!(
+        outln!(
             "wrote {}/report.md, {}/results.json and {} figures in {}/figures",
             args.out.display(),
             args.out.display(),

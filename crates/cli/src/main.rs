@@ -5,6 +5,21 @@
 //! plan that failed. `clap` gives argument parsing with the same exit code 2 for usage errors;
 //! `anyhow` carries library errors up to the one place that prints them.
 
+/// `println!` that ends the process quietly when stdout is closed (`cgtc … | head`) instead of
+/// panicking, and reports any other write error on stderr.
+macro_rules! outln {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        if let Err(e) = writeln!(std::io::stdout().lock(), $($arg)*) {
+            if e.kind() == std::io::ErrorKind::BrokenPipe {
+                std::process::exit(0);
+            }
+            eprintln!("error: cannot write to stdout: {e}");
+            std::process::exit(1);
+        }
+    }};
+}
+
 mod cells_cmd;
 mod demo;
 mod experiments;

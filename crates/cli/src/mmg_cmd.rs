@@ -66,43 +66,51 @@ pub fn run(cmd: MmgCommand) -> Result<ExitCode> {
         } => {
             let t = simulator(&vessel)?.turning_circle(rudder)?;
             if json {
-                println!("{}", serde_json::to_string_pretty(&t)?);
+                outln!("{}", serde_json::to_string_pretty(&t)?);
             } else {
                 let l = t.advance_m / t.advance_over_l;
                 let imo =
                     t.imo_pass
                         .map_or("n/a (not full rudder)", |p| if p { "pass" } else { "FAIL" });
-                println!(
+                outln!(
                     "turning circle: {} with {:+.1}° rudder at {:.3} m/s, {:.3} rps",
-                    t.vessel, t.rudder_deg, t.approach_speed_mps, t.propeller_rps
+                    t.vessel,
+                    t.rudder_deg,
+                    t.approach_speed_mps,
+                    t.propeller_rps
                 );
-                println!(
+                outln!(
                     "  advance             {:9.2} m  {:6.3} L",
-                    t.advance_m, t.advance_over_l
+                    t.advance_m,
+                    t.advance_over_l
                 );
-                println!(
+                outln!(
                     "  transfer            {:9.2} m  {:6.3} L",
-                    t.transfer_m, t.transfer_over_l
+                    t.transfer_m,
+                    t.transfer_over_l
                 );
-                println!(
+                outln!(
                     "  tactical diameter   {:9.2} m  {:6.3} L",
-                    t.tactical_diameter_m, t.tactical_diameter_over_l
+                    t.tactical_diameter_m,
+                    t.tactical_diameter_over_l
                 );
-                println!(
+                outln!(
                     "  steady diameter     {:9.2} m  {:6.3} L",
                     t.steady_turning_diameter_m,
                     t.steady_turning_diameter_m / l
                 );
-                println!("  steady speed ratio  {:9.3}", t.steady_speed_ratio);
-                println!(
+                outln!("  steady speed ratio  {:9.3}", t.steady_speed_ratio);
+                outln!(
                     "  time to 90° / 180°  {:9.1} s  {:6.1} s",
-                    t.time_to_90_s, t.time_to_180_s
+                    t.time_to_90_s,
+                    t.time_to_180_s
                 );
-                println!(
+                outln!(
                     "  kick (midship/stern){:9.3} m  {:6.2} m",
-                    t.kick_m, t.stern_kick_m
+                    t.kick_m,
+                    t.stern_kick_m
                 );
-                println!("  IMO MSC.137(76)     {imo}");
+                outln!("  IMO MSC.137(76)     {imo}");
             }
         }
         MmgCommand::Zigzag {
@@ -112,7 +120,7 @@ pub fn run(cmd: MmgCommand) -> Result<ExitCode> {
         } => {
             let z = simulator(&vessel)?.zigzag(angle)?;
             if json {
-                println!("{}", serde_json::to_string_pretty(&z)?);
+                outln!("{}", serde_json::to_string_pretty(&z)?);
             } else {
                 let imo = z.imo_pass.map_or("n/a (IMO defines 10/10 and 20/20)", |p| {
                     if p {
@@ -121,13 +129,16 @@ pub fn run(cmd: MmgCommand) -> Result<ExitCode> {
                         "FAIL"
                     }
                 });
-                println!(
+                outln!(
                     "zig-zag {0}/{0}: {1} at {2:.3} m/s (L/V = {3:.2} s)",
-                    z.angle_deg, z.vessel, z.approach_speed_mps, z.l_over_v_s
+                    z.angle_deg,
+                    z.vessel,
+                    z.approach_speed_mps,
+                    z.l_over_v_s
                 );
-                println!("  first overshoot   {:7.2}°", z.first_overshoot_deg);
-                println!("  second overshoot  {:7.2}°", z.second_overshoot_deg);
-                println!("  IMO MSC.137(76)   {imo}");
+                outln!("  first overshoot   {:7.2}°", z.first_overshoot_deg);
+                outln!("  second overshoot  {:7.2}°", z.second_overshoot_deg);
+                outln!("  IMO MSC.137(76)   {imo}");
             }
         }
         MmgCommand::Simulate {
@@ -172,7 +183,7 @@ pub fn run(cmd: MmgCommand) -> Result<ExitCode> {
                 );
             }
             std::fs::write(&out, csv).with_context(|| format!("cannot write {}", out.display()))?;
-            println!(
+            outln!(
                 "wrote {} states ({:.1} s) to {}",
                 track.len(),
                 track.last().map_or(0.0, |s| s.t_s),

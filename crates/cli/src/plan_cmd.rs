@@ -335,20 +335,25 @@ pub fn run(args: PlanArgs) -> Result<ExitCode> {
         write(dir, "plot.svg", &plot_svg(&plan, &scenario, radius, domain))?;
     }
     if args.json {
-        println!("{text}");
+        outln!("{text}");
     } else {
-        println!(
+        outln!(
             "{}: {} ({})",
             plan.scenario,
             doc["status"].as_str().unwrap_or("?"),
             plan.reason
         );
-        println!(
+        outln!(
             "  {:>4} {:>9} {:>9} {:>9} {:>10} {:>10}  reason",
-            "step", "t (s)", "rudder°", "Δheading°", "x (m)", "y (m)"
+            "step",
+            "t (s)",
+            "rudder°",
+            "Δheading°",
+            "x (m)",
+            "y (m)"
         );
         for (k, s) in plan.steps.iter().enumerate() {
-            println!(
+            outln!(
                 "  {k:>4} {:>9.1} {:>9.3} {:>9.2} {:>10.1} {:>10.1}  {}",
                 s.start_t_s,
                 s.rudder_deg,
@@ -359,7 +364,7 @@ pub fn run(args: PlanArgs) -> Result<ExitCode> {
             );
         }
         let sm = &plan.summary;
-        println!(
+        outln!(
             "  distance {:.0} m, time {:.0} s, steering {} (Σ|δ| {:.1}°), heading change Σ {:.1}°",
             sm.distance_m,
             sm.time_s,
@@ -368,16 +373,16 @@ pub fn run(args: PlanArgs) -> Result<ExitCode> {
             sm.total_heading_change_deg
         );
         if let Some(a) = &plan.audit {
-            println!(
+            outln!(
                 "  audit: {} (min margin {}, stitch ≤ {:.2} m)",
                 if a.passed { "passed" } else { "FAILED" },
                 a.min_margin_m.map_or("n/a".into(), |m| format!("{m:.1} m")),
                 a.max_stitch_error_m
             );
         }
-        println!("  planned in {} µs", plan.plan_time_us);
+        outln!("  planned in {} µs", plan.plan_time_us);
         if let Some(dir) = &args.out {
-            println!(
+            outln!(
                 "  wrote plan.json, trajectory.csv, plot.svg to {}",
                 dir.display()
             );

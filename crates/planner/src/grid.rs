@@ -338,7 +338,7 @@ impl Planner {
     /// Plans with the grid-based baseline and audits the result.
     pub fn plan_grid(&self, units: &GridUnits) -> Result<Plan, PlanError> {
         let started = std::time::Instant::now();
-        let mut plan = self.grid_attempt(units);
+        let mut plan = self.attempt_grid(units);
         if !plan.steps.is_empty() {
             let report = crate::audit::audit(
                 self.scenario(),
@@ -361,7 +361,8 @@ impl Planner {
         Ok(plan)
     }
 
-    fn grid_attempt(&self, units: &GridUnits) -> Plan {
+    /// One grid search without the audit (for benchmarks and comparisons).
+    pub fn attempt_grid(&self, units: &GridUnits) -> Plan {
         let s = self.scenario();
         let spacing = units.spacing_m;
         let origin = Point2::new(s.own_ship.x_east_m, s.own_ship.y_north_m);

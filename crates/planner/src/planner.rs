@@ -700,24 +700,38 @@ impl Planner {
                 match opts.side {
                     SidePolicy::Port => Side::Port,
                     SidePolicy::Starboard => Side::Starboard,
-                    SidePolicy::Auto => match focus {
-                        Some(f) if f.owner == p.1 || f.owner == s.1 => {
-                            if f.owner == p.1 && f.owner != s.1 {
-                                Side::Port
-                            } else if f.owner == s.1 && f.owner != p.1 {
-                                Side::Starboard
-                            } else {
-                                f.side
+                    SidePolicy::Auto => {
+                        // Continuous tracking: while the obstacle in focus still blocks, keep
+                        // passing on the same side (switching sides mid-pass is what makes
+                        // paths flip), unless that side needs more than one cell's turn and the
+                        // other does not. Otherwise the paper's rule: the tangent closer to the
+                        // destination bearing.
+                        let (lo, hi) = self.library.heading_range_deg();
+                        let fits = |rel: f64| {
+                            let need = wrap_180_deg(direct + rel - pose.heading_deg);
+                            need >= lo && need <= hi
+                        };
+                        let in_focus = focus.as_ref().filter(|f| {
+                            discs
+                                .iter()
+                                .zip(&blocking)
+                                .any(|(d, b)| *b && d.owner == f.owner)
+                        });
+                        match in_focus {
+                            Some(f) => match f.side {
+                                Side::Port if !fits(p.0) && fits(s.0) => Side::Starboard,
+                                Side::Starboard if !fits(s.0) && fits(p.0) => Side::Port,
+                                side => side,
+                            },
+                            None => {
+                                if p.0.abs() < s.0.abs() {
+                                    Side::Port
+                                } else {
+                                    Side::Starboard
+                                }
                             }
                         }
-                        _ => {
-                            if p.0.abs() < s.0.abs() {
-                                Side::Port
-                            } else {
-                                Side::Starboard
-                            }
-                        }
-                    },
+                    }
                 }
             };
             chosen = match side {

@@ -237,3 +237,22 @@ fn experiments_results_have_the_contract_keys() {
     let d1 = |k: usize| v["table1"][k]["rudder_deg"][0].as_f64().expect("d1");
     assert!(d1(3) > 0.0 && d1(4) < 0.0);
 }
+
+#[test]
+fn a_closed_stdout_is_not_a_panic() {
+    // `cgtc … | head -1`: the reader goes away; the tool must end quietly.
+    use std::process::{Command, Stdio};
+    let dir = tempfile::tempdir().expect("tempdir");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_cgtc"))
+        .args(["plan", &scenario("situation-3"), "--json"])
+        .current_dir(dir.path())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("spawn");
+    drop(child.stdout.take());
+    let out = child.wait_with_output().expect("wait");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!err.contains("panicked"), "{err}");
+    assert_eq!(out.status.code(), Some(0), "{err}");
+}
