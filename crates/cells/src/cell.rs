@@ -103,24 +103,6 @@ pub struct CellSimulator {
     checking_helm_gain_s: Option<f64>,
 }
 
-fn lerp(a: f64, b: f64, f: f64) -> f64 {
-    a + (b - a) * f
-}
-
-fn lerp_state(a: &ShipState, b: &ShipState, f: f64) -> ShipState {
-    ShipState {
-        t_s: lerp(a.t_s, b.t_s, f),
-        x_east_m: lerp(a.x_east_m, b.x_east_m, f),
-        y_north_m: lerp(a.y_north_m, b.y_north_m, f),
-        heading_rad: lerp(a.heading_rad, b.heading_rad, f),
-        u_mps: lerp(a.u_mps, b.u_mps, f),
-        v_mps: lerp(a.v_mps, b.v_mps, f),
-        r_radps: lerp(a.r_radps, b.r_radps, f),
-        rudder_rad: lerp(a.rudder_rad, b.rudder_rad, f),
-        propeller_rps: lerp(a.propeller_rps, b.propeller_rps, f),
-    }
-}
-
 impl CellSimulator {
     /// A cell simulator with the speed governor at the vessel's service speed.
     pub fn new(ship: cgtc_mmg::Ship, settings: &CellSettings) -> Result<Self, CellError> {
@@ -212,7 +194,7 @@ impl CellSimulator {
         let qb = 2.0 * (px * dx + py * dy);
         let qc = px * px + py * py - r2;
         let f = ((-qb + (qb * qb - 4.0 * qa * qc).max(0.0).sqrt()) / (2.0 * qa)).clamp(0.0, 1.0);
-        track[n - 1] = lerp_state(&a, &last, f);
+        track[n - 1] = a.lerp(&last, f);
         Ok(track)
     }
 
@@ -256,7 +238,7 @@ impl CellSimulator {
             let s = if i + 1 == self.samples {
                 end
             } else {
-                lerp_state(a, b, f)
+                a.lerp(b, f)
             };
             track.t_s.push(t);
             track.x_m.push(s.x_east_m);

@@ -100,18 +100,25 @@ fn mix(a: &[f64], b: &[f64], w: f64) -> Vec<f64> {
 }
 
 impl CellLibrary {
-    /// The cell for `rudder_deg` in the cell frame, interpolated between its two neighbours.
-    pub fn interpolate(&self, rudder_deg: f64) -> Result<Cell, CellError> {
-        if !(rudder_deg.is_finite()
+    /// Checks that `rudder_deg` is in the library's range (an error otherwise).
+    pub fn check_rudder(&self, rudder_deg: f64) -> Result<(), CellError> {
+        if rudder_deg.is_finite()
             && rudder_deg >= self.rudder_min_deg - 1e-12
-            && rudder_deg <= self.rudder_max_deg + 1e-12)
+            && rudder_deg <= self.rudder_max_deg + 1e-12
         {
-            return Err(CellError::OutOfRange {
+            Ok(())
+        } else {
+            Err(CellError::OutOfRange {
                 rudder_deg,
                 min_deg: self.rudder_min_deg,
                 max_deg: self.rudder_max_deg,
-            });
+            })
         }
+    }
+
+    /// The two library cells around `rudder_deg` and the interpolation weight of the second.
+    fn neighbours(&self, rudder_deg: f64) -> Result<(&Cell, &Cell, f64), CellError> {
+        self.check_rudder(rudder_deg)?;
         let n = self.cells.len();
         let i = self
             .cells
@@ -119,6 +126,12 @@ impl CellLibrary {
             .clamp(1, n - 1);
         let (a, b) = (&self.cells[i - 1], &self.cells[i]);
         let w = ((rudder_deg - a.rudder_deg) / (b.rudder_deg - a.rudder_deg)).clamp(0.0, 1.0);
+        Ok((a, b, w))
+    }
+
+    /// The cell for `rudder_deg` in the cell frame, interpolated between its two neighbours.
+    pub fn interpolate(&self, rudder_deg: f64) -> Result<Cell, CellError> {
+        let (a, b, w) = self.neighbours(rudder_deg)?;
         let alpha = a.central_angle_deg + (b.central_angle_deg - a.central_angle_deg) * w;
         let r = self.settings.radius_m;
         let (ta, tb) = (&a.track, &b.track);
@@ -163,23 +176,7 @@ impl CellLibrary {
     /// between its two neighbours exactly as [`Self::interpolate`] does, without building the
     /// track: the exact relation behind the fitted relational functions.
     pub fn angles(&self, rudder_deg: f64) -> Result<(f64, f64), CellError> {
-        if !(rudder_deg.is_finite()
-            && rudder_deg >= self.rudder_min_deg - 1e-12
-            && rudder_deg <= self.rudder_max_deg + 1e-12)
-        {
-            return Err(CellError::OutOfRange {
-                rudder_deg,
-                min_deg: self.rudder_min_deg,
-                max_deg: self.rudder_max_deg,
-            });
-        }
-        let n = self.cells.len();
-        let i = self
-            .cells
-            .partition_point(|c| c.rudder_deg <= rudder_deg)
-            .clamp(1, n - 1);
-        let (a, b) = (&self.cells[i - 1], &self.cells[i]);
-        let w = ((rudder_deg - a.rudder_deg) / (b.rudder_deg - a.rudder_deg)).clamp(0.0, 1.0);
+        let (a, b, w) = self.neighbours(rudder_deg)?;
         Ok((
             a.heading_change_deg + (b.heading_change_deg - a.heading_change_deg) * w,
             a.central_angle_deg + (b.central_angle_deg - a.central_angle_deg) * w,
@@ -201,16 +198,7 @@ pub fn exact_cell(
     rudder_deg: f64,
 ) -> Result<WorldCell, CellError> {
     library.check_vessel(ship.vessel())?;
-    if !(rudder_deg.is_finite()
-        && rudder_deg >= library.rudder_min_deg - 1e-12
-        && rudder_deg <= library.rudder_max_deg + 1e-12)
-    {
-        return Err(CellError::OutOfRange {
-            rudder_deg,
-            min_deg: library.rudder_min_deg,
-            max_deg: library.rudder_max_deg,
-        });
-    }
+    library.check_rudder(rudder_deg)?;
     let cs = CellSimulator::new(ship.clone(), &library.settings)?;
     Ok(lay(&cs.cell(rudder_deg, library.hold_time_s)?, start))
 }

@@ -60,33 +60,6 @@ pub const FREE_WATER_DISTANCE_R: f64 = 8.0;
 /// Destination bearing of the free-water experiments (deg), the paper's.
 pub const FREE_WATER_BEARING_DEG: f64 = 37.0;
 
-const SCENARIO_FILES: &[(&str, &str)] = &[
-    (
-        "small-obstacle",
-        include_str!("../../../scenarios/small-obstacle.ron"),
-    ),
-    (
-        "large-obstacle",
-        include_str!("../../../scenarios/large-obstacle.ron"),
-    ),
-    (
-        "multi-obstacle",
-        include_str!("../../../scenarios/multi-obstacle.ron"),
-    ),
-    (
-        "situation-1",
-        include_str!("../../../scenarios/situation-1.ron"),
-    ),
-    (
-        "situation-2",
-        include_str!("../../../scenarios/situation-2.ron"),
-    ),
-    (
-        "situation-3",
-        include_str!("../../../scenarios/situation-3.ron"),
-    ),
-];
-
 macro_rules! fields {
     ($($n:literal),*) => { &[$( (concat!("field-", $n), include_str!(concat!("../../../scenarios/fields/field-", $n, ".ron"))) ),*] };
 }
@@ -118,7 +91,7 @@ pub struct Outputs {
 }
 
 fn scenario(name: &str) -> Result<Scenario> {
-    let text = SCENARIO_FILES
+    let text = crate::demo::SCENARIOS
         .iter()
         .chain(FIELD_FILES.iter())
         .find(|(n, _)| *n == name)

@@ -91,10 +91,6 @@ pub struct InitialTurningResult {
     pub imo_pass: bool,
 }
 
-fn lerp(a: f64, b: f64, f: f64) -> f64 {
-    a + (b - a) * f
-}
-
 /// Interpolates the state where |heading − ψ₀| first reaches `change_rad`.
 fn at_heading_change(track: &[ShipState], psi0: f64, change_rad: f64) -> Option<ShipState> {
     let i = track
@@ -111,17 +107,7 @@ fn at_heading_change(track: &[ShipState], psi0: f64, change_rad: f64) -> Option<
     } else {
         1.0
     };
-    Some(ShipState {
-        t_s: lerp(a.t_s, b.t_s, f),
-        x_east_m: lerp(a.x_east_m, b.x_east_m, f),
-        y_north_m: lerp(a.y_north_m, b.y_north_m, f),
-        heading_rad: lerp(a.heading_rad, b.heading_rad, f),
-        u_mps: lerp(a.u_mps, b.u_mps, f),
-        v_mps: lerp(a.v_mps, b.v_mps, f),
-        r_radps: lerp(a.r_radps, b.r_radps, f),
-        rudder_rad: lerp(a.rudder_rad, b.rudder_rad, f),
-        propeller_rps: lerp(a.propeller_rps, b.propeller_rps, f),
-    })
+    Some(a.lerp(b, f))
 }
 
 fn check_angle(field: &str, angle_deg: f64, limit_deg: f64) -> Result<(), MmgError> {

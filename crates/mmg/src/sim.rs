@@ -61,6 +61,22 @@ impl ShipState {
         }
     }
 
+    /// Linear interpolation between two states (`f` = 0 gives `self`, 1 gives `other`).
+    pub fn lerp(&self, other: &ShipState, f: f64) -> ShipState {
+        let l = |a: f64, b: f64| a + (b - a) * f;
+        ShipState {
+            t_s: l(self.t_s, other.t_s),
+            x_east_m: l(self.x_east_m, other.x_east_m),
+            y_north_m: l(self.y_north_m, other.y_north_m),
+            heading_rad: l(self.heading_rad, other.heading_rad),
+            u_mps: l(self.u_mps, other.u_mps),
+            v_mps: l(self.v_mps, other.v_mps),
+            r_radps: l(self.r_radps, other.r_radps),
+            rudder_rad: l(self.rudder_rad, other.rudder_rad),
+            propeller_rps: l(self.propeller_rps, other.propeller_rps),
+        }
+    }
+
     /// Speed over ground U = √(u² + v²).
     pub fn speed_mps(&self) -> f64 {
         (self.u_mps * self.u_mps + self.v_mps * self.v_mps).sqrt()

@@ -135,6 +135,27 @@ fn segment_distance(a: &Point2<f64>, b: &Point2<f64>, p: &Point2<f64>) -> (f64, 
     ((a + ab * f - p).norm(), f)
 }
 
+/// The first root of a heading residual `g` (deg) on [lo, hi]: scanned in 36 pieces, a sign
+/// change across the ±180° wrap (a jump) is not taken for a root, and a root must leave less
+/// than 1° of residual.
+fn heading_root(g: impl Fn(f64) -> f64, lo: f64, hi: f64) -> Option<f64> {
+    const PIECES: usize = 36;
+    let mut prev = (lo, g(lo));
+    for i in 1..=PIECES {
+        let x = lo + (hi - lo) * i as f64 / PIECES as f64;
+        let gx = g(x);
+        if prev.1.signum() != gx.signum() && (prev.1 - gx).abs() < 180.0 {
+            if let Ok(root) = find_root(&g, prev.0, x, 1e-9) {
+                if g(root).abs() < 1.0 {
+                    return Some(root);
+                }
+            }
+        }
+        prev = (x, gx);
+    }
+    None
+}
+
 fn track_length(track: &[[f64; 5]]) -> f64 {
     track
         .windows(2)
@@ -421,23 +442,8 @@ impl Planner {
             let t = pose.to_world(r * deg_to_rad(a).sin(), r * deg_to_rad(a).cos());
             theta - wrap_180_deg(bearing_deg(&t, &dest) - pose.heading_deg)
         };
-        const PIECES: usize = 36;
-        let (lo, hi) = (lib.rudder_min_deg, lib.rudder_max_deg);
-        let mut prev = (lo, g(lo));
-        for i in 1..=PIECES {
-            let d = lo + (hi - lo) * i as f64 / PIECES as f64;
-            let gd = g(d);
-            if prev.1.signum() != gd.signum() && (prev.1 - gd).abs() < 180.0 {
-                if let Ok(root) = find_root(g, prev.0, d, 1e-9) {
-                    if g(root).abs() < 1.0 {
-                        let theta = lib.angles(root).map_or(f64::NAN, |x| x.0);
-                        return Some((root, theta));
-                    }
-                }
-            }
-            prev = (d, gd);
-        }
-        None
+        let root = heading_root(g, lib.rudder_min_deg, lib.rudder_max_deg)?;
+        Some((root, lib.angles(root).map_or(f64::NAN, |x| x.0)))
     }
 
     /// Eq. 8: the central angle α whose end point T(α) looks at the destination with the heading
@@ -453,22 +459,7 @@ impl Planner {
             let want = wrap_180_deg(bearing_deg(&t, &dest) - pose.heading_deg);
             f.eval(a) - want
         };
-        const PIECES: usize = 36;
-        let mut prev = (a_lo, g(a_lo));
-        for i in 1..=PIECES {
-            let a = a_lo + (a_hi - a_lo) * i as f64 / PIECES as f64;
-            let ga = g(a);
-            // A sign change across the ±180° wrap is a jump, not a root.
-            if prev.1.signum() != ga.signum() && (prev.1 - ga).abs() < 180.0 {
-                if let Ok(root) = find_root(g, prev.0, a, 1e-9) {
-                    if g(root).abs() < 1.0 {
-                        return Some(root);
-                    }
-                }
-            }
-            prev = (a, ga);
-        }
-        None
+        heading_root(g, a_lo, a_hi)
     }
 
     /// The free-water choice: (rudder, reason, heading the ship will have, world deg).
