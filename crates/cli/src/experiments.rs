@@ -363,7 +363,32 @@ pub fn run_all(lib: &CellLibrary) -> Result<Outputs> {
         last.iter().sum::<f64>() / last.len() as f64
     };
     let spread = last.iter().map(|d| (d - settled).abs()).fold(0.0, f64::max);
-    let _ = writeln!(r, "\nShape: δ1 changes sign between initial headings {} (the paper: between 30° and 40°); |δ2| < |δ1| from every initial heading: {}; |δ| shrinking at every one of the five steps from every heading: {} (the paper's table shrinks, then settles); the fifth commands settle at {settled:+.3}° ± {spread:.3}° where the paper's settle at −0.15° to −0.25°. That settled value is our *neutral rudder angle of the fitted relations*: the fixed point where the residuals of the fitted θ(α) and δ(α) (std ≈ 0.1° and 0.4°) balance the small bearing change as the ship closes the destination. It is a property of the fits, not of the ship, whose cells go straight at δ = 0 exactly; for reference, the fitted δ(θ = 0) is {neutral:.3}° and δ(α₀) with θ(α₀) = 0 is {neutral_eq8:.3}°. With the planner's default `relations: Cells` it inverts the cells themselves, and the largest command after the first, over all ten initial headings, is {later_max:.4}°. From 0° our first command is {:.2}° against the paper's 9.73°: the first cell must turn about 30° toward the destination, and our ship needs {} rudder than the paper's for that (Fig. 13: at 7° the paper's cells turn 26°, ours {:.0}°).\n", sign_change.map_or("— (no sign change)".to_string(), |(a, b)| format!("{a}° and {b}°")), if first_drop { "yes" } else { "no" }, if shrinking { "yes" } else { "no" }, d1[0], if d1[0].abs() > 9.7347 { "more" } else { "less" }, lib.interpolate(7.0).map_or(f64::NAN, |c| c.heading_change_deg));
+    // "Shrinks step by step" read as the paper's own table behaves: the distance to the settled
+    // value shrinks at every step (read literally, |δ| does not shrink in the paper's table
+    // either: from 0° it goes 0.159, 0.059, 0.146).
+    // Once inside the settled band (the spread of the fifth commands) a command may wander
+    // within it.
+    let toward = |seq: &[f64], settle: f64, band: f64| {
+        seq.windows(2)
+            .all(|w| (w[1] - settle).abs() <= (w[0] - settle).abs().max(band))
+    };
+    let ours_toward = circle_paths.iter().all(|(_, p)| {
+        let d: Vec<f64> = p.steps.iter().take(5).map(|s| s.rudder_deg).collect();
+        toward(&d, settled, spread)
+    });
+    let paper_settled =
+        PAPER_TABLE1.iter().map(|(_, d)| d[4]).sum::<f64>() / PAPER_TABLE1.len() as f64;
+    let paper_literal = PAPER_TABLE1
+        .iter()
+        .all(|(_, d)| d.windows(2).all(|w| w[1].abs() <= w[0].abs()));
+    let paper_spread = PAPER_TABLE1
+        .iter()
+        .map(|(_, d)| (d[4] - paper_settled).abs())
+        .fold(0.0, f64::max);
+    let paper_toward = PAPER_TABLE1
+        .iter()
+        .all(|(_, d)| toward(d, paper_settled, paper_spread));
+    let _ = writeln!(r, "\nShape: δ1 changes sign between initial headings {} (the paper: between 30° and 40°); |δ2| < |δ1| from every initial heading: {}; |δ| itself shrinking at every step from every heading: {} (the paper's own table: {}); the distance to the settled value shrinking at every step until it is inside the settled band, from every heading: {} (the paper's: {}); the fifth commands settle at {settled:+.3}° ± {spread:.3}° where the paper's settle at −0.15° to −0.25°. That settled value is our *neutral rudder angle of the fitted relations*: the fixed point where the residuals of the fitted θ(α) and δ(α) (std ≈ 0.1° and 0.4°) balance the small bearing change as the ship closes the destination. It is a property of the fits, not of the ship, whose cells go straight at δ = 0 exactly; for reference, the fitted δ(θ = 0) is {neutral:.3}° and δ(α₀) with θ(α₀) = 0 is {neutral_eq8:.3}°. With the planner's default `relations: Cells` it inverts the cells themselves, and the largest command after the first, over all ten initial headings, is {later_max:.4}°. From 0° our first command is {:.2}° against the paper's 9.73°: the first cell must turn about 30° toward the destination, and our ship needs {} rudder than the paper's for that (Fig. 13: at 7° the paper's cells turn 26°, ours {:.0}°).\n", sign_change.map_or("— (no sign change)".to_string(), |(a, b)| format!("{a}° and {b}°")), if first_drop { "yes" } else { "no" }, if shrinking { "yes" } else { "no" }, if paper_literal { "yes" } else { "no" }, if ours_toward { "yes" } else { "no" }, if paper_toward { "yes" } else { "no" }, d1[0], if d1[0].abs() > 9.7347 { "more" } else { "less" }, lib.interpolate(7.0).map_or(f64::NAN, |c| c.heading_change_deg));
 
     // Fig. 23: (a) without dynamics, (b) grid (0, 45, 90), (c) circle grid (0…90).
     {
@@ -408,10 +433,8 @@ pub fn run_all(lib: &CellLibrary) -> Result<Outputs> {
         figures.push(("fig23-paths.svg".into(), f.to_svg()));
         let _ = writeln!(r, "## Fig. 23: paths in free water\n\n![Fig. 23](figures/fig23-paths.svg)\n\n| initial heading | grid: distance (m) / steering | circle grid: distance (m) / steering |\n|---|---|---|");
         for (h, g) in &grid_rows {
-            let c = &cell_paths.iter().find(|(x, _)| x == h).map(|(_, p)| p);
-            let cs = c.map_or("—".to_string(), |p| {
-                format!("{:.0} / {}", p.summary.distance_m, p.summary.steering_count)
-            });
+            let c = Planner::new(free_water(*h, radius), lib.clone(), "fig 23")?.plan()?;
+            let cs = format!("{:.0} / {}", c.summary.distance_m, c.summary.steering_count);
             let _ = writeln!(
                 r,
                 "| {h}° | {:.0} / {} | {cs} |",
@@ -605,6 +628,7 @@ pub fn run_all(lib: &CellLibrary) -> Result<Outputs> {
     });
     let results = json!({
         "table1": table1,
+        "table1_shape": {"first_command_sign_change_between_deg": sign_change.map(|(a, b)| vec![a, b]), "second_smaller_than_first": first_drop, "shrinks_toward_settled_value": ours_toward, "settled_rudder_deg": settled, "settled_spread_deg": spread},
         "table2": table2,
         "fields": fields,
         "fields_median": {"steering_ratio": ms, "distance_ratio": md, "steering_cost_ratio": mc, "count": dr.len()},

@@ -233,9 +233,12 @@ fn experiments_results_have_the_contract_keys() {
         );
     }
     assert!(v.get("fit").is_some());
-    // Table 1's shape: δ1 changes sign between 30° and 40°.
+    // Table 1's shape: δ1 changes sign between 30° and 40°, then the commands shrink toward a
+    // settled value.
     let d1 = |k: usize| v["table1"][k]["rudder_deg"][0].as_f64().expect("d1");
     assert!(d1(3) > 0.0 && d1(4) < 0.0);
+    assert_eq!(v["table1_shape"]["second_smaller_than_first"], true);
+    assert_eq!(v["table1_shape"]["shrinks_toward_settled_value"], true);
 }
 
 #[test]
