@@ -255,7 +255,8 @@ pub fn run_all(lib: &CellLibrary) -> Result<Outputs> {
     };
     let paper_std: Vec<f64> = paper_sel.fits.iter().map(|f| f.residual_std).collect();
     let _ = writeln!(r, "\n| | correlation r | chosen degree | residual std by degree 1… (°) |\n|---|---|---|---|\n| paper's table (fitted by cgtc-fit) | {paper_r:.4} (paper: 0.9957) | {} (paper: 3) | {} |\n| our library ({} cells) | {:.4} | {} | {} |\n", paper_sel.chosen_fit().degree(), std_row(&paper_std), lib.cells.len(), ours.correlation, ours.degree(), std_row(&ours.std_by_degree_deg));
-    let _ = writeln!(r, "Our ship turns less than the paper's at small rudder angles (θ(δ) is S-shaped around zero: at ±5° our cells turn about 8° where the paper's turn 17°) and reaches 90° at +30.6° instead of +31°. The paper's ship data are not public; ours is a regression estimate calibrated only at ±35°/+31° and at 180 rpm. Our 133 noise-free points keep improving to degree 5 by the same level-off rule that gives the paper's degree 3 on its 12 points.\n");
+    let ours_m5 = lib.angles(-5.0).map_or(f64::NAN, |a| a.0);
+    let _ = writeln!(r, "Our ship turns less than the paper's at small and middle rudder angles (θ(δ) is S-shaped around zero: at −5° our cells turn {ours_m5:.1}° where the paper's turn −17.1°) and reaches +90° at {:+.2}° instead of +31°. The paper's ship data are not public; ours is a regression estimate calibrated only at the ends of the rudder range and at 180 rpm (docs/vessels.md). Our {} noise-free points keep improving to degree {} by the same level-off rule that gives the paper's degree {} on its 12 points.\n", lib.rudder_max_deg, lib.cells.len(), ours.degree(), paper_sel.chosen_fit().degree());
     {
         let mut f = Figure::new(640.0, 440.0, (-38.0, 34.0), (-100.0, 100.0), false);
         f.labels(
@@ -388,7 +389,7 @@ pub fn run_all(lib: &CellLibrary) -> Result<Outputs> {
     let paper_toward = PAPER_TABLE1
         .iter()
         .all(|(_, d)| toward(d, paper_settled, paper_spread));
-    let _ = writeln!(r, "\nShape: δ1 changes sign between initial headings {} (the paper: between 30° and 40°); |δ2| < |δ1| from every initial heading: {}; |δ| itself shrinking at every step from every heading: {} (the paper's own table: {}); the distance to the settled value shrinking at every step until it is inside the settled band, from every heading: {} (the paper's: {}); the fifth commands settle at {settled:+.3}° ± {spread:.3}° where the paper's settle at −0.15° to −0.25°. That settled value is our *neutral rudder angle of the fitted relations*: the fixed point where the residuals of the fitted θ(α) and δ(α) (std ≈ 0.1° and 0.4°) balance the small bearing change as the ship closes the destination. It is a property of the fits, not of the ship, whose cells go straight at δ = 0 exactly; for reference, the fitted δ(θ = 0) is {neutral:.3}° and δ(α₀) with θ(α₀) = 0 is {neutral_eq8:.3}°. With the planner's default `relations: Cells` it inverts the cells themselves, and the largest command after the first, over all ten initial headings, is {later_max:.4}°. From 0° our first command is {:.2}° against the paper's 9.73°: the first cell must turn about 30° toward the destination, and our ship needs {} rudder than the paper's for that (Fig. 13: at 7° the paper's cells turn 26°, ours {:.0}°).\n", sign_change.map_or("— (no sign change)".to_string(), |(a, b)| format!("{a}° and {b}°")), if first_drop { "yes" } else { "no" }, if shrinking { "yes" } else { "no" }, if paper_literal { "yes" } else { "no" }, if ours_toward { "yes" } else { "no" }, if paper_toward { "yes" } else { "no" }, d1[0], if d1[0].abs() > 9.7347 { "more" } else { "less" }, lib.interpolate(7.0).map_or(f64::NAN, |c| c.heading_change_deg));
+    let _ = writeln!(r, "\nShape: δ1 changes sign between initial headings {} (the paper: between 30° and 40°); |δ2| < |δ1| from every initial heading: {}; |δ| itself shrinking at every step from every heading: {} (the paper's own table: {}); the distance to the settled value shrinking at every step until it is inside the settled band, from every heading: {} (the paper's: {}); the fifth commands settle at {settled:+.3}° ± {spread:.3}° where the paper's settle at −0.15° to −0.25°. That settled value is our *neutral rudder angle of the fitted relations*: the fixed point where the residuals of the fitted θ(α) and δ(α) (std {:.2}° and {:.2}°) balance the small bearing change as the ship closes the destination. It is a property of the fits, not of the ship, whose cells go straight at δ = 0 exactly; for reference, the fitted δ(θ = 0) is {neutral:.3}° and δ(α₀) with θ(α₀) = 0 is {neutral_eq8:.3}°. With the planner's default `relations: Cells` it inverts the cells themselves, and the largest command after the first, over all ten initial headings, is {later_max:.4}°. From 0° our first command is {:.2}° against the paper's 9.73°: the first cell must turn about 30° toward the destination, and our ship needs {} rudder than the paper's for that (Fig. 13: at 7° the paper's cells turn 26°, ours {:.0}°).\n", sign_change.map_or("— (no sign change)".to_string(), |(a, b)| format!("{a}° and {b}°")), if first_drop { "yes" } else { "no" }, if shrinking { "yes" } else { "no" }, if paper_literal { "yes" } else { "no" }, if ours_toward { "yes" } else { "no" }, if paper_toward { "yes" } else { "no" }, lib.fits.theta_of_alpha.fit.residual_std, lib.fits.delta_of_alpha.fit.residual_std, d1[0], if d1[0].abs() > 9.7347 { "more" } else { "less" }, lib.interpolate(7.0).map_or(f64::NAN, |c| c.heading_change_deg));
 
     // Fig. 23: (a) without dynamics, (b) grid (0, 45, 90), (c) circle grid (0…90).
     {
@@ -498,6 +499,8 @@ pub fn run_all(lib: &CellLibrary) -> Result<Outputs> {
     let mut fields = Vec::new();
     let _ = writeln!(r, "### 20 seeded fields (`scenarios/fields/`, generated by `cargo xtask generate-fields` before any comparison)\n\n| field | grid: units / steering | circle: units / steering | steering circle/grid | distance circle/grid | Σ\\|δ\\| circle/grid |\n|---|---|---|---|---|---|");
     let (mut sr, mut dr, mut cr) = (Vec::new(), Vec::new(), Vec::new());
+    let mut circle_by_field: std::collections::BTreeMap<&str, Plan> =
+        std::collections::BTreeMap::new();
     for (name, _) in FIELD_FILES {
         let s = scenario(name)?;
         let b = plan_both(&s, lib, &units)?;
@@ -553,9 +556,44 @@ pub fn run_all(lib: &CellLibrary) -> Result<Outputs> {
             }
         }
         fields.push(json!({"field": name, "grid": row(&b.grid), "circle": row(&b.circle)}));
+        circle_by_field.insert(*name, b.circle);
     }
     let (ms, md, mc) = (median(sr.clone()), median(dr.clone()), median(cr.clone()));
     let _ = writeln!(r, "\nMedians over the {} fields both planners reached ({} with a finite steering ratio): steering count circle/grid **{ms:.2}**, distance circle/grid **{md:.3}**, total rudder Σ|δ| circle/grid **{mc:.2}**. Reported whatever they are: they are the honest test of Table 2's claim on fields we did not choose.\n", dr.len(), sr.len());
+
+    // Sensitivity of the comparison to the grid's steering penalty (the baseline's one free
+    // choice): the circle grid's plans do not change; the grid is searched again.
+    let _ = writeln!(r, "### How the comparison depends on the grid's steering penalty\n\nThe baseline minimises distance plus a penalty per steering action; the penalty is our choice (0.5 R above). Circle/grid medians over the fields both planners reached, and the paper-like field:\n\n| grid penalty | median steering circle/grid | median distance circle/grid | paper-like field: grid steering / units |\n|---|---|---|---|");
+    let mut sensitivity = Vec::new();
+    for ratio_r in [0.0, 0.25, 0.5, 1.0] {
+        let mut u = units.clone();
+        u.steering_penalty_ratio = ratio_r;
+        let (mut st_r, mut di_r) = (Vec::new(), Vec::new());
+        for (name, _) in FIELD_FILES {
+            let s = scenario(name)?;
+            let p = Planner::new(s.clone(), lib.clone(), name)?;
+            let g = p.attempt_grid(&u);
+            let c = &circle_by_field[*name];
+            if g.status == Status::Reached && c.status == Status::Reached {
+                if g.summary.steering_count > 0 {
+                    st_r.push(c.summary.steering_count as f64 / g.summary.steering_count as f64);
+                }
+                di_r.push(c.summary.distance_m / g.summary.distance_m);
+            }
+        }
+        let pl = Planner::new(scenario("multi-obstacle")?, lib.clone(), "multi-obstacle")?
+            .attempt_grid(&u);
+        let (a, b) = (median(st_r), median(di_r));
+        let _ = writeln!(
+            r,
+            "| {ratio_r} R | {a:.2} | {b:.3} | {} / {:.1} |",
+            pl.summary.steering_count,
+            pl.summary.distance_m / radius
+        );
+        sensitivity.push(json!({"penalty_r": ratio_r, "median_steering_ratio": a, "median_distance_ratio": b, "paper_like_grid_steering": pl.summary.steering_count, "paper_like_grid_units": pl.summary.distance_m / radius}));
+    }
+    let first = &sensitivity[0];
+    let _ = writeln!(r, "\nThe claim depends on the baseline. A grid search that minimises distance alone (penalty 0) steers {} times over {:.1} units on the paper-like field — close to the paper's grid (6 steerings, 40 units) — and over the 20 fields the circle grid then steers {:.2} times as often as the grid on a path {:.1} % shorter, meeting the paper's \"half\" in the median (on the paper-like field itself {} against {} is {:.2}). As soon as the grid pays anything for a turn, it trades a little distance for far fewer turns, and the circle grid's many small tangent corrections make it the one that steers more often (though always with less total rudder, Σ|δ| above).\n", first["paper_like_grid_steering"], first["paper_like_grid_units"].as_f64().unwrap_or(f64::NAN), first["median_steering_ratio"].as_f64().unwrap_or(f64::NAN), 100.0 * (1.0 - first["median_distance_ratio"].as_f64().unwrap_or(f64::NAN)), table2["circle"]["steering_count"], first["paper_like_grid_steering"], table2["circle"]["steering_count"].as_f64().unwrap_or(f64::NAN) / first["paper_like_grid_steering"].as_f64().unwrap_or(f64::NAN));
 
     // ---- Figs. 26–31: moving ships.
     let _ = writeln!(r, "## Figs. 26–31: the three moving-ship situations\n\nOwn domain 600 m, other ship 900 m: the domains touch at 1500 m. The paper gives no initial positions or speeds; ours are in `scenarios/situation-*.ron`.\n\n| situation | min distance (m), re-simulated | paper | domains (m) | steered | paper |\n|---|---|---|---|---|---|");
@@ -619,7 +657,7 @@ pub fn run_all(lib: &CellLibrary) -> Result<Outputs> {
             f.to_svg(),
         ));
     }
-    let _ = writeln!(r, "\n![s3](figures/fig30-situation-3-snapshot.svg)\n![s3 distance](figures/fig31-situation-3-distance.svg)\n\nAll three stay above 1500 m and only situation 3 steers, as in the paper. Our distances differ because the encounter geometry is ours. In situation 3 the disc of minimal radius R_x (eqs. 14–20) makes the own ship pass astern close to the limit (the paper: 1777 m); the per-cell check, not the disc, keeps the last metres.\n");
+    let _ = writeln!(r, "\n![s3](figures/fig30-situation-3-snapshot.svg)\n![s3 distance](figures/fig31-situation-3-distance.svg)\n\nAll three stay above the sum of the domains: {}; only situation 3 steers: {} (the paper: yes and yes). Our distances differ because the encounter geometry is ours. In situation 3 the disc of minimal radius R_x (eqs. 14–20) makes the own ship pass astern close to the limit (the paper: 1777 m); the per-cell check, not the disc, keeps the last metres.\n", if dynamic.iter().all(|d| d["min_distance_m"].as_f64().unwrap_or(0.0) > d["domain_sum_m"].as_f64().unwrap_or(f64::INFINITY)) { "yes" } else { "no" }, if dynamic.iter().enumerate().all(|(k, d)| d["steered"].as_bool() == Some(k == 2)) { "yes" } else { "no" });
 
     let fit = json!({
         "paper": {"correlation": paper_r, "chosen_degree": paper_sel.chosen_fit().degree(), "std_by_degree_deg": paper_std},
@@ -631,6 +669,7 @@ pub fn run_all(lib: &CellLibrary) -> Result<Outputs> {
         "table1_shape": {"first_command_sign_change_between_deg": sign_change.map(|(a, b)| vec![a, b]), "second_smaller_than_first": first_drop, "shrinks_toward_settled_value": ours_toward, "settled_rudder_deg": settled, "settled_spread_deg": spread},
         "table2": table2,
         "fields": fields,
+        "grid_penalty_sensitivity": sensitivity,
         "fields_median": {"steering_ratio": ms, "distance_ratio": md, "steering_cost_ratio": mc, "count": dr.len()},
         "dynamic": dynamic,
         "fit": fit,

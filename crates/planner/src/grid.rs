@@ -71,6 +71,8 @@ pub struct GridUnits {
     pub units: Vec<GridUnit>,
     /// Headings that have no feasible unit, with the reason (reported, not hidden).
     pub missing: Vec<String>,
+    /// Penalty per steering action in the A* cost, as a fraction of the spacing.
+    pub steering_penalty_ratio: f64,
 }
 
 fn rotate(v: (f64, f64), quarter_turns: i32) -> (f64, f64) {
@@ -274,6 +276,7 @@ impl GridUnits {
             spacing_m: r,
             units,
             missing,
+            steering_penalty_ratio: STEERING_PENALTY_RATIO,
         })
     }
 }
@@ -354,8 +357,8 @@ impl Planner {
             plan.audit = Some(report);
         }
         plan.attempts = vec![format!(
-            "grid A*, steering penalty {STEERING_PENALTY_RATIO} R: {:?} ({})",
-            plan.status, plan.reason
+            "grid A*, steering penalty {} R: {:?} ({})",
+            units.steering_penalty_ratio, plan.status, plan.reason
         )];
         plan.plan_time_us = started.elapsed().as_micros();
         Ok(plan)
@@ -389,7 +392,7 @@ impl Planner {
                 s.destination.arrival_tolerance_m
             ));
         }
-        let penalty = STEERING_PENALTY_RATIO * spacing;
+        let penalty = units.steering_penalty_ratio * spacing;
         let heur = |n: (i32, i32)| {
             (Vector2::new(f64::from(goal.0 - n.0), f64::from(goal.1 - n.1)) * spacing).norm()
         };
