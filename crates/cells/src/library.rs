@@ -121,6 +121,43 @@ fn content_checksum(lib: &CellLibrary) -> String {
     fnv1a_hex(ron_compact(&copy).as_bytes())
 }
 
+/// Why a calibration root could not be found: the simulation failed, or the root finder did.
+enum SolveError {
+    Cell(CellError),
+    Root(cgtc_fit::FitError),
+}
+
+impl SolveError {
+    fn into_cell_error(self, root: impl FnOnce(String) -> CellError) -> CellError {
+        match self {
+            SolveError::Cell(e) => e,
+            SolveError::Root(e) => root(e.to_string()),
+        }
+    }
+}
+
+/// Bracketed root of a function that simulates (and may fail): the first simulation error is
+/// returned as it is, not hidden behind a NaN.
+fn solve(f: impl Fn(f64) -> Result<f64, CellError>, lo: f64, hi: f64) -> Result<f64, SolveError> {
+    let mut err: Option<CellError> = None;
+    let r = find_root(
+        |x| match f(x) {
+            Ok(v) => v,
+            Err(e) => {
+                err.get_or_insert(e);
+                f64::NAN
+            }
+        },
+        lo,
+        hi,
+        CALIBRATION_TOLERANCE,
+    );
+    match (err, r) {
+        (Some(e), _) => Err(SolveError::Cell(e)),
+        (None, r) => r.map_err(SolveError::Root),
+    }
+}
+
 /// Sampled rudder angles: multiples of the step from the port limit, then the starboard cut.
 pub fn rudder_grid(min_deg: f64, max_deg: f64, step_deg: f64) -> Vec<f64> {
     let mut out = Vec::new();
@@ -195,23 +232,8 @@ impl CellLibrary {
             }
             hi = (hi * 2.0).min(max_hold);
         }
-        let mut err: Option<CellError> = None;
-        let hold = find_root(
-            |h| match theta(h) {
-                Ok(t) => t - target,
-                Err(e) => {
-                    err.get_or_insert(e);
-                    f64::NAN
-                }
-            },
-            0.0,
-            hi,
-            CALIBRATION_TOLERANCE,
-        );
-        if let Some(e) = err {
-            return Err(e);
-        }
-        let hold = hold.map_err(|e| calib(format!("hold-time calibration: {e}")))?;
+        let hold = solve(|h| Ok(theta(h)? - target), 0.0, hi)
+            .map_err(|e| e.into_cell_error(|m| calib(format!("hold-time calibration: {m}"))))?;
 
         // 2. Starboard cut: where +90° is reached (or the starboard limit).
         let theta_stbd = |d: f64| cs.heading_change_deg(d, hold);
@@ -219,23 +241,8 @@ impl CellLibrary {
         let rudder_max = if at_limit <= MAX_HEADING_CHANGE_DEG {
             limit
         } else {
-            let mut err: Option<CellError> = None;
-            let r = find_root(
-                |d| match theta_stbd(d) {
-                    Ok(t) => t - MAX_HEADING_CHANGE_DEG,
-                    Err(e) => {
-                        err.get_or_insert(e);
-                        f64::NAN
-                    }
-                },
-                0.0,
-                limit,
-                CALIBRATION_TOLERANCE,
-            );
-            if let Some(e) = err {
-                return Err(e);
-            }
-            r.map_err(|e| calib(format!("starboard cut: {e}")))?
+            solve(|d| Ok(theta_stbd(d)? - MAX_HEADING_CHANGE_DEG), 0.0, limit)
+                .map_err(|e| e.into_cell_error(|m| calib(format!("starboard cut: {m}"))))?
         };
 
         // 3. The cells, in parallel, collected in order.
