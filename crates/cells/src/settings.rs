@@ -46,6 +46,10 @@ impl Default for Tolerances {
     }
 }
 
+/// Largest circle radius (m) a library may have: a cell of 50 km already takes hours to sail,
+/// and the bound keeps the simulations' memory small.
+pub const MAX_RADIUS_M: f64 = 5.0e4;
+
 /// Default rudder-angle spacing of the library (deg).
 pub const DEFAULT_RUDDER_STEP_DEG: f64 = 0.5;
 /// Default number of resampled track points per cell (uniform in time from start to end).
@@ -109,8 +113,12 @@ impl CellSettings {
                 requirement,
             })
         };
-        if !(self.radius_m.is_finite() && self.radius_m > 0.0) {
-            return bad("radius_m", self.radius_m, "must be positive and finite");
+        if !(self.radius_m.is_finite() && self.radius_m > 0.0 && self.radius_m <= MAX_RADIUS_M) {
+            return bad(
+                "radius_m",
+                self.radius_m,
+                "must be positive and at most 50 km",
+            );
         }
         if !(self.rudder_step_deg.is_finite()
             && self.rudder_step_deg > 0.0

@@ -387,7 +387,8 @@ impl Simulator {
         let mut s = self.prepare(initial);
         self.check(&s)?;
         let steps = ((max_time_s - s.t_s) / self.step_s).ceil().max(0.0) as usize;
-        let mut track = Vec::with_capacity(steps + 1);
+        // A capacity hint only: a long run grows the vector as it goes.
+        let mut track = Vec::with_capacity((steps + 1).min(1 << 16));
         track.push(s);
         for _ in 0..steps {
             s = self.step(&s, helm_at(&s));

@@ -136,6 +136,11 @@ impl Default for PlannerSettings {
     }
 }
 
+/// Largest coordinate magnitude accepted (m): 10 000 km, a quarter of the Earth's circumference.
+/// A flat-water local planner has no business beyond it, and the bound keeps grid indices and
+/// time sums far from overflow.
+pub const MAX_COORDINATE_M: f64 = 1.0e7;
+
 struct Check<'a> {
     origin: &'a str,
 }
@@ -154,6 +159,14 @@ impl Check<'_> {
             Ok(())
         } else {
             Err(self.err(field, v, "must be a finite number"))
+        }
+    }
+    fn coordinate(&self, field: String, v: f64) -> Result<(), PlanError> {
+        self.finite(field.clone(), v)?;
+        if v.abs() <= MAX_COORDINATE_M {
+            Ok(())
+        } else {
+            Err(self.err(field, v, "must be within ±10 000 km (1e7 m) of the origin"))
         }
     }
     fn positive(&self, field: String, v: f64) -> Result<(), PlanError> {
@@ -205,8 +218,8 @@ impl Scenario {
     pub fn validate(&self, origin: &str) -> Result<(), PlanError> {
         let c = Check { origin };
         let o = &self.own_ship;
-        c.finite("own_ship.x_east_m".into(), o.x_east_m)?;
-        c.finite("own_ship.y_north_m".into(), o.y_north_m)?;
+        c.coordinate("own_ship.x_east_m".into(), o.x_east_m)?;
+        c.coordinate("own_ship.y_north_m".into(), o.y_north_m)?;
         c.finite("own_ship.heading_deg".into(), o.heading_deg)?;
         if let Some(v) = o.speed_mps {
             c.positive("own_ship.speed_mps".into(), v)?;
@@ -215,23 +228,25 @@ impl Scenario {
             c.positive("own_ship.domain_radius_m".into(), r)?;
         }
         let d = &self.destination;
-        c.finite("destination.x_east_m".into(), d.x_east_m)?;
-        c.finite("destination.y_north_m".into(), d.y_north_m)?;
+        c.coordinate("destination.x_east_m".into(), d.x_east_m)?;
+        c.coordinate("destination.y_north_m".into(), d.y_north_m)?;
         c.positive(
             "destination.arrival_tolerance_m".into(),
             d.arrival_tolerance_m,
         )?;
         for (i, ob) in self.obstacles.iter().enumerate() {
-            c.finite(format!("obstacles[{i}].x_east_m"), ob.x_east_m)?;
-            c.finite(format!("obstacles[{i}].y_north_m"), ob.y_north_m)?;
+            c.coordinate(format!("obstacles[{i}].x_east_m"), ob.x_east_m)?;
+            c.coordinate(format!("obstacles[{i}].y_north_m"), ob.y_north_m)?;
             c.positive(format!("obstacles[{i}].radius_m"), ob.radius_m)?;
+            c.coordinate(format!("obstacles[{i}].radius_m"), ob.radius_m)?;
         }
         for (i, sh) in self.ships.iter().enumerate() {
-            c.finite(format!("ships[{i}].x_east_m"), sh.x_east_m)?;
-            c.finite(format!("ships[{i}].y_north_m"), sh.y_north_m)?;
+            c.coordinate(format!("ships[{i}].x_east_m"), sh.x_east_m)?;
+            c.coordinate(format!("ships[{i}].y_north_m"), sh.y_north_m)?;
             c.finite(format!("ships[{i}].course_deg"), sh.course_deg)?;
             c.non_negative(format!("ships[{i}].speed_mps"), sh.speed_mps)?;
             c.positive(format!("ships[{i}].domain_radius_m"), sh.domain_radius_m)?;
+            c.coordinate(format!("ships[{i}].domain_radius_m"), sh.domain_radius_m)?;
         }
         let st = &self.settings;
         c.non_negative("settings.clearance_m".into(), st.clearance_m)?;

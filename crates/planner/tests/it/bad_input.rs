@@ -54,6 +54,8 @@ fn nan_zero_and_negative_values_name_the_field() {
     check(s.clone(), &["obstacles[0].radius_m", "positive"]);
     s.obstacles[0].radius_m = -5.0;
     check(s.clone(), &["obstacles[0].radius_m"]);
+    s = free(0.0, (0.0, 1e12));
+    check(s.clone(), &["destination.y_north_m", "10 000 km"]);
     s = free(0.0, (0.0, 5000.0));
     s.destination.arrival_tolerance_m = 0.0;
     check(s.clone(), &["destination.arrival_tolerance_m"]);
