@@ -3,22 +3,11 @@
 use cgtc_planner::{Planner, Scenario, ALTERNATIVES};
 use criterion::{criterion_group, criterion_main, Criterion};
 
-const SCENARIOS: [&str; 8] = [
-    "small-obstacle",
-    "large-obstacle",
-    "multi-obstacle",
-    "situation-1",
-    "situation-2",
-    "situation-3",
-    "two-ships",
-    "three-ships",
-];
-
 fn planning(c: &mut Criterion) {
     let lib = cgtc_cells::default_library().expect("library");
     let mut g = c.benchmark_group("plan");
     g.sample_size(20);
-    for name in SCENARIOS {
+    for (name, _) in cgtc_planner::BUNDLED_SCENARIOS {
         let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
             .join("../scenarios")
             .join(format!("{name}.ron"));

@@ -7,44 +7,8 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use anyhow::{Context, Result};
-use cgtc_planner::{Scenario, Status};
+use cgtc_planner::Status;
 use clap::Args;
-
-/// The scenarios of `scenarios/`, embedded so the demo runs from anywhere.
-pub const SCENARIOS: &[(&str, &str)] = &[
-    (
-        "small-obstacle",
-        include_str!("../../../scenarios/small-obstacle.ron"),
-    ),
-    (
-        "large-obstacle",
-        include_str!("../../../scenarios/large-obstacle.ron"),
-    ),
-    (
-        "multi-obstacle",
-        include_str!("../../../scenarios/multi-obstacle.ron"),
-    ),
-    (
-        "situation-1",
-        include_str!("../../../scenarios/situation-1.ron"),
-    ),
-    (
-        "situation-2",
-        include_str!("../../../scenarios/situation-2.ron"),
-    ),
-    (
-        "situation-3",
-        include_str!("../../../scenarios/situation-3.ron"),
-    ),
-    (
-        "two-ships",
-        include_str!("../../../scenarios/two-ships.ron"),
-    ),
-    (
-        "three-ships",
-        include_str!("../../../scenarios/three-ships.ron"),
-    ),
-];
 
 #[derive(Debug, Args)]
 pub struct DemoArgs {
@@ -73,8 +37,8 @@ pub fn run(args: DemoArgs) -> Result<ExitCode> {
         "ship dist",
         "audit"
     );
-    for (name, text) in SCENARIOS {
-        let scenario = Scenario::from_ron(text, &format!("bundled scenario {name}"))?;
+    for (name, _) in cgtc_planner::BUNDLED_SCENARIOS {
+        let scenario = cgtc_planner::bundled_scenario(name)?;
         let plan = cgtc_planner::plan_scenario(scenario.clone(), Some(lib.clone()), name)?;
         let dir = args.out.join("scenarios").join(name);
         std::fs::create_dir_all(&dir)
@@ -125,7 +89,7 @@ pub fn run(args: DemoArgs) -> Result<ExitCode> {
         "\nthe paper's experiments: {0}/report.md ({1} figures in {0}/figures, numbers in {0}/results.json)\nthe {2} bundled scenarios: {0}/index.md (plans and plots in {0}/scenarios/)",
         args.out.display(),
         exp.figures.len(),
-        SCENARIOS.len()
+        cgtc_planner::BUNDLED_SCENARIOS.len()
     );
     Ok(if all_reached {
         ExitCode::SUCCESS

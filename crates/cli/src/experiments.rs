@@ -12,7 +12,7 @@ use std::process::ExitCode;
 use anyhow::{Context, Result};
 use cgtc_cells::CellLibrary;
 use cgtc_planner::{GridUnits, Plan, Planner, Scenario, Status};
-use cgtc_plot::{Figure, Style};
+use cgtc_plot::{padded_extent, Figure, Style};
 use clap::Args;
 use serde_json::{json, Value};
 
@@ -47,6 +47,17 @@ pub const PAPER_TABLE1: [(f64, [f64; 5]); 10] = [
     (80.0, [-12.6616, -1.7136, -0.4570, -0.2463, -0.2510]),
     (90.0, [-16.3884, -1.9839, -0.5042, -0.2565, -0.2497]),
 ];
+
+/// The paper's Table 2: (grid, circle grid), each (distance in grid units, steering count).
+pub const PAPER_TABLE2: [(f64, usize); 2] = [(40.0, 6), (37.0, 3)];
+
+/// The paper's θ (deg) at rudder `d` (deg) from its Fig. 13 table (NaN if not tabulated).
+fn paper_theta(d: f64) -> f64 {
+    PAPER_FIG13
+        .iter()
+        .find(|p| p.0 == d)
+        .map_or(f64::NAN, |p| p.1)
+}
 
 /// The paper's moving-ship situations: minimum distances (m).
 pub const PAPER_DYNAMIC: [(&str, f64); 3] = [
@@ -91,16 +102,13 @@ pub struct Outputs {
 }
 
 fn scenario(name: &str) -> Result<Scenario> {
-    let text = crate::demo::SCENARIOS
-        .iter()
-        .chain(FIELD_FILES.iter())
-        .find(|(n, _)| *n == name)
-        .map(|(_, t)| *t)
-        .with_context(|| format!("no bundled scenario {name}"))?;
-    Ok(Scenario::from_ron(
-        text,
-        &format!("bundled scenario {name}"),
-    )?)
+    if let Some((_, text)) = FIELD_FILES.iter().find(|(n, _)| *n == name) {
+        return Ok(Scenario::from_ron(
+            text,
+            &format!("bundled scenario {name}"),
+        )?);
+    }
+    Ok(cgtc_planner::bundled_scenario(name)?)
 }
 
 fn free_water(heading_deg: f64, radius: f64) -> Scenario {
@@ -182,10 +190,8 @@ fn overlay(title: &str, s: &Scenario, plans: &[(&Plan, &str, &str)], radius: f64
         xs.extend([o.x_east_m - o.radius_m, o.x_east_m + o.radius_m]);
         ys.extend([o.y_north_m - o.radius_m, o.y_north_m + o.radius_m]);
     }
-    let pad = 0.5 * radius;
-    let lo = |v: &[f64]| v.iter().copied().fold(f64::INFINITY, f64::min) - pad;
-    let hi = |v: &[f64]| v.iter().copied().fold(f64::NEG_INFINITY, f64::max) + pad;
-    let mut f = Figure::new(760.0, 680.0, (lo(&xs), hi(&xs)), (lo(&ys), hi(&ys)), true);
+    let (x_range, y_range) = padded_extent(&xs, &ys, 0.5 * radius);
+    let mut f = Figure::new(760.0, 680.0, x_range, y_range, true);
     f.labels(title, "east (m)", "north (m)");
     for o in &s.obstacles {
         f.circle(
@@ -256,7 +262,7 @@ pub fn run_all(lib: &CellLibrary) -> Result<Outputs> {
     let paper_std: Vec<f64> = paper_sel.fits.iter().map(|f| f.residual_std).collect();
     let _ = writeln!(r, "\n| | correlation r | chosen degree | residual std by degree 1… (°) |\n|---|---|---|---|\n| paper's table (fitted by cgtc-fit) | {paper_r:.4} (paper: 0.9957) | {} (paper: 3) | {} |\n| our library ({} cells) | {:.4} | {} | {} |\n", paper_sel.chosen_fit().degree(), std_row(&paper_std), lib.cells.len(), ours.correlation, ours.degree(), std_row(&ours.std_by_degree_deg));
     let ours_m5 = lib.angles(-5.0).map_or(f64::NAN, |a| a.0);
-    let _ = writeln!(r, "Our ship turns less than the paper's at small and middle rudder angles (θ(δ) is S-shaped around zero: at −5° our cells turn {ours_m5:.1}° where the paper's turn −17.1°) and reaches +90° at {:+.2}° instead of +31°. The paper's ship data are not public; ours is a regression estimate calibrated only at the ends of the rudder range and at 180 rpm (docs/vessels.md). Our {} noise-free points keep improving to degree {} by the same level-off rule that gives the paper's degree {} on its 12 points.\n", lib.rudder_max_deg, lib.cells.len(), ours.degree(), paper_sel.chosen_fit().degree());
+    let _ = writeln!(r, "Our ship turns less than the paper's at small and middle rudder angles (θ(δ) is S-shaped around zero: at −5° our cells turn {ours_m5:.1}° where the paper's turn {:.1}°) and reaches +90° at {:+.2}° instead of +31°. The paper's ship data are not public; ours is a regression estimate calibrated only at the ends of the rudder range and at 180 rpm (docs/vessels.md). Our {} noise-free points keep improving to degree {} by the same level-off rule that gives the paper's degree {} on its 12 points.\n", paper_theta(-5.0), lib.rudder_max_deg, lib.cells.len(), ours.degree(), paper_sel.chosen_fit().degree());
     {
         let mut f = Figure::new(640.0, 440.0, (-38.0, 34.0), (-100.0, 100.0), false);
         f.labels(
@@ -377,6 +383,21 @@ pub fn run_all(lib: &CellLibrary) -> Result<Outputs> {
         let d: Vec<f64> = p.steps.iter().take(5).map(|s| s.rudder_deg).collect();
         toward(&d, settled, spread)
     });
+    let paper_d1: Vec<f64> = PAPER_TABLE1.iter().map(|(_, d)| d[0]).collect();
+    let paper_sign_change = (0..paper_d1.len() - 1)
+        .find(|&k| paper_d1[k].signum() != paper_d1[k + 1].signum())
+        .map(|k| (PAPER_TABLE1[k].0, PAPER_TABLE1[k + 1].0));
+    // (largest, smallest) of the paper's fifth commands, as its text quotes them.
+    let paper_last = (
+        PAPER_TABLE1
+            .iter()
+            .map(|(_, d)| d[4])
+            .fold(f64::NEG_INFINITY, f64::max),
+        PAPER_TABLE1
+            .iter()
+            .map(|(_, d)| d[4])
+            .fold(f64::INFINITY, f64::min),
+    );
     let paper_settled =
         PAPER_TABLE1.iter().map(|(_, d)| d[4]).sum::<f64>() / PAPER_TABLE1.len() as f64;
     let paper_literal = PAPER_TABLE1
@@ -389,7 +410,7 @@ pub fn run_all(lib: &CellLibrary) -> Result<Outputs> {
     let paper_toward = PAPER_TABLE1
         .iter()
         .all(|(_, d)| toward(d, paper_settled, paper_spread));
-    let _ = writeln!(r, "\nShape: δ1 changes sign between initial headings {} (the paper: between 30° and 40°); |δ2| < |δ1| from every initial heading: {}; |δ| itself shrinking at every step from every heading: {} (the paper's own table: {}); the distance to the settled value shrinking at every step until it is inside the settled band, from every heading: {} (the paper's: {}); the fifth commands settle at {settled:+.3}° ± {spread:.3}° where the paper's settle at −0.15° to −0.25°. That settled value is our *neutral rudder angle of the fitted relations*: the fixed point where the residuals of the fitted θ(α) and δ(α) (std {:.2}° and {:.2}°) balance the small bearing change as the ship closes the destination. It is a property of the fits, not of the ship, whose cells go straight at δ = 0 exactly; for reference, the fitted δ(θ = 0) is {neutral:.3}° and δ(α₀) with θ(α₀) = 0 is {neutral_eq8:.3}°. With the planner's default `relations: Cells` it inverts the cells themselves, and the largest command after the first, over all ten initial headings, is {later_max:.4}°. From 0° our first command is {:.2}° against the paper's 9.73°: the first cell must turn about 30° toward the destination, and our ship needs {} rudder than the paper's for that (Fig. 13: at 7° the paper's cells turn 26°, ours {:.0}°).\n", sign_change.map_or("— (no sign change)".to_string(), |(a, b)| format!("{a}° and {b}°")), if first_drop { "yes" } else { "no" }, if shrinking { "yes" } else { "no" }, if paper_literal { "yes" } else { "no" }, if ours_toward { "yes" } else { "no" }, if paper_toward { "yes" } else { "no" }, lib.fits.theta_of_alpha.fit.residual_std, lib.fits.delta_of_alpha.fit.residual_std, d1[0], if d1[0].abs() > 9.7347 { "more" } else { "less" }, lib.interpolate(7.0).map_or(f64::NAN, |c| c.heading_change_deg));
+    let _ = writeln!(r, "\nShape: δ1 changes sign between initial headings {} (the paper: between {}); |δ2| < |δ1| from every initial heading: {}; |δ| itself shrinking at every step from every heading: {} (the paper's own table: {}); the distance to the settled value shrinking at every step until it is inside the settled band, from every heading: {} (the paper's: {}); the fifth commands settle at {settled:+.3}° ± {spread:.3}° where the paper's settle at {:.2}° to {:.2}°. That settled value is our *neutral rudder angle of the fitted relations*: the fixed point where the residuals of the fitted θ(α) and δ(α) (std {:.2}° and {:.2}°) balance the small bearing change as the ship closes the destination. It is a property of the fits, not of the ship, whose cells go straight at δ = 0 exactly; for reference, the fitted δ(θ = 0) is {neutral:.3}° and δ(α₀) with θ(α₀) = 0 is {neutral_eq8:.3}°. With the planner's default `relations: Cells` it inverts the cells themselves, and the largest command after the first, over all ten initial headings, is {later_max:.4}°. From 0° our first command is {:.2}° against the paper's {:.2}°: the first cell must turn about 30° toward the destination, and our ship needs {} rudder than the paper's for that (Fig. 13: at 7° the paper's cells turn {:.0}°, ours {:.0}°).\n", sign_change.map_or("— (no sign change)".to_string(), |(a, b)| format!("{a}° and {b}°")), paper_sign_change.map_or("— (no sign change)".to_string(), |(a, b)| format!("{a}° and {b}°")), if first_drop { "yes" } else { "no" }, if shrinking { "yes" } else { "no" }, if paper_literal { "yes" } else { "no" }, if ours_toward { "yes" } else { "no" }, if paper_toward { "yes" } else { "no" }, paper_last.0, paper_last.1, lib.fits.theta_of_alpha.fit.residual_std, lib.fits.delta_of_alpha.fit.residual_std, d1[0], PAPER_TABLE1[0].1[0], if d1[0].abs() > PAPER_TABLE1[0].1[0].abs() { "more" } else { "less" }, paper_theta(7.0), lib.interpolate(7.0).map_or(f64::NAN, |c| c.heading_change_deg));
 
     // Fig. 23: (a) without dynamics, (b) grid (0, 45, 90), (c) circle grid (0…90).
     {
@@ -479,7 +500,7 @@ pub fn run_all(lib: &CellLibrary) -> Result<Outputs> {
     let s = scenario("multi-obstacle")?;
     let b = plan_both(&s, lib, &units)?;
     let row = |p: &Plan| json!({"distance_units": p.summary.distance_m / radius, "distance_m": p.summary.distance_m, "steering_count": p.summary.steering_count, "steering_cost_deg": p.summary.steering_cost_deg, "status": if p.status == Status::Reached { "reached" } else { "failed" }});
-    let table2 = json!({"grid": row(&b.grid), "circle": row(&b.circle), "paper": {"grid": {"distance_units": 40, "steering_count": 6}, "circle": {"distance_units": 37, "steering_count": 3}}});
+    let table2 = json!({"grid": row(&b.grid), "circle": row(&b.circle), "paper": {"grid": {"distance_units": PAPER_TABLE2[0].0, "steering_count": PAPER_TABLE2[0].1}, "circle": {"distance_units": PAPER_TABLE2[1].0, "steering_count": PAPER_TABLE2[1].1}}});
     figures.push((
         "fig25-multi-obstacle.svg".into(),
         overlay(
@@ -493,7 +514,7 @@ pub fn run_all(lib: &CellLibrary) -> Result<Outputs> {
         ),
     ));
     let ratio = |c: f64, g: f64| if g > 0.0 { c / g } else { f64::NAN };
-    let _ = writeln!(r, "## Fig. 25 / Table 2: multiple obstacles\n\n![Fig. 25](figures/fig25-multi-obstacle.svg)\n\n| | grid based | circle grid | circle / grid | paper: grid | paper: circle |\n|---|---|---|---|---|---|\n| distance (grid units of R) | {:.1} | {:.1} | {:.3} | 40 | 37 |\n| steering (times, \\|δ\\| ≥ 1°) | {} | {} | {:.2} | 6 | 3 |\n| Σ\\|δ\\| (°) | {:.1} | {:.1} | {:.2} | — | — |\n", b.grid.summary.distance_m / radius, b.circle.summary.distance_m / radius, ratio(b.circle.summary.distance_m, b.grid.summary.distance_m), b.grid.summary.steering_count, b.circle.summary.steering_count, ratio(b.circle.summary.steering_count as f64, b.grid.summary.steering_count as f64), b.grid.summary.steering_cost_deg, b.circle.summary.steering_cost_deg, ratio(b.circle.summary.steering_cost_deg, b.grid.summary.steering_cost_deg));
+    let _ = writeln!(r, "## Fig. 25 / Table 2: multiple obstacles\n\n![Fig. 25](figures/fig25-multi-obstacle.svg)\n\n| | grid based | circle grid | circle / grid | paper: grid | paper: circle |\n|---|---|---|---|---|---|\n| distance (grid units of R) | {:.1} | {:.1} | {:.3} | {} | {} |\n| steering (times, \\|δ\\| ≥ 1°) | {} | {} | {:.2} | {} | {} |\n| Σ\\|δ\\| (°) | {:.1} | {:.1} | {:.2} | — | — |\n", b.grid.summary.distance_m / radius, b.circle.summary.distance_m / radius, ratio(b.circle.summary.distance_m, b.grid.summary.distance_m), PAPER_TABLE2[0].0, PAPER_TABLE2[1].0, b.grid.summary.steering_count, b.circle.summary.steering_count, ratio(b.circle.summary.steering_count as f64, b.grid.summary.steering_count as f64), PAPER_TABLE2[0].1, PAPER_TABLE2[1].1, b.grid.summary.steering_cost_deg, b.circle.summary.steering_cost_deg, ratio(b.circle.summary.steering_cost_deg, b.grid.summary.steering_cost_deg));
     let _ = writeln!(r, "The paper's claim is that the circle grid steers half as often as the grid and sails a shorter path. On our paper-like field: distance {} and steering count {} (the claim needs ≤ 0.5).\n", if b.circle.summary.distance_m < b.grid.summary.distance_m { "shorter" } else { "not shorter" }, if (b.circle.summary.steering_count as f64) <= 0.5 * b.grid.summary.steering_count as f64 { "at most half: the claim holds here" } else { "more than half: the claim does not hold here" });
 
     let mut fields = Vec::new();
@@ -593,7 +614,7 @@ pub fn run_all(lib: &CellLibrary) -> Result<Outputs> {
         sensitivity.push(json!({"penalty_r": ratio_r, "median_steering_ratio": a, "median_distance_ratio": b, "paper_like_grid_steering": pl.summary.steering_count, "paper_like_grid_units": pl.summary.distance_m / radius}));
     }
     let first = &sensitivity[0];
-    let _ = writeln!(r, "\nThe claim depends on the baseline. A grid search that minimises distance alone (penalty 0) steers {} times over {:.1} units on the paper-like field — close to the paper's grid (6 steerings, 40 units) — and over the 20 fields the circle grid then steers {:.2} times as often as the grid on a path {:.1} % shorter, meeting the paper's \"half\" in the median (on the paper-like field itself {} against {} is {:.2}). As soon as the grid pays anything for a turn, it trades a little distance for far fewer turns, and the circle grid's many small tangent corrections make it the one that steers more often (though always with less total rudder, Σ|δ| above).\n", first["paper_like_grid_steering"], first["paper_like_grid_units"].as_f64().unwrap_or(f64::NAN), first["median_steering_ratio"].as_f64().unwrap_or(f64::NAN), 100.0 * (1.0 - first["median_distance_ratio"].as_f64().unwrap_or(f64::NAN)), table2["circle"]["steering_count"], first["paper_like_grid_steering"], table2["circle"]["steering_count"].as_f64().unwrap_or(f64::NAN) / first["paper_like_grid_steering"].as_f64().unwrap_or(f64::NAN));
+    let _ = writeln!(r, "\nThe claim depends on the baseline. A grid search that minimises distance alone (penalty 0) steers {} times over {:.1} units on the paper-like field — close to the paper's grid ({} steerings, {} units) — and over the 20 fields the circle grid then steers {:.2} times as often as the grid on a path {:.1} % shorter, meeting the paper's \"half\" in the median (on the paper-like field itself {} against {} is {:.2}). As soon as the grid pays anything for a turn, it trades a little distance for far fewer turns, and the circle grid's many small tangent corrections make it the one that steers more often (though always with less total rudder, Σ|δ| above).\n", first["paper_like_grid_steering"], first["paper_like_grid_units"].as_f64().unwrap_or(f64::NAN), PAPER_TABLE2[0].1, PAPER_TABLE2[0].0, first["median_steering_ratio"].as_f64().unwrap_or(f64::NAN), 100.0 * (1.0 - first["median_distance_ratio"].as_f64().unwrap_or(f64::NAN)), table2["circle"]["steering_count"], first["paper_like_grid_steering"], table2["circle"]["steering_count"].as_f64().unwrap_or(f64::NAN) / first["paper_like_grid_steering"].as_f64().unwrap_or(f64::NAN));
 
     // ---- Figs. 26–31: moving ships.
     let _ = writeln!(r, "## Figs. 26–31: the three moving-ship situations\n\nOwn domain 600 m, other ship 900 m: the domains touch at 1500 m. The paper gives no initial positions or speeds; ours are in `scenarios/situation-*.ron`.\n\n| situation | min distance (m), re-simulated | paper | domains (m) | steered | paper |\n|---|---|---|---|---|---|");

@@ -7,7 +7,7 @@ use std::process::ExitCode;
 use anyhow::{Context, Result};
 use cgtc_cells::CellLibrary;
 use cgtc_planner::{Plan, Scenario, Status};
-use cgtc_plot::{diverging_color, Figure, Style};
+use cgtc_plot::{diverging_color, padded_extent, Figure, Style};
 use clap::Args;
 use serde_json::{json, Value};
 
@@ -177,10 +177,8 @@ pub fn plot_svg(plan: &Plan, scenario: &Scenario, radius_m: f64, domain_m: f64) 
             ys.push(y);
         }
     }
-    let pad = 0.6 * radius_m;
-    let lo = |v: &[f64]| v.iter().copied().fold(f64::INFINITY, f64::min) - pad;
-    let hi = |v: &[f64]| v.iter().copied().fold(f64::NEG_INFINITY, f64::max) + pad;
-    let mut f = Figure::new(900.0, 760.0, (lo(&xs), hi(&xs)), (lo(&ys), hi(&ys)), true);
+    let (x_range, y_range) = padded_extent(&xs, &ys, 0.6 * radius_m);
+    let mut f = Figure::new(900.0, 760.0, x_range, y_range, true);
     let title = format!(
         "{}: {:?}, {} cells, {:.0} m, {} steering actions",
         plan.scenario,

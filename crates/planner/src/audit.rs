@@ -114,12 +114,7 @@ pub fn audit(
         } else {
             1.0
         };
-        ShipState {
-            x_east_m: a.x_east_m + (b.x_east_m - a.x_east_m) * f,
-            y_north_m: a.y_north_m + (b.y_north_m - a.y_north_m) * f,
-            heading_rad: a.heading_rad + (b.heading_rad - a.heading_rad) * f,
-            ..*b
-        }
+        a.lerp(b, f)
     };
     let (mut max_stitch, mut max_heading) = (0.0f64, 0.0f64);
     let mut sailed = 0.0;

@@ -434,7 +434,7 @@ impl Planner {
                 if node.0.abs() > span + goal.0.abs() || node.1.abs() > span + goal.1.abs() {
                     continue;
                 }
-                if !self.track_is_safe(&track, t0, buffer) {
+                if !self.safe(&track, t0, buffer) {
                     continue;
                 }
                 let ng = g + u.length_m + if u.rudder_deg != 0.0 { penalty } else { 0.0 };
@@ -507,10 +507,4 @@ impl Planner {
             format!("arrived at the grid node nearest the destination ({off:.0} m from it)"),
         )
     }
-}
-
-/// Helper used by the tests and the experiments: build the units for a planner's library.
-pub fn units_for(vessel_name: &str, library: &CellLibrary) -> Result<GridUnits, PlanError> {
-    let v = Vessel::load(vessel_name)?;
-    GridUnits::build(&v, library)
 }

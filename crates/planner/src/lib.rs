@@ -34,6 +34,62 @@ pub use scenario::{
     Destination, MovingShip, Obstacle, OwnShip, PlannerSettings, Relations, Scenario,
 };
 
+/// The scenarios of `scenarios/`, embedded so that the CLI, the tests and the benchmarks use one
+/// list and run from anywhere: (name, RON text).
+pub const BUNDLED_SCENARIOS: &[(&str, &str)] = &[
+    (
+        "small-obstacle",
+        include_str!("../../../scenarios/small-obstacle.ron"),
+    ),
+    (
+        "large-obstacle",
+        include_str!("../../../scenarios/large-obstacle.ron"),
+    ),
+    (
+        "multi-obstacle",
+        include_str!("../../../scenarios/multi-obstacle.ron"),
+    ),
+    (
+        "situation-1",
+        include_str!("../../../scenarios/situation-1.ron"),
+    ),
+    (
+        "situation-2",
+        include_str!("../../../scenarios/situation-2.ron"),
+    ),
+    (
+        "situation-3",
+        include_str!("../../../scenarios/situation-3.ron"),
+    ),
+    (
+        "two-ships",
+        include_str!("../../../scenarios/two-ships.ron"),
+    ),
+    (
+        "three-ships",
+        include_str!("../../../scenarios/three-ships.ron"),
+    ),
+];
+
+/// A bundled scenario by name, parsed and validated.
+pub fn bundled_scenario(name: &str) -> Result<Scenario, PlanError> {
+    let (_, text) = BUNDLED_SCENARIOS
+        .iter()
+        .find(|(n, _)| *n == name)
+        .ok_or_else(|| PlanError::Parse {
+            origin: name.to_string(),
+            message: format!(
+                "no bundled scenario of that name; bundled: {}",
+                BUNDLED_SCENARIOS
+                    .iter()
+                    .map(|(n, _)| *n)
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+        })?;
+    Scenario::from_ron(text, &format!("bundled scenario {name}"))
+}
+
 /// Loads the library a scenario names (or the embedded default) and plans.
 pub fn plan_scenario(
     scenario: Scenario,

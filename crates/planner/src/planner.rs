@@ -16,7 +16,7 @@ use std::time::Instant;
 
 use cgtc_cells::{CellLibrary, Pose, WorldCell};
 use cgtc_fit::find_root;
-use cgtc_mmg::frame::{deg_to_rad, heading_unit, rad_to_deg, wrap_180_deg};
+use cgtc_mmg::frame::{bearing_rad, deg_to_rad, heading_unit, rad_to_deg, wrap_180_deg};
 use cgtc_mmg::Vessel;
 use nalgebra::{Point2, Vector2};
 
@@ -115,8 +115,7 @@ pub struct Planner {
 }
 
 fn bearing_deg(from: &Point2<f64>, to: &Point2<f64>) -> f64 {
-    let d = to - from;
-    rad_to_deg(d.x.atan2(d.y))
+    rad_to_deg(bearing_rad(from, to))
 }
 
 fn dir(heading_deg: f64) -> Vector2<f64> {
@@ -282,14 +281,16 @@ impl Planner {
                 break;
             }
         }
-        let mut plan = first.unwrap_or_else(|| self.empty_plan("no alternative was tried".into()));
+        let mut plan = first.unwrap_or_else(|| {
+            self.finish_plan(
+                Vec::new(),
+                Status::Failed,
+                "no alternative was tried".into(),
+            )
+        });
         plan.attempts = attempts;
         plan.plan_time_us = started.elapsed().as_micros();
         Ok(plan)
-    }
-
-    fn empty_plan(&self, reason: String) -> Plan {
-        self.finish_plan(Vec::new(), Status::Failed, reason)
     }
 
     /// A plan of these steps (summary filled in, no audit yet).
@@ -321,11 +322,6 @@ impl Planner {
             + (self.scenario.destination.y_north_m - o.y_north_m).powi(2))
         .sqrt();
         self.buffer_m + crate::audit::STITCH_DRIFT_RATIO * 1.5 * d
-    }
-
-    /// [`Self::safe`] for other layers of the crate.
-    pub(crate) fn track_is_safe(&self, track: &[[f64; 5]], t0: f64, buffer: f64) -> bool {
-        self.safe(track, t0, buffer)
     }
 
     /// One planning run with fixed options (no audit).
@@ -775,7 +771,7 @@ impl Planner {
 
     /// True when every sample of the cell (laid from time `t0`) keeps out of every obstacle by
     /// the clearance plus the buffer, and out of every ship domain by the buffer.
-    fn safe(&self, track: &[[f64; 5]], t0: f64, buffer: f64) -> bool {
+    pub(crate) fn safe(&self, track: &[[f64; 5]], t0: f64, buffer: f64) -> bool {
         let keep = self.scenario.settings.clearance_m + buffer;
         track.iter().all(|p| {
             let here = Point2::new(p[1], p[2]);

@@ -300,6 +300,16 @@ impl Figure {
     }
 }
 
+/// The x and y ranges of `xs`, `ys`, each widened by `pad` on both sides (for [`Figure::new`]).
+pub fn padded_extent(xs: &[f64], ys: &[f64], pad: f64) -> ((f64, f64), (f64, f64)) {
+    let range = |v: &[f64]| {
+        let lo = v.iter().copied().fold(f64::INFINITY, f64::min);
+        let hi = v.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        (lo - pad, hi + pad)
+    };
+    (range(xs), range(ys))
+}
+
 /// A colour from blue (−1) through grey (0) to red (+1), for values such as rudder angles.
 pub fn diverging_color(v: f64) -> String {
     let v = v.clamp(-1.0, 1.0);
@@ -335,6 +345,10 @@ mod tests {
         assert!(svg.starts_with("<svg") && svg.contains("polyline") && svg.contains("t &lt;a&gt;"));
         assert_eq!(nice_step(100.0, 6.0), 20.0);
         assert_eq!(diverging_color(0.0), "#969696");
+        assert_eq!(
+            padded_extent(&[1.0, -2.0], &[3.0], 0.5),
+            ((-2.5, 1.5), (2.5, 3.5))
+        );
     }
 
     #[test]

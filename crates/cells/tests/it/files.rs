@@ -17,35 +17,21 @@ fn parallel_and_sequential_builds_are_byte_identical() {
     let v = cgtc_mmg::Vessel::bundled(b.vessel).expect("vessel");
     let mut s = b.settings().expect("settings");
     s.rudder_step_deg = 5.0; // a small library is enough to show determinism
-    let par = CellLibrary::build(
-        &v,
-        &s,
-        BuildOptions {
-            parallel: true,
-            progress: false,
-        },
-    )
-    .expect("par");
-    let seq = CellLibrary::build(
-        &v,
-        &s,
-        BuildOptions {
-            parallel: false,
-            progress: false,
-        },
-    )
-    .expect("seq");
-    let again = CellLibrary::build(
-        &v,
-        &s,
-        BuildOptions {
-            parallel: true,
-            progress: false,
-        },
-    )
-    .expect("par");
-    assert_eq!(par.to_file_text(), seq.to_file_text());
-    assert_eq!(par.to_file_text(), again.to_file_text());
+    let build = |parallel| {
+        CellLibrary::build(
+            &v,
+            &s,
+            BuildOptions {
+                parallel,
+                progress: false,
+            },
+        )
+        .expect("build")
+        .to_file_text()
+    };
+    let (par, seq, again) = (build(true), build(false), build(true));
+    assert_eq!(par, seq);
+    assert_eq!(par, again);
 }
 
 fn edited(text: &str) -> String {

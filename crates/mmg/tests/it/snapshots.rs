@@ -25,26 +25,14 @@ fn rounded(v: Value) -> Value {
 
 fn indices(name: &str) -> Value {
     let s = sim(name);
-    let j = |x: &dyn erased::Ser| x.to_value();
     rounded(json!({
-        "turn_stbd_35": j(&s.turning_circle(35.0).expect("turn")),
-        "turn_port_35": j(&s.turning_circle(-35.0).expect("turn")),
-        "zigzag_10": j(&s.zigzag(10.0).expect("zigzag")),
-        "zigzag_20": j(&s.zigzag(20.0).expect("zigzag")),
-        "initial_turning": j(&s.initial_turning().expect("initial")),
-        "linear_stability": j(&s.ship().linear_stability(s.ship().vessel().service_speed_mps).expect("lin")),
+        "turn_stbd_35": serde_json::to_value(s.turning_circle(35.0).expect("turn")).expect("json"),
+        "turn_port_35": serde_json::to_value(s.turning_circle(-35.0).expect("turn")).expect("json"),
+        "zigzag_10": serde_json::to_value(s.zigzag(10.0).expect("zigzag")).expect("json"),
+        "zigzag_20": serde_json::to_value(s.zigzag(20.0).expect("zigzag")).expect("json"),
+        "initial_turning": serde_json::to_value(s.initial_turning().expect("initial")).expect("json"),
+        "linear_stability": serde_json::to_value(s.ship().linear_stability(s.ship().vessel().service_speed_mps).expect("lin")).expect("json"),
     }))
-}
-
-mod erased {
-    pub trait Ser {
-        fn to_value(&self) -> serde_json::Value;
-    }
-    impl<T: serde::Serialize> Ser for T {
-        fn to_value(&self) -> serde_json::Value {
-            serde_json::to_value(self).unwrap_or(serde_json::Value::Null)
-        }
-    }
 }
 
 #[test]

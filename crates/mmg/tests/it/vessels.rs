@@ -91,7 +91,7 @@ fn paper_usv_turns_better_to_starboard_and_kicks() {
         "a reverse displacement at the start"
     );
     assert!(
-        stbd.stern_kick_m > 0.05 * 16.4,
+        stbd.stern_kick_m > 0.05 * s.ship().vessel().particulars.breadth_m,
         "the stern kick is visible: {}",
         stbd.stern_kick_m
     );

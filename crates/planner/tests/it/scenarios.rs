@@ -5,22 +5,8 @@ use cgtc_planner::{plan_scenario, Scenario, Status};
 
 use crate::{independent_check, lib};
 
-const BUNDLED: [&str; 8] = [
-    "small-obstacle",
-    "large-obstacle",
-    "multi-obstacle",
-    "situation-1",
-    "situation-2",
-    "situation-3",
-    "two-ships",
-    "three-ships",
-];
-
 fn load(name: &str) -> Scenario {
-    let p = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../scenarios")
-        .join(format!("{name}.ron"));
-    Scenario::load(&p).expect("bundled scenario")
+    cgtc_planner::bundled_scenario(name).expect("bundled scenario")
 }
 
 fn rounded(v: f64, digits: i32) -> f64 {
@@ -31,7 +17,7 @@ fn rounded(v: f64, digits: i32) -> f64 {
 #[test]
 fn bundled_scenarios_are_reached_and_audited() {
     let l = lib();
-    for name in BUNDLED {
+    for (name, _) in cgtc_planner::BUNDLED_SCENARIOS {
         let s = load(name);
         let plan = plan_scenario(s.clone(), Some(l.clone()), name).expect("plan");
         assert_eq!(plan.status, Status::Reached, "{name}: {}", plan.reason);
@@ -53,7 +39,7 @@ fn bundled_scenarios_are_reached_and_audited() {
             "reasons": plan.steps.iter().map(|s| s.reason.label()).collect::<Vec<_>>(),
             "rudders_deg": plan.steps.iter().map(|s| rounded(s.rudder_deg, 2)).collect::<Vec<_>>(),
         });
-        insta::assert_json_snapshot!(name, summary);
+        insta::assert_json_snapshot!(*name, summary);
     }
 }
 
