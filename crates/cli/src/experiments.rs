@@ -11,7 +11,7 @@ use std::process::ExitCode;
 
 use anyhow::{Context, Result};
 use cgtc_cells::CellLibrary;
-use cgtc_planner::{GridUnits, Plan, Planner, Scenario, Status};
+use cgtc_planner::{GridUnits, HeadingRule, Plan, Planner, Scenario, Status};
 use cgtc_plot::{padded_extent, Figure, Style};
 use clap::Args;
 use serde_json::{json, Value};
@@ -155,6 +155,65 @@ fn plan_both(s: &Scenario, lib: &CellLibrary, units: &GridUnits) -> Result<Both>
     circle.plan_time_us = 0;
     grid.plan_time_us = 0;
     Ok(Both { circle, grid })
+}
+
+/// Thresholds from which the report also counts steering actions (deg).
+const STEERING_THRESHOLDS_DEG: [f64; 4] = [0.1, 0.5, 1.0, 2.0];
+
+/// Turn penalties (fractions of R) of the sensitivity table.
+const TURN_PENALTIES_R: [f64; 4] = [0.0, 0.25, 0.5, 1.0];
+
+/// Steps of a plan whose rudder command is at least `threshold_deg`.
+fn count_from(p: &Plan, threshold_deg: f64) -> usize {
+    p.steps
+        .iter()
+        .filter(|s| s.rudder_deg.abs() >= threshold_deg)
+        .count()
+}
+
+/// The scenario with another heading rule and, if given, another turn penalty (fraction of R).
+fn with_rule(s: &Scenario, rule: HeadingRule, penalty_r: Option<f64>) -> Scenario {
+    let mut s = s.clone();
+    s.settings.heading_rule = rule;
+    if let Some(p) = penalty_r {
+        s.settings.turn_penalty_ratio = p;
+    }
+    s
+}
+
+/// How close the start heading, held to the destination's distance, passes the nearest obstacle
+/// edge, as a sentence (explains why a plan must steer at once).
+fn start_pass(s: &Scenario) -> String {
+    let o = &s.own_ship;
+    let h = o.heading_deg.to_radians();
+    let (ux, uy) = (h.sin(), h.cos());
+    let reach = ((s.destination.x_east_m - o.x_east_m).powi(2)
+        + (s.destination.y_north_m - o.y_north_m).powi(2))
+    .sqrt();
+    let nearest = s
+        .obstacles
+        .iter()
+        .map(|ob| {
+            let (px, py) = (ob.x_east_m - o.x_east_m, ob.y_north_m - o.y_north_m);
+            let along = (px * ux + py * uy).clamp(0.0, reach);
+            let d = ((px - along * ux).powi(2) + (py - along * uy).powi(2)).sqrt();
+            (d - ob.radius_m, ob.name.clone())
+        })
+        .min_by(|a, b| a.0.total_cmp(&b.0));
+    match nearest {
+        Some((edge, name)) if edge < s.settings.clearance_m => format!(
+            "(Held, the start heading passes obstacle {name} {edge:.0} m from its edge, inside the {} m clearance, so every plan must steer a little at once.)",
+            s.settings.clearance_m
+        ),
+        _ => String::new(),
+    }
+}
+
+/// The circle grid's plan of a scenario (timing zeroed).
+fn plan_circle(s: &Scenario, lib: &CellLibrary) -> Result<Plan> {
+    let mut p = Planner::new(s.clone(), lib.clone(), &s.name)?.plan()?;
+    p.plan_time_us = 0;
+    Ok(p)
 }
 
 fn median(mut v: Vec<f64>) -> f64 {
@@ -467,19 +526,29 @@ pub fn run_all(lib: &CellLibrary) -> Result<Outputs> {
     }
 
     // ---- Fig. 24: one obstacle.
-    let _ = writeln!(r, "## Fig. 24: one small and one large obstacle\n\n| scenario | grid: distance (m) / steering / Σ\\|δ\\| | circle grid: distance (m) / steering / Σ\\|δ\\| |\n|---|---|---|");
+    let _ = writeln!(r, "## Fig. 24: one small and one large obstacle\n\nThe circle grid is run twice: with our default heading rule (the paper's tangent candidates plus holding the heading, judged by a two-leg look-ahead; `docs/cgtc-model.md`) and with the paper's tangent rule alone.\n\n| scenario | grid: distance (m) / steering / Σ\\|δ\\| | circle grid, look-ahead | circle grid, paper's tangent rule |\n|---|---|---|---|");
+    let cell3 = |p: &Plan| {
+        format!(
+            "{:.0} / {} / {:.1}°",
+            p.summary.distance_m, p.summary.steering_count, p.summary.steering_cost_deg
+        )
+    };
+    let mut one: Vec<[usize; 3]> = Vec::new();
     for name in ["small-obstacle", "large-obstacle"] {
         let s = scenario(name)?;
         let b = plan_both(&s, lib, &units)?;
+        let t = plan_circle(&with_rule(&s, HeadingRule::Tangent, None), lib)?;
+        one.push([
+            b.grid.summary.steering_count,
+            b.circle.summary.steering_count,
+            t.summary.steering_count,
+        ]);
         let _ = writeln!(
             r,
-            "| {name} | {:.0} / {} / {:.1}° | {:.0} / {} / {:.1}° |",
-            b.grid.summary.distance_m,
-            b.grid.summary.steering_count,
-            b.grid.summary.steering_cost_deg,
-            b.circle.summary.distance_m,
-            b.circle.summary.steering_count,
-            b.circle.summary.steering_cost_deg
+            "| {name} | {} | {} | {} |",
+            cell3(&b.grid),
+            cell3(&b.circle),
+            cell3(&t)
         );
         figures.push((
             format!("fig24-{name}.svg"),
@@ -488,19 +557,21 @@ pub fn run_all(lib: &CellLibrary) -> Result<Outputs> {
                 &s,
                 &[
                     (&b.grid, "#ff7f0e", "grid based"),
-                    (&b.circle, "#1f77b4", "circle grid"),
+                    (&t, "#2ca02c", "circle grid, paper's tangent rule"),
+                    (&b.circle, "#1f77b4", "circle grid, look-ahead (default)"),
                 ],
                 radius,
             ),
         ));
     }
-    let _ = writeln!(r, "\n![small](figures/fig24-small-obstacle.svg) ![large](figures/fig24-large-obstacle.svg)\n\nThe paper: the circle grid steers once where the grid steers three times (small obstacle) and follows the large obstacle's curve where the grid makes two large early turns. A grid unit always turns by 45° with a large rudder angle; a cell turns by what the tangent needs, so Σ|δ| is the fairer measure of steering effort beside the count.\n");
+    let _ = writeln!(r, "\n![small](figures/fig24-small-obstacle.svg) ![large](figures/fig24-large-obstacle.svg)\n\nThe paper: the circle grid steers once where the grid steers three times (small obstacle) and follows the large obstacle's curve where the grid makes two large early turns. Small obstacle: the grid steers {} times, the circle grid {} (look-ahead) and {} (tangent rule). Both obstacles lie across the straight line from the start, which is also the start heading, so a plan must turn off that line and turn back toward the destination: two steering actions at least, where the paper counts one. Large obstacle: grid {}, look-ahead {}, tangent rule {}; the tangent rule follows the obstacle's curve with continuous small corrections (the paper's \"same curve trend\"), the look-ahead holds the tangent heading until the destination is in clear view and turns once. A grid unit always turns by 45° with a large rudder angle; a cell turns by what the rule needs, so Σ|δ| is the fairer measure of steering effort beside the count.\n", one[0][0], one[0][1], one[0][2], one[1][0], one[1][1], one[1][2]);
 
     // ---- Fig. 25 / Table 2: multi-obstacle fields.
     let s = scenario("multi-obstacle")?;
     let b = plan_both(&s, lib, &units)?;
-    let row = |p: &Plan| json!({"distance_units": p.summary.distance_m / radius, "distance_m": p.summary.distance_m, "steering_count": p.summary.steering_count, "steering_cost_deg": p.summary.steering_cost_deg, "status": if p.status == Status::Reached { "reached" } else { "failed" }});
-    let table2 = json!({"grid": row(&b.grid), "circle": row(&b.circle), "paper": {"grid": {"distance_units": PAPER_TABLE2[0].0, "steering_count": PAPER_TABLE2[0].1}, "circle": {"distance_units": PAPER_TABLE2[1].0, "steering_count": PAPER_TABLE2[1].1}}});
+    let tangent = plan_circle(&with_rule(&s, HeadingRule::Tangent, None), lib)?;
+    let row = |p: &Plan| json!({"distance_units": p.summary.distance_m / radius, "distance_m": p.summary.distance_m, "steering_count": p.summary.steering_count, "steering_count_by_threshold": STEERING_THRESHOLDS_DEG.iter().map(|t| json!({"threshold_deg": t, "count": count_from(p, *t)})).collect::<Vec<_>>(), "steering_cost_deg": p.summary.steering_cost_deg, "status": if p.status == Status::Reached { "reached" } else { "failed" }});
+    let table2 = json!({"grid": row(&b.grid), "circle": row(&b.circle), "circle_tangent_rule": row(&tangent), "paper": {"grid": {"distance_units": PAPER_TABLE2[0].0, "steering_count": PAPER_TABLE2[0].1}, "circle": {"distance_units": PAPER_TABLE2[1].0, "steering_count": PAPER_TABLE2[1].1}}});
     figures.push((
         "fig25-multi-obstacle.svg".into(),
         overlay(
@@ -508,24 +579,104 @@ pub fn run_all(lib: &CellLibrary) -> Result<Outputs> {
             &s,
             &[
                 (&b.grid, "#ff7f0e", "grid based"),
-                (&b.circle, "#1f77b4", "circle grid"),
+                (&tangent, "#2ca02c", "circle grid, paper's tangent rule"),
+                (&b.circle, "#1f77b4", "circle grid, look-ahead (default)"),
             ],
             radius,
         ),
     ));
     let ratio = |c: f64, g: f64| if g > 0.0 { c / g } else { f64::NAN };
-    let _ = writeln!(r, "## Fig. 25 / Table 2: multiple obstacles\n\n![Fig. 25](figures/fig25-multi-obstacle.svg)\n\n| | grid based | circle grid | circle / grid | paper: grid | paper: circle |\n|---|---|---|---|---|---|\n| distance (grid units of R) | {:.1} | {:.1} | {:.3} | {} | {} |\n| steering (times, \\|δ\\| ≥ 1°) | {} | {} | {:.2} | {} | {} |\n| Σ\\|δ\\| (°) | {:.1} | {:.1} | {:.2} | — | — |\n", b.grid.summary.distance_m / radius, b.circle.summary.distance_m / radius, ratio(b.circle.summary.distance_m, b.grid.summary.distance_m), PAPER_TABLE2[0].0, PAPER_TABLE2[1].0, b.grid.summary.steering_count, b.circle.summary.steering_count, ratio(b.circle.summary.steering_count as f64, b.grid.summary.steering_count as f64), PAPER_TABLE2[0].1, PAPER_TABLE2[1].1, b.grid.summary.steering_cost_deg, b.circle.summary.steering_cost_deg, ratio(b.circle.summary.steering_cost_deg, b.grid.summary.steering_cost_deg));
-    let _ = writeln!(r, "The paper's claim is that the circle grid steers half as often as the grid and sails a shorter path. On our paper-like field: distance {} and steering count {} (the claim needs ≤ 0.5).\n", if b.circle.summary.distance_m < b.grid.summary.distance_m { "shorter" } else { "not shorter" }, if (b.circle.summary.steering_count as f64) <= 0.5 * b.grid.summary.steering_count as f64 { "at most half: the claim holds here" } else { "more than half: the claim does not hold here" });
+    let (g, c, t) = (&b.grid.summary, &b.circle.summary, &tangent.summary);
+    let _ = writeln!(r, "## Fig. 25 / Table 2: multiple obstacles\n\n![Fig. 25](figures/fig25-multi-obstacle.svg)\n\n| | grid based | circle grid, look-ahead (default) | circle grid, paper's tangent rule | look-ahead / grid | tangent rule / grid | paper: grid | paper: circle |\n|---|---|---|---|---|---|---|---|\n| distance (grid units of R) | {:.1} | {:.1} | {:.1} | {:.3} | {:.3} | {} | {} |\n| steering (times, \\|δ\\| ≥ 1°) | {} | {} | {} | {:.2} | {:.2} | {} | {} |\n| Σ\\|δ\\| (°) | {:.1} | {:.1} | {:.1} | {:.2} | {:.2} | — | — |\n",
+        g.distance_m / radius, c.distance_m / radius, t.distance_m / radius, ratio(c.distance_m, g.distance_m), ratio(t.distance_m, g.distance_m), PAPER_TABLE2[0].0, PAPER_TABLE2[1].0,
+        g.steering_count, c.steering_count, t.steering_count, ratio(c.steering_count as f64, g.steering_count as f64), ratio(t.steering_count as f64, g.steering_count as f64), PAPER_TABLE2[0].1, PAPER_TABLE2[1].1,
+        g.steering_cost_deg, c.steering_cost_deg, t.steering_cost_deg, ratio(c.steering_cost_deg, g.steering_cost_deg), ratio(t.steering_cost_deg, g.steering_cost_deg));
+    let holds = |circle: usize, grid: usize| (circle as f64) <= 0.5 * grid as f64;
+    let verdict = |circle: &Plan| {
+        let shorter = circle.summary.distance_m < g.distance_m;
+        let half = holds(circle.summary.steering_count, g.steering_count);
+        format!(
+            "distance {} and steering {} against {} ({}): the claim {}",
+            if shorter { "shorter" } else { "not shorter" },
+            circle.summary.steering_count,
+            g.steering_count,
+            if half {
+                "at most half"
+            } else {
+                "more than half"
+            },
+            if shorter && half {
+                "holds"
+            } else {
+                "does not hold"
+            }
+        )
+    };
+    let _ = writeln!(r, "The paper's claim is that the circle grid steers half as often as the grid and sails a shorter path. On our paper-like field, counting a steering action from |δ| ≥ 1° (the project's count, fixed before any comparison): with the look-ahead, {}; with the paper's tangent rule, {}.\n", verdict(&b.circle), verdict(&tangent));
+    // How the count depends on its threshold.
+    let _ = writeln!(r, "The count depends on where a steering action starts. The same three plans counted from other thresholds:\n\n| steering counted from \\|δ\\| ≥ | grid | look-ahead | tangent rule | look-ahead / grid | within half |\n|---|---|---|---|---|---|");
+    for thr in STEERING_THRESHOLDS_DEG {
+        let (ng, nc, nt) = (
+            count_from(&b.grid, thr),
+            count_from(&b.circle, thr),
+            count_from(&tangent, thr),
+        );
+        let _ = writeln!(
+            r,
+            "| {thr}° | {ng} | {nc} | {nt} | {:.2} | {} |",
+            ratio(nc as f64, ng as f64),
+            if holds(nc, ng) { "yes" } else { "no" }
+        );
+    }
+    let top = STEERING_THRESHOLDS_DEG[STEERING_THRESHOLDS_DEG.len() - 1];
+    let small: Vec<String> = b
+        .circle
+        .steps
+        .iter()
+        .filter(|st| st.rudder_deg.abs() >= 1e-6 && st.rudder_deg.abs() < top)
+        .map(|st| format!("{:+.3}°", st.rudder_deg))
+        .collect();
+    let (yes, no): (Vec<f64>, Vec<f64>) = STEERING_THRESHOLDS_DEG
+        .iter()
+        .partition(|t| holds(count_from(&b.circle, **t), count_from(&b.grid, **t)));
+    let list = |v: &[f64]| {
+        v.iter()
+            .map(|t| format!("{t}°"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let _ = writeln!(r, "\nThe look-ahead's commands smaller than {top}° on this field: {}. {} {} We keep the count fixed before the comparison (1°) and report this rather than choose a threshold.\n",
+        if small.is_empty() { "none".to_string() } else { small.join(", ") },
+        match (yes.is_empty(), no.is_empty()) {
+            (false, true) => "The claim holds from every threshold.".to_string(),
+            (true, false) => "The claim holds from none of the thresholds.".to_string(),
+            _ => format!("The claim holds when counting from {} and not from {}: on this one field the verdict hangs on where a small command starts to count.", list(&yes), list(&no)),
+        },
+        start_pass(&s));
 
     let mut fields = Vec::new();
-    let _ = writeln!(r, "### 20 seeded fields (`scenarios/fields/`, generated by `cargo xtask generate-fields` before any comparison)\n\n| field | grid: units / steering | circle: units / steering | steering circle/grid | distance circle/grid | Σ\\|δ\\| circle/grid |\n|---|---|---|---|---|---|");
+    let _ = writeln!(r, "### 20 seeded fields (`scenarios/fields/`, generated by `cargo xtask generate-fields` before any comparison)\n\n| field | grid: units / steering | look-ahead: units / steering | tangent rule: units / steering | steering look-ahead/grid | distance look-ahead/grid | Σ\\|δ\\| look-ahead/grid | steering tangent rule/grid |\n|---|---|---|---|---|---|---|---|");
     let (mut sr, mut dr, mut cr) = (Vec::new(), Vec::new(), Vec::new());
-    let mut circle_by_field: std::collections::BTreeMap<&str, Plan> =
+    let (mut tsr, mut tdr, mut tcr) = (Vec::new(), Vec::new(), Vec::new());
+    let mut circle_by_field: std::collections::BTreeMap<&str, (Plan, Plan)> =
         std::collections::BTreeMap::new();
+    let show = |p: &Plan| {
+        if p.status == Status::Reached {
+            format!(
+                "{:.1} / {}",
+                p.summary.distance_m / radius,
+                p.summary.steering_count
+            )
+        } else {
+            format!("failed ({})", p.reason.chars().take(40).collect::<String>())
+        }
+    };
     for (name, _) in FIELD_FILES {
         let s = scenario(name)?;
         let b = plan_both(&s, lib, &units)?;
-        let both = b.grid.status == Status::Reached && b.circle.status == Status::Reached;
+        let t = plan_circle(&with_rule(&s, HeadingRule::Tangent, None), lib)?;
+        let reached = |p: &Plan| p.status == Status::Reached;
+        let both = reached(&b.grid) && reached(&b.circle);
         let st = ratio(
             b.circle.summary.steering_count as f64,
             b.grid.summary.steering_count as f64,
@@ -535,37 +686,28 @@ pub fn run_all(lib: &CellLibrary) -> Result<Outputs> {
             b.circle.summary.steering_cost_deg,
             b.grid.summary.steering_cost_deg,
         );
-        let show = |p: &Plan| {
-            if p.status == Status::Reached {
-                format!(
-                    "{:.1} / {}",
-                    p.summary.distance_m / radius,
-                    p.summary.steering_count
-                )
+        let tst = ratio(
+            t.summary.steering_count as f64,
+            b.grid.summary.steering_count as f64,
+        );
+        let shown = |ok: bool, v: f64, digits: usize| {
+            if ok {
+                format!("{v:.digits$}")
             } else {
-                format!("failed ({})", p.reason.chars().take(40).collect::<String>())
+                "—".into()
             }
         };
+        let tboth = reached(&b.grid) && reached(&t);
         let _ = writeln!(
             r,
-            "| {name} | {} | {} | {} | {} | {} |",
+            "| {name} | {} | {} | {} | {} | {} | {} | {} |",
             show(&b.grid),
             show(&b.circle),
-            if both {
-                format!("{st:.2}")
-            } else {
-                "—".into()
-            },
-            if both {
-                format!("{di:.3}")
-            } else {
-                "—".into()
-            },
-            if both {
-                format!("{co:.2}")
-            } else {
-                "—".into()
-            }
+            show(&t),
+            shown(both, st, 2),
+            shown(both, di, 3),
+            shown(both, co, 2),
+            shown(tboth, tst, 2),
         );
         if both {
             if st.is_finite() {
@@ -576,45 +718,76 @@ pub fn run_all(lib: &CellLibrary) -> Result<Outputs> {
                 cr.push(co);
             }
         }
-        fields.push(json!({"field": name, "grid": row(&b.grid), "circle": row(&b.circle)}));
-        circle_by_field.insert(*name, b.circle);
-    }
-    let (ms, md, mc) = (median(sr.clone()), median(dr.clone()), median(cr.clone()));
-    let _ = writeln!(r, "\nMedians over the {} fields both planners reached ({} with a finite steering ratio): steering count circle/grid **{ms:.2}**, distance circle/grid **{md:.3}**, total rudder Σ|δ| circle/grid **{mc:.2}**. Reported whatever they are: they are the honest test of Table 2's claim on fields we did not choose.\n", dr.len(), sr.len());
-
-    // Sensitivity of the comparison to the grid's steering penalty (the baseline's one free
-    // choice): the circle grid's plans do not change; the grid is searched again.
-    let _ = writeln!(r, "### How the comparison depends on the grid's steering penalty\n\nThe baseline minimises distance plus a penalty per steering action; the penalty is our choice (0.5 R above). Circle/grid medians over the fields both planners reached, and the paper-like field:\n\n| grid penalty | median steering circle/grid | median distance circle/grid | paper-like field: grid steering / units |\n|---|---|---|---|");
-    let mut sensitivity = Vec::new();
-    for ratio_r in [0.0, 0.25, 0.5, 1.0] {
-        let mut u = units.clone();
-        u.steering_penalty_ratio = ratio_r;
-        let (mut st_r, mut di_r) = (Vec::new(), Vec::new());
-        for (name, _) in FIELD_FILES {
-            let s = scenario(name)?;
-            let p = Planner::new(s.clone(), lib.clone(), name)?;
-            let g = p.attempt_grid(&u);
-            let c = &circle_by_field[*name];
-            if g.status == Status::Reached && c.status == Status::Reached {
-                if g.summary.steering_count > 0 {
-                    st_r.push(c.summary.steering_count as f64 / g.summary.steering_count as f64);
-                }
-                di_r.push(c.summary.distance_m / g.summary.distance_m);
+        if tboth {
+            if tst.is_finite() {
+                tsr.push(tst);
+            }
+            tdr.push(ratio(t.summary.distance_m, b.grid.summary.distance_m));
+            let tco = ratio(
+                t.summary.steering_cost_deg,
+                b.grid.summary.steering_cost_deg,
+            );
+            if tco.is_finite() {
+                tcr.push(tco);
             }
         }
-        let pl = Planner::new(scenario("multi-obstacle")?, lib.clone(), "multi-obstacle")?
-            .attempt_grid(&u);
-        let (a, b) = (median(st_r), median(di_r));
+        fields.push(json!({"field": name, "grid": row(&b.grid), "circle": row(&b.circle), "circle_tangent_rule": row(&t)}));
+        circle_by_field.insert(*name, (b.circle, t));
+    }
+    let (ms, md, mc) = (median(sr.clone()), median(dr.clone()), median(cr.clone()));
+    let (tms, tmd, tmc) = (
+        median(tsr.clone()),
+        median(tdr.clone()),
+        median(tcr.clone()),
+    );
+    let _ = writeln!(r, "\nMedians over the {} fields both planners reached ({} with a finite steering ratio): with the look-ahead, steering count circle/grid **{ms:.2}**, distance circle/grid **{md:.3}**, total rudder Σ|δ| circle/grid **{mc:.2}**; with the paper's tangent rule ({} fields), steering **{tms:.2}**, distance **{tmd:.3}**, Σ|δ| **{tmc:.2}**. Reported whatever they are: they are the honest test of Table 2's claim on fields we did not choose.\n", dr.len(), sr.len(), tdr.len());
+
+    // Sensitivity to the one free choice both planners share: the cost of a turn. The grid's
+    // A* and the look-ahead are given the same penalty; the tangent rule has none.
+    let _ = writeln!(r, "### How the comparison depends on the cost of a turn\n\nThe baseline minimises distance plus a penalty per steering action, and the look-ahead weighs a turn the same way; the penalty is our choice ({} R above, for both, fixed before the comparison). Both planners re-run with the same penalty; medians over the fields both reached, and the paper-like field:\n\n| turn penalty | median steering look-ahead/grid | median distance look-ahead/grid | median steering tangent rule/grid | paper-like field: grid steering / units | look-ahead steering / units |\n|---|---|---|---|---|---|", cgtc_planner::DEFAULT_TURN_PENALTY_RATIO);
+    let mut sensitivity = Vec::new();
+    for ratio_r in TURN_PENALTIES_R {
+        let mut u = units.clone();
+        u.steering_penalty_ratio = ratio_r;
+        let (mut st_r, mut di_r, mut ts_r) = (Vec::new(), Vec::new(), Vec::new());
+        for (name, _) in FIELD_FILES {
+            let s = scenario(name)?;
+            let gp = Planner::new(s.clone(), lib.clone(), name)?.attempt_grid(&u);
+            let c = plan_circle(&with_rule(&s, HeadingRule::LookAhead, Some(ratio_r)), lib)?;
+            let t = &circle_by_field[*name].1;
+            if gp.status == Status::Reached && gp.summary.steering_count > 0 {
+                if c.status == Status::Reached {
+                    st_r.push(c.summary.steering_count as f64 / gp.summary.steering_count as f64);
+                    di_r.push(c.summary.distance_m / gp.summary.distance_m);
+                }
+                if t.status == Status::Reached {
+                    ts_r.push(t.summary.steering_count as f64 / gp.summary.steering_count as f64);
+                }
+            }
+        }
+        let pl_s = scenario("multi-obstacle")?;
+        let pl = Planner::new(pl_s.clone(), lib.clone(), "multi-obstacle")?.attempt_grid(&u);
+        let pc = plan_circle(
+            &with_rule(&pl_s, HeadingRule::LookAhead, Some(ratio_r)),
+            lib,
+        )?;
+        let (a, b2, tt) = (median(st_r), median(di_r), median(ts_r));
         let _ = writeln!(
             r,
-            "| {ratio_r} R | {a:.2} | {b:.3} | {} / {:.1} |",
+            "| {ratio_r} R | {a:.2} | {b2:.3} | {tt:.2} | {} / {:.1} | {} / {:.1} |",
             pl.summary.steering_count,
-            pl.summary.distance_m / radius
+            pl.summary.distance_m / radius,
+            pc.summary.steering_count,
+            pc.summary.distance_m / radius
         );
-        sensitivity.push(json!({"penalty_r": ratio_r, "median_steering_ratio": a, "median_distance_ratio": b, "paper_like_grid_steering": pl.summary.steering_count, "paper_like_grid_units": pl.summary.distance_m / radius}));
+        sensitivity.push(json!({"penalty_r": ratio_r, "median_steering_ratio": a, "median_distance_ratio": b2, "median_steering_ratio_tangent_rule": tt, "paper_like_grid_steering": pl.summary.steering_count, "paper_like_grid_units": pl.summary.distance_m / radius, "paper_like_circle_steering": pc.summary.steering_count, "paper_like_circle_units": pc.summary.distance_m / radius}));
     }
-    let first = &sensitivity[0];
-    let _ = writeln!(r, "\nThe claim depends on the baseline. A grid search that minimises distance alone (penalty 0) steers {} times over {:.1} units on the paper-like field — close to the paper's grid ({} steerings, {} units) — and over the 20 fields the circle grid then steers {:.2} times as often as the grid on a path {:.1} % shorter, meeting the paper's \"half\" in the median (on the paper-like field itself {} against {} is {:.2}). As soon as the grid pays anything for a turn, it trades a little distance for far fewer turns, and the circle grid's many small tangent corrections make it the one that steers more often (though always with less total rudder, Σ|δ| above).\n", first["paper_like_grid_steering"], first["paper_like_grid_units"].as_f64().unwrap_or(f64::NAN), PAPER_TABLE2[0].1, PAPER_TABLE2[0].0, first["median_steering_ratio"].as_f64().unwrap_or(f64::NAN), 100.0 * (1.0 - first["median_distance_ratio"].as_f64().unwrap_or(f64::NAN)), table2["circle"]["steering_count"], first["paper_like_grid_steering"], table2["circle"]["steering_count"].as_f64().unwrap_or(f64::NAN) / first["paper_like_grid_steering"].as_f64().unwrap_or(f64::NAN));
+    let num = |v: &Value, k: &str| v[k].as_f64().unwrap_or(f64::NAN);
+    let zero = &sensitivity[0];
+    let _ = writeln!(r, "\nA grid search that minimises distance alone (penalty 0) steers {} times over {:.1} units on the paper-like field — close to the paper's grid ({} steerings, {} units). The more a turn costs, the fewer turns the grid makes for a little more distance, and the harder the paper's \"half\" becomes: the grid, a global search, can trade distance for turns anywhere on its path, while the circle grid decides one step at a time. The tangent rule alone tracks each obstacle's tangent continuously and turns again at every switch from one obstacle to the next: at the default penalty its median steering ratio is {tms:.2} ({}), the look-ahead's {ms:.2} ({}); total rudder Σ|δ| against the grid's: median {mc:.2} (look-ahead) and {tmc:.2} (tangent rule).\n",
+        zero["paper_like_grid_steering"], num(zero, "paper_like_grid_units"), PAPER_TABLE2[0].1, PAPER_TABLE2[0].0,
+        if tms > 1.0 { "it steers more often than the grid" } else if tms > 0.5 { "fewer turns than the grid but not half" } else { "half or fewer" },
+        if ms > 1.0 { "more often than the grid" } else if ms > 0.5 { "no more often than the grid, but not half" } else { "half or fewer" });
 
     // ---- Figs. 26–31: moving ships.
     let _ = writeln!(r, "## Figs. 26–31: the three moving-ship situations\n\nOwn domain 600 m, other ship 900 m: the domains touch at 1500 m. The paper gives no initial positions or speeds; ours are in `scenarios/situation-*.ron`.\n\n| situation | min distance (m), re-simulated | paper | domains (m) | steered | paper |\n|---|---|---|---|---|---|");
@@ -690,8 +863,9 @@ pub fn run_all(lib: &CellLibrary) -> Result<Outputs> {
         "table1_shape": {"first_command_sign_change_between_deg": sign_change.map(|(a, b)| vec![a, b]), "second_smaller_than_first": first_drop, "shrinks_toward_settled_value": ours_toward, "settled_rudder_deg": settled, "settled_spread_deg": spread},
         "table2": table2,
         "fields": fields,
-        "grid_penalty_sensitivity": sensitivity,
+        "turn_penalty_sensitivity": sensitivity,
         "fields_median": {"steering_ratio": ms, "distance_ratio": md, "steering_cost_ratio": mc, "count": dr.len()},
+        "fields_median_tangent_rule": {"steering_ratio": tms, "distance_ratio": tmd, "steering_cost_ratio": tmc, "count": tdr.len()},
         "dynamic": dynamic,
         "fit": fit,
         "grid_units": units.units.len(),

@@ -32,7 +32,8 @@ use crate::plan::{Plan, Status, Step, StepReason};
 use crate::planner::Planner;
 
 /// Penalty per steering action in the A* cost, as a fraction of the grid spacing.
-pub const STEERING_PENALTY_RATIO: f64 = 0.5;
+/// The same value as the circle grid look-ahead's default turn cost, so both weigh a turn alike.
+pub const STEERING_PENALTY_RATIO: f64 = crate::scenario::DEFAULT_TURN_PENALTY_RATIO;
 /// Largest number of A* expansions before the search gives up.
 pub const MAX_EXPANSIONS: usize = 400_000;
 /// Track samples kept per unit (uniform in time).

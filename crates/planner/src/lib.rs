@@ -31,7 +31,8 @@ pub use grid::{GridUnit, GridUnits};
 pub use plan::{AuditReport, Plan, Side, Status, Step, StepReason, Summary};
 pub use planner::{PlanOptions, Planner, SidePolicy, ALTERNATIVES};
 pub use scenario::{
-    Destination, MovingShip, Obstacle, OwnShip, PlannerSettings, Relations, Scenario,
+    Destination, HeadingRule, MovingShip, Obstacle, OwnShip, PlannerSettings, Relations, Scenario,
+    DEFAULT_TURN_PENALTY_RATIO,
 };
 
 /// The scenarios of `scenarios/`, embedded so that the CLI, the tests and the benchmarks use one

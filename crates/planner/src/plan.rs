@@ -62,6 +62,18 @@ pub enum StepReason {
         /// Radius R_x (m).
         radius_m: f64,
     },
+    /// The look-ahead's choice (`HeadingRule::LookAhead`): this heading, then straight on to the
+    /// point from which the destination is in clear view.
+    LookAhead {
+        /// Heading the cell ends on (deg).
+        heading_deg: f64,
+        /// The planned turn point toward the destination, east (m).
+        turn_x_east_m: f64,
+        /// The turn point, north (m).
+        turn_y_north_m: f64,
+        /// True when the cell keeps the present heading (no steering action).
+        hold: bool,
+    },
     /// The heading the rule asked for would have entered an obstacle or a ship domain; the
     /// nearest safe rudder angle on the same side (or else the other) was taken.
     SafetyOverride {
@@ -90,6 +102,8 @@ impl StepReason {
                 format!("virtual_obstacle_ship_{ship}_{side:?}").to_lowercase()
             }
             StepReason::SafetyOverride { wanted } => format!("safety_override({})", wanted.label()),
+            StepReason::LookAhead { hold: true, .. } => "look_ahead_hold".into(),
+            StepReason::LookAhead { hold: false, .. } => "look_ahead_turn".into(),
             StepReason::Arrival => "arrival".into(),
             StepReason::GridUnit { turn_deg } => format!("grid_unit_{turn_deg:+.0}"),
         }

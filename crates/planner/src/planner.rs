@@ -23,7 +23,7 @@ use nalgebra::{Point2, Vector2};
 use crate::audit::audit;
 use crate::error::PlanError;
 use crate::plan::{Plan, Side, Status, Step, StepReason, Summary};
-use crate::scenario::{Relations, Scenario};
+use crate::scenario::{HeadingRule, Relations, Scenario};
 
 /// Extra distance the planner keeps beyond the clearance and the ship domains in its own checks,
 /// so that the difference between library cells and the continuous re-simulation cannot turn a
@@ -741,6 +741,27 @@ impl Planner {
         let (rel_to_dest, owner, side) = chosen;
         *focus = Some(Focus { owner, side });
         let heading = direct + rel_to_dest;
+        let static_only = discs.iter().all(|d| matches!(d.owner, Owner::Obstacle(_)));
+        if self.scenario.settings.heading_rule == HeadingRule::LookAhead
+            && opts.side == SidePolicy::Auto
+            && static_only
+        {
+            if let Some((rudder, reason)) = self.look_ahead(pose, t, &discs, buffer) {
+                // Focus on the same obstacle, on the side the chosen heading passes it, so that
+                // a later fall-back to the tangent rule keeps that side.
+                if let (Some(d), StepReason::LookAhead { heading_deg, .. }) =
+                    (discs.iter().find(|d| d.owner == owner), &reason)
+                {
+                    let side = if wrap_180_deg(heading_deg - bearing_deg(&c, &d.center)) >= 0.0 {
+                        Side::Starboard
+                    } else {
+                        Side::Port
+                    };
+                    *focus = Some(Focus { owner, side });
+                }
+                return (rudder, reason);
+            }
+        }
         let (rudder, limited) = self.rudder_for_heading(wrap_180_deg(heading - pose.heading_deg));
         let reason = match (limited, owner) {
             (Some(s), _) => StepReason::MaxTurn { side: s },
@@ -767,6 +788,149 @@ impl Planner {
             }
         };
         (rudder, reason)
+    }
+
+    /// The two-leg look-ahead of [`HeadingRule::LookAhead`]. Candidates: holding the present
+    /// heading (the δ = 0 cell), and both tangents of every disc — each tangent taken from the
+    /// end of the cell that turns onto it (two fixed-point passes), so that the straight run
+    /// starts on the tangent line and not inside it by the cell's bulge. For each candidate the
+    /// cell must be within one cell's turn and safe; then the straight run on its end heading
+    /// goes to the first point P from which the segment to the destination clears every disc.
+    /// Cost: the run, plus |P → destination|, plus the turn penalty when the cell steers. The
+    /// run may come within half the tangent margin of a disc (slack for the buffer that grows
+    /// as the ship sails); the view from P must clear the full disc, as the goal rule's own test
+    /// does. Returns the cheapest (rudder, reason), ties to the earlier candidate; `None` when
+    /// no candidate has a two-leg way.
+    fn look_ahead(
+        &self,
+        pose: &Pose,
+        t0: f64,
+        discs: &[Disc],
+        buffer: f64,
+    ) -> Option<(f64, StepReason)> {
+        let lib = &self.library;
+        let dest = self.destination();
+        let r = self.radius_m;
+        let slack = 0.5 * TANGENT_MARGIN_RATIO * r;
+        let penalty = self.scenario.settings.turn_penalty_ratio * r;
+        let (lo, hi) = lib.heading_range_deg();
+        let clear_view = |p: &Point2<f64>| {
+            discs
+                .iter()
+                .all(|d| segment_distance(p, &dest, &d.center).0 >= d.radius_m)
+        };
+        // The tangent of disc `d` on side `sign` (+1 starboard, −1 port) from point `p`.
+        let tangent = |d: &Disc, sign: f64, p: &Point2<f64>| -> Option<f64> {
+            let dist = (d.center - p).norm();
+            (dist > d.radius_m)
+                .then(|| bearing_deg(p, &d.center) + sign * rad_to_deg((d.radius_m / dist).asin()))
+        };
+        // The cell that turns onto world heading `h`, if one cell can.
+        let cell_for = |h: f64| -> Option<(f64, WorldCell)> {
+            let rel = wrap_180_deg(h - pose.heading_deg);
+            if rel.abs() < 1e-9 || rel <= lo || rel >= hi {
+                return None;
+            }
+            let rudder = self.rudder_for_heading(rel).0;
+            lib.generate(pose, rudder).ok().map(|c| (rudder, c))
+        };
+        let mut cells: Vec<(bool, f64, WorldCell)> = Vec::new();
+        if let Ok(c) = lib.generate(pose, 0.0) {
+            cells.push((true, 0.0, c));
+        }
+        for d in discs {
+            for sign in [-1.0, 1.0] {
+                let Some(mut h) = tangent(d, sign, &pose.point()) else {
+                    continue;
+                };
+                let mut found = cell_for(h);
+                for _ in 0..2 {
+                    let Some(end) = found.as_ref().map(|f| f.1.end.point()) else {
+                        break;
+                    };
+                    let Some(h2) = tangent(d, sign, &end) else {
+                        break;
+                    };
+                    h = h2;
+                    found = cell_for(h).or(found);
+                }
+                if let Some((rudder, c)) = found {
+                    cells.push((false, rudder, c));
+                }
+            }
+        }
+        // No straight run longer than three times the present distance is considered.
+        let run_max = 3.0 * (dest - pose.point()).norm() + r;
+        let mut best: Option<(f64, f64, StepReason)> = None;
+        for (hold, rudder, cell) in cells {
+            if !self.safe(&cell.track, t0, buffer) {
+                continue;
+            }
+            let start = cell.end.point();
+            let u = dir(cell.end.heading_deg);
+            // Where the straight run first enters a disc (shrunk by the slack).
+            let mut run = run_max;
+            for d in discs {
+                let rho = d.radius_m - slack;
+                let w = start - d.center;
+                let b = u.dot(&w);
+                let cc = w.norm_squared() - rho * rho;
+                if cc < 0.0 {
+                    run = -1.0;
+                    break;
+                }
+                let disc = b * b - cc;
+                if disc >= 0.0 && -b - disc.sqrt() >= 0.0 {
+                    run = run.min(-b - disc.sqrt());
+                }
+            }
+            if run < 0.0 {
+                continue;
+            }
+            // The first point of the run with a clear view, on an R/8 scan refined by bisection.
+            let ds = r / 8.0;
+            let at = |s: f64| start + u * s;
+            let mut prev = 0.0;
+            let mut found = None;
+            let mut s = 0.0;
+            loop {
+                if clear_view(&at(s)) {
+                    found = Some(s);
+                    break;
+                }
+                if s >= run {
+                    break;
+                }
+                prev = s;
+                s = (s + ds).min(run);
+            }
+            let Some(mut s) = found else {
+                continue;
+            };
+            if s > 0.0 {
+                let mut a = prev;
+                for _ in 0..30 {
+                    let m = 0.5 * (a + s);
+                    if clear_view(&at(m)) {
+                        s = m;
+                    } else {
+                        a = m;
+                    }
+                }
+            }
+            let turn = at(s);
+            let cost = s + (dest - turn).norm() + if hold { 0.0 } else { penalty };
+            if best.as_ref().is_none_or(|b| cost < b.0) {
+                let reason = StepReason::LookAhead {
+                    heading_deg: cell.end.heading_deg,
+                    turn_x_east_m: turn.x,
+                    turn_y_north_m: turn.y,
+                    hold,
+                };
+                best = Some((cost, rudder, reason));
+            }
+        }
+        best.map(|(_, rudder, reason)| (rudder, reason))
     }
 
     /// True when every sample of the cell (laid from time `t0`) keeps out of every obstacle by

@@ -110,6 +110,33 @@ pub struct PlannerSettings {
     /// How headings become rudder angles: through the library's cells themselves (default) or
     /// through the fitted polynomials, as the paper does.
     pub relations: Relations,
+    /// How a step's heading is chosen when an obstacle blocks the way: the paper's tangent rule
+    /// alone, or (default) with the fewest-turns look-ahead over it.
+    pub heading_rule: HeadingRule,
+    /// Cost of one steering action in the look-ahead, as a fraction of the cell radius R
+    /// (distance the look-ahead will sail further to save one turn). The default is the grid
+    /// baseline's penalty, so that both planners weigh a turn the same.
+    pub turn_penalty_ratio: f64,
+}
+
+/// The default cost of a steering action, as a fraction of R: the grid baseline's A* penalty and
+/// the circle grid look-ahead's turn cost (one value, so the two planners weigh a turn alike).
+pub const DEFAULT_TURN_PENALTY_RATIO: f64 = 0.5;
+
+/// How the planner picks a heading around static obstacles.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+pub enum HeadingRule {
+    /// The paper's rule (Section 4.4): at every step the extreme tangent of the blocking circles
+    /// on the side closer to the destination bearing, recomputed from the new position
+    /// (continuous tracking). Each switch from one obstacle's tangent to the next is a turn.
+    Tangent,
+    /// The tangent rule's candidates plus holding the present heading, judged by a two-leg
+    /// look-ahead: sail straight on the cell's end heading to the first point from which the
+    /// destination is in clear view, then turn to it. The candidate of least distance plus
+    /// [`PlannerSettings::turn_penalty_ratio`] × R per turn is taken; when no candidate has such
+    /// a two-leg way, the tangent rule decides. Moving-ship avoidance is the paper's throughout.
+    #[default]
+    LookAhead,
 }
 
 /// How the planner turns a wanted heading (or eq. 8) into a rudder angle.
@@ -132,6 +159,8 @@ impl Default for PlannerSettings {
             max_steps: 200,
             steering_threshold_deg: 1.0,
             relations: Relations::Cells,
+            heading_rule: HeadingRule::LookAhead,
+            turn_penalty_ratio: DEFAULT_TURN_PENALTY_RATIO,
         }
     }
 }
@@ -254,6 +283,14 @@ impl Scenario {
             "settings.steering_threshold_deg".into(),
             st.steering_threshold_deg,
         )?;
+        c.non_negative("settings.turn_penalty_ratio".into(), st.turn_penalty_ratio)?;
+        if st.turn_penalty_ratio > 1000.0 {
+            return Err(c.err(
+                "settings.turn_penalty_ratio".into(),
+                st.turn_penalty_ratio,
+                "must be at most 1000 (a turn worth more than 1000 cell radii of distance)",
+            ));
+        }
         if st.max_steps == 0 || st.max_steps > 100_000 {
             return Err(c.err(
                 "settings.max_steps".into(),

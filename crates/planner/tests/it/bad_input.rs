@@ -75,6 +75,11 @@ fn nan_zero_and_negative_values_name_the_field() {
         domain_radius_m: 900.0,
     });
     check(s, &["ships[0].speed_mps"]);
+    for bad in [f64::NAN, -0.5, 1e6] {
+        let mut s = free(0.0, (0.0, 5000.0));
+        s.settings.turn_penalty_ratio = bad;
+        check(s, &["settings.turn_penalty_ratio"]);
+    }
 }
 
 #[test]

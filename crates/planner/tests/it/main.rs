@@ -1,7 +1,9 @@
-//! Integration tests of the planner: free water, the bundled scenarios, property tests, bad input.
+//! Integration tests of the planner: free water, the look-ahead, the bundled scenarios, property
+//! tests, bad input.
 
 mod bad_input;
 mod free_water;
+mod look_ahead;
 mod properties;
 mod scenarios;
 

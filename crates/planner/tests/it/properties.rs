@@ -112,6 +112,8 @@ fn run(label: &str, cases: usize, mut next: impl FnMut() -> Scenario) {
     let (mut reached, mut failed, mut rejected) = (0usize, 0usize, 0usize);
     let mut reasons: BTreeMap<String, usize> = BTreeMap::new();
     let mut planned = 0;
+    // Steps by rule, so the output shows which rules the random cases exercised.
+    let mut rules: BTreeMap<String, usize> = BTreeMap::new();
     while planned < cases {
         let s = next();
         let max_steps = s.settings.max_steps;
@@ -125,6 +127,11 @@ fn run(label: &str, cases: usize, mut next: impl FnMut() -> Scenario) {
             }
         };
         planned += 1;
+        for st in &plan.steps {
+            let label = st.reason.label();
+            let class = label.split(['_', '(']).next().unwrap_or_default();
+            *rules.entry(class.to_string()).or_default() += 1;
+        }
         assert!(
             plan.steps.len() <= max_steps,
             "{label}: {} steps",
@@ -153,7 +160,7 @@ fn run(label: &str, cases: usize, mut next: impl FnMut() -> Scenario) {
         }
     }
     eprintln!(
-        "{label}: {planned} planned ({rejected} invalid inputs refused): {reached} reached ({:.1} %), {failed} failed {reasons:?}",
+        "{label}: {planned} planned ({rejected} invalid inputs refused): {reached} reached ({:.1} %), {failed} failed {reasons:?}; steps by rule {rules:?}",
         100.0 * reached as f64 / planned as f64
     );
 }
