@@ -526,7 +526,7 @@ pub fn run_all(lib: &CellLibrary) -> Result<Outputs> {
     }
 
     // ---- Fig. 24: one obstacle.
-    let _ = writeln!(r, "## Fig. 24: one small and one large obstacle\n\nThe circle grid is run twice: with our default heading rule (the paper's tangent candidates plus holding the heading, judged by a two-leg look-ahead; `docs/cgtc-model.md`) and with the paper's tangent rule alone.\n\n| scenario | grid: distance (m) / steering / Σ\\|δ\\| | circle grid, look-ahead | circle grid, paper's tangent rule |\n|---|---|---|---|");
+    let _ = writeln!(r, "## Fig. 24: one small and one large obstacle\n\nThe circle grid is run twice: with our default heading rule (the paper's tangent candidates plus holding the heading, judged by a look-ahead of up to three legs; `docs/scenario-format.md`, `settings.heading_rule`) and with the paper's tangent rule alone.\n\n| scenario | grid: distance (m) / steering / Σ\\|δ\\| | circle grid, look-ahead | circle grid, paper's tangent rule |\n|---|---|---|---|");
     let cell3 = |p: &Plan| {
         format!(
             "{:.0} / {} / {:.1}°",
@@ -740,7 +740,13 @@ pub fn run_all(lib: &CellLibrary) -> Result<Outputs> {
         median(tdr.clone()),
         median(tcr.clone()),
     );
-    let _ = writeln!(r, "\nMedians over the {} fields both planners reached ({} with a finite steering ratio): with the look-ahead, steering count circle/grid **{ms:.2}**, distance circle/grid **{md:.3}**, total rudder Σ|δ| circle/grid **{mc:.2}**; with the paper's tangent rule ({} fields), steering **{tms:.2}**, distance **{tmd:.3}**, Σ|δ| **{tmc:.2}**. Reported whatever they are: they are the honest test of Table 2's claim on fields we did not choose.\n", dr.len(), sr.len(), tdr.len());
+    let total = |k: &str| -> u64 {
+        fields
+            .iter()
+            .map(|f| f[k]["steering_count"].as_u64().unwrap_or(0))
+            .sum()
+    };
+    let _ = writeln!(r, "\nMedians over the {} fields both planners reached ({} with a finite steering ratio): with the look-ahead, steering count circle/grid **{ms:.2}**, distance circle/grid **{md:.3}**, total rudder Σ|δ| circle/grid **{mc:.2}**; with the paper's tangent rule ({} fields), steering **{tms:.2}**, distance **{tmd:.3}**, Σ|δ| **{tmc:.2}**. Reported whatever they are: they are the honest test of Table 2's claim on fields we did not choose. Steering actions summed over the 20 fields: grid {}, look-ahead {}, tangent rule {}.\n", dr.len(), sr.len(), tdr.len(), total("grid"), total("circle"), total("circle_tangent_rule"));
 
     // Sensitivity to the one free choice both planners share: the cost of a turn. The grid's
     // A* and the look-ahead are given the same penalty; the tangent rule has none.

@@ -24,6 +24,7 @@ pub mod grid;
 pub mod plan;
 pub mod planner;
 pub mod scenario;
+pub mod sight;
 
 pub use audit::audit;
 pub use error::PlanError;

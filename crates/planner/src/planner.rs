@@ -8,7 +8,10 @@
 //! obstacles dropped once they no longer block; and for a moving ship on a conflicting course
 //! (eqs. 12–13 fail, or its closest approach on the current courses would break the domains), a
 //! virtual static disc at the crossing point M of minimal radius R_x (eqs. 14–20, solved
-//! numerically), passed astern of the ship. The heading becomes a rudder angle through the
+//! numerically), passed astern of the ship. Beyond the paper, and the default
+//! ([`HeadingRule::LookAhead`]): around static obstacles the tangent candidates, and holding the
+//! heading, are judged by a look-ahead of up to three straight legs that weighs distance against
+//! turns (lines of sight from [`crate::sight`]). The heading becomes a rudder angle through the
 //! relational functions; the cell of that rudder angle is laid at the pose by the on-line
 //! generator and checked against every obstacle and ship before it is accepted.
 
@@ -24,6 +27,7 @@ use crate::audit::audit;
 use crate::error::PlanError;
 use crate::plan::{Plan, Side, Status, Step, StepReason, Summary};
 use crate::scenario::{HeadingRule, Relations, Scenario};
+use crate::sight::{self, Circle};
 
 /// Extra distance the planner keeps beyond the clearance and the ship domains in its own checks,
 /// so that the difference between library cells and the continuous re-simulation cannot turn a
@@ -790,17 +794,25 @@ impl Planner {
         (rudder, reason)
     }
 
-    /// The two-leg look-ahead of [`HeadingRule::LookAhead`]. Candidates: holding the present
-    /// heading (the δ = 0 cell), and both tangents of every disc — each tangent taken from the
-    /// end of the cell that turns onto it (two fixed-point passes), so that the straight run
-    /// starts on the tangent line and not inside it by the cell's bulge. For each candidate the
-    /// cell must be within one cell's turn and safe; then the straight run on its end heading
-    /// goes to the first point P from which the segment to the destination clears every disc.
-    /// Cost: the run, plus |P → destination|, plus the turn penalty when the cell steers. The
-    /// run may come within half the tangent margin of a disc (slack for the buffer that grows
-    /// as the ship sails); the view from P must clear the full disc, as the goal rule's own test
-    /// does. Returns the cheapest (rudder, reason), ties to the earlier candidate; `None` when
-    /// no candidate has a two-leg way.
+    /// The look-ahead of [`HeadingRule::LookAhead`]. Candidates: holding the present heading
+    /// (the δ = 0 cell), and both tangents of every disc — each tangent taken from the end of
+    /// the cell that turns onto it (two fixed-point passes), so that the straight run starts on
+    /// the tangent line and not inside it by the cell's bulge. A candidate's cell must be within
+    /// one cell's turn and safe. From its end the ship is imagined to run straight and then
+    /// reach the destination in at most two more legs:
+    /// - two legs: straight on to the first point from which the destination is in clear view
+    ///   (the best turn point of the run), then to the destination;
+    /// - three legs: straight on for k cells (k = 0, 1, …, where the ship can turn), along a
+    ///   tangent of a disc (a turn of at most 90°) to its first point of clear view, then to the
+    ///   destination.
+    ///
+    /// Cost: the distance of the legs plus the turn penalty for every turn (the candidate's own,
+    /// if it steers, and each turn between legs). A new heading's run must keep three quarters
+    /// of the tangent margin from every disc, a held one half (hysteresis, so that the buffer
+    /// growing with the distance sailed does not force a correction); the view of the
+    /// destination must clear the full disc, as the goal rule's own test does. Returns the
+    /// cheapest (rudder, reason), ties to the earlier candidate; `None` when no candidate
+    /// reaches the destination in three legs.
     fn look_ahead(
         &self,
         pose: &Pose,
@@ -811,19 +823,57 @@ impl Planner {
         let lib = &self.library;
         let dest = self.destination();
         let r = self.radius_m;
-        let slack = 0.5 * TANGENT_MARGIN_RATIO * r;
+        // Hysteresis on the tangent margin: a new heading's run must keep three quarters of it
+        // from every disc, a held heading's run half, so that a heading just chosen stays
+        // holdable while the buffer grows with the distance sailed (a quarter of the margin
+        // is 7.5 km of drift allowance).
+        let margin = TANGENT_MARGIN_RATIO * r;
+        let (new_slack, hold_slack) = (0.25 * margin, 0.5 * margin);
         let penalty = self.scenario.settings.turn_penalty_ratio * r;
         let (lo, hi) = lib.heading_range_deg();
-        let clear_view = |p: &Point2<f64>| {
-            discs
-                .iter()
-                .all(|d| segment_distance(p, &dest, &d.center).0 >= d.radius_m)
+        let full: Vec<Circle> = discs
+            .iter()
+            .map(|d| Circle {
+                center: d.center,
+                radius_m: d.radius_m,
+            })
+            .collect();
+        let shrink = |slack: f64| -> Vec<Circle> {
+            full.iter()
+                .map(|c| Circle {
+                    radius_m: c.radius_m - slack,
+                    ..*c
+                })
+                .collect()
         };
-        // The tangent of disc `d` on side `sign` (+1 starboard, −1 port) from point `p`.
-        let tangent = |d: &Disc, sign: f64, p: &Point2<f64>| -> Option<f64> {
-            let dist = (d.center - p).norm();
-            (dist > d.radius_m)
-                .then(|| bearing_deg(p, &d.center) + sign * rad_to_deg((d.radius_m / dist).asin()))
+        let (new_run, hold_run) = (shrink(new_slack), shrink(hold_slack));
+        // No straight run longer than three times the present distance is considered.
+        let run_max = 3.0 * (dest - pose.point()).norm() + r;
+        // How far a run may go before it enters a (shrunk) disc; `None` if it starts inside.
+        let run_of = |p: &Point2<f64>, u: &Vector2<f64>, keep: &[Circle]| -> Option<f64> {
+            let mut run = run_max;
+            for c in keep {
+                match sight::entry(c, p, u) {
+                    Some(s) if s <= 0.0 => return None,
+                    Some(s) => run = run.min(s),
+                    None => {}
+                }
+            }
+            Some(run)
+        };
+        // The straight run from `p` along `u` and then the destination: (distance, turn point).
+        let two_leg =
+            |p: &Point2<f64>, u: &Vector2<f64>, keep: &[Circle]| -> Option<(f64, Point2<f64>)> {
+                let run = run_of(p, u, keep)?;
+                let s = sight::first_clear(&full, p, u, run, &dest)?;
+                let turn = p + u * s;
+                Some((s + (dest - turn).norm(), turn))
+            };
+        // The tangent of disc `c` on side `sign` (+1 starboard, −1 port) from point `p`.
+        let tangent = |c: &Circle, sign: f64, p: &Point2<f64>| -> Option<f64> {
+            let dist = (c.center - p).norm();
+            (dist > c.radius_m)
+                .then(|| bearing_deg(p, &c.center) + sign * rad_to_deg((c.radius_m / dist).asin()))
         };
         // The cell that turns onto world heading `h`, if one cell can.
         let cell_for = |h: f64| -> Option<(f64, WorldCell)> {
@@ -838,9 +888,9 @@ impl Planner {
         if let Ok(c) = lib.generate(pose, 0.0) {
             cells.push((true, 0.0, c));
         }
-        for d in discs {
+        for c in &full {
             for sign in [-1.0, 1.0] {
-                let Some(mut h) = tangent(d, sign, &pose.point()) else {
+                let Some(mut h) = tangent(c, sign, &pose.point()) else {
                     continue;
                 };
                 let mut found = cell_for(h);
@@ -848,81 +898,72 @@ impl Planner {
                     let Some(end) = found.as_ref().map(|f| f.1.end.point()) else {
                         break;
                     };
-                    let Some(h2) = tangent(d, sign, &end) else {
+                    let Some(h2) = tangent(c, sign, &end) else {
                         break;
                     };
                     h = h2;
                     found = cell_for(h).or(found);
                 }
-                if let Some((rudder, c)) = found {
-                    cells.push((false, rudder, c));
+                if let Some((rudder, cell)) = found {
+                    cells.push((false, rudder, cell));
                 }
             }
         }
-        // No straight run longer than three times the present distance is considered.
-        let run_max = 3.0 * (dest - pose.point()).norm() + r;
         let mut best: Option<(f64, f64, StepReason)> = None;
         for (hold, rudder, cell) in cells {
             if !self.safe(&cell.track, t0, buffer) {
                 continue;
             }
             let start = cell.end.point();
-            let u = dir(cell.end.heading_deg);
-            // Where the straight run first enters a disc (shrunk by the slack).
-            let mut run = run_max;
-            for d in discs {
-                let rho = d.radius_m - slack;
-                let w = start - d.center;
-                let b = u.dot(&w);
-                let cc = w.norm_squared() - rho * rho;
-                if cc < 0.0 {
-                    run = -1.0;
-                    break;
-                }
-                let disc = b * b - cc;
-                if disc >= 0.0 && -b - disc.sqrt() >= 0.0 {
-                    run = run.min(-b - disc.sqrt());
-                }
-            }
-            if run < 0.0 {
+            let heading = cell.end.heading_deg;
+            let u = dir(heading);
+            let keep = if hold { &hold_run } else { &new_run };
+            let Some(run) = run_of(&start, &u, keep) else {
                 continue;
-            }
-            // The first point of the run with a clear view, on an R/8 scan refined by bisection.
-            let ds = r / 8.0;
-            let at = |s: f64| start + u * s;
-            let mut prev = 0.0;
-            let mut found = None;
-            let mut s = 0.0;
+            };
+            let own = if hold { 0.0 } else { penalty };
+            let bound =
+                |b: &Option<(f64, f64, StepReason)>| b.as_ref().map_or(f64::INFINITY, |b| b.0);
+            let mut mine: Option<(f64, Point2<f64>)> =
+                two_leg(&start, &u, keep).map(|(d, turn)| (own + d + penalty, turn));
+            // Three legs, turning at a cell end of the run.
+            let mut k = 0usize;
             loop {
-                if clear_view(&at(s)) {
-                    found = Some(s);
-                    break;
-                }
+                let s = k as f64 * r;
                 if s >= run {
                     break;
                 }
-                prev = s;
-                s = (s + ds).min(run);
-            }
-            let Some(mut s) = found else {
-                continue;
-            };
-            if s > 0.0 {
-                let mut a = prev;
-                for _ in 0..30 {
-                    let m = 0.5 * (a + s);
-                    if clear_view(&at(m)) {
-                        s = m;
-                    } else {
-                        a = m;
+                let p = start + u * s;
+                // A lower bound of any way through p; it never decreases along the run.
+                let lower = own + s + (dest - p).norm() + 2.0 * penalty;
+                if lower >= bound(&best).min(mine.map_or(f64::INFINITY, |m| m.0)) {
+                    break;
+                }
+                for c in &full {
+                    for sign in [-1.0, 1.0] {
+                        let Some(h2) = tangent(c, sign, &p) else {
+                            continue;
+                        };
+                        let turn = wrap_180_deg(h2 - heading).abs();
+                        if !(1e-6..=90.0).contains(&turn) {
+                            continue;
+                        }
+                        if let Some((d2, _)) = two_leg(&p, &dir(h2), &new_run) {
+                            let total = own + s + penalty + d2 + penalty;
+                            if mine.is_none_or(|m| total < m.0) {
+                                mine = Some((total, p));
+                            }
+                        }
                     }
                 }
+                k += 1;
             }
-            let turn = at(s);
-            let cost = s + (dest - turn).norm() + if hold { 0.0 } else { penalty };
-            if best.as_ref().is_none_or(|b| cost < b.0) {
+            let Some((cost, turn)) = mine else {
+                continue;
+            };
+            if cost < bound(&best) {
                 let reason = StepReason::LookAhead {
-                    heading_deg: cell.end.heading_deg,
+                    heading_deg: heading,
                     turn_x_east_m: turn.x,
                     turn_y_north_m: turn.y,
                     hold,
