@@ -44,6 +44,9 @@ fn grid_vs_cgtc(c: &mut Criterion) {
         "fields/field-20",
     ] {
         let s = Scenario::load(&root.join(format!("{name}.ron"))).expect("scenario");
+        let mut t = s.clone();
+        t.settings.heading_rule = cgtc_planner::HeadingRule::Tangent;
+        let tangent = Planner::new(t, lib.clone(), name).expect("planner");
         let planner = Planner::new(s, lib.clone(), name).expect("planner");
         let label = name.trim_start_matches("fields/");
         g.bench_function(format!("{label}/cgtc_with_audit"), |b| {
@@ -54,6 +57,9 @@ fn grid_vs_cgtc(c: &mut Criterion) {
         });
         g.bench_function(format!("{label}/cgtc_search"), |b| {
             b.iter(|| planner.attempt(ALTERNATIVES[0]))
+        });
+        g.bench_function(format!("{label}/cgtc_tangent_rule_search"), |b| {
+            b.iter(|| tangent.attempt(ALTERNATIVES[0]))
         });
         g.bench_function(format!("{label}/grid_search"), |b| {
             b.iter(|| planner.attempt_grid(&units))

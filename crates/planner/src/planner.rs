@@ -847,6 +847,7 @@ impl Planner {
                 .collect()
         };
         let (new_run, hold_run) = (shrink(new_slack), shrink(hold_slack));
+        let views = sight::Views::new(&full, &dest);
         // No straight run longer than three times the present distance is considered.
         let run_max = 3.0 * (dest - pose.point()).norm() + r;
         // How far a run may go before it enters a (shrunk) disc; `None` if it starts inside.
@@ -865,7 +866,7 @@ impl Planner {
         let two_leg =
             |p: &Point2<f64>, u: &Vector2<f64>, keep: &[Circle]| -> Option<(f64, Point2<f64>)> {
                 let run = run_of(p, u, keep)?;
-                let s = sight::first_clear(&full, p, u, run, &dest)?;
+                let s = views.first_clear(p, u, run)?;
                 let turn = p + u * s;
                 Some((s + (dest - turn).norm(), turn))
             };
@@ -909,7 +910,18 @@ impl Planner {
                 }
             }
         }
-        let mut best: Option<(f64, f64, StepReason)> = None;
+        // Two legs for every candidate first: their cheapest bounds the three-leg search.
+        struct Cand {
+            hold: bool,
+            rudder: f64,
+            heading: f64,
+            start: Point2<f64>,
+            run: f64,
+            own: f64,
+            cost: f64,
+            turn: Point2<f64>,
+        }
+        let mut cands: Vec<Cand> = Vec::new();
         for (hold, rudder, cell) in cells {
             if !self.safe(&cell.track, t0, buffer) {
                 continue;
@@ -922,21 +934,35 @@ impl Planner {
                 continue;
             };
             let own = if hold { 0.0 } else { penalty };
-            let bound =
-                |b: &Option<(f64, f64, StepReason)>| b.as_ref().map_or(f64::INFINITY, |b| b.0);
-            let mut mine: Option<(f64, Point2<f64>)> =
-                two_leg(&start, &u, keep).map(|(d, turn)| (own + d + penalty, turn));
-            // Three legs, turning at a cell end of the run.
+            let (cost, turn) = two_leg(&start, &u, keep)
+                .map_or((f64::INFINITY, start), |(d, turn)| {
+                    (own + d + penalty, turn)
+                });
+            cands.push(Cand {
+                hold,
+                rudder,
+                heading,
+                start,
+                run,
+                own,
+                cost,
+                turn,
+            });
+        }
+        let mut bound = cands.iter().map(|c| c.cost).fold(f64::INFINITY, f64::min);
+        // Three legs, turning at a cell end of the run.
+        for cand in &mut cands {
+            let u = dir(cand.heading);
             let mut k = 0usize;
             loop {
                 let s = k as f64 * r;
-                if s >= run {
+                if s >= cand.run {
                     break;
                 }
-                let p = start + u * s;
+                let p = cand.start + u * s;
                 // A lower bound of any way through p; it never decreases along the run.
-                let lower = own + s + (dest - p).norm() + 2.0 * penalty;
-                if lower >= bound(&best).min(mine.map_or(f64::INFINITY, |m| m.0)) {
+                let lower = cand.own + s + (dest - p).norm() + 2.0 * penalty;
+                if lower >= bound.min(cand.cost) {
                     break;
                 }
                 for c in &full {
@@ -944,31 +970,33 @@ impl Planner {
                         let Some(h2) = tangent(c, sign, &p) else {
                             continue;
                         };
-                        let turn = wrap_180_deg(h2 - heading).abs();
+                        let turn = wrap_180_deg(h2 - cand.heading).abs();
                         if !(1e-6..=90.0).contains(&turn) {
                             continue;
                         }
                         if let Some((d2, _)) = two_leg(&p, &dir(h2), &new_run) {
-                            let total = own + s + penalty + d2 + penalty;
-                            if mine.is_none_or(|m| total < m.0) {
-                                mine = Some((total, p));
+                            let total = cand.own + s + penalty + d2 + penalty;
+                            if total < cand.cost {
+                                cand.cost = total;
+                                cand.turn = p;
                             }
                         }
                     }
                 }
                 k += 1;
             }
-            let Some((cost, turn)) = mine else {
-                continue;
-            };
-            if cost < bound(&best) {
+            bound = bound.min(cand.cost);
+        }
+        let mut best: Option<(f64, f64, StepReason)> = None;
+        for cand in cands {
+            if cand.cost.is_finite() && best.as_ref().is_none_or(|b| cand.cost < b.0) {
                 let reason = StepReason::LookAhead {
-                    heading_deg: heading,
-                    turn_x_east_m: turn.x,
-                    turn_y_north_m: turn.y,
-                    hold,
+                    heading_deg: cand.heading,
+                    turn_x_east_m: cand.turn.x,
+                    turn_y_north_m: cand.turn.y,
+                    hold: cand.hold,
                 };
-                best = Some((cost, rudder, reason));
+                best = Some((cand.cost, cand.rudder, reason));
             }
         }
         best.map(|(_, rudder, reason)| (rudder, reason))

@@ -58,6 +58,110 @@ pub fn entry(circle: &Circle, start: &Point2<f64>, u: &Vector2<f64>) -> Option<f
     (s >= 0.0).then_some(s)
 }
 
+/// What one circle hides from a fixed target: the circle and the boundary of the set of points
+/// from which it blocks the view (precomputed once per target, used for many runs).
+#[derive(Debug, Clone, Copy)]
+struct Caster {
+    circle: Circle,
+    /// The target is inside the circle: every view is blocked.
+    engulfs: bool,
+    /// Unit vector from the centre toward the target.
+    toward: Vector2<f64>,
+    /// ρ² / |target − centre|: the arc facing the target is where (p − c)·toward ≥ this.
+    facing: f64,
+    /// The tangent points and the directions of the tangent rays outward from them.
+    rays: [(Point2<f64>, Vector2<f64>); 2],
+}
+
+impl Caster {
+    fn new(circle: &Circle, target: &Point2<f64>) -> Caster {
+        let e = target - circle.center;
+        let dist = e.norm();
+        let rho = circle.radius_m;
+        let engulfs = dist <= rho;
+        let toward = if dist > 0.0 {
+            e / dist
+        } else {
+            Vector2::new(0.0, 1.0)
+        };
+        let gamma = if engulfs { 0.0 } else { (rho / dist).acos() };
+        let ray = |sign: f64| {
+            let (sg, cg) = (sign * gamma).sin_cos();
+            let radial = Vector2::new(toward.x * cg - toward.y * sg, toward.x * sg + toward.y * cg);
+            let tp = circle.center + radial * rho;
+            let v = tp - target;
+            (tp, if v.norm() > 0.0 { v.normalize() } else { v })
+        };
+        Caster {
+            circle: *circle,
+            engulfs,
+            toward,
+            facing: if engulfs { 0.0 } else { rho * rho / dist },
+            rays: [ray(-1.0), ray(1.0)],
+        }
+    }
+
+    /// The interval of s ≥ 0 on the run `start + s u` from which the circle blocks the view
+    /// of `target` (an unbounded interval ends at infinity); `None` when it never does.
+    fn shadow(
+        &self,
+        start: &Point2<f64>,
+        u: &Vector2<f64>,
+        target: &Point2<f64>,
+    ) -> Option<(f64, f64)> {
+        if self.engulfs {
+            return Some((0.0, f64::INFINITY));
+        }
+        let at = |s: f64| start + u * s;
+        let c = &self.circle;
+        let rho = c.radius_m;
+        // Crossings of the run with the boundary of the blocked set.
+        let mut cross = [f64::NAN; 4];
+        let mut n = 0;
+        for (tp, v) in &self.rays {
+            // start + s u = tp + τ v, s ≥ 0, τ ≥ 0.
+            let det = u.x * (-v.y) - u.y * (-v.x);
+            if det.abs() > 1e-12 {
+                let q = tp - start;
+                let s = (q.x * (-v.y) - q.y * (-v.x)) / det;
+                let tau = (u.x * q.y - u.y * q.x) / det;
+                if s >= 0.0 && tau >= 0.0 {
+                    cross[n] = s;
+                    n += 1;
+                }
+            }
+        }
+        let w = start - c.center;
+        let b = u.dot(&w);
+        let disc = b * b - (w.norm_squared() - rho * rho);
+        if disc > 0.0 {
+            for s in [-b - disc.sqrt(), -b + disc.sqrt()] {
+                // On the arc that faces the target.
+                if s >= 0.0 && (at(s) - c.center).dot(&self.toward) >= self.facing {
+                    cross[n] = s;
+                    n += 1;
+                }
+            }
+        }
+        let cross = &mut cross[..n];
+        cross.sort_by(|a, b| a.total_cmp(b));
+        let interval = match (blocks(c, start, target), &*cross) {
+            (true, []) => (0.0, f64::INFINITY),
+            (true, [first, ..]) => (0.0, *first),
+            (false, []) => return None,
+            (false, [only]) => (*only, f64::INFINITY),
+            (false, [first, .., last]) => (*first, *last),
+        };
+        // A grazing run (both crossings at one point) blocks nothing.
+        let probe = if interval.1.is_finite() {
+            0.5 * (interval.0 + interval.1)
+        } else {
+            interval.0 + rho.max(1.0)
+        };
+        blocks(c, &at(probe), target).then_some(interval)
+    }
+}
+
 /// The interval of s ≥ 0 on the run `start + s u` from which `circle` blocks the view of
 /// `target` (an unbounded interval ends at infinity); `None` when it never does.
 pub fn shadow(
@@ -66,65 +170,47 @@ pub fn shadow(
     u: &Vector2<f64>,
     target: &Point2<f64>,
 ) -> Option<(f64, f64)> {
-    let at = |s: f64| start + u * s;
-    let e = target - circle.center;
-    let dist = e.norm();
-    let rho = circle.radius_m;
-    if dist <= rho {
-        return Some((0.0, f64::INFINITY));
-    }
-    // Crossings of the run with the boundary of the blocked set.
-    let mut cross: Vec<f64> = Vec::with_capacity(4);
-    let toward = e / dist;
-    let gamma = (rho / dist).acos();
-    for sign in [-1.0, 1.0] {
-        let (sg, cg) = (sign * gamma).sin_cos();
-        let radial = Vector2::new(toward.x * cg - toward.y * sg, toward.x * sg + toward.y * cg);
-        let tp = circle.center + radial * rho;
-        let v = (tp - target).normalize();
-        // start + s u = tp + τ v, s ≥ 0, τ ≥ 0.
-        let det = u.x * (-v.y) - u.y * (-v.x);
-        if det.abs() > 1e-12 {
-            let q = tp - start;
-            let s = (q.x * (-v.y) - q.y * (-v.x)) / det;
-            let tau = (u.x * q.y - u.y * q.x) / det;
-            if s >= 0.0 && tau >= 0.0 {
-                cross.push(s);
-            }
-        }
-    }
-    let w = start - circle.center;
-    let b = u.dot(&w);
-    let disc = b * b - (w.norm_squared() - rho * rho);
-    if disc > 0.0 {
-        for s in [-b - disc.sqrt(), -b + disc.sqrt()] {
-            // On the arc that faces the target.
-            if s >= 0.0 && (at(s) - circle.center).dot(&toward) >= rho * rho / dist {
-                cross.push(s);
-            }
-        }
-    }
-    cross.sort_by(|a, b| a.total_cmp(b));
-    let inside0 = blocks(circle, start, target);
-    let interval = match (inside0, cross.as_slice()) {
-        (true, []) => (0.0, f64::INFINITY),
-        (true, [first, ..]) => (0.0, *first),
-        (false, []) => return None,
-        (false, [only]) => (*only, f64::INFINITY),
-        (false, [first, .., last]) => (*first, *last),
-    };
-    // A grazing run (both crossings at one point) blocks nothing.
-    let probe = if interval.1.is_finite() {
-        0.5 * (interval.0 + interval.1)
-    } else {
-        interval.0 + rho.max(1.0)
-    };
-    blocks(circle, &at(probe), target).then_some(interval)
+    Caster::new(circle, target).shadow(start, u, target)
 }
 
-/// The first s in [0, `s_max`] on the run `start + s u` from which no circle blocks the view of
-/// `target`; `None` when there is none. (Also the best turn point of the run toward the
-/// target: s + |start + s u − target| never decreases along a run.)
+/// The views of one target among a set of circles, prepared once for many runs.
+#[derive(Debug, Clone)]
+pub struct Views {
+    target: Point2<f64>,
+    casters: Vec<Caster>,
+}
+
+impl Views {
+    /// Prepares the views of `target` among `circles`.
+    pub fn new(circles: &[Circle], target: &Point2<f64>) -> Views {
+        Views {
+            target: *target,
+            casters: circles.iter().map(|c| Caster::new(c, target)).collect(),
+        }
+    }
+
+    /// The first s in [0, `s_max`] on the run `start + s u` from which no circle blocks the
+    /// view of the target; `None` when there is none. (Also the best turn point of the run
+    /// toward the target: s + |start + s u − target| never decreases along a run.)
+    pub fn first_clear(&self, start: &Point2<f64>, u: &Vector2<f64>, s_max: f64) -> Option<f64> {
+        let mut shadows: Vec<(f64, f64)> = self
+            .casters
+            .iter()
+            .filter_map(|c| c.shadow(start, u, &self.target))
+            .collect();
+        shadows.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
+        let mut s = 0.0;
+        for (lo, hi) in shadows {
+            if lo > s {
+                break;
+            }
+            s = f64::max(s, hi);
+        }
+        (s <= s_max).then_some(s)
+    }
+}
+
+/// [`Views::first_clear`] for one run.
 pub fn first_clear(
     circles: &[Circle],
     start: &Point2<f64>,
@@ -132,19 +218,7 @@ pub fn first_clear(
     s_max: f64,
     target: &Point2<f64>,
 ) -> Option<f64> {
-    let mut shadows: Vec<(f64, f64)> = circles
-        .iter()
-        .filter_map(|c| shadow(c, start, u, target))
-        .collect();
-    shadows.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
-    let mut s = 0.0;
-    for (lo, hi) in shadows {
-        if lo > s {
-            break;
-        }
-        s = f64::max(s, hi);
-    }
-    (s <= s_max).then_some(s)
+    Views::new(circles, target).first_clear(start, u, s_max)
 }
 
 #[cfg(test)]
