@@ -68,5 +68,63 @@ fn grid_vs_cgtc(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, planning, grid_vs_cgtc);
+/// A crowded field generated here (seeded): `n` circles of 100–300 m, at least 500 m apart, in a
+/// 20 km × 36 km box across a 41 km route north.
+fn crowded(n: usize) -> Scenario {
+    let mut seed: u64 = 20_261_212;
+    let mut next = move || {
+        seed = seed
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        (seed >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut obstacles: Vec<cgtc_planner::Obstacle> = Vec::new();
+    let mut tries = 0;
+    while obstacles.len() < n && tries < 1_000_000 {
+        tries += 1;
+        let (x, y, r) = (
+            -10_000.0 + 20_000.0 * next(),
+            2_000.0 + 36_000.0 * next(),
+            100.0 + 200.0 * next(),
+        );
+        let apart = obstacles
+            .iter()
+            .all(|o| (o.x_east_m - x).hypot(o.y_north_m - y) > o.radius_m + r + 500.0);
+        if apart {
+            obstacles.push(cgtc_planner::Obstacle {
+                name: format!("o{}", obstacles.len()),
+                x_east_m: x,
+                y_north_m: y,
+                radius_m: r,
+            });
+        }
+    }
+    let text = format!(
+        "Scenario(name: \"crowded-{n}\", own_ship: OwnShip(vessel: \"paper-usv\", x_east_m: 0.0, y_north_m: 0.0, heading_deg: 0.0), destination: Destination(x_east_m: 0.0, y_north_m: 41000.0, arrival_tolerance_m: 300.0))"
+    );
+    let mut s = Scenario::from_ron(&text, "crowded").expect("scenario");
+    s.obstacles = obstacles;
+    s
+}
+
+/// How one planning attempt scales with the number of obstacles, with either heading rule.
+fn crowding(c: &mut Criterion) {
+    let lib = cgtc_cells::default_library().expect("library");
+    let mut g = c.benchmark_group("crowded");
+    g.sample_size(10);
+    for n in [25, 100, 250] {
+        let s = crowded(n);
+        let mut t = s.clone();
+        t.settings.heading_rule = cgtc_planner::HeadingRule::Tangent;
+        for (rule, s) in [("look_ahead", s), ("tangent_rule", t)] {
+            let planner = Planner::new(s, lib.clone(), "crowded").expect("planner");
+            g.bench_function(format!("{n}/{rule}_search"), |b| {
+                b.iter(|| planner.attempt(ALTERNATIVES[0]))
+            });
+        }
+    }
+    g.finish();
+}
+
+criterion_group!(benches, planning, grid_vs_cgtc, crowding);
 criterion_main!(benches);

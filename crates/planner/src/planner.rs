@@ -41,6 +41,14 @@ pub const PLANNING_BUFFER_RATIO: f64 = crate::audit::MAX_STITCH_ERROR_RATIO;
 /// check override the next cell and the rule correct it back (a needless steering pair).
 pub const TANGENT_MARGIN_RATIO: f64 = 0.1;
 
+/// The look-ahead's three-leg ways turn at most this many cells along the first run (a bound on
+/// the work per step in crowded water; 20 R = 12 km with the default library).
+pub const THREE_LEG_MAX_CELLS: usize = 20;
+
+/// The look-ahead searches three-leg ways from at most this many of its candidates (those whose
+/// cell ends nearest the destination), another bound on the work per step.
+pub const THREE_LEG_CANDIDATES: usize = 6;
+
 /// The last cell is cut at the destination when its track passes within this fraction of the
 /// arrival tolerance (the rest is margin for the re-simulation).
 pub const ARRIVAL_FRACTION: f64 = 0.9;
@@ -750,7 +758,7 @@ impl Planner {
             && opts.side == SidePolicy::Auto
             && static_only
         {
-            if let Some((rudder, reason)) = self.look_ahead(pose, t, &discs, buffer) {
+            if let Some((rudder, reason)) = self.look_ahead(pose, t, &discs, &blocking, buffer) {
                 // Focus on the same obstacle, on the side the chosen heading passes it, so that
                 // a later fall-back to the tangent rule keeps that side.
                 if let (Some(d), StepReason::LookAhead { heading_deg, .. }) =
@@ -795,16 +803,18 @@ impl Planner {
     }
 
     /// The look-ahead of [`HeadingRule::LookAhead`]. Candidates: holding the present heading
-    /// (the δ = 0 cell), and both tangents of every disc — each tangent taken from the end of
+    /// (the δ = 0 cell), and both tangents of every blocking disc (the tangent rule's set, with
+    /// its closure) — each tangent taken from the end of
     /// the cell that turns onto it (two fixed-point passes), so that the straight run starts on
     /// the tangent line and not inside it by the cell's bulge. A candidate's cell must be within
     /// one cell's turn and safe. From its end the ship is imagined to run straight and then
     /// reach the destination in at most two more legs:
     /// - two legs: straight on to the first point from which the destination is in clear view
     ///   (the best turn point of the run), then to the destination;
-    /// - three legs: straight on for k cells (k = 0, 1, …, where the ship can turn), along a
-    ///   tangent of a disc (a turn of at most 90°) to its first point of clear view, then to the
-    ///   destination.
+    /// - three legs (from the [`THREE_LEG_CANDIDATES`] candidates whose cells end nearest the
+    ///   destination): straight on for k cells (k = 0, 1, …, [`THREE_LEG_MAX_CELLS`], where the
+    ///   ship can turn), along a tangent of a disc that hides the destination from there (a
+    ///   turn of at most 90°) to its first point of clear view, then to the destination.
     ///
     /// Cost: the distance of the legs plus the turn penalty for every turn (the candidate's own,
     /// if it steers, and each turn between legs). A new heading's run must keep three quarters
@@ -818,6 +828,7 @@ impl Planner {
         pose: &Pose,
         t0: f64,
         discs: &[Disc],
+        blocking: &[bool],
         buffer: f64,
     ) -> Option<(f64, StepReason)> {
         let lib = &self.library;
@@ -889,7 +900,7 @@ impl Planner {
         if let Ok(c) = lib.generate(pose, 0.0) {
             cells.push((true, 0.0, c));
         }
-        for c in &full {
+        for (c, _) in full.iter().zip(blocking).filter(|(_, b)| **b) {
             for sign in [-1.0, 1.0] {
                 let Some(mut h) = tangent(c, sign, &pose.point()) else {
                     continue;
@@ -950,13 +961,20 @@ impl Planner {
             });
         }
         let mut bound = cands.iter().map(|c| c.cost).fold(f64::INFINITY, f64::min);
-        // Three legs, turning at a cell end of the run.
-        for cand in &mut cands {
+        // Three legs, turning at a cell end of the run, for the candidates whose end is nearest
+        // the destination (with their own turn's cost): a bound on the work in crowded water.
+        let mut order: Vec<usize> = (0..cands.len()).collect();
+        order.sort_by(|&a, &b| {
+            let key = |c: &Cand| c.own + (dest - c.start).norm();
+            key(&cands[a]).total_cmp(&key(&cands[b])).then(a.cmp(&b))
+        });
+        for &i in order.iter().take(THREE_LEG_CANDIDATES) {
+            let cand = &mut cands[i];
             let u = dir(cand.heading);
             let mut k = 0usize;
             loop {
                 let s = k as f64 * r;
-                if s >= cand.run {
+                if s >= cand.run || k > THREE_LEG_MAX_CELLS {
                     break;
                 }
                 let p = cand.start + u * s;
@@ -965,7 +983,8 @@ impl Planner {
                 if lower >= bound.min(cand.cost) {
                     break;
                 }
-                for c in &full {
+                // The second leg goes round a circle that hides the destination from p.
+                for c in full.iter().filter(|c| sight::blocks(c, &p, &dest)) {
                     for sign in [-1.0, 1.0] {
                         let Some(h2) = tangent(c, sign, &p) else {
                             continue;
