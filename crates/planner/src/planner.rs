@@ -813,8 +813,9 @@ impl Planner {
     ///   (the best turn point of the run), then to the destination;
     /// - three legs (from the [`THREE_LEG_CANDIDATES`] candidates whose cells end nearest the
     ///   destination): straight on for k cells (k = 0, 1, …, [`THREE_LEG_MAX_CELLS`], where the
-    ///   ship can turn), along a tangent of a disc that hides the destination from there (a
-    ///   turn of at most 90°) to its first point of clear view, then to the destination.
+    ///   ship can turn), along either extreme tangent of the discs that hide the destination
+    ///   from there (a turn of at most 90°) to its first point of clear view, then to the
+    ///   destination.
     ///
     /// Cost: the distance of the legs plus the turn penalty for every turn (the candidate's own,
     /// if it steers, and each turn between legs). A new heading's run must keep three quarters
@@ -983,22 +984,32 @@ impl Planner {
                 if lower >= bound.min(cand.cost) {
                     break;
                 }
-                // The second leg goes round a circle that hides the destination from p.
+                // The second leg goes round the circles that hide the destination from p, along
+                // their extreme tangents (the paper's rule for several circles).
+                let direct = bearing_deg(&p, &dest);
+                let (mut lo_rel, mut hi_rel) = (f64::INFINITY, f64::NEG_INFINITY);
                 for c in full.iter().filter(|c| sight::blocks(c, &p, &dest)) {
-                    for sign in [-1.0, 1.0] {
-                        let Some(h2) = tangent(c, sign, &p) else {
-                            continue;
-                        };
-                        let turn = wrap_180_deg(h2 - cand.heading).abs();
-                        if !(1e-6..=90.0).contains(&turn) {
-                            continue;
-                        }
-                        if let Some((d2, _)) = two_leg(&p, &dir(h2), &new_run) {
-                            let total = cand.own + s + penalty + d2 + penalty;
-                            if total < cand.cost {
-                                cand.cost = total;
-                                cand.turn = p;
-                            }
+                    let dist = (c.center - p).norm();
+                    let half = if dist <= c.radius_m {
+                        90.0
+                    } else {
+                        rad_to_deg((c.radius_m / dist).asin())
+                    };
+                    let b = wrap_180_deg(bearing_deg(&p, &c.center) - direct);
+                    lo_rel = lo_rel.min(b - half);
+                    hi_rel = hi_rel.max(b + half);
+                }
+                for rel in [lo_rel, hi_rel].into_iter().filter(|x| x.is_finite()) {
+                    let h2 = direct + rel;
+                    let turn = wrap_180_deg(h2 - cand.heading).abs();
+                    if !(1e-6..=90.0).contains(&turn) {
+                        continue;
+                    }
+                    if let Some((d2, _)) = two_leg(&p, &dir(h2), &new_run) {
+                        let total = cand.own + s + penalty + d2 + penalty;
+                        if total < cand.cost {
+                            cand.cost = total;
+                            cand.turn = p;
                         }
                     }
                 }
@@ -1025,14 +1036,31 @@ impl Planner {
     /// the clearance plus the buffer, and out of every ship domain by the buffer.
     pub(crate) fn safe(&self, track: &[[f64; 5]], t0: f64, buffer: f64) -> bool {
         let keep = self.scenario.settings.clearance_m + buffer;
+        // Only the obstacles that the track's bounding circle about its first sample reaches
+        // can be entered (the same test, fewer obstacles: crowded water stays cheap).
+        let Some(first) = track.first() else {
+            return true;
+        };
+        let origin = Point2::new(first[1], first[2]);
+        let reach = track
+            .iter()
+            .map(|p| (Point2::new(p[1], p[2]) - origin).norm())
+            .fold(0.0, f64::max);
+        let near: Vec<(Point2<f64>, f64)> = self
+            .scenario
+            .obstacles
+            .iter()
+            .map(|ob| (Point2::new(ob.x_east_m, ob.y_north_m), ob.radius_m + keep))
+            .filter(|(c, limit)| (c - origin).norm() < reach + limit)
+            .collect();
         track.iter().all(|p| {
             let here = Point2::new(p[1], p[2]);
-            self.scenario.obstacles.iter().all(|ob| {
-                (here - Point2::new(ob.x_east_m, ob.y_north_m)).norm() >= ob.radius_m + keep
-            }) && (0..self.scenario.ships.len()).all(|j| {
-                let (o, _) = self.ship_at(j, t0 + p[0]);
-                (here - o).norm() >= self.domain_m + self.scenario.ships[j].domain_radius_m + buffer
-            })
+            near.iter().all(|(c, limit)| (here - c).norm() >= *limit)
+                && (0..self.scenario.ships.len()).all(|j| {
+                    let (o, _) = self.ship_at(j, t0 + p[0]);
+                    (here - o).norm()
+                        >= self.domain_m + self.scenario.ships[j].domain_radius_m + buffer
+                })
         })
     }
 
