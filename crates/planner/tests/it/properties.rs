@@ -96,8 +96,11 @@ fn build_encounter(h: f64, ships: &[ShipDraw]) -> Scenario {
 }
 
 fn reason_class(reason: &str) -> String {
-    if reason.starts_with("no safe cell") {
-        "no safe cell".into()
+    if reason.starts_with("no safe cell") && reason.contains("at t = 0 s") {
+        // Every first cell from the start runs into a circle: the start itself is a trap.
+        "no safe first cell".into()
+    } else if reason.starts_with("no safe cell") {
+        "no safe cell later".into()
     } else if reason.starts_with("not at the destination") {
         "step limit".into()
     } else if reason.starts_with("the audit failed") {
