@@ -63,11 +63,11 @@ pub enum StepReason {
         radius_m: f64,
     },
     /// The look-ahead's choice (`HeadingRule::LookAhead`): this heading, then straight on to the
-    /// point from which the destination is in clear view.
+    /// planned next turn (toward the destination, or onto a further tangent).
     LookAhead {
         /// Heading the cell ends on (deg).
         heading_deg: f64,
-        /// The planned turn point toward the destination, east (m).
+        /// The planned next turn point, east (m).
         turn_x_east_m: f64,
         /// The turn point, north (m).
         turn_y_north_m: f64,

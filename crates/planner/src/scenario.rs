@@ -130,11 +130,12 @@ pub enum HeadingRule {
     /// on the side closer to the destination bearing, recomputed from the new position
     /// (continuous tracking). Each switch from one obstacle's tangent to the next is a turn.
     Tangent,
-    /// The tangent rule's candidates plus holding the present heading, judged by a two-leg
-    /// look-ahead: sail straight on the cell's end heading to the first point from which the
-    /// destination is in clear view, then turn to it. The candidate of least distance plus
-    /// [`PlannerSettings::turn_penalty_ratio`] × R per turn is taken; when no candidate has such
-    /// a two-leg way, the tangent rule decides. Moving-ship avoidance is the paper's throughout.
+    /// Holding the present heading or turning onto a tangent of a blocking circle, judged by a
+    /// look-ahead of up to three straight legs: on along the cell's end heading, optionally along
+    /// a further tangent, then to the destination from the first point where it is in clear
+    /// view. The candidate of least distance plus [`PlannerSettings::turn_penalty_ratio`] × R
+    /// per turn is taken; when no candidate reaches the destination in three legs, the tangent
+    /// rule decides. Moving-ship avoidance is the paper's throughout.
     #[default]
     LookAhead,
 }
