@@ -134,6 +134,24 @@ fn dir(heading_deg: f64) -> Vector2<f64> {
     heading_unit(deg_to_rad(heading_deg))
 }
 
+/// The bearings (deg, relative to `direct_deg`) of the port and starboard tangents from `from` to
+/// the circle (`center`, `radius_m`); ±90° about the centre's bearing when `from` is inside.
+fn tangent_span(
+    from: &Point2<f64>,
+    center: &Point2<f64>,
+    radius_m: f64,
+    direct_deg: f64,
+) -> (f64, f64) {
+    let dist = (center - from).norm();
+    let half = if dist <= radius_m {
+        90.0
+    } else {
+        rad_to_deg((radius_m / dist).asin())
+    };
+    let b = wrap_180_deg(bearing_deg(from, center) - direct_deg);
+    (b - half, b + half)
+}
+
 /// Distance from `p` to the segment a–b and the fraction along it of the closest point.
 fn segment_distance(a: &Point2<f64>, b: &Point2<f64>, p: &Point2<f64>) -> (f64, f64) {
     let ab = b - a;
@@ -673,15 +691,7 @@ impl Planner {
             let mut stbd: Option<(f64, Owner)> = None;
             let mut forced: Option<Side> = None;
             for (d, _) in discs.iter().zip(&blocking).filter(|(_, b)| **b) {
-                let dist = (d.center - c).norm();
-                let half = if dist <= d.radius_m {
-                    90.0
-                } else {
-                    rad_to_deg((d.radius_m / dist).asin())
-                };
-                let b = wrap_180_deg(bearing_deg(&c, &d.center) - direct);
-                let lo = b - half;
-                let hi = b + half;
+                let (lo, hi) = tangent_span(&c, &d.center, d.radius_m, direct);
                 if port.is_none_or(|p| lo < p.0) {
                     port = Some((lo, d.owner));
                 }
@@ -884,9 +894,8 @@ impl Planner {
             };
         // The tangent of disc `c` on side `sign` (+1 starboard, −1 port) from point `p`.
         let tangent = |c: &Circle, sign: f64, p: &Point2<f64>| -> Option<f64> {
-            let dist = (c.center - p).norm();
-            (dist > c.radius_m)
-                .then(|| bearing_deg(p, &c.center) + sign * rad_to_deg((c.radius_m / dist).asin()))
+            let (port, stbd) = tangent_span(p, &c.center, c.radius_m, 0.0);
+            ((c.center - p).norm() > c.radius_m).then_some(if sign > 0.0 { stbd } else { port })
         };
         // The cell that turns onto world heading `h`, if one cell can.
         let cell_for = |h: f64| -> Option<(f64, WorldCell)> {
@@ -989,15 +998,9 @@ impl Planner {
                 let direct = bearing_deg(&p, &dest);
                 let (mut lo_rel, mut hi_rel) = (f64::INFINITY, f64::NEG_INFINITY);
                 for c in full.iter().filter(|c| sight::blocks(c, &p, &dest)) {
-                    let dist = (c.center - p).norm();
-                    let half = if dist <= c.radius_m {
-                        90.0
-                    } else {
-                        rad_to_deg((c.radius_m / dist).asin())
-                    };
-                    let b = wrap_180_deg(bearing_deg(&p, &c.center) - direct);
-                    lo_rel = lo_rel.min(b - half);
-                    hi_rel = hi_rel.max(b + half);
+                    let (lo, hi) = tangent_span(&p, &c.center, c.radius_m, direct);
+                    lo_rel = lo_rel.min(lo);
+                    hi_rel = hi_rel.max(hi);
                 }
                 for rel in [lo_rel, hi_rel].into_iter().filter(|x| x.is_finite()) {
                     let h2 = direct + rel;

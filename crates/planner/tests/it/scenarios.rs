@@ -11,7 +11,8 @@ fn load(name: &str) -> Scenario {
 
 fn rounded(v: f64, digits: i32) -> f64 {
     let f = 10f64.powi(digits);
-    (v * f).round() / f
+    // `+ 0.0` turns −0 into 0: a command of −1e-15° is no different from one of +1e-15°.
+    (v * f).round() / f + 0.0
 }
 
 #[test]
