@@ -65,22 +65,21 @@ pub fn run(args: DemoArgs) -> Result<ExitCode> {
             .audit
             .as_ref()
             .map_or("none", |a| if a.passed { "passed" } else { "FAILED" });
-        outln!(
-            "{name:16} {status:8} {:>5} {:>10.0} {:>8} {:>10} {:>10} {audit:>7}",
+        let (cells, distance, steering) = (
             plan.steps.len(),
-            plan.summary.distance_m,
+            format!("{:.0}", plan.summary.distance_m),
             plan.summary.steering_count,
+        );
+        let (clear, ships) = (
             fmt(&doc["min_clearance_m"]),
-            fmt(&doc["min_ship_distance_m"])
+            fmt(&doc["min_ship_distance_m"]),
+        );
+        outln!(
+            "{name:16} {status:8} {cells:>5} {distance:>10} {steering:>8} {clear:>10} {ships:>10} {audit:>7}"
         );
         let _ = writeln!(
             index,
-            "| {name} | {status} | {} | {:.0} | {} | {} | {} | {audit} | [plot](scenarios/{name}/plot.svg) |",
-            plan.steps.len(),
-            plan.summary.distance_m,
-            plan.summary.steering_count,
-            fmt(&doc["min_clearance_m"]),
-            fmt(&doc["min_ship_distance_m"])
+            "| {name} | {status} | {cells} | {distance} | {steering} | {clear} | {ships} | {audit} | [plot](scenarios/{name}/plot.svg) |"
         );
     }
     index.push_str("\nThe paper's experiments reproduced: [report.md](report.md) (figures in `figures/`, numbers in `results.json`).\n");

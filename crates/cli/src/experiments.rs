@@ -252,14 +252,7 @@ fn overlay(title: &str, s: &Scenario, plans: &[(&Plan, &str, &str)], radius: f64
     let (x_range, y_range) = padded_extent(&xs, &ys, 0.5 * radius);
     let mut f = Figure::new(760.0, 680.0, x_range, y_range, true);
     f.labels(title, "east (m)", "north (m)");
-    for o in &s.obstacles {
-        f.circle(
-            o.x_east_m,
-            o.y_north_m,
-            o.radius_m,
-            Style::filled("#555", "#aaa", 0.5),
-        );
-    }
+    crate::plan_cmd::draw_obstacles(&mut f, s);
     for (p, color, label) in plans {
         f.polyline(&track_points(p), Style::line(color, 1.8));
         for st in &p.steps {
@@ -484,7 +477,30 @@ pub fn run_all(lib: &CellLibrary) -> Result<Outputs> {
             (f64::from(diag) * radius, f64::from(diag) * radius),
             (f64::from(gi) * radius, f64::from(gj) * radius),
         ];
-        let mut f = Figure::new(760.0, 680.0, (-600.0, 4200.0), (-600.0, 5400.0), true);
+        let mut grid_rows = Vec::new();
+        for h in [0.0, 45.0, 90.0] {
+            let s = free_water(h, radius);
+            grid_rows.push((
+                h,
+                Planner::new(s, lib.clone(), "fig 23")?.plan_grid(&units)?,
+            ));
+        }
+        let tol = s0.destination.arrival_tolerance_m;
+        let (mut xs, mut ys): (Vec<f64>, Vec<f64>) = a.iter().copied().unzip();
+        xs.extend([dest.0 - tol, dest.0 + tol]);
+        ys.extend([dest.1 - tol, dest.1 + tol]);
+        for p in grid_rows
+            .iter()
+            .map(|(_, g)| g)
+            .chain(cell_paths.iter().map(|(_, p)| p))
+        {
+            for (x, y) in track_points(p) {
+                xs.push(x);
+                ys.push(y);
+            }
+        }
+        let (x_range, y_range) = padded_extent(&xs, &ys, radius);
+        let mut f = Figure::new(760.0, 680.0, x_range, y_range, true);
         f.labels(
             "Fig. 23: (a) without dynamics, (b) grid based, (c) circle grid",
             "east (m)",
@@ -495,12 +511,8 @@ pub fn run_all(lib: &CellLibrary) -> Result<Outputs> {
             "#000",
             "(a) without dynamics: grid nodes joined by straight lines",
         );
-        let mut grid_rows = Vec::new();
-        for h in [0.0, 45.0, 90.0] {
-            let s = free_water(h, radius);
-            let g = Planner::new(s, lib.clone(), "fig 23")?.plan_grid(&units)?;
-            f.polyline(&track_points(&g), Style::line("#ff7f0e", 1.5));
-            grid_rows.push((h, g));
+        for (_, g) in &grid_rows {
+            f.polyline(&track_points(g), Style::line("#ff7f0e", 1.5));
         }
         f.legend("#ff7f0e", "(b) grid based, initial heading 0°, 45°, 90°");
         for (_, p) in &cell_paths {
@@ -510,7 +522,7 @@ pub fn run_all(lib: &CellLibrary) -> Result<Outputs> {
             "#1f77b4",
             "(c) circle grid, initial heading 0°, 10°, …, 90°",
         );
-        f.circle(dest.0, dest.1, 300.0, Style::line("#2ca02c", 1.2));
+        f.circle(dest.0, dest.1, tol, Style::line("#2ca02c", 1.2));
         figures.push(("fig23-paths.svg".into(), f.to_svg()));
         let _ = writeln!(r, "## Fig. 23: paths in free water\n\n![Fig. 23](figures/fig23-paths.svg)\n\n| initial heading | grid: distance (m) / steering | circle grid: distance (m) / steering |\n|---|---|---|");
         for (h, g) in &grid_rows {

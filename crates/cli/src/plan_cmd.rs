@@ -147,6 +147,26 @@ pub fn trajectory_csv(plan: &Plan) -> String {
 }
 
 /// plot.svg: obstacles, domains, cell circles, the track coloured by rudder, ships with time marks.
+/// The scenario's obstacle circles, filled, each with its clearance ring dashed.
+pub fn draw_obstacles(f: &mut Figure, scenario: &Scenario) {
+    for ob in &scenario.obstacles {
+        f.circle(
+            ob.x_east_m,
+            ob.y_north_m,
+            ob.radius_m,
+            Style::filled("#555", "#999", 0.5),
+        );
+        if scenario.settings.clearance_m > 0.0 {
+            f.circle(
+                ob.x_east_m,
+                ob.y_north_m,
+                ob.radius_m + scenario.settings.clearance_m,
+                Style::dashed("#999", 0.8),
+            );
+        }
+    }
+}
+
 pub fn plot_svg(plan: &Plan, scenario: &Scenario, radius_m: f64, domain_m: f64) -> String {
     let o = &scenario.own_ship;
     let d = &scenario.destination;
@@ -188,22 +208,7 @@ pub fn plot_svg(plan: &Plan, scenario: &Scenario, radius_m: f64, domain_m: f64) 
         plan.summary.steering_count
     );
     f.labels(&title, "east (m)", "north (m)");
-    for ob in &scenario.obstacles {
-        f.circle(
-            ob.x_east_m,
-            ob.y_north_m,
-            ob.radius_m,
-            Style::filled("#555", "#999", 0.5),
-        );
-        if scenario.settings.clearance_m > 0.0 {
-            f.circle(
-                ob.x_east_m,
-                ob.y_north_m,
-                ob.radius_m + scenario.settings.clearance_m,
-                Style::dashed("#999", 0.8),
-            );
-        }
-    }
+    draw_obstacles(&mut f, scenario);
     for s in &plan.steps {
         f.circle(
             s.start.x_east_m,

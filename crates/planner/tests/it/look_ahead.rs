@@ -4,7 +4,8 @@
 use std::f64::consts::PI;
 
 use cgtc_planner::{
-    bundled_scenario, plan_scenario, HeadingRule, Obstacle, Scenario, Status, StepReason,
+    audit, bundled_scenario, plan_scenario, planner, HeadingRule, Obstacle, Scenario, Status,
+    StepReason,
 };
 
 use crate::{free, independent_check, lib};
@@ -61,7 +62,7 @@ fn around_one_disc_two_turns_and_a_length_between_the_geometric_bounds() {
     let (d, r) = (6000.0, 1200.0);
     let s = one_obstacle(d, r);
     let clearance = s.settings.clearance_m;
-    let radius = 600.0;
+    let radius = lib().settings.radius_m;
     let plan = plan_scenario(s.clone(), Some(lib()), "one disc").expect("plan");
     assert_eq!(plan.status, Status::Reached, "{}", plan.reason);
     assert!(independent_check(&s, &plan, radius).is_empty());
@@ -69,9 +70,12 @@ fn around_one_disc_two_turns_and_a_length_between_the_geometric_bounds() {
     let rho = r + clearance;
     let taut = 2.0 * (d * d - rho * rho).sqrt() + rho * (PI - 2.0 * (rho / d).acos());
     let tol = s.destination.arrival_tolerance_m;
-    // The full margin: clearance, the buffer (1 % R + 0.2 % of 1.5 × the straight distance)
-    // and the tangent margin (0.1 R).
-    let margin = clearance + 0.01 * radius + 0.002 * 1.5 * 2.0 * d + 0.1 * radius;
+    // The full margin: clearance, the buffer for the whole route (1 % R + 0.2 % of 1.5 × the
+    // straight distance, the audit's stitching bound) and the tangent margin (0.1 R).
+    let margin = clearance
+        + audit::MAX_STITCH_ERROR_RATIO * radius
+        + audit::STITCH_DRIFT_RATIO * 1.5 * 2.0 * d
+        + planner::TANGENT_MARGIN_RATIO * radius;
     let half_turn = ((r + margin) / d).asin();
     let leg = d / half_turn.cos();
     let polygon = 2.0 * leg;
@@ -93,16 +97,18 @@ fn around_one_disc_two_turns_and_a_length_between_the_geometric_bounds() {
 #[test]
 fn on_the_paper_like_field_fewer_turns_than_the_tangent_rule() {
     let s = bundled_scenario("multi-obstacle").expect("bundled");
+    let radius = lib().settings.radius_m;
     let mut t = s.clone();
     t.settings.heading_rule = HeadingRule::Tangent;
     let la = plan_scenario(s.clone(), Some(lib()), "look-ahead").expect("plan");
     let tr = plan_scenario(t, Some(lib()), "tangent").expect("plan");
     assert_eq!(la.status, Status::Reached);
     assert_eq!(tr.status, Status::Reached);
-    assert!(independent_check(&s, &la, 600.0).is_empty());
+    let domain = s.own_ship.domain_radius_m.unwrap_or(radius);
+    assert!(independent_check(&s, &la, domain).is_empty());
     let saved = tr.summary.steering_count as f64 - la.summary.steering_count as f64;
     assert!(saved >= 1.0, "{:?} vs {:?}", la.summary, tr.summary);
-    let allowed = saved * s.settings.turn_penalty_ratio * 600.0;
+    let allowed = saved * s.settings.turn_penalty_ratio * radius;
     assert!(
         la.summary.distance_m <= tr.summary.distance_m + allowed,
         "{:.0} m vs {:.0} m + {allowed:.0} m",
