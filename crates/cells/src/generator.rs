@@ -66,9 +66,13 @@ pub struct WorldCell {
 
 fn lay(cell_like: &Cell, start: &Pose) -> WorldCell {
     let tr: &CellTrack = &cell_like.track;
+    // The frame of `start` once (what `Pose::to_world` computes per point).
+    let fwd = heading_unit(deg_to_rad(start.heading_deg));
+    let stbd = Vector2::new(fwd.y, -fwd.x);
+    let origin = start.point();
     let track = (0..tr.len())
         .map(|i| {
-            let p = start.to_world(tr.x_m[i], tr.y_m[i]);
+            let p = origin + fwd * tr.y_m[i] + stbd * tr.x_m[i];
             [
                 tr.t_s[i],
                 p.x,
@@ -92,6 +96,14 @@ fn lay(cell_like: &Cell, start: &Pose) -> WorldCell {
         duration_s: cell_like.duration_s,
         release_s: cell_like.release_s,
         track,
+    }
+}
+
+impl Cell {
+    /// This cell (in its own frame) laid at `start` in the world: what [`CellLibrary::generate`]
+    /// does after interpolating, for a caller that lays the same cell at many poses.
+    pub fn lay_at(&self, start: &Pose) -> WorldCell {
+        lay(self, start)
     }
 }
 

@@ -30,16 +30,20 @@ pub struct PlanArgs {
     /// Write 0 as plan_time_us (for byte-identical outputs).
     #[arg(long)]
     pub no_timing: bool,
-    /// `cgtc` (the circle grid, default) or `grid` (the grid-based baseline, docs/baseline.md).
-    #[arg(long, value_enum, default_value_t = PlannerKind::Cgtc)]
+    /// `search` (the space-time search with COLREGs), `step` (the paper's step rule; `cgtc` is
+    /// an alias) or `grid` (the grid-based baseline, docs/baseline.md).
+    #[arg(long, value_enum, default_value_t = PlannerKind::Step)]
     pub planner: PlannerKind,
 }
 
 /// Which planner.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum PlannerKind {
-    /// The circle grid trajectory cell planner.
-    Cgtc,
+    /// The paper's step rule on the circle grid (one step at a time).
+    #[value(alias = "cgtc")]
+    Step,
+    /// The search over the circle grid in space and time, with COLREGs.
+    Search,
     /// The grid-based trajectory-unit baseline.
     Grid,
 }
@@ -53,7 +57,8 @@ pub fn plan_with(
 ) -> Result<Plan> {
     let planner = cgtc_planner::Planner::new(scenario.clone(), library.clone(), origin)?;
     Ok(match kind {
-        PlannerKind::Cgtc => planner.plan()?,
+        PlannerKind::Step => planner.plan()?,
+        PlannerKind::Search => cgtc_planner::plan_search(&planner)?,
         PlannerKind::Grid => {
             let units = cgtc_planner::GridUnits::build(planner.vessel(), &library)?;
             planner.plan_grid(&units)?
@@ -128,7 +133,33 @@ pub fn plan_json(plan: &Plan, scenario: &Scenario) -> Value {
         "plan_time_us": plan.plan_time_us,
         "audit": audit,
         "attempts": plan.attempts,
+        "encounters": encounters_json(&plan.encounters),
+        "audit_encounters": plan.audit.as_ref().map(|a| encounters_json(&a.encounters)),
+        "search": plan.search,
     })
+}
+
+/// The encounters as plan.json writes them (violations as their rule text).
+fn encounters_json(list: &[cgtc_planner::EncounterReport]) -> Value {
+    Value::Array(
+        list.iter()
+            .map(|e| {
+                json!({
+                    "ship": e.ship,
+                    "type": e.kind,
+                    "role": e.role,
+                    "initial_dcpa_m": e.initial_dcpa_m,
+                    "initial_tcpa_s": e.initial_tcpa_s,
+                    "first_action_t_s": e.first_action_t_s,
+                    "first_action_deg": e.first_action_deg,
+                    "min_distance_m": e.min_distance_m,
+                    "passed": e.passed,
+                    "compliant": e.compliant,
+                    "violations": e.violations.iter().map(|v| v.to_string()).collect::<Vec<_>>(),
+                })
+            })
+            .collect(),
+    )
 }
 
 /// trajectory.csv: every track sample of every step.
@@ -381,6 +412,29 @@ pub fn run(args: PlanArgs) -> Result<ExitCode> {
                 if a.passed { "passed" } else { "FAILED" },
                 a.min_margin_m.map_or("n/a".into(), |m| format!("{m:.1} m")),
                 a.max_stitch_error_m
+            );
+        }
+        for e in &plan.encounters {
+            outln!(
+                "  ship {}: {:?}, {:?}; first action {}; passed {}; {}",
+                e.ship,
+                e.kind,
+                e.role,
+                match (e.first_action_t_s, e.first_action_deg) {
+                    (Some(t), Some(d)) => format!("{d:+.0}° at {t:.0} s"),
+                    _ => "none".into(),
+                },
+                e.passed
+                    .map_or("n/a".into(), |p| format!("{p:?}").to_lowercase()),
+                if e.compliant {
+                    "compliant".to_string()
+                } else {
+                    e.violations
+                        .iter()
+                        .map(|v| v.to_string())
+                        .collect::<Vec<_>>()
+                        .join("; ")
+                }
             );
         }
         outln!("  planned in {} µs", plan.plan_time_us);

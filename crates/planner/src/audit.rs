@@ -8,12 +8,13 @@
 //! and every ship, the stitching error between planned and re-simulated poses at every step end,
 //! and the arrival.
 
-use cgtc_mmg::frame::{deg_to_rad, heading_unit, rad_to_deg, wrap_180_deg};
+use cgtc_mmg::frame::{deg_to_rad, rad_to_deg, wrap_180_deg};
 use cgtc_mmg::{checking_helm, Helm, Ship, ShipState, Simulator, Vessel};
 
 use crate::error::PlanError;
 use crate::plan::{AuditReport, Plan};
 use crate::scenario::Scenario;
+use crate::world::World;
 
 /// Stitching error the audit accepts at a step end, fixed part, as a fraction of the circle
 /// radius (the splicing test of the cell layer measures 0.09 % of R over six cells).
@@ -67,27 +68,32 @@ pub fn audit(
         }
     };
     let clearance = scenario.settings.clearance_m;
-    let mut clear: Vec<f64> = vec![f64::INFINITY; scenario.obstacles.len()];
-    let mut dist: Vec<f64> = vec![f64::INFINITY; scenario.ships.len()];
+    // Exact per segment of the re-simulated track (closest approach in time for ships,
+    // point-to-segment for obstacles), never a sampled minimum.
+    let world = World::new(scenario, domain_m, radius_m);
+    let samples: Vec<[f64; 5]> = track
+        .iter()
+        .map(|s| {
+            [
+                s.t_s,
+                s.x_east_m,
+                s.y_north_m,
+                rad_to_deg(s.heading_rad),
+                rad_to_deg(s.rudder_rad),
+            ]
+        })
+        .collect();
+    let margins = world.margins(&samples);
+    let clear = margins.obstacle_distance_m;
+    let dist = margins.ship_distance_m;
     let mut min_margin = f64::INFINITY;
-    let mut failures = Vec::new();
-    for s in &track {
-        for (k, ob) in scenario.obstacles.iter().enumerate() {
-            let d = ((s.x_east_m - ob.x_east_m).powi(2) + (s.y_north_m - ob.y_north_m).powi(2))
-                .sqrt()
-                - ob.radius_m;
-            clear[k] = clear[k].min(d);
-            min_margin = min_margin.min(d - clearance);
-        }
-        for (j, sh) in scenario.ships.iter().enumerate() {
-            let v = heading_unit(deg_to_rad(sh.course_deg)) * sh.speed_mps;
-            let px = sh.x_east_m + v.x * s.t_s;
-            let py = sh.y_north_m + v.y * s.t_s;
-            let d = ((s.x_east_m - px).powi(2) + (s.y_north_m - py).powi(2)).sqrt();
-            dist[j] = dist[j].min(d);
-            min_margin = min_margin.min(d - (domain_m + sh.domain_radius_m));
-        }
+    for c in &clear {
+        min_margin = min_margin.min(c - clearance);
     }
+    for (j, d) in dist.iter().enumerate() {
+        min_margin = min_margin.min(d - world.domain_sum_m(j));
+    }
+    let mut failures = Vec::new();
     for (k, c) in clear.iter().enumerate() {
         if *c < clearance {
             failures.push(format!(
@@ -159,5 +165,11 @@ pub fn audit(
         distance_per_ship_m: dist,
         final_distance_m: final_distance,
         failures,
+        encounters: crate::colregs::evaluate(
+            &world,
+            &samples,
+            vessel.service_speed_mps,
+            &scenario.settings.colregs,
+        ),
     })
 }

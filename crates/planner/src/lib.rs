@@ -19,14 +19,18 @@
 #![deny(missing_docs)]
 
 pub mod audit;
+pub mod colregs;
 pub mod error;
 pub mod grid;
 pub mod plan;
 pub mod planner;
 pub mod scenario;
+pub mod search;
 pub mod sight;
+pub mod world;
 
 pub use audit::audit;
+pub use colregs::{ColregsSettings, EncounterKind, EncounterReport, Passed, Role, Violation};
 pub use error::PlanError;
 pub use grid::{GridUnit, GridUnits};
 pub use plan::{AuditReport, Plan, Side, Status, Step, StepReason, Summary};
@@ -35,6 +39,8 @@ pub use scenario::{
     Destination, HeadingRule, MovingShip, Obstacle, OwnShip, PlannerSettings, Relations, Scenario,
     DEFAULT_TURN_PENALTY_RATIO,
 };
+pub use search::{plan_search, SearchOutcome, SearchPlanner, SearchSettings, SearchStats};
+pub use world::World;
 
 /// The scenarios of `scenarios/`, embedded so that the CLI, the tests and the benchmarks use one
 /// list and run from anywhere: (name, RON text).

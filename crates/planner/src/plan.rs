@@ -82,6 +82,18 @@ pub enum StepReason {
     },
     /// The last, partial cell that reaches the destination.
     Arrival,
+    /// A cell of the search planner's fan of heading changes.
+    SearchFan {
+        /// Heading change of the cell (deg).
+        heading_change_deg: f64,
+    },
+    /// A search planner's cell onto a heading whose relative motion just clears a ship's domain.
+    SearchClearShip {
+        /// Index into the scenario's ships.
+        ship: usize,
+        /// Side of the turn.
+        side: Side,
+    },
     /// A trajectory unit of the grid-based baseline, turning by `turn_deg`.
     GridUnit {
         /// Heading change of the unit (a multiple of 45°).
@@ -106,6 +118,12 @@ impl StepReason {
             StepReason::LookAhead { hold: false, .. } => "look_ahead_turn".into(),
             StepReason::Arrival => "arrival".into(),
             StepReason::GridUnit { turn_deg } => format!("grid_unit_{turn_deg:+.0}"),
+            StepReason::SearchFan { heading_change_deg } => {
+                format!("search_fan_{heading_change_deg:+.0}")
+            }
+            StepReason::SearchClearShip { ship, side } => {
+                format!("search_clear_ship_{ship}_{side:?}").to_lowercase()
+            }
         }
     }
 }
@@ -191,6 +209,10 @@ pub struct AuditReport {
     pub final_distance_m: f64,
     /// What failed, one line each.
     pub failures: Vec<String>,
+    /// The encounters judged again on the re-simulated track (COLREGs; informative, the audit
+    /// passes or fails on safety and arrival only).
+    #[serde(default)]
+    pub encounters: Vec<crate::colregs::EncounterReport>,
 }
 
 /// A plan.
@@ -217,6 +239,12 @@ pub struct Plan {
     /// The checking-helm gain k (s) of the library's cells, if it was built in that mode: after
     /// each step's release the helm applies δ = −k r instead of holding zero.
     pub checking_helm_gain_s: Option<f64>,
+    /// The encounters with the moving ships, judged on the planned track (search planner).
+    #[serde(default)]
+    pub encounters: Vec<crate::colregs::EncounterReport>,
+    /// What the search did (search planner only).
+    #[serde(default)]
+    pub search: Option<crate::search::SearchStats>,
 }
 
 impl Plan {

@@ -249,6 +249,21 @@ impl Planner {
         })
     }
 
+    /// The cell library.
+    pub fn library(&self) -> &CellLibrary {
+        &self.library
+    }
+
+    /// The cells' circle radius R (m).
+    pub fn radius_m(&self) -> f64 {
+        self.radius_m
+    }
+
+    /// The own ship's speed (m/s), the library's.
+    pub fn speed_mps(&self) -> f64 {
+        self.speed_mps
+    }
+
     /// The scenario.
     pub fn scenario(&self) -> &Scenario {
         &self.scenario
@@ -336,6 +351,8 @@ impl Planner {
             plan_time_us: 0,
             attempts: Vec::new(),
             checking_helm_gain_s: self.library.settings.checking_helm_gain_s,
+            encounters: Vec::new(),
+            search: None,
         }
     }
 
@@ -410,7 +427,13 @@ impl Planner {
         )
     }
 
-    fn step_from(&self, cell: &WorldCell, t0: f64, reason: StepReason, partial: bool) -> Step {
+    pub(crate) fn step_from(
+        &self,
+        cell: &WorldCell,
+        t0: f64,
+        reason: StepReason,
+        partial: bool,
+    ) -> Step {
         Step {
             rudder_deg: cell.rudder_deg,
             heading_change_deg: cell.end.heading_deg - cell.start.heading_deg,
@@ -433,7 +456,7 @@ impl Planner {
 
     /// Rudder angle for a relative heading change, through δ(θ); beyond the library's range the
     /// largest cell on that side.
-    fn rudder_for_heading(&self, rel_deg: f64) -> (f64, Option<Side>) {
+    pub(crate) fn rudder_for_heading(&self, rel_deg: f64) -> (f64, Option<Side>) {
         let lib = &self.library;
         let (lo, hi) = lib.heading_range_deg();
         if rel_deg >= hi {
@@ -489,7 +512,7 @@ impl Planner {
     }
 
     /// The free-water choice: (rudder, reason, heading the ship will have, world deg).
-    fn goal_choice(&self, pose: &Pose) -> (f64, StepReason, f64) {
+    pub(crate) fn goal_choice(&self, pose: &Pose) -> (f64, StepReason, f64) {
         let lib = &self.library;
         if self.scenario.settings.relations == Relations::Cells {
             if let Some((d, theta)) = self.goal_rudder_exact(pose) {

@@ -117,6 +117,10 @@ pub struct PlannerSettings {
     /// (distance the look-ahead will sail further to save one turn). The default is the grid
     /// baseline's penalty, so that both planners weigh a turn the same.
     pub turn_penalty_ratio: f64,
+    /// The search planner's settings.
+    pub search: crate::search::SearchSettings,
+    /// The collision regulations' settings (search planner and the encounter evaluation).
+    pub colregs: crate::colregs::ColregsSettings,
 }
 
 /// The default cost of a steering action, as a fraction of R: the grid baseline's A* penalty and
@@ -162,6 +166,8 @@ impl Default for PlannerSettings {
             relations: Relations::Cells,
             heading_rule: HeadingRule::LookAhead,
             turn_penalty_ratio: DEFAULT_TURN_PENALTY_RATIO,
+            search: crate::search::SearchSettings::default(),
+            colregs: crate::colregs::ColregsSettings::default(),
         }
     }
 }
@@ -298,6 +304,11 @@ impl Scenario {
                 st.max_steps as f64,
                 "must be between 1 and 100000",
             ));
+        }
+        for check in [st.search.check(), st.colregs.check()] {
+            if let Err((field, value, requirement)) = check {
+                return Err(c.err(field, value, &requirement));
+            }
         }
         let infeasible = |message: String| PlanError::Infeasible {
             origin: origin.to_string(),

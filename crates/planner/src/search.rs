@@ -1,0 +1,1002 @@
+//! The search planner: a best-first search over the circle grid in space and time, with the
+//! collision regulations as soft costs and safety as a hard constraint.
+//!
+//! Why it can be searched: by rule 1 every cell ends in the same steady straight-running state,
+//! so a cell-end pose (x, y, ψ) and its time t describe the ship completely; any library cell can
+//! be laid at any such pose and the track stays one the ship can sail. A node is such a state,
+//! an edge one library cell laid there, timed exactly by its duration.
+//!
+//! Actions at each expansion: a fan of heading changes (`settings.search.fan_deg`, turned into
+//! rudder angles once per plan through the library's own cells), plus the paper's candidates as
+//! focused actions: the eq. 8 heading toward the destination, the tangents of the circles that
+//! block the way (the nearest one and the extreme ones), and the headings whose relative motion
+//! just clears each risky ship's domain sum (the velocity-obstacle boundary).
+//!
+//! Duplicate detection as in Hybrid A*: states fall into buckets of (x, y) in fractions of R,
+//! heading, and (when ships move) time, plus which ships the own ship has acted for; a bucket
+//! keeps the first state that closes it, with its exact continuous values.
+//!
+//! Cost: distance sailed + `turn_penalty_ratio` × R per steering action (|δ| at least the
+//! steering threshold; the grid baseline's cost) + `rudder_weight` × R per degree of rudder +
+//! the COLREGs penalties of [`crate::colregs`] (each weighted in R). Heuristic: the straight
+//! distance to the destination less the arrival tolerance, admissible because every cost term is
+//! non-negative and the ship can sail no shorter than the straight line.
+//!
+//! Analytic expansion: from every expanded state the eq. 8 cell and the straight run from its
+//! end to the destination are tried (checked exactly, against obstacles and ships in time); the
+//! cheapest completion found is kept, and the search stops when it is within the factor
+//! `1 + suboptimality` of the lowest f in the open list (or proves it optimal).
+//!
+//! Bounds: an expansion budget and a wall-clock budget; "no plan within the budget" is told apart
+//! from "the open list ran empty" (the lattice holds no safe way).
+
+use std::cmp::Ordering;
+use std::collections::{BinaryHeap, HashMap};
+use std::time::Instant;
+
+use cgtc_cells::{Cell, Pose, WorldCell};
+use cgtc_mmg::frame::{bearing_rad, deg_to_rad, heading_unit, rad_to_deg, wrap_180_deg};
+use nalgebra::{Point2, Vector2};
+use serde::{Deserialize, Serialize};
+
+use crate::audit::audit;
+use crate::colregs::{self, ColregsSettings, EncounterKind, Passed, Role};
+use crate::error::PlanError;
+use crate::plan::{Plan, Side, Status, Step, StepReason};
+use crate::planner::{Planner, ARRIVAL_FRACTION, PLANNING_BUFFER_RATIO, TANGENT_MARGIN_RATIO};
+use crate::sight::{self, Circle};
+use crate::world::{segment_point_distance, World};
+
+/// The search settings of a scenario (`settings.search`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+#[non_exhaustive]
+pub struct SearchSettings {
+    /// Heading changes tried at every expansion (deg, relative to the present heading; each
+    /// within one cell's turn, ±90°).
+    pub fan_deg: Vec<f64>,
+    /// Largest number of expansions.
+    pub max_expansions: usize,
+    /// Wall-clock budget (ms). A safety net: the expansion budget normally binds, and only it
+    /// keeps plans deterministic.
+    pub max_time_ms: u64,
+    /// Bucket size in x and y, as a fraction of R.
+    pub xy_bucket_ratio: f64,
+    /// Bucket size in heading (deg).
+    pub heading_bucket_deg: f64,
+    /// Bucket size in time when ships move (s).
+    pub time_bucket_s: f64,
+    /// Cost per degree of rudder, in R.
+    pub rudder_weight: f64,
+    /// Stop when the best plan costs at most (1 + this) × the lowest f in the open list plus
+    /// the arrival tolerance.
+    pub suboptimality: f64,
+    /// Weight on the heuristic (1 = A*; above 1 = weighted A*: fewer expansions, a plan within
+    /// that factor of the lattice's best). `None`: 1 in static water, 1.5 with moving ships,
+    /// where the time dimension multiplies the states an admissible search must close.
+    pub heuristic_weight: Option<f64>,
+}
+
+impl Default for SearchSettings {
+    fn default() -> Self {
+        SearchSettings {
+            fan_deg: vec![
+                0.0, -5.0, 5.0, -10.0, 10.0, -20.0, 20.0, -30.0, 30.0, -45.0, 45.0, -60.0, 60.0,
+                -90.0, 90.0,
+            ],
+            max_expansions: 20_000,
+            max_time_ms: 10_000,
+            xy_bucket_ratio: 0.5,
+            heading_bucket_deg: 10.0,
+            time_bucket_s: 60.0,
+            rudder_weight: 0.002,
+            suboptimality: 0.02,
+            heuristic_weight: None,
+        }
+    }
+}
+
+impl SearchSettings {
+    /// Range checks; `Err((field, value, requirement))`.
+    pub fn check(&self) -> Result<(), (String, f64, String)> {
+        let bad = |f: &str, v: f64, r: &str| Err((format!("settings.search.{f}"), v, r.into()));
+        if self.fan_deg.is_empty() || self.fan_deg.len() > 64 {
+            return bad(
+                "fan_deg",
+                self.fan_deg.len() as f64,
+                "must hold 1 to 64 heading changes",
+            );
+        }
+        for (i, d) in self.fan_deg.iter().enumerate() {
+            if !d.is_finite() || d.abs() > 90.0 {
+                return Err((
+                    format!("settings.search.fan_deg[{i}]"),
+                    *d,
+                    "must be a finite heading change within ±90° (one cell's turn)".into(),
+                ));
+            }
+        }
+        if self.max_expansions == 0 || self.max_expansions > 10_000_000 {
+            return bad(
+                "max_expansions",
+                self.max_expansions as f64,
+                "must be between 1 and 10000000",
+            );
+        }
+        if self.max_time_ms == 0 || self.max_time_ms > 3_600_000 {
+            return bad(
+                "max_time_ms",
+                self.max_time_ms as f64,
+                "must be between 1 and 3600000 (one hour)",
+            );
+        }
+        let pos = [
+            ("xy_bucket_ratio", self.xy_bucket_ratio, 0.01, 10.0),
+            ("heading_bucket_deg", self.heading_bucket_deg, 0.1, 90.0),
+            ("time_bucket_s", self.time_bucket_s, 0.1, 3600.0),
+        ];
+        for (f, v, lo, hi) in pos {
+            if !v.is_finite() || v < lo || v > hi {
+                return bad(f, v, &format!("must be between {lo} and {hi}"));
+            }
+        }
+        if let Some(w) = self.heuristic_weight {
+            if !w.is_finite() || !(1.0..=10.0).contains(&w) {
+                return bad("heuristic_weight", w, "must be from 1 to 10");
+            }
+        }
+        for (f, v) in [
+            ("rudder_weight", self.rudder_weight),
+            ("suboptimality", self.suboptimality),
+        ] {
+            if !v.is_finite() || !(0.0..=10.0).contains(&v) {
+                return bad(f, v, "must be a finite number from 0 to 10");
+            }
+        }
+        Ok(())
+    }
+}
+
+/// How a search ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+#[non_exhaustive]
+pub enum SearchOutcome {
+    /// A plan was found.
+    Found,
+    /// The expansion or time budget ran out first.
+    BudgetExceeded,
+    /// The open list ran empty: no safe way on this lattice.
+    Exhausted,
+}
+
+/// What the search did.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SearchStats {
+    /// States expanded.
+    pub expansions: usize,
+    /// Cells laid and checked.
+    pub cells_checked: usize,
+    /// How it ended.
+    pub outcome: SearchOutcome,
+    /// Cost of the plan found (m-equivalent), if any.
+    pub cost: Option<f64>,
+}
+
+#[derive(Debug, Clone)]
+struct Node {
+    pose: Pose,
+    t_s: f64,
+    g: f64,
+    sailed_m: f64,
+    parent: usize,
+    rudder_deg: f64,
+    reason: StepReason,
+    acted: u8,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Open {
+    f: f64,
+    g: f64,
+    id: usize,
+}
+impl Eq for Open {}
+impl Ord for Open {
+    fn cmp(&self, o: &Self) -> Ordering {
+        // Min-heap on f, then larger g (deeper first), then the older node: total, deterministic.
+        o.f.total_cmp(&self.f)
+            .then_with(|| self.g.total_cmp(&o.g))
+            .then_with(|| o.id.cmp(&self.id))
+    }
+}
+impl PartialOrd for Open {
+    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
+        Some(self.cmp(o))
+    }
+}
+
+const ROOT: usize = usize::MAX;
+
+/// The heuristic weight with moving ships when the settings name none (see
+/// [`SearchSettings::heuristic_weight`]); measured on the bundled three-ship scenario: 1.2 needs
+/// 9588 expansions, 1.5 needs 1374 for the same plan.
+pub const DEFAULT_MOVING_WEIGHT: f64 = 1.5;
+
+/// The COLREGs duties of one plan, as edge costs.
+struct Rules {
+    enabled: bool,
+    kinds: Vec<EncounterKind>,
+    psi0_deg: f64,
+    speed_mps: f64,
+    settings: ColregsSettings,
+    r_m: f64,
+}
+
+impl Rules {
+    /// The cost of laying `track` (absolute times) from a state whose acted-bits are `acted`
+    /// and heading `h0_deg`, ending on `h1_deg`; the new acted-bits.
+    fn cost(
+        &self,
+        world: &World,
+        acted: u8,
+        track: &[[f64; 5]],
+        h0_deg: f64,
+        h1_deg: f64,
+    ) -> (f64, u8) {
+        if !self.enabled || track.is_empty() {
+            return (0.0, acted);
+        }
+        let st = &self.settings;
+        let (t0, t1) = (track[0][0], track[track.len() - 1][0]);
+        let a0 = Point2::new(track[0][1], track[0][2]);
+        let a1 = Point2::new(track[track.len() - 1][1], track[track.len() - 1][2]);
+        let dev = wrap_180_deg(h1_deg - self.psi0_deg);
+        let acts = dev.abs() >= st.detect_deg;
+        let mut cost = 0.0;
+        let mut bits = acted;
+        let give_way_open = |t: f64| {
+            self.kinds.iter().enumerate().any(|(k, kind)| {
+                kind.role() == Role::GiveWay && !self.past(world, k, &a0, h0_deg, t)
+            })
+        };
+        for (j, kind) in self.kinds.iter().enumerate() {
+            if kind.role() == Role::None || self.past(world, j, &a0, h0_deg, t0) {
+                continue;
+            }
+            let s = &world.ships()[j];
+            let sum = world.domain_sum_m(j);
+            let range = (s.position_at(t0) - a0).norm();
+            let bit = 1u8 << j.min(7);
+            if acts && bits & bit == 0 {
+                bits |= bit;
+                match kind.role() {
+                    Role::GiveWay => {
+                        if range < st.action_distance_ratio * sum
+                            || dev.abs() < st.min_alteration_deg
+                        {
+                            cost += st.late_or_small_weight * self.r_m;
+                        }
+                        if kind.starboard_required() && dev < 0.0 {
+                            cost += st.port_turn_weight * self.r_m;
+                        }
+                    }
+                    Role::StandOn => {
+                        let excused = self
+                            .kinds
+                            .iter()
+                            .enumerate()
+                            .any(|(k, other)| k != j && other.role() == Role::GiveWay)
+                            && give_way_open(t0);
+                        if range > st.action_permitted_ratio * sum && !excused {
+                            cost += st.stand_on_weight * self.r_m;
+                        }
+                        if *kind == EncounterKind::CrossingStandOn
+                            && dev < 0.0
+                            && range > st.in_extremis_ratio * sum
+                            && !excused
+                        {
+                            cost += st.stand_on_weight * self.r_m;
+                        }
+                    }
+                    Role::None => {}
+                }
+            }
+            match kind {
+                EncounterKind::CrossingGiveWay
+                    if colregs::crossing_of_course_line(track, s.start, s.velocity)
+                        == Some(Passed::Ahead) =>
+                {
+                    cost += st.wrong_side_weight * self.r_m;
+                }
+                EncounterKind::HeadOn => {
+                    // Passing abeam during this piece with the other ship to starboard.
+                    let along = |p: &Point2<f64>, h: f64, t: f64| {
+                        let u = heading_unit(deg_to_rad(h));
+                        let q = s.position_at(t) - p;
+                        (q.dot(&u), q.dot(&Vector2::new(u.y, -u.x)))
+                    };
+                    let (f0, _) = along(&a0, h0_deg, t0);
+                    let (f1, side1) = along(&a1, h1_deg, t1);
+                    if f0 > 0.0 && f1 <= 0.0 && side1 > 0.0 {
+                        cost += st.wrong_side_weight * self.r_m;
+                    }
+                }
+                _ => {}
+            }
+        }
+        (cost, bits)
+    }
+
+    /// True when ship `j` is past the own ship (at `p`, heading `h_deg`) at `t` and opening.
+    fn past(&self, world: &World, j: usize, p: &Point2<f64>, h_deg: f64, t: f64) -> bool {
+        let s = &world.ships()[j];
+        let q = s.position_at(t) - p;
+        let w = s.velocity - heading_unit(deg_to_rad(h_deg)) * self.speed_mps;
+        q.dot(&w) >= 0.0
+    }
+}
+
+/// The search planner of one scenario, over a [`Planner`]'s library and vessel.
+#[derive(Debug)]
+pub struct SearchPlanner<'a> {
+    planner: &'a Planner,
+    world: World,
+    settings: SearchSettings,
+    colregs: ColregsSettings,
+}
+
+struct Ctx<'a> {
+    fan: Vec<(f64, Cell)>,
+    rules: Rules,
+    penalty_m: f64,
+    thr_deg: f64,
+    r_m: f64,
+    speed_mps: f64,
+    buffer0_m: f64,
+    circles: Vec<Circle>,
+    planner: &'a Planner,
+}
+
+impl<'a> SearchPlanner<'a> {
+    /// A search planner for `planner`'s scenario with the scenario's search and COLREGs settings.
+    pub fn new(planner: &'a Planner) -> SearchPlanner<'a> {
+        let s = planner.scenario();
+        let world = World::new(s, planner.domain_m(), planner.radius_m());
+        SearchPlanner {
+            planner,
+            world,
+            settings: s.settings.search.clone(),
+            colregs: s.settings.colregs.clone(),
+        }
+    }
+
+    /// The world.
+    pub fn world(&self) -> &World {
+        &self.world
+    }
+
+    fn buffer(&self, ctx: &Ctx<'_>, sailed_m: f64) -> f64 {
+        ctx.buffer0_m + crate::audit::STITCH_DRIFT_RATIO * (sailed_m + 2.0 * ctx.r_m)
+    }
+
+    /// Searches (no audit): the plan and what the search did.
+    pub fn attempt(&self) -> (Plan, SearchStats) {
+        let started = Instant::now();
+        let p = self.planner;
+        let lib = p.library();
+        let sc = p.scenario();
+        let r_m = p.radius_m();
+        let (lo, hi) = lib.heading_range_deg();
+        let mut fan: Vec<(f64, Cell)> = Vec::new();
+        for &d in &self.settings.fan_deg {
+            let rudder = if d == 0.0 {
+                0.0
+            } else if d <= lo || d >= hi {
+                if d < 0.0 {
+                    lib.rudder_min_deg
+                } else {
+                    lib.rudder_max_deg
+                }
+            } else {
+                p.rudder_for_heading(d).0
+            };
+            if fan.iter().any(|(r, _)| (r - rudder).abs() < 1e-9) {
+                continue;
+            }
+            if let Ok(c) = lib.interpolate(rudder) {
+                fan.push((rudder, c));
+            }
+        }
+        let o = &sc.own_ship;
+        let start = Pose {
+            x_east_m: o.x_east_m,
+            y_north_m: o.y_north_m,
+            heading_deg: o.heading_deg,
+        };
+        let kinds = (0..self.world.ships().len())
+            .map(|j| {
+                colregs::classify(
+                    &self.world,
+                    j,
+                    &start.point(),
+                    start.heading_deg,
+                    p.speed_mps(),
+                    &self.colregs,
+                )
+                .0
+            })
+            .collect();
+        let margin =
+            sc.settings.clearance_m + PLANNING_BUFFER_RATIO * r_m + TANGENT_MARGIN_RATIO * r_m;
+        let ctx = Ctx {
+            fan,
+            rules: Rules {
+                enabled: self.colregs.enabled,
+                kinds,
+                psi0_deg: start.heading_deg,
+                speed_mps: p.speed_mps(),
+                settings: self.colregs.clone(),
+                r_m,
+            },
+            penalty_m: sc.settings.turn_penalty_ratio * r_m,
+            thr_deg: sc.settings.steering_threshold_deg,
+            r_m,
+            speed_mps: p.speed_mps(),
+            buffer0_m: PLANNING_BUFFER_RATIO * r_m,
+            circles: self
+                .world
+                .discs()
+                .iter()
+                .map(|d| Circle {
+                    center: d.center,
+                    radius_m: d.radius_m + margin,
+                })
+                .collect(),
+            planner: p,
+        };
+        let dest = self.world.destination();
+        let tol = self.world.arrival_tolerance_m();
+        // Heuristic: the straight distance less the tolerance, plus one turn penalty where the
+        // destination cannot be reached without a steering action: the cells below the
+        // steering threshold turn by at most `theta_free` each, one per R of the way.
+        let moving = !self.world.ships().is_empty();
+        let thr = sc.settings.steering_threshold_deg;
+        let ctx_penalty = sc.settings.turn_penalty_ratio * r_m;
+        let theta_free = [-thr, thr]
+            .iter()
+            .filter_map(|d| {
+                lib.angles(d.clamp(lib.rudder_min_deg, lib.rudder_max_deg))
+                    .ok()
+            })
+            .map(|(t, _)| t.abs())
+            .fold(0.0f64, f64::max);
+        let weight = self.settings.heuristic_weight.unwrap_or(if moving {
+            DEFAULT_MOVING_WEIGHT
+        } else {
+            1.0
+        });
+        let h = |pose: &Pose| {
+            let q = pose.point();
+            let dist = (dest - q).norm();
+            if dist <= tol {
+                return 0.0;
+            }
+            let rel = wrap_180_deg(rad_to_deg(bearing_rad(&q, &dest)) - pose.heading_deg).abs();
+            let cells = (dist / r_m).ceil() + 1.0;
+            let free = cells * theta_free + rad_to_deg((tol / dist).min(1.0).asin());
+            let turn = if rel > free { ctx_penalty } else { 0.0 };
+            weight * (dist - tol + turn)
+        };
+        let xy = self.settings.xy_bucket_ratio * r_m;
+        let key = |n: &Node| {
+            let hd = cgtc_mmg::frame::wrap_360_deg(n.pose.heading_deg);
+            (
+                (n.pose.x_east_m / xy).floor() as i64,
+                (n.pose.y_north_m / xy).floor() as i64,
+                (hd / self.settings.heading_bucket_deg).floor() as i64,
+                if moving {
+                    (n.t_s / self.settings.time_bucket_s).floor() as i64
+                } else {
+                    0
+                },
+                n.acted,
+            )
+        };
+        let mut nodes: Vec<Node> = vec![Node {
+            pose: start,
+            t_s: 0.0,
+            g: 0.0,
+            sailed_m: 0.0,
+            parent: ROOT,
+            rudder_deg: 0.0,
+            reason: StepReason::Goal,
+            acted: 0,
+        }];
+        let mut closed: HashMap<(i64, i64, i64, i64, u8), ()> = HashMap::new();
+        let mut best_g: HashMap<(i64, i64, i64, i64, u8), f64> = HashMap::new();
+        let mut open = BinaryHeap::new();
+        open.push(Open {
+            f: h(&start),
+            g: 0.0,
+            id: 0,
+        });
+        let mut best: Option<(f64, usize, Vec<Step>)> = None;
+        let (mut expansions, mut checked) = (0usize, 0usize);
+        let mut outcome = SearchOutcome::Exhausted;
+        let max_steps = sc.settings.max_steps;
+        let mut depth: Vec<usize> = vec![0];
+        while let Some(Open { f, id, .. }) = open.pop() {
+            if let Some((c, _, _)) = &best {
+                if *c <= (1.0 + self.settings.suboptimality) * f + tol {
+                    outcome = SearchOutcome::Found;
+                    break;
+                }
+            }
+            let k = key(&nodes[id]);
+            if closed.insert(k, ()).is_some() {
+                continue;
+            }
+            if expansions >= self.settings.max_expansions
+                || started.elapsed().as_millis() > u128::from(self.settings.max_time_ms)
+            {
+                outcome = SearchOutcome::BudgetExceeded;
+                break;
+            }
+            expansions += 1;
+            let node = nodes[id].clone();
+            // Analytic expansion.
+            let goal = p.goal_choice(&node.pose);
+            if let Some((cost, steps)) =
+                self.complete(&ctx, &node, &goal, max_steps - depth[id].min(max_steps))
+            {
+                checked += 1;
+                let total = node.g + cost;
+                if best.as_ref().is_none_or(|b| total < b.0) {
+                    best = Some((total, id, steps));
+                }
+            }
+            if depth[id] + 1 >= max_steps {
+                continue;
+            }
+            for (rudder, cell, reason) in self.actions(&ctx, &node, &goal) {
+                checked += 1;
+                let buffer = self.buffer(&ctx, node.sailed_m + r_m);
+                if !self.world.track_is_clear(&cell.track, node.t_s, buffer) {
+                    continue;
+                }
+                let len = crate::world::track_length_m(&cell.track);
+                let abs: Vec<[f64; 5]> = cell
+                    .track
+                    .iter()
+                    .map(|q| [node.t_s + q[0], q[1], q[2], q[3], q[4]])
+                    .collect();
+                let (rule_cost, acted) = ctx.rules.cost(
+                    &self.world,
+                    node.acted,
+                    &abs,
+                    node.pose.heading_deg,
+                    cell.end.heading_deg,
+                );
+                let g = node.g + len + self.steer_cost(&ctx, rudder) + rule_cost;
+                let child = Node {
+                    pose: cell.end,
+                    t_s: node.t_s + cell.duration_s,
+                    g,
+                    sailed_m: node.sailed_m + len,
+                    parent: id,
+                    rudder_deg: rudder,
+                    reason,
+                    acted,
+                };
+                let ck = key(&child);
+                if closed.contains_key(&ck) || best_g.get(&ck).is_some_and(|b| *b <= g) {
+                    continue;
+                }
+                best_g.insert(ck, g);
+                let f = g + h(&child.pose);
+                nodes.push(child);
+                depth.push(depth[id] + 1);
+                open.push(Open {
+                    f,
+                    g,
+                    id: nodes.len() - 1,
+                });
+            }
+        }
+        if best.is_some() && outcome == SearchOutcome::Exhausted {
+            outcome = SearchOutcome::Found;
+        }
+        if outcome == SearchOutcome::BudgetExceeded && best.is_some() {
+            // The budget ran out with a plan in hand: return it (not proven near-optimal).
+            outcome = SearchOutcome::Found;
+        }
+        let stats = |outcome, cost| SearchStats {
+            expansions,
+            cells_checked: checked,
+            outcome,
+            cost,
+        };
+        let Some((cost, last, tail)) = best else {
+            let reason = match outcome {
+                SearchOutcome::BudgetExceeded => format!(
+                    "budget exceeded: no plan within {expansions} expansions / {} ms (settings.search.max_expansions, max_time_ms)",
+                    started.elapsed().as_millis()
+                ),
+                _ => format!(
+                    "the search lattice holds no safe way: the open list ran empty after {expansions} expansions"
+                ),
+            };
+            return (
+                p.finish_plan(Vec::new(), Status::Failed, reason),
+                stats(outcome, None),
+            );
+        };
+        let mut chain = Vec::new();
+        let mut cur = last;
+        while cur != ROOT && nodes[cur].parent != ROOT {
+            chain.push(cur);
+            cur = nodes[cur].parent;
+        }
+        chain.reverse();
+        let mut steps: Vec<Step> = Vec::new();
+        for &n in &chain {
+            let node = &nodes[n];
+            let parent = &nodes[node.parent];
+            let Ok(cell) = lib.generate(&parent.pose, node.rudder_deg) else {
+                continue;
+            };
+            steps.push(p.step_from(&cell, parent.t_s, node.reason.clone(), false));
+        }
+        steps.extend(tail);
+        let plan = p.finish_plan(
+            steps,
+            Status::Reached,
+            format!("arrived (search: {expansions} expansions, cost {cost:.0})"),
+        );
+        (plan, stats(SearchOutcome::Found, Some(cost)))
+    }
+
+    fn steer_cost(&self, ctx: &Ctx<'_>, rudder: f64) -> f64 {
+        let turn = if rudder.abs() >= ctx.thr_deg {
+            ctx.penalty_m
+        } else {
+            0.0
+        };
+        turn + self.settings.rudder_weight * ctx.r_m * rudder.abs()
+    }
+
+    /// The cells tried from `node`: the fan, then the focused candidates (deduplicated by rudder).
+    fn actions(
+        &self,
+        ctx: &Ctx<'_>,
+        node: &Node,
+        goal: &(f64, StepReason, f64),
+    ) -> Vec<(f64, WorldCell, StepReason)> {
+        let lib = ctx.planner.library();
+        let (lo, hi) = lib.heading_range_deg();
+        let mut out: Vec<(f64, WorldCell, StepReason)> = Vec::new();
+        for (rudder, cell) in &ctx.fan {
+            let w = cell.lay_at(&node.pose);
+            let reason = StepReason::SearchFan {
+                heading_change_deg: w.heading_change_deg,
+            };
+            out.push((*rudder, w, reason));
+        }
+        let here = node.pose.point();
+        let mut focused: Vec<(f64, StepReason)> = Vec::new();
+        focused.push((goal.0, goal.1.clone()));
+        let dest = self.world.destination();
+        let blocking: Vec<(usize, &Circle)> = ctx
+            .circles
+            .iter()
+            .enumerate()
+            .filter(|(_, c)| sight::blocks(c, &here, &dest))
+            .collect();
+        if !blocking.is_empty() {
+            let direct = rad_to_deg(bearing_rad(&here, &dest));
+            let nearest = blocking
+                .iter()
+                .min_by(|a, b| {
+                    let da = (a.1.center - here).norm() - a.1.radius_m;
+                    let db = (b.1.center - here).norm() - b.1.radius_m;
+                    da.total_cmp(&db).then(a.0.cmp(&b.0))
+                })
+                .map(|x| x.0);
+            let mut port: Option<(f64, usize)> = None;
+            let mut stbd: Option<(f64, usize)> = None;
+            for (k, c) in &blocking {
+                let (l, r) = tangent_rel(&here, c, direct);
+                if port.is_none_or(|p| l < p.0) {
+                    port = Some((l, *k));
+                }
+                if stbd.is_none_or(|s| r > s.0) {
+                    stbd = Some((r, *k));
+                }
+                if Some(*k) == nearest {
+                    focused.push(self.heading_action(ctx, node, direct + l, *k, Side::Port));
+                    focused.push(self.heading_action(ctx, node, direct + r, *k, Side::Starboard));
+                }
+            }
+            if let Some((l, k)) = port {
+                focused.push(self.heading_action(ctx, node, direct + l, k, Side::Port));
+            }
+            if let Some((r, k)) = stbd {
+                focused.push(self.heading_action(ctx, node, direct + r, k, Side::Starboard));
+            }
+        }
+        // Headings whose relative motion just clears each ship's domain sum.
+        for (j, s) in self.world.ships().iter().enumerate() {
+            let q = s.position_at(node.t_s) - here;
+            let dist = q.norm();
+            let need = self.world.domain_sum_m(j)
+                + self.buffer(ctx, node.sailed_m + ctx.r_m)
+                + 0.1 * ctx.r_m;
+            if dist <= need || dist > 6.0 * need + 20.0 * ctx.r_m {
+                continue;
+            }
+            let gamma = (need / dist).asin();
+            let base = (-q).normalize();
+            for sign in [-1.0, 1.0] {
+                // Relative velocity along −q turned by ±γ, then solve |v_t − k ŵ| = V, k > 0.
+                let (c, sn) = ((sign * gamma).cos(), (sign * gamma).sin());
+                let wh = Vector2::new(base.x * c - base.y * sn, base.x * sn + base.y * c);
+                let vt = s.velocity;
+                let b = vt.dot(&wh);
+                let disc = b * b - vt.norm_squared() + ctx.speed_mps * ctx.speed_mps;
+                if disc < 0.0 {
+                    continue;
+                }
+                for k in [b + disc.sqrt(), b - disc.sqrt()] {
+                    if k <= 0.0 {
+                        continue;
+                    }
+                    let vo = vt - wh * k;
+                    let heading = rad_to_deg(vo.x.atan2(vo.y));
+                    let rel = wrap_180_deg(heading - node.pose.heading_deg);
+                    if rel > lo && rel < hi && rel.abs() > 1e-9 {
+                        let side = Side::of(rel);
+                        focused.push((
+                            ctx.planner.rudder_for_heading(rel).0,
+                            StepReason::SearchClearShip { ship: j, side },
+                        ));
+                    }
+                }
+            }
+        }
+        for (rudder, reason) in focused {
+            if !rudder.is_finite() || out.iter().any(|(r, _, _)| (r - rudder).abs() < 0.05) {
+                continue;
+            }
+            if let Ok(w) = lib.generate(&node.pose, rudder) {
+                out.push((rudder, w, reason));
+            }
+        }
+        out
+    }
+
+    /// The rudder that turns onto world heading `heading_deg` (as a tangent of obstacle `k`),
+    /// taken once more from the end of the first cell so that the run starts on the tangent.
+    fn heading_action(
+        &self,
+        ctx: &Ctx<'_>,
+        node: &Node,
+        heading_deg: f64,
+        k: usize,
+        side: Side,
+    ) -> (f64, StepReason) {
+        let p = ctx.planner;
+        let rel = wrap_180_deg(heading_deg - node.pose.heading_deg);
+        let (mut rudder, _) = p.rudder_for_heading(rel);
+        if let Ok(c) = p.library().generate(&node.pose, rudder) {
+            let end = c.end.point();
+            let circle = &ctx.circles[k];
+            if (circle.center - end).norm() > circle.radius_m {
+                let direct = rad_to_deg(bearing_rad(&end, &self.world.destination()));
+                let (l, r) = tangent_rel(&end, circle, direct);
+                let h2 = direct + if side == Side::Port { l } else { r };
+                rudder = p
+                    .rudder_for_heading(wrap_180_deg(h2 - node.pose.heading_deg))
+                    .0;
+            }
+        }
+        (rudder, StepReason::Tangent { obstacle: k, side })
+    }
+
+    /// The completion from `node`: within reach, the arrival cell; else the eq. 8 cell, the
+    /// straight run to the destination (δ = 0 cells) and the arrival. (cost, steps) if safe.
+    fn complete(
+        &self,
+        ctx: &Ctx<'_>,
+        node: &Node,
+        goal: &(f64, StepReason, f64),
+        steps_left: usize,
+    ) -> Option<(f64, Vec<Step>)> {
+        let p = ctx.planner;
+        let lib = p.library();
+        let dest = self.world.destination();
+        let tol = ARRIVAL_FRACTION * self.world.arrival_tolerance_m();
+        let mut pose = node.pose;
+        let mut t = node.t_s;
+        let mut sailed = node.sailed_m;
+        let mut acted = node.acted;
+        let mut cost = 0.0;
+        let mut steps = Vec::new();
+        if (dest - pose.point()).norm() > ctx.r_m + tol {
+            let (rudder, reason) = (goal.0, goal.1.clone());
+            if reason != StepReason::Goal {
+                return None;
+            }
+            let cell = lib.generate(&pose, rudder).ok()?;
+            let len = crate::world::track_length_m(&cell.track);
+            if !self
+                .world
+                .track_is_clear(&cell.track, t, self.buffer(ctx, sailed + len))
+            {
+                return None;
+            }
+            // The straight run from the cell's end to the destination, checked as one piece.
+            let e = cell.end.point();
+            let u = heading_unit(deg_to_rad(cell.end.heading_deg));
+            let run = (dest - e).dot(&u);
+            let miss = (e + u * run - dest).norm();
+            if run < 0.0 || miss > 0.5 * tol {
+                return None;
+            }
+            let t_e = t + cell.duration_s;
+            let t_d = t_e + run / ctx.speed_mps;
+            let end_buffer = self.buffer(ctx, sailed + len + run);
+            if !self.world.run_is_clear(
+                &e,
+                &(e + u * run),
+                t_e,
+                t_d,
+                cell.end.heading_deg,
+                end_buffer,
+            ) {
+                return None;
+            }
+            let abs: Vec<[f64; 5]> = cell
+                .track
+                .iter()
+                .map(|q| [t + q[0], q[1], q[2], q[3], q[4]])
+                .chain(std::iter::once([
+                    t_d,
+                    dest.x,
+                    dest.y,
+                    cell.end.heading_deg,
+                    0.0,
+                ]))
+                .collect();
+            let (rc, a) = ctx.rules.cost(
+                &self.world,
+                acted,
+                &abs,
+                pose.heading_deg,
+                cell.end.heading_deg,
+            );
+            acted = a;
+            cost += len + self.steer_cost(ctx, rudder) + rc;
+            steps.push(p.step_from(&cell, t, reason, false));
+            sailed += len;
+            t = t_e;
+            pose = cell.end;
+            // δ = 0 cells until the destination is within one cell.
+            let zero = lib.interpolate(0.0).ok()?;
+            while (dest - pose.point()).norm() > ctx.r_m + tol {
+                if steps.len() >= steps_left {
+                    return None;
+                }
+                let c = zero.lay_at(&pose);
+                let l = crate::world::track_length_m(&c.track);
+                cost += l;
+                sailed += l;
+                steps.push(p.step_from(&c, t, StepReason::Goal, false));
+                t += c.duration_s;
+                pose = c.end;
+            }
+        }
+        let _ = acted;
+        let (step, len) = self.arrival(ctx, &pose, t, sailed)?;
+        cost += len + self.steer_cost(ctx, step.rudder_deg);
+        steps.push(step);
+        Some((cost, steps))
+    }
+
+    /// A final partial cell through the destination: of the library cells whose track passes
+    /// within the arrival tolerance (× [`ARRIVAL_FRACTION`]), the smallest rudder, cut at the
+    /// closest approach and checked.
+    fn arrival(&self, ctx: &Ctx<'_>, pose: &Pose, t0: f64, sailed: f64) -> Option<(Step, f64)> {
+        let p = ctx.planner;
+        let lib = p.library();
+        let dest = self.world.destination();
+        let tol = ARRIVAL_FRACTION * self.world.arrival_tolerance_m();
+        let mut order: Vec<&Cell> = lib.cells.iter().collect();
+        order.sort_by(|a, b| a.rudder_deg.abs().total_cmp(&b.rudder_deg.abs()));
+        for cell in order {
+            let mut w = cell.lay_at(pose);
+            let (mut dmin, mut at, mut frac) = (f64::INFINITY, 0, 0.0);
+            for i in 0..w.track.len().saturating_sub(1) {
+                let a = Point2::new(w.track[i][1], w.track[i][2]);
+                let b = Point2::new(w.track[i + 1][1], w.track[i + 1][2]);
+                let (d, f) = segment_point_distance(&a, &b, &dest);
+                if d < dmin {
+                    (dmin, at, frac) = (d, i, f);
+                }
+            }
+            if dmin > tol {
+                continue;
+            }
+            let (a, b) = (w.track[at], w.track[at + 1]);
+            let mut cut = a;
+            for k in 0..5 {
+                cut[k] = a[k] + (b[k] - a[k]) * frac;
+            }
+            w.track.truncate(at + 1);
+            w.track.push(cut);
+            w.duration_s = cut[0];
+            w.end = Pose {
+                x_east_m: cut[1],
+                y_north_m: cut[2],
+                heading_deg: cut[3],
+            };
+            let len = crate::world::track_length_m(&w.track);
+            if !self
+                .world
+                .track_is_clear(&w.track, t0, self.buffer(ctx, sailed + len))
+            {
+                continue;
+            }
+            return Some((p.step_from(&w, t0, StepReason::Arrival, true), len));
+        }
+        None
+    }
+}
+
+/// Port and starboard tangent bearings of `c` from `from`, relative to `direct_deg`.
+fn tangent_rel(from: &Point2<f64>, c: &Circle, direct_deg: f64) -> (f64, f64) {
+    let dist = (c.center - from).norm();
+    let half = if dist <= c.radius_m {
+        90.0
+    } else {
+        rad_to_deg((c.radius_m / dist).asin())
+    };
+    let b = wrap_180_deg(rad_to_deg(bearing_rad(from, &c.center)) - direct_deg);
+    (b - half, b + half)
+}
+
+/// Plans `planner`'s scenario with the search and audits the plan; the encounters are judged on
+/// the planned track (`plan.encounters`) and again on the audit's re-simulated one.
+pub fn plan_search(planner: &Planner) -> Result<Plan, PlanError> {
+    let started = Instant::now();
+    let sp = SearchPlanner::new(planner);
+    let (mut plan, stats) = sp.attempt();
+    if !plan.steps.is_empty() {
+        let report = audit(
+            planner.scenario(),
+            planner.vessel(),
+            &plan,
+            planner.domain_m(),
+            planner.radius_m(),
+        )?;
+        if plan.status == Status::Reached && !report.passed {
+            plan.status = Status::Failed;
+            plan.reason = format!("the audit failed: {}", report.failures.join("; "));
+        }
+        plan.audit = Some(report);
+    }
+    let track: Vec<[f64; 5]> = plan
+        .steps
+        .iter()
+        .flat_map(|s| s.track.iter().copied())
+        .collect();
+    let settings = &planner.scenario().settings.colregs;
+    plan.encounters = colregs::evaluate(sp.world(), &track, planner.speed_mps(), settings);
+    plan.attempts = vec![format!(
+        "search: {:?}, {} expansions, {} cells checked: {:?} ({})",
+        stats.outcome, stats.expansions, stats.cells_checked, plan.status, plan.reason
+    )];
+    plan.search = Some(stats);
+    plan.plan_time_us = started.elapsed().as_micros();
+    Ok(plan)
+}

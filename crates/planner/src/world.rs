@@ -1,0 +1,436 @@
+//! The world a plan is made in, built from a [`Scenario`] with no I/O: keep-out discs, the moving
+//! ships as straight lines in time, the destination, the own domain and the clearance, and the
+//! exact safety checks every planner and the audit share.
+//!
+//! Exactness: a track is a polyline in time (samples `(t, x, y, heading, rudder)`). Between two
+//! samples the own ship is taken to move linearly in time; a moving ship moves linearly too, so
+//! their distance on each segment is the square root of a quadratic in t whose minimum is found
+//! in closed form ([`closest_approach`]). Obstacles are measured by the point-to-segment distance
+//! ([`segment_point_distance`]). No verdict rests on a sampled minimum. The real track bulges
+//! off its chord between two samples by at most the sagitta of the arc through them, which
+//! [`chord_allowance_m`] computes from the heading change and adds to every required distance,
+//! so a "clear" answer holds for the curved track too.
+//!
+//! A uniform grid over the obstacle discs (bucket = the cell radius R) keeps crowded water cheap:
+//! a piece of track is measured only against the discs whose buckets its bounding box touches.
+//! A uniform grid rather than an R-tree (`rstar`): the discs of one scenario are of one scale and
+//! a query box is about one bucket, so a grid answers in O(1) with no dependency.
+
+use std::collections::HashMap;
+
+use cgtc_mmg::frame::{deg_to_rad, heading_unit};
+use nalgebra::{Point2, Vector2};
+
+use crate::scenario::Scenario;
+
+/// Position error of linear-in-time interpolation between two track samples along the track (m):
+/// the ship's speed changes by at most ≈ 0.05 m/s² in a turn, and `a·Δt²/8` for the 2 s sample
+/// spacing of a 61-sample cell is 0.025 m; twice that, so the bound holds with room.
+pub const SAMPLE_ALONG_TRACK_ALLOWANCE_M: f64 = 0.05;
+
+/// Length of a track's polyline (m).
+pub fn track_length_m(track: &[[f64; 5]]) -> f64 {
+    track
+        .windows(2)
+        .map(|w| ((w[1][1] - w[0][1]).powi(2) + (w[1][2] - w[0][2]).powi(2)).sqrt())
+        .sum()
+}
+
+/// A piece of track between two samples: start, end, their absolute times (s), chord allowance (m).
+type Segment = (Point2<f64>, Point2<f64>, f64, f64, f64);
+
+/// A keep-out disc (a static obstacle).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Disc {
+    /// Centre (m, east/north).
+    pub center: Point2<f64>,
+    /// Radius of the obstacle itself (m); the clearance is added by the checks.
+    pub radius_m: f64,
+}
+
+/// A moving ship on a constant course and speed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Target {
+    /// Position at t = 0 (m).
+    pub start: Point2<f64>,
+    /// Velocity (m/s, east/north).
+    pub velocity: Vector2<f64>,
+    /// Course (deg, clockwise from north).
+    pub course_deg: f64,
+    /// Speed (m/s).
+    pub speed_mps: f64,
+    /// Its domain radius (m).
+    pub domain_radius_m: f64,
+}
+
+impl Target {
+    /// Where the ship is at `t_s`.
+    pub fn position_at(&self, t_s: f64) -> Point2<f64> {
+        self.start + self.velocity * t_s
+    }
+}
+
+/// The world of one scenario.
+#[derive(Debug, Clone)]
+pub struct World {
+    discs: Vec<Disc>,
+    ships: Vec<Target>,
+    destination: Point2<f64>,
+    arrival_tolerance_m: f64,
+    own_domain_m: f64,
+    clearance_m: f64,
+    bucket_m: f64,
+    buckets: HashMap<(i64, i64), Vec<usize>>,
+}
+
+/// Distance from `p` to the segment a–b and the fraction along it of the closest point.
+pub fn segment_point_distance(a: &Point2<f64>, b: &Point2<f64>, p: &Point2<f64>) -> (f64, f64) {
+    let ab = b - a;
+    let l2 = ab.norm_squared();
+    let f = if l2 > 0.0 {
+        ((p - a).dot(&ab) / l2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    ((a + ab * f - p).norm(), f)
+}
+
+/// Closest approach on `[t0, t1]` of an own ship moving linearly from `a0` (at `t0`) to `a1` (at
+/// `t1`) and a target at `b(t) = b_start + vb·t`: (minimum distance, time of it). The relative
+/// position is linear in t, so its squared length is a quadratic whose minimum is solved exactly.
+pub fn closest_approach(
+    a0: &Point2<f64>,
+    a1: &Point2<f64>,
+    t0: f64,
+    t1: f64,
+    b_start: &Point2<f64>,
+    vb: &Vector2<f64>,
+) -> (f64, f64) {
+    let dt = t1 - t0;
+    let r0 = a0 - (b_start + vb * t0);
+    let w = if dt > 0.0 {
+        (a1 - a0) / dt - vb
+    } else {
+        Vector2::zeros()
+    };
+    let w2 = w.norm_squared();
+    let tau = if w2 > 0.0 {
+        (-r0.dot(&w) / w2).clamp(0.0, dt.max(0.0))
+    } else {
+        0.0
+    };
+    ((r0 + w * tau).norm(), t0 + tau)
+}
+
+/// How far the curved track between two samples can lie off the straight segment joining them
+/// (m): the sagitta `c/2 · tan(Δψ/4)` of a circular arc of chord `c` and heading change `Δψ`,
+/// grown by the factor `1 + |Δψ|` for the difference between the arc's and the chord's uniform
+/// parametrisations in time, plus [`SAMPLE_ALONG_TRACK_ALLOWANCE_M`].
+pub fn chord_allowance_m(chord_m: f64, heading_change_deg: f64) -> f64 {
+    let d = deg_to_rad(heading_change_deg.abs()).min(std::f64::consts::PI);
+    0.5 * chord_m * (d / 4.0).tan() * (1.0 + d) + SAMPLE_ALONG_TRACK_ALLOWANCE_M
+}
+
+/// The smallest margins of a track against a world: per obstacle (distance to its circle minus
+/// the clearance) and per ship (distance minus the sum of domains), exact per segment, with the
+/// chord allowance already taken off.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Margins {
+    /// Per obstacle: smallest distance to the circle (m), chord allowance subtracted.
+    pub obstacle_distance_m: Vec<f64>,
+    /// Per ship: smallest distance between the ships (m), chord allowance subtracted.
+    pub ship_distance_m: Vec<f64>,
+}
+
+impl World {
+    /// The world of `scenario`, with the own domain radius and the index bucket size (m; the
+    /// cell radius R is a good one).
+    pub fn new(scenario: &Scenario, own_domain_m: f64, bucket_m: f64) -> World {
+        let discs: Vec<Disc> = scenario
+            .obstacles
+            .iter()
+            .map(|o| Disc {
+                center: Point2::new(o.x_east_m, o.y_north_m),
+                radius_m: o.radius_m,
+            })
+            .collect();
+        let ships = scenario
+            .ships
+            .iter()
+            .map(|s| Target {
+                start: Point2::new(s.x_east_m, s.y_north_m),
+                velocity: heading_unit(deg_to_rad(s.course_deg)) * s.speed_mps,
+                course_deg: s.course_deg,
+                speed_mps: s.speed_mps,
+                domain_radius_m: s.domain_radius_m,
+            })
+            .collect();
+        let clearance_m = scenario.settings.clearance_m;
+        let bucket_m = if bucket_m.is_finite() && bucket_m > 0.0 {
+            bucket_m
+        } else {
+            1000.0
+        };
+        let mut world = World {
+            discs,
+            ships,
+            destination: Point2::new(
+                scenario.destination.x_east_m,
+                scenario.destination.y_north_m,
+            ),
+            arrival_tolerance_m: scenario.destination.arrival_tolerance_m,
+            own_domain_m,
+            clearance_m,
+            bucket_m,
+            buckets: HashMap::new(),
+        };
+        for (k, d) in world.discs.iter().enumerate() {
+            let r = d.radius_m + clearance_m;
+            let (lo, hi) = world.bucket_range(
+                &Point2::new(d.center.x - r, d.center.y - r),
+                &Point2::new(d.center.x + r, d.center.y + r),
+            );
+            for i in lo.0..=hi.0 {
+                for j in lo.1..=hi.1 {
+                    world.buckets.entry((i, j)).or_default().push(k);
+                }
+            }
+        }
+        world
+    }
+
+    fn bucket_range(&self, lo: &Point2<f64>, hi: &Point2<f64>) -> ((i64, i64), (i64, i64)) {
+        // Coordinates are bounded by validation (±1e7 m), so the casts cannot overflow.
+        let b = |v: f64| (v / self.bucket_m).floor() as i64;
+        ((b(lo.x), b(lo.y)), (b(hi.x), b(hi.y)))
+    }
+
+    /// The obstacles whose clearance-grown discs may reach the box `lo`–`hi` grown by `pad_m`,
+    /// in ascending index order.
+    pub fn obstacles_near(&self, lo: &Point2<f64>, hi: &Point2<f64>, pad_m: f64) -> Vec<usize> {
+        let pad = Vector2::new(pad_m, pad_m);
+        let (a, b) = self.bucket_range(&(lo - pad), &(hi + pad));
+        let span = (b.0 - a.0 + 1).saturating_mul(b.1 - a.1 + 1);
+        let mut out: Vec<usize> = if span > 4 * self.discs.len() as i64 + 16 {
+            // A box larger than the field: every disc.
+            (0..self.discs.len()).collect()
+        } else {
+            let mut v = Vec::new();
+            for i in a.0..=b.0 {
+                for j in a.1..=b.1 {
+                    if let Some(ks) = self.buckets.get(&(i, j)) {
+                        v.extend_from_slice(ks);
+                    }
+                }
+            }
+            v
+        };
+        out.sort_unstable();
+        out.dedup();
+        out
+    }
+
+    /// The obstacle discs.
+    pub fn discs(&self) -> &[Disc] {
+        &self.discs
+    }
+
+    /// The moving ships.
+    pub fn ships(&self) -> &[Target] {
+        &self.ships
+    }
+
+    /// The destination.
+    pub fn destination(&self) -> Point2<f64> {
+        self.destination
+    }
+
+    /// The arrival tolerance (m).
+    pub fn arrival_tolerance_m(&self) -> f64 {
+        self.arrival_tolerance_m
+    }
+
+    /// The own ship's domain radius (m).
+    pub fn own_domain_m(&self) -> f64 {
+        self.own_domain_m
+    }
+
+    /// The clearance kept outside every obstacle circle (m).
+    pub fn clearance_m(&self) -> f64 {
+        self.clearance_m
+    }
+
+    /// The distance the own ship must keep from ship `j` (m): the sum of the two domains.
+    pub fn domain_sum_m(&self, j: usize) -> f64 {
+        self.own_domain_m + self.ships.get(j).map_or(0.0, |s| s.domain_radius_m)
+    }
+
+    /// True when every segment of `track` (samples `(t from t0, x, y, heading, rudder)`, laid
+    /// from absolute time `t0_s`) keeps out of every obstacle by the clearance plus `buffer_m`
+    /// and out of every ship's domain sum by `buffer_m`, exactly per segment, with the chord
+    /// allowance. A track of one sample is checked as a point.
+    pub fn track_is_clear(&self, track: &[[f64; 5]], t0_s: f64, buffer_m: f64) -> bool {
+        let Some(first) = track.first() else {
+            return true;
+        };
+        let (mut lo, mut hi) = (
+            Point2::new(first[1], first[2]),
+            Point2::new(first[1], first[2]),
+        );
+        let mut worst_allow: f64 = 0.0;
+        for w in track.windows(2) {
+            let chord = ((w[1][1] - w[0][1]).powi(2) + (w[1][2] - w[0][2]).powi(2)).sqrt();
+            worst_allow = worst_allow.max(chord_allowance_m(chord, w[1][3] - w[0][3]));
+        }
+        for p in track {
+            lo.x = lo.x.min(p[1]);
+            lo.y = lo.y.min(p[2]);
+            hi.x = hi.x.max(p[1]);
+            hi.y = hi.y.max(p[2]);
+        }
+        let near = self.obstacles_near(&lo, &hi, buffer_m + worst_allow);
+        // The segments once: (start, end, absolute times, chord allowance).
+        let segs: Vec<Segment> = if track.len() == 1 {
+            let p = Point2::new(first[1], first[2]);
+            vec![(p, p, t0_s + first[0], t0_s + first[0], 0.0)]
+        } else {
+            track
+                .windows(2)
+                .map(|w| {
+                    let (a, b) = (Point2::new(w[0][1], w[0][2]), Point2::new(w[1][1], w[1][2]));
+                    let allow = chord_allowance_m((b - a).norm(), w[1][3] - w[0][3]);
+                    (a, b, t0_s + w[0][0], t0_s + w[1][0], allow)
+                })
+                .collect()
+        };
+        for k in near {
+            let d = &self.discs[k];
+            let keep = d.radius_m + self.clearance_m + buffer_m;
+            // The box first: a disc farther from it than keep + allowance cannot be entered.
+            let dx = (lo.x - d.center.x).max(d.center.x - hi.x).max(0.0);
+            let dy = (lo.y - d.center.y).max(d.center.y - hi.y).max(0.0);
+            if dx * dx + dy * dy >= (keep + worst_allow).powi(2) {
+                continue;
+            }
+            for (a, b, _, _, allow) in &segs {
+                if segment_point_distance(a, b, &d.center).0 < keep + allow {
+                    return false;
+                }
+            }
+        }
+        let t_end = t0_s + track.last().map_or(0.0, |p| p[0]);
+        let c = Point2::new(0.5 * (lo.x + hi.x), 0.5 * (lo.y + hi.y));
+        let half = 0.5 * (hi - lo).norm();
+        let mid_t = 0.5 * (t0_s + t_end);
+        for (j, s) in self.ships.iter().enumerate() {
+            let need = self.domain_sum_m(j) + buffer_m;
+            // A quick bound: the ship cannot come near the track's box in the track's time.
+            let reach = half + s.speed_mps * 0.5 * (t_end - t0_s) + need + worst_allow;
+            if (s.position_at(mid_t) - c).norm() > reach {
+                continue;
+            }
+            for (a, b, ta, tb, allow) in &segs {
+                if closest_approach(a, b, *ta, *tb, &s.start, &s.velocity).0 < need + allow {
+                    return false;
+                }
+            }
+        }
+        true
+    }
+
+    /// True when the straight run from `a` (at `t_a`) to `b` (at `t_b`) keeps clear as
+    /// [`World::track_is_clear`] asks, exactly (a straight run has no chord allowance beyond the
+    /// along-track one).
+    pub fn run_is_clear(
+        &self,
+        a: &Point2<f64>,
+        b: &Point2<f64>,
+        t_a: f64,
+        t_b: f64,
+        heading_deg: f64,
+        buffer_m: f64,
+    ) -> bool {
+        let track = [
+            [0.0, a.x, a.y, heading_deg, 0.0],
+            [t_b - t_a, b.x, b.y, heading_deg, 0.0],
+        ];
+        self.track_is_clear(&track, t_a, buffer_m)
+    }
+
+    /// The exact smallest distances of a track (samples with absolute times) to every obstacle's
+    /// circle and every ship, per segment, chord allowance subtracted.
+    pub fn margins(&self, track: &[[f64; 5]]) -> Margins {
+        let mut ob = vec![f64::INFINITY; self.discs.len()];
+        let mut sh = vec![f64::INFINITY; self.ships.len()];
+        let pairs: Vec<(&[f64; 5], &[f64; 5])> = if track.len() == 1 {
+            vec![(&track[0], &track[0])]
+        } else {
+            track.windows(2).map(|w| (&w[0], &w[1])).collect()
+        };
+        for (a, b) in pairs {
+            let (pa, pb) = (Point2::new(a[1], a[2]), Point2::new(b[1], b[2]));
+            let allow = chord_allowance_m((pb - pa).norm(), b[3] - a[3]);
+            for (k, d) in self.discs.iter().enumerate() {
+                let dist = segment_point_distance(&pa, &pb, &d.center).0 - d.radius_m - allow;
+                ob[k] = ob[k].min(dist);
+            }
+            for (j, s) in self.ships.iter().enumerate() {
+                let dist = closest_approach(&pa, &pb, a[0], b[0], &s.start, &s.velocity).0 - allow;
+                sh[j] = sh[j].min(dist);
+            }
+        }
+        Margins {
+            obstacle_distance_m: ob,
+            ship_distance_m: sh,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn closest_approach_of_a_fast_ship_between_two_samples() {
+        // Own ship still at the origin for 10 s; a 40 m/s ship passes 1.7 m east of it, at
+        // closest approach at t = 5 s, between the samples t = 0 and t = 10 (at both of which
+        // it is 200 m away). Hand solution: distance 1.7 m at t = 5 s.
+        let o = Point2::new(0.0, 0.0);
+        let (d, t) = closest_approach(
+            &o,
+            &o,
+            0.0,
+            10.0,
+            &Point2::new(1.7, -200.0),
+            &Vector2::new(0.0, 40.0),
+        );
+        assert!(
+            (d - 1.7).abs() < 1e-12 && (t - 5.0).abs() < 1e-12,
+            "{d} {t}"
+        );
+    }
+
+    #[test]
+    fn closest_approach_is_clamped_to_the_segment() {
+        // Relative motion away from the target all along: the minimum is at the start.
+        let (d, t) = closest_approach(
+            &Point2::new(10.0, 0.0),
+            &Point2::new(20.0, 0.0),
+            3.0,
+            4.0,
+            &Point2::new(0.0, 0.0),
+            &Vector2::zeros(),
+        );
+        assert!((d - 10.0).abs() < 1e-12 && (t - 3.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn sagitta_of_a_quarter_circle() {
+        // A quarter circle of radius 100 m: chord 100√2, sagitta 100 (1 − cos 45°) = 29.29 m;
+        // the allowance is that times (1 + π/2) plus the along-track allowance.
+        let chord = 100.0 * 2f64.sqrt();
+        let sag = 100.0 * (1.0 - (std::f64::consts::FRAC_PI_4).cos());
+        let want = sag * (1.0 + std::f64::consts::FRAC_PI_2) + SAMPLE_ALONG_TRACK_ALLOWANCE_M;
+        assert!((chord_allowance_m(chord, 90.0) - want).abs() < 1e-9);
+    }
+}
