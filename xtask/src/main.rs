@@ -5,6 +5,9 @@
 //!   the generator writes (a plain test in `cgtc-cells` runs the same check).
 //! - `generate-fields`: write the 20 seeded multi-obstacle fields of `scenarios/fields/` (the
 //!   Table 2 comparison of the experiments; generated once, before looking at any result).
+//! - `generate-encounters`: write the 500 seeded encounters of `scenarios/encounters/` (one to
+//!   three ships on collision courses, TCPA 10–30 min, some with static obstacles; generated
+//!   and committed before any comparison).
 //! - `experiments [--check]`: write the paper's experiments into `docs/experiments/` with
 //!   `cgtc experiments`; with `--check`, fail if the committed copy differs (a test in the `cgtc`
 //!   crate runs the same check).
@@ -136,6 +139,159 @@ fn generate_fields() -> Result<()> {
     Ok(())
 }
 
+/// Seed of the encounter suite; fixed before any encounter was planned.
+const ENCOUNTERS_SEED: u64 = 20_261_216;
+/// Number of encounters in the suite.
+const ENCOUNTERS: usize = 500;
+/// Service speed of `paper-usv` (m/s), the speed the default library is built for.
+const OWN_SPEED_MPS: f64 = 6.1733;
+/// Own and target domain radii (m): the paper's 600 m and 900 m.
+const OWN_DOMAIN_M: f64 = 600.0;
+/// Target domain radius (m).
+const TARGET_DOMAIN_M: f64 = 900.0;
+
+/// The kinds of target the suite draws (the own ship's view).
+const KINDS: [&str; 5] = [
+    "head-on",
+    "crossing from starboard",
+    "crossing from port",
+    "overtaking a slower ship",
+    "overtaken by a faster ship",
+];
+
+fn wrap360(a: f64) -> f64 {
+    a.rem_euclid(360.0)
+}
+
+/// `cargo xtask generate-encounters`: the seeded encounter suite of `scenarios/encounters/`.
+/// Each encounter: the own ship at the origin on a random heading with its destination straight
+/// ahead; one to three ships each set on a collision course with it — at its time of closest
+/// approach (TCPA 10–30 min) it is within half the domain sum of the own ship's position on the
+/// straight course — of a kind drawn from [`KINDS`], slower and faster; a quarter also hold one to
+/// three static obstacles off the route.
+fn generate_encounters() -> Result<()> {
+    let dir = root().join("scenarios/encounters");
+    std::fs::create_dir_all(&dir)?;
+    let mut rng = SplitMix(ENCOUNTERS_SEED);
+    let sum = OWN_DOMAIN_M + TARGET_DOMAIN_M;
+    let mut written = 0;
+    let mut k = 0usize;
+    while written < ENCOUNTERS {
+        k += 1;
+        let heading = (rng.range(0.0, 360.0) * 10.0).round() / 10.0;
+        let u = (heading.to_radians().sin(), heading.to_radians().cos());
+        let n_ships = match rng.next() {
+            x if x < 0.4 => 1,
+            x if x < 0.75 => 2,
+            _ => 3,
+        };
+        let mut ships = Vec::new();
+        let mut latest: f64 = 0.0;
+        let mut labels = Vec::new();
+        for i in 0..n_ships {
+            // The first ship's kind cycles so that every kind is equally represented.
+            let kind = if i == 0 {
+                written % KINDS.len()
+            } else {
+                (rng.next() * KINDS.len() as f64) as usize % KINDS.len()
+            };
+            let tcpa = rng.range(600.0, 1800.0);
+            latest = latest.max(tcpa);
+            let (course, speed) = match kind {
+                0 => (
+                    wrap360(heading + 180.0 + rng.range(-3.0, 3.0)),
+                    rng.range(2.0, 8.0),
+                ),
+                1 => (
+                    wrap360(heading - 90.0 + rng.range(-45.0, 45.0)),
+                    rng.range(2.0, 8.0),
+                ),
+                2 => (
+                    wrap360(heading + 90.0 + rng.range(-45.0, 45.0)),
+                    rng.range(2.0, 8.0),
+                ),
+                3 => (
+                    wrap360(heading + rng.range(-10.0, 10.0)),
+                    OWN_SPEED_MPS * rng.range(0.3, 0.7),
+                ),
+                _ => (
+                    wrap360(heading + rng.range(-10.0, 10.0)),
+                    OWN_SPEED_MPS * rng.range(1.4, 2.0),
+                ),
+            };
+            let v = (
+                speed * course.to_radians().sin(),
+                speed * course.to_radians().cos(),
+            );
+            // Own position at TCPA on the straight course, an offset across the relative motion.
+            let c = (u.0 * OWN_SPEED_MPS * tcpa, u.1 * OWN_SPEED_MPS * tcpa);
+            let w = (v.0 - u.0 * OWN_SPEED_MPS, v.1 - u.1 * OWN_SPEED_MPS);
+            let wl = (w.0 * w.0 + w.1 * w.1).sqrt().max(1e-9);
+            let off = rng.range(-0.5, 0.5) * sum;
+            let (ox, oy) = (-w.1 / wl * off, w.0 / wl * off);
+            let start = (c.0 + ox - v.0 * tcpa, c.1 + oy - v.1 * tcpa);
+            labels.push(KINDS[kind]);
+            ships.push((start, course, speed));
+        }
+        // Destination straight ahead, beyond the last closest approach.
+        let dist = OWN_SPEED_MPS * latest + rng.range(4000.0, 6000.0);
+        let dest = (u.0 * dist, u.1 * dist);
+        // Every ship must start outside the domain sum (with a margin of one domain).
+        let far = ships
+            .iter()
+            .all(|((x, y), _, _)| (x * x + y * y).sqrt() > sum + TARGET_DOMAIN_M);
+        if !far {
+            continue;
+        }
+        let mut obstacles = Vec::new();
+        if rng.next() < 0.25 {
+            let n = 1 + (rng.next() * 3.0) as usize;
+            for _ in 0..n {
+                let along = rng.range(0.15, 0.85) * dist;
+                let side = if rng.next() < 0.5 { -1.0 } else { 1.0 };
+                let r = rng.range(200.0, 800.0);
+                let across = side * (r + rng.range(1500.0, 3500.0));
+                let x = u.0 * along + u.1 * across;
+                let y = u.1 * along - u.0 * across;
+                obstacles.push((x, y, r));
+            }
+        }
+        let name = format!("enc-{written:03}");
+        let mut text = format!(
+            "// generated by `cargo xtask generate-encounters` (seed {ENCOUNTERS_SEED}), do not edit\n// {name}: {}{}.\nScenario(\n    name: \"{name}\",\n    description: \"Seeded encounter {written:03}: {}\",\n    own_ship: OwnShip(vessel: \"paper-usv\", x_east_m: 0.0, y_north_m: 0.0, heading_deg: {heading:.1}, domain_radius_m: Some({OWN_DOMAIN_M:.1})),\n    destination: Destination(x_east_m: {:.1}, y_north_m: {:.1}, arrival_tolerance_m: 300.0),\n",
+            labels.join(", "),
+            if obstacles.is_empty() { "" } else { ", with static obstacles" },
+            labels.join(", "),
+            dest.0,
+            dest.1
+        );
+        if !obstacles.is_empty() {
+            text.push_str("    obstacles: [\n");
+            for (i, (x, y, r)) in obstacles.iter().enumerate() {
+                text.push_str(&format!(
+                    "        Obstacle(name: \"o{i}\", x_east_m: {x:.1}, y_north_m: {y:.1}, radius_m: {r:.1}),\n"
+                ));
+            }
+            text.push_str("    ],\n");
+        }
+        text.push_str("    ships: [\n");
+        for (i, ((x, y), course, speed)) in ships.iter().enumerate() {
+            text.push_str(&format!(
+                "        MovingShip(name: \"{}\", x_east_m: {x:.1}, y_north_m: {y:.1}, course_deg: {course:.1}, speed_mps: {speed:.2}, domain_radius_m: {TARGET_DOMAIN_M:.1}),\n",
+                format!("t{i} {}", labels[i])
+            ));
+        }
+        text.push_str("    ],\n)\n");
+        std::fs::write(dir.join(format!("{name}.ron")), text)?;
+        written += 1;
+    }
+    eprintln!(
+        "wrote {written} encounters to {} ({k} drawn)",
+        dir.display()
+    );
+    Ok(())
+}
+
 fn experiments(check: bool) -> Result<()> {
     let target = root().join("docs/experiments");
     let tmp = std::env::temp_dir().join(format!("cgtc-experiments-{}", std::process::id()));
@@ -200,10 +356,11 @@ fn main() -> Result<()> {
     match args.first().map(String::as_str) {
         Some("regenerate-cells") => regenerate_cells(flag("--check")),
         Some("generate-fields") => generate_fields(),
+        Some("generate-encounters") => generate_encounters(),
         Some("experiments") => experiments(flag("--check")),
         Some("ci") => ci(),
         other => {
-            bail!("unknown task {other:?}; tasks: regenerate-cells [--check], experiments [--check], generate-fields, ci")
+            bail!("unknown task {other:?}; tasks: regenerate-cells [--check], experiments [--check], generate-fields, generate-encounters, ci")
         }
     }
 }

@@ -22,6 +22,7 @@ macro_rules! outln {
 
 mod cells_cmd;
 mod demo;
+mod evaluate_cmd;
 mod experiments;
 mod figures;
 mod mmg_cmd;
@@ -49,6 +50,8 @@ enum Command {
     Cells(cells_cmd::CellsCommand),
     /// Plan a scenario: exit 0 reached, 3 failed, 2 bad input.
     Plan(plan_cmd::PlanArgs),
+    /// Plan many scenarios in parallel: one JSON line each, then a summary.
+    Evaluate(evaluate_cmd::EvaluateArgs),
     /// The paper's experiments (Section 5) reproduced: report.md, results.json, figures.
     Experiments(experiments::ExperimentsArgs),
     /// The main job: plan every bundled scenario with the embedded library into a folder.
@@ -65,6 +68,7 @@ fn main() -> ExitCode {
         Command::Cells(c) => cells_cmd::run(c),
         Command::Plan(a) => plan_cmd::run(a),
         Command::Demo(a) => demo::run(a),
+        Command::Evaluate(a) => evaluate_cmd::run(a),
         Command::Experiments(a) => experiments::run(a),
     };
     match result {

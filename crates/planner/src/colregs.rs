@@ -41,6 +41,12 @@ use crate::world::{closest_approach, World};
 /// A rudder angle at least this is a helm order (deg); below it the helm is amidships.
 pub const RUDDER_ORDER_DEG: f64 = 0.5;
 
+/// How far short of [`ColregsSettings::min_alteration_deg`] a measured alteration may fall and
+/// still count (deg): a cell ends within 0.05° of the heading it was chosen for (the residual
+/// yaw after rule 1's tolerance turns the ship by 0.007–0.047° more), so a cell chosen for 30°
+/// measures 29.997°.
+pub const ALTERATION_TOLERANCE_DEG: f64 = 0.05;
+
 /// Half-width of the head-on cone (deg) in both β and α.
 pub const HEAD_ON_DEG: f64 = 5.0;
 /// A bearing farther aft than this is abaft the beam by more than 22.5° (deg).
@@ -62,9 +68,17 @@ pub struct ColregsSettings {
     /// sums (rules 8, 16: "early"). 3 × (600 + 900) m = 4.5 km ≈ 2.4 nmi, the open-sea figure of
     /// the evaluation schemes, and for a 6 m/s ship about 12 min before a head-on collision.
     pub action_distance_ratio: f64,
+    /// ... or, where ships close slowly (overtaking), while the time to the closest approach on
+    /// the courses of that moment is still above this (s): 8 min, the time a 6 m/s ship needs
+    /// to close 4.5 km head-on at 9.4 m/s. Either makes an action early.
+    pub action_tcpa_s: f64,
     /// The stand-on ship may act alone once the range is below this many domain sums (rule
     /// 17(a)(ii)); 2 × 1.5 km = 3 km.
     pub action_permitted_ratio: f64,
+    /// ... or once the time to the closest approach on the present courses is below this (s):
+    /// 5 min, so that a fast ship closing from astern, which covers 3 km in little time, leaves
+    /// the stand-on ship room to act.
+    pub permitted_tcpa_s: f64,
     /// Inside this many domain sums any action that avoids collision is allowed (rule 17(b)).
     pub in_extremis_ratio: f64,
     /// Smallest first alteration that is "readily apparent" (deg, rule 8(b)).
@@ -89,14 +103,16 @@ impl Default for ColregsSettings {
             enabled: true,
             risk_horizon_s: 2400.0,
             action_distance_ratio: 3.0,
+            action_tcpa_s: 480.0,
             action_permitted_ratio: 2.0,
+            permitted_tcpa_s: 300.0,
             in_extremis_ratio: 1.25,
             min_alteration_deg: 30.0,
             detect_deg: 5.0,
-            port_turn_weight: 20.0,
-            wrong_side_weight: 20.0,
-            late_or_small_weight: 8.0,
-            stand_on_weight: 10.0,
+            port_turn_weight: 50.0,
+            wrong_side_weight: 50.0,
+            late_or_small_weight: 20.0,
+            stand_on_weight: 30.0,
         }
     }
 }
@@ -181,7 +197,7 @@ pub enum Violation {
     },
     /// A give-way ship that never acted.
     NoAction,
-    /// The first action began inside the action distance (rules 8, 16).
+    /// The first action began inside the action distance and the action TCPA (rules 8, 16).
     LateAction {
         /// Range when it began (m).
         range_m: f64,
@@ -229,7 +245,7 @@ impl fmt::Display for Violation {
                 action_distance_m,
             } => write!(
                 f,
-                "rules 8/16: first action at {range_m:.0} m, inside the action distance {action_distance_m:.0} m"
+                "rules 8/16: first action at {range_m:.0} m, inside the action distance {action_distance_m:.0} m and the action TCPA"
             ),
             Violation::NotSubstantial { alteration_deg } => write!(
                 f,
@@ -248,7 +264,7 @@ impl fmt::Display for Violation {
                 permitted_m,
             } => write!(
                 f,
-                "rule 17(a): the stand-on ship altered at {range_m:.0} m, before action is permitted ({permitted_m:.0} m)"
+                "rule 17(a): the stand-on ship altered at {range_m:.0} m, before action is permitted ({permitted_m:.0} m or the permitted TCPA)"
             ),
             Violation::PortTurnForPortShip => write!(
                 f,
@@ -401,7 +417,7 @@ pub fn evaluate(
         let first_i = before
             .iter()
             .position(|p| dev(p).abs() >= settings.detect_deg);
-        let (first_t, first_deg, first_range) = match first_i {
+        let (first_t, first_deg, first_range, first_tcpa) = match first_i {
             Some(i) => {
                 let sign = dev(before[i]).signum();
                 let size = before[i..]
@@ -420,13 +436,11 @@ pub fn evaluate(
                     .map_or(before[i], |k| before[k - 1]);
                 let t_begin = begin[0];
                 let here = Point2::new(begin[1], begin[2]);
-                (
-                    Some(t_begin),
-                    Some(size),
-                    (s.position_at(t_begin) - here).norm(),
-                )
+                let q = s.position_at(t_begin) - here;
+                let w = s.velocity - heading_unit(deg_to_rad(begin[3])) * own_speed_mps;
+                (Some(t_begin), Some(size), q.norm(), cpa(&q, &w).1)
             }
-            None => (None, None, f64::INFINITY),
+            None => (None, None, f64::INFINITY, f64::INFINITY),
         };
         // How the ships passed.
         let passed = {
@@ -468,13 +482,13 @@ pub fn evaluate(
                     }
                 }
                 (Some(_), Some(size)) => {
-                    if first_range < action_distance {
+                    if first_range < action_distance && first_tcpa < settings.action_tcpa_s {
                         violations.push(Violation::LateAction {
                             range_m: first_range,
                             action_distance_m: action_distance,
                         });
                     }
-                    if size.abs() < settings.min_alteration_deg {
+                    if size.abs() < settings.min_alteration_deg - ALTERATION_TOLERANCE_DEG {
                         violations.push(Violation::NotSubstantial {
                             alteration_deg: size,
                         });
@@ -492,7 +506,8 @@ pub fn evaluate(
                     let excused = kinds.iter().enumerate().any(|(k, (other, _, tc))| {
                         k != j && other.role() == Role::GiveWay && *tc >= t
                     });
-                    if first_range > permitted && !excused {
+                    if first_range > permitted && first_tcpa > settings.permitted_tcpa_s && !excused
+                    {
                         violations.push(Violation::StandOnActedEarly {
                             range_m: first_range,
                             permitted_m: permitted,
@@ -573,6 +588,8 @@ impl ColregsSettings {
             ("risk_horizon_s", self.risk_horizon_s),
             ("action_distance_ratio", self.action_distance_ratio),
             ("action_permitted_ratio", self.action_permitted_ratio),
+            ("action_tcpa_s", self.action_tcpa_s),
+            ("permitted_tcpa_s", self.permitted_tcpa_s),
             ("in_extremis_ratio", self.in_extremis_ratio),
             ("min_alteration_deg", self.min_alteration_deg),
             ("detect_deg", self.detect_deg),
@@ -621,7 +638,7 @@ impl ColregsSettings {
                 "min_alteration_deg at most 90 and detect_deg at most 45",
             );
         }
-        for (f, v) in fields.iter().skip(6) {
+        for (f, v) in fields.iter().skip(8) {
             if *v > 1000.0 {
                 return bad(f, *v, "a weight must be at most 1000 (cell radii)");
             }

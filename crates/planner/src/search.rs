@@ -227,6 +227,7 @@ pub const DEFAULT_MOVING_WEIGHT: f64 = 1.5;
 struct Rules {
     enabled: bool,
     kinds: Vec<EncounterKind>,
+    tcpa0_s: Vec<f64>,
     psi0_deg: f64,
     speed_mps: f64,
     settings: ColregsSettings,
@@ -248,33 +249,34 @@ impl Rules {
             return (0.0, acted);
         }
         let st = &self.settings;
-        let (t0, t1) = (track[0][0], track[track.len() - 1][0]);
+        let t0 = track[0][0];
         let a0 = Point2::new(track[0][1], track[0][2]);
-        let a1 = Point2::new(track[track.len() - 1][1], track[track.len() - 1][2]);
         let dev = wrap_180_deg(h1_deg - self.psi0_deg);
         let acts = dev.abs() >= st.detect_deg;
         let mut cost = 0.0;
         let mut bits = acted;
-        let give_way_open = |t: f64| {
-            self.kinds.iter().enumerate().any(|(k, kind)| {
-                kind.role() == Role::GiveWay && !self.past(world, k, &a0, h0_deg, t)
-            })
-        };
         for (j, kind) in self.kinds.iter().enumerate() {
             if kind.role() == Role::None || self.past(world, j, &a0, h0_deg, t0) {
                 continue;
             }
             let s = &world.ships()[j];
             let sum = world.domain_sum_m(j);
-            let range = (s.position_at(t0) - a0).norm();
+            let q = s.position_at(t0) - a0;
+            let range = q.norm();
+            let tcpa = colregs::cpa(
+                &q,
+                &(s.velocity - heading_unit(deg_to_rad(h0_deg)) * self.speed_mps),
+            )
+            .1;
             let bit = 1u8 << j.min(7);
             if acts && bits & bit == 0 {
                 bits |= bit;
                 match kind.role() {
                     Role::GiveWay => {
-                        if range < st.action_distance_ratio * sum
-                            || dev.abs() < st.min_alteration_deg
-                        {
+                        if range < st.action_distance_ratio * sum && tcpa < st.action_tcpa_s {
+                            cost += st.late_or_small_weight * self.r_m;
+                        }
+                        if dev.abs() < st.min_alteration_deg - colregs::ALTERATION_TOLERANCE_DEG {
                             cost += st.late_or_small_weight * self.r_m;
                         }
                         if kind.starboard_required() && dev < 0.0 {
@@ -282,13 +284,15 @@ impl Rules {
                         }
                     }
                     Role::StandOn => {
-                        let excused = self
-                            .kinds
-                            .iter()
-                            .enumerate()
-                            .any(|(k, other)| k != j && other.role() == Role::GiveWay)
-                            && give_way_open(t0);
-                        if range > st.action_permitted_ratio * sum && !excused {
+                        // As the evaluator judges it: another ship the own ship gives way
+                        // to, whose closest approach (on the courses at t = 0) is still ahead.
+                        let excused = self.kinds.iter().enumerate().any(|(k, other)| {
+                            k != j && other.role() == Role::GiveWay && self.tcpa0_s[k] >= t0
+                        });
+                        if range > st.action_permitted_ratio * sum
+                            && tcpa > st.permitted_tcpa_s
+                            && !excused
+                        {
                             cost += st.stand_on_weight * self.r_m;
                         }
                         if *kind == EncounterKind::CrossingStandOn
@@ -310,15 +314,18 @@ impl Rules {
                     cost += st.wrong_side_weight * self.r_m;
                 }
                 EncounterKind::HeadOn => {
-                    // Passing abeam during this piece with the other ship to starboard.
-                    let along = |p: &Point2<f64>, h: f64, t: f64| {
-                        let u = heading_unit(deg_to_rad(h));
-                        let q = s.position_at(t) - p;
+                    // Passing abeam on this piece with the other ship to starboard: the first
+                    // sample pair across which it goes from ahead to abaft the beam.
+                    let rel = |p: &[f64; 5]| {
+                        let u = heading_unit(deg_to_rad(p[3]));
+                        let q = s.position_at(p[0]) - Point2::new(p[1], p[2]);
                         (q.dot(&u), q.dot(&Vector2::new(u.y, -u.x)))
                     };
-                    let (f0, _) = along(&a0, h0_deg, t0);
-                    let (f1, side1) = along(&a1, h1_deg, t1);
-                    if f0 > 0.0 && f1 <= 0.0 && side1 > 0.0 {
+                    let abeam = track.windows(2).find_map(|w| {
+                        let ((f0, _), (f1, side)) = (rel(&w[0]), rel(&w[1]));
+                        (f0 > 0.0 && f1 <= 0.0).then_some(side)
+                    });
+                    if abeam.is_some_and(|side| side > 0.0) {
                         cost += st.wrong_side_weight * self.r_m;
                     }
                 }
@@ -414,7 +421,7 @@ impl<'a> SearchPlanner<'a> {
             y_north_m: o.y_north_m,
             heading_deg: o.heading_deg,
         };
-        let kinds = (0..self.world.ships().len())
+        let classes: Vec<(EncounterKind, f64, f64)> = (0..self.world.ships().len())
             .map(|j| {
                 colregs::classify(
                     &self.world,
@@ -424,9 +431,10 @@ impl<'a> SearchPlanner<'a> {
                     p.speed_mps(),
                     &self.colregs,
                 )
-                .0
             })
             .collect();
+        let kinds = classes.iter().map(|c| c.0).collect();
+        let tcpa0_s = classes.iter().map(|c| c.2).collect();
         let margin =
             sc.settings.clearance_m + PLANNING_BUFFER_RATIO * r_m + TANGENT_MARGIN_RATIO * r_m;
         let ctx = Ctx {
@@ -434,6 +442,7 @@ impl<'a> SearchPlanner<'a> {
             rules: Rules {
                 enabled: self.colregs.enabled,
                 kinds,
+                tcpa0_s,
                 psi0_deg: start.heading_deg,
                 speed_mps: p.speed_mps(),
                 settings: self.colregs.clone(),
@@ -856,17 +865,17 @@ impl<'a> SearchPlanner<'a> {
             ) {
                 return None;
             }
+            // The run sampled every cell length, so that the rules see where ships pass abeam.
+            let pieces = (run / ctx.r_m).ceil().max(1.0) as usize;
             let abs: Vec<[f64; 5]> = cell
                 .track
                 .iter()
                 .map(|q| [t + q[0], q[1], q[2], q[3], q[4]])
-                .chain(std::iter::once([
-                    t_d,
-                    dest.x,
-                    dest.y,
-                    cell.end.heading_deg,
-                    0.0,
-                ]))
+                .chain((1..=pieces).map(|i| {
+                    let f = i as f64 / pieces as f64;
+                    let q = e + u * (run * f);
+                    [t_e + (t_d - t_e) * f, q.x, q.y, cell.end.heading_deg, 0.0]
+                }))
                 .collect();
             let (rc, a) = ctx.rules.cost(
                 &self.world,

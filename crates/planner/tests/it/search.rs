@@ -1,0 +1,178 @@
+//! The search planner: the bundled scenarios, the paper's "no steering without a risk", exact
+//! checks against a fast ship between samples, budgets, bad settings.
+
+use cgtc_planner::{
+    plan_search, MovingShip, Obstacle, Planner, Scenario, SearchOutcome, Status, World,
+};
+
+use crate::{free, independent_check, lib};
+
+fn search(s: &Scenario) -> cgtc_planner::Plan {
+    let planner = Planner::new(s.clone(), lib(), "test").expect("planner");
+    plan_search(&planner).expect("plan")
+}
+
+#[test]
+fn bundled_scenarios_are_reached_audited_and_checked() {
+    for (name, _) in cgtc_planner::BUNDLED_SCENARIOS {
+        let s = cgtc_planner::bundled_scenario(name).expect("bundled");
+        let plan = search(&s);
+        assert_eq!(plan.status, Status::Reached, "{name}: {}", plan.reason);
+        let a = plan.audit.as_ref().expect("audit");
+        assert!(a.passed, "{name}: {:?}", a.failures);
+        let bad = independent_check(&s, &plan, s.own_ship.domain_radius_m.unwrap_or(600.0));
+        assert!(bad.is_empty(), "{name}: {bad:?}");
+        // Every encounter judged on the plan is judged again on the re-simulated track.
+        assert_eq!(a.encounters.len(), s.ships.len(), "{name}");
+    }
+}
+
+#[test]
+fn no_steering_where_no_ship_is_a_risk_and_situation_3_steers() {
+    // The paper's situations 1 and 2: the crossing ship passes clear of the domains on the
+    // straight course, so the optimal plan is the straight line (0 steering actions).
+    for (name, steers) in [
+        ("situation-1", false),
+        ("situation-2", false),
+        ("situation-3", true),
+    ] {
+        let s = cgtc_planner::bundled_scenario(name).expect("bundled");
+        let plan = search(&s);
+        assert_eq!(plan.status, Status::Reached, "{name}");
+        assert_eq!(plan.summary.steering_count > 0, steers, "{name}");
+    }
+}
+
+#[test]
+fn a_fast_ship_between_two_samples_is_seen() {
+    // 1 m domains; a 40 m/s ship crosses the own straight course 6 km ahead, timed to pass
+    // 1.7 m from the own ship (the distance of the defect report) between two 2-s samples of
+    // a cell. Own speed V: the own ship is at (0, 6000) at t = 6000 / V; the ship moves west
+    // along y = 6001.7 and is at x = 0 at that time.
+    let v = lib().speed_mps;
+    let t = 6000.0 / v;
+    let mut s = free(0.0, (0.0, 12000.0));
+    s.own_ship.domain_radius_m = Some(1.0);
+    s.ships.push(MovingShip {
+        name: "fast craft".into(),
+        x_east_m: 40.0 * t,
+        y_north_m: 6001.7,
+        course_deg: 270.0,
+        speed_mps: 40.0,
+        domain_radius_m: 1.0,
+    });
+    // The straight track is not clear. By hand: at time t the two are 1.7 m apart across the
+    // relative velocity (−40, −V); the closest approach of the relative line is then
+    // 1.7 · 40 / √(40² + V²) < 2 m, and the margin reports it less the 0.05 m along-track
+    // allowance of the checks.
+    let world = World::new(&s, 1.0, 600.0);
+    let track = [[0.0, 0.0, 0.0, 0.0, 0.0], [2.0 * t, 0.0, 12000.0, 0.0, 0.0]];
+    assert!(!world.track_is_clear(&track, 0.0, 0.0));
+    let m = world.margins(&track);
+    let want = 1.7 * 40.0 / (40.0f64 * 40.0 + v * v).sqrt() - 0.05;
+    assert!(
+        (m.ship_distance_m[0] - want).abs() < 1e-9,
+        "{m:?} vs {want}"
+    );
+    // Whatever the planner returns is safe by the exact audit and the independent check.
+    let plan = search(&s);
+    if plan.status == Status::Reached {
+        let a = plan.audit.as_ref().expect("audit");
+        assert!(a.distance_per_ship_m[0] >= 2.0, "{a:?}");
+        assert!(independent_check(&s, &plan, 1.0).is_empty());
+    }
+}
+
+#[test]
+fn a_tiny_budget_is_told_apart_from_an_empty_lattice() {
+    let mut s = cgtc_planner::bundled_scenario("multi-obstacle").expect("bundled");
+    s.settings.search.max_expansions = 1;
+    let plan = search(&s);
+    assert_eq!(plan.status, Status::Failed);
+    assert!(plan.reason.contains("budget exceeded"), "{}", plan.reason);
+    assert_eq!(
+        plan.search.as_ref().map(|x| x.outcome),
+        Some(SearchOutcome::BudgetExceeded)
+    );
+}
+
+#[test]
+fn bad_search_and_colregs_settings_name_the_field() {
+    let check = |edit: &dyn Fn(&mut Scenario), field: &str| {
+        let mut s = free(0.0, (0.0, 6000.0));
+        edit(&mut s);
+        let e = s.validate("test").expect_err(field).to_string();
+        assert!(e.contains(field), "{field}: {e}");
+    };
+    check(
+        &|s| s.settings.search.max_expansions = 0,
+        "settings.search.max_expansions",
+    );
+    check(
+        &|s| s.settings.search.max_time_ms = 0,
+        "settings.search.max_time_ms",
+    );
+    check(
+        &|s| s.settings.search.fan_deg = vec![120.0],
+        "settings.search.fan_deg[0]",
+    );
+    check(
+        &|s| s.settings.search.fan_deg = vec![],
+        "settings.search.fan_deg",
+    );
+    check(
+        &|s| s.settings.search.rudder_weight = -1.0,
+        "settings.search.rudder_weight",
+    );
+    check(
+        &|s| s.settings.search.heuristic_weight = Some(0.5),
+        "settings.search.heuristic_weight",
+    );
+    check(
+        &|s| s.settings.search.xy_bucket_ratio = f64::NAN,
+        "settings.search.xy_bucket_ratio",
+    );
+    check(
+        &|s| s.settings.colregs.stand_on_weight = -2.0,
+        "settings.colregs.stand_on_weight",
+    );
+    check(
+        &|s| s.settings.colregs.in_extremis_ratio = 0.5,
+        "settings.colregs.in_extremis_ratio",
+    );
+    check(
+        &|s| s.settings.colregs.risk_horizon_s = 0.0,
+        "settings.colregs.risk_horizon_s",
+    );
+    check(
+        &|s| s.settings.colregs.action_permitted_ratio = 5.0,
+        "settings.colregs.action_distance_ratio",
+    );
+}
+
+#[test]
+fn static_obstacle_in_the_way_is_passed_with_few_turns() {
+    // One disc across the straight way: the search passes it with two steering actions (off
+    // the line and back to the destination), as few as any plan can (the start heading points
+    // into the disc, and once past it the heading must turn again to the destination).
+    let mut s = free(0.0, (0.0, 12000.0));
+    s.obstacles.push(Obstacle {
+        name: "disc".into(),
+        x_east_m: 0.0,
+        y_north_m: 6000.0,
+        radius_m: 1000.0,
+    });
+    let plan = search(&s);
+    assert_eq!(plan.status, Status::Reached, "{}", plan.reason);
+    assert!(plan.summary.steering_count <= 3, "{:?}", plan.summary);
+    // Never shorter than the taut string round the clearance-grown disc (a lower bound):
+    // 2 √(d² − ρ²) + ρ (π − 2 acos(ρ / d)) with d = 6000, ρ = 1000 + 50.
+    let (d, rho) = (6000.0f64, 1050.0f64);
+    let taut =
+        2.0 * (d * d - rho * rho).sqrt() + rho * (std::f64::consts::PI - 2.0 * (rho / d).acos());
+    assert!(
+        plan.summary.distance_m >= taut - 300.0,
+        "{} < {taut}",
+        plan.summary.distance_m
+    );
+}
