@@ -3,6 +3,7 @@
 mod cells;
 mod mmg;
 mod plan;
+mod search;
 
 use std::process::{Command, Output};
 

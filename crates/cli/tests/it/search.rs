@@ -1,0 +1,111 @@
+//! `cgtc plan --planner search` and `cgtc evaluate`: the encounters in plan.json, byte-identical
+//! plans across two processes, the batch's lines and shards, bad settings.
+
+use crate::{assert_bad_input, cgtc};
+
+fn scenario(name: &str) -> String {
+    format!("{}/../../scenarios/{name}.ron", env!("CARGO_MANIFEST_DIR"))
+}
+
+#[test]
+fn search_plan_json_has_encounters_and_is_the_same_in_two_processes() {
+    let args = [
+        "plan",
+        &scenario("situation-3"),
+        "--planner",
+        "search",
+        "--json",
+        "--no-timing",
+    ];
+    let a = cgtc(&args);
+    let b = cgtc(&args);
+    assert_eq!(
+        a.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&a.stderr)
+    );
+    assert_eq!(a.stdout, b.stdout, "two processes, two different plans");
+    let v: serde_json::Value = serde_json::from_slice(&a.stdout).expect("json");
+    let e = &v["encounters"][0];
+    // Situation 3: the crosser comes from the own starboard side on a collision course.
+    assert_eq!(e["type"], "crossing_give_way");
+    assert_eq!(e["role"], "give_way");
+    for key in [
+        "first_action_t_s",
+        "first_action_deg",
+        "passed",
+        "compliant",
+        "violations",
+    ] {
+        assert!(e.get(key).is_some(), "missing {key}");
+    }
+    assert!(v["search"]["expansions"].as_u64().is_some_and(|n| n > 0));
+}
+
+#[test]
+fn evaluate_writes_one_line_per_scenario_and_shards_split_the_set() {
+    let files = [
+        scenario("situation-1"),
+        scenario("situation-3"),
+        scenario("small-obstacle"),
+    ];
+    let mut args = vec!["evaluate", "--no-timing"];
+    args.extend(files.iter().map(String::as_str));
+    let all = cgtc(&args);
+    assert_eq!(
+        all.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&all.stderr)
+    );
+    let lines: Vec<serde_json::Value> = String::from_utf8_lossy(&all.stdout)
+        .lines()
+        .map(|l| serde_json::from_str(l).expect("json line"))
+        .collect();
+    assert_eq!(lines.len(), 3);
+    assert!(lines
+        .iter()
+        .all(|l| l["status"] == "reached" && l["false_safe"] == false));
+    // Shards 1/2 and 2/2 together are the whole set, in the same order.
+    let mut joined = Vec::new();
+    for sh in ["1/2", "2/2"] {
+        let mut a = args.clone();
+        a.extend(["--shard", sh]);
+        let out = cgtc(&a);
+        joined.extend(
+            String::from_utf8_lossy(&out.stdout)
+                .lines()
+                .map(str::to_string),
+        );
+    }
+    let mut whole: Vec<String> = String::from_utf8_lossy(&all.stdout)
+        .lines()
+        .map(str::to_string)
+        .collect();
+    whole.sort();
+    joined.sort();
+    assert_eq!(whole, joined);
+}
+
+#[test]
+fn bad_shard_and_bad_search_settings_exit_2() {
+    assert_bad_input(
+        &cgtc(&["evaluate", "--shard", "3/2", &scenario("situation-1")]),
+        &["--shard"],
+    );
+    let dir = tempfile::tempdir().expect("tempdir");
+    let text = std::fs::read_to_string(scenario("situation-1"))
+        .expect("scenario")
+        .replacen(
+            "\n)",
+            "\n    settings: PlannerSettings(search: SearchSettings(max_expansions: 0)),\n)",
+            1,
+        );
+    let p = dir.path().join("bad.ron");
+    std::fs::write(&p, text).expect("write");
+    assert_bad_input(
+        &cgtc(&["plan", p.to_str().expect("utf8"), "--planner", "search"]),
+        &["settings.search.max_expansions"],
+    );
+}
