@@ -11,6 +11,9 @@ pub enum MmgError {
         /// The bundled names.
         known: String,
     },
+    /// A file that could not be read (missing, not a regular file, too large, not UTF-8).
+    #[error(transparent)]
+    Read(#[from] crate::io::ReadError),
     /// A file that could not be read.
     #[error("cannot read {path}: {message}")]
     Io {
@@ -28,7 +31,7 @@ pub enum MmgError {
         message: String,
     },
     /// A numeric field out of its valid range.
-    #[error("{origin}: field `{field}` = {value}: {requirement}")]
+    #[error("{origin}: field `{field}` = {}: {requirement}", crate::Compact(*.value))]
     InvalidField {
         /// Where the value came from.
         origin: String,
@@ -50,7 +53,7 @@ pub enum MmgError {
         requirement: &'static str,
     },
     /// No propeller rate balances the resistance at the requested speed.
-    #[error("no self-propulsion point for {vessel} at {speed_mps} m/s: {reason}")]
+    #[error("no self-propulsion point for {vessel} at {} m/s: {reason}", crate::Compact(*.speed_mps))]
     NoSelfPropulsion {
         /// Vessel name.
         vessel: String,
@@ -70,7 +73,7 @@ pub enum MmgError {
         what: String,
     },
     /// A manoeuvre that did not reach its end condition within its time limit.
-    #[error("{manoeuvre} with {vessel} did not complete within {limit_s} s: {what}")]
+    #[error("{manoeuvre} with {vessel} did not complete within {} s: {what}", crate::Compact(*.limit_s))]
     Incomplete {
         /// Which manoeuvre.
         manoeuvre: String,
@@ -82,7 +85,7 @@ pub enum MmgError {
         what: String,
     },
     /// An argument of a simulation or manoeuvre out of range.
-    #[error("`{field}` = {value}: {requirement}")]
+    #[error("`{field}` = {}: {requirement}", crate::Compact(*.value))]
     InvalidArgument {
         /// The argument.
         field: String,

@@ -22,8 +22,10 @@
 //! `thiserror` (the error enum).
 #![deny(missing_docs)]
 
+pub mod display;
 pub mod error;
 pub mod frame;
+pub mod io;
 pub mod manoeuvres;
 pub mod model;
 pub mod propulsion;
@@ -31,7 +33,9 @@ pub mod sim;
 pub mod stability;
 pub mod vessel;
 
+pub use display::Compact;
 pub use error::MmgError;
+pub use io::{read_text_file, ReadError};
 pub use manoeuvres::{InitialTurningResult, TurningResult, ZigzagResult};
 pub use model::{Accelerations, Forces, Ship};
 pub use propulsion::{PropellerMode, SpeedGovernor};

@@ -21,6 +21,21 @@ use crate::propulsion::PropellerMode;
 /// with the ship's length so model-scale ships get proportionally smaller steps.
 pub const DEFAULT_STEP_S: f64 = 0.1;
 
+/// Most integration steps one simulation of a rudder schedule may take when it is checked with
+/// [`Simulator::check_schedule`] (the `cgtc mmg simulate` front door). Every step keeps a
+/// [`ShipState`] of 72 bytes and becomes a CSV line of ~90 bytes, so 2e6 steps are ~150 MB of
+/// states and ~180 MB of text: 44 h of simulated time at paper-usv's 0.08 s step. A longer
+/// duration is refused instead of exhausting memory.
+pub const MAX_SIMULATION_STEPS: f64 = 2.0e6;
+
+/// Most commands a rudder schedule may hold (8 MB of commands); with the binary-search lookup
+/// of [`RudderSchedule::command_rad`] their number costs O(log n) per step.
+pub const MAX_SCHEDULE_COMMANDS: usize = 1_000_000;
+
+/// Slack (deg) on the steering limit when schedule commands are checked against it: commands
+/// computed by interpolation may sit a rounding error outside the exact limit.
+pub const RUDDER_LIMIT_SLACK_DEG: f64 = 1e-9;
+
 /// The complete dynamic state of a ship. Positions and heading are in the world frame (x east,
 /// y north, heading clockwise from north, unwrapped: it keeps counting past ±180°).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -133,6 +148,13 @@ impl RudderSchedule {
                 "must be positive and finite",
             ));
         }
+        if self.commands.len() > MAX_SCHEDULE_COMMANDS {
+            return Err(bad(
+                "commands".into(),
+                self.commands.len() as f64,
+                "too many commands: at most 1000000 (MAX_SCHEDULE_COMMANDS)",
+            ));
+        }
         let mut last = f64::NEG_INFINITY;
         for (i, c) in self.commands.iter().enumerate() {
             if !(c.t_s.is_finite() && c.t_s >= 0.0) {
@@ -161,21 +183,23 @@ impl RudderSchedule {
         Ok(())
     }
 
-    /// Commanded angle (rad) at time `t_s`.
+    /// Commanded angle (rad) at time `t_s`: the last command whose time is not after `t_s`
+    /// (a binary search, O(log n); the times are in increasing order).
     pub fn command_rad(&self, t_s: f64) -> f64 {
-        self.commands
-            .iter()
-            .rev()
-            .find(|c| c.t_s <= t_s)
+        let i = self.commands.partition_point(|c| c.t_s <= t_s);
+        i.checked_sub(1)
+            .and_then(|k| self.commands.get(k))
             .map_or(0.0, |c| deg_to_rad(c.rudder_deg))
     }
 
-    /// Switching times strictly inside (t0, t1).
+    /// Switching times strictly inside (t0, t1), found by a binary search for the first one
+    /// after `t0` (O(log n) plus the switches returned).
     fn switches_in(&self, t0: f64, t1: f64) -> impl Iterator<Item = f64> + '_ {
-        self.commands
+        let first = self.commands.partition_point(|c| c.t_s <= t0);
+        self.commands[first..]
             .iter()
             .map(|c| c.t_s)
-            .filter(move |&t| t > t0 && t < t1)
+            .take_while(move |&t| t < t1)
     }
 }
 
@@ -401,7 +425,52 @@ impl Simulator {
         Ok(track)
     }
 
-    /// Simulates a rudder schedule from `initial` for the schedule's duration.
+    /// Refuses commands beyond the steering limit (the gear would clamp them silently): in a
+    /// user's schedule a 1e9° command is a mistake, not a request for full rudder.
+    fn check_commands(&self, schedule: &RudderSchedule) -> Result<(), MmgError> {
+        let limit_deg = self.ship.vessel().steering.limit_deg;
+        for (i, c) in schedule.commands.iter().enumerate() {
+            if c.rudder_deg.abs() > limit_deg + RUDDER_LIMIT_SLACK_DEG {
+                return Err(MmgError::InvalidArgument {
+                    field: format!("commands[{i}].rudder_deg"),
+                    value: c.rudder_deg,
+                    requirement: format!(
+                        "beyond the steering limit of ±{limit_deg}° of {}: command at most the limit",
+                        self.ship.vessel().name
+                    ),
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Every check of a user's rudder schedule before [`Self::run_schedule`]: times, angles and
+    /// count ([`RudderSchedule::validate`]), commands within the steering limit, and a duration
+    /// of at most [`MAX_SIMULATION_STEPS`] steps of this simulator.
+    pub fn check_schedule(&self, schedule: &RudderSchedule) -> Result<(), MmgError> {
+        schedule.validate()?;
+        self.check_commands(schedule)?;
+        let steps = schedule.duration_s / self.step_s;
+        if steps > MAX_SIMULATION_STEPS {
+            return Err(MmgError::InvalidArgument {
+                field: "duration_s".into(),
+                value: schedule.duration_s,
+                requirement: format!(
+                    "implies {} integration steps of {} s, more than the {} allowed (MAX_SIMULATION_STEPS, memory): simulate at most {} s",
+                    crate::Compact(steps.ceil()),
+                    self.step_s,
+                    crate::Compact(MAX_SIMULATION_STEPS),
+                    crate::Compact((MAX_SIMULATION_STEPS * self.step_s).floor())
+                ),
+            });
+        }
+        Ok(())
+    }
+
+    /// Simulates a rudder schedule from `initial` for the schedule's duration. The schedule is
+    /// validated; commands beyond the limit are clamped by the gear, and the duration is not
+    /// bounded here (a long plan's audit simulates more): front doors that take a user's
+    /// schedule call [`Self::check_schedule`] first.
     pub fn run_schedule(
         &self,
         initial: ShipState,

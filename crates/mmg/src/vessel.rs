@@ -216,10 +216,7 @@ impl Vessel {
         }
         let path = std::path::Path::new(name_or_path);
         if path.exists() || name_or_path.ends_with(".ron") {
-            let text = std::fs::read_to_string(path).map_err(|e| MmgError::Io {
-                path: name_or_path.to_string(),
-                message: e.to_string(),
-            })?;
+            let text = crate::io::read_text_file(path, crate::io::MAX_INPUT_FILE_BYTES)?;
             return Self::from_ron(&text, name_or_path);
         }
         Err(MmgError::UnknownVessel {

@@ -80,7 +80,10 @@ fn unknown_vessel_lists_the_bundled_ones() {
         "{text}"
     );
     let err = Vessel::load("/no/such/file.ron").expect_err("missing file");
-    assert!(matches!(err, MmgError::Io { .. }), "{err:?}");
+    assert!(
+        matches!(err, MmgError::Read(cgtc_mmg::ReadError::Io { .. })),
+        "{err:?}"
+    );
 }
 
 #[test]
@@ -93,4 +96,66 @@ fn bad_manoeuvre_arguments_are_refused() {
     }
     assert!(s.with_step(0.0).is_err());
     assert!(s.with_step(f64::NAN).is_err());
+}
+
+#[test]
+fn user_schedules_are_checked_against_the_limit_and_the_step_bound() {
+    use cgtc_mmg::{RudderCommand, RudderSchedule};
+    let ship = Ship::new(Vessel::bundled("paper-usv").expect("bundled")).expect("valid");
+    let s = Simulator::constant_rate(ship).expect("sim");
+    let check = |rudder_deg: f64, duration_s: f64, needles: &[&str]| {
+        let schedule = RudderSchedule {
+            commands: vec![RudderCommand {
+                t_s: 0.0,
+                rudder_deg,
+            }],
+            duration_s,
+        };
+        match s.check_schedule(&schedule) {
+            Ok(()) => assert!(needles.is_empty(), "accepted {rudder_deg} {duration_s}"),
+            Err(e) => {
+                let text = e.to_string();
+                assert!(!needles.is_empty(), "refused: {text}");
+                for n in needles {
+                    assert!(text.contains(n), "`{n}` missing from {text}");
+                }
+            }
+        }
+    };
+    check(35.0, 300.0, &[]);
+    check(-35.0, 300.0, &[]);
+    check(
+        1e9,
+        300.0,
+        &["commands[0].rudder_deg", "1e9", "steering limit"],
+    );
+    check(-35.5, 300.0, &["commands[0].rudder_deg", "-35.5"]);
+    check(10.0, 1e12, &["duration_s", "1e12", "MAX_SIMULATION_STEPS"]);
+    check(10.0, 1e300, &["duration_s", "1e300"]);
+}
+
+#[test]
+fn schedule_lookup_is_a_binary_search_with_the_same_result() {
+    use cgtc_mmg::{RudderCommand, RudderSchedule};
+    let commands: Vec<RudderCommand> = (0..1000)
+        .map(|k| RudderCommand {
+            t_s: f64::from(k) * 0.5,
+            rudder_deg: f64::from(k % 7) - 3.0,
+        })
+        .collect();
+    let s = RudderSchedule {
+        commands: commands.clone(),
+        duration_s: 600.0,
+    };
+    let linear = |t: f64| {
+        commands
+            .iter()
+            .rev()
+            .find(|c| c.t_s <= t)
+            .map_or(0.0, |c| cgtc_mmg::frame::deg_to_rad(c.rudder_deg))
+    };
+    for k in 0..2100 {
+        let t = f64::from(k) * 0.2437 - 1.0;
+        assert_eq!(s.command_rad(t).to_bits(), linear(t).to_bits(), "t = {t}");
+    }
 }
