@@ -17,7 +17,7 @@ pub enum CellError {
         source: cgtc_fit::FitError,
     },
     /// A generator setting out of range.
-    #[error("setting `{field}` = {value}: {requirement}")]
+    #[error("setting `{field}` = {}: {requirement}", cgtc_mmg::Compact(*.value))]
     InvalidSetting {
         /// The setting.
         field: &'static str,
@@ -95,7 +95,7 @@ pub enum CellError {
         expected: u32,
     },
     /// A rudder angle outside the library.
-    #[error("rudder angle {rudder_deg}° is outside the library's range [{min_deg}°, {max_deg}°]")]
+    #[error("rudder angle {}° is outside the library's range [{min_deg}°, {max_deg}°]", cgtc_mmg::Compact(*.rudder_deg))]
     OutOfRange {
         /// Asked.
         rudder_deg: f64,
@@ -104,6 +104,35 @@ pub enum CellError {
         /// Library maximum.
         max_deg: f64,
     },
+    /// A rudder step that implies more cells than a library may hold.
+    #[error("setting `rudder_step_deg` = {}: implies {} cells over the rudder range of {range_deg}°, more than the {max_cells} a library may hold (MAX_LIBRARY_CELLS, with at most MAX_LIBRARY_SAMPLES track samples in all): use a larger step", cgtc_mmg::Compact(*.rudder_step_deg), cgtc_mmg::Compact(*.cells))]
+    TooManyCells {
+        /// The step (deg).
+        rudder_step_deg: f64,
+        /// The rudder range it divides (deg).
+        range_deg: f64,
+        /// The number of cells it implies.
+        cells: f64,
+        /// The most allowed with the library's track samples.
+        max_cells: usize,
+    },
+    /// A library whose structure breaks an invariant the generator and the planner rely on
+    /// (its checksum may be right: the checksum is easy to recompute after an edit).
+    #[error("{origin}: invalid cell library: `{field}` = {value}: {requirement}; rebuild it with `cgtc cells build` or `cargo xtask regenerate-cells`")]
+    InvalidLibrary {
+        /// Where it came from.
+        origin: String,
+        /// The field path, with the cell index: `cells[12].track.x_m`.
+        field: String,
+        /// The offending value, compactly formatted (a number, a length).
+        value: String,
+        /// What it must satisfy.
+        requirement: String,
+    },
+    /// A library file that could not be read (missing, not a regular file, too large, not
+    /// UTF-8).
+    #[error(transparent)]
+    Read(#[from] cgtc_mmg::ReadError),
     /// A file that could not be read or written.
     #[error("{path}: {message}")]
     Io {

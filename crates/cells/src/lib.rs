@@ -17,7 +17,9 @@
 //! * **Deterministic parallelism.** Cells are independent simulations run on rayon and collected
 //!   in order; no float is reduced across threads. The same settings give the same bytes.
 //! * **Files can be trusted.** A library refuses to load when its content does not match its
-//!   checksum, and refuses to serve a vessel it was not built from.
+//!   checksum or breaks any structural invariant the generator and the planner rely on (the
+//!   checksum is easy to recompute after an edit; [`validate`]), and refuses to serve a vessel it
+//!   was not built from. Files are read with a size limit and only when they are regular files.
 //!
 //! Dependencies: `cgtc-mmg`, `cgtc-fit`, `nalgebra` (poses), `rayon` (parallel generation),
 //! `serde` + `ron` (storage), `thiserror`, `indicatif` (a progress bar on terminals only).
@@ -29,6 +31,7 @@ pub mod generator;
 pub mod library;
 pub mod relations;
 pub mod settings;
+pub mod validate;
 
 pub use cell::{Cell, CellSimulator, CellTrack, Residuals};
 pub use error::CellError;

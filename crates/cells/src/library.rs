@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 use crate::cell::{Cell, CellSimulator};
 use crate::error::CellError;
 use crate::relations::RelationalFunctions;
-use crate::settings::{CellSettings, MAX_HEADING_CHANGE_DEG};
+use crate::settings::{implied_cell_count, max_cells_for, CellSettings, MAX_HEADING_CHANGE_DEG};
 
 /// Version of the file format and of the generator; part of the fingerprint, so a change of
 /// either invalidates committed libraries.
@@ -201,6 +201,18 @@ impl CellLibrary {
         let ship = Ship::new(vessel.clone())?;
         let cs = CellSimulator::new(ship, settings)?;
         let limit = vessel.steering.limit_deg;
+        // Refuse a step that implies too many cells before simulating anything (the starboard
+        // cut is at most the limit, so the port-to-starboard-limit range bounds the count).
+        let implied = implied_cell_count(-limit, limit, settings.rudder_step_deg);
+        let max_cells = max_cells_for(settings.track_samples);
+        if implied > max_cells as f64 {
+            return Err(CellError::TooManyCells {
+                rudder_step_deg: settings.rudder_step_deg,
+                range_deg: 2.0 * limit,
+                cells: implied,
+                max_cells,
+            });
+        }
         let name = vessel.name.clone();
         let calib = |what: String| CellError::Calibration {
             vessel: name.clone(),
@@ -335,8 +347,8 @@ impl CellLibrary {
         format!("{GENERATED_HEADER}\n{body}\n")
     }
 
-    /// Parses a library file and checks its format version and checksum. `origin` names the
-    /// source in errors.
+    /// Parses a library file and checks its format version, its checksum and its structure
+    /// ([`CellLibrary::validate`]). `origin` names the source in errors.
     pub fn from_file_text(text: &str, origin: &str) -> Result<CellLibrary, CellError> {
         let lib: CellLibrary = ron::from_str(text).map_err(|e| CellError::Parse {
             origin: origin.to_string(),
@@ -357,41 +369,13 @@ impl CellLibrary {
                 computed,
             });
         }
-        lib.check_consistency(origin)?;
+        lib.validate(origin)?;
         Ok(lib)
-    }
-
-    /// Structural checks a checksum cannot make (a library assembled in code, say).
-    fn check_consistency(&self, origin: &str) -> Result<(), CellError> {
-        let bad = |what: String| CellError::Parse {
-            origin: origin.to_string(),
-            message: what,
-        };
-        if self.cells.len() < 2 {
-            return Err(bad(format!(
-                "{} cells: a library needs at least 2",
-                self.cells.len()
-            )));
-        }
-        if self.cells.windows(2).any(|w| {
-            w[1].rudder_deg.partial_cmp(&w[0].rudder_deg) != Some(std::cmp::Ordering::Greater)
-        }) {
-            return Err(bad(
-                "cells are not in strictly increasing rudder angle".into()
-            ));
-        }
-        if let Some(c) = self.cells.iter().find(|c| c.track.len() < 2) {
-            return Err(bad(format!("cell δ0 = {}° has no track", c.rudder_deg)));
-        }
-        Ok(())
     }
 
     /// Reads and checks a library file.
     pub fn load(path: &std::path::Path) -> Result<CellLibrary, CellError> {
-        let text = std::fs::read_to_string(path).map_err(|e| CellError::Io {
-            path: path.display().to_string(),
-            message: e.to_string(),
-        })?;
+        let text = cgtc_mmg::read_text_file(path, cgtc_mmg::io::MAX_LIBRARY_FILE_BYTES)?;
         Self::from_file_text(&text, &path.display().to_string())
     }
 

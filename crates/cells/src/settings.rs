@@ -50,6 +50,30 @@ impl Default for Tolerances {
 /// and the bound keeps the simulations' memory small.
 pub const MAX_RADIUS_M: f64 = 5.0e4;
 
+/// Most cells a library may hold: a rudder step of 0.007° over a 70° range. The bundled library
+/// has 133; more cells than this buy no accuracy (the interpolation error is already far below
+/// a metre at 0.5°) and only cost build time and memory.
+pub const MAX_LIBRARY_CELLS: usize = 10_000;
+/// Most track samples a library may hold in all (cells × `track_samples`): 400 000 samples of 8
+/// numbers are 26 MB in memory and ~60 MB of RON, within the file limit
+/// (`cgtc_mmg::io::MAX_LIBRARY_FILE_BYTES`). The bundled library holds 8 113.
+pub const MAX_LIBRARY_SAMPLES: usize = 400_000;
+
+/// The number of cells [`crate::library::rudder_grid`] makes for a rudder range and step,
+/// computed without building the grid (an upper bound by one: the starboard cut may coincide
+/// with a multiple of the step). Infinite for a step that is not positive and finite.
+pub fn implied_cell_count(min_deg: f64, max_deg: f64, step_deg: f64) -> f64 {
+    if !(step_deg.is_finite() && step_deg > 0.0) {
+        return f64::INFINITY;
+    }
+    ((max_deg - min_deg) / step_deg).max(0.0).floor() + 2.0
+}
+
+/// The most cells a library with `track_samples` samples per cell may hold.
+pub fn max_cells_for(track_samples: usize) -> usize {
+    MAX_LIBRARY_CELLS.min(MAX_LIBRARY_SAMPLES / track_samples.max(1))
+}
+
 /// Default rudder-angle spacing of the library (deg).
 pub const DEFAULT_RUDDER_STEP_DEG: f64 = 0.5;
 /// Default number of resampled track points per cell (uniform in time from start to end).

@@ -3,6 +3,7 @@
 
 mod files;
 mod generator;
+mod hostile;
 mod library;
 mod splicing;
 
