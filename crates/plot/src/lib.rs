@@ -96,10 +96,23 @@ fn fmt_num(v: f64) -> String {
     s.to_string()
 }
 
-fn esc(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
+/// Text made safe for SVG (XML 1.0) element content (labels are only ever written there): the
+/// markup characters as entities, and control characters — which XML 1.0 forbids even as character references, and
+/// which would make the whole file invalid — shown as visible `\u{..}` escapes.
+pub fn esc(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            c if c.is_control() || matches!(c, '\u{fffe}' | '\u{ffff}') => {
+                out.extend(c.escape_unicode());
+            }
+            c => out.push(c),
+        }
+    }
+    out
 }
 
 impl Figure {
@@ -349,6 +362,23 @@ mod tests {
             padded_extent(&[1.0, -2.0], &[3.0], 0.5),
             ((-2.5, 1.5), (2.5, 3.5))
         );
+    }
+
+    #[test]
+    fn text_is_escaped_for_xml() {
+        let check = |input: &str, expected: &str| assert_eq!(esc(input), expected);
+        check("plain", "plain");
+        check("a<b>&\"c'", "a&lt;b&gt;&amp;\"c'");
+        check("\u{1b}[2J", "\\u{1b}[2J");
+        check("nul\0", "nul\\u{0}");
+        check("line\nbreak", "line\\u{a}break");
+        check("\u{9b}", "\\u{9b}");
+        check("ß ⚓", "ß ⚓");
+        let mut f = Figure::new(100.0, 100.0, (0.0, 1.0), (0.0, 1.0), false);
+        f.labels("\u{1b}]0;title\u{7}", "x", "y")
+            .text(0.5, 0.5, "ship\u{0}", "#000");
+        let svg = f.to_svg();
+        assert!(!svg.chars().any(|c| c.is_control() && c != '\n'), "{svg}");
     }
 
     #[test]
