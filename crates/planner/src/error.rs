@@ -22,7 +22,7 @@ pub enum PlanError {
         message: String,
     },
     /// A scenario field out of range.
-    #[error("{origin}: field `{field}` = {value}: {requirement}")]
+    #[error("{origin}: field `{field}` = {}: {requirement}", cgtc_mmg::Compact(*.value))]
     InvalidField {
         /// Where it came from.
         origin: String,

@@ -231,10 +231,8 @@ impl Scenario {
     /// Reads a scenario file.
     pub fn load(path: &std::path::Path) -> Result<Scenario, PlanError> {
         let origin = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| PlanError::Parse {
-            origin: origin.clone(),
-            message: format!("cannot read: {e}"),
-        })?;
+        let text = cgtc_mmg::read_text_file(path, cgtc_mmg::io::MAX_INPUT_FILE_BYTES)
+            .map_err(cgtc_mmg::MmgError::from)?;
         Self::from_ron(&text, &origin)
     }
 
