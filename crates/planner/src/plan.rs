@@ -219,12 +219,19 @@ pub struct Plan {
     pub checking_helm_gain_s: Option<f64>,
 }
 
+/// Rudder angles below this magnitude (deg) are no steering: [`Plan::rudder_schedule`] gives
+/// them no commands (1e-9° is far below any steering gear's resolution).
+pub const NEGLIGIBLE_RUDDER_DEG: f64 = 1e-9;
+
 impl Plan {
     /// The plan's rudder schedule: δ₀ at each step's start, 0 at its release.
     pub fn rudder_schedule(&self) -> cgtc_mmg::RudderSchedule {
-        let mut commands = Vec::new();
+        let mut commands: Vec<cgtc_mmg::RudderCommand> = Vec::new();
         for s in &self.steps {
-            if s.rudder_deg == 0.0 {
+            // Open-water cells carry rounding-level rudders (~1e-17°): no steering, no commands
+            // (unless a previous command is still in force and must be replaced).
+            let at_zero = commands.last().is_none_or(|c| c.rudder_deg == 0.0);
+            if s.rudder_deg.abs() < NEGLIGIBLE_RUDDER_DEG && at_zero {
                 continue;
             }
             commands.push(cgtc_mmg::RudderCommand {
