@@ -3,7 +3,7 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 use cgtc_cells::{BuildOptions, CellLibrary, CellSettings};
 use cgtc_mmg::{Ship, Simulator, Vessel};
 use clap::Subcommand;
@@ -27,7 +27,7 @@ pub enum CellsCommand {
         out: PathBuf,
         /// Checking-helm stabilisation with this yaw gain k in seconds (δ = −k r after the
         /// release): a departure from the paper's rule 2 for course-unstable hulls.
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         checking_helm: Option<f64>,
     },
     /// Draw the library's figures (cell fan, θ(δ) fit, std by degree) as SVG into a folder.
@@ -117,8 +117,7 @@ pub fn run(cmd: CellsCommand) -> Result<ExitCode> {
                     progress: true,
                 },
             )?;
-            std::fs::write(&out, lib.to_file_text())
-                .with_context(|| format!("cannot write {}", out.display()))?;
+            crate::write::write_file(&out, lib.to_file_text())?;
             outln!(
                 "wrote {} cells for {} (R = {} m, T_h = {:.3} s, rudder {:.2}° … {:.2}°) to {}",
                 lib.cells.len(),
@@ -132,12 +131,10 @@ pub fn run(cmd: CellsCommand) -> Result<ExitCode> {
         }
         CellsCommand::Figures { library, out } => {
             let lib = load_library(library.as_ref())?;
-            std::fs::create_dir_all(&out)
-                .with_context(|| format!("cannot create {}", out.display()))?;
+            crate::write::create_dir(&out)?;
             for (name, svg) in crate::figures::cell_figures(&lib) {
                 let path = out.join(name);
-                std::fs::write(&path, svg)
-                    .with_context(|| format!("cannot write {}", path.display()))?;
+                crate::write::write_file(&path, svg)?;
                 outln!("wrote {}", path.display());
             }
         }

@@ -6,7 +6,7 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 use cgtc_planner::Status;
 use clap::Args;
 
@@ -22,8 +22,7 @@ pub fn run(args: DemoArgs) -> Result<ExitCode> {
     let exp = crate::experiments::run_all(&lib)?;
     crate::experiments::write_outputs(&exp, &args.out)?;
     let radius = lib.settings.radius_m;
-    std::fs::create_dir_all(&args.out)
-        .with_context(|| format!("cannot create {}", args.out.display()))?;
+    crate::write::create_dir(&args.out)?;
     let mut index = String::from("# cgtc demo\n\nEvery bundled scenario planned with the embedded `paper-usv` library (R = 600 m) and audited by an independent MMG re-simulation.\n\n| scenario | status | cells | distance (m) | steering | min clearance (m) | min ship distance (m) | audit | plot |\n|---|---|---|---|---|---|---|---|---|\n");
     let mut all_reached = true;
     outln!(
@@ -41,17 +40,16 @@ pub fn run(args: DemoArgs) -> Result<ExitCode> {
         let scenario = cgtc_planner::bundled_scenario(name)?;
         let plan = cgtc_planner::plan_scenario(scenario.clone(), Some(lib.clone()), name)?;
         let dir = args.out.join("scenarios").join(name);
-        std::fs::create_dir_all(&dir)
-            .with_context(|| format!("cannot create {}", dir.display()))?;
+        crate::write::create_dir(&dir)?;
         let domain = scenario.own_ship.domain_radius_m.unwrap_or(radius);
         let doc = crate::plan_cmd::plan_json(&plan, &scenario);
-        std::fs::write(dir.join("plan.json"), serde_json::to_string_pretty(&doc)?)?;
-        std::fs::write(
-            dir.join("trajectory.csv"),
+        crate::write::write_file(&dir.join("plan.json"), serde_json::to_string_pretty(&doc)?)?;
+        crate::write::write_file(
+            &dir.join("trajectory.csv"),
             crate::plan_cmd::trajectory_csv(&plan),
         )?;
-        std::fs::write(
-            dir.join("plot.svg"),
+        crate::write::write_file(
+            &dir.join("plot.svg"),
             crate::plan_cmd::plot_svg(&plan, &scenario, radius, domain),
         )?;
         let fmt = |v: &serde_json::Value| v.as_f64().map_or("-".to_string(), |x| format!("{x:.0}"));
@@ -83,7 +81,7 @@ pub fn run(args: DemoArgs) -> Result<ExitCode> {
         );
     }
     index.push_str("\nThe paper's experiments reproduced: [report.md](report.md) (figures in `figures/`, numbers in `results.json`).\n");
-    std::fs::write(args.out.join("index.md"), index)?;
+    crate::write::write_file(&args.out.join("index.md"), index)?;
     outln!(
         "\nthe paper's experiments: {0}/report.md ({1} figures in {0}/figures, numbers in {0}/results.json)\nthe {2} bundled scenarios: {0}/index.md (plans and plots in {0}/scenarios/)",
         args.out.display(),

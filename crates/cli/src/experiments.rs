@@ -9,7 +9,7 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 use cgtc_cells::CellLibrary;
 use cgtc_planner::{GridUnits, HeadingRule, Plan, Planner, Scenario, Status};
 use cgtc_plot::{padded_extent, Figure, Style};
@@ -900,14 +900,14 @@ pub fn run_all(lib: &CellLibrary) -> Result<Outputs> {
 /// Writes the outputs into `dir` (report.md, results.json, figures/).
 pub fn write_outputs(o: &Outputs, dir: &Path) -> Result<()> {
     let figs = dir.join("figures");
-    std::fs::create_dir_all(&figs).with_context(|| format!("cannot create {}", figs.display()))?;
-    std::fs::write(dir.join("report.md"), &o.report)?;
-    std::fs::write(
-        dir.join("results.json"),
+    crate::write::create_dir(&figs)?;
+    crate::write::write_file(&dir.join("report.md"), &o.report)?;
+    crate::write::write_file(
+        &dir.join("results.json"),
         serde_json::to_string_pretty(&o.results)? + "\n",
     )?;
     for (name, svg) in &o.figures {
-        std::fs::write(figs.join(name), svg)?;
+        crate::write::write_file(&figs.join(name), svg)?;
     }
     Ok(())
 }

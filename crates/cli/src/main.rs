@@ -2,22 +2,15 @@
 //! crates and prints; every decision lives in a library.
 //!
 //! Exit codes: 0 success, 2 bad input (one line on stderr naming file, field and value), 3 a
-//! plan that failed. `clap` gives argument parsing with the same exit code 2 for usage errors;
+//! plan that failed, 4 an output (stdout or a file) that could not be written. `clap` gives argument parsing with the same exit code 2 for usage errors;
 //! `anyhow` carries library errors up to the one place that prints them.
 
-/// `println!` that ends the process quietly when stdout is closed (`cgtc … | head`) instead of
-/// panicking, and reports any other write error on stderr.
+/// `println!` through [`write::out_line`]: escaped for the terminal, quiet once the reader of a
+/// pipe has gone (the command keeps its exit code), exit 4 on any other write error.
 macro_rules! outln {
-    ($($arg:tt)*) => {{
-        use std::io::Write as _;
-        if let Err(e) = writeln!(std::io::stdout().lock(), $($arg)*) {
-            if e.kind() == std::io::ErrorKind::BrokenPipe {
-                std::process::exit(0);
-            }
-            eprintln!("error: cannot write to stdout: {e}");
-            std::process::exit(1);
-        }
-    }};
+    ($($arg:tt)*) => {
+        $crate::write::out_line(format_args!($($arg)*))
+    };
 }
 
 mod cells_cmd;
@@ -26,6 +19,7 @@ mod experiments;
 mod figures;
 mod mmg_cmd;
 mod plan_cmd;
+mod write;
 
 use std::process::ExitCode;
 
@@ -76,8 +70,12 @@ fn main() -> ExitCode {
                 .map(|c| c.to_string())
                 .collect::<Vec<_>>()
                 .join(": ");
-            eprintln!("error: {msg}");
-            ExitCode::from(EXIT_BAD_INPUT)
+            eprintln!("error: {}", write::escape_line(&msg));
+            ExitCode::from(if write::is_output_error(&e) {
+                write::EXIT_OUTPUT_FAILED
+            } else {
+                EXIT_BAD_INPUT
+            })
         }
     }
 }

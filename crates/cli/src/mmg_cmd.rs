@@ -29,7 +29,7 @@ pub enum MmgCommand {
         #[arg(long)]
         vessel: String,
         /// Rudder and switching-heading angle in degrees (10 and 20 carry IMO verdicts).
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         angle: f64,
         /// Print JSON instead of a table.
         #[arg(long)]
@@ -155,12 +155,12 @@ pub fn run(cmd: MmgCommand) -> Result<ExitCode> {
                 Simulator::constant_rate(ship)?
             };
             let path = rudder_schedule.display().to_string();
-            let text = std::fs::read_to_string(&rudder_schedule)
-                .with_context(|| format!("cannot read rudder schedule {path}"))?;
+            let text =
+                cgtc_mmg::read_text_file(&rudder_schedule, cgtc_mmg::io::MAX_INPUT_FILE_BYTES)
+                    .context("cannot read the rudder schedule")?;
             let schedule: RudderSchedule = ron::from_str(&text)
                 .map_err(|e| anyhow::anyhow!("{path}: malformed rudder schedule: {e}"))?;
-            schedule
-                .validate()
+            sim.check_schedule(&schedule)
                 .with_context(|| format!("{path}: invalid rudder schedule"))?;
             let u0 = sim.ship().vessel().service_speed_mps;
             let track = sim.run_schedule(ShipState::straight(0.0, 0.0, 0.0, u0), &schedule)?;
@@ -182,7 +182,7 @@ pub fn run(cmd: MmgCommand) -> Result<ExitCode> {
                     s.propeller_rps
                 );
             }
-            std::fs::write(&out, csv).with_context(|| format!("cannot write {}", out.display()))?;
+            crate::write::write_file(&out, csv)?;
             outln!(
                 "wrote {} states ({:.1} s) to {}",
                 track.len(),

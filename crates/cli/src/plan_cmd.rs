@@ -4,7 +4,7 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 use cgtc_cells::CellLibrary;
 use cgtc_planner::{Plan, Scenario, Status};
 use cgtc_plot::{diverging_color, padded_extent, Figure, Style};
@@ -306,7 +306,7 @@ pub fn plot_svg(plan: &Plan, scenario: &Scenario, radius_m: f64, domain_m: f64) 
 
 fn write(dir: &Path, name: &str, text: &str) -> Result<()> {
     let p = dir.join(name);
-    std::fs::write(&p, text).with_context(|| format!("cannot write {}", p.display()))
+    Ok(crate::write::write_file(&p, text)?)
 }
 
 pub fn run(args: PlanArgs) -> Result<ExitCode> {
@@ -332,7 +332,7 @@ pub fn run(args: PlanArgs) -> Result<ExitCode> {
     let doc = plan_json(&plan, &scenario);
     let text = serde_json::to_string_pretty(&doc)?;
     if let Some(dir) = &args.out {
-        std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+        crate::write::create_dir(dir)?;
         write(dir, "plan.json", &text)?;
         write(dir, "trajectory.csv", &trajectory_csv(&plan))?;
         write(dir, "plot.svg", &plot_svg(&plan, &scenario, radius, domain))?;

@@ -1,0 +1,481 @@
+//! Hostile input and output conditions for the binary (issue 13): files that are not files,
+//! values that imply unbounded work, names that carry escape sequences, outputs that cannot be
+//! written. Each test is built from the defect's description.
+
+use std::io::Read as _;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+use std::time::{Duration, Instant};
+
+use crate::{assert_bad_input, cgtc};
+
+fn scenario(name: &str) -> String {
+    format!("{}/../../scenarios/{name}.ron", env!("CARGO_MANIFEST_DIR"))
+}
+
+fn path_str(p: &Path) -> &str {
+    p.to_str().expect("utf8 path")
+}
+
+/// A failing copy of small-obstacle (two steps only): exit 3.
+fn failing_scenario(dir: &Path) -> PathBuf {
+    let p = dir.join("failing.ron");
+    let text = std::fs::read_to_string(scenario("small-obstacle")).expect("read");
+    let text = text.replacen(
+        "obstacles:",
+        "settings: PlannerSettings(max_steps: 2),\n    obstacles:",
+        1,
+    );
+    std::fs::write(&p, text).expect("write");
+    p
+}
+
+/// Runs the binary and kills it after `limit` (a hang is a failure, not a stuck test).
+fn cgtc_within(args: &[&str], limit: Duration) -> Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_cgtc"))
+        .args(args)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("spawn");
+    let start = Instant::now();
+    loop {
+        if child.try_wait().expect("wait").is_some() {
+            return child.wait_with_output().expect("output");
+        }
+        if start.elapsed() > limit {
+            let _ = child.kill();
+            panic!("cgtc {args:?} still running after {limit:?}");
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+}
+
+fn schedule_file(dir: &Path, text: &str) -> String {
+    let p = dir.join("schedule.ron");
+    std::fs::write(&p, text).expect("write");
+    path_str(&p).to_string()
+}
+
+#[test]
+fn simulate_with_a_huge_duration_is_refused_naming_the_field() {
+    // Was: a memory abort (exit 134) with duration_s: 1e12.
+    let dir = tempfile::tempdir().expect("tempdir");
+    let s = schedule_file(
+        dir.path(),
+        "RudderSchedule(commands: [(t_s: 0.0, rudder_deg: 10.0)], duration_s: 1e12)",
+    );
+    let csv = dir.path().join("t.csv");
+    let out = cgtc_within(
+        &[
+            "mmg",
+            "simulate",
+            "--vessel",
+            "paper-usv",
+            "--rudder-schedule",
+            &s,
+            "--out",
+            path_str(&csv),
+        ],
+        Duration::from_secs(30),
+    );
+    assert_bad_input(&out, &["duration_s", "1e12", "MAX_SIMULATION_STEPS"]);
+    assert!(!csv.exists());
+}
+
+#[test]
+fn simulate_with_a_rudder_beyond_the_limit_is_refused_naming_the_command() {
+    // Was: silently clamped to the steering limit.
+    let dir = tempfile::tempdir().expect("tempdir");
+    let s = schedule_file(
+        dir.path(),
+        "RudderSchedule(commands: [(t_s: 0.0, rudder_deg: 10.0), (t_s: 5.0, rudder_deg: 1e9)], duration_s: 20.0)",
+    );
+    let out = cgtc(&[
+        "mmg",
+        "simulate",
+        "--vessel",
+        "paper-usv",
+        "--rudder-schedule",
+        &s,
+        "--out",
+        path_str(&dir.path().join("t.csv")),
+    ]);
+    assert_bad_input(&out, &["commands[1].rudder_deg", "1e9", "steering limit"]);
+}
+
+#[test]
+fn huge_numbers_in_messages_are_compact() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let s = schedule_file(
+        dir.path(),
+        "RudderSchedule(commands: [(t_s: 0.0, rudder_deg: 1e300)], duration_s: 20.0)",
+    );
+    let out = cgtc(&[
+        "mmg",
+        "simulate",
+        "--vessel",
+        "paper-usv",
+        "--rudder-schedule",
+        &s,
+        "--out",
+        path_str(&dir.path().join("t.csv")),
+    ]);
+    assert_bad_input(&out, &["1e300"]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.len() < 400 && !err.contains("0000000000"), "{err}");
+}
+
+#[test]
+fn zigzag_accepts_a_negative_angle() {
+    // Was: "unexpected argument '-1'" (refused as an unknown flag).
+    let out = cgtc(&[
+        "mmg",
+        "zigzag",
+        "--vessel",
+        "paper-usv",
+        "--angle",
+        "-10",
+        "--json",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("json");
+    assert_eq!(v["angle_deg"], 10.0);
+    // A negative checking-helm gain reaches validation instead of clap's flag parser.
+    let out = cgtc(&[
+        "cells",
+        "build",
+        "--vessel",
+        "paper-usv",
+        "--radius",
+        "600",
+        "--checking-helm",
+        "-1",
+        "--out",
+        "/nonexistent/x.ron",
+    ]);
+    assert_bad_input(&out, &["checking_helm_gain_s"]);
+}
+
+#[test]
+fn cells_build_with_a_tiny_rudder_step_is_refused_before_building() {
+    // Was: a memory abort (exit 134).
+    let out = cgtc_within(
+        &[
+            "cells",
+            "build",
+            "--vessel",
+            "paper-usv",
+            "--radius",
+            "600",
+            "--rudder-step",
+            "1e-9",
+            "--out",
+            "/nonexistent/x.ron",
+        ],
+        Duration::from_secs(30),
+    );
+    assert_bad_input(
+        &out,
+        &["rudder_step_deg", "1e-9", "cells", "MAX_LIBRARY_CELLS"],
+    );
+}
+
+/// The bundled library edited and re-sealed with a correct checksum.
+fn edited_library(dir: &Path, edit: impl FnOnce(&mut cgtc_cells::CellLibrary)) -> String {
+    let mut lib = cgtc_cells::default_library().expect("bundled");
+    edit(&mut lib);
+    lib.content_checksum = String::new();
+    let compact = ron::to_string(&lib).expect("ron");
+    lib.content_checksum = cgtc_cells::library::fnv1a_hex(compact.as_bytes());
+    let p = dir.join("edited.ron");
+    std::fs::write(&p, lib.to_file_text()).expect("write");
+    path_str(&p).to_string()
+}
+
+#[test]
+fn edited_libraries_are_refused_naming_cell_and_field() {
+    // Was: index out of bounds, a clamp panic, a memory abort.
+    let dir = tempfile::tempdir().expect("tempdir");
+    type Edit = fn(&mut cgtc_cells::CellLibrary);
+    let cases: [(Edit, &[&str]); 3] = [
+        (
+            |l| {
+                l.cells[5].track.x_m.pop();
+            },
+            &["cells[5].track.x_m", "60 samples"],
+        ),
+        (
+            |l| std::mem::swap(&mut l.rudder_min_deg, &mut l.rudder_max_deg),
+            &["rudder_min_deg"],
+        ),
+        (
+            |l| l.settings.rudder_step_deg = 1e-9,
+            &["settings.rudder_step_deg", "1e-9"],
+        ),
+    ];
+    for (edit, needles) in cases {
+        let lib = edited_library(dir.path(), edit);
+        assert_bad_input(&cgtc(&["cells", "info", "--library", &lib]), needles);
+        assert_bad_input(
+            &cgtc(&["plan", &scenario("small-obstacle"), "--library", &lib]),
+            needles,
+        );
+    }
+}
+
+#[test]
+fn devices_fifos_directories_and_huge_files_are_refused_quickly() {
+    // Was: /dev/zero read 2.1 GB before failing; a FIFO hung forever.
+    let dir = tempfile::tempdir().expect("tempdir");
+    let limit = Duration::from_secs(20);
+    let zero = "/dev/zero";
+    if Path::new(zero).exists() {
+        assert_bad_input(
+            &cgtc_within(&["plan", zero], limit),
+            &["/dev/zero", "character device"],
+        );
+        assert_bad_input(
+            &cgtc_within(&["cells", "info", "--library", zero], limit),
+            &["/dev/zero", "character device"],
+        );
+        assert_bad_input(
+            &cgtc_within(&["mmg", "turn", "--vessel", zero, "--rudder", "35"], limit),
+            &["/dev/zero", "character device"],
+        );
+    }
+    let fifo = dir.path().join("pipe.ron");
+    let made = Command::new("mkfifo")
+        .arg(&fifo)
+        .status()
+        .map(|s| s.success());
+    if made.unwrap_or(false) {
+        assert_bad_input(
+            &cgtc_within(&["plan", path_str(&fifo)], limit),
+            &["pipe.ron", "FIFO"],
+        );
+    }
+    let sub = dir.path().join("folder.ron");
+    std::fs::create_dir(&sub).expect("mkdir");
+    assert_bad_input(
+        &cgtc_within(
+            &["mmg", "turn", "--vessel", path_str(&sub), "--rudder", "35"],
+            limit,
+        ),
+        &["folder.ron", "a directory"],
+    );
+    // A sparse file larger than the limit is refused without being read.
+    let big = dir.path().join("big.ron");
+    let f = std::fs::File::create(&big).expect("create");
+    f.set_len(cgtc_mmg::io::MAX_INPUT_FILE_BYTES + 1)
+        .expect("set_len");
+    assert_bad_input(
+        &cgtc_within(&["plan", path_str(&big)], limit),
+        &["big.ron", "larger than the limit"],
+    );
+}
+
+#[test]
+fn a_leading_byte_order_mark_is_accepted() {
+    // Was: refused as malformed RON without saying why.
+    let dir = tempfile::tempdir().expect("tempdir");
+    let p = dir.path().join("bom.ron");
+    let text = std::fs::read_to_string(scenario("small-obstacle")).expect("read");
+    std::fs::write(&p, format!("\u{feff}{text}")).expect("write");
+    let out = cgtc(&["plan", path_str(&p), "--json"]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+#[test]
+fn control_characters_in_names_are_escaped_on_the_terminal_and_in_svg() {
+    // Was: an escape sequence in a name cleared the screen and made plot.svg invalid XML.
+    let dir = tempfile::tempdir().expect("tempdir");
+    let p = dir.path().join("esc.ron");
+    let text = std::fs::read_to_string(scenario("two-ships")).expect("read");
+    // Raw control characters in the RON strings (as a hostile file would carry them).
+    let text = text
+        .replacen("name: \"two-ships\"", "name: \"two\u{1b}[2J\u{7}ships\"", 1)
+        .replacen(
+            "name: \"from port\"",
+            "name: \"\u{1b}]0;pwned\u{7}\u{9b}port\"",
+            1,
+        );
+    std::fs::write(&p, &text).expect("write");
+    let out_dir = dir.path().join("out");
+    let out = cgtc(&["plan", path_str(&p), "--out", path_str(&out_dir)]);
+    assert!(
+        out.status.code() == Some(0) || out.status.code() == Some(3),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        !stdout.contains('\u{1b}') && !stdout.contains('\u{7}'),
+        "{stdout:?}"
+    );
+    assert!(stdout.contains("\\u{1b}[2J"), "{stdout}");
+    let svg = std::fs::read_to_string(out_dir.join("plot.svg")).expect("svg");
+    assert!(
+        !svg.chars().any(|c| c.is_control() && c != '\n'),
+        "control characters in the SVG"
+    );
+    // plan.json keeps the name exactly (JSON escapes it itself).
+    let json = std::fs::read_to_string(out_dir.join("plan.json")).expect("json");
+    let v: serde_json::Value = serde_json::from_str(&json).expect("valid json");
+    assert_eq!(v["scenario"], "two\u{1b}[2J\u{7}ships");
+}
+
+#[test]
+fn error_messages_stay_on_one_escaped_line() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let name = dir.path().join("bad\u{1b}[2Jname\nsecond.ron");
+    let out = cgtc(&["mmg", "turn", "--vessel", path_str(&name), "--rudder", "35"]);
+    assert_bad_input(&out, &["\\u{1b}[2J", "\\u{a}second"]);
+    assert!(!String::from_utf8_lossy(&out.stderr).contains('\u{1b}'));
+}
+
+/// Runs with stdout a pipe whose reader is closed before the output is written.
+fn with_closed_stdout(args: &[&str]) -> Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_cgtc"))
+        .args(args)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("spawn");
+    drop(child.stdout.take());
+    let mut err = Vec::new();
+    if let Some(mut e) = child.stderr.take() {
+        let _ = e.read_to_end(&mut err);
+    }
+    let status = child.wait().expect("wait");
+    Output {
+        status,
+        stdout: Vec::new(),
+        stderr: err,
+    }
+}
+
+#[test]
+fn a_failed_plan_piped_into_a_closed_reader_still_exits_3() {
+    // Was: exit 0 when stdout was piped to `head` (the broken pipe swallowed the failure).
+    let dir = tempfile::tempdir().expect("tempdir");
+    let p = failing_scenario(dir.path());
+    let out = with_closed_stdout(&["plan", path_str(&p)]);
+    assert_eq!(
+        out.status.code(),
+        Some(3),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let out = with_closed_stdout(&["plan", &scenario("small-obstacle")]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+#[test]
+fn a_failed_write_to_stdout_exits_4() {
+    // Was: exit 1, undocumented.
+    let full = Path::new("/dev/full");
+    if !full.exists() {
+        return;
+    }
+    let out = Command::new(env!("CARGO_BIN_EXE_cgtc"))
+        .args(["cells", "info"])
+        .stdout(
+            std::fs::OpenOptions::new()
+                .write(true)
+                .open(full)
+                .expect("/dev/full"),
+        )
+        .output()
+        .expect("run");
+    assert_eq!(
+        out.status.code(),
+        Some(4),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(String::from_utf8_lossy(&out.stderr).contains("cannot write to stdout"));
+}
+
+#[test]
+fn a_file_that_cannot_be_renamed_into_place_exits_4_and_leaves_no_temporary() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out_dir = dir.path().join("out");
+    // plot.svg is a non-empty directory: the rename into place fails.
+    std::fs::create_dir_all(out_dir.join("plot.svg").join("keep")).expect("mkdir");
+    let out = cgtc(&[
+        "plan",
+        &scenario("small-obstacle"),
+        "--out",
+        path_str(&out_dir),
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(4),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("cannot write") && err.contains("plot.svg"),
+        "{err}"
+    );
+    assert!(out_dir.join("plot.svg").join("keep").is_dir());
+    let stray: Vec<_> = std::fs::read_dir(&out_dir)
+        .expect("read_dir")
+        .filter_map(|e| e.ok())
+        .filter(|e| e.file_name().to_string_lossy().contains(".tmp-"))
+        .collect();
+    assert!(stray.is_empty(), "{stray:?}");
+}
+
+#[test]
+fn a_write_killed_mid_way_leaves_the_previous_file_whole() {
+    // The file-size limit (`ulimit -f`) kills the process with SIGXFSZ while it writes the new
+    // plan.json: the previous plan.json must be untouched, byte for byte.
+    if !Path::new("/bin/sh").exists() {
+        return;
+    }
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out_dir = dir.path().join("out");
+    let first = cgtc(&[
+        "plan",
+        &scenario("small-obstacle"),
+        "--out",
+        path_str(&out_dir),
+        "--no-timing",
+    ]);
+    assert_eq!(first.status.code(), Some(0));
+    let before = std::fs::read(out_dir.join("plan.json")).expect("plan.json");
+    assert!(
+        before.len() > 4096,
+        "the test needs a plan.json above the limit"
+    );
+    let status = Command::new("/bin/sh")
+        .arg("-c")
+        .arg("ulimit -f 4 && exec \"$0\" plan \"$1\" --out \"$2\" --no-timing")
+        .arg(env!("CARGO_BIN_EXE_cgtc"))
+        .arg(scenario("two-ships"))
+        .arg(&out_dir)
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .status()
+        .expect("sh");
+    assert!(!status.success(), "the limited run must fail: {status:?}");
+    let after = std::fs::read(out_dir.join("plan.json")).expect("plan.json still there");
+    assert_eq!(before, after, "the previous plan.json was damaged");
+}
