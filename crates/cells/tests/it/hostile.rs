@@ -378,7 +378,7 @@ fn seeded_edits_are_refused_with_a_typed_error_and_never_panic() {
         .ok()
         .and_then(|v| v.parse().ok())
         .unwrap_or(DEFAULT_CASES);
-    let mut rng = Rng(0x5eed_13);
+    let mut rng = Rng(0x005e_ed13);
     let mut accepted = 0;
     for case in 0..cases {
         let mut lib = base().clone();
