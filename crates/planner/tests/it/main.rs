@@ -6,6 +6,7 @@ mod free_water;
 mod look_ahead;
 mod properties;
 mod scenarios;
+mod schedule;
 
 use cgtc_planner::{Destination, OwnShip, PlannerSettings, Scenario};
 
