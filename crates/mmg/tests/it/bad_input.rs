@@ -159,3 +159,23 @@ fn schedule_lookup_is_a_binary_search_with_the_same_result() {
         assert_eq!(s.command_rad(t).to_bits(), linear(t).to_bits(), "t = {t}");
     }
 }
+
+#[test]
+fn a_schedule_with_too_many_commands_is_refused() {
+    use cgtc_mmg::sim::MAX_SCHEDULE_COMMANDS;
+    use cgtc_mmg::{RudderCommand, RudderSchedule};
+    let schedule = RudderSchedule {
+        commands: (0..=MAX_SCHEDULE_COMMANDS)
+            .map(|k| RudderCommand {
+                t_s: k as f64,
+                rudder_deg: 1.0,
+            })
+            .collect(),
+        duration_s: 10.0,
+    };
+    let text = schedule.validate().expect_err("too many").to_string();
+    assert!(
+        text.contains("commands") && text.contains("MAX_SCHEDULE_COMMANDS"),
+        "{text}"
+    );
+}
