@@ -24,6 +24,19 @@ fn root() -> PathBuf {
         .unwrap_or_default()
 }
 
+/// Writes a committed file through a temporary file beside it and a rename, so an interrupted
+/// chore never leaves half a library or half a field behind.
+fn write_whole(path: &std::path::Path, text: &str) -> Result<()> {
+    let tmp = path.with_extension(format!("tmp-{}", std::process::id()));
+    std::fs::write(&tmp, text)
+        .and_then(|()| std::fs::rename(&tmp, path))
+        .map_err(|e| {
+            let _ = std::fs::remove_file(&tmp);
+            e
+        })
+        .with_context(|| format!("cannot write {}", path.display()))
+}
+
 fn cargo(args: &[&str], envs: &[(&str, &str)]) -> Result<()> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     eprintln!("== cargo {}", args.join(" "));
@@ -54,8 +67,7 @@ fn regenerate_cells(check: bool) -> Result<()> {
                 path.display()
             ),
             Some(_) => {
-                std::fs::write(&path, text)
-                    .with_context(|| format!("cannot write {}", path.display()))?;
+                write_whole(&path, &text)?;
                 eprintln!("{}: regenerated", b.file);
             }
         }
@@ -130,7 +142,7 @@ fn generate_fields() -> Result<()> {
             ));
         }
         text.push_str("    ],\n)\n");
-        std::fs::write(dir.join(format!("field-{k:02}.ron")), text)?;
+        write_whole(&dir.join(format!("field-{k:02}.ron")), &text)?;
     }
     eprintln!("wrote 20 fields to {}", dir.display());
     Ok(())
