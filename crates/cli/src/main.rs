@@ -70,7 +70,7 @@ fn main() -> ExitCode {
                 .map(|c| c.to_string())
                 .collect::<Vec<_>>()
                 .join(": ");
-            eprintln!("error: {}", write::escape_line(&msg));
+            write::err_line(&format!("error: {}", write::escape_line(&msg)));
             ExitCode::from(if write::is_output_error(&e) {
                 write::EXIT_OUTPUT_FAILED
             } else {

@@ -86,9 +86,15 @@ pub fn out_line(args: fmt::Arguments<'_>) {
             STDOUT_CLOSED.store(true, Ordering::Relaxed);
             return;
         }
-        eprintln!("error: cannot write to stdout: {e}");
+        err_line(&format!("error: cannot write to stdout: {e}"));
         std::process::exit(i32::from(EXIT_OUTPUT_FAILED));
     }
+}
+
+/// Writes one line to stderr; a failure there is ignored (there is nowhere left to report it,
+/// and `eprintln!` would panic), the exit code still tells.
+pub fn err_line(line: &str) {
+    let _ = writeln!(std::io::stderr().lock(), "{line}");
 }
 
 fn temp_path(target: &Path) -> PathBuf {

@@ -409,6 +409,25 @@ fn a_failed_write_to_stdout_exits_4() {
         String::from_utf8_lossy(&out.stderr)
     );
     assert!(String::from_utf8_lossy(&out.stderr).contains("cannot write to stdout"));
+    // An error line that cannot reach stderr: still exit 2, not a panic (exit 101).
+    let status = Command::new(env!("CARGO_BIN_EXE_cgtc"))
+        .args([
+            "mmg",
+            "turn",
+            "--vessel",
+            "/no/such/vessel.ron",
+            "--rudder",
+            "35",
+        ])
+        .stderr(
+            std::fs::OpenOptions::new()
+                .write(true)
+                .open(full)
+                .expect("/dev/full"),
+        )
+        .status()
+        .expect("run");
+    assert_eq!(status.code(), Some(2));
 }
 
 #[test]
