@@ -7,7 +7,8 @@
 //! inverted range), the cells are in strictly increasing rudder angle from the port limit to the
 //! starboard cut (the bracket search assumes it), there are not more cells than the rudder step
 //! implies nor than the memory bounds allow, each cell's track starts at the origin at t = 0,
-//! runs forward in time and ends on the circle (rule 3) after its release, and every fit has a
+//! runs forward in time and ends on the circle (rule 3) after its release (which is where the
+//! hold time puts it), and every fit has a
 //! finite, ordered domain (`Relation::eval` clamps to it). A violation is
 //! [`CellError::InvalidLibrary`] naming the cell index and the field.
 
@@ -169,6 +170,18 @@ impl Check<'_> {
                 format!(
                     "must lie within the cell's duration [0, {} s] (rule 1: the rudder is back at zero at the end)",
                     Compact(c.duration_s)
+                ),
+            ));
+        }
+        // The release order is |δ₀|/rate + T_h (the interpolated cells compute it so).
+        let release = c.rudder_deg.abs() / lib.rudder_rate_degps + lib.hold_time_s;
+        if (c.release_s - release).abs() > LIBRARY_RELATIVE_TOLERANCE * release.max(1.0) {
+            return Err(self.num(
+                f("release_s"),
+                c.release_s,
+                format!(
+                    "must be |rudder_deg| / rudder_rate_degps + hold_time_s = {} s",
+                    Compact(release)
                 ),
             ));
         }

@@ -241,6 +241,16 @@ fn each_invariant_is_named() {
         "rudder_rate_degps",
     );
     check(
+        "hold time changed",
+        |l| l.hold_time_s = 0.0,
+        "cells[0].release_s",
+    );
+    check(
+        "release moved",
+        |l| l.cells[8].release_s += 1.0,
+        "cells[8].release_s",
+    );
+    check(
         "negative radius",
         |l| l.settings.radius_m = -600.0,
         "settings.radius_m",

@@ -185,6 +185,8 @@ fn cells_build_with_a_tiny_rudder_step_is_refused_before_building() {
     );
 }
 
+type Edit = fn(&mut cgtc_cells::CellLibrary);
+
 /// The bundled library edited and re-sealed with a correct checksum.
 fn edited_library(dir: &Path, edit: impl FnOnce(&mut cgtc_cells::CellLibrary)) -> String {
     let mut lib = cgtc_cells::default_library().expect("bundled");
@@ -201,7 +203,6 @@ fn edited_library(dir: &Path, edit: impl FnOnce(&mut cgtc_cells::CellLibrary)) -
 fn edited_libraries_are_refused_naming_cell_and_field() {
     // Was: index out of bounds, a clamp panic, a memory abort.
     let dir = tempfile::tempdir().expect("tempdir");
-    type Edit = fn(&mut cgtc_cells::CellLibrary);
     let cases: [(Edit, &[&str]); 3] = [
         (
             |l| {
@@ -497,4 +498,67 @@ fn a_write_killed_mid_way_leaves_the_previous_file_whole() {
     assert!(!status.success(), "the limited run must fail: {status:?}");
     let after = std::fs::read(out_dir.join("plan.json")).expect("plan.json still there");
     assert_eq!(before, after, "the previous plan.json was damaged");
+}
+
+#[test]
+fn libraries_that_pass_validation_never_make_the_planner_panic() {
+    // Edits that keep every checked invariant but make the library odd: the planner may fail
+    // or refuse, never panic.
+    let dir = tempfile::tempdir().expect("tempdir");
+    let edits: [Edit; 6] = [
+        |l| {
+            let (a, b) = (
+                l.cells[10].heading_change_deg,
+                l.cells[100].heading_change_deg,
+            );
+            l.cells[10].heading_change_deg = b;
+            l.cells[100].heading_change_deg = a;
+        },
+        |l| l.cells.iter_mut().for_each(|c| c.heading_change_deg = 0.0),
+        |l| l.cells.iter_mut().for_each(|c| c.central_angle_deg = 0.0),
+        |l| {
+            for r in [
+                &mut l.fits.theta_of_delta,
+                &mut l.fits.delta_of_theta,
+                &mut l.fits.delta_of_alpha,
+                &mut l.fits.theta_of_alpha,
+            ] {
+                r.fit.polynomial.coefficients = vec![0.0];
+            }
+        },
+        |l| {
+            for r in [&mut l.fits.alpha_of_delta, &mut l.fits.alpha_of_theta] {
+                r.fit.domain = (-1.0, 1.0);
+            }
+        },
+        |l| {
+            l.cells
+                .iter_mut()
+                .for_each(|c| c.track.rudder_deg.iter_mut().for_each(|d| *d = 0.0))
+        },
+    ];
+    for (k, edit) in edits.into_iter().enumerate() {
+        let lib = edited_library(dir.path(), edit);
+        for s in ["small-obstacle", "two-ships", "multi-obstacle"] {
+            for planner in ["cgtc", "grid"] {
+                let out = cgtc_within(
+                    &[
+                        "plan",
+                        &scenario(s),
+                        "--library",
+                        &lib,
+                        "--planner",
+                        planner,
+                    ],
+                    Duration::from_secs(120),
+                );
+                let err = String::from_utf8_lossy(&out.stderr);
+                assert!(
+                    matches!(out.status.code(), Some(0 | 2 | 3)) && !err.contains("panicked"),
+                    "edit {k}, {s}, {planner}: {:?} {err}",
+                    out.status
+                );
+            }
+        }
+    }
 }
