@@ -244,7 +244,38 @@ impl Scenario {
 
     /// Field-by-field checks, then the geometric consistency checks that need no cell library.
     pub fn validate(&self, origin: &str) -> Result<(), PlanError> {
+        // Bounds on what a scenario may hold (docs/scenario-format.md says what each protects):
+        // angles beyond ten turns are typing mistakes whose normalisation loses all precision
+        // (45·2³¹° reads as 315°, 1e14° has no fractional degrees left); the counts bound
+        // memory and the per-cell safety checks.
+        const MAX_ANGLE_DEG: f64 = 3600.0;
+        const MAX_OBSTACLES: usize = 10_000;
+        const MAX_SHIPS: usize = 1_000;
         let c = Check { origin };
+        let angle = |field: &str, v: f64| -> Result<(), PlanError> {
+            c.finite(field.to_string(), v)?;
+            if v.abs() <= MAX_ANGLE_DEG {
+                Ok(())
+            } else {
+                Err(c.err(field.to_string(), v, "must be within ±3600° (ten turns)"))
+            }
+        };
+        for (field, n, max) in [
+            ("obstacles", self.obstacles.len(), MAX_OBSTACLES),
+            ("ships", self.ships.len(), MAX_SHIPS),
+        ] {
+            if n > max {
+                return Err(c.err(
+                    field.to_string(),
+                    n as f64,
+                    &format!("too many: at most {max}"),
+                ));
+            }
+        }
+        angle("own_ship.heading_deg", self.own_ship.heading_deg)?;
+        for (i, sh) in self.ships.iter().enumerate() {
+            angle(&format!("ships[{i}].course_deg"), sh.course_deg)?;
+        }
         let o = &self.own_ship;
         c.coordinate("own_ship.x_east_m".into(), o.x_east_m)?;
         c.coordinate("own_ship.y_north_m".into(), o.y_north_m)?;

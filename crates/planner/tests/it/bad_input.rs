@@ -111,3 +111,34 @@ fn malformed_scenario_files() {
         }
     }
 }
+
+#[test]
+fn angles_beyond_ten_turns_and_too_many_obstacles_are_refused() {
+    // Issue 13: headings of 1e14° failed later; 45·2³¹° was read as 315°.
+    check(
+        free(1e14, (0.0, 5000.0)),
+        &["own_ship.heading_deg", "1e14", "3600"],
+    );
+    check(
+        free(45.0 * 2f64.powi(31), (0.0, 5000.0)),
+        &["own_ship.heading_deg", "3600"],
+    );
+    let mut s = free(0.0, (0.0, 5000.0));
+    s.ships.push(MovingShip {
+        name: "x".into(),
+        x_east_m: 5000.0,
+        y_north_m: 0.0,
+        course_deg: -1e9,
+        speed_mps: 3.0,
+        domain_radius_m: 100.0,
+    });
+    check(s, &["ships[0].course_deg", "-1e9"]);
+    let mut s = free(0.0, (0.0, 5000.0));
+    s.obstacles = (0..10_001)
+        .map(|k| ob(1e5 + f64::from(k), 1e5, 1.0))
+        .collect();
+    check(s, &["obstacles", "10001", "at most 10000"]);
+    // Within the bounds: accepted (a heading of −720° is −720°, two turns).
+    let plan = plan_scenario(free(-720.0, (0.0, 5000.0)), Some(lib()), "ok").expect("plan");
+    assert!(!plan.steps.is_empty());
+}
