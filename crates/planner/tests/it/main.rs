@@ -7,6 +7,7 @@ mod look_ahead;
 mod properties;
 mod scenarios;
 mod search;
+mod schedule;
 
 use cgtc_planner::{Destination, OwnShip, PlannerSettings, Scenario};
 
