@@ -288,8 +288,8 @@ fn generate_encounters() -> Result<()> {
         text.push_str("    ships: [\n");
         for (i, ((x, y), course, speed)) in ships.iter().enumerate() {
             text.push_str(&format!(
-                "        MovingShip(name: \"{}\", x_east_m: {x:.1}, y_north_m: {y:.1}, course_deg: {course:.1}, speed_mps: {speed:.2}, domain_radius_m: {TARGET_DOMAIN_M:.1}),\n",
-                format!("t{i} {}", labels[i])
+                "        MovingShip(name: \"t{i} {}\", x_east_m: {x:.1}, y_north_m: {y:.1}, course_deg: {course:.1}, speed_mps: {speed:.2}, domain_radius_m: {TARGET_DOMAIN_M:.1}),\n",
+                labels[i]
             ));
         }
         text.push_str("    ],\n)\n");

@@ -141,19 +141,18 @@ pub fn run(args: EvaluateArgs) -> Result<ExitCode> {
             let line = evaluate_one(f, args.planner, &library, args.no_timing);
             let n = done.fetch_add(1, Ordering::Relaxed) + 1;
             if tty && (n % 10 == 0 || n == total) {
-                eprint!("\r  {n}/{total} planned");
+                use std::io::Write as _;
+                let _ = write!(std::io::stderr().lock(), "\r  {n}/{total} planned");
             }
             line
         })
         .collect();
     if tty {
-        eprintln!();
+        crate::write::err_line("");
     }
     let text: String = lines.iter().map(|l| format!("{l}\n")).collect();
     match &args.jsonl {
-        Some(p) => {
-            std::fs::write(p, &text).with_context(|| format!("cannot write {}", p.display()))?
-        }
+        Some(p) => crate::write::write_file(p, &text)?,
         None => {
             for l in &lines {
                 outln!("{l}");
@@ -180,7 +179,7 @@ pub fn run(args: EvaluateArgs) -> Result<ExitCode> {
             100.0 * a as f64 / b as f64
         }
     };
-    eprintln!(
+    crate::write::err_line(&format!(
         "{total} scenarios: {reached} reached ({:.1} %), {} failed, {errors} bad input; false-safe {false_safe}; COLREGs compliant {compliant}/{with_duty} ({:.1} %) of the reached with a duty; plan time p50 {} µs, p90 {} µs, p99 {} µs, max {} µs",
         pct(reached, total),
         total - reached - errors,
@@ -189,7 +188,7 @@ pub fn run(args: EvaluateArgs) -> Result<ExitCode> {
         percentile(&times, 0.9),
         percentile(&times, 0.99),
         times.last().copied().unwrap_or(0),
-    );
+    ));
     Ok(if false_safe > 0 {
         ExitCode::from(crate::plan_cmd::EXIT_PLAN_FAILED)
     } else {

@@ -6,8 +6,8 @@ mod free_water;
 mod look_ahead;
 mod properties;
 mod scenarios;
-mod search;
 mod schedule;
+mod search;
 
 use cgtc_planner::{Destination, OwnShip, PlannerSettings, Scenario};
 
