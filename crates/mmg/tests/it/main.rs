@@ -2,6 +2,7 @@
 //! data, properties derived independently of the code under test, bad input, snapshots.
 
 mod bad_input;
+mod hostile;
 mod properties;
 mod snapshots;
 mod validation;
