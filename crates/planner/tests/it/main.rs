@@ -2,6 +2,7 @@
 //! tests, bad input.
 
 mod bad_input;
+mod colregs;
 mod free_water;
 mod look_ahead;
 mod properties;
