@@ -425,15 +425,16 @@ pub fn evaluate(
                     .map(|p| dev(p))
                     .filter(|d| d.signum() == sign)
                     .fold(0.0f64, |m, d| if d.abs() > m.abs() { d } else { m });
-                // The action began with the last helm order before the deviation showed: the
-                // latest rising edge of the rudder at or before sample i (or sample i itself).
+                // The action began with the helm order: the first sample of the last rudder
+                // rising edge at or before sample i (a rudder of at least RUDDER_ORDER_DEG),
+                // or sample i itself when the rudder never rose.
                 let begin = (1..=i)
                     .rev()
                     .find(|&k| {
                         before[k][4].abs() >= RUDDER_ORDER_DEG
                             && before[k - 1][4].abs() < RUDDER_ORDER_DEG
                     })
-                    .map_or(before[i], |k| before[k - 1]);
+                    .map_or(before[i], |k| before[k]);
                 let t_begin = begin[0];
                 let here = Point2::new(begin[1], begin[2]);
                 let q = s.position_at(t_begin) - here;

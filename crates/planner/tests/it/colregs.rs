@@ -541,8 +541,6 @@ fn crossing_of_course_line_by_hand() {
 // ---------------------------------------------------------------------------------------------
 // evaluate: head-on (rule 14). Target 6 km north, course 180 at 5 m/s: w = (0, −10), TCPA 600 s;
 // a lateral offset x₀ gives DCPA |x₀| and β = α = atan(x₀/6000) (within the 5° cone).
-
-#[ignore = "disputed: action dated one sample before the first |rudder| >= 0.5 sample"]
 #[test]
 fn head_on_starboard_40_early_passes_port_to_port() {
     // At 200 s: own (0, 1000), target (−20, 5000), range 4000.05 > 600 → early. Heading 040:
@@ -564,8 +562,6 @@ fn head_on_starboard_40_early_passes_port_to_port() {
         w,
     );
 }
-
-#[ignore = "disputed: action dated one sample before the first |rudder| >= 0.5 sample"]
 #[test]
 fn head_on_starboard_40_early_passes_port_to_port_arc() {
     // As `head_on_starboard_40_early_passes_port_to_port`, each turn a one-sample arc
@@ -585,8 +581,6 @@ fn head_on_starboard_40_early_passes_port_to_port_arc() {
         w,
     );
 }
-
-#[ignore = "disputed: action dated one sample before the first |rudder| >= 0.5 sample"]
 #[test]
 fn head_on_port_40_is_a_port_turn_passing_starboard_to_starboard() {
     // The mirror image of the case above (target at x = +20, turn to 320): same distances,
@@ -606,8 +600,6 @@ fn head_on_port_40_is_a_port_turn_passing_starboard_to_starboard() {
         w,
     );
 }
-
-#[ignore = "disputed: action dated one sample before the first |rudder| >= 0.5 sample"]
 #[test]
 fn head_on_port_40_is_a_port_turn_passing_starboard_to_starboard_arc() {
     // As `head_on_port_40_is_a_port_turn_passing_starboard_to_starboard`,
@@ -628,8 +620,6 @@ fn head_on_port_40_is_a_port_turn_passing_starboard_to_starboard_arc() {
         w,
     );
 }
-
-#[ignore = "disputed: action dated one sample before the first |rudder| >= 0.5 sample"]
 #[test]
 fn head_on_starboard_then_back_to_port_passes_starboard_to_starboard() {
     // Target at x = +150 (DCPA 150 < D). Starboard 040 at 100 s (range |(150, 5000)| =
@@ -649,8 +639,6 @@ fn head_on_starboard_then_back_to_port_passes_starboard_to_starboard() {
     let t = track(&[(100.0, 40.0), (130.0, 320.0)], 1000.0);
     check(&[ship(150.0, 6000.0, 180.0, 5.0)], &t, 0, w);
 }
-
-#[ignore = "disputed: action dated one sample before the first |rudder| >= 0.5 sample"]
 #[test]
 fn head_on_starboard_then_back_to_port_passes_starboard_to_starboard_arc() {
     // As `head_on_starboard_then_back_to_port_passes_starboard_to_starboard`,
@@ -717,8 +705,6 @@ const GIVE_WAY: [f64; 4] = [3000.0, 3000.0, 270.0, 5.0];
 fn gw() -> MovingShip {
     ship(GIVE_WAY[0], GIVE_WAY[1], GIVE_WAY[2], GIVE_WAY[3])
 }
-
-#[ignore = "disputed: action dated one sample before the first |rudder| >= 0.5 sample"]
 #[test]
 fn crossing_give_way_starboard_45_passes_astern() {
     // Heading 045 at 100 s: w = (−5 − 3.536, −3.536), |w| = 9.239; p × w = 2500·(8.536 −
@@ -735,8 +721,6 @@ fn crossing_give_way_starboard_45_passes_astern() {
     };
     check(&[gw()], &track(&[(100.0, 45.0)], 1200.0), 0, w);
 }
-
-#[ignore = "disputed: action dated one sample before the first |rudder| >= 0.5 sample"]
 #[test]
 fn crossing_give_way_starboard_45_passes_astern_arc() {
     // As `crossing_give_way_starboard_45_passes_astern`, each turn a one-sample arc
@@ -751,8 +735,6 @@ fn crossing_give_way_starboard_45_passes_astern_arc() {
     };
     check(&[gw()], &arc_track(&[(100.0, 45.0)], 1200.0), 0, w);
 }
-
-#[ignore = "disputed: action dated one sample before the first |rudder| >= 0.5 sample"]
 #[test]
 fn crossing_give_way_port_40_crosses_ahead() {
     // Heading 320 at 100 s: w = (−5 + 3.214, −3.830), |w| = 4.226; |p × w| = 2500·(3.830 −
@@ -769,8 +751,6 @@ fn crossing_give_way_port_40_crosses_ahead() {
     };
     check(&[gw()], &track(&[(100.0, 320.0)], 1200.0), 0, w);
 }
-
-#[ignore = "disputed: action dated one sample before the first |rudder| >= 0.5 sample"]
 #[test]
 fn crossing_give_way_port_40_crosses_ahead_arc() {
     // As `crossing_give_way_port_40_crosses_ahead`, each turn a one-sample arc
@@ -785,8 +765,6 @@ fn crossing_give_way_port_40_crosses_ahead_arc() {
     };
     check(&[gw()], &arc_track(&[(100.0, 320.0)], 1200.0), 0, w);
 }
-
-#[ignore = "disputed: action dated one sample before the first |rudder| >= 0.5 sample"]
 #[test]
 fn crossing_give_way_starboard_then_port_crosses_ahead() {
     // Starboard 040 at 100 s (the first action, +40), then 330 at 200 s from (500 s40,
@@ -810,8 +788,6 @@ fn crossing_give_way_starboard_then_port_crosses_ahead() {
         w,
     );
 }
-
-#[ignore = "disputed: action dated one sample before the first |rudder| >= 0.5 sample"]
 #[test]
 fn crossing_give_way_starboard_then_port_crosses_ahead_arc() {
     // As `crossing_give_way_starboard_then_port_crosses_ahead`, each turn a one-sample arc
@@ -831,8 +807,6 @@ fn crossing_give_way_starboard_then_port_crosses_ahead_arc() {
         w,
     );
 }
-
-#[ignore = "disputed: action dated one sample before the first |rudder| >= 0.5 sample"]
 #[test]
 fn crossing_give_way_10_degrees_is_not_substantial() {
     // Heading 010 at 100 s: w = (−5 − 0.868, −4.924), |w| = 7.660; p × w = 2500·(5.868 −
@@ -848,8 +822,6 @@ fn crossing_give_way_10_degrees_is_not_substantial() {
     };
     check(&[gw()], &track(&[(100.0, 10.0)], 1200.0), 0, w);
 }
-
-#[ignore = "disputed: action dated one sample before the first |rudder| >= 0.5 sample"]
 #[test]
 fn crossing_give_way_10_degrees_is_not_substantial_arc() {
     // As `crossing_give_way_10_degrees_is_not_substantial`, each turn a one-sample arc
@@ -864,8 +836,6 @@ fn crossing_give_way_10_degrees_is_not_substantial_arc() {
     };
     check(&[gw()], &arc_track(&[(100.0, 10.0)], 1200.0), 0, w);
 }
-
-#[ignore = "disputed: action dated one sample before the first |rudder| >= 0.5 sample"]
 #[test]
 fn crossing_give_way_action_inside_the_action_distance_is_late() {
     // At 520 s: own (0, 2600), target (400, 3000), range 400√2 = 565.69 < 3 D = 600 → late.
@@ -882,8 +852,6 @@ fn crossing_give_way_action_inside_the_action_distance_is_late() {
     };
     check(&[gw()], &track(&[(520.0, 60.0)], 1200.0), 0, w);
 }
-
-#[ignore = "disputed: action dated one sample before the first |rudder| >= 0.5 sample"]
 #[test]
 fn crossing_give_way_action_inside_the_action_distance_is_late_arc() {
     // As `crossing_give_way_action_inside_the_action_distance_is_late`,
@@ -899,8 +867,6 @@ fn crossing_give_way_action_inside_the_action_distance_is_late_arc() {
     };
     check(&[gw()], &arc_track(&[(520.0, 60.0)], 1200.0), 0, w);
 }
-
-#[ignore = "disputed: action dated one sample before the first |rudder| >= 0.5 sample"]
 #[test]
 fn crossing_give_way_too_close_enters_the_domain() {
     // At 510 s: own (0, 2550), target (450, 3000), range 636.40 > 600 → in time. Heading 035
@@ -917,8 +883,6 @@ fn crossing_give_way_too_close_enters_the_domain() {
     };
     check(&[gw()], &track(&[(510.0, 35.0)], 1200.0), 0, w);
 }
-
-#[ignore = "disputed: action dated one sample before the first |rudder| >= 0.5 sample"]
 #[test]
 fn crossing_give_way_too_close_enters_the_domain_arc() {
     // As `crossing_give_way_too_close_enters_the_domain`, each turn a one-sample arc
@@ -964,8 +928,6 @@ fn crossing_give_way_without_action() {
 fn so() -> MovingShip {
     ship(-3000.0, 3000.0, 90.0, 5.0)
 }
-
-#[ignore = "disputed: action dated one sample before the first |rudder| >= 0.5 sample"]
 #[test]
 fn crossing_stand_on_holds_then_turns_to_starboard() {
     // Holds to 545 s: a = 275, range 388.91 < 400 → action permitted. Heading 080:
@@ -981,8 +943,6 @@ fn crossing_stand_on_holds_then_turns_to_starboard() {
     };
     check(&[so()], &track(&[(545.0, 80.0)], 1400.0), 0, w);
 }
-
-#[ignore = "disputed: action dated one sample before the first |rudder| >= 0.5 sample"]
 #[test]
 fn crossing_stand_on_holds_then_turns_to_starboard_arc() {
     // As `crossing_stand_on_holds_then_turns_to_starboard`, each turn a one-sample arc
@@ -997,8 +957,6 @@ fn crossing_stand_on_holds_then_turns_to_starboard_arc() {
     };
     check(&[so()], &arc_track(&[(545.0, 80.0)], 1400.0), 0, w);
 }
-
-#[ignore = "disputed: action dated one sample before the first |rudder| >= 0.5 sample"]
 #[test]
 fn crossing_stand_on_altering_at_long_range_acted_early() {
     // Starboard 040 at 100 s: range 3535.53 > 400 → early. w = (5 − 3.214, −3.830),
@@ -1013,8 +971,6 @@ fn crossing_stand_on_altering_at_long_range_acted_early() {
     };
     check(&[so()], &track(&[(100.0, 40.0)], 1400.0), 0, w);
 }
-
-#[ignore = "disputed: action dated one sample before the first |rudder| >= 0.5 sample"]
 #[test]
 fn crossing_stand_on_altering_at_long_range_acted_early_arc() {
     // As `crossing_stand_on_altering_at_long_range_acted_early`, each turn a one-sample arc
@@ -1029,8 +985,6 @@ fn crossing_stand_on_altering_at_long_range_acted_early_arc() {
     };
     check(&[so()], &arc_track(&[(100.0, 40.0)], 1400.0), 0, w);
 }
-
-#[ignore = "disputed: action dated one sample before the first |rudder| >= 0.5 sample"]
 #[test]
 fn crossing_stand_on_port_turn_for_a_port_ship() {
     // At 550 s: a = 250, range 353.55, between 250 (in extremis) and 400 (permitted). Port to
@@ -1046,8 +1000,6 @@ fn crossing_stand_on_port_turn_for_a_port_ship() {
     };
     check(&[so()], &track(&[(550.0, 270.0)], 1400.0), 0, w);
 }
-
-#[ignore = "disputed: action dated one sample before the first |rudder| >= 0.5 sample"]
 #[test]
 fn crossing_stand_on_port_turn_for_a_port_ship_arc() {
     // As `crossing_stand_on_port_turn_for_a_port_ship`, each turn a one-sample arc
@@ -1062,8 +1014,6 @@ fn crossing_stand_on_port_turn_for_a_port_ship_arc() {
     };
     check(&[so()], &arc_track(&[(550.0, 270.0)], 1400.0), 0, w);
 }
-
-#[ignore = "disputed: action dated one sample before the first |rudder| >= 0.5 sample"]
 #[test]
 fn crossing_stand_on_port_turn_in_extremis_is_allowed() {
     // At 565 s: a = 175, range 247.49 < 250 → in extremis (17(b)). Port to 225: w = (5 +
@@ -1079,8 +1029,6 @@ fn crossing_stand_on_port_turn_in_extremis_is_allowed() {
     };
     check(&[so()], &track(&[(565.0, 225.0)], 1400.0), 0, w);
 }
-
-#[ignore = "disputed: action dated one sample before the first |rudder| >= 0.5 sample"]
 #[test]
 fn crossing_stand_on_port_turn_in_extremis_is_allowed_arc() {
     // As `crossing_stand_on_port_turn_in_extremis_is_allowed`, each turn a one-sample arc
@@ -1110,8 +1058,6 @@ fn crossing_stand_on_holding_course_breaks_only_the_domain() {
     };
     check(&[so()], &track(&[], 1200.0), 0, w);
 }
-
-#[ignore = "disputed: action dated one sample before the first |rudder| >= 0.5 sample"]
 #[test]
 fn stand_on_alteration_as_give_way_ship_to_another_is_not_held_against_it() {
     // Ship 0 from port (stand-on), ship 1 from starboard (give-way), both on collision courses
@@ -1140,8 +1086,6 @@ fn stand_on_alteration_as_give_way_ship_to_another_is_not_held_against_it() {
     check(&ships, &t, 0, stand_on);
     check(&ships, &t, 1, give_way);
 }
-
-#[ignore = "disputed: action dated one sample before the first |rudder| >= 0.5 sample"]
 #[test]
 fn stand_on_alteration_as_give_way_ship_to_another_is_not_held_against_it_arc() {
     // As `stand_on_alteration_as_give_way_ship_to_another_is_not_held_against_it`,
@@ -1176,8 +1120,6 @@ fn stand_on_alteration_as_give_way_ship_to_another_is_not_held_against_it_arc() 
 fn overtaker() -> MovingShip {
     ship(-150.0, -3000.0, 0.0, 10.0)
 }
-
-#[ignore = "disputed: action dated one sample before the first |rudder| >= 0.5 sample"]
 #[test]
 fn overtaken_holds_then_turns_to_starboard() {
     // At 530 s: own (0, 2650), target (−150, 2300), range |(−150, −350)| = 380.79 < 400.
@@ -1193,8 +1135,6 @@ fn overtaken_holds_then_turns_to_starboard() {
     };
     check(&[overtaker()], &track(&[(530.0, 40.0)], 1000.0), 0, w);
 }
-
-#[ignore = "disputed: action dated one sample before the first |rudder| >= 0.5 sample"]
 #[test]
 fn overtaken_holds_then_turns_to_starboard_arc() {
     // As `overtaken_holds_then_turns_to_starboard`, each turn a one-sample arc
@@ -1209,8 +1149,6 @@ fn overtaken_holds_then_turns_to_starboard_arc() {
     };
     check(&[overtaker()], &arc_track(&[(530.0, 40.0)], 1000.0), 0, w);
 }
-
-#[ignore = "disputed: action dated one sample before the first |rudder| >= 0.5 sample"]
 #[test]
 fn overtaken_altering_at_long_range_acted_early() {
     // At 100 s: own (0, 500), target (−150, −2000), range 2504.50 > 400 → early. Heading 040:
@@ -1225,8 +1163,6 @@ fn overtaken_altering_at_long_range_acted_early() {
     };
     check(&[overtaker()], &track(&[(100.0, 40.0)], 1000.0), 0, w);
 }
-
-#[ignore = "disputed: action dated one sample before the first |rudder| >= 0.5 sample"]
 #[test]
 fn overtaken_altering_at_long_range_acted_early_arc() {
     // As `overtaken_altering_at_long_range_acted_early`, each turn a one-sample arc
@@ -1246,8 +1182,6 @@ fn overtaken_altering_at_long_range_acted_early_arc() {
 // evaluate: overtaking (rule 13). Target 2 km ahead, 50 m off, course 000 at 2 m/s:
 // w = (0, −3), TCPA 2000/3 = 666.67 s, DCPA 50; β = ±1.43, |α| = 178.57 → overtaking. At 100 s
 // p = (±50, 1700), range 1700.74 > 600. Either side is allowed.
-
-#[ignore = "disputed: action dated one sample before the first |rudder| >= 0.5 sample"]
 #[test]
 fn overtaking_starboard_40_passes_clear() {
     // Target at x = −50. Heading 040: w = (−3.214, 2 − 3.830), |w| = 3.698; |p × w| =
@@ -1267,8 +1201,6 @@ fn overtaking_starboard_40_passes_clear() {
         w,
     );
 }
-
-#[ignore = "disputed: action dated one sample before the first |rudder| >= 0.5 sample"]
 #[test]
 fn overtaking_starboard_40_passes_clear_arc() {
     // As `overtaking_starboard_40_passes_clear`, each turn a one-sample arc
@@ -1288,8 +1220,6 @@ fn overtaking_starboard_40_passes_clear_arc() {
         w,
     );
 }
-
-#[ignore = "disputed: action dated one sample before the first |rudder| >= 0.5 sample"]
 #[test]
 fn overtaking_port_40_passes_clear() {
     // Mirror image (target at x = +50, turn to 320): a port turn is allowed when overtaking.
@@ -1308,8 +1238,6 @@ fn overtaking_port_40_passes_clear() {
         w,
     );
 }
-
-#[ignore = "disputed: action dated one sample before the first |rudder| >= 0.5 sample"]
 #[test]
 fn overtaking_port_40_passes_clear_arc() {
     // As `overtaking_port_40_passes_clear`, each turn a one-sample arc
@@ -1329,8 +1257,6 @@ fn overtaking_port_40_passes_clear_arc() {
         w,
     );
 }
-
-#[ignore = "disputed: action dated one sample before the first |rudder| >= 0.5 sample"]
 #[test]
 fn overtaking_10_degrees_is_not_substantial() {
     // Target at x = −50. Heading 010: w = (−0.868, 2 − 4.924), |w| = 3.050; |p × w| =
@@ -1350,8 +1276,6 @@ fn overtaking_10_degrees_is_not_substantial() {
         w,
     );
 }
-
-#[ignore = "disputed: action dated one sample before the first |rudder| >= 0.5 sample"]
 #[test]
 fn overtaking_10_degrees_is_not_substantial_arc() {
     // As `overtaking_10_degrees_is_not_substantial`, each turn a one-sample arc
@@ -1395,8 +1319,6 @@ fn overtaking_without_action() {
 fn ambiguous() -> MovingShip {
     ship(-150.0, 1500.0, 180.0, 5.0)
 }
-
-#[ignore = "disputed: action dated one sample before the first |rudder| >= 0.5 sample"]
 #[test]
 fn ambiguous_port_40_is_allowed() {
     // Heading 320: w = (3.214, −8.830), |w| = 9.397; |p × w| = |(−150)(−8.830) − 1300·3.214|
@@ -1411,8 +1333,6 @@ fn ambiguous_port_40_is_allowed() {
     };
     check(&[ambiguous()], &track(&[(20.0, 320.0)], 600.0), 0, w);
 }
-
-#[ignore = "disputed: action dated one sample before the first |rudder| >= 0.5 sample"]
 #[test]
 fn ambiguous_port_40_is_allowed_arc() {
     // As `ambiguous_port_40_is_allowed`, each turn a one-sample arc
@@ -1427,8 +1347,6 @@ fn ambiguous_port_40_is_allowed_arc() {
     };
     check(&[ambiguous()], &arc_track(&[(20.0, 320.0)], 600.0), 0, w);
 }
-
-#[ignore = "disputed: action dated one sample before the first |rudder| >= 0.5 sample"]
 #[test]
 fn ambiguous_starboard_40_is_allowed() {
     // Heading 040: w = (−3.214, −8.830); |p × w| = 150·8.830 + 1300·3.214 = 5503 → 585.58 m.
@@ -1442,8 +1360,6 @@ fn ambiguous_starboard_40_is_allowed() {
     };
     check(&[ambiguous()], &track(&[(20.0, 40.0)], 600.0), 0, w);
 }
-
-#[ignore = "disputed: action dated one sample before the first |rudder| >= 0.5 sample"]
 #[test]
 fn ambiguous_starboard_40_is_allowed_arc() {
     // As `ambiguous_starboard_40_is_allowed`, each turn a one-sample arc
