@@ -218,15 +218,9 @@ fn evaluate_one(path: &Path, kind: PlannerKind, library: &CellLibrary, no_timing
     } else {
         Vec::new()
     };
-    let enc = plan
-        .audit
-        .as_ref()
-        .map_or(&plan.encounters, |a| &a.encounters);
-    let enc = if enc.is_empty() {
-        &plan.encounters
-    } else {
-        enc
-    };
+    // The audit's judgement on the re-simulated track, for every planner (no steps, no audit,
+    // nothing judged).
+    let enc = plan.audit.as_ref().map_or(&[][..], |a| &a.encounters[..]);
     let has_duty = enc.iter().any(|e| e.role != Role::None);
     let s = &plan.summary;
     let min = |v: &[f64]| v.iter().copied().fold(f64::INFINITY, f64::min);

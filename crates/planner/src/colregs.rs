@@ -594,12 +594,14 @@ impl ColregsSettings {
             ("in_extremis_ratio", self.in_extremis_ratio),
             ("min_alteration_deg", self.min_alteration_deg),
             ("detect_deg", self.detect_deg),
+        ];
+        let weights = [
             ("port_turn_weight", self.port_turn_weight),
             ("wrong_side_weight", self.wrong_side_weight),
             ("late_or_small_weight", self.late_or_small_weight),
             ("stand_on_weight", self.stand_on_weight),
         ];
-        for (f, v) in fields {
+        for (f, v) in fields.into_iter().chain(weights) {
             if !v.is_finite() || v < 0.0 {
                 return bad(f, v, "must be a finite number, not negative");
             }
@@ -632,16 +634,19 @@ impl ColregsSettings {
                 "must be at least action_permitted_ratio",
             );
         }
-        if self.min_alteration_deg > 90.0 || self.detect_deg > 45.0 {
+        if self.min_alteration_deg > 90.0 {
             return bad(
                 "min_alteration_deg",
                 self.min_alteration_deg,
-                "min_alteration_deg at most 90 and detect_deg at most 45",
+                "must be at most 90 (one cell's turn)",
             );
         }
-        for (f, v) in fields.iter().skip(8) {
-            if *v > 1000.0 {
-                return bad(f, *v, "a weight must be at most 1000 (cell radii)");
+        if self.detect_deg > 45.0 {
+            return bad("detect_deg", self.detect_deg, "must be at most 45");
+        }
+        for (f, v) in weights {
+            if v > 1000.0 {
+                return bad(f, v, "a weight must be at most 1000 (cell radii)");
             }
         }
         Ok(())

@@ -28,6 +28,7 @@ use crate::error::PlanError;
 use crate::plan::{Plan, Side, Status, Step, StepReason, Summary};
 use crate::scenario::{HeadingRule, Relations, Scenario};
 use crate::sight::{self, Circle};
+use crate::world::{segment_point_distance, track_length_m};
 
 /// Extra distance the planner keeps beyond the clearance and the ship domains in its own checks,
 /// so that the difference between library cells and the continuous re-simulation cannot turn a
@@ -136,7 +137,7 @@ fn dir(heading_deg: f64) -> Vector2<f64> {
 
 /// The bearings (deg, relative to `direct_deg`) of the port and starboard tangents from `from` to
 /// the circle (`center`, `radius_m`); ±90° about the centre's bearing when `from` is inside.
-fn tangent_span(
+pub(crate) fn tangent_span(
     from: &Point2<f64>,
     center: &Point2<f64>,
     radius_m: f64,
@@ -152,16 +153,50 @@ fn tangent_span(
     (b - half, b + half)
 }
 
-/// Distance from `p` to the segment a–b and the fraction along it of the closest point.
-fn segment_distance(a: &Point2<f64>, b: &Point2<f64>, p: &Point2<f64>) -> (f64, f64) {
-    let ab = b - a;
-    let l2 = ab.norm_squared();
-    let f = if l2 > 0.0 {
-        ((p - a).dot(&ab) / l2).clamp(0.0, 1.0)
-    } else {
-        0.0
+/// The closest approach of a track's polyline to `target`: (distance, segment index, fraction
+/// along it). `None` for a track of fewer than two samples.
+pub(crate) fn closest_approach_on_track(
+    track: &[[f64; 5]],
+    target: &Point2<f64>,
+) -> Option<(f64, usize, f64)> {
+    let mut best: Option<(f64, usize, f64)> = None;
+    for (i, w) in track.windows(2).enumerate() {
+        let a = Point2::new(w[0][1], w[0][2]);
+        let b = Point2::new(w[1][1], w[1][2]);
+        let (d, f) = segment_point_distance(&a, &b, target);
+        if best.is_none_or(|(bd, _, _)| d < bd) {
+            best = Some((d, i, f));
+        }
+    }
+    best
+}
+
+/// `cell` cut at its closest approach to `target` (the final, partial cell of a plan), if that
+/// approach is within `tol_m`: the track ends at the interpolated closest sample, the end pose
+/// and duration with it.
+pub(crate) fn cut_at_closest_approach(
+    mut cell: WorldCell,
+    target: &Point2<f64>,
+    tol_m: f64,
+) -> Option<WorldCell> {
+    let (d, at, frac) = closest_approach_on_track(&cell.track, target)?;
+    if d > tol_m {
+        return None;
+    }
+    let (a, b) = (cell.track[at], cell.track[at + 1]);
+    let mut cut = a;
+    for k in 0..5 {
+        cut[k] = a[k] + (b[k] - a[k]) * frac;
+    }
+    cell.track.truncate(at + 1);
+    cell.track.push(cut);
+    cell.duration_s = cut[0];
+    cell.end = Pose {
+        x_east_m: cut[1],
+        y_north_m: cut[2],
+        heading_deg: cut[3],
     };
-    ((a + ab * f - p).norm(), f)
+    Some(cell)
 }
 
 /// The first root of a heading residual `g` (deg) on [lo, hi]: scanned in 36 pieces, a sign
@@ -183,13 +218,6 @@ fn heading_root(g: impl Fn(f64) -> f64, lo: f64, hi: f64) -> Option<f64> {
         prev = (x, gx);
     }
     None
-}
-
-fn track_length(track: &[[f64; 5]]) -> f64 {
-    track
-        .windows(2)
-        .map(|w| ((w[1][1] - w[0][1]).powi(2) + (w[1][2] - w[0][2]).powi(2)).sqrt())
-        .sum()
 }
 
 struct Focus {
@@ -412,7 +440,7 @@ impl Planner {
                 );
             };
             let step = self.step_from(&cell, t, reason, false);
-            sailed += track_length(&step.track);
+            sailed += track_length_m(&step.track);
             pose = cell.end;
             t = step.end_t_s;
             steps.push(step);
@@ -699,7 +727,7 @@ impl Planner {
             .iter()
             .map(|d| {
                 matches!(d.owner, Owner::Ship(_))
-                    || segment_distance(&c, &dest, &d.center).0 < d.radius_m
+                    || segment_point_distance(&c, &dest, &d.center).0 < d.radius_m
             })
             .collect();
         if !blocking.iter().any(|b| *b) {
@@ -774,7 +802,7 @@ impl Planner {
             let far = c + dir(direct + chosen.0) * reach;
             let mut grew = false;
             for (d, b) in discs.iter().zip(blocking.iter_mut()) {
-                if !*b && segment_distance(&c, &far, &d.center).0 < d.radius_m {
+                if !*b && segment_point_distance(&c, &far, &d.center).0 < d.radius_m {
                     *b = true;
                     grew = true;
                 }
@@ -1170,20 +1198,14 @@ impl Planner {
             return None;
         }
         let lib = &self.library;
-        let mut best: Option<(f64, WorldCell, usize, f64, f64)> = None;
+        let mut best: Option<(f64, WorldCell)> = None;
         for cell in &lib.cells {
             let Ok(w) = lib.generate(pose, cell.rudder_deg) else {
                 continue;
             };
-            let (mut dmin, mut at, mut frac) = (f64::INFINITY, 0, 0.0);
-            for i in 0..w.track.len() - 1 {
-                let a = Point2::new(w.track[i][1], w.track[i][2]);
-                let b = Point2::new(w.track[i + 1][1], w.track[i + 1][2]);
-                let (d, f) = segment_distance(&a, &b, &dest);
-                if d < dmin {
-                    (dmin, at, frac) = (d, i, f);
-                }
-            }
+            let Some(dmin) = closest_approach_on_track(&w.track, &dest).map(|c| c.0) else {
+                continue;
+            };
             if dmin > tol {
                 continue;
             }
@@ -1192,24 +1214,11 @@ impl Planner {
                 Some((bd, ..)) => cell.rudder_deg.abs() < bd.abs(),
             };
             if better {
-                best = Some((cell.rudder_deg, w, at, frac, dmin));
+                best = Some((cell.rudder_deg, w));
             }
         }
-        let (_, mut w, at, frac, _) = best?;
-        // Cut at the closest approach.
-        let (a, b) = (w.track[at], w.track[at + 1]);
-        let mut cut = a;
-        for k in 0..5 {
-            cut[k] = a[k] + (b[k] - a[k]) * frac;
-        }
-        w.track.truncate(at + 1);
-        w.track.push(cut);
-        w.duration_s = cut[0];
-        w.end = Pose {
-            x_east_m: cut[1],
-            y_north_m: cut[2],
-            heading_deg: cut[3],
-        };
+        let (_, w) = best?;
+        let w = cut_at_closest_approach(w, &dest, tol)?;
         if !self.safe(&w.track, t0, buffer) {
             return None;
         }
@@ -1223,7 +1232,7 @@ impl Planner {
         let mut clear = vec![f64::INFINITY; self.scenario.obstacles.len()];
         let mut dist = vec![f64::INFINITY; self.scenario.ships.len()];
         for s in steps {
-            distance += track_length(&s.track);
+            distance += track_length_m(&s.track);
             for p in &s.track {
                 let here = Point2::new(p[1], p[2]);
                 for (k, ob) in self.scenario.obstacles.iter().enumerate() {

@@ -31,7 +31,7 @@
 //! from "the open list ran empty" (the lattice holds no safe way).
 
 use std::cmp::Ordering;
-use std::collections::{BinaryHeap, HashMap};
+use std::collections::{BinaryHeap, HashMap, HashSet};
 use std::time::Instant;
 
 use cgtc_cells::{Cell, Pose, WorldCell};
@@ -43,9 +43,12 @@ use crate::audit::audit;
 use crate::colregs::{self, ColregsSettings, EncounterKind, Passed, Role};
 use crate::error::PlanError;
 use crate::plan::{Plan, Side, Status, Step, StepReason};
-use crate::planner::{Planner, ARRIVAL_FRACTION, PLANNING_BUFFER_RATIO, TANGENT_MARGIN_RATIO};
+use crate::planner::{
+    cut_at_closest_approach, tangent_span, Planner, ARRIVAL_FRACTION, PLANNING_BUFFER_RATIO,
+    TANGENT_MARGIN_RATIO,
+};
 use crate::sight::{self, Circle};
-use crate::world::{segment_point_distance, World};
+use crate::world::{track_length_m, World};
 
 /// The search settings of a scenario (`settings.search`).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -193,6 +196,8 @@ struct Node {
     rudder_deg: f64,
     reason: StepReason,
     acted: u8,
+    /// Cells from the start.
+    depth: usize,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -235,6 +240,11 @@ struct Rules {
 }
 
 impl Rules {
+    /// True when some ship carries a duty, so that edges can have a rule cost.
+    fn active(&self) -> bool {
+        self.enabled && self.kinds.iter().any(|k| k.role() != Role::None)
+    }
+
     /// The cost of laying `track` (absolute times) from a state whose acted-bits are `acted`
     /// and heading `h0_deg`, ending on `h1_deg`; the new acted-bits.
     fn cost(
@@ -245,7 +255,7 @@ impl Rules {
         h0_deg: f64,
         h1_deg: f64,
     ) -> (f64, u8) {
-        if !self.enabled || track.is_empty() {
+        if !self.active() || track.is_empty() {
             return (0.0, acted);
         }
         let st = &self.settings;
@@ -355,6 +365,10 @@ pub struct SearchPlanner<'a> {
 
 struct Ctx<'a> {
     fan: Vec<(f64, Cell)>,
+    /// The δ = 0 cell, for the straight runs of the completions.
+    zero: Cell,
+    /// Library cell indices by |δ|, the arrival's order of preference.
+    arrival_order: Vec<usize>,
     rules: Rules,
     penalty_m: f64,
     thr_deg: f64,
@@ -437,8 +451,32 @@ impl<'a> SearchPlanner<'a> {
         let tcpa0_s = classes.iter().map(|c| c.2).collect();
         let margin =
             sc.settings.clearance_m + PLANNING_BUFFER_RATIO * r_m + TANGENT_MARGIN_RATIO * r_m;
+        let Ok(zero) = lib.interpolate(0.0) else {
+            return (
+                p.finish_plan(
+                    Vec::new(),
+                    Status::Failed,
+                    "the cell library has no δ = 0 cell".into(),
+                ),
+                SearchStats {
+                    expansions: 0,
+                    cells_checked: 0,
+                    outcome: SearchOutcome::Exhausted,
+                    cost: None,
+                },
+            );
+        };
+        let mut arrival_order: Vec<usize> = (0..lib.cells.len()).collect();
+        arrival_order.sort_by(|&a, &b| {
+            lib.cells[a]
+                .rudder_deg
+                .abs()
+                .total_cmp(&lib.cells[b].rudder_deg.abs())
+        });
         let ctx = Ctx {
             fan,
+            zero,
+            arrival_order,
             rules: Rules {
                 enabled: self.colregs.enabled,
                 kinds,
@@ -521,8 +559,9 @@ impl<'a> SearchPlanner<'a> {
             rudder_deg: 0.0,
             reason: StepReason::Goal,
             acted: 0,
+            depth: 0,
         }];
-        let mut closed: HashMap<(i64, i64, i64, i64, u8), ()> = HashMap::new();
+        let mut closed: HashSet<(i64, i64, i64, i64, u8)> = HashSet::new();
         let mut best_g: HashMap<(i64, i64, i64, i64, u8), f64> = HashMap::new();
         let mut open = BinaryHeap::new();
         open.push(Open {
@@ -533,8 +572,8 @@ impl<'a> SearchPlanner<'a> {
         let mut best: Option<(f64, usize, Vec<Step>)> = None;
         let (mut expansions, mut checked) = (0usize, 0usize);
         let mut outcome = SearchOutcome::Exhausted;
+        let mut timed_out = false;
         let max_steps = sc.settings.max_steps;
-        let mut depth: Vec<usize> = vec![0];
         while let Some(Open { f, id, .. }) = open.pop() {
             if let Some((c, _, _)) = &best {
                 if *c <= (1.0 + self.settings.suboptimality) * f + tol {
@@ -543,13 +582,13 @@ impl<'a> SearchPlanner<'a> {
                 }
             }
             let k = key(&nodes[id]);
-            if closed.insert(k, ()).is_some() {
+            if !closed.insert(k) {
                 continue;
             }
-            if expansions >= self.settings.max_expansions
-                || started.elapsed().as_millis() > u128::from(self.settings.max_time_ms)
-            {
+            let out_of_time = started.elapsed().as_millis() > u128::from(self.settings.max_time_ms);
+            if expansions >= self.settings.max_expansions || out_of_time {
                 outcome = SearchOutcome::BudgetExceeded;
+                timed_out = out_of_time;
                 break;
             }
             expansions += 1;
@@ -557,7 +596,7 @@ impl<'a> SearchPlanner<'a> {
             // Analytic expansion.
             let goal = p.goal_choice(&node.pose);
             if let Some((cost, steps)) =
-                self.complete(&ctx, &node, &goal, max_steps - depth[id].min(max_steps))
+                self.complete(&ctx, &node, &goal, max_steps - node.depth.min(max_steps))
             {
                 checked += 1;
                 let total = node.g + cost;
@@ -565,7 +604,7 @@ impl<'a> SearchPlanner<'a> {
                     best = Some((total, id, steps));
                 }
             }
-            if depth[id] + 1 >= max_steps {
+            if node.depth + 1 >= max_steps {
                 continue;
             }
             for (rudder, cell, reason) in self.actions(&ctx, &node, &goal) {
@@ -574,19 +613,23 @@ impl<'a> SearchPlanner<'a> {
                 if !self.world.track_is_clear(&cell.track, node.t_s, buffer) {
                     continue;
                 }
-                let len = crate::world::track_length_m(&cell.track);
-                let abs: Vec<[f64; 5]> = cell
-                    .track
-                    .iter()
-                    .map(|q| [node.t_s + q[0], q[1], q[2], q[3], q[4]])
-                    .collect();
-                let (rule_cost, acted) = ctx.rules.cost(
-                    &self.world,
-                    node.acted,
-                    &abs,
-                    node.pose.heading_deg,
-                    cell.end.heading_deg,
-                );
+                let len = track_length_m(&cell.track);
+                let (rule_cost, acted) = if ctx.rules.active() {
+                    let abs: Vec<[f64; 5]> = cell
+                        .track
+                        .iter()
+                        .map(|q| [node.t_s + q[0], q[1], q[2], q[3], q[4]])
+                        .collect();
+                    ctx.rules.cost(
+                        &self.world,
+                        node.acted,
+                        &abs,
+                        node.pose.heading_deg,
+                        cell.end.heading_deg,
+                    )
+                } else {
+                    (0.0, node.acted)
+                };
                 let g = node.g + len + self.steer_cost(&ctx, rudder) + rule_cost;
                 let child = Node {
                     pose: cell.end,
@@ -597,15 +640,15 @@ impl<'a> SearchPlanner<'a> {
                     rudder_deg: rudder,
                     reason,
                     acted,
+                    depth: node.depth + 1,
                 };
                 let ck = key(&child);
-                if closed.contains_key(&ck) || best_g.get(&ck).is_some_and(|b| *b <= g) {
+                if closed.contains(&ck) || best_g.get(&ck).is_some_and(|b| *b <= g) {
                     continue;
                 }
                 best_g.insert(ck, g);
                 let f = g + h(&child.pose);
                 nodes.push(child);
-                depth.push(depth[id] + 1);
                 open.push(Open {
                     f,
                     g,
@@ -628,9 +671,14 @@ impl<'a> SearchPlanner<'a> {
         };
         let Some((cost, last, tail)) = best else {
             let reason = match outcome {
+                // The reason names the budget, never a measured time: the same inputs give the
+                // same plan text (only the time budget itself depends on the machine).
+                SearchOutcome::BudgetExceeded if timed_out => format!(
+                    "budget exceeded: no plan within the time budget of {} ms (settings.search.max_time_ms), {expansions} expansions",
+                    self.settings.max_time_ms
+                ),
                 SearchOutcome::BudgetExceeded => format!(
-                    "budget exceeded: no plan within {expansions} expansions / {} ms (settings.search.max_expansions, max_time_ms)",
-                    started.elapsed().as_millis()
+                    "budget exceeded: no plan within {expansions} expansions (settings.search.max_expansions)"
                 ),
                 _ => format!(
                     "the search lattice holds no safe way: the open list ran empty after {expansions} expansions"
@@ -715,7 +763,7 @@ impl<'a> SearchPlanner<'a> {
             let mut port: Option<(f64, usize)> = None;
             let mut stbd: Option<(f64, usize)> = None;
             for (k, c) in &blocking {
-                let (l, r) = tangent_rel(&here, c, direct);
+                let (l, r) = tangent_span(&here, &c.center, c.radius_m, direct);
                 if port.is_none_or(|p| l < p.0) {
                     port = Some((l, *k));
                 }
@@ -802,7 +850,7 @@ impl<'a> SearchPlanner<'a> {
             let circle = &ctx.circles[k];
             if (circle.center - end).norm() > circle.radius_m {
                 let direct = rad_to_deg(bearing_rad(&end, &self.world.destination()));
-                let (l, r) = tangent_rel(&end, circle, direct);
+                let (l, r) = tangent_span(&end, &circle.center, circle.radius_m, direct);
                 let h2 = direct + if side == Side::Port { l } else { r };
                 rudder = p
                     .rudder_for_heading(wrap_180_deg(h2 - node.pose.heading_deg))
@@ -828,7 +876,6 @@ impl<'a> SearchPlanner<'a> {
         let mut pose = node.pose;
         let mut t = node.t_s;
         let mut sailed = node.sailed_m;
-        let mut acted = node.acted;
         let mut cost = 0.0;
         let mut steps = Vec::new();
         if (dest - pose.point()).norm() > ctx.r_m + tol {
@@ -837,7 +884,7 @@ impl<'a> SearchPlanner<'a> {
                 return None;
             }
             let cell = lib.generate(&pose, rudder).ok()?;
-            let len = crate::world::track_length_m(&cell.track);
+            let len = track_length_m(&cell.track);
             if !self
                 .world
                 .track_is_clear(&cell.track, t, self.buffer(ctx, sailed + len))
@@ -877,27 +924,25 @@ impl<'a> SearchPlanner<'a> {
                     [t_e + (t_d - t_e) * f, q.x, q.y, cell.end.heading_deg, 0.0]
                 }))
                 .collect();
-            let (rc, a) = ctx.rules.cost(
+            let (rc, _) = ctx.rules.cost(
                 &self.world,
-                acted,
+                node.acted,
                 &abs,
                 pose.heading_deg,
                 cell.end.heading_deg,
             );
-            acted = a;
             cost += len + self.steer_cost(ctx, rudder) + rc;
             steps.push(p.step_from(&cell, t, reason, false));
             sailed += len;
             t = t_e;
             pose = cell.end;
             // δ = 0 cells until the destination is within one cell.
-            let zero = lib.interpolate(0.0).ok()?;
             while (dest - pose.point()).norm() > ctx.r_m + tol {
                 if steps.len() >= steps_left {
                     return None;
                 }
-                let c = zero.lay_at(&pose);
-                let l = crate::world::track_length_m(&c.track);
+                let c = ctx.zero.lay_at(&pose);
+                let l = track_length_m(&c.track);
                 cost += l;
                 sailed += l;
                 steps.push(p.step_from(&c, t, StepReason::Goal, false));
@@ -905,7 +950,6 @@ impl<'a> SearchPlanner<'a> {
                 pose = c.end;
             }
         }
-        let _ = acted;
         let (step, len) = self.arrival(ctx, &pose, t, sailed)?;
         cost += len + self.steer_cost(ctx, step.rudder_deg);
         steps.push(step);
@@ -920,36 +964,11 @@ impl<'a> SearchPlanner<'a> {
         let lib = p.library();
         let dest = self.world.destination();
         let tol = ARRIVAL_FRACTION * self.world.arrival_tolerance_m();
-        let mut order: Vec<&Cell> = lib.cells.iter().collect();
-        order.sort_by(|a, b| a.rudder_deg.abs().total_cmp(&b.rudder_deg.abs()));
-        for cell in order {
-            let mut w = cell.lay_at(pose);
-            let (mut dmin, mut at, mut frac) = (f64::INFINITY, 0, 0.0);
-            for i in 0..w.track.len().saturating_sub(1) {
-                let a = Point2::new(w.track[i][1], w.track[i][2]);
-                let b = Point2::new(w.track[i + 1][1], w.track[i + 1][2]);
-                let (d, f) = segment_point_distance(&a, &b, &dest);
-                if d < dmin {
-                    (dmin, at, frac) = (d, i, f);
-                }
-            }
-            if dmin > tol {
+        for &k in &ctx.arrival_order {
+            let Some(w) = cut_at_closest_approach(lib.cells[k].lay_at(pose), &dest, tol) else {
                 continue;
-            }
-            let (a, b) = (w.track[at], w.track[at + 1]);
-            let mut cut = a;
-            for k in 0..5 {
-                cut[k] = a[k] + (b[k] - a[k]) * frac;
-            }
-            w.track.truncate(at + 1);
-            w.track.push(cut);
-            w.duration_s = cut[0];
-            w.end = Pose {
-                x_east_m: cut[1],
-                y_north_m: cut[2],
-                heading_deg: cut[3],
             };
-            let len = crate::world::track_length_m(&w.track);
+            let len = track_length_m(&w.track);
             if !self
                 .world
                 .track_is_clear(&w.track, t0, self.buffer(ctx, sailed + len))
@@ -960,18 +979,6 @@ impl<'a> SearchPlanner<'a> {
         }
         None
     }
-}
-
-/// Port and starboard tangent bearings of `c` from `from`, relative to `direct_deg`.
-fn tangent_rel(from: &Point2<f64>, c: &Circle, direct_deg: f64) -> (f64, f64) {
-    let dist = (c.center - from).norm();
-    let half = if dist <= c.radius_m {
-        90.0
-    } else {
-        rad_to_deg((c.radius_m / dist).asin())
-    };
-    let b = wrap_180_deg(rad_to_deg(bearing_rad(from, &c.center)) - direct_deg);
-    (b - half, b + half)
 }
 
 /// Plans `planner`'s scenario with the search and audits the plan; the encounters are judged on

@@ -39,6 +39,26 @@ pub fn track_length_m(track: &[[f64; 5]]) -> f64 {
 /// A piece of track between two samples: start, end, their absolute times (s), chord allowance (m).
 type Segment = (Point2<f64>, Point2<f64>, f64, f64, f64);
 
+/// The segments of a track laid from `t0_s`, each with its chord allowance; a track of one
+/// sample is one point (no allowance: nothing is interpolated).
+fn segments(track: &[[f64; 5]], t0_s: f64) -> Vec<Segment> {
+    match track {
+        [] => Vec::new(),
+        [p] => {
+            let q = Point2::new(p[1], p[2]);
+            vec![(q, q, t0_s + p[0], t0_s + p[0], 0.0)]
+        }
+        _ => track
+            .windows(2)
+            .map(|w| {
+                let (a, b) = (Point2::new(w[0][1], w[0][2]), Point2::new(w[1][1], w[1][2]));
+                let allow = chord_allowance_m((b - a).norm(), w[1][3] - w[0][3]);
+                (a, b, t0_s + w[0][0], t0_s + w[1][0], allow)
+            })
+            .collect(),
+    }
+}
+
 /// A keep-out disc (a static obstacle).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Disc {
@@ -277,32 +297,15 @@ impl World {
             Point2::new(first[1], first[2]),
             Point2::new(first[1], first[2]),
         );
-        let mut worst_allow: f64 = 0.0;
-        for w in track.windows(2) {
-            let chord = ((w[1][1] - w[0][1]).powi(2) + (w[1][2] - w[0][2]).powi(2)).sqrt();
-            worst_allow = worst_allow.max(chord_allowance_m(chord, w[1][3] - w[0][3]));
-        }
         for p in track {
             lo.x = lo.x.min(p[1]);
             lo.y = lo.y.min(p[2]);
             hi.x = hi.x.max(p[1]);
             hi.y = hi.y.max(p[2]);
         }
+        let segs = segments(track, t0_s);
+        let worst_allow = segs.iter().map(|s| s.4).fold(0.0, f64::max);
         let near = self.obstacles_near(&lo, &hi, buffer_m + worst_allow);
-        // The segments once: (start, end, absolute times, chord allowance).
-        let segs: Vec<Segment> = if track.len() == 1 {
-            let p = Point2::new(first[1], first[2]);
-            vec![(p, p, t0_s + first[0], t0_s + first[0], 0.0)]
-        } else {
-            track
-                .windows(2)
-                .map(|w| {
-                    let (a, b) = (Point2::new(w[0][1], w[0][2]), Point2::new(w[1][1], w[1][2]));
-                    let allow = chord_allowance_m((b - a).norm(), w[1][3] - w[0][3]);
-                    (a, b, t0_s + w[0][0], t0_s + w[1][0], allow)
-                })
-                .collect()
-        };
         for k in near {
             let d = &self.discs[k];
             let keep = d.radius_m + self.clearance_m + buffer_m;
@@ -362,20 +365,13 @@ impl World {
     pub fn margins(&self, track: &[[f64; 5]]) -> Margins {
         let mut ob = vec![f64::INFINITY; self.discs.len()];
         let mut sh = vec![f64::INFINITY; self.ships.len()];
-        let pairs: Vec<(&[f64; 5], &[f64; 5])> = if track.len() == 1 {
-            vec![(&track[0], &track[0])]
-        } else {
-            track.windows(2).map(|w| (&w[0], &w[1])).collect()
-        };
-        for (a, b) in pairs {
-            let (pa, pb) = (Point2::new(a[1], a[2]), Point2::new(b[1], b[2]));
-            let allow = chord_allowance_m((pb - pa).norm(), b[3] - a[3]);
+        for (pa, pb, ta, tb, allow) in segments(track, 0.0) {
             for (k, d) in self.discs.iter().enumerate() {
                 let dist = segment_point_distance(&pa, &pb, &d.center).0 - d.radius_m - allow;
                 ob[k] = ob[k].min(dist);
             }
             for (j, s) in self.ships.iter().enumerate() {
-                let dist = closest_approach(&pa, &pb, a[0], b[0], &s.start, &s.velocity).0 - allow;
+                let dist = closest_approach(&pa, &pb, ta, tb, &s.start, &s.velocity).0 - allow;
                 sh[j] = sh[j].min(dist);
             }
         }

@@ -57,6 +57,22 @@ fn schedule_file(dir: &Path, text: &str) -> String {
     path_str(&p).to_string()
 }
 
+/// `cgtc mmg simulate` of `paper-usv` on the schedule `text`, written into `dir` (track to
+/// `dir/t.csv`).
+fn simulate(dir: &Path, text: &str) -> std::process::Output {
+    let s = schedule_file(dir, text);
+    cgtc(&[
+        "mmg",
+        "simulate",
+        "--vessel",
+        "paper-usv",
+        "--rudder-schedule",
+        &s,
+        "--out",
+        path_str(&dir.join("t.csv")),
+    ])
+}
+
 #[test]
 fn simulate_with_a_huge_duration_is_refused_naming_the_field() {
     // Was: a memory abort (exit 134) with duration_s: 1e12.
@@ -87,40 +103,17 @@ fn simulate_with_a_huge_duration_is_refused_naming_the_field() {
 fn simulate_with_a_rudder_beyond_the_limit_is_refused_naming_the_command() {
     // Was: silently clamped to the steering limit.
     let dir = tempfile::tempdir().expect("tempdir");
-    let s = schedule_file(
-        dir.path(),
-        "RudderSchedule(commands: [(t_s: 0.0, rudder_deg: 10.0), (t_s: 5.0, rudder_deg: 1e9)], duration_s: 20.0)",
-    );
-    let out = cgtc(&[
-        "mmg",
-        "simulate",
-        "--vessel",
-        "paper-usv",
-        "--rudder-schedule",
-        &s,
-        "--out",
-        path_str(&dir.path().join("t.csv")),
-    ]);
+    let out = simulate(dir.path(), "RudderSchedule(commands: [(t_s: 0.0, rudder_deg: 10.0), (t_s: 5.0, rudder_deg: 1e9)], duration_s: 20.0)");
     assert_bad_input(&out, &["commands[1].rudder_deg", "1e9", "steering limit"]);
 }
 
 #[test]
 fn huge_numbers_in_messages_are_compact() {
     let dir = tempfile::tempdir().expect("tempdir");
-    let s = schedule_file(
+    let out = simulate(
         dir.path(),
         "RudderSchedule(commands: [(t_s: 0.0, rudder_deg: 1e300)], duration_s: 20.0)",
     );
-    let out = cgtc(&[
-        "mmg",
-        "simulate",
-        "--vessel",
-        "paper-usv",
-        "--rudder-schedule",
-        &s,
-        "--out",
-        path_str(&dir.path().join("t.csv")),
-    ]);
     assert_bad_input(&out, &["1e300"]);
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.len() < 400 && !err.contains("0000000000"), "{err}");

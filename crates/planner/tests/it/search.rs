@@ -69,18 +69,19 @@ fn a_fast_ship_between_two_samples_is_seen() {
     let track = [[0.0, 0.0, 0.0, 0.0, 0.0], [2.0 * t, 0.0, 12000.0, 0.0, 0.0]];
     assert!(!world.track_is_clear(&track, 0.0, 0.0));
     let m = world.margins(&track);
-    let want = 1.7 * 40.0 / (40.0f64 * 40.0 + v * v).sqrt() - 0.05;
+    let want = 1.7 * 40.0 / (40.0f64 * 40.0 + v * v).sqrt()
+        - cgtc_planner::world::SAMPLE_ALONG_TRACK_ALLOWANCE_M;
     assert!(
         (m.ship_distance_m[0] - want).abs() < 1e-9,
         "{m:?} vs {want}"
     );
-    // Whatever the planner returns is safe by the exact audit and the independent check.
+    // The search goes round it, and the plan keeps the 2 m by the exact audit and the
+    // independent check.
     let plan = search(&s);
-    if plan.status == Status::Reached {
-        let a = plan.audit.as_ref().expect("audit");
-        assert!(a.distance_per_ship_m[0] >= 2.0, "{a:?}");
-        assert!(independent_check(&s, &plan, 1.0).is_empty());
-    }
+    assert_eq!(plan.status, Status::Reached, "{}", plan.reason);
+    let a = plan.audit.as_ref().expect("audit");
+    assert!(a.distance_per_ship_m[0] >= 2.0, "{a:?}");
+    assert!(independent_check(&s, &plan, 1.0).is_empty());
 }
 
 #[test]
@@ -90,6 +91,13 @@ fn a_tiny_budget_is_told_apart_from_an_empty_lattice() {
     let plan = search(&s);
     assert_eq!(plan.status, Status::Failed);
     assert!(plan.reason.contains("budget exceeded"), "{}", plan.reason);
+    // It names the budget that ran out and carries no measured time, so it is the same text
+    // on every run.
+    assert!(
+        plan.reason.contains("settings.search.max_expansions") && !plan.reason.contains(" ms"),
+        "{}",
+        plan.reason
+    );
     assert_eq!(
         plan.search.as_ref().map(|x| x.outcome),
         Some(SearchOutcome::BudgetExceeded)
@@ -151,10 +159,10 @@ fn bad_search_and_colregs_settings_name_the_field() {
 }
 
 #[test]
-fn static_obstacle_in_the_way_is_passed_with_few_turns() {
+fn one_disc_in_the_way_is_passed_with_two_turns() {
     // One disc across the straight way: the search passes it with two steering actions (off
-    // the line and back to the destination), as few as any plan can (the start heading points
-    // into the disc, and once past it the heading must turn again to the destination).
+    // the line and back to the destination), as few as any plan can: the start heading points
+    // into the disc, and once past it the heading must turn again to the destination.
     let mut s = free(0.0, (0.0, 12000.0));
     s.obstacles.push(Obstacle {
         name: "disc".into(),
@@ -164,15 +172,17 @@ fn static_obstacle_in_the_way_is_passed_with_few_turns() {
     });
     let plan = search(&s);
     assert_eq!(plan.status, Status::Reached, "{}", plan.reason);
-    assert!(plan.summary.steering_count <= 3, "{:?}", plan.summary);
-    // Never shorter than the taut string round the clearance-grown disc (a lower bound):
-    // 2 √(d² − ρ²) + ρ (π − 2 acos(ρ / d)) with d = 6000, ρ = 1000 + 50.
-    let (d, rho) = (6000.0f64, 1050.0f64);
+    assert_eq!(plan.summary.steering_count, 2, "{:?}", plan.summary);
+    // Never shorter than the taut string round the clearance-grown disc, less the arrival
+    // tolerance the plan may stop short by (a lower bound):
+    // 2 √(d² − ρ²) + ρ (π − 2 acos(ρ / d)), d = distance from start to centre, ρ = r + clearance.
+    let (d, rho) = (6000.0f64, 1000.0 + s.settings.clearance_m);
     let taut =
         2.0 * (d * d - rho * rho).sqrt() + rho * (std::f64::consts::PI - 2.0 * (rho / d).acos());
+    let tol = s.destination.arrival_tolerance_m;
     assert!(
-        plan.summary.distance_m >= taut - 300.0,
-        "{} < {taut}",
+        plan.summary.distance_m >= taut - tol,
+        "{} < {taut} − {tol}",
         plan.summary.distance_m
     );
 }
