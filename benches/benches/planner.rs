@@ -126,5 +126,50 @@ fn crowding(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, planning, grid_vs_cgtc, crowding);
+/// The search planner (no audit) beside the step rule and the grid's A* on the three
+/// reference problems: the paper-like field, the three-ship encounter and a 250-circle field.
+/// The expansions per plan are printed once per problem (they do not vary between runs).
+fn search(c: &mut Criterion) {
+    let lib = cgtc_cells::default_library().expect("library");
+    let vessel = cgtc_mmg::Vessel::bundled("paper-usv").expect("vessel");
+    let units = cgtc_planner::GridUnits::build(&vessel, &lib).expect("units");
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios");
+    let mut g = c.benchmark_group("search");
+    g.sample_size(10);
+    let problems = [
+        (
+            "paper_like_field",
+            Scenario::load(&root.join("multi-obstacle.ron")).expect("scenario"),
+        ),
+        (
+            "three_ships",
+            Scenario::load(&root.join("three-ships.ron")).expect("scenario"),
+        ),
+        ("crowded_250", crowded(250)),
+    ];
+    for (label, s) in problems {
+        let planner = Planner::new(s, lib.clone(), label).expect("planner");
+        let sp = cgtc_planner::SearchPlanner::new(&planner);
+        let (plan, stats) = sp.attempt();
+        eprintln!(
+            "{label}: search {:?}, {} expansions, {} cells checked, {} steps",
+            plan.status,
+            stats.expansions,
+            stats.cells_checked,
+            plan.steps.len()
+        );
+        g.bench_function(format!("{label}/search"), |b| b.iter(|| sp.attempt()));
+        g.bench_function(format!("{label}/step_rule"), |b| {
+            b.iter(|| planner.attempt(ALTERNATIVES[0]))
+        });
+        if planner.scenario().ships.is_empty() {
+            g.bench_function(format!("{label}/grid_search"), |b| {
+                b.iter(|| planner.attempt_grid(&units))
+            });
+        }
+    }
+    g.finish();
+}
+
+criterion_group!(benches, planning, grid_vs_cgtc, crowding, search);
 criterion_main!(benches);

@@ -196,8 +196,131 @@ impl CellLibrary {
     }
 
     /// The on-line generator, interpolated mode: the cell for (δ, x, y, ψ) in the world frame.
+    ///
+    /// The same numbers as laying [`Self::interpolate`]'s cell (the same operations in the same
+    /// order), without building the cell's eight sample columns first.
     pub fn generate(&self, start: &Pose, rudder_deg: f64) -> Result<WorldCell, CellError> {
-        Ok(lay(&self.interpolate(rudder_deg)?, start))
+        let (a, b, w) = self.neighbours(rudder_deg)?;
+        let lerp = |x: f64, y: f64| x + (y - x) * w;
+        let alpha = a.central_angle_deg + (b.central_angle_deg - a.central_angle_deg) * w;
+        let r = self.settings.radius_m;
+        let (ex, ey) = (r * deg_to_rad(alpha).sin(), r * deg_to_rad(alpha).cos());
+        let (ta, tb) = (&a.track, &b.track);
+        let fwd = heading_unit(deg_to_rad(start.heading_deg));
+        let stbd = Vector2::new(fwd.y, -fwd.x);
+        let origin = start.point();
+        let n = ta.len().min(tb.len());
+        let track = (0..n)
+            .map(|i| {
+                let (x, y) = if i + 1 == n {
+                    (ex, ey)
+                } else {
+                    (lerp(ta.x_m[i], tb.x_m[i]), lerp(ta.y_m[i], tb.y_m[i]))
+                };
+                let p = origin + fwd * y + stbd * x;
+                [
+                    lerp(ta.t_s[i], tb.t_s[i]),
+                    p.x,
+                    p.y,
+                    start.heading_deg + lerp(ta.heading_deg[i], tb.heading_deg[i]),
+                    lerp(ta.rudder_deg[i], tb.rudder_deg[i]),
+                ]
+            })
+            .collect();
+        let heading_change_deg = lerp(a.heading_change_deg, b.heading_change_deg);
+        let end = start.to_world(ex, ey);
+        Ok(WorldCell {
+            rudder_deg,
+            heading_change_deg,
+            central_angle_deg: alpha,
+            start: *start,
+            end: Pose {
+                x_east_m: end.x,
+                y_north_m: end.y,
+                heading_deg: start.heading_deg + heading_change_deg,
+            },
+            duration_s: lerp(a.duration_s, b.duration_s),
+            release_s: rudder_deg.abs() / self.rudder_rate_degps + self.hold_time_s,
+            track,
+        })
+    }
+}
+
+/// The library's relation δ → (θ, α) in three contiguous columns, for callers that evaluate
+/// it thousands of times per plan: [`AngleTable::angles`] gives the very numbers of
+/// [`CellLibrary::angles`] (same bracketing, same arithmetic), and
+/// [`AngleTable::rudder_for_heading_change`] inverts θ(δ) exactly, piece by piece, where the
+/// library's θ rises strictly with δ.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AngleTable {
+    rudder_deg: Vec<f64>,
+    heading_change_deg: Vec<f64>,
+    central_angle_deg: Vec<f64>,
+    rudder_min_deg: f64,
+    rudder_max_deg: f64,
+    increasing: bool,
+}
+
+impl AngleTable {
+    /// (θ, α) of the cell for `rudder_deg`, as [`CellLibrary::angles`]; None out of range.
+    pub fn angles(&self, rudder_deg: f64) -> Option<(f64, f64)> {
+        let n = self.rudder_deg.len();
+        if n < 2
+            || !rudder_deg.is_finite()
+            || rudder_deg < self.rudder_min_deg - 1e-12
+            || rudder_deg > self.rudder_max_deg + 1e-12
+        {
+            return None;
+        }
+        let i = self
+            .rudder_deg
+            .partition_point(|d| *d <= rudder_deg)
+            .clamp(1, n - 1);
+        let (da, db) = (self.rudder_deg[i - 1], self.rudder_deg[i]);
+        let w = ((rudder_deg - da) / (db - da)).clamp(0.0, 1.0);
+        let (ta, tb) = (self.heading_change_deg[i - 1], self.heading_change_deg[i]);
+        let (aa, ab) = (self.central_angle_deg[i - 1], self.central_angle_deg[i]);
+        Some((ta + (tb - ta) * w, aa + (ab - aa) * w))
+    }
+
+    /// The rudder whose interpolated cell turns by `theta_deg`: the exact root of the
+    /// piecewise-linear θ(δ) of [`Self::angles`]. None when θ(δ) does not rise strictly with δ
+    /// in this library (the caller then searches for a root) or `theta_deg` is out of range.
+    pub fn rudder_for_heading_change(&self, theta_deg: f64) -> Option<f64> {
+        let n = self.rudder_deg.len();
+        if !self.increasing || n < 2 || !theta_deg.is_finite() {
+            return None;
+        }
+        let (lo, hi) = (self.heading_change_deg[0], self.heading_change_deg[n - 1]);
+        if theta_deg < lo || theta_deg > hi {
+            return None;
+        }
+        let i = self
+            .heading_change_deg
+            .partition_point(|t| *t <= theta_deg)
+            .clamp(1, n - 1);
+        let (ta, tb) = (self.heading_change_deg[i - 1], self.heading_change_deg[i]);
+        let (da, db) = (self.rudder_deg[i - 1], self.rudder_deg[i]);
+        Some((da + (db - da) * (theta_deg - ta) / (tb - ta)).clamp(da, db))
+    }
+}
+
+impl CellLibrary {
+    /// The relation δ → (θ, α) as an [`AngleTable`].
+    pub fn angle_table(&self) -> AngleTable {
+        let col = |f: fn(&Cell) -> f64| self.cells.iter().map(f).collect::<Vec<f64>>();
+        let rudder_deg = col(|c| c.rudder_deg);
+        let heading_change_deg = col(|c| c.heading_change_deg);
+        let increasing = rudder_deg.windows(2).all(|w| w[1] > w[0])
+            && heading_change_deg.windows(2).all(|w| w[1] > w[0]);
+        AngleTable {
+            rudder_deg,
+            heading_change_deg,
+            central_angle_deg: col(|c| c.central_angle_deg),
+            rudder_min_deg: self.rudder_min_deg,
+            rudder_max_deg: self.rudder_max_deg,
+            increasing,
+        }
     }
 }
 

@@ -17,7 +17,7 @@
 
 use std::time::Instant;
 
-use cgtc_cells::{CellLibrary, Pose, WorldCell};
+use cgtc_cells::{AngleTable, CellLibrary, Pose, WorldCell};
 use cgtc_fit::find_root;
 use cgtc_mmg::frame::{bearing_rad, deg_to_rad, heading_unit, rad_to_deg, wrap_180_deg};
 use cgtc_mmg::Vessel;
@@ -125,6 +125,8 @@ pub struct Planner {
     radius_m: f64,
     speed_mps: f64,
     buffer_m: f64,
+    /// The library's δ → (θ, α), evaluated thousands of times per plan.
+    angles: AngleTable,
 }
 
 fn bearing_deg(from: &Point2<f64>, to: &Point2<f64>) -> f64 {
@@ -268,6 +270,7 @@ impl Planner {
         }
         Ok(Planner {
             buffer_m: PLANNING_BUFFER_RATIO * radius_m,
+            angles: library.angle_table(),
             scenario,
             library,
             vessel,
@@ -494,13 +497,16 @@ impl Planner {
         } else {
             let d = match self.scenario.settings.relations {
                 Relations::Fitted => lib.fits.delta_of_theta.eval(rel_deg),
-                Relations::Cells => find_root(
-                    |d| lib.angles(d).map_or(f64::NAN, |(t, _)| t - rel_deg),
-                    lib.rudder_min_deg,
-                    lib.rudder_max_deg,
-                    1e-9,
-                )
-                .unwrap_or_else(|_| lib.fits.delta_of_theta.eval(rel_deg)),
+                Relations::Cells => match self.angles.rudder_for_heading_change(rel_deg) {
+                    Some(d) => d,
+                    None => find_root(
+                        |d| self.angles.angles(d).map_or(f64::NAN, |(t, _)| t - rel_deg),
+                        lib.rudder_min_deg,
+                        lib.rudder_max_deg,
+                        1e-9,
+                    )
+                    .unwrap_or_else(|_| lib.fits.delta_of_theta.eval(rel_deg)),
+                },
             };
             (d.clamp(lib.rudder_min_deg, lib.rudder_max_deg), None)
         }
@@ -513,14 +519,14 @@ impl Planner {
         let dest = self.destination();
         let r = self.radius_m;
         let g = |d: f64| {
-            let Ok((theta, a)) = lib.angles(d) else {
+            let Some((theta, a)) = self.angles.angles(d) else {
                 return f64::NAN;
             };
             let t = pose.to_world(r * deg_to_rad(a).sin(), r * deg_to_rad(a).cos());
             theta - wrap_180_deg(bearing_deg(&t, &dest) - pose.heading_deg)
         };
         let root = heading_root(g, lib.rudder_min_deg, lib.rudder_max_deg)?;
-        Some((root, lib.angles(root).map_or(f64::NAN, |x| x.0)))
+        Some((root, self.angles.angles(root).map_or(f64::NAN, |x| x.0)))
     }
 
     /// Eq. 8: the central angle α whose end point T(α) looks at the destination with the heading

@@ -32,6 +32,7 @@
 
 use std::cmp::Ordering;
 use std::collections::{BinaryHeap, HashMap, HashSet};
+use std::hash::{BuildHasherDefault, Hasher};
 use std::time::Instant;
 
 use cgtc_cells::{Cell, Pose, WorldCell};
@@ -48,7 +49,7 @@ use crate::planner::{
     TANGENT_MARGIN_RATIO,
 };
 use crate::sight::{self, Circle};
-use crate::world::{track_length_m, World};
+use crate::world::{chord_allowance_m, track_length_m, World};
 
 /// The search settings of a scenario (`settings.search`).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -223,6 +224,41 @@ impl PartialOrd for Open {
 
 const ROOT: usize = usize::MAX;
 
+/// A bucket key: x, y, heading and time buckets, and the acted-bits.
+type Key = (i64, i64, i64, i64, u8);
+
+/// A multiply-rotate hasher for the integer bucket keys (the FxHash scheme): the keys are
+/// ours, not an attacker's, so the standard SipHash's protection buys nothing and costs a
+/// fifth of an expansion; fixed, so runs hash alike.
+#[derive(Debug, Default, Clone, Copy)]
+struct KeyHasher(u64);
+
+impl KeyHasher {
+    const SEED: u64 = 0x51_7c_c1_b7_27_22_0a_95;
+    fn add(&mut self, v: u64) {
+        self.0 = (self.0.rotate_left(5) ^ v).wrapping_mul(Self::SEED);
+    }
+}
+
+impl Hasher for KeyHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.add(u64::from(b));
+        }
+    }
+    fn write_u8(&mut self, v: u8) {
+        self.add(u64::from(v));
+    }
+    fn write_i64(&mut self, v: i64) {
+        self.add(v as u64);
+    }
+    fn finish(&self) -> u64 {
+        self.0
+    }
+}
+
+type KeyBuild = BuildHasherDefault<KeyHasher>;
+
 /// The heuristic weight with moving ships when the settings name none (see
 /// [`SearchSettings::heuristic_weight`]); measured on the bundled three-ship scenario: 1.2 needs
 /// 9588 expansions, 1.5 needs 1374 for the same plan.
@@ -245,13 +281,14 @@ impl Rules {
         self.enabled && self.kinds.iter().any(|k| k.role() != Role::None)
     }
 
-    /// The cost of laying `track` (absolute times) from a state whose acted-bits are `acted`
+    /// The cost of laying `track` (times from `t0`) from a state whose acted-bits are `acted`
     /// and heading `h0_deg`, ending on `h1_deg`; the new acted-bits.
     fn cost(
         &self,
         world: &World,
         acted: u8,
         track: &[[f64; 5]],
+        t0: f64,
         h0_deg: f64,
         h1_deg: f64,
     ) -> (f64, u8) {
@@ -259,7 +296,7 @@ impl Rules {
             return (0.0, acted);
         }
         let st = &self.settings;
-        let t0 = track[0][0];
+        let t0 = t0 + track[0][0];
         let a0 = Point2::new(track[0][1], track[0][2]);
         let dev = wrap_180_deg(h1_deg - self.psi0_deg);
         let acts = dev.abs() >= st.detect_deg;
@@ -317,9 +354,14 @@ impl Rules {
                 }
             }
             match kind {
+                // The ship's position at the track's time origin stands in for its start, so
+                // that the track's own times serve.
                 EncounterKind::CrossingGiveWay
-                    if colregs::crossing_of_course_line(track, s.start, s.velocity)
-                        == Some(Passed::Ahead) =>
+                    if colregs::crossing_of_course_line(
+                        track,
+                        s.position_at(t0 - track[0][0]),
+                        s.velocity,
+                    ) == Some(Passed::Ahead) =>
                 {
                     cost += st.wrong_side_weight * self.r_m;
                 }
@@ -328,7 +370,7 @@ impl Rules {
                     // sample pair across which it goes from ahead to abaft the beam.
                     let rel = |p: &[f64; 5]| {
                         let u = heading_unit(deg_to_rad(p[3]));
-                        let q = s.position_at(p[0]) - Point2::new(p[1], p[2]);
+                        let q = s.position_at(t0 - track[0][0] + p[0]) - Point2::new(p[1], p[2]);
                         (q.dot(&u), q.dot(&Vector2::new(u.y, -u.x)))
                     };
                     let abeam = track.windows(2).find_map(|w| {
@@ -363,8 +405,61 @@ pub struct SearchPlanner<'a> {
     colregs: ColregsSettings,
 }
 
+/// A fan cell prepared once per plan: the cell in its own frame, its segments' chord
+/// allowances, length, and a circle (own frame) holding all of it, allowance included.
+struct FanCell {
+    rudder_deg: f64,
+    cell: Cell,
+    allow: Vec<f64>,
+    length_m: f64,
+    center_x_m: f64,
+    center_y_m: f64,
+    radius_m: f64,
+}
+
+impl FanCell {
+    fn new(rudder_deg: f64, cell: Cell) -> FanCell {
+        let tr = &cell.track;
+        let n = tr.len();
+        let allow: Vec<f64> = (1..n)
+            .map(|i| {
+                let chord = (tr.x_m[i] - tr.x_m[i - 1]).hypot(tr.y_m[i] - tr.y_m[i - 1]);
+                chord_allowance_m(chord, tr.heading_deg[i] - tr.heading_deg[i - 1])
+            })
+            .collect();
+        let length_m = (1..n)
+            .map(|i| (tr.x_m[i] - tr.x_m[i - 1]).hypot(tr.y_m[i] - tr.y_m[i - 1]))
+            .sum();
+        let (mut lo, mut hi) = (
+            (f64::INFINITY, f64::INFINITY),
+            (f64::NEG_INFINITY, f64::NEG_INFINITY),
+        );
+        for i in 0..n {
+            lo = (lo.0.min(tr.x_m[i]), lo.1.min(tr.y_m[i]));
+            hi = (hi.0.max(tr.x_m[i]), hi.1.max(tr.y_m[i]));
+        }
+        let (cx, cy) = (0.5 * (lo.0 + hi.0), 0.5 * (lo.1 + hi.1));
+        let reach = (0..n)
+            .map(|i| (tr.x_m[i] - cx).hypot(tr.y_m[i] - cy))
+            .fold(0.0, f64::max);
+        let worst = allow.iter().copied().fold(0.0, f64::max);
+        FanCell {
+            rudder_deg,
+            cell,
+            allow,
+            length_m,
+            center_x_m: cx,
+            center_y_m: cy,
+            // Samples within `reach` of the centre, the segments between them too (a disc is
+            // convex), and the curved track within `worst` of its chords; 1 mm for rounding
+            // in the world-frame transform.
+            radius_m: reach + worst + 1e-3,
+        }
+    }
+}
+
 struct Ctx<'a> {
-    fan: Vec<(f64, Cell)>,
+    fan: Vec<FanCell>,
     /// The δ = 0 cell, for the straight runs of the completions.
     zero: Cell,
     /// Library cell indices by |δ|, the arrival's order of preference.
@@ -409,7 +504,7 @@ impl<'a> SearchPlanner<'a> {
         let sc = p.scenario();
         let r_m = p.radius_m();
         let (lo, hi) = lib.heading_range_deg();
-        let mut fan: Vec<(f64, Cell)> = Vec::new();
+        let mut fan: Vec<FanCell> = Vec::new();
         for &d in &self.settings.fan_deg {
             let rudder = if d == 0.0 {
                 0.0
@@ -422,11 +517,11 @@ impl<'a> SearchPlanner<'a> {
             } else {
                 p.rudder_for_heading(d).0
             };
-            if fan.iter().any(|(r, _)| (r - rudder).abs() < 1e-9) {
+            if fan.iter().any(|f| (f.rudder_deg - rudder).abs() < 1e-9) {
                 continue;
             }
             if let Ok(c) = lib.interpolate(rudder) {
-                fan.push((rudder, c));
+                fan.push(FanCell::new(rudder, c));
             }
         }
         let o = &sc.own_ship;
@@ -561,8 +656,8 @@ impl<'a> SearchPlanner<'a> {
             acted: 0,
             depth: 0,
         }];
-        let mut closed: HashSet<(i64, i64, i64, i64, u8)> = HashSet::new();
-        let mut best_g: HashMap<(i64, i64, i64, i64, u8), f64> = HashMap::new();
+        let mut closed: HashSet<Key, KeyBuild> = HashSet::default();
+        let mut best_g: HashMap<Key, f64, KeyBuild> = HashMap::default();
         let mut open = BinaryHeap::new();
         open.push(Open {
             f: h(&start),
@@ -607,33 +702,70 @@ impl<'a> SearchPlanner<'a> {
             if node.depth + 1 >= max_steps {
                 continue;
             }
+            let buffer = self.buffer(&ctx, node.sailed_m + r_m);
+            let mut tries: Vec<(f64, Option<WorldCell>, Pose, f64, f64, StepReason)> = Vec::new();
+            for fc in &ctx.fan {
+                checked += 1;
+                let c = node.pose.to_world(fc.center_x_m, fc.center_y_m);
+                let t1 = node.t_s + fc.cell.duration_s;
+                // The coarse test first: a fan cell whose circle is clear needs no laying
+                // unless the rules must see its track.
+                let coarse = self
+                    .world
+                    .circle_is_clear(&c, fc.radius_m, node.t_s, t1, buffer);
+                let laid = (!coarse || ctx.rules.active()).then(|| fc.cell.lay_at(&node.pose));
+                if let Some(w) = laid.as_ref().filter(|_| !coarse) {
+                    if !self
+                        .world
+                        .track_is_clear_with(&w.track, Some(&fc.allow), node.t_s, buffer)
+                    {
+                        continue;
+                    }
+                }
+                let end = node.pose.to_world(fc.cell.end_x_m, fc.cell.end_y_m);
+                let end = Pose {
+                    x_east_m: end.x,
+                    y_north_m: end.y,
+                    heading_deg: node.pose.heading_deg + fc.cell.heading_change_deg,
+                };
+                let reason = StepReason::SearchFan {
+                    heading_change_deg: fc.cell.heading_change_deg,
+                };
+                tries.push((
+                    fc.rudder_deg,
+                    laid,
+                    end,
+                    fc.length_m,
+                    fc.cell.duration_s,
+                    reason,
+                ));
+            }
             for (rudder, cell, reason) in self.actions(&ctx, &node, &goal) {
                 checked += 1;
-                let buffer = self.buffer(&ctx, node.sailed_m + r_m);
                 if !self.world.track_is_clear(&cell.track, node.t_s, buffer) {
                     continue;
                 }
                 let len = track_length_m(&cell.track);
-                let (rule_cost, acted) = if ctx.rules.active() {
-                    let abs: Vec<[f64; 5]> = cell
-                        .track
-                        .iter()
-                        .map(|q| [node.t_s + q[0], q[1], q[2], q[3], q[4]])
-                        .collect();
+                let (end, dur) = (cell.end, cell.duration_s);
+                tries.push((rudder, Some(cell), end, len, dur, reason));
+            }
+            for (rudder, cell, end, len, duration_s, reason) in tries {
+                let (rule_cost, acted) = if let Some(cell) = cell.filter(|_| ctx.rules.active()) {
                     ctx.rules.cost(
                         &self.world,
                         node.acted,
-                        &abs,
+                        &cell.track,
+                        node.t_s,
                         node.pose.heading_deg,
-                        cell.end.heading_deg,
+                        end.heading_deg,
                     )
                 } else {
                     (0.0, node.acted)
                 };
                 let g = node.g + len + self.steer_cost(&ctx, rudder) + rule_cost;
                 let child = Node {
-                    pose: cell.end,
-                    t_s: node.t_s + cell.duration_s,
+                    pose: end,
+                    t_s: node.t_s + duration_s,
                     g,
                     sailed_m: node.sailed_m + len,
                     parent: id,
@@ -723,7 +855,8 @@ impl<'a> SearchPlanner<'a> {
         turn + self.settings.rudder_weight * ctx.r_m * rudder.abs()
     }
 
-    /// The cells tried from `node`: the fan, then the focused candidates (deduplicated by rudder).
+    /// The focused cells tried from `node` (the fan is tried apart), deduplicated by rudder
+    /// against each other and the fan.
     fn actions(
         &self,
         ctx: &Ctx<'_>,
@@ -733,13 +866,6 @@ impl<'a> SearchPlanner<'a> {
         let lib = ctx.planner.library();
         let (lo, hi) = lib.heading_range_deg();
         let mut out: Vec<(f64, WorldCell, StepReason)> = Vec::new();
-        for (rudder, cell) in &ctx.fan {
-            let w = cell.lay_at(&node.pose);
-            let reason = StepReason::SearchFan {
-                heading_change_deg: w.heading_change_deg,
-            };
-            out.push((*rudder, w, reason));
-        }
         let here = node.pose.point();
         let mut focused: Vec<(f64, StepReason)> = Vec::new();
         focused.push((goal.0, goal.1.clone()));
@@ -822,7 +948,10 @@ impl<'a> SearchPlanner<'a> {
             }
         }
         for (rudder, reason) in focused {
-            if !rudder.is_finite() || out.iter().any(|(r, _, _)| (r - rudder).abs() < 0.05) {
+            if !rudder.is_finite()
+                || ctx.fan.iter().any(|f| (f.rudder_deg - rudder).abs() < 0.05)
+                || out.iter().any(|(r, _, _)| (r - rudder).abs() < 0.05)
+            {
                 continue;
             }
             if let Ok(w) = lib.generate(&node.pose, rudder) {
@@ -914,20 +1043,27 @@ impl<'a> SearchPlanner<'a> {
             }
             // The run sampled every cell length, so that the rules see where ships pass abeam.
             let pieces = (run / ctx.r_m).ceil().max(1.0) as usize;
-            let abs: Vec<[f64; 5]> = cell
+            let rel: Vec<[f64; 5]> = cell
                 .track
                 .iter()
-                .map(|q| [t + q[0], q[1], q[2], q[3], q[4]])
+                .copied()
                 .chain((1..=pieces).map(|i| {
                     let f = i as f64 / pieces as f64;
                     let q = e + u * (run * f);
-                    [t_e + (t_d - t_e) * f, q.x, q.y, cell.end.heading_deg, 0.0]
+                    [
+                        (t_e - t) + (t_d - t_e) * f,
+                        q.x,
+                        q.y,
+                        cell.end.heading_deg,
+                        0.0,
+                    ]
                 }))
                 .collect();
             let (rc, _) = ctx.rules.cost(
                 &self.world,
                 node.acted,
-                &abs,
+                &rel,
+                t,
                 pose.heading_deg,
                 cell.end.heading_deg,
             );

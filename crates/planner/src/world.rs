@@ -16,8 +16,6 @@
 //! A uniform grid rather than an R-tree (`rstar`): the discs of one scenario are of one scale and
 //! a query box is about one bucket, so a grid answers in O(1) with no dependency.
 
-use std::collections::HashMap;
-
 use cgtc_mmg::frame::{deg_to_rad, heading_unit};
 use nalgebra::{Point2, Vector2};
 
@@ -99,8 +97,145 @@ pub struct World {
     arrival_tolerance_m: f64,
     own_domain_m: f64,
     clearance_m: f64,
+    index: DiscIndex,
+}
+
+/// Most buckets the dense obstacle grid may have; a field spread wider gets larger buckets.
+const MAX_INDEX_BUCKETS: usize = 1 << 20;
+
+/// A dense uniform grid over the clearance-grown discs: each bucket lists the discs that may
+/// reach it (compressed rows: `starts[b]..starts[b + 1]` in `items`).
+#[derive(Debug, Clone)]
+struct DiscIndex {
+    origin: Point2<f64>,
     bucket_m: f64,
-    buckets: HashMap<(i64, i64), Vec<usize>>,
+    nx: usize,
+    ny: usize,
+    starts: Vec<u32>,
+    items: Vec<u32>,
+}
+
+impl DiscIndex {
+    fn new(discs: &[Disc], clearance_m: f64, bucket_m: f64) -> DiscIndex {
+        let grown = |d: &Disc| d.radius_m + clearance_m;
+        let (mut lo, mut hi) = (
+            Point2::new(f64::INFINITY, f64::INFINITY),
+            Point2::new(f64::NEG_INFINITY, f64::NEG_INFINITY),
+        );
+        for d in discs {
+            let r = grown(d);
+            lo = Point2::new(lo.x.min(d.center.x - r), lo.y.min(d.center.y - r));
+            hi = Point2::new(hi.x.max(d.center.x + r), hi.y.max(d.center.y + r));
+        }
+        if discs.is_empty() {
+            return DiscIndex {
+                origin: Point2::origin(),
+                bucket_m,
+                nx: 0,
+                ny: 0,
+                starts: vec![0],
+                items: Vec::new(),
+            };
+        }
+        let mut bucket_m = bucket_m;
+        // Coordinates are bounded by validation (±1e7 m), so the counts are finite.
+        let dims = |b: f64| {
+            (
+                ((hi.x - lo.x) / b).floor() as usize + 1,
+                ((hi.y - lo.y) / b).floor() as usize + 1,
+            )
+        };
+        while dims(bucket_m).0.saturating_mul(dims(bucket_m).1) > MAX_INDEX_BUCKETS {
+            bucket_m *= 2.0;
+        }
+        let (nx, ny) = dims(bucket_m);
+        let mut index = DiscIndex {
+            origin: lo,
+            bucket_m,
+            nx,
+            ny,
+            starts: Vec::new(),
+            items: Vec::new(),
+        };
+        let ranges: Vec<_> = discs
+            .iter()
+            .map(|d| {
+                let r = Vector2::new(grown(d), grown(d));
+                index.range(&(d.center - r), &(d.center + r))
+            })
+            .collect();
+        let mut counts = vec![0u32; nx * ny + 1];
+        for &(i0, i1, j0, j1) in &ranges {
+            for j in j0..=j1 {
+                for i in i0..=i1 {
+                    counts[j * nx + i + 1] += 1;
+                }
+            }
+        }
+        for b in 1..counts.len() {
+            counts[b] += counts[b - 1];
+        }
+        let mut fill = counts.clone();
+        let mut items = vec![0u32; counts[nx * ny] as usize];
+        for (k, &(i0, i1, j0, j1)) in ranges.iter().enumerate() {
+            for j in j0..=j1 {
+                for i in i0..=i1 {
+                    let b = j * nx + i;
+                    items[fill[b] as usize] = k as u32;
+                    fill[b] += 1;
+                }
+            }
+        }
+        index.starts = counts;
+        index.items = items;
+        index
+    }
+
+    /// The buckets (i0, i1, j0, j1) a box touches, clamped to the grid.
+    fn range(&self, lo: &Point2<f64>, hi: &Point2<f64>) -> (usize, usize, usize, usize) {
+        let c = |v: f64, n: usize| (v / self.bucket_m).floor().clamp(0.0, (n - 1) as f64) as usize;
+        (
+            c(lo.x - self.origin.x, self.nx),
+            c(hi.x - self.origin.x, self.nx),
+            c(lo.y - self.origin.y, self.ny),
+            c(hi.y - self.origin.y, self.ny),
+        )
+    }
+
+    /// Calls `f` on every disc that may reach the box `lo`–`hi` grown by `pad_m` (a disc may
+    /// come more than once) until `f` returns false; false then, true otherwise.
+    fn all_near(
+        &self,
+        lo: &Point2<f64>,
+        hi: &Point2<f64>,
+        pad_m: f64,
+        mut f: impl FnMut(usize) -> bool,
+    ) -> bool {
+        if self.nx == 0 {
+            return true;
+        }
+        let pad = Vector2::new(pad_m, pad_m);
+        let (lo, hi) = (lo - pad, hi + pad);
+        let ext = Point2::new(
+            self.origin.x + self.nx as f64 * self.bucket_m,
+            self.origin.y + self.ny as f64 * self.bucket_m,
+        );
+        if hi.x < self.origin.x || hi.y < self.origin.y || lo.x > ext.x || lo.y > ext.y {
+            return true;
+        }
+        let (i0, i1, j0, j1) = self.range(&lo, &hi);
+        for j in j0..=j1 {
+            for i in i0..=i1 {
+                let b = j * self.nx + i;
+                for &k in &self.items[self.starts[b] as usize..self.starts[b + 1] as usize] {
+                    if !f(k as usize) {
+                        return false;
+                    }
+                }
+            }
+        }
+        true
+    }
 }
 
 /// Distance from `p` to the segment a–b and the fraction along it of the closest point.
@@ -191,7 +326,8 @@ impl World {
         } else {
             1000.0
         };
-        let mut world = World {
+        let index = DiscIndex::new(&discs, clearance_m, bucket_m);
+        World {
             discs,
             ships,
             destination: Point2::new(
@@ -201,50 +337,18 @@ impl World {
             arrival_tolerance_m: scenario.destination.arrival_tolerance_m,
             own_domain_m,
             clearance_m,
-            bucket_m,
-            buckets: HashMap::new(),
-        };
-        for (k, d) in world.discs.iter().enumerate() {
-            let r = d.radius_m + clearance_m;
-            let (lo, hi) = world.bucket_range(
-                &Point2::new(d.center.x - r, d.center.y - r),
-                &Point2::new(d.center.x + r, d.center.y + r),
-            );
-            for i in lo.0..=hi.0 {
-                for j in lo.1..=hi.1 {
-                    world.buckets.entry((i, j)).or_default().push(k);
-                }
-            }
+            index,
         }
-        world
-    }
-
-    fn bucket_range(&self, lo: &Point2<f64>, hi: &Point2<f64>) -> ((i64, i64), (i64, i64)) {
-        // Coordinates are bounded by validation (±1e7 m), so the casts cannot overflow.
-        let b = |v: f64| (v / self.bucket_m).floor() as i64;
-        ((b(lo.x), b(lo.y)), (b(hi.x), b(hi.y)))
     }
 
     /// The obstacles whose clearance-grown discs may reach the box `lo`–`hi` grown by `pad_m`,
     /// in ascending index order.
     pub fn obstacles_near(&self, lo: &Point2<f64>, hi: &Point2<f64>, pad_m: f64) -> Vec<usize> {
-        let pad = Vector2::new(pad_m, pad_m);
-        let (a, b) = self.bucket_range(&(lo - pad), &(hi + pad));
-        let span = (b.0 - a.0 + 1).saturating_mul(b.1 - a.1 + 1);
-        let mut out: Vec<usize> = if span > 4 * self.discs.len() as i64 + 16 {
-            // A box larger than the field: every disc.
-            (0..self.discs.len()).collect()
-        } else {
-            let mut v = Vec::new();
-            for i in a.0..=b.0 {
-                for j in a.1..=b.1 {
-                    if let Some(ks) = self.buckets.get(&(i, j)) {
-                        v.extend_from_slice(ks);
-                    }
-                }
-            }
-            v
-        };
+        let mut out = Vec::new();
+        self.index.all_near(lo, hi, pad_m, |k| {
+            out.push(k);
+            true
+        });
         out.sort_unstable();
         out.dedup();
         out
@@ -290,6 +394,21 @@ impl World {
     /// and out of every ship's domain sum by `buffer_m`, exactly per segment, with the chord
     /// allowance. A track of one sample is checked as a point.
     pub fn track_is_clear(&self, track: &[[f64; 5]], t0_s: f64, buffer_m: f64) -> bool {
+        self.track_is_clear_with(track, None, t0_s, buffer_m)
+    }
+
+    /// [`World::track_is_clear`] with the chord allowance of every segment given (`allow[i]`
+    /// for the segment from sample i to i + 1, at least [`chord_allowance_m`] of its chord and
+    /// heading change; the allowances are those of the cell in its own frame, since a rigid
+    /// motion keeps chords and heading changes), or computed when `None`.
+    pub fn track_is_clear_with(
+        &self,
+        track: &[[f64; 5]],
+        allow: Option<&[f64]>,
+        t0_s: f64,
+        buffer_m: f64,
+    ) -> bool {
+        let allow = allow.filter(|a| a.len() + 1 == track.len());
         let Some(first) = track.first() else {
             return true;
         };
@@ -303,23 +422,48 @@ impl World {
             hi.x = hi.x.max(p[1]);
             hi.y = hi.y.max(p[2]);
         }
-        let segs = segments(track, t0_s);
-        let worst_allow = segs.iter().map(|s| s.4).fold(0.0, f64::max);
-        let near = self.obstacles_near(&lo, &hi, buffer_m + worst_allow);
-        for k in near {
+        // A bound on every segment's chord allowance for the coarse tests (the allowance grows
+        // with the chord and the heading change): one tangent per track instead of one per
+        // segment. The segments themselves are built only when some disc or ship is near.
+        let (mut chord2, mut turn) = (0.0f64, 0.0f64);
+        for w in track.windows(2) {
+            chord2 = chord2.max((w[1][1] - w[0][1]).powi(2) + (w[1][2] - w[0][2]).powi(2));
+            turn = turn.max((w[1][3] - w[0][3]).abs());
+        }
+        let worst_allow = match allow {
+            Some(a) => a.iter().copied().fold(0.0, f64::max),
+            None if track.len() > 1 => chord_allowance_m(chord2.sqrt(), turn),
+            None => 0.0,
+        };
+        let build = || match allow {
+            Some(a) => track
+                .windows(2)
+                .zip(a)
+                .map(|(w, &al)| {
+                    let (pa, pb) = (Point2::new(w[0][1], w[0][2]), Point2::new(w[1][1], w[1][2]));
+                    (pa, pb, t0_s + w[0][0], t0_s + w[1][0], al)
+                })
+                .collect(),
+            None => segments(track, t0_s),
+        };
+        let mut segs: Option<Vec<Segment>> = None;
+        let clear_of_discs = self.index.all_near(&lo, &hi, buffer_m + worst_allow, |k| {
             let d = &self.discs[k];
             let keep = d.radius_m + self.clearance_m + buffer_m;
             // The box first: a disc farther from it than keep + allowance cannot be entered.
             let dx = (lo.x - d.center.x).max(d.center.x - hi.x).max(0.0);
             let dy = (lo.y - d.center.y).max(d.center.y - hi.y).max(0.0);
             if dx * dx + dy * dy >= (keep + worst_allow).powi(2) {
-                continue;
+                return true;
             }
-            for (a, b, _, _, allow) in &segs {
-                if segment_point_distance(a, b, &d.center).0 < keep + allow {
-                    return false;
-                }
-            }
+            segs.get_or_insert_with(build)
+                .iter()
+                .all(|(a, b, _, _, allow)| {
+                    segment_point_distance(a, b, &d.center).0 >= keep + allow
+                })
+        });
+        if !clear_of_discs {
+            return false;
         }
         let t_end = t0_s + track.last().map_or(0.0, |p| p[0]);
         let c = Point2::new(0.5 * (lo.x + hi.x), 0.5 * (lo.y + hi.y));
@@ -332,13 +476,43 @@ impl World {
             if (s.position_at(mid_t) - c).norm() > reach {
                 continue;
             }
-            for (a, b, ta, tb, allow) in &segs {
+            let segs = segs.get_or_insert_with(build);
+            for (a, b, ta, tb, allow) in segs.iter() {
                 if closest_approach(a, b, *ta, *tb, &s.start, &s.velocity).0 < need + allow {
                     return false;
                 }
             }
         }
         true
+    }
+
+    /// True when a piece of track known to lie inside the circle (`center`, `radius_m`) — every
+    /// point of it, chord allowance included — over the times `t0_s`..`t1_s` keeps clear as
+    /// [`World::track_is_clear`] asks: a coarse test that needs no track, conservative (false
+    /// says nothing). A moving ship is within `speed · (t1 − t0) / 2` of its mid-time position.
+    pub fn circle_is_clear(
+        &self,
+        center: &Point2<f64>,
+        radius_m: f64,
+        t0_s: f64,
+        t1_s: f64,
+        buffer_m: f64,
+    ) -> bool {
+        let r = Vector2::new(radius_m, radius_m);
+        let clear_of_discs = self
+            .index
+            .all_near(&(center - r), &(center + r), buffer_m, |k| {
+                let d = &self.discs[k];
+                (d.center - center).norm() >= radius_m + d.radius_m + self.clearance_m + buffer_m
+            });
+        if !clear_of_discs {
+            return false;
+        }
+        let mid = 0.5 * (t0_s + t1_s);
+        self.ships.iter().enumerate().all(|(j, s)| {
+            let reach = radius_m + s.speed_mps * 0.5 * (t1_s - t0_s);
+            (s.position_at(mid) - center).norm() >= reach + self.domain_sum_m(j) + buffer_m
+        })
     }
 
     /// True when the straight run from `a` (at `t_a`) to `b` (at `t_b`) keeps clear as

@@ -89,3 +89,54 @@ fn out_of_range_rudder_is_an_error() {
         assert!(lib.generate(&p, d).is_err(), "{d}");
     }
 }
+
+#[test]
+fn generate_is_the_interpolated_cell_laid_at_the_pose_bit_for_bit() {
+    // `generate` skips building the interpolated cell; it must give the very numbers of
+    // laying that cell (`interpolate` + `lay_at`), at library rudders and between them.
+    let lib = default_lib();
+    let poses = [
+        Pose {
+            x_east_m: 0.0,
+            y_north_m: 0.0,
+            heading_deg: 0.0,
+        },
+        Pose {
+            x_east_m: -1234.5,
+            y_north_m: 987.25,
+            heading_deg: 237.3,
+        },
+    ];
+    let mut rudders: Vec<f64> = lib.cells.iter().map(|c| c.rudder_deg).collect();
+    let (lo, hi) = (lib.rudder_min_deg, lib.rudder_max_deg);
+    rudders.extend([lo + 0.01, -7.3, -0.01, 0.37, 12.345, hi - 0.1]);
+    for pose in &poses {
+        for &d in &rudders {
+            let fast = lib.generate(pose, d).expect("generate");
+            let slow = lib.interpolate(d).expect("interpolate").lay_at(pose);
+            assert_eq!(fast, slow, "δ = {d}° at {pose:?}");
+        }
+    }
+}
+
+#[test]
+fn the_angle_table_is_the_library_relation_and_inverts_it() {
+    // `AngleTable::angles` must give the very numbers of `CellLibrary::angles`; the inverse
+    // of θ(δ) must return δ (to rounding) from θ(δ), over the range and between library rudders.
+    let lib = default_lib();
+    let table = lib.angle_table();
+    let (lo, hi) = (lib.rudder_min_deg, lib.rudder_max_deg);
+    for i in 0..=700 {
+        let d = lo + (hi - lo) * i as f64 / 700.0;
+        let want = lib.angles(d).expect("in range");
+        assert_eq!(table.angles(d), Some(want), "δ = {d}°");
+        let back = table
+            .rudder_for_heading_change(want.0)
+            .expect("θ rises with δ in the default library");
+        assert!((back - d).abs() < 1e-9, "δ = {d}°: inverse gives {back}°");
+    }
+    assert_eq!(table.angles(hi + 1.0), None);
+    assert_eq!(table.angles(f64::NAN), None);
+    let top = lib.angles(hi).expect("in range").0;
+    assert_eq!(table.rudder_for_heading_change(top + 0.1), None);
+}
