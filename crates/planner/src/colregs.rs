@@ -22,9 +22,11 @@
 //!   never crossing ahead.
 //! - stand-on (crossing stand-on, being overtaken): no alteration while the range is above the
 //!   action-permitted distance (rule 17(a)); in a crossing, never to port for a ship on the own
-//!   port side (17(c)) unless inside the in-extremis distance (17(b)). An alteration made as
-//!   give-way ship to another ship at the same time is not held against the stand-on duty (the
-//!   rules conflict there; the give-way duty wins and the plan says so).
+//!   port side (17(c)) unless inside the in-extremis distance (17(b)). An alteration made while
+//!   another ship's duty calls for it — as give-way ship to that ship, or as its stand-on ship
+//!   once action is permitted for it (17(a)(ii)) — is not held against the stand-on duty to a
+//!   third ship ([`stand_on_excused`]): one manoeuvre serves every ship, and an action one
+//!   ship's situation requires or permits is the departure rule 2(b) allows toward the others.
 //!
 //! Distances are in multiples of the domain sum of the pair, so that they scale from a large
 //! ship's nautical miles to a small USV's hundreds of metres (see the settings for the defaults
@@ -346,6 +348,61 @@ pub fn cpa(p: &Vector2<f64>, w: &Vector2<f64>) -> (f64, f64) {
     ((p + w * tcpa).norm(), tcpa)
 }
 
+/// Rule 17(a)(ii): whether the own ship (at `here` on `heading_deg` at `own_speed_mps`, at
+/// `t_s`) may act as the stand-on ship of ship `j`: within the action-permitted distance
+/// (`action_permitted_ratio` × the domain sum) or the permitted TCPA.
+pub fn stand_on_action_permitted(
+    world: &World,
+    j: usize,
+    here: &Point2<f64>,
+    heading_deg: f64,
+    own_speed_mps: f64,
+    t_s: f64,
+    settings: &ColregsSettings,
+) -> bool {
+    let s = &world.ships()[j];
+    let q = s.position_at(t_s) - here;
+    let w = s.velocity - heading_unit(deg_to_rad(heading_deg)) * own_speed_mps;
+    q.norm() <= settings.action_permitted_ratio * world.domain_sum_m(j)
+        || cpa(&q, &w).1 <= settings.permitted_tcpa_s
+}
+
+/// Whether an alteration begun at `t_s` (at `here`, on `heading_deg`) is excused toward the
+/// stand-on ship `j` by a duty to another ship `k` whose closest approach (on the courses at
+/// t = 0, `kinds[k].2`) is still ahead: `k` is a ship the own ship gives way to, or one it
+/// stands on for and may already act for (rule 17(a)(ii)). One manoeuvre serves every ship;
+/// an action one ship's situation requires or permits is no breach of the stand-on duty to
+/// another (rule 2(b)). The search and the evaluator both judge by this.
+#[allow(clippy::too_many_arguments)]
+pub fn stand_on_excused(
+    world: &World,
+    kinds: &[(EncounterKind, f64, f64)],
+    j: usize,
+    here: &Point2<f64>,
+    heading_deg: f64,
+    own_speed_mps: f64,
+    t_s: f64,
+    settings: &ColregsSettings,
+) -> bool {
+    kinds.iter().enumerate().any(|(k, (other, _, tcpa0))| {
+        k != j
+            && *tcpa0 >= t_s
+            && match other.role() {
+                Role::GiveWay => true,
+                Role::StandOn => stand_on_action_permitted(
+                    world,
+                    k,
+                    here,
+                    heading_deg,
+                    own_speed_mps,
+                    t_s,
+                    settings,
+                ),
+                Role::None => false,
+            }
+    })
+}
+
 /// The encounter with ship `j` at t = 0 for an own ship at `own` with heading and speed.
 pub fn classify(
     world: &World,
@@ -417,7 +474,7 @@ pub fn evaluate(
         let first_i = before
             .iter()
             .position(|p| dev(p).abs() >= settings.detect_deg);
-        let (first_t, first_deg, first_range, first_tcpa) = match first_i {
+        let (first_t, first_deg, first_range, first_tcpa, excused) = match first_i {
             Some(i) => {
                 let sign = dev(before[i]).signum();
                 let size = before[i..]
@@ -439,9 +496,19 @@ pub fn evaluate(
                 let here = Point2::new(begin[1], begin[2]);
                 let q = s.position_at(t_begin) - here;
                 let w = s.velocity - heading_unit(deg_to_rad(begin[3])) * own_speed_mps;
-                (Some(t_begin), Some(size), q.norm(), cpa(&q, &w).1)
+                let excused = stand_on_excused(
+                    world,
+                    &kinds,
+                    j,
+                    &here,
+                    begin[3],
+                    own_speed_mps,
+                    t_begin,
+                    settings,
+                );
+                (Some(t_begin), Some(size), q.norm(), cpa(&q, &w).1, excused)
             }
-            None => (None, None, f64::INFINITY, f64::INFINITY),
+            None => (None, None, f64::INFINITY, f64::INFINITY, false),
         };
         // How the ships passed.
         let passed = {
@@ -502,11 +569,8 @@ pub fn evaluate(
                 }
             },
             Role::StandOn => {
-                if let (Some(t), Some(size)) = (first_t, first_deg) {
-                    // Give-way to another risky ship at that time excuses the alteration.
-                    let excused = kinds.iter().enumerate().any(|(k, (other, _, tc))| {
-                        k != j && other.role() == Role::GiveWay && *tc >= t
-                    });
+                if let (Some(_), Some(size)) = (first_t, first_deg) {
+                    // A duty to another ship at that time excuses the alteration.
                     if first_range > permitted && first_tcpa > settings.permitted_tcpa_s && !excused
                     {
                         violations.push(Violation::StandOnActedEarly {

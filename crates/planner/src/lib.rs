@@ -39,7 +39,9 @@ pub use scenario::{
     Destination, HeadingRule, MovingShip, Obstacle, OwnShip, PlannerSettings, Relations, Scenario,
     DEFAULT_TURN_PENALTY_RATIO,
 };
-pub use search::{plan_search, SearchOutcome, SearchPlanner, SearchSettings, SearchStats};
+pub use search::{
+    plan_search, SearchOutcome, SearchPhase, SearchPlanner, SearchSettings, SearchStats,
+};
 pub use world::World;
 
 /// The scenarios of `scenarios/`, embedded so that the CLI, the tests and the benchmarks use one

@@ -49,7 +49,7 @@ use crate::planner::{
     TANGENT_MARGIN_RATIO,
 };
 use crate::sight::{self, Circle};
-use crate::world::{chord_allowance_m, track_length_m, World};
+use crate::world::{chord_allowance_m, closest_approach, track_length_m, World};
 
 /// The search settings of a scenario (`settings.search`).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -79,6 +79,15 @@ pub struct SearchSettings {
     /// that factor of the lattice's best). `None`: 1 in static water, 1.5 with moving ships,
     /// where the time dimension multiplies the states an admissible search must close.
     pub heuristic_weight: Option<f64>,
+    /// Share of `max_expansions` given first to a search that admits no rule-breaking edge
+    /// (when some ship carries a COLREGs duty); if it finds no plan, the rest goes to the
+    /// search with the rules as weighted costs, so a plan exists wherever a safe one does.
+    /// 0 turns the compliant-first search off.
+    pub compliant_first_share: f64,
+    /// Heuristic weight of the last phase, given half of what the compliant-first phase
+    /// leaves when the first weight found no plan in the other half (at most the first
+    /// weight: one phase only).
+    pub fallback_weight: f64,
 }
 
 impl Default for SearchSettings {
@@ -96,6 +105,8 @@ impl Default for SearchSettings {
             rudder_weight: 0.002,
             suboptimality: 0.02,
             heuristic_weight: None,
+            compliant_first_share: 0.5,
+            fallback_weight: DEFAULT_FALLBACK_WEIGHT,
         }
     }
 }
@@ -149,6 +160,20 @@ impl SearchSettings {
                 return bad("heuristic_weight", w, "must be from 1 to 10");
             }
         }
+        if !(1.0..=10.0).contains(&self.fallback_weight) {
+            return bad(
+                "fallback_weight",
+                self.fallback_weight,
+                "must be from 1 to 10",
+            );
+        }
+        if !(0.0..=1.0).contains(&self.compliant_first_share) {
+            return bad(
+                "compliant_first_share",
+                self.compliant_first_share,
+                "must be a share from 0 to 1",
+            );
+        }
         for (f, v) in [
             ("rudder_weight", self.rudder_weight),
             ("suboptimality", self.suboptimality),
@@ -185,6 +210,22 @@ pub struct SearchStats {
     pub outcome: SearchOutcome,
     /// Cost of the plan found (m-equivalent), if any.
     pub cost: Option<f64>,
+    /// The phase that ended the search.
+    pub phase: SearchPhase,
+}
+
+/// The phases of a search (see [`SearchSettings::compliant_first_share`] and
+/// [`SearchSettings::fallback_weight`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+#[non_exhaustive]
+pub enum SearchPhase {
+    /// No edge may break a rule.
+    CompliantFirst,
+    /// The rules as weighted costs, the heuristic weight of the settings.
+    Weighted,
+    /// The rules as weighted costs, the fallback weight.
+    Fallback,
 }
 
 #[derive(Debug, Clone)]
@@ -223,6 +264,16 @@ impl PartialOrd for Open {
 }
 
 const ROOT: usize = usize::MAX;
+
+/// What one search run left: its nodes, the best completion (cost, node, tail), its counts.
+struct Run {
+    nodes: Vec<Node>,
+    best: Option<(f64, usize, Vec<Step>)>,
+    expansions: usize,
+    checked: usize,
+    outcome: SearchOutcome,
+    timed_out: bool,
+}
 
 /// A bucket key: x, y, heading and time buckets, and the acted-bits.
 type Key = (i64, i64, i64, i64, u8);
@@ -264,11 +315,16 @@ type KeyBuild = BuildHasherDefault<KeyHasher>;
 /// 9588 expansions, 1.5 needs 1374 for the same plan.
 pub const DEFAULT_MOVING_WEIGHT: f64 = 1.5;
 
+/// The default [`SearchSettings::fallback_weight`].
+pub const DEFAULT_FALLBACK_WEIGHT: f64 = 4.0;
+
 /// The COLREGs duties of one plan, as edge costs.
 struct Rules {
     enabled: bool,
     kinds: Vec<EncounterKind>,
-    tcpa0_s: Vec<f64>,
+    /// The classification at t = 0: (kind, DCPA, TCPA) per ship.
+    classes: Vec<(EncounterKind, f64, f64)>,
+    start: Point2<f64>,
     psi0_deg: f64,
     speed_mps: f64,
     settings: ColregsSettings,
@@ -281,14 +337,18 @@ impl Rules {
         self.enabled && self.kinds.iter().any(|k| k.role() != Role::None)
     }
 
-    /// The cost of laying `track` (times from `t0`) from a state whose acted-bits are `acted`
-    /// and heading `h0_deg`, ending on `h1_deg`; the new acted-bits.
+    /// The cost of laying `track` (times from `origin_s`) from a state whose acted-bits are
+    /// `acted` and heading `h0_deg`, ending on `h1_deg`; the new acted-bits. Each duty is
+    /// judged as [`colregs::evaluate`] judges it on a whole track: the first alteration (its
+    /// size, its range and TCPA when begun, a stand-on duty excused by another ship's), the
+    /// first crossing of a give-way ship's course line, the side a head-on ship is on at the
+    /// closest approach.
     fn cost(
         &self,
         world: &World,
         acted: u8,
         track: &[[f64; 5]],
-        t0: f64,
+        origin_s: f64,
         h0_deg: f64,
         h1_deg: f64,
     ) -> (f64, u8) {
@@ -296,28 +356,26 @@ impl Rules {
             return (0.0, acted);
         }
         let st = &self.settings;
-        let t0 = t0 + track[0][0];
+        let t0 = origin_s + track[0][0];
         let a0 = Point2::new(track[0][1], track[0][2]);
         let dev = wrap_180_deg(h1_deg - self.psi0_deg);
         let acts = dev.abs() >= st.detect_deg;
         let mut cost = 0.0;
         let mut bits = acted;
         for (j, kind) in self.kinds.iter().enumerate() {
-            if kind.role() == Role::None || self.past(world, j, &a0, h0_deg, t0) {
+            if kind.role() == Role::None {
                 continue;
             }
             let s = &world.ships()[j];
-            let sum = world.domain_sum_m(j);
-            let q = s.position_at(t0) - a0;
-            let range = q.norm();
-            let tcpa = colregs::cpa(
-                &q,
-                &(s.velocity - heading_unit(deg_to_rad(h0_deg)) * self.speed_mps),
-            )
-            .1;
+            let past = self.past(world, j, &a0, h0_deg, t0);
             let bit = 1u8 << j.min(7);
-            if acts && bits & bit == 0 {
+            if !past && acts && bits & bit == 0 {
                 bits |= bit;
+                let sum = world.domain_sum_m(j);
+                let q = s.position_at(t0) - a0;
+                let range = q.norm();
+                let own_v = heading_unit(deg_to_rad(h0_deg)) * self.speed_mps;
+                let tcpa = colregs::cpa(&q, &(s.velocity - own_v)).1;
                 match kind.role() {
                     Role::GiveWay => {
                         if range < st.action_distance_ratio * sum && tcpa < st.action_tcpa_s {
@@ -331,11 +389,16 @@ impl Rules {
                         }
                     }
                     Role::StandOn => {
-                        // As the evaluator judges it: another ship the own ship gives way
-                        // to, whose closest approach (on the courses at t = 0) is still ahead.
-                        let excused = self.kinds.iter().enumerate().any(|(k, other)| {
-                            k != j && other.role() == Role::GiveWay && self.tcpa0_s[k] >= t0
-                        });
+                        let excused = colregs::stand_on_excused(
+                            world,
+                            &self.classes,
+                            j,
+                            &a0,
+                            h0_deg,
+                            self.speed_mps,
+                            t0,
+                            st,
+                        );
                         if range > st.action_permitted_ratio * sum
                             && tcpa > st.permitted_tcpa_s
                             && !excused
@@ -354,31 +417,47 @@ impl Rules {
                 }
             }
             match kind {
-                // The ship's position at the track's time origin stands in for its start, so
-                // that the track's own times serve.
-                EncounterKind::CrossingGiveWay
-                    if colregs::crossing_of_course_line(
-                        track,
-                        s.position_at(t0 - track[0][0]),
-                        s.velocity,
-                    ) == Some(Passed::Ahead) =>
-                {
-                    cost += st.wrong_side_weight * self.r_m;
-                }
-                EncounterKind::HeadOn => {
-                    // Passing abeam on this piece with the other ship to starboard: the first
-                    // sample pair across which it goes from ahead to abaft the beam.
-                    let rel = |p: &[f64; 5]| {
-                        let u = heading_unit(deg_to_rad(p[3]));
-                        let q = s.position_at(t0 - track[0][0] + p[0]) - Point2::new(p[1], p[2]);
-                        (q.dot(&u), q.dot(&Vector2::new(u.y, -u.x)))
+                EncounterKind::CrossingGiveWay => {
+                    // Only the first crossing counts: none yet while the own ship is still on
+                    // the side of the ship's course line it started on.
+                    let side = |p: &Point2<f64>, t: f64| {
+                        let r = p - s.position_at(t);
+                        (s.velocity.x * r.y - s.velocity.y * r.x).signum()
                     };
-                    let abeam = track.windows(2).find_map(|w| {
-                        let ((f0, _), (f1, side)) = (rel(&w[0]), rel(&w[1]));
-                        (f0 > 0.0 && f1 <= 0.0).then_some(side)
-                    });
-                    if abeam.is_some_and(|side| side > 0.0) {
+                    if side(&a0, t0) == side(&self.start, 0.0)
+                        && colregs::crossing_of_course_line(
+                            track,
+                            s.position_at(origin_s),
+                            s.velocity,
+                        ) == Some(Passed::Ahead)
+                    {
                         cost += st.wrong_side_weight * self.r_m;
+                    }
+                }
+                EncounterKind::HeadOn if !past => {
+                    // The closest approach in this piece: the first sample pair across which
+                    // the range stops closing; the other ship's side there, on the own heading
+                    // of the pair's first sample.
+                    let rate = |p: &[f64; 5]| {
+                        let t = origin_s + p[0];
+                        let r = Point2::new(p[1], p[2]) - s.position_at(t);
+                        r.dot(&(heading_unit(deg_to_rad(p[3])) * self.speed_mps - s.velocity))
+                    };
+                    let at = track
+                        .windows(2)
+                        .find(|w| rate(&w[0]) <= 0.0 && rate(&w[1]) > 0.0);
+                    if let Some(w) = at {
+                        let (pa, pb) =
+                            (Point2::new(w[0][1], w[0][2]), Point2::new(w[1][1], w[1][2]));
+                        let (ta, tb) = (origin_s + w[0][0], origin_s + w[1][0]);
+                        let (_, tc) = closest_approach(&pa, &pb, ta, tb, &s.start, &s.velocity);
+                        let f = if tb > ta { (tc - ta) / (tb - ta) } else { 0.0 };
+                        let own = pa + (pb - pa) * f;
+                        let u = heading_unit(deg_to_rad(w[0][3]));
+                        let q = s.position_at(tc) - own;
+                        if q.dot(&Vector2::new(u.y, -u.x)) > 0.0 {
+                            cost += st.wrong_side_weight * self.r_m;
+                        }
                     }
                 }
                 _ => {}
@@ -543,7 +622,6 @@ impl<'a> SearchPlanner<'a> {
             })
             .collect();
         let kinds = classes.iter().map(|c| c.0).collect();
-        let tcpa0_s = classes.iter().map(|c| c.2).collect();
         let margin =
             sc.settings.clearance_m + PLANNING_BUFFER_RATIO * r_m + TANGENT_MARGIN_RATIO * r_m;
         let Ok(zero) = lib.interpolate(0.0) else {
@@ -558,6 +636,7 @@ impl<'a> SearchPlanner<'a> {
                     cells_checked: 0,
                     outcome: SearchOutcome::Exhausted,
                     cost: None,
+                    phase: SearchPhase::Weighted,
                 },
             );
         };
@@ -575,7 +654,8 @@ impl<'a> SearchPlanner<'a> {
             rules: Rules {
                 enabled: self.colregs.enabled,
                 kinds,
-                tcpa0_s,
+                classes,
+                start: start.point(),
                 psi0_deg: start.heading_deg,
                 speed_mps: p.speed_mps(),
                 settings: self.colregs.clone(),
@@ -628,7 +708,7 @@ impl<'a> SearchPlanner<'a> {
             let cells = (dist / r_m).ceil() + 1.0;
             let free = cells * theta_free + rad_to_deg((tol / dist).min(1.0).asin());
             let turn = if rel > free { ctx_penalty } else { 0.0 };
-            weight * (dist - tol + turn)
+            dist - tol + turn
         };
         let xy = self.settings.xy_bucket_ratio * r_m;
         let key = |n: &Node| {
@@ -645,149 +725,213 @@ impl<'a> SearchPlanner<'a> {
                 n.acted,
             )
         };
-        let mut nodes: Vec<Node> = vec![Node {
-            pose: start,
-            t_s: 0.0,
-            g: 0.0,
-            sailed_m: 0.0,
-            parent: ROOT,
-            rudder_deg: 0.0,
-            reason: StepReason::Goal,
-            acted: 0,
-            depth: 0,
-        }];
-        let mut closed: HashSet<Key, KeyBuild> = HashSet::default();
-        let mut best_g: HashMap<Key, f64, KeyBuild> = HashMap::default();
-        let mut open = BinaryHeap::new();
-        open.push(Open {
-            f: h(&start),
-            g: 0.0,
-            id: 0,
-        });
-        let mut best: Option<(f64, usize, Vec<Step>)> = None;
-        let (mut expansions, mut checked) = (0usize, 0usize);
-        let mut outcome = SearchOutcome::Exhausted;
-        let mut timed_out = false;
         let max_steps = sc.settings.max_steps;
-        while let Some(Open { f, id, .. }) = open.pop() {
-            if let Some((c, _, _)) = &best {
-                if *c <= (1.0 + self.settings.suboptimality) * f + tol {
-                    outcome = SearchOutcome::Found;
-                    break;
-                }
-            }
-            let k = key(&nodes[id]);
-            if !closed.insert(k) {
-                continue;
-            }
-            let out_of_time = started.elapsed().as_millis() > u128::from(self.settings.max_time_ms);
-            if expansions >= self.settings.max_expansions || out_of_time {
-                outcome = SearchOutcome::BudgetExceeded;
-                timed_out = out_of_time;
-                break;
-            }
-            expansions += 1;
-            let node = nodes[id].clone();
-            // Analytic expansion.
-            let goal = p.goal_choice(&node.pose);
-            if let Some((cost, steps)) =
-                self.complete(&ctx, &node, &goal, max_steps - node.depth.min(max_steps))
-            {
-                checked += 1;
-                let total = node.g + cost;
-                if best.as_ref().is_none_or(|b| total < b.0) {
-                    best = Some((total, id, steps));
-                }
-            }
-            if node.depth + 1 >= max_steps {
-                continue;
-            }
-            let buffer = self.buffer(&ctx, node.sailed_m + r_m);
-            let mut tries: Vec<(f64, Option<WorldCell>, Pose, f64, f64, StepReason)> = Vec::new();
-            for fc in &ctx.fan {
-                checked += 1;
-                let c = node.pose.to_world(fc.center_x_m, fc.center_y_m);
-                let t1 = node.t_s + fc.cell.duration_s;
-                // The coarse test first: a fan cell whose circle is clear needs no laying
-                // unless the rules must see its track.
-                let coarse = self
-                    .world
-                    .circle_is_clear(&c, fc.radius_m, node.t_s, t1, buffer);
-                let laid = (!coarse || ctx.rules.active()).then(|| fc.cell.lay_at(&node.pose));
-                if let Some(w) = laid.as_ref().filter(|_| !coarse) {
-                    if !self
-                        .world
-                        .track_is_clear_with(&w.track, Some(&fc.allow), node.t_s, buffer)
-                    {
-                        continue;
+        // One search; `strict` prunes every edge and completion that breaks a rule.
+        let run = |strict: bool, weight: f64, budget: usize| -> Run {
+            let mut nodes: Vec<Node> = vec![Node {
+                pose: start,
+                t_s: 0.0,
+                g: 0.0,
+                sailed_m: 0.0,
+                parent: ROOT,
+                rudder_deg: 0.0,
+                reason: StepReason::Goal,
+                acted: 0,
+                depth: 0,
+            }];
+            let mut closed: HashSet<Key, KeyBuild> = HashSet::default();
+            let mut best_g: HashMap<Key, f64, KeyBuild> = HashMap::default();
+            let mut open = BinaryHeap::new();
+            open.push(Open {
+                f: weight * h(&start),
+                g: 0.0,
+                id: 0,
+            });
+            let mut best: Option<(f64, usize, Vec<Step>)> = None;
+            let (mut expansions, mut checked) = (0usize, 0usize);
+            let mut outcome = SearchOutcome::Exhausted;
+            let mut timed_out = false;
+            while let Some(Open { f, id, .. }) = open.pop() {
+                if let Some((c, _, _)) = &best {
+                    if *c <= (1.0 + self.settings.suboptimality) * f + tol {
+                        outcome = SearchOutcome::Found;
+                        break;
                     }
                 }
-                let end = node.pose.to_world(fc.cell.end_x_m, fc.cell.end_y_m);
-                let end = Pose {
-                    x_east_m: end.x,
-                    y_north_m: end.y,
-                    heading_deg: node.pose.heading_deg + fc.cell.heading_change_deg,
-                };
-                let reason = StepReason::SearchFan {
-                    heading_change_deg: fc.cell.heading_change_deg,
-                };
-                tries.push((
-                    fc.rudder_deg,
-                    laid,
-                    end,
-                    fc.length_m,
-                    fc.cell.duration_s,
-                    reason,
-                ));
-            }
-            for (rudder, cell, reason) in self.actions(&ctx, &node, &goal) {
-                checked += 1;
-                if !self.world.track_is_clear(&cell.track, node.t_s, buffer) {
+                let k = key(&nodes[id]);
+                if !closed.insert(k) {
                     continue;
                 }
-                let len = track_length_m(&cell.track);
-                let (end, dur) = (cell.end, cell.duration_s);
-                tries.push((rudder, Some(cell), end, len, dur, reason));
-            }
-            for (rudder, cell, end, len, duration_s, reason) in tries {
-                let (rule_cost, acted) = if let Some(cell) = cell.filter(|_| ctx.rules.active()) {
-                    ctx.rules.cost(
-                        &self.world,
-                        node.acted,
-                        &cell.track,
-                        node.t_s,
-                        node.pose.heading_deg,
-                        end.heading_deg,
-                    )
-                } else {
-                    (0.0, node.acted)
-                };
-                let g = node.g + len + self.steer_cost(&ctx, rudder) + rule_cost;
-                let child = Node {
-                    pose: end,
-                    t_s: node.t_s + duration_s,
-                    g,
-                    sailed_m: node.sailed_m + len,
-                    parent: id,
-                    rudder_deg: rudder,
-                    reason,
-                    acted,
-                    depth: node.depth + 1,
-                };
-                let ck = key(&child);
-                if closed.contains(&ck) || best_g.get(&ck).is_some_and(|b| *b <= g) {
+                let out_of_time =
+                    started.elapsed().as_millis() > u128::from(self.settings.max_time_ms);
+                if expansions >= budget || out_of_time {
+                    outcome = SearchOutcome::BudgetExceeded;
+                    timed_out = out_of_time;
+                    break;
+                }
+                expansions += 1;
+                let node = nodes[id].clone();
+                // Analytic expansion.
+                let goal = p.goal_choice(&node.pose);
+                if let Some((cost, steps, _)) = self
+                    .complete(&ctx, &node, &goal, max_steps - node.depth.min(max_steps))
+                    .filter(|c| !strict || !c.2)
+                {
+                    checked += 1;
+                    let total = node.g + cost;
+                    if best.as_ref().is_none_or(|b| total < b.0) {
+                        best = Some((total, id, steps));
+                    }
+                }
+                if node.depth + 1 >= max_steps {
                     continue;
                 }
-                best_g.insert(ck, g);
-                let f = g + h(&child.pose);
-                nodes.push(child);
-                open.push(Open {
-                    f,
-                    g,
-                    id: nodes.len() - 1,
-                });
+                let buffer = self.buffer(&ctx, node.sailed_m + r_m);
+                let mut tries: Vec<(f64, Option<WorldCell>, Pose, f64, f64, StepReason)> =
+                    Vec::new();
+                for fc in &ctx.fan {
+                    checked += 1;
+                    let c = node.pose.to_world(fc.center_x_m, fc.center_y_m);
+                    let t1 = node.t_s + fc.cell.duration_s;
+                    // The coarse test first: a fan cell whose circle is clear needs no laying
+                    // unless the rules must see its track.
+                    let coarse = self
+                        .world
+                        .circle_is_clear(&c, fc.radius_m, node.t_s, t1, buffer);
+                    let laid = (!coarse || ctx.rules.active()).then(|| fc.cell.lay_at(&node.pose));
+                    if let Some(w) = laid.as_ref().filter(|_| !coarse) {
+                        if !self.world.track_is_clear_with(
+                            &w.track,
+                            Some(&fc.allow),
+                            node.t_s,
+                            buffer,
+                        ) {
+                            continue;
+                        }
+                    }
+                    let end = node.pose.to_world(fc.cell.end_x_m, fc.cell.end_y_m);
+                    let end = Pose {
+                        x_east_m: end.x,
+                        y_north_m: end.y,
+                        heading_deg: node.pose.heading_deg + fc.cell.heading_change_deg,
+                    };
+                    let reason = StepReason::SearchFan {
+                        heading_change_deg: fc.cell.heading_change_deg,
+                    };
+                    tries.push((
+                        fc.rudder_deg,
+                        laid,
+                        end,
+                        fc.length_m,
+                        fc.cell.duration_s,
+                        reason,
+                    ));
+                }
+                for (rudder, cell, reason) in self.actions(&ctx, &node, &goal) {
+                    checked += 1;
+                    if !self.world.track_is_clear(&cell.track, node.t_s, buffer) {
+                        continue;
+                    }
+                    let len = track_length_m(&cell.track);
+                    let (end, dur) = (cell.end, cell.duration_s);
+                    tries.push((rudder, Some(cell), end, len, dur, reason));
+                }
+                for (rudder, cell, end, len, duration_s, reason) in tries {
+                    let (rule_cost, acted) = if let Some(cell) = cell.filter(|_| ctx.rules.active())
+                    {
+                        ctx.rules.cost(
+                            &self.world,
+                            node.acted,
+                            &cell.track,
+                            node.t_s,
+                            node.pose.heading_deg,
+                            end.heading_deg,
+                        )
+                    } else {
+                        (0.0, node.acted)
+                    };
+                    if strict && rule_cost > 0.0 {
+                        continue;
+                    }
+                    let g = node.g + len + self.steer_cost(&ctx, rudder) + rule_cost;
+                    let child = Node {
+                        pose: end,
+                        t_s: node.t_s + duration_s,
+                        g,
+                        sailed_m: node.sailed_m + len,
+                        parent: id,
+                        rudder_deg: rudder,
+                        reason,
+                        acted,
+                        depth: node.depth + 1,
+                    };
+                    let ck = key(&child);
+                    if closed.contains(&ck) || best_g.get(&ck).is_some_and(|b| *b <= g) {
+                        continue;
+                    }
+                    best_g.insert(ck, g);
+                    let f = g + weight * h(&child.pose);
+                    nodes.push(child);
+                    open.push(Open {
+                        f,
+                        g,
+                        id: nodes.len() - 1,
+                    });
+                }
+            }
+            Run {
+                nodes,
+                best,
+                expansions,
+                checked,
+                outcome,
+                timed_out,
+            }
+        };
+        // The phases, each a fresh search on what is left of the expansion budget: compliant
+        // first (when some ship carries a duty), then the rules as weighted costs, then the
+        // same with the fallback weight, which finds some safe plan where the first weight
+        // would need more expansions than are left.
+        let total = self.settings.max_expansions;
+        let strict_budget = if ctx.rules.active() {
+            (self.settings.compliant_first_share * total as f64).round() as usize
+        } else {
+            0
+        };
+        let rest = total.saturating_sub(strict_budget);
+        let mut phases: Vec<(SearchPhase, bool, f64, usize)> = Vec::new();
+        if strict_budget > 0 {
+            phases.push((SearchPhase::CompliantFirst, true, weight, strict_budget));
+        }
+        let fallback = self.settings.fallback_weight.max(weight);
+        if fallback > weight && rest >= 2 {
+            phases.push((SearchPhase::Weighted, false, weight, rest / 2));
+            phases.push((SearchPhase::Fallback, false, fallback, rest - rest / 2));
+        } else {
+            phases.push((SearchPhase::Weighted, false, weight, rest.max(1)));
+        }
+        let (mut expansions, mut checked) = (0usize, 0usize);
+        let mut result = None;
+        for (phase, strict, w, budget) in phases {
+            let r = run(strict, w, budget);
+            expansions += r.expansions;
+            checked += r.checked;
+            let done = r.best.is_some() || (!strict && r.outcome == SearchOutcome::Exhausted);
+            result = Some((phase, r));
+            if done {
+                break;
             }
         }
+        let Some((phase, result)) = result else {
+            unreachable!("at least one phase runs")
+        };
+        let Run {
+            nodes,
+            best,
+            mut outcome,
+            timed_out,
+            ..
+        } = result;
         if best.is_some() && outcome == SearchOutcome::Exhausted {
             outcome = SearchOutcome::Found;
         }
@@ -800,6 +944,7 @@ impl<'a> SearchPlanner<'a> {
             cells_checked: checked,
             outcome,
             cost,
+            phase,
         };
         let Some((cost, last, tail)) = best else {
             let reason = match outcome {
@@ -997,10 +1142,11 @@ impl<'a> SearchPlanner<'a> {
         node: &Node,
         goal: &(f64, StepReason, f64),
         steps_left: usize,
-    ) -> Option<(f64, Vec<Step>)> {
+    ) -> Option<(f64, Vec<Step>, bool)> {
         let p = ctx.planner;
         let lib = p.library();
         let dest = self.world.destination();
+        let mut broke = false;
         let tol = ARRIVAL_FRACTION * self.world.arrival_tolerance_m();
         let mut pose = node.pose;
         let mut t = node.t_s;
@@ -1067,6 +1213,7 @@ impl<'a> SearchPlanner<'a> {
                 pose.heading_deg,
                 cell.end.heading_deg,
             );
+            broke = rc > 0.0;
             cost += len + self.steer_cost(ctx, rudder) + rc;
             steps.push(p.step_from(&cell, t, reason, false));
             sailed += len;
@@ -1089,7 +1236,7 @@ impl<'a> SearchPlanner<'a> {
         let (step, len) = self.arrival(ctx, &pose, t, sailed)?;
         cost += len + self.steer_cost(ctx, step.rudder_deg);
         steps.push(step);
-        Some((cost, steps))
+        Some((cost, steps, broke))
     }
 
     /// A final partial cell through the destination: of the library cells whose track passes

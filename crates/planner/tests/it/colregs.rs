@@ -1113,6 +1113,62 @@ fn stand_on_alteration_as_give_way_ship_to_another_is_not_held_against_it_arc() 
     check(&ships, &t, 1, give_way);
 }
 
+/// A second stand-on ship from port, far off: (−6000, 6000) course 090 at 5 m/s, on collision
+/// with the own ship at (0, 6000) at 1200 s. p = (−6000, 6000), w = (5, −5): TCPA
+/// 60000/50 = 1200 s, DCPA 0; relative bearing −45° → crossing, own ship stand-on.
+fn far_port_ship() -> MovingShip {
+    ship(-6000.0, 6000.0, 90.0, 5.0)
+}
+
+/// Starboard to 045 at 530 s. Against the overtaker (−150, −3000) 000 at 10 m/s: at 530 s
+/// p = (−150, −350), range 380.79 < 2 D = 400 (action permitted); after the turn
+/// w = (−3.5355, 6.4645), τ* = 1732.3/54.289 = 31.91 s, DCPA |p × w|/|w| = 299.548 m. Against
+/// the far ship: at 530 s p = (−3350, 3350), range 4737.615 > 400 and TCPA 33500/50 = 670 s >
+/// 300 s (not permitted on its own); after the turn w = (1.4645, −3.5355), τ* = 1143.76 s,
+/// DCPA 6937.8/3.8268 = 1813.007 m.
+fn turn_at_530() -> Vec<[f64; 5]> {
+    track(&[(530.0, 45.0)], 2400.0)
+}
+
+#[test]
+fn stand_on_alteration_permitted_by_another_stand_on_ship_is_excused() {
+    // One manoeuvre serves both ships: action is permitted for the overtaker (rule 17(a)(ii)),
+    // so it is no breach of the stand-on duty to the far ship (rule 2(b); module doc).
+    let ships = [overtaker(), far_port_ship()];
+    let t = turn_at_530();
+    let near = Want {
+        kind: EncounterKind::Overtaken,
+        cpa0: (150.0, 600.0),
+        first: First::At(530.0, 45.0),
+        min_distance_m: 299.548,
+        passed: None,
+        violations: &[],
+    };
+    let far = Want {
+        kind: EncounterKind::CrossingStandOn,
+        cpa0: (0.0, 1200.0),
+        first: First::At(530.0, 45.0),
+        min_distance_m: 1813.007,
+        passed: None,
+        violations: &[],
+    };
+    check(&ships, &t, 0, near);
+    check(&ships, &t, 1, far);
+}
+#[test]
+fn the_same_alteration_without_the_near_ship_is_early() {
+    // The far ship alone: the alteration at 4737.615 m is early (rule 17(a)).
+    let far = Want {
+        kind: EncounterKind::CrossingStandOn,
+        cpa0: (0.0, 1200.0),
+        first: First::At(530.0, 45.0),
+        min_distance_m: 1813.007,
+        passed: None,
+        violations: &[V::Early(4737.615)],
+    };
+    check(&[far_port_ship()], &turn_at_530(), 0, far);
+}
+
 // ---------------------------------------------------------------------------------------------
 // evaluate: being overtaken (rules 13, 17). Target (−150, −3000) course 000 at 10 m/s:
 // w = (0, 5), TCPA 3000/5 = 600, DCPA 150; β = 180 + 2.86 ≡ −177.14, α = 2.86 → overtaken.
