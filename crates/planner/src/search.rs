@@ -84,9 +84,9 @@ pub struct SearchSettings {
     /// search with the rules as weighted costs, so a plan exists wherever a safe one does.
     /// 0 turns the compliant-first search off.
     pub compliant_first_share: f64,
-    /// Heuristic weight of the last phase, given half of what the compliant-first phase
-    /// leaves when the first weight found no plan in the other half (at most the first
-    /// weight: one phase only).
+    /// Heuristic weight of the second half of each kind of search (compliant-first, then
+    /// weighted rules), run when the settings' weight found no plan in the first half (at
+    /// most that weight: one run per kind).
     pub fallback_weight: f64,
 }
 
@@ -315,6 +315,12 @@ type KeyBuild = BuildHasherDefault<KeyHasher>;
 /// 9588 expansions, 1.5 needs 1374 for the same plan.
 pub const DEFAULT_MOVING_WEIGHT: f64 = 1.5;
 
+/// How far beyond [`ColregsSettings::min_alteration_deg`] a give-way ship's first alteration is
+/// planned (deg): the audit's re-simulation of the spliced cells ends up to ~0.1° off the
+/// planned headings (measured on the encounter suite), so a plan aimed exactly at the threshold
+/// may be judged short of it on the track the ship sails.
+pub const ALTERATION_PLANNING_MARGIN_DEG: f64 = 0.5;
+
 /// The default [`SearchSettings::fallback_weight`].
 pub const DEFAULT_FALLBACK_WEIGHT: f64 = 4.0;
 
@@ -358,8 +364,20 @@ impl Rules {
         let st = &self.settings;
         let t0 = origin_s + track[0][0];
         let a0 = Point2::new(track[0][1], track[0][2]);
+        // An action as the evaluator detects it: some sample off the start heading by at least
+        // `detect_deg`; its size the end heading's deviation, which must clear the substantial
+        // threshold by [`ALTERATION_PLANNING_MARGIN_DEG`] for the sailed (re-simulated) track
+        // to clear it too.
         let dev = wrap_180_deg(h1_deg - self.psi0_deg);
-        let acts = dev.abs() >= st.detect_deg;
+        let reach = track
+            .iter()
+            .map(|p| wrap_180_deg(p[3] - self.psi0_deg).abs())
+            .fold(0.0, f64::max);
+        // A piece within the margin of the detection threshold may be judged the first action
+        // on the sailed track or not: it is checked as one, and marks the ship as acted for
+        // only when it clears the threshold surely, so the next piece is checked too.
+        let maybe_acts = reach >= st.detect_deg - ALTERATION_PLANNING_MARGIN_DEG;
+        let surely_acts = reach >= st.detect_deg + ALTERATION_PLANNING_MARGIN_DEG;
         let mut cost = 0.0;
         let mut bits = acted;
         for (j, kind) in self.kinds.iter().enumerate() {
@@ -369,8 +387,10 @@ impl Rules {
             let s = &world.ships()[j];
             let past = self.past(world, j, &a0, h0_deg, t0);
             let bit = 1u8 << j.min(7);
-            if !past && acts && bits & bit == 0 {
-                bits |= bit;
+            if !past && maybe_acts && bits & bit == 0 {
+                if surely_acts {
+                    bits |= bit;
+                }
                 let sum = world.domain_sum_m(j);
                 let q = s.position_at(t0) - a0;
                 let range = q.norm();
@@ -381,7 +401,7 @@ impl Rules {
                         if range < st.action_distance_ratio * sum && tcpa < st.action_tcpa_s {
                             cost += st.late_or_small_weight * self.r_m;
                         }
-                        if dev.abs() < st.min_alteration_deg - colregs::ALTERATION_TOLERANCE_DEG {
+                        if dev.abs() < st.min_alteration_deg + ALTERATION_PLANNING_MARGIN_DEG {
                             cost += st.late_or_small_weight * self.r_m;
                         }
                         if kind.starboard_required() && dev < 0.0 {
@@ -900,31 +920,70 @@ impl<'a> SearchPlanner<'a> {
         };
         let rest = total.saturating_sub(strict_budget);
         let mut phases: Vec<(SearchPhase, bool, f64, usize)> = Vec::new();
-        if strict_budget > 0 {
-            phases.push((SearchPhase::CompliantFirst, true, weight, strict_budget));
-        }
         let fallback = self.settings.fallback_weight.max(weight);
-        if fallback > weight && rest >= 2 {
-            phases.push((SearchPhase::Weighted, false, weight, rest / 2));
-            phases.push((SearchPhase::Fallback, false, fallback, rest - rest / 2));
-        } else {
-            phases.push((SearchPhase::Weighted, false, weight, rest.max(1)));
+        // Each kind of search first with the settings' weight, then with the fallback weight
+        // on the other half of its share.
+        for (strict, share) in [(true, strict_budget), (false, rest)] {
+            if share == 0 {
+                continue;
+            }
+            let phase = if strict {
+                SearchPhase::CompliantFirst
+            } else {
+                SearchPhase::Weighted
+            };
+            if fallback > weight && share >= 2 {
+                phases.push((phase, strict, weight, share / 2));
+                let last = if strict { phase } else { SearchPhase::Fallback };
+                phases.push((last, strict, fallback, share - share / 2));
+            } else {
+                phases.push((phase, strict, weight, share));
+            }
+        }
+        if phases.is_empty() {
+            phases.push((SearchPhase::Weighted, false, weight, 1));
         }
         let (mut expansions, mut checked) = (0usize, 0usize);
         let mut result = None;
+        let mut skip_strict = false;
+        let mut spare = 0usize;
         for (phase, strict, w, budget) in phases {
+            if strict && skip_strict {
+                spare += budget;
+                continue;
+            }
+            // What earlier phases left unused (a lattice closed early) goes to this one.
+            let budget = budget + spare;
             let r = run(strict, w, budget);
+            spare = budget.saturating_sub(r.expansions);
             expansions += r.expansions;
             checked += r.checked;
             let done = r.best.is_some() || (!strict && r.outcome == SearchOutcome::Exhausted);
+            // A compliant-first run that closed its whole lattice proves there is no compliant
+            // plan on it; another weight would close the same lattice.
+            let proven = strict && r.outcome == SearchOutcome::Exhausted;
             result = Some((phase, r));
             if done {
                 break;
             }
+            if proven {
+                skip_strict = true;
+            }
         }
-        let Some((phase, result)) = result else {
-            unreachable!("at least one phase runs")
-        };
+        // `phases` is never empty and its first entry always runs; kept total, not assumed.
+        let (phase, result) = result.unwrap_or_else(|| {
+            (
+                SearchPhase::Weighted,
+                Run {
+                    nodes: Vec::new(),
+                    best: None,
+                    expansions: 0,
+                    checked: 0,
+                    outcome: SearchOutcome::Exhausted,
+                    timed_out: false,
+                },
+            )
+        });
         let Run {
             nodes,
             best,
