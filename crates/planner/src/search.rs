@@ -76,8 +76,9 @@ pub struct SearchSettings {
     /// the arrival tolerance.
     pub suboptimality: f64,
     /// Weight on the heuristic (1 = A*; above 1 = weighted A*: fewer expansions, a plan within
-    /// that factor of the lattice's best). `None`: 1 in static water, 1.5 with moving ships,
-    /// where the time dimension multiplies the states an admissible search must close.
+    /// that factor of the lattice's best). `None`: [`DEFAULT_STATIC_WEIGHT`] (1.1) in static
+    /// water, [`DEFAULT_MOVING_WEIGHT`] (1.5) with moving ships, where the time dimension
+    /// multiplies the states an admissible search must close.
     pub heuristic_weight: Option<f64>,
     /// Share of `max_expansions` given first to a search that admits no rule-breaking edge
     /// (when some ship carries a COLREGs duty); if it finds no plan, the rest goes to the
@@ -320,6 +321,12 @@ pub const DEFAULT_MOVING_WEIGHT: f64 = 1.5;
 /// planned headings (measured on the encounter suite), so a plan aimed exactly at the threshold
 /// may be judged short of it on the track the ship sails.
 pub const ALTERATION_PLANNING_MARGIN_DEG: f64 = 0.5;
+
+/// The heuristic weight in static water when the settings name none: measured on the 20
+/// seeded fields and the three bundled obstacle scenarios (`docs/validation.md`), 1.1 needs
+/// 2–30× fewer expansions than 1.0 (multi-obstacle: 24 against 747) for paths within 2.2 % of
+/// its length, a few of them shorter (the buckets make neither run exact).
+pub const DEFAULT_STATIC_WEIGHT: f64 = 1.1;
 
 /// The default [`SearchSettings::fallback_weight`].
 pub const DEFAULT_FALLBACK_WEIGHT: f64 = 4.0;
@@ -716,7 +723,7 @@ impl<'a> SearchPlanner<'a> {
         let weight = self.settings.heuristic_weight.unwrap_or(if moving {
             DEFAULT_MOVING_WEIGHT
         } else {
-            1.0
+            DEFAULT_STATIC_WEIGHT
         });
         let h = |pose: &Pose| {
             let q = pose.point();
