@@ -19,6 +19,7 @@
 #![deny(missing_docs)]
 
 pub mod audit;
+pub mod bounds;
 pub mod colregs;
 pub mod error;
 pub mod grid;

@@ -1,7 +1,9 @@
-//! Integration tests of the planner: free water, the look-ahead, the bundled scenarios, property
+//! Integration tests of the planner: free water, the look-ahead, the bundled scenarios, the lower
+//! bound, property
 //! tests, bad input.
 
 mod bad_input;
+mod bounds;
 mod colregs;
 mod free_water;
 mod look_ahead;
