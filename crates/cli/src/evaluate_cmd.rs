@@ -4,6 +4,11 @@
 //! code), COLREGs compliance, planning-time percentiles. `--shard K/N` takes every N-th
 //! scenario from the K-th (1-based), so any batch scheduler can spread a large run over machines.
 //! rayon is the one new dependency: ordered parallel collection, deterministic lines.
+//!
+//! Static fields (no ships) are also measured against the independent lower bound of
+//! `cgtc_planner::bounds` (to the plan's own end point, which lies within the arrival tolerance,
+//! not on the destination) and priced with the grid baseline's cost (distance plus the turn
+//! penalty per steering action); `--compare A.jsonl B.jsonl` sets two batches' costs side by side.
 
 use std::io::IsTerminal as _;
 use std::path::{Path, PathBuf};
@@ -11,8 +16,10 @@ use std::process::ExitCode;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use anyhow::{bail, Context, Result};
-use cgtc_cells::CellLibrary;
-use cgtc_planner::{Plan, Role, Scenario, Status};
+use cgtc_cells::{CellLibrary, Pose};
+use cgtc_mmg::frame::{bearing_rad, rad_to_deg, wrap_180_deg};
+use cgtc_planner::bounds::{full_rudder_turn_radius_m, lower_bound};
+use cgtc_planner::{Plan, Role, Scenario, Status, World};
 use clap::Args;
 use rayon::prelude::*;
 use serde_json::{json, Value};
@@ -38,7 +45,19 @@ pub struct EvaluateArgs {
     /// Write 0 for the times (for byte-identical lines).
     #[arg(long)]
     pub no_timing: bool,
+    /// Compare two earlier outputs (`--jsonl` files) field by field instead of planning: the
+    /// share of fields both reached where cost(A) ≤ cost(B), and the largest cost(A)/cost(B).
+    #[arg(long, num_args = 2, value_names = ["A", "B"], conflicts_with_all = ["scenarios", "dir", "shard"])]
+    pub compare: Option<Vec<PathBuf>>,
 }
+
+/// The closeness target for fields whose start heading is within
+/// [`NEAR_BEARING_DEG`] of the destination's bearing: length at most this × the lower bound.
+pub const NEAR_RATIO: f64 = 1.15;
+/// The closeness target for every field.
+pub const ALL_RATIO: f64 = 1.3;
+/// A start heading within this of the destination's bearing (deg) needs no turn round first.
+pub const NEAR_BEARING_DEG: f64 = 90.0;
 
 /// The smallest distances of a plan's track to every obstacle circle and every ship, from the
 /// steps' own samples, per straight segment in closed form: for a ship the relative position is
@@ -105,6 +124,9 @@ fn percentile(sorted: &[u128], p: f64) -> u128 {
 }
 
 pub fn run(args: EvaluateArgs) -> Result<ExitCode> {
+    if let Some(pair) = &args.compare {
+        return compare(pair);
+    }
     let mut files = args.scenarios.clone();
     if let Some(dir) = &args.dir {
         let mut more: Vec<PathBuf> = std::fs::read_dir(dir)
@@ -132,13 +154,14 @@ pub fn run(args: EvaluateArgs) -> Result<ExitCode> {
             .collect();
     }
     let library = cgtc_cells::default_library()?;
+    let turn_radius_m = full_rudder_turn_radius_m(&library)?;
     let done = AtomicUsize::new(0);
     let total = files.len();
     let tty = std::io::stderr().is_terminal();
     let lines: Vec<Value> = files
         .par_iter()
         .map(|f| {
-            let line = evaluate_one(f, args.planner, &library, args.no_timing);
+            let line = evaluate_one(f, args.planner, &library, turn_radius_m, args.no_timing);
             let n = done.fetch_add(1, Ordering::Relaxed) + 1;
             if tty && (n % 10 == 0 || n == total) {
                 use std::io::Write as _;
@@ -172,13 +195,6 @@ pub fn run(args: EvaluateArgs) -> Result<ExitCode> {
         .filter_map(|l| l["plan_us"].as_u64().map(u128::from))
         .collect();
     times.sort_unstable();
-    let pct = |a: usize, b: usize| {
-        if b == 0 {
-            100.0
-        } else {
-            100.0 * a as f64 / b as f64
-        }
-    };
     crate::write::err_line(&format!(
         "{total} scenarios: {reached} reached ({:.1} %), {} failed, {errors} bad input; false-safe {false_safe}; COLREGs compliant {compliant}/{with_duty} ({:.1} %) of the reached with a duty; plan time p50 {} µs, p90 {} µs, p99 {} µs, max {} µs",
         pct(reached, total),
@@ -189,6 +205,9 @@ pub fn run(args: EvaluateArgs) -> Result<ExitCode> {
         percentile(&times, 0.99),
         times.last().copied().unwrap_or(0),
     ));
+    if let Some(line) = ratio_summary(&lines, turn_radius_m) {
+        crate::write::err_line(&line);
+    }
     Ok(if false_safe > 0 {
         ExitCode::from(crate::plan_cmd::EXIT_PLAN_FAILED)
     } else {
@@ -196,7 +215,177 @@ pub fn run(args: EvaluateArgs) -> Result<ExitCode> {
     })
 }
 
-fn evaluate_one(path: &Path, kind: PlannerKind, library: &CellLibrary, no_timing: bool) -> Value {
+/// The lower-bound figures of a reached plan in a field with no ships: the bound to the plan's
+/// end point (the last track sample) and to the destination, the length ratio, how far the start
+/// heading is off the destination's bearing, and the baseline's cost. Nulls where a figure does
+/// not exist (a start inside a grown disc, a failed plan).
+fn static_figures(
+    plan: &Plan,
+    scenario: &Scenario,
+    library: &CellLibrary,
+    domain_m: f64,
+    turn_radius_m: f64,
+) -> Value {
+    let r_m = library.settings.radius_m;
+    let world = World::new(scenario, domain_m, r_m);
+    let own = &scenario.own_ship;
+    let start = Pose {
+        x_east_m: own.x_east_m,
+        y_north_m: own.y_north_m,
+        heading_deg: own.heading_deg,
+    };
+    let dest = world.destination();
+    let bearing_deg = rad_to_deg(bearing_rad(&start.point(), &dest));
+    let off_deg = wrap_180_deg(own.heading_deg - bearing_deg).abs();
+    let to_dest = lower_bound(&world, &start, &dest, turn_radius_m);
+    let end = plan
+        .steps
+        .last()
+        .and_then(|s| s.track.last())
+        .map(|p| nalgebra::Point2::new(p[1], p[2]));
+    let reached = plan.status == Status::Reached;
+    let to_end = end
+        .filter(|_| reached)
+        .and_then(|e| lower_bound(&world, &start, &e, turn_radius_m));
+    let s = &plan.summary;
+    let cost = s.distance_m + scenario.settings.turn_penalty_ratio * r_m * s.steering_count as f64;
+    json!({
+        "lower_bound_m": to_end.map(|b| b.bound_m),
+        "lower_bound_visibility_m": to_end.map(|b| b.visibility_m),
+        "lower_bound_curvature_m": to_end.map(|b| b.curvature_m),
+        "lower_bound_destination_m": to_dest.map(|b| b.bound_m),
+        "length_ratio": to_end.filter(|b| b.bound_m > 0.0).map(|b| s.distance_m / b.bound_m),
+        "start_off_bearing_deg": off_deg,
+        "cost": reached.then_some(cost),
+    })
+}
+
+/// Share `a` of `b` in per cent (100 for nothing to count).
+fn pct(a: usize, b: usize) -> f64 {
+    if b == 0 {
+        100.0
+    } else {
+        100.0 * a as f64 / b as f64
+    }
+}
+
+/// The summary line of the length ratios, or `None` when no line has one.
+fn ratio_summary(lines: &[Value], turn_radius_m: f64) -> Option<String> {
+    let rated: Vec<(f64, f64, &str)> = lines
+        .iter()
+        .filter_map(|l| {
+            Some((
+                l["length_ratio"].as_f64()?,
+                l["start_off_bearing_deg"].as_f64()?,
+                l["file"].as_str().unwrap_or(""),
+            ))
+        })
+        .collect();
+    let &(worst, _, worst_file) = rated.iter().max_by(|a, b| a.0.total_cmp(&b.0))?;
+    let near: Vec<f64> = rated
+        .iter()
+        .filter(|(_, off, _)| *off <= NEAR_BEARING_DEG)
+        .map(|(r, _, _)| *r)
+        .collect();
+    let near_ok = near.iter().filter(|r| **r <= NEAR_RATIO).count();
+    let all_ok = rated.iter().filter(|(r, _, _)| *r <= ALL_RATIO).count();
+    Some(format!(
+        "lower bound (turn radius {turn_radius_m:.1} m): {} reached fields with no ships; start within {NEAR_BEARING_DEG}° of the bearing: {near_ok}/{} ({:.1} %) at most {NEAR_RATIO} × LB; all: {all_ok}/{} ({:.1} %) at most {ALL_RATIO} × LB; max ratio {worst:.4} ({worst_file})",
+        rated.len(),
+        near.len(),
+        pct(near_ok, near.len()),
+        rated.len(),
+        pct(all_ok, rated.len()),
+    ))
+}
+
+/// Largest evaluate output `--compare` reads (bytes): a line is about 1 kB, so a million
+/// scenarios with room.
+const MAX_JSONL_BYTES: u64 = 1 << 30;
+
+/// Reads an evaluate output: one JSON object per line, keyed by `file`.
+fn read_lines(path: &Path) -> Result<Vec<Value>> {
+    let text = cgtc_mmg::read_text_file(path, MAX_JSONL_BYTES)
+        .with_context(|| format!("cannot read {}", path.display()))?;
+    text.lines()
+        .enumerate()
+        .filter(|(_, l)| !l.trim().is_empty())
+        .map(|(i, l)| {
+            let v: Value = serde_json::from_str(l).with_context(|| {
+                format!(
+                    "{} line {}: not a JSON line of `cgtc evaluate`",
+                    path.display(),
+                    i + 1
+                )
+            })?;
+            if v["file"].as_str().is_none() {
+                bail!(
+                    "{} line {}: no `file` key: not a line of `cgtc evaluate`",
+                    path.display(),
+                    i + 1
+                );
+            }
+            Ok(v)
+        })
+        .collect()
+}
+
+/// `cgtc evaluate --compare A B`: one JSON line per field both reached with a cost (in A's
+/// order), then a summary: the share where cost(A) ≤ cost(B) and the largest cost(A)/cost(B).
+fn compare(pair: &[PathBuf]) -> Result<ExitCode> {
+    let [a_path, b_path] = pair else {
+        bail!("--compare takes two files, A and B");
+    };
+    let (a, b) = (read_lines(a_path)?, read_lines(b_path)?);
+    let b_by_file: std::collections::HashMap<&str, &Value> = b
+        .iter()
+        .filter_map(|l| Some((l["file"].as_str()?, l)))
+        .collect();
+    let mut rows = Vec::new();
+    for la in &a {
+        let Some(file) = la["file"].as_str() else {
+            continue;
+        };
+        let Some(lb) = b_by_file.get(file) else {
+            continue;
+        };
+        let both = la["status"] == "reached" && lb["status"] == "reached";
+        if let (true, Some(ca), Some(cb)) = (both, la["cost"].as_f64(), lb["cost"].as_f64()) {
+            rows.push((file, ca, cb));
+        }
+    }
+    for (file, ca, cb) in &rows {
+        outln!(
+            "{}",
+            json!({"file": file, "cost_a": ca, "cost_b": cb, "cost_ratio": ca / cb})
+        );
+    }
+    let not_above = rows.iter().filter(|(_, ca, cb)| ca <= cb).count();
+    let worst = rows
+        .iter()
+        .map(|(f, ca, cb)| (ca / cb, *f))
+        .max_by(|x, y| x.0.total_cmp(&y.0));
+    let reached = |v: &[Value]| v.iter().filter(|l| l["status"] == "reached").count();
+    crate::write::err_line(&format!(
+        "{} fields both reached with a cost (A {} reached of {}, B {} of {}): cost(A) ≤ cost(B) on {not_above} ({:.1} %); max cost(A)/cost(B) {}",
+        rows.len(),
+        reached(&a),
+        a.len(),
+        reached(&b),
+        b.len(),
+        pct(not_above, rows.len()),
+        worst.map_or("n/a".to_string(), |(r, f)| format!("{r:.4} ({f})")),
+    ));
+    Ok(ExitCode::SUCCESS)
+}
+
+fn evaluate_one(
+    path: &Path,
+    kind: PlannerKind,
+    library: &CellLibrary,
+    turn_radius_m: f64,
+    no_timing: bool,
+) -> Value {
     let file = path.display().to_string();
     let scenario = match Scenario::load(path) {
         Ok(s) => s,
@@ -225,7 +414,7 @@ fn evaluate_one(path: &Path, kind: PlannerKind, library: &CellLibrary, no_timing
     let s = &plan.summary;
     let min = |v: &[f64]| v.iter().copied().fold(f64::INFINITY, f64::min);
     let fin = |v: f64| if v.is_finite() { json!(v) } else { Value::Null };
-    json!({
+    let mut line = json!({
         "file": file,
         "scenario": plan.scenario,
         "status": if reached { "reached" } else { "failed" },
@@ -247,5 +436,14 @@ fn evaluate_one(path: &Path, kind: PlannerKind, library: &CellLibrary, no_timing
         "recheck": bad,
         "expansions": plan.search.as_ref().map(|x| x.expansions),
         "plan_us": if no_timing { 0 } else { plan.plan_time_us },
-    })
+    });
+    if scenario.ships.is_empty() {
+        if let (Some(obj), Value::Object(more)) = (
+            line.as_object_mut(),
+            static_figures(&plan, &scenario, library, domain, turn_radius_m),
+        ) {
+            obj.extend(more);
+        }
+    }
+    line
 }

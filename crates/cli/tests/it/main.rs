@@ -1,6 +1,7 @@
 //! End-to-end tests of the `cgtc` binary: the JSON contract, exit codes and error lines.
 
 mod cells;
+mod evaluate;
 mod hostile;
 mod mmg;
 mod plan;
