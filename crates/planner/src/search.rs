@@ -77,7 +77,7 @@ pub struct SearchSettings {
     pub suboptimality: f64,
     /// Weight on the heuristic (1 = A*; above 1 = weighted A*: fewer expansions, a plan within
     /// that factor of the lattice's best). `None`: [`DEFAULT_STATIC_WEIGHT`] (1.1) in static
-    /// water, [`DEFAULT_MOVING_WEIGHT`] (1.5) with moving ships, where the time dimension
+    /// water, [`DEFAULT_MOVING_WEIGHT`] (2) with moving ships, where the time dimension
     /// multiplies the states an admissible search must close.
     pub heuristic_weight: Option<f64>,
     /// Share of `max_expansions` given first to a search that admits no rule-breaking edge
@@ -312,9 +312,11 @@ impl Hasher for KeyHasher {
 type KeyBuild = BuildHasherDefault<KeyHasher>;
 
 /// The heuristic weight with moving ships when the settings name none (see
-/// [`SearchSettings::heuristic_weight`]); measured on the bundled three-ship scenario: 1.2 needs
-/// 9588 expansions, 1.5 needs 1374 for the same plan.
-pub const DEFAULT_MOVING_WEIGHT: f64 = 1.5;
+/// [`SearchSettings::heuristic_weight`]). Measured on the bundled three-ship scenario (all
+/// three encounters compliant at every weight): 1.5 needs 2560 expansions, 2 needs 356 for a
+/// path 1.4 % longer, 3 needs 141 for 2.7 % longer; on the 500 encounters, 2 against 1.5: the
+/// same share reached and compliant, median path +0.08 %, p90 +3.2 % (`docs/validation.md`).
+pub const DEFAULT_MOVING_WEIGHT: f64 = 2.0;
 
 /// How far beyond [`ColregsSettings::min_alteration_deg`] a give-way ship's first alteration is
 /// planned (deg): the audit's re-simulation of the spliced cells ends up to ~0.1° off the
@@ -376,9 +378,18 @@ impl Rules {
         // threshold by [`ALTERATION_PLANNING_MARGIN_DEG`] for the sailed (re-simulated) track
         // to clear it too.
         let dev = wrap_180_deg(h1_deg - self.psi0_deg);
+        // The headings of one piece are continuous (unwrapped): one wrap for its first sample.
+        let base = wrap_180_deg(track[0][3] - self.psi0_deg) - track[0][3];
         let reach = track
             .iter()
-            .map(|p| wrap_180_deg(p[3] - self.psi0_deg).abs())
+            .map(|p| {
+                let d = base + p[3];
+                if d.abs() > 180.0 {
+                    wrap_180_deg(d).abs()
+                } else {
+                    d.abs()
+                }
+            })
             .fold(0.0, f64::max);
         // A piece within the margin of the detection threshold may be judged the first action
         // on the sailed track or not: it is checked as one, and marks the ship as acted for
@@ -451,7 +462,14 @@ impl Rules {
                         let r = p - s.position_at(t);
                         (s.velocity.x * r.y - s.velocity.y * r.x).signum()
                     };
+                    // A piece cannot reach a course line farther from its start than its
+                    // own length.
+                    let off = {
+                        let r = a0 - s.position_at(t0);
+                        (s.velocity.x * r.y - s.velocity.y * r.x).abs() / s.speed_mps.max(1e-9)
+                    };
                     if side(&a0, t0) == side(&self.start, 0.0)
+                        && off <= track_length_m(track) + 1.0
                         && colregs::crossing_of_course_line(
                             track,
                             s.position_at(origin_s),
@@ -1089,14 +1107,6 @@ impl<'a> SearchPlanner<'a> {
             .collect();
         if !blocking.is_empty() {
             let direct = rad_to_deg(bearing_rad(&here, &dest));
-            let nearest = blocking
-                .iter()
-                .min_by(|a, b| {
-                    let da = (a.1.center - here).norm() - a.1.radius_m;
-                    let db = (b.1.center - here).norm() - b.1.radius_m;
-                    da.total_cmp(&db).then(a.0.cmp(&b.0))
-                })
-                .map(|x| x.0);
             let mut port: Option<(f64, usize)> = None;
             let mut stbd: Option<(f64, usize)> = None;
             for (k, c) in &blocking {
@@ -1107,7 +1117,10 @@ impl<'a> SearchPlanner<'a> {
                 if stbd.is_none_or(|s| r > s.0) {
                     stbd = Some((r, *k));
                 }
-                if Some(*k) == nearest {
+                // Both tangents of every blocking circle (in crowded water the way often lies
+                // between two of them, not round the nearest; measured on the 1000 static
+                // fields: 94.9 % against 93.9 % of the paths within 1.15 × the bound).
+                {
                     focused.push(self.heading_action(ctx, node, direct + l, *k, Side::Port));
                     focused.push(self.heading_action(ctx, node, direct + r, *k, Side::Starboard));
                 }

@@ -100,6 +100,10 @@ pub struct World {
     index: DiscIndex,
 }
 
+/// Segments per piece in the ship test of [`World::track_is_clear_with`]: a piece's bounding
+/// circle is tried before its segments (a cell of 60 segments makes 8 pieces).
+const SHIP_CHUNK: usize = 8;
+
 /// Most buckets the dense obstacle grid may have; a field spread wider gets larger buckets.
 const MAX_INDEX_BUCKETS: usize = 1 << 20;
 
@@ -477,9 +481,23 @@ impl World {
                 continue;
             }
             let segs = segs.get_or_insert_with(build);
-            for (a, b, ta, tb, allow) in segs.iter() {
-                if closest_approach(a, b, *ta, *tb, &s.start, &s.velocity).0 < need + allow {
-                    return false;
+            // Pieces of SHIP_CHUNK segments, each tried with the same bound first.
+            for chunk in segs.chunks(SHIP_CHUNK) {
+                let (mut clo, mut chi) = (chunk[0].0, chunk[0].0);
+                for (a, b, ..) in chunk {
+                    clo = Point2::new(clo.x.min(a.x).min(b.x), clo.y.min(a.y).min(b.y));
+                    chi = Point2::new(chi.x.max(a.x).max(b.x), chi.y.max(a.y).max(b.y));
+                }
+                let (ta, tb) = (chunk[0].2, chunk[chunk.len() - 1].3);
+                let cc = Point2::new(0.5 * (clo.x + chi.x), 0.5 * (clo.y + chi.y));
+                let reach = 0.5 * (chi - clo).norm() + s.speed_mps * 0.5 * (tb - ta);
+                if (s.position_at(0.5 * (ta + tb)) - cc).norm() > reach + need + worst_allow {
+                    continue;
+                }
+                for (a, b, ta, tb, allow) in chunk {
+                    if closest_approach(a, b, *ta, *tb, &s.start, &s.velocity).0 < need + allow {
+                        return false;
+                    }
                 }
             }
         }
