@@ -202,6 +202,34 @@ pub fn dubins_to_point(start: &Pose, goal: &Point2<f64>, turn_radius_m: f64) -> 
     best.max(straight)
 }
 
+/// True when the segment a–b enters no live open disc (radius less `tol_m`) except the two
+/// skipped (the circles it is tangent to).
+fn segment_clear(
+    circles: &[Circle],
+    live: &[bool],
+    tol_m: f64,
+    a: &Point2<f64>,
+    b: &Point2<f64>,
+    skip: (usize, usize),
+) -> bool {
+    let (lo_x, hi_x) = (a.x.min(b.x), a.x.max(b.x));
+    let (lo_y, hi_y) = (a.y.min(b.y), a.y.max(b.y));
+    circles.iter().enumerate().all(|(k, c)| {
+        if k == skip.0 || k == skip.1 || !live[k] {
+            return true;
+        }
+        let r = c.radius_m - tol_m;
+        if c.center.x + r <= lo_x
+            || c.center.x - r >= hi_x
+            || c.center.y + r <= lo_y
+            || c.center.y - r >= hi_y
+        {
+            return true;
+        }
+        segment_point_distance(a, b, &c.center).0 >= r
+    })
+}
+
 /// A node of the tangent graph on a circle: its angle on the circle and its index.
 type OnCircle = (f64, usize);
 
@@ -212,6 +240,8 @@ struct Graph<'a> {
     live: Vec<bool>,
     tol_m: f64,
     points: Vec<Point2<f64>>,
+    /// The circle each node lies on (`usize::MAX` for an end point).
+    owner: Vec<usize>,
     edges: Vec<Vec<(usize, f64)>>,
     on_circle: Vec<Vec<OnCircle>>,
 }
@@ -219,6 +249,7 @@ struct Graph<'a> {
 impl Graph<'_> {
     fn node(&mut self, p: Point2<f64>) -> usize {
         self.points.push(p);
+        self.owner.push(usize::MAX);
         self.edges.push(Vec::new());
         self.points.len() - 1
     }
@@ -226,6 +257,7 @@ impl Graph<'_> {
     fn node_on(&mut self, k: usize, a: f64) -> usize {
         let c = &self.circles[k];
         let i = self.node(c.center + unit(a) * c.radius_m);
+        self.owner[i] = k;
         self.on_circle[k].push((a.rem_euclid(TAU), i));
         i
     }
@@ -245,22 +277,7 @@ impl Graph<'_> {
     /// True when the segment a–b enters no live open disc except possibly `skip_a` and `skip_b`
     /// (the circles it is tangent to).
     fn clear(&self, a: &Point2<f64>, b: &Point2<f64>, skip_a: usize, skip_b: usize) -> bool {
-        let (lo_x, hi_x) = (a.x.min(b.x), a.x.max(b.x));
-        let (lo_y, hi_y) = (a.y.min(b.y), a.y.max(b.y));
-        self.circles.iter().enumerate().all(|(k, c)| {
-            if k == skip_a || k == skip_b || !self.live[k] {
-                return true;
-            }
-            let r = c.radius_m - self.tol_m;
-            if c.center.x + r <= lo_x
-                || c.center.x - r >= hi_x
-                || c.center.y + r <= lo_y
-                || c.center.y - r >= hi_y
-            {
-                return true;
-            }
-            segment_point_distance(a, b, &c.center).0 >= r
-        })
+        segment_clear(self.circles, &self.live, self.tol_m, a, b, (skip_a, skip_b))
     }
 
     /// Joins an end point to the two tangent points of every live circle it sees.
@@ -385,35 +402,7 @@ pub fn shortest_path_among_circles(
     goal: &Point2<f64>,
     circles: &[Circle],
 ) -> Option<f64> {
-    let scale = circles
-        .iter()
-        .map(|c| c.center.x.abs().max(c.center.y.abs()) + c.radius_m.abs())
-        .chain([start, goal].map(|p| p.x.abs().max(p.y.abs())))
-        .fold(1.0, f64::max);
-    let tol_m = GRAZE_TOLERANCE_RELATIVE * scale;
-    // A circle inside another closed disc (or of no size) cannot bend a path: leave it out. Of
-    // two equal circles the first is kept.
-    let live: Vec<bool> = circles
-        .iter()
-        .enumerate()
-        .map(|(i, ci)| {
-            ci.radius_m > 0.0
-                && !circles.iter().enumerate().any(|(j, cj)| {
-                    let d = (ci.center - cj.center).norm();
-                    let within = d + ci.radius_m <= cj.radius_m;
-                    let equal = d == 0.0 && ci.radius_m == cj.radius_m;
-                    j != i && within && (!equal || j < i)
-                })
-        })
-        .collect();
-    let mut g = Graph {
-        circles,
-        live,
-        tol_m,
-        points: Vec::new(),
-        edges: Vec::new(),
-        on_circle: vec![Vec::new(); circles.len()],
-    };
+    let mut g = Graph::new(circles, &[*start, *goal]);
     if g.inside(start, usize::MAX) || g.inside(goal, usize::MAX) {
         return None;
     }
@@ -424,34 +413,220 @@ pub fn shortest_path_among_circles(
     }
     g.tangents_from(s);
     g.tangents_from(t);
-    for i in 0..circles.len() {
-        for j in i + 1..circles.len() {
-            if g.live[i] && g.live[j] {
-                g.pair(i, j);
-            }
+    g.pairs_and_arcs();
+    let d = g.dijkstra(s, Some(t))[t];
+    d.is_finite().then_some(d)
+}
+
+impl<'a> Graph<'a> {
+    /// An empty graph over `circles` (no nodes yet), its tolerance scaled to the circles and
+    /// `points`.
+    fn new(circles: &'a [Circle], points: &[Point2<f64>]) -> Graph<'a> {
+        let scale = circles
+            .iter()
+            .map(|c| c.center.x.abs().max(c.center.y.abs()) + c.radius_m.abs())
+            .chain(points.iter().map(|p| p.x.abs().max(p.y.abs())))
+            .fold(1.0, f64::max);
+        let tol_m = GRAZE_TOLERANCE_RELATIVE * scale;
+        // A circle inside another closed disc (or of no size) cannot bend a path: leave it out.
+        // Of two equal circles the first is kept.
+        let live: Vec<bool> = circles
+            .iter()
+            .enumerate()
+            .map(|(i, ci)| {
+                ci.radius_m > 0.0
+                    && !circles.iter().enumerate().any(|(j, cj)| {
+                        let d = (ci.center - cj.center).norm();
+                        let within = d + ci.radius_m <= cj.radius_m;
+                        let equal = d == 0.0 && ci.radius_m == cj.radius_m;
+                        j != i && within && (!equal || j < i)
+                    })
+            })
+            .collect();
+        Graph {
+            circles,
+            live,
+            tol_m,
+            points: Vec::new(),
+            owner: Vec::new(),
+            edges: Vec::new(),
+            on_circle: vec![Vec::new(); circles.len()],
         }
     }
-    g.arcs();
-    let mut dist = vec![f64::INFINITY; g.points.len()];
-    let mut heap = BinaryHeap::new();
-    dist[s] = 0.0;
-    heap.push(Queued(0.0, s));
-    while let Some(Queued(d, n)) = heap.pop() {
-        if n == t {
-            return Some(d);
-        }
-        if d > dist[n] {
-            continue;
-        }
-        for &(m, l) in &g.edges[n] {
-            let nd = d + l;
-            if nd < dist[m] {
-                dist[m] = nd;
-                heap.push(Queued(nd, m));
+
+    /// The common tangents of every pair of live circles, then the arcs between them.
+    fn pairs_and_arcs(&mut self) {
+        for i in 0..self.circles.len() {
+            for j in i + 1..self.circles.len() {
+                if self.live[i] && self.live[j] {
+                    self.pair(i, j);
+                }
             }
         }
+        self.arcs();
     }
-    None
+
+    /// Dijkstra from `s`: the distance of every node (stopping early at `stop`).
+    fn dijkstra(&self, s: usize, stop: Option<usize>) -> Vec<f64> {
+        let mut dist = vec![f64::INFINITY; self.points.len()];
+        let mut heap = BinaryHeap::new();
+        dist[s] = 0.0;
+        heap.push(Queued(0.0, s));
+        while let Some(Queued(d, n)) = heap.pop() {
+            if Some(n) == stop {
+                break;
+            }
+            if d > dist[n] {
+                continue;
+            }
+            for &(m, l) in &self.edges[n] {
+                let nd = d + l;
+                if nd < dist[m] {
+                    dist[m] = nd;
+                    heap.push(Queued(nd, m));
+                }
+            }
+        }
+        dist
+    }
+}
+
+/// The shortest way to one goal among circles, from anywhere, computed once: the tangent
+/// graph's distance to the goal of every tangent point (one Dijkstra from the goal). A search
+/// uses it twice:
+///
+/// - [`GoalDistances::lower_bound_m`]: a lower bound of the shortest path from a point. A path
+///   from p that is not the straight line to the goal bends round some circle c first: it
+///   touches c at q, runs along c and leaves it at a tangent point v toward the next circle or
+///   the goal (a node of the graph), so its length is |p − q| + arc(q, v) + D(v) ≥ |p − v| +
+///   D(v) (an arc is no shorter than its chord). The least of |p − v| + D(v) over all nodes,
+///   and the straight distance, bound the path.
+/// - [`GoalDistances::next_waypoint`]: the first tangent point of (nearly) the shortest way from
+///   a point: of the tangent points from p to each circle that p sees, the one with the least
+///   |p − t| + the arc to a graph node of that circle + the node's distance (the arc is not
+///   checked against other discs: a candidate heading, not a bound).
+#[derive(Debug, Clone)]
+pub struct GoalDistances {
+    circles: Vec<Circle>,
+    live: Vec<bool>,
+    tol_m: f64,
+    goal: Point2<f64>,
+    /// Per circle: its graph nodes (angle rad, distance to the goal m).
+    nodes: Vec<Vec<(f64, f64)>>,
+    /// Per circle: the least distance of its nodes.
+    least_m: Vec<f64>,
+}
+
+impl GoalDistances {
+    /// The distances to `goal` among `circles`; `None` when the goal lies inside one.
+    pub fn new(goal: &Point2<f64>, circles: &[Circle]) -> Option<GoalDistances> {
+        let mut g = Graph::new(circles, &[*goal]);
+        if g.inside(goal, usize::MAX) {
+            return None;
+        }
+        let t = g.node(*goal);
+        g.tangents_from(t);
+        g.pairs_and_arcs();
+        let dist = g.dijkstra(t, None);
+        let mut nodes = vec![Vec::new(); circles.len()];
+        let mut least_m = vec![f64::INFINITY; circles.len()];
+        for (i, (&k, p)) in g.owner.iter().zip(&g.points).enumerate() {
+            if k < circles.len() && dist[i].is_finite() {
+                nodes[k].push((angle(&(p - circles[k].center)), dist[i]));
+                least_m[k] = least_m[k].min(dist[i]);
+            }
+        }
+        Some(GoalDistances {
+            circles: circles.to_vec(),
+            live: g.live.clone(),
+            tol_m: g.tol_m,
+            goal: *goal,
+            nodes,
+            least_m,
+        })
+    }
+
+    fn clear(&self, a: &Point2<f64>, b: &Point2<f64>, skip: usize) -> bool {
+        segment_clear(
+            &self.circles,
+            &self.live,
+            self.tol_m,
+            a,
+            b,
+            (skip, usize::MAX),
+        )
+    }
+
+    /// A lower bound of the shortest path from `p` to the goal that keeps out of every open
+    /// disc (m); see the type's documentation.
+    pub fn lower_bound_m(&self, p: &Point2<f64>) -> f64 {
+        let straight = (self.goal - p).norm();
+        if self.clear(p, &self.goal, usize::MAX) {
+            return straight;
+        }
+        // Circles in the order of their cheap bound dist(p, c) + the least node distance; a
+        // circle's exact term (the least |p − v| + D(v) over its nodes) is at least that bound,
+        // so the scan stops once the bound passes the best term found.
+        let mut order: Vec<(f64, usize)> = self
+            .circles
+            .iter()
+            .zip(&self.least_m)
+            .enumerate()
+            .filter(|(_, (_, l))| l.is_finite())
+            .map(|(k, (c, l))| (((p - c.center).norm() - c.radius_m).max(0.0) + l, k))
+            .collect();
+        order.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let mut best = f64::INFINITY;
+        for (bound, k) in order {
+            if bound >= best {
+                break;
+            }
+            let c = &self.circles[k];
+            for &(a, dist) in &self.nodes[k] {
+                best = best.min((c.center + unit(a) * c.radius_m - p).norm() + dist);
+            }
+        }
+        straight.max(if best.is_finite() { best } else { straight })
+    }
+
+    /// The circle and the tangent point from `p` that begin (nearly) the shortest way to the
+    /// goal, and whether the circle lies to starboard of the way (see the type's
+    /// documentation); `None` when `p` sees the goal or no tangent point.
+    pub fn next_waypoint(&self, p: &Point2<f64>) -> Option<(usize, Point2<f64>, bool)> {
+        if self.clear(p, &self.goal, usize::MAX) {
+            return None;
+        }
+        let mut best: Option<(f64, usize, Point2<f64>, bool)> = None;
+        for (k, c) in self.circles.iter().enumerate() {
+            if self.nodes[k].is_empty() {
+                continue;
+            }
+            let w = p - c.center;
+            let d = w.norm();
+            if d <= c.radius_m {
+                continue;
+            }
+            let near = d - c.radius_m;
+            if best.is_some_and(|b| near + self.least_m[k] >= b.0) {
+                continue;
+            }
+            let spread = (c.radius_m / d).acos();
+            for (a, sense) in [(angle(&w) + spread, 1.0), (angle(&w) - spread, -1.0)] {
+                let t = c.center + unit(a) * c.radius_m;
+                let leg = (t - p).norm();
+                // Going round counter-clockwise (sense +1) keeps the circle to port of the way.
+                let rest = self.nodes[k]
+                    .iter()
+                    .map(|&(b, dist)| c.radius_m * turn(sense * (b - a)) + dist)
+                    .fold(f64::INFINITY, f64::min);
+                let total = leg + rest;
+                if best.is_none_or(|b| total < b.0) && self.clear(p, &t, k) {
+                    best = Some((total, k, t, sense < 0.0));
+                }
+            }
+        }
+        best.map(|(_, k, t, starboard)| (k, t, starboard))
+    }
 }
 
 #[cfg(test)]
@@ -803,5 +978,102 @@ mod tests {
             compared > 40 && bent > 20,
             "{compared} compared, {bent} bent"
         );
+    }
+
+    #[test]
+    fn goal_distances_bound_the_exact_shortest_path_from_anywhere() {
+        // The heuristic must never exceed the exact shortest path (admissibility), must be the
+        // straight distance where the goal is in sight, and the next waypoint's way (leg +
+        // the graph's rest) must be a real way, so at least the exact shortest path.
+        let mut g = Lcg(11);
+        let mut bent = 0;
+        for case in 0..60 {
+            let goal = Point2::new(g.range(-500.0, 500.0), g.range(8000.0, 9000.0));
+            let circles: Vec<Circle> = (0..g.range(1.0, 12.0) as usize)
+                .map(|_| {
+                    circle(
+                        g.range(-2500.0, 2500.0),
+                        g.range(1000.0, 7000.0),
+                        g.range(100.0, 900.0),
+                    )
+                })
+                .collect();
+            if circles
+                .iter()
+                .any(|c| (goal - c.center).norm() < c.radius_m)
+            {
+                continue;
+            }
+            let Some(gd) = GoalDistances::new(&goal, &circles) else {
+                panic!("case {case}: the goal is outside every circle");
+            };
+            for _ in 0..10 {
+                let p = Point2::new(g.range(-3000.0, 3000.0), g.range(-500.0, 1500.0));
+                if circles.iter().any(|c| (p - c.center).norm() <= c.radius_m) {
+                    continue;
+                }
+                let Some(exact) = shortest_path_among_circles(&p, &goal, &circles) else {
+                    continue;
+                };
+                let lb = gd.lower_bound_m(&p);
+                assert!(
+                    lb <= exact + 1e-6,
+                    "case {case}: bound {lb} > exact {exact}"
+                );
+                assert!(
+                    lb >= (goal - p).norm() - 1e-9,
+                    "case {case}: bound below the distance"
+                );
+                match gd.next_waypoint(&p) {
+                    None => assert!((exact - (goal - p).norm()).abs() < 1e-6, "case {case}"),
+                    Some((k, t, _)) => {
+                        bent += 1;
+                        let c = circles[k];
+                        assert!(
+                            ((t - c.center).norm() - c.radius_m).abs() < 1e-6,
+                            "case {case}"
+                        );
+                        // The way through t: the leg, then the exact way on from t.
+                        let on = shortest_path_among_circles(&t, &goal, &circles);
+                        if let Some(on) = on {
+                            assert!((t - p).norm() + on >= exact - 1e-6, "case {case}");
+                        }
+                    }
+                }
+            }
+        }
+        assert!(bent > 50, "{bent} points needed a bend");
+    }
+
+    #[test]
+    fn one_circle_on_the_line_by_hand() {
+        // Circle of radius r at distance d on the line to the goal, the goal as far beyond: from
+        // the start the exact way is 2√(d² − r²) + r(π − 2 acos(r/d)) = 10 200.6 m (as above).
+        // The graph's nodes on the circle are the tangent points from the goal, at
+        // (±r sin α, d + r cos α) with cos α = r/d, each √(d² − r²) from the goal; from the
+        // start they are √(r² + d² + 2 d r cos α) = √(d² + 3 r²) away, so the bound is
+        // √(d² + 3 r²) + √(d² − r²) = 10 190.5 m; the next waypoint is a tangent point from the
+        // start, √(d² − r²) away.
+        let (d, r) = (5000.0f64, 1000.0f64);
+        let circles = [circle(0.0, d, r)];
+        let goal = Point2::new(0.0, 2.0 * d);
+        let gd = GoalDistances::new(&goal, &circles).expect("goal outside");
+        let t = (d * d - r * r).sqrt();
+        let lb = gd.lower_bound_m(&Point2::origin());
+        let exact = 2.0 * t + r * (PI - 2.0 * (r / d).acos());
+        assert!(
+            (lb - ((d * d + 3.0 * r * r).sqrt() + t)).abs() < 1e-6,
+            "{lb}"
+        );
+        assert!(lb < exact);
+        let (k, p, _) = gd
+            .next_waypoint(&Point2::origin())
+            .expect("the circle blocks");
+        assert_eq!(k, 0);
+        assert!((p.coords.norm() - t).abs() < 1e-6, "{p:?}");
+        // In sight of the goal: the straight distance, no waypoint.
+        let side = Point2::new(3000.0, 9000.0);
+        assert!((gd.lower_bound_m(&side) - (goal - side).norm()).abs() < 1e-9);
+        assert!(gd.next_waypoint(&side).is_none());
     }
 }

@@ -41,6 +41,7 @@ use nalgebra::{Point2, Vector2};
 use serde::{Deserialize, Serialize};
 
 use crate::audit::audit;
+use crate::bounds::GoalDistances;
 use crate::colregs::{self, ColregsSettings, EncounterKind, Passed, Role};
 use crate::error::PlanError;
 use crate::plan::{Plan, Side, Status, Step, StepReason};
@@ -89,6 +90,10 @@ pub struct SearchSettings {
     /// weighted rules), run when the settings' weight found no plan in the first half (at
     /// most that weight: one run per kind).
     pub fallback_weight: f64,
+    /// Use the tangent graph of the grown discs (when at most [`GOAL_GRAPH_MAX_DISCS`]): its
+    /// shortest way to the destination as the heuristic and its first tangent as an action;
+    /// false: the straight-line heuristic alone.
+    pub visibility_graph: bool,
 }
 
 impl Default for SearchSettings {
@@ -108,6 +113,7 @@ impl Default for SearchSettings {
             heuristic_weight: None,
             compliant_first_share: 0.5,
             fallback_weight: DEFAULT_FALLBACK_WEIGHT,
+            visibility_graph: true,
         }
     }
 }
@@ -329,6 +335,12 @@ pub const ALTERATION_PLANNING_MARGIN_DEG: f64 = 0.5;
 /// 2–30× fewer expansions than 1.0 (multi-obstacle: 24 against 747) for paths within 2.2 % of
 /// its length, a few of them shorter (the buckets make neither run exact).
 pub const DEFAULT_STATIC_WEIGHT: f64 = 1.1;
+
+/// Most discs for which the search builds the tangent graph to the destination (its heuristic
+/// and its next-tangent action): the graph costs O(n³) visibility tests, about 1 ms at 60 discs;
+/// above this the straight-line heuristic alone is used (crowded fields of small discs, where
+/// it is close anyway: the 250-disc benchmark needs 102 expansions).
+pub const GOAL_GRAPH_MAX_DISCS: usize = 80;
 
 /// The default [`SearchSettings::fallback_weight`].
 pub const DEFAULT_FALLBACK_WEIGHT: f64 = 4.0;
@@ -595,6 +607,9 @@ struct Ctx<'a> {
     speed_mps: f64,
     buffer0_m: f64,
     circles: Vec<Circle>,
+    /// The shortest ways to the destination among the discs grown by the clearance and the
+    /// least buffer, when there are few enough discs ([`GOAL_GRAPH_MAX_DISCS`]).
+    graph: Option<GoalDistances>,
     planner: &'a Planner,
 }
 
@@ -720,10 +735,34 @@ impl<'a> SearchPlanner<'a> {
                     radius_m: d.radius_m + margin,
                 })
                 .collect(),
+            graph: None,
             planner: p,
         };
         let dest = self.world.destination();
         let tol = self.world.arrival_tolerance_m();
+        let mut ctx = ctx;
+        let grown: Vec<Circle> = self
+            .world
+            .discs()
+            .iter()
+            .map(|d| Circle {
+                center: d.center,
+                radius_m: d.radius_m + sc.settings.clearance_m + ctx.buffer0_m,
+            })
+            .collect();
+        // Subtracting the tolerance from a distance to the destination bounds the way to the
+        // tolerance disc only when no grown disc reaches into it.
+        let tolerance_clear = grown
+            .iter()
+            .all(|c| (c.center - dest).norm() >= c.radius_m + tol);
+        if self.settings.visibility_graph
+            && !grown.is_empty()
+            && grown.len() <= GOAL_GRAPH_MAX_DISCS
+            && tolerance_clear
+        {
+            ctx.graph = GoalDistances::new(&dest, &grown);
+        }
+        let ctx = ctx;
         // Heuristic: the straight distance less the tolerance, plus one turn penalty where the
         // destination cannot be reached without a steering action: the cells below the
         // steering threshold turn by at most `theta_free` each, one per R of the way.
@@ -753,7 +792,11 @@ impl<'a> SearchPlanner<'a> {
             let cells = (dist / r_m).ceil() + 1.0;
             let free = cells * theta_free + rad_to_deg((tol / dist).min(1.0).asin());
             let turn = if rel > free { ctx_penalty } else { 0.0 };
-            dist - tol + turn
+            let around = ctx
+                .graph
+                .as_ref()
+                .map_or(0.0, |g| g.lower_bound_m(&q) - tol);
+            (dist - tol + turn).max(around)
         };
         let xy = self.settings.xy_bucket_ratio * r_m;
         let key = |n: &Node| {
@@ -1131,6 +1174,16 @@ impl<'a> SearchPlanner<'a> {
             if let Some((r, k)) = stbd {
                 focused.push(self.heading_action(ctx, node, direct + r, k, Side::Starboard));
             }
+        }
+        // The first tangent of the shortest way round the discs.
+        if let Some((k, t, starboard)) = ctx.graph.as_ref().and_then(|g| g.next_waypoint(&here)) {
+            let side = if starboard {
+                Side::Port
+            } else {
+                Side::Starboard
+            };
+            let heading = rad_to_deg(bearing_rad(&here, &t));
+            focused.push(self.heading_action(ctx, node, heading, k, side));
         }
         // Headings whose relative motion just clears each ship's domain sum.
         for (j, s) in self.world.ships().iter().enumerate() {
