@@ -80,6 +80,58 @@ pub fn run(args: DemoArgs) -> Result<ExitCode> {
             "| {name} | {status} | {cells} | {distance} | {steering} | {clear} | {ships} | {audit} | [plot](scenarios/{name}/plot.svg) |"
         );
     }
+    // The same scenarios with the search planner (`cgtc plan`'s default), its COLREGs verdicts
+    // judged on the audit's re-simulated track.
+    let _ = writeln!(
+        index,
+        "\nThe same scenarios with the search planner (`cgtc plan`'s default; the table above is the paper's step rule):\n\n| scenario | status | cells | distance (m) | steering | expansions | COLREGs (audited track) | plot |\n|---|---|---|---|---|---|---|---|"
+    );
+    outln!("\nthe search planner (the default of `cgtc plan`):");
+    for (name, _) in cgtc_planner::BUNDLED_SCENARIOS {
+        let scenario = cgtc_planner::bundled_scenario(name)?;
+        let plan = crate::plan_cmd::plan_with(
+            crate::plan_cmd::PlannerKind::Search,
+            scenario.clone(),
+            lib.clone(),
+            name,
+        )?;
+        let dir = args.out.join("scenarios").join(name).join("search");
+        crate::write::create_dir(&dir)?;
+        let domain = scenario.own_ship.domain_radius_m.unwrap_or(radius);
+        let doc = crate::plan_cmd::plan_json(&plan, &scenario);
+        crate::write::write_file(&dir.join("plan.json"), serde_json::to_string_pretty(&doc)?)?;
+        crate::write::write_file(
+            &dir.join("plot.svg"),
+            crate::plan_cmd::plot_svg(&plan, &scenario, radius, domain),
+        )?;
+        let reached = plan.status == Status::Reached;
+        all_reached &= reached;
+        let encounters = plan
+            .audit
+            .as_ref()
+            .map_or(&plan.encounters, |a| &a.encounters);
+        let colregs = if encounters.is_empty() {
+            "no risky ship".to_string()
+        } else {
+            let ok = encounters.iter().filter(|e| e.compliant).count();
+            format!("{ok}/{} compliant", encounters.len())
+        };
+        let expansions = plan.search.as_ref().map_or(0, |s| s.expansions);
+        let status = if reached { "reached" } else { "failed" };
+        outln!(
+            "{name:16} {status:8} {:>5} {:>10.0} {:>8} {expansions:>10} {colregs}",
+            plan.steps.len(),
+            plan.summary.distance_m,
+            plan.summary.steering_count
+        );
+        let _ = writeln!(
+            index,
+            "| {name} | {status} | {} | {:.0} | {} | {expansions} | {colregs} | [plot](scenarios/{name}/search/plot.svg) |",
+            plan.steps.len(),
+            plan.summary.distance_m,
+            plan.summary.steering_count
+        );
+    }
     index.push_str("\nThe paper's experiments reproduced: [report.md](report.md) (figures in `figures/`, numbers in `results.json`).\n");
     crate::write::write_file(&args.out.join("index.md"), index)?;
     outln!(

@@ -30,9 +30,10 @@ pub struct PlanArgs {
     /// Write 0 as plan_time_us (for byte-identical outputs).
     #[arg(long)]
     pub no_timing: bool,
-    /// `search` (the space-time search with COLREGs), `step` (the paper's step rule; `cgtc` is
-    /// an alias) or `grid` (the grid-based baseline, docs/baseline.md).
-    #[arg(long, value_enum, default_value_t = PlannerKind::Step)]
+    /// `search` (the space-time search with COLREGs, the default: it reaches and complies where
+    /// the step rule dead-ends, docs/validation.md), `step` (the paper's step rule; `cgtc` is an
+    /// alias) or `grid` (the grid-based baseline, docs/baseline.md).
+    #[arg(long, value_enum, default_value_t = PlannerKind::Search)]
     pub planner: PlannerKind,
 }
 

@@ -280,6 +280,8 @@ struct Run {
     checked: usize,
     outcome: SearchOutcome,
     timed_out: bool,
+    /// Some state was not expanded because the plan would exceed `settings.max_steps`.
+    depth_limited: bool,
 }
 
 /// A bucket key: x, y, heading and time buckets, and the acted-bits.
@@ -839,6 +841,7 @@ impl<'a> SearchPlanner<'a> {
             let (mut expansions, mut checked) = (0usize, 0usize);
             let mut outcome = SearchOutcome::Exhausted;
             let mut timed_out = false;
+            let mut depth_limited = false;
             while let Some(Open { f, id, .. }) = open.pop() {
                 if let Some((c, _, _)) = &best {
                     if *c <= (1.0 + self.settings.suboptimality) * f + tol {
@@ -872,6 +875,7 @@ impl<'a> SearchPlanner<'a> {
                     }
                 }
                 if node.depth + 1 >= max_steps {
+                    depth_limited = true;
                     continue;
                 }
                 let buffer = self.buffer(&ctx, node.sailed_m + r_m);
@@ -974,6 +978,7 @@ impl<'a> SearchPlanner<'a> {
                 checked,
                 outcome,
                 timed_out,
+                depth_limited,
             }
         };
         // The phases, each a fresh search on what is left of the expansion budget: compliant
@@ -1049,6 +1054,7 @@ impl<'a> SearchPlanner<'a> {
                     checked: 0,
                     outcome: SearchOutcome::Exhausted,
                     timed_out: false,
+                    depth_limited: false,
                 },
             )
         });
@@ -1057,6 +1063,7 @@ impl<'a> SearchPlanner<'a> {
             best,
             mut outcome,
             timed_out,
+            depth_limited,
             ..
         } = result;
         if best.is_some() && outcome == SearchOutcome::Exhausted {
@@ -1083,6 +1090,9 @@ impl<'a> SearchPlanner<'a> {
                 ),
                 SearchOutcome::BudgetExceeded => format!(
                     "budget exceeded: no plan within {expansions} expansions (settings.search.max_expansions)"
+                ),
+                _ if depth_limited => format!(
+                    "no safe plan within the step limit of {max_steps} cells (settings.max_steps): the open list ran empty after {expansions} expansions"
                 ),
                 _ => format!(
                     "the search lattice holds no safe way: the open list ran empty after {expansions} expansions"
