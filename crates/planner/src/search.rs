@@ -1426,6 +1426,25 @@ pub fn plan_search(planner: &Planner) -> Result<Plan, PlanError> {
         }
         plan.audit = Some(report);
     }
+    let mut attempts = vec![format!(
+        "search: {:?}, {} expansions, {} cells checked: {:?} ({})",
+        stats.outcome, stats.expansions, stats.cells_checked, plan.status, plan.reason
+    )];
+    if plan.status != Status::Reached {
+        // The step rule's choices are among the search's actions, but a budget can run out
+        // before the search finds them: its audited plan, when it reaches, is the answer then,
+        // and the plan says so.
+        let step = planner.plan()?;
+        attempts.extend(step.attempts.iter().map(|a| format!("step rule: {a}")));
+        if step.status == Status::Reached {
+            let search_reason = std::mem::take(&mut plan.reason);
+            plan = step;
+            plan.reason = format!(
+                "{} (the step rule's plan: the search found none: {search_reason})",
+                plan.reason
+            );
+        }
+    }
     let track: Vec<[f64; 5]> = plan
         .steps
         .iter()
@@ -1433,10 +1452,7 @@ pub fn plan_search(planner: &Planner) -> Result<Plan, PlanError> {
         .collect();
     let settings = &planner.scenario().settings.colregs;
     plan.encounters = colregs::evaluate(sp.world(), &track, planner.speed_mps(), settings);
-    plan.attempts = vec![format!(
-        "search: {:?}, {} expansions, {} cells checked: {:?} ({})",
-        stats.outcome, stats.expansions, stats.cells_checked, plan.status, plan.reason
-    )];
+    plan.attempts = attempts;
     plan.search = Some(stats);
     plan.plan_time_us = started.elapsed().as_micros();
     Ok(plan)

@@ -165,8 +165,13 @@ fn demo_plans_every_bundled_scenario() {
         String::from_utf8_lossy(&out.stdout)
     );
     let index = std::fs::read_to_string(dir.path().join("index.md")).expect("index");
-    assert_eq!(index.matches("| reached |").count(), 8, "{index}");
+    // Eight with the step rule, eight with the search.
+    assert_eq!(index.matches("| reached |").count(), 16, "{index}");
     assert!(dir.path().join("scenarios/situation-3/plot.svg").exists());
+    assert!(dir
+        .path()
+        .join("scenarios/situation-3/search/plot.svg")
+        .exists());
     assert!(dir.path().join("report.md").exists() && dir.path().join("results.json").exists());
 }
 

@@ -2,7 +2,8 @@
 //! checks against a fast ship between samples, budgets, bad settings.
 
 use cgtc_planner::{
-    plan_search, MovingShip, Obstacle, Planner, Scenario, SearchOutcome, Status, World,
+    plan_search, MovingShip, Obstacle, Planner, Scenario, SearchOutcome, SearchPhase,
+    SearchPlanner, Status, World,
 };
 
 use crate::{free, independent_check, lib};
@@ -88,7 +89,13 @@ fn a_fast_ship_between_two_samples_is_seen() {
 fn a_tiny_budget_is_told_apart_from_an_empty_lattice() {
     let mut s = cgtc_planner::bundled_scenario("multi-obstacle").expect("bundled");
     s.settings.search.max_expansions = 1;
-    let plan = search(&s);
+    let planner = Planner::new(s.clone(), lib(), "test").expect("planner");
+    let (plan, stats) = SearchPlanner::new(&planner).attempt();
+    assert_eq!(stats.outcome, SearchOutcome::BudgetExceeded);
+    let plan = cgtc_planner::Plan {
+        search: Some(stats),
+        ..plan
+    };
     assert_eq!(plan.status, Status::Failed);
     assert!(plan.reason.contains("budget exceeded"), "{}", plan.reason);
     // It names the budget that ran out and carries no measured time, so it is the same text
@@ -101,6 +108,47 @@ fn a_tiny_budget_is_told_apart_from_an_empty_lattice() {
     assert_eq!(
         plan.search.as_ref().map(|x| x.outcome),
         Some(SearchOutcome::BudgetExceeded)
+    );
+}
+
+#[test]
+fn when_the_search_runs_out_of_budget_the_step_rules_audited_plan_is_returned() {
+    // One expansion cannot reach the multi-obstacle field's destination; the step rule does
+    // (it is the paper's planner on a bundled scenario): `plan_search` returns its audited
+    // plan and says where it came from and why.
+    let mut s = cgtc_planner::bundled_scenario("multi-obstacle").expect("bundled");
+    s.settings.search.max_expansions = 1;
+    let plan = search(&s);
+    assert_eq!(plan.status, Status::Reached, "{}", plan.reason);
+    assert!(
+        plan.reason.contains("the step rule's plan") && plan.reason.contains("budget exceeded"),
+        "{}",
+        plan.reason
+    );
+    assert!(plan.audit.as_ref().is_some_and(|a| a.passed));
+    assert_eq!(
+        plan.search.as_ref().map(|x| x.outcome),
+        Some(SearchOutcome::BudgetExceeded)
+    );
+}
+
+#[test]
+fn the_three_ship_encounter_is_planned_compliant_first() {
+    // Each ship's duty can be kept here (the plan the compliant-first phase finds breaks no
+    // rule on the search's own bookkeeping); the evaluator, on the audit's re-simulated
+    // track, must agree.
+    let s = cgtc_planner::bundled_scenario("three-ships").expect("bundled");
+    let plan = search(&s);
+    assert_eq!(plan.status, Status::Reached, "{}", plan.reason);
+    assert_eq!(
+        plan.search.as_ref().map(|x| x.phase),
+        Some(SearchPhase::CompliantFirst)
+    );
+    let a = plan.audit.as_ref().expect("audit");
+    assert!(
+        a.encounters.iter().all(|e| e.compliant),
+        "{:?}",
+        a.encounters
     );
 }
 
@@ -139,6 +187,18 @@ fn bad_search_and_colregs_settings_name_the_field() {
     check(
         &|s| s.settings.search.xy_bucket_ratio = f64::NAN,
         "settings.search.xy_bucket_ratio",
+    );
+    check(
+        &|s| s.settings.search.compliant_first_share = 1.5,
+        "settings.search.compliant_first_share",
+    );
+    check(
+        &|s| s.settings.search.compliant_first_share = f64::NAN,
+        "settings.search.compliant_first_share",
+    );
+    check(
+        &|s| s.settings.search.fallback_weight = 0.5,
+        "settings.search.fallback_weight",
     );
     check(
         &|s| s.settings.colregs.stand_on_weight = -2.0,
