@@ -344,6 +344,10 @@ pub const DEFAULT_STATIC_WEIGHT: f64 = 1.1;
 /// it is close anyway: the 250-disc benchmark needs 102 expansions).
 pub const GOAL_GRAPH_MAX_DISCS: usize = 80;
 
+/// Most blocking circles whose two tangents are tried as focused actions at one expansion (the
+/// nearest ones; the extreme tangents of all blocking circles are tried besides).
+pub const FOCUSED_BLOCKING_CIRCLES: usize = 8;
+
 /// The default [`SearchSettings::fallback_weight`].
 pub const DEFAULT_FALLBACK_WEIGHT: f64 = 4.0;
 
@@ -1162,6 +1166,17 @@ impl<'a> SearchPlanner<'a> {
             let direct = rad_to_deg(bearing_rad(&here, &dest));
             let mut port: Option<(f64, usize)> = None;
             let mut stbd: Option<(f64, usize)> = None;
+            // Both tangents of the nearest blocking circles (in crowded water the way often
+            // lies between two of them, not round the nearest; measured on the 1000 static
+            // fields: 94.9 % against 93.9 % of the paths within 1.15 × the bound), at most
+            // FOCUSED_BLOCKING_CIRCLES of them, so that a long route through thousands of
+            // circles does not try hundreds of tangents at every expansion.
+            let mut near: Vec<(f64, usize)> = blocking
+                .iter()
+                .map(|(k, c)| ((c.center - here).norm() - c.radius_m, *k))
+                .collect();
+            near.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+            near.truncate(FOCUSED_BLOCKING_CIRCLES);
             for (k, c) in &blocking {
                 let (l, r) = tangent_span(&here, &c.center, c.radius_m, direct);
                 if port.is_none_or(|p| l < p.0) {
@@ -1170,10 +1185,7 @@ impl<'a> SearchPlanner<'a> {
                 if stbd.is_none_or(|s| r > s.0) {
                     stbd = Some((r, *k));
                 }
-                // Both tangents of every blocking circle (in crowded water the way often lies
-                // between two of them, not round the nearest; measured on the 1000 static
-                // fields: 94.9 % against 93.9 % of the paths within 1.15 × the bound).
-                {
+                if near.iter().any(|n| n.1 == *k) {
                     focused.push(self.heading_action(ctx, node, direct + l, *k, Side::Port));
                     focused.push(self.heading_action(ctx, node, direct + r, *k, Side::Starboard));
                 }

@@ -554,23 +554,111 @@ impl World {
 
     /// The exact smallest distances of a track (samples with absolute times) to every obstacle's
     /// circle and every ship, per segment, chord allowance subtracted.
+    ///
+    /// Branch and bound, exact: the segments are grouped in pieces of [`MARGIN_PIECE`] with their
+    /// bounding box, time span and largest allowance; a piece whose lower bound (the box's
+    /// distance, less the ship's travel over the span and the allowance) is not below the best
+    /// distance found so far cannot hold a smaller one and is skipped. The result is the
+    /// minimum over every segment, the same numbers as measuring each one.
     pub fn margins(&self, track: &[[f64; 5]]) -> Margins {
-        let mut ob = vec![f64::INFINITY; self.discs.len()];
-        let mut sh = vec![f64::INFINITY; self.ships.len()];
-        for (pa, pb, ta, tb, allow) in segments(track, 0.0) {
-            for (k, d) in self.discs.iter().enumerate() {
-                let dist = segment_point_distance(&pa, &pb, &d.center).0 - d.radius_m - allow;
-                ob[k] = ob[k].min(dist);
+        let segs = segments(track, 0.0);
+        let pieces: Vec<Piece> = segs
+            .chunks(MARGIN_PIECE)
+            .map(|c| {
+                let (mut lo, mut hi) = (c[0].0, c[0].0);
+                let mut allow = 0.0f64;
+                for (a, b, _, _, al) in c {
+                    lo = Point2::new(lo.x.min(a.x).min(b.x), lo.y.min(a.y).min(b.y));
+                    hi = Point2::new(hi.x.max(a.x).max(b.x), hi.y.max(a.y).max(b.y));
+                    allow = allow.max(*al);
+                }
+                Piece {
+                    lo,
+                    hi,
+                    t0: c[0].2,
+                    t1: c[c.len() - 1].3,
+                    allow,
+                }
+            })
+            .collect();
+        // The least exact value over the pieces, skipping those whose bound cannot beat it;
+        // the piece of the least bound first, so that the bound prunes from the start.
+        let least = |bound: &dyn Fn(&Piece) -> f64, exact: &dyn Fn(&Segment) -> f64| {
+            let first = (0..pieces.len())
+                .min_by(|&i, &j| bound(&pieces[i]).total_cmp(&bound(&pieces[j])))
+                .unwrap_or(0);
+            let mut best = f64::INFINITY;
+            let scan = |i: usize, best: &mut f64| {
+                if bound(&pieces[i]) < *best {
+                    let lo = i * MARGIN_PIECE;
+                    let hi = (lo + MARGIN_PIECE).min(segs.len());
+                    for seg in &segs[lo..hi] {
+                        *best = best.min(exact(seg));
+                    }
+                }
+            };
+            if !pieces.is_empty() {
+                scan(first, &mut best);
+                for i in 0..pieces.len() {
+                    if i != first {
+                        scan(i, &mut best);
+                    }
+                }
             }
-            for (j, s) in self.ships.iter().enumerate() {
-                let dist = closest_approach(&pa, &pb, ta, tb, &s.start, &s.velocity).0 - allow;
-                sh[j] = sh[j].min(dist);
-            }
-        }
+            best
+        };
+        let ob = self
+            .discs
+            .iter()
+            .map(|d| {
+                least(
+                    &|p: &Piece| p.box_distance(&d.center) - d.radius_m - p.allow,
+                    &|(pa, pb, _, _, allow): &Segment| {
+                        segment_point_distance(pa, pb, &d.center).0 - d.radius_m - allow
+                    },
+                )
+            })
+            .collect();
+        let sh = self
+            .ships
+            .iter()
+            .map(|s| {
+                least(
+                    &|p: &Piece| {
+                        let mid = s.position_at(0.5 * (p.t0 + p.t1));
+                        p.box_distance(&mid) - s.speed_mps * 0.5 * (p.t1 - p.t0) - p.allow
+                    },
+                    &|(pa, pb, ta, tb, allow): &Segment| {
+                        closest_approach(pa, pb, *ta, *tb, &s.start, &s.velocity).0 - allow
+                    },
+                )
+            })
+            .collect();
         Margins {
             obstacle_distance_m: ob,
             ship_distance_m: sh,
         }
+    }
+}
+
+/// Segments per piece in [`World::margins`]' branch and bound.
+const MARGIN_PIECE: usize = 64;
+
+/// A run of segments: its bounding box, time span and largest chord allowance.
+struct Piece {
+    lo: Point2<f64>,
+    hi: Point2<f64>,
+    t0: f64,
+    t1: f64,
+    allow: f64,
+}
+
+impl Piece {
+    /// Distance from `p` to the box (0 inside): no segment of the piece is nearer.
+    fn box_distance(&self, p: &Point2<f64>) -> f64 {
+        let dx = (self.lo.x - p.x).max(p.x - self.hi.x).max(0.0);
+        let dy = (self.lo.y - p.y).max(p.y - self.hi.y).max(0.0);
+        (dx * dx + dy * dy).sqrt()
     }
 }
 
@@ -620,5 +708,72 @@ mod tests {
         let sag = 100.0 * (1.0 - (std::f64::consts::FRAC_PI_4).cos());
         let want = sag * (1.0 + std::f64::consts::FRAC_PI_2) + SAMPLE_ALONG_TRACK_ALLOWANCE_M;
         assert!((chord_allowance_m(chord, 90.0) - want).abs() < 1e-9);
+    }
+
+    #[test]
+    fn margins_by_branch_and_bound_are_the_minimum_over_every_segment() {
+        // The pruned margins must equal the plain minimum over all segments, to the bit, on
+        // wandering tracks among many discs and a few ships.
+        let mut seed: u64 = 77;
+        let mut next = move || {
+            seed = seed
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for case in 0..5 {
+            let mut text = String::from("Scenario(name: \"m\", own_ship: OwnShip(vessel: \"paper-usv\", x_east_m: 0.0, y_north_m: 0.0, heading_deg: 0.0), destination: Destination(x_east_m: 0.0, y_north_m: 50000.0, arrival_tolerance_m: 300.0), obstacles: [");
+            for i in 0..300 {
+                let (x, y, r) = (
+                    -20_000.0 + 40_000.0 * next(),
+                    5_000.0 + 40_000.0 * next(),
+                    50.0 + 400.0 * next(),
+                );
+                text.push_str(&format!(
+                    "Obstacle(name: \"o{i}\", x_east_m: {x}, y_north_m: {y}, radius_m: {r}),"
+                ));
+            }
+            text.push_str("], ships: [");
+            for i in 0..3 {
+                let (x, y, c, v) = (
+                    -10_000.0 + 20_000.0 * next(),
+                    10_000.0 * next(),
+                    360.0 * next(),
+                    15.0 * next(),
+                );
+                text.push_str(&format!("MovingShip(name: \"s{i}\", x_east_m: {x}, y_north_m: {y}, course_deg: {c}, speed_mps: {v}, domain_radius_m: 500.0),"));
+            }
+            text.push_str("])");
+            let sc = Scenario::from_ron(&text, "test").expect("scenario");
+            let w = World::new(&sc, 600.0, 600.0);
+            let (mut x, mut y, mut h) = (0.0f64, 0.0f64, 0.0f64);
+            let mut track = Vec::new();
+            for k in 0..2000 {
+                h += 8.0 * (next() - 0.5);
+                x += 12.0 * deg_to_rad(h).sin();
+                y += 12.0 * deg_to_rad(h).cos();
+                track.push([2.0 * k as f64, x, y, h, 0.0]);
+            }
+            let m = w.margins(&track);
+            let segs = segments(&track, 0.0);
+            for (k, d) in w.discs().iter().enumerate() {
+                let brute = segs
+                    .iter()
+                    .map(|(a, b, _, _, al)| {
+                        segment_point_distance(a, b, &d.center).0 - d.radius_m - al
+                    })
+                    .fold(f64::INFINITY, f64::min);
+                assert_eq!(m.obstacle_distance_m[k], brute, "case {case}, disc {k}");
+            }
+            for (j, s) in w.ships().iter().enumerate() {
+                let brute = segs
+                    .iter()
+                    .map(|(a, b, ta, tb, al)| {
+                        closest_approach(a, b, *ta, *tb, &s.start, &s.velocity).0 - al
+                    })
+                    .fold(f64::INFINITY, f64::min);
+                assert_eq!(m.ship_distance_m[j], brute, "case {case}, ship {j}");
+            }
+        }
     }
 }
