@@ -159,6 +159,20 @@ fn search(c: &mut Criterion) {
             plan.steps.len()
         );
         g.bench_function(format!("{label}/search"), |b| b.iter(|| sp.attempt()));
+        if !planner.scenario().obstacles.is_empty() {
+            // The same search with the straight-line heuristic only (no tangent graph).
+            let mut plain = planner.scenario().clone();
+            plain.settings.search.visibility_graph = false;
+            let pp = Planner::new(plain, lib.clone(), label).expect("planner");
+            let spp = cgtc_planner::SearchPlanner::new(&pp);
+            eprintln!(
+                "{label}: straight-line heuristic, {} expansions",
+                spp.attempt().1.expansions
+            );
+            g.bench_function(format!("{label}/search_straight_line_heuristic"), |b| {
+                b.iter(|| spp.attempt())
+            });
+        }
         g.bench_function(format!("{label}/step_rule"), |b| {
             b.iter(|| planner.attempt(ALTERNATIVES[0]))
         });

@@ -513,6 +513,8 @@ pub struct GoalDistances {
     goal: Point2<f64>,
     /// Per circle: its graph nodes (angle rad, distance to the goal m).
     nodes: Vec<Vec<(f64, f64)>>,
+    /// Per circle: its graph nodes' positions, in the order of `nodes`.
+    node_points: Vec<Vec<Point2<f64>>>,
     /// Per circle: the least distance of its nodes.
     least_m: Vec<f64>,
 }
@@ -529,10 +531,12 @@ impl GoalDistances {
         g.pairs_and_arcs();
         let dist = g.dijkstra(t, None);
         let mut nodes = vec![Vec::new(); circles.len()];
+        let mut node_points = vec![Vec::new(); circles.len()];
         let mut least_m = vec![f64::INFINITY; circles.len()];
         for (i, (&k, p)) in g.owner.iter().zip(&g.points).enumerate() {
             if k < circles.len() && dist[i].is_finite() {
                 nodes[k].push((angle(&(p - circles[k].center)), dist[i]));
+                node_points[k].push(*p);
                 least_m[k] = least_m[k].min(dist[i]);
             }
         }
@@ -542,6 +546,7 @@ impl GoalDistances {
             tol_m: g.tol_m,
             goal: *goal,
             nodes,
+            node_points,
             least_m,
         })
     }
@@ -581,9 +586,8 @@ impl GoalDistances {
             if bound >= best {
                 break;
             }
-            let c = &self.circles[k];
-            for &(a, dist) in &self.nodes[k] {
-                best = best.min((c.center + unit(a) * c.radius_m - p).norm() + dist);
+            for (q, &(_, dist)) in self.node_points[k].iter().zip(&self.nodes[k]) {
+                best = best.min((q - p).norm() + dist);
             }
         }
         straight.max(if best.is_finite() { best } else { straight })
