@@ -35,7 +35,7 @@ pub use colregs::{ColregsSettings, EncounterKind, EncounterReport, Passed, Role,
 pub use error::PlanError;
 pub use grid::{GridUnit, GridUnits};
 pub use plan::{AuditReport, Plan, Side, Status, Step, StepReason, Summary};
-pub use planner::{PlanOptions, Planner, SidePolicy, ALTERNATIVES};
+pub use planner::{start_margin_m, PlanOptions, Planner, SidePolicy, ALTERNATIVES};
 pub use scenario::{
     Destination, HeadingRule, MovingShip, Obstacle, OwnShip, PlannerSettings, Relations, Scenario,
     DEFAULT_TURN_PENALTY_RATIO,

@@ -36,6 +36,15 @@ use crate::world::{segment_point_distance, track_length_m};
 /// ([`crate::audit::MAX_STITCH_ERROR_RATIO`], [`crate::audit::STITCH_DRIFT_RATIO`]).
 pub const PLANNING_BUFFER_RATIO: f64 = crate::audit::MAX_STITCH_ERROR_RATIO;
 
+/// How far outside every obstacle's clearance ring the start must lie for a plan to leave it
+/// (m), for cells of radius `radius_m`: the buffer both planners keep along their first cell,
+/// [`PLANNING_BUFFER_RATIO`] × R plus the drift allowance over three cell radii
+/// ([`crate::audit::STITCH_DRIFT_RATIO`]). [`Planner::new`] refuses a start inside it, so that a
+/// scenario it accepts is never stuck at its first step (9.6 m for R = 600 m).
+pub fn start_margin_m(radius_m: f64) -> f64 {
+    PLANNING_BUFFER_RATIO * radius_m + crate::audit::STITCH_DRIFT_RATIO * 3.0 * radius_m
+}
+
 /// Tangents are taken to the obstacle circle grown by the clearance, the buffer and this
 /// fraction of R more than the per-cell safety check uses: a cell's track bulges toward the
 /// obstacle while it turns onto the tangent, and aiming exactly at the check's circle makes the
@@ -257,6 +266,28 @@ impl Planner {
         }
         let domain_m = scenario.own_ship.domain_radius_m.unwrap_or(radius_m);
         let o = &scenario.own_ship;
+        // The planners' first cell keeps the clearance plus the planning buffer from every
+        // obstacle, from its very first sample: a start that validation accepts but that lies
+        // inside that margin could never leave (one check for both, `start_margin_m`).
+        let margin = start_margin_m(radius_m);
+        for (i, ob) in scenario.obstacles.iter().enumerate() {
+            let d =
+                ((o.x_east_m - ob.x_east_m).powi(2) + (o.y_north_m - ob.y_north_m).powi(2)).sqrt();
+            let ring = ob.radius_m + scenario.settings.clearance_m;
+            if d < ring + margin {
+                let name = if ob.name.is_empty() {
+                    format!("obstacles[{i}]")
+                } else {
+                    format!("obstacles[{i}] `{}`", ob.name)
+                };
+                return Err(infeasible(format!(
+                    "the start lies {:.1} m outside the clearance ring of {name}; the planners need {margin:.1} m there (the planning buffer for the re-simulation's drift, {} % + {} % of R = {radius_m} m): move the start away or lower settings.clearance_m",
+                    d - ring,
+                    100.0 * PLANNING_BUFFER_RATIO,
+                    100.0 * 3.0 * crate::audit::STITCH_DRIFT_RATIO
+                )));
+            }
+        }
         for (j, sh) in scenario.ships.iter().enumerate() {
             let d =
                 ((o.x_east_m - sh.x_east_m).powi(2) + (o.y_north_m - sh.y_north_m).powi(2)).sqrt();

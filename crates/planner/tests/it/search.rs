@@ -246,3 +246,36 @@ fn one_disc_in_the_way_is_passed_with_two_turns() {
         plan.summary.distance_m
     );
 }
+
+#[test]
+fn a_start_inside_the_planning_margin_is_refused_and_one_just_outside_is_planned() {
+    // An obstacle astern, the start `gap` outside its clearance ring. Inside the planners'
+    // first-cell margin (start_margin_m: 1 % of R plus 0.2 % of R three times over, 9.6 m for
+    // R = 600 m) the planner refuses the scenario naming the obstacle; 0.5 m beyond it, both
+    // planners leave (the way ahead is open water).
+    let r = lib().settings.radius_m;
+    let margin = cgtc_planner::start_margin_m(r);
+    let want = r * (0.01 + 3.0 * 0.002);
+    assert!((margin - want).abs() < 1e-9, "{margin} vs {want}");
+    let with_gap = |gap: f64| {
+        let mut s = free(0.0, (0.0, 8000.0));
+        let clearance = s.settings.clearance_m;
+        s.obstacles.push(Obstacle {
+            name: "astern".into(),
+            x_east_m: 0.0,
+            y_north_m: -(300.0 + clearance + gap),
+            radius_m: 300.0,
+        });
+        s
+    };
+    let e = Planner::new(with_gap(5.0), lib(), "test").expect_err("inside the margin");
+    let text = e.to_string();
+    assert!(
+        text.contains("obstacles[0] `astern`") && text.contains("5.0 m outside"),
+        "{text}"
+    );
+    let s = with_gap(margin + 0.5);
+    let planner = Planner::new(s, lib(), "test").expect("outside the margin");
+    assert_eq!(plan_search(&planner).expect("plan").status, Status::Reached);
+    assert_eq!(planner.plan().expect("plan").status, Status::Reached);
+}
