@@ -356,7 +356,7 @@ impl Planner {
         let mut attempts = Vec::new();
         let mut first: Option<Plan> = None;
         for opts in ALTERNATIVES {
-            let mut plan = self.attempt(opts);
+            let mut plan = self.attempt_within(opts, started);
             let label = format!(
                 "side {:?}, virtual disc × {}",
                 opts.side, opts.virtual_scale
@@ -435,6 +435,12 @@ impl Planner {
 
     /// One planning run with fixed options (no audit).
     pub fn attempt(&self, opts: PlanOptions) -> Plan {
+        self.attempt_within(opts, Instant::now())
+    }
+
+    /// [`Planner::attempt`] within `settings.max_plan_time_ms` counted from `started`.
+    fn attempt_within(&self, opts: PlanOptions, started: Instant) -> Plan {
+        let budget_ms = u128::from(self.scenario.settings.max_plan_time_ms);
         let o = &self.scenario.own_ship;
         let mut pose = Pose {
             x_east_m: o.x_east_m,
@@ -452,6 +458,15 @@ impl Planner {
             self.finish_plan(steps, status, reason)
         };
         for _ in 0..self.scenario.settings.max_steps {
+            if started.elapsed().as_millis() > budget_ms {
+                return finish(
+                    steps,
+                    Status::Failed,
+                    format!(
+                        "budget exceeded: no plan within the time budget of {budget_ms} ms (settings.max_plan_time_ms)"
+                    ),
+                );
+            }
             let here = pose.point();
             if (dest - here).norm() <= ARRIVAL_FRACTION * tol {
                 return finish(steps, Status::Reached, "at the destination".into());

@@ -105,6 +105,11 @@ pub struct PlannerSettings {
     pub clearance_m: f64,
     /// Largest number of cells.
     pub max_steps: usize,
+    /// Wall-clock budget of one step-rule plan, all its alternatives (ms): a safety net that
+    /// turns an unbounded run into a `failed` plan, "budget exceeded"; the step limit
+    /// (`max_steps`) is the deterministic bound. (The search has its own,
+    /// `search.max_time_ms`.)
+    pub max_plan_time_ms: u64,
     /// A cell with |δ| at least this counts as a steering action (deg).
     pub steering_threshold_deg: f64,
     /// How headings become rudder angles: through the library's cells themselves (default) or
@@ -162,6 +167,7 @@ impl Default for PlannerSettings {
             library: None,
             clearance_m: 50.0,
             max_steps: 200,
+            max_plan_time_ms: 60_000,
             steering_threshold_deg: 1.0,
             relations: Relations::Cells,
             heading_rule: HeadingRule::LookAhead,
@@ -325,6 +331,13 @@ impl Scenario {
                 "settings.turn_penalty_ratio".into(),
                 st.turn_penalty_ratio,
                 "must be at most 1000 (a turn worth more than 1000 cell radii of distance)",
+            ));
+        }
+        if st.max_plan_time_ms == 0 || st.max_plan_time_ms > 3_600_000 {
+            return Err(c.err(
+                "settings.max_plan_time_ms".into(),
+                st.max_plan_time_ms as f64,
+                "must be between 1 and 3600000 (one hour)",
             ));
         }
         if st.max_steps == 0 || st.max_steps > 100_000 {

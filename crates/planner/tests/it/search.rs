@@ -279,3 +279,24 @@ fn a_start_inside_the_planning_margin_is_refused_and_one_just_outside_is_planned
     assert_eq!(plan_search(&planner).expect("plan").status, Status::Reached);
     assert_eq!(planner.plan().expect("plan").status, Status::Reached);
 }
+
+#[test]
+fn the_step_rule_stops_at_its_time_budget() {
+    // 3000 km of open water take the step rule 5000 cells, far more than 1 ms of work on any
+    // machine: the plan fails, saying which budget ran out. A budget of 0 is bad input.
+    let mut s = free(0.0, (0.0, 3_000_000.0));
+    s.settings.max_steps = 10_000;
+    s.settings.max_plan_time_ms = 1;
+    let planner = Planner::new(s.clone(), lib(), "test").expect("planner");
+    let plan = planner.attempt(cgtc_planner::ALTERNATIVES[0]);
+    assert_eq!(plan.status, Status::Failed);
+    assert!(
+        plan.reason.contains("budget exceeded")
+            && plan.reason.contains("settings.max_plan_time_ms"),
+        "{}",
+        plan.reason
+    );
+    s.settings.max_plan_time_ms = 0;
+    let e = s.validate("test").expect_err("zero budget").to_string();
+    assert!(e.contains("settings.max_plan_time_ms"), "{e}");
+}
