@@ -3,7 +3,7 @@
 //! The top library layer (the paper's Sections 4.3–4.5). A [`Scenario`] (RON) says where the
 //! own ship starts, where it goes, which circles to keep out of and which ships move where; the
 //! [`Planner`] chooses each step's heading in closed form, turns it into a rudder angle through
-//! the relational functions of a `cgtc-cells` library and lays the matching cell; [`audit`]
+//! the relational functions of a `cgtc-cells` library and lays the matching cell; [`audit()`]
 //! re-simulates the plan's whole rudder schedule as one continuous MMG run and measures it
 //! against every obstacle and ship. A plan is returned as reached only when its audit passes;
 //! otherwise the planner tries its alternatives (the other tangent side, larger virtual discs)

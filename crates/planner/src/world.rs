@@ -555,7 +555,7 @@ impl World {
     /// The exact smallest distances of a track (samples with absolute times) to every obstacle's
     /// circle and every ship, per segment, chord allowance subtracted.
     ///
-    /// Branch and bound, exact: the segments are grouped in pieces of [`MARGIN_PIECE`] with their
+    /// Branch and bound, exact: the segments are grouped in pieces of 64 (`MARGIN_PIECE`) with their
     /// bounding box, time span and largest allowance; a piece whose lower bound (the box's
     /// distance, less the ship's travel over the span and the allowance) is not below the best
     /// distance found so far cannot hold a smaller one and is skipped. The result is the

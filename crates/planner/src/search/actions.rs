@@ -1,0 +1,296 @@
+//! The focused actions tried at an expansion, and the analytic completion to the destination
+//! (the eq. 8 cell, the straight run, the arrival).
+
+use cgtc_cells::{Pose, WorldCell};
+use cgtc_mmg::frame::{bearing_rad, deg_to_rad, heading_unit, rad_to_deg, wrap_180_deg};
+use nalgebra::Vector2;
+
+use super::*;
+use crate::plan::{Side, Step, StepReason};
+use crate::planner::{cut_at_closest_approach, tangent_span, ARRIVAL_FRACTION};
+use crate::sight::{self, Circle};
+use crate::world::track_length_m;
+
+impl<'a> SearchPlanner<'a> {
+    /// The focused cells tried from `node` (the fan is tried apart), deduplicated by rudder
+    /// against each other and the fan.
+    pub(super) fn actions(
+        &self,
+        ctx: &Ctx<'_>,
+        node: &Node,
+        goal: &(f64, StepReason, f64),
+    ) -> Vec<(f64, WorldCell, StepReason)> {
+        let lib = ctx.planner.library();
+        let (lo, hi) = lib.heading_range_deg();
+        let mut out: Vec<(f64, WorldCell, StepReason)> = Vec::new();
+        let here = node.pose.point();
+        let mut focused: Vec<(f64, StepReason)> = Vec::new();
+        focused.push((goal.0, goal.1.clone()));
+        let dest = self.world.destination();
+        let blocking: Vec<(usize, &Circle)> = ctx
+            .circles
+            .iter()
+            .enumerate()
+            .filter(|(_, c)| sight::blocks(c, &here, &dest))
+            .collect();
+        if !blocking.is_empty() {
+            let direct = rad_to_deg(bearing_rad(&here, &dest));
+            let mut port: Option<(f64, usize)> = None;
+            let mut stbd: Option<(f64, usize)> = None;
+            // Both tangents of the nearest blocking circles (in crowded water the way often
+            // lies between two of them, not round the nearest; measured on the 1000 static
+            // fields: 94.9 % against 93.9 % of the paths within 1.15 × the bound), at most
+            // FOCUSED_BLOCKING_CIRCLES of them, so that a long route through thousands of
+            // circles does not try hundreds of tangents at every expansion.
+            let mut near: Vec<(f64, usize)> = blocking
+                .iter()
+                .map(|(k, c)| ((c.center - here).norm() - c.radius_m, *k))
+                .collect();
+            near.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+            near.truncate(FOCUSED_BLOCKING_CIRCLES);
+            for (k, c) in &blocking {
+                let (l, r) = tangent_span(&here, &c.center, c.radius_m, direct);
+                if port.is_none_or(|p| l < p.0) {
+                    port = Some((l, *k));
+                }
+                if stbd.is_none_or(|s| r > s.0) {
+                    stbd = Some((r, *k));
+                }
+                if near.iter().any(|n| n.1 == *k) {
+                    focused.push(self.heading_action(ctx, node, direct + l, *k, Side::Port));
+                    focused.push(self.heading_action(ctx, node, direct + r, *k, Side::Starboard));
+                }
+            }
+            if let Some((l, k)) = port {
+                focused.push(self.heading_action(ctx, node, direct + l, k, Side::Port));
+            }
+            if let Some((r, k)) = stbd {
+                focused.push(self.heading_action(ctx, node, direct + r, k, Side::Starboard));
+            }
+        }
+        // The first tangent of the shortest way round the discs.
+        if let Some((k, t, starboard)) = ctx.graph.as_ref().and_then(|g| g.next_waypoint(&here)) {
+            let side = if starboard {
+                Side::Port
+            } else {
+                Side::Starboard
+            };
+            let heading = rad_to_deg(bearing_rad(&here, &t));
+            focused.push(self.heading_action(ctx, node, heading, k, side));
+        }
+        // Headings whose relative motion just clears each ship's domain sum.
+        for (j, s) in self.world.ships().iter().enumerate() {
+            let q = s.position_at(node.t_s) - here;
+            let dist = q.norm();
+            let need = self.world.domain_sum_m(j)
+                + self.buffer(ctx, node.sailed_m + ctx.r_m)
+                + 0.1 * ctx.r_m;
+            if dist <= need || dist > 6.0 * need + 20.0 * ctx.r_m {
+                continue;
+            }
+            let gamma = (need / dist).asin();
+            let base = (-q).normalize();
+            for sign in [-1.0, 1.0] {
+                // Relative velocity along −q turned by ±γ, then solve |v_t − k ŵ| = V, k > 0.
+                let (c, sn) = ((sign * gamma).cos(), (sign * gamma).sin());
+                let wh = Vector2::new(base.x * c - base.y * sn, base.x * sn + base.y * c);
+                let vt = s.velocity;
+                let b = vt.dot(&wh);
+                let disc = b * b - vt.norm_squared() + ctx.speed_mps * ctx.speed_mps;
+                if disc < 0.0 {
+                    continue;
+                }
+                for k in [b + disc.sqrt(), b - disc.sqrt()] {
+                    if k <= 0.0 {
+                        continue;
+                    }
+                    let vo = vt - wh * k;
+                    let heading = rad_to_deg(vo.x.atan2(vo.y));
+                    let rel = wrap_180_deg(heading - node.pose.heading_deg);
+                    if rel > lo && rel < hi && rel.abs() > 1e-9 {
+                        let side = Side::of(rel);
+                        focused.push((
+                            ctx.planner.rudder_for_heading(rel).0,
+                            StepReason::SearchClearShip { ship: j, side },
+                        ));
+                    }
+                }
+            }
+        }
+        for (rudder, reason) in focused {
+            if !rudder.is_finite()
+                || ctx.fan.iter().any(|f| (f.rudder_deg - rudder).abs() < 0.05)
+                || out.iter().any(|(r, _, _)| (r - rudder).abs() < 0.05)
+            {
+                continue;
+            }
+            if let Ok(w) = lib.generate(&node.pose, rudder) {
+                out.push((rudder, w, reason));
+            }
+        }
+        out
+    }
+
+    /// The rudder that turns onto world heading `heading_deg` (as a tangent of obstacle `k`),
+    /// taken once more from the end of the first cell so that the run starts on the tangent.
+    pub(super) fn heading_action(
+        &self,
+        ctx: &Ctx<'_>,
+        node: &Node,
+        heading_deg: f64,
+        k: usize,
+        side: Side,
+    ) -> (f64, StepReason) {
+        let p = ctx.planner;
+        let rel = wrap_180_deg(heading_deg - node.pose.heading_deg);
+        let (mut rudder, _) = p.rudder_for_heading(rel);
+        if let Ok(c) = p.library().generate(&node.pose, rudder) {
+            let end = c.end.point();
+            let circle = &ctx.circles[k];
+            if (circle.center - end).norm() > circle.radius_m {
+                let direct = rad_to_deg(bearing_rad(&end, &self.world.destination()));
+                let (l, r) = tangent_span(&end, &circle.center, circle.radius_m, direct);
+                let h2 = direct + if side == Side::Port { l } else { r };
+                rudder = p
+                    .rudder_for_heading(wrap_180_deg(h2 - node.pose.heading_deg))
+                    .0;
+            }
+        }
+        (rudder, StepReason::Tangent { obstacle: k, side })
+    }
+
+    /// The completion from `node`: within reach, the arrival cell; else the eq. 8 cell, the
+    /// straight run to the destination (δ = 0 cells) and the arrival. (cost, steps) if safe.
+    pub(super) fn complete(
+        &self,
+        ctx: &Ctx<'_>,
+        node: &Node,
+        goal: &(f64, StepReason, f64),
+        steps_left: usize,
+    ) -> Option<(f64, Vec<Step>, bool)> {
+        let p = ctx.planner;
+        let lib = p.library();
+        let dest = self.world.destination();
+        let mut broke = false;
+        let tol = ARRIVAL_FRACTION * self.world.arrival_tolerance_m();
+        let mut pose = node.pose;
+        let mut t = node.t_s;
+        let mut sailed = node.sailed_m;
+        let mut cost = 0.0;
+        let mut steps = Vec::new();
+        if (dest - pose.point()).norm() > ctx.r_m + tol {
+            let (rudder, reason) = (goal.0, goal.1.clone());
+            if reason != StepReason::Goal {
+                return None;
+            }
+            let cell = lib.generate(&pose, rudder).ok()?;
+            let len = track_length_m(&cell.track);
+            if !self
+                .world
+                .track_is_clear(&cell.track, t, self.buffer(ctx, sailed + len))
+            {
+                return None;
+            }
+            // The straight run from the cell's end to the destination, checked as one piece.
+            let e = cell.end.point();
+            let u = heading_unit(deg_to_rad(cell.end.heading_deg));
+            let run = (dest - e).dot(&u);
+            let miss = (e + u * run - dest).norm();
+            if run < 0.0 || miss > 0.5 * tol {
+                return None;
+            }
+            let t_e = t + cell.duration_s;
+            let t_d = t_e + run / ctx.speed_mps;
+            let end_buffer = self.buffer(ctx, sailed + len + run);
+            if !self.world.run_is_clear(
+                &e,
+                &(e + u * run),
+                t_e,
+                t_d,
+                cell.end.heading_deg,
+                end_buffer,
+            ) {
+                return None;
+            }
+            // The run sampled every cell length, so that the rules see where ships pass abeam.
+            let pieces = (run / ctx.r_m).ceil().max(1.0) as usize;
+            let rel: Vec<[f64; 5]> = cell
+                .track
+                .iter()
+                .copied()
+                .chain((1..=pieces).map(|i| {
+                    let f = i as f64 / pieces as f64;
+                    let q = e + u * (run * f);
+                    [
+                        (t_e - t) + (t_d - t_e) * f,
+                        q.x,
+                        q.y,
+                        cell.end.heading_deg,
+                        0.0,
+                    ]
+                }))
+                .collect();
+            let (rc, _) = ctx.rules.cost(
+                &self.world,
+                node.acted,
+                &rel,
+                t,
+                pose.heading_deg,
+                cell.end.heading_deg,
+            );
+            broke = rc > 0.0;
+            cost += len + self.steer_cost(ctx, rudder) + rc;
+            steps.push(p.step_from(&cell, t, reason, false));
+            sailed += len;
+            t = t_e;
+            pose = cell.end;
+            // δ = 0 cells until the destination is within one cell.
+            while (dest - pose.point()).norm() > ctx.r_m + tol {
+                if steps.len() >= steps_left {
+                    return None;
+                }
+                let c = ctx.zero.lay_at(&pose);
+                let l = track_length_m(&c.track);
+                cost += l;
+                sailed += l;
+                steps.push(p.step_from(&c, t, StepReason::Goal, false));
+                t += c.duration_s;
+                pose = c.end;
+            }
+        }
+        let (step, len) = self.arrival(ctx, &pose, t, sailed)?;
+        cost += len + self.steer_cost(ctx, step.rudder_deg);
+        steps.push(step);
+        Some((cost, steps, broke))
+    }
+
+    /// A final partial cell through the destination: of the library cells whose track passes
+    /// within the arrival tolerance (× [`ARRIVAL_FRACTION`]), the smallest rudder, cut at the
+    /// closest approach and checked.
+    pub(super) fn arrival(
+        &self,
+        ctx: &Ctx<'_>,
+        pose: &Pose,
+        t0: f64,
+        sailed: f64,
+    ) -> Option<(Step, f64)> {
+        let p = ctx.planner;
+        let lib = p.library();
+        let dest = self.world.destination();
+        let tol = ARRIVAL_FRACTION * self.world.arrival_tolerance_m();
+        for &k in &ctx.arrival_order {
+            let Some(w) = cut_at_closest_approach(lib.cells[k].lay_at(pose), &dest, tol) else {
+                continue;
+            };
+            let len = track_length_m(&w.track);
+            if !self
+                .world
+                .track_is_clear(&w.track, t0, self.buffer(ctx, sailed + len))
+            {
+                continue;
+            }
+            return Some((p.step_from(&w, t0, StepReason::Arrival, true), len));
+        }
+        None
+    }
+}

@@ -1,0 +1,203 @@
+//! The COLREGs duties of one plan as edge costs, each cell judged as [`crate::colregs::evaluate`]
+//! judges a whole track.
+
+use cgtc_mmg::frame::{deg_to_rad, heading_unit, wrap_180_deg};
+use nalgebra::{Point2, Vector2};
+
+use super::*;
+use crate::colregs::{self, ColregsSettings, EncounterKind, Passed, Role};
+use crate::world::{closest_approach, track_length_m, World};
+
+/// The COLREGs duties of one plan, as edge costs.
+pub(super) struct Rules {
+    pub(super) enabled: bool,
+    pub(super) kinds: Vec<EncounterKind>,
+    /// The classification at t = 0: (kind, DCPA, TCPA) per ship.
+    pub(super) classes: Vec<(EncounterKind, f64, f64)>,
+    pub(super) start: Point2<f64>,
+    pub(super) psi0_deg: f64,
+    pub(super) speed_mps: f64,
+    pub(super) settings: ColregsSettings,
+    pub(super) r_m: f64,
+}
+
+impl Rules {
+    /// True when some ship carries a duty, so that edges can have a rule cost.
+    pub(super) fn active(&self) -> bool {
+        self.enabled && self.kinds.iter().any(|k| k.role() != Role::None)
+    }
+
+    /// The cost of laying `track` (times from `origin_s`) from a state whose acted-bits are
+    /// `acted` and heading `h0_deg`, ending on `h1_deg`; the new acted-bits. Each duty is
+    /// judged as [`colregs::evaluate`] judges it on a whole track: the first alteration (its
+    /// size, its range and TCPA when begun, a stand-on duty excused by another ship's), the
+    /// first crossing of a give-way ship's course line, the side a head-on ship is on at the
+    /// closest approach.
+    pub(super) fn cost(
+        &self,
+        world: &World,
+        acted: u8,
+        track: &[[f64; 5]],
+        origin_s: f64,
+        h0_deg: f64,
+        h1_deg: f64,
+    ) -> (f64, u8) {
+        if !self.active() || track.is_empty() {
+            return (0.0, acted);
+        }
+        let st = &self.settings;
+        let t0 = origin_s + track[0][0];
+        let a0 = Point2::new(track[0][1], track[0][2]);
+        // An action as the evaluator detects it: some sample off the start heading by at least
+        // `detect_deg`; its size the end heading's deviation, which must clear the substantial
+        // threshold by [`ALTERATION_PLANNING_MARGIN_DEG`] for the sailed (re-simulated) track
+        // to clear it too.
+        let dev = wrap_180_deg(h1_deg - self.psi0_deg);
+        // The headings of one piece are continuous (unwrapped): one wrap for its first sample.
+        let base = wrap_180_deg(track[0][3] - self.psi0_deg) - track[0][3];
+        let reach = track
+            .iter()
+            .map(|p| {
+                let d = base + p[3];
+                if d.abs() > 180.0 {
+                    wrap_180_deg(d).abs()
+                } else {
+                    d.abs()
+                }
+            })
+            .fold(0.0, f64::max);
+        // A piece within the margin of the detection threshold may be judged the first action
+        // on the sailed track or not: it is checked as one, and marks the ship as acted for
+        // only when it clears the threshold surely, so the next piece is checked too.
+        let maybe_acts = reach >= st.detect_deg - ALTERATION_PLANNING_MARGIN_DEG;
+        let surely_acts = reach >= st.detect_deg + ALTERATION_PLANNING_MARGIN_DEG;
+        let mut cost = 0.0;
+        let mut bits = acted;
+        for (j, kind) in self.kinds.iter().enumerate() {
+            if kind.role() == Role::None {
+                continue;
+            }
+            let s = &world.ships()[j];
+            let past = self.past(world, j, &a0, h0_deg, t0);
+            let bit = 1u8 << j.min(7);
+            if !past && maybe_acts && bits & bit == 0 {
+                if surely_acts {
+                    bits |= bit;
+                }
+                let sum = world.domain_sum_m(j);
+                let q = s.position_at(t0) - a0;
+                let range = q.norm();
+                let own_v = heading_unit(deg_to_rad(h0_deg)) * self.speed_mps;
+                let tcpa = colregs::cpa(&q, &(s.velocity - own_v)).1;
+                match kind.role() {
+                    Role::GiveWay => {
+                        if range < st.action_distance_ratio * sum && tcpa < st.action_tcpa_s {
+                            cost += st.late_or_small_weight * self.r_m;
+                        }
+                        if dev.abs() < st.min_alteration_deg + ALTERATION_PLANNING_MARGIN_DEG {
+                            cost += st.late_or_small_weight * self.r_m;
+                        }
+                        if kind.starboard_required() && dev < 0.0 {
+                            cost += st.port_turn_weight * self.r_m;
+                        }
+                    }
+                    Role::StandOn => {
+                        let excused = colregs::stand_on_excused(
+                            world,
+                            &self.classes,
+                            j,
+                            &a0,
+                            h0_deg,
+                            self.speed_mps,
+                            t0,
+                            st,
+                        );
+                        if range > st.action_permitted_ratio * sum
+                            && tcpa > st.permitted_tcpa_s
+                            && !excused
+                        {
+                            cost += st.stand_on_weight * self.r_m;
+                        }
+                        if *kind == EncounterKind::CrossingStandOn
+                            && dev < 0.0
+                            && range > st.in_extremis_ratio * sum
+                            && !excused
+                        {
+                            cost += st.stand_on_weight * self.r_m;
+                        }
+                    }
+                    Role::None => {}
+                }
+            }
+            match kind {
+                EncounterKind::CrossingGiveWay => {
+                    // Only the first crossing counts: none yet while the own ship is still on
+                    // the side of the ship's course line it started on.
+                    let side = |p: &Point2<f64>, t: f64| {
+                        let r = p - s.position_at(t);
+                        (s.velocity.x * r.y - s.velocity.y * r.x).signum()
+                    };
+                    // A piece cannot reach a course line farther from its start than its
+                    // own length.
+                    let off = {
+                        let r = a0 - s.position_at(t0);
+                        (s.velocity.x * r.y - s.velocity.y * r.x).abs() / s.speed_mps.max(1e-9)
+                    };
+                    if side(&a0, t0) == side(&self.start, 0.0)
+                        && off <= track_length_m(track) + 1.0
+                        && colregs::crossing_of_course_line(
+                            track,
+                            s.position_at(origin_s),
+                            s.velocity,
+                        ) == Some(Passed::Ahead)
+                    {
+                        cost += st.wrong_side_weight * self.r_m;
+                    }
+                }
+                EncounterKind::HeadOn if !past => {
+                    // The closest approach in this piece: the first sample pair across which
+                    // the range stops closing; the other ship's side there, on the own heading
+                    // of the pair's first sample.
+                    let rate = |p: &[f64; 5]| {
+                        let t = origin_s + p[0];
+                        let r = Point2::new(p[1], p[2]) - s.position_at(t);
+                        r.dot(&(heading_unit(deg_to_rad(p[3])) * self.speed_mps - s.velocity))
+                    };
+                    let at = track
+                        .windows(2)
+                        .find(|w| rate(&w[0]) <= 0.0 && rate(&w[1]) > 0.0);
+                    if let Some(w) = at {
+                        let (pa, pb) =
+                            (Point2::new(w[0][1], w[0][2]), Point2::new(w[1][1], w[1][2]));
+                        let (ta, tb) = (origin_s + w[0][0], origin_s + w[1][0]);
+                        let (_, tc) = closest_approach(&pa, &pb, ta, tb, &s.start, &s.velocity);
+                        let f = if tb > ta { (tc - ta) / (tb - ta) } else { 0.0 };
+                        let own = pa + (pb - pa) * f;
+                        let u = heading_unit(deg_to_rad(w[0][3]));
+                        let q = s.position_at(tc) - own;
+                        if q.dot(&Vector2::new(u.y, -u.x)) > 0.0 {
+                            cost += st.wrong_side_weight * self.r_m;
+                        }
+                    }
+                }
+                _ => {}
+            }
+        }
+        (cost, bits)
+    }
+
+    /// True when ship `j` is past the own ship (at `p`, heading `h_deg`) at `t` and opening.
+    pub(super) fn past(
+        &self,
+        world: &World,
+        j: usize,
+        p: &Point2<f64>,
+        h_deg: f64,
+        t: f64,
+    ) -> bool {
+        let s = &world.ships()[j];
+        let q = s.position_at(t) - p;
+        let w = s.velocity - heading_unit(deg_to_rad(h_deg)) * self.speed_mps;
+        q.dot(&w) >= 0.0
+    }
+}

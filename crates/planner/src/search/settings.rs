@@ -1,0 +1,219 @@
+//! The search's settings, how a search ended and what it did, and the named constants behind
+//! the defaults (each with the measurement that fixed it).
+
+use serde::{Deserialize, Serialize};
+
+/// The search settings of a scenario (`settings.search`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+#[non_exhaustive]
+pub struct SearchSettings {
+    /// Heading changes tried at every expansion (deg, relative to the present heading; each
+    /// within one cell's turn, ±90°).
+    pub fan_deg: Vec<f64>,
+    /// Largest number of expansions.
+    pub max_expansions: usize,
+    /// Wall-clock budget (ms). A safety net: the expansion budget normally binds, and only it
+    /// keeps plans deterministic.
+    pub max_time_ms: u64,
+    /// Bucket size in x and y, as a fraction of R.
+    pub xy_bucket_ratio: f64,
+    /// Bucket size in heading (deg).
+    pub heading_bucket_deg: f64,
+    /// Bucket size in time when ships move (s).
+    pub time_bucket_s: f64,
+    /// Cost per degree of rudder, in R.
+    pub rudder_weight: f64,
+    /// Stop when the best plan costs at most (1 + this) × the lowest f in the open list plus
+    /// the arrival tolerance.
+    pub suboptimality: f64,
+    /// Weight on the heuristic (1 = A*; above 1 = weighted A*: fewer expansions, a plan within
+    /// that factor of the lattice's best). `None`: [`DEFAULT_STATIC_WEIGHT`] (1.1) in static
+    /// water, [`DEFAULT_MOVING_WEIGHT`] (2) with moving ships, where the time dimension
+    /// multiplies the states an admissible search must close.
+    pub heuristic_weight: Option<f64>,
+    /// Share of `max_expansions` given first to a search that admits no rule-breaking edge
+    /// (when some ship carries a COLREGs duty); if it finds no plan, the rest goes to the
+    /// search with the rules as weighted costs, so a plan exists wherever a safe one does.
+    /// 0 turns the compliant-first search off.
+    pub compliant_first_share: f64,
+    /// Heuristic weight of the second half of each kind of search (compliant-first, then
+    /// weighted rules), run when the settings' weight found no plan in the first half (at
+    /// most that weight: one run per kind).
+    pub fallback_weight: f64,
+    /// Use the tangent graph of the grown discs (when at most [`GOAL_GRAPH_MAX_DISCS`]): its
+    /// shortest way to the destination as the heuristic and its first tangent as an action;
+    /// false: the straight-line heuristic alone.
+    pub visibility_graph: bool,
+}
+
+impl Default for SearchSettings {
+    fn default() -> Self {
+        SearchSettings {
+            fan_deg: vec![
+                0.0, -5.0, 5.0, -10.0, 10.0, -20.0, 20.0, -30.0, 30.0, -45.0, 45.0, -60.0, 60.0,
+                -90.0, 90.0,
+            ],
+            max_expansions: 20_000,
+            max_time_ms: 10_000,
+            xy_bucket_ratio: 0.5,
+            heading_bucket_deg: 10.0,
+            time_bucket_s: 60.0,
+            rudder_weight: 0.002,
+            suboptimality: 0.02,
+            heuristic_weight: None,
+            compliant_first_share: 0.5,
+            fallback_weight: DEFAULT_FALLBACK_WEIGHT,
+            visibility_graph: true,
+        }
+    }
+}
+
+impl SearchSettings {
+    /// Range checks; `Err((field, value, requirement))`.
+    pub fn check(&self) -> Result<(), (String, f64, String)> {
+        let bad = |f: &str, v: f64, r: &str| Err((format!("settings.search.{f}"), v, r.into()));
+        if self.fan_deg.is_empty() || self.fan_deg.len() > 64 {
+            return bad(
+                "fan_deg",
+                self.fan_deg.len() as f64,
+                "must hold 1 to 64 heading changes",
+            );
+        }
+        for (i, d) in self.fan_deg.iter().enumerate() {
+            if !d.is_finite() || d.abs() > 90.0 {
+                return Err((
+                    format!("settings.search.fan_deg[{i}]"),
+                    *d,
+                    "must be a finite heading change within ±90° (one cell's turn)".into(),
+                ));
+            }
+        }
+        if self.max_expansions == 0 || self.max_expansions > 10_000_000 {
+            return bad(
+                "max_expansions",
+                self.max_expansions as f64,
+                "must be between 1 and 10000000",
+            );
+        }
+        if self.max_time_ms == 0 || self.max_time_ms > 3_600_000 {
+            return bad(
+                "max_time_ms",
+                self.max_time_ms as f64,
+                "must be between 1 and 3600000 (one hour)",
+            );
+        }
+        let pos = [
+            ("xy_bucket_ratio", self.xy_bucket_ratio, 0.01, 10.0),
+            ("heading_bucket_deg", self.heading_bucket_deg, 0.1, 90.0),
+            ("time_bucket_s", self.time_bucket_s, 0.1, 3600.0),
+        ];
+        for (f, v, lo, hi) in pos {
+            if !v.is_finite() || v < lo || v > hi {
+                return bad(f, v, &format!("must be between {lo} and {hi}"));
+            }
+        }
+        if let Some(w) = self.heuristic_weight {
+            if !w.is_finite() || !(1.0..=10.0).contains(&w) {
+                return bad("heuristic_weight", w, "must be from 1 to 10");
+            }
+        }
+        if !(1.0..=10.0).contains(&self.fallback_weight) {
+            return bad(
+                "fallback_weight",
+                self.fallback_weight,
+                "must be from 1 to 10",
+            );
+        }
+        if !(0.0..=1.0).contains(&self.compliant_first_share) {
+            return bad(
+                "compliant_first_share",
+                self.compliant_first_share,
+                "must be a share from 0 to 1",
+            );
+        }
+        for (f, v) in [
+            ("rudder_weight", self.rudder_weight),
+            ("suboptimality", self.suboptimality),
+        ] {
+            if !v.is_finite() || !(0.0..=10.0).contains(&v) {
+                return bad(f, v, "must be a finite number from 0 to 10");
+            }
+        }
+        Ok(())
+    }
+}
+
+/// How a search ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+#[non_exhaustive]
+pub enum SearchOutcome {
+    /// A plan was found.
+    Found,
+    /// The expansion or time budget ran out first.
+    BudgetExceeded,
+    /// The open list ran empty: no safe way on this lattice.
+    Exhausted,
+}
+
+/// What the search did.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SearchStats {
+    /// States expanded.
+    pub expansions: usize,
+    /// Cells laid and checked.
+    pub cells_checked: usize,
+    /// How it ended.
+    pub outcome: SearchOutcome,
+    /// Cost of the plan found (m-equivalent), if any.
+    pub cost: Option<f64>,
+    /// The phase that ended the search.
+    pub phase: SearchPhase,
+}
+
+/// The phases of a search (see [`SearchSettings::compliant_first_share`] and
+/// [`SearchSettings::fallback_weight`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+#[non_exhaustive]
+pub enum SearchPhase {
+    /// No edge may break a rule.
+    CompliantFirst,
+    /// The rules as weighted costs, the heuristic weight of the settings.
+    Weighted,
+    /// The rules as weighted costs, the fallback weight.
+    Fallback,
+}
+
+/// The heuristic weight with moving ships when the settings name none (see
+/// [`SearchSettings::heuristic_weight`]). Measured on the bundled three-ship scenario (all
+/// three encounters compliant at every weight): 1.5 needs 2560 expansions, 2 needs 356 for a
+/// path 1.4 % longer, 3 needs 141 for 2.7 % longer; on the 500 encounters, 2 against 1.5: the
+/// same share reached and compliant, median path +0.08 %, p90 +3.2 % (`docs/validation.md`).
+pub const DEFAULT_MOVING_WEIGHT: f64 = 2.0;
+
+/// How far beyond [`crate::ColregsSettings::min_alteration_deg`] a give-way ship's first alteration is
+/// planned (deg): the audit's re-simulation of the spliced cells ends up to ~0.1° off the
+/// planned headings (measured on the encounter suite), so a plan aimed exactly at the threshold
+/// may be judged short of it on the track the ship sails.
+pub const ALTERATION_PLANNING_MARGIN_DEG: f64 = 0.5;
+
+/// The heuristic weight in static water when the settings name none: measured on the 20
+/// seeded fields and the three bundled obstacle scenarios (`docs/validation.md`), 1.1 needs
+/// 2–30× fewer expansions than 1.0 (multi-obstacle: 24 against 747) for paths within 2.2 % of
+/// its length, a few of them shorter (the buckets make neither run exact).
+pub const DEFAULT_STATIC_WEIGHT: f64 = 1.1;
+
+/// Most discs for which the search builds the tangent graph to the destination (its heuristic
+/// and its next-tangent action): the graph costs O(n³) visibility tests, about 1 ms at 60 discs;
+/// above this the straight-line heuristic alone is used (crowded fields of small discs, where
+/// it is close anyway: the 250-disc benchmark needs 102 expansions).
+pub const GOAL_GRAPH_MAX_DISCS: usize = 80;
+
+/// Most blocking circles whose two tangents are tried as focused actions at one expansion (the
+/// nearest ones; the extreme tangents of all blocking circles are tried besides).
+pub const FOCUSED_BLOCKING_CIRCLES: usize = 8;
+
+/// The default [`SearchSettings::fallback_weight`].
+pub const DEFAULT_FALLBACK_WEIGHT: f64 = 4.0;
