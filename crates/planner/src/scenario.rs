@@ -95,6 +95,14 @@ pub struct MovingShip {
     pub domain_radius_m: f64,
 }
 
+/// The default [`PlannerSettings::max_ship_speed_mps`] (m/s): 40 m/s (78 kn), above the fastest
+/// craft in service at sea (fast patrol boats and racing catamarans stay below it); 500 m/s
+/// (`MAX_SHIP_SPEED_LIMIT_MPS`) is the most the setting accepts.
+pub const DEFAULT_MAX_SHIP_SPEED_MPS: f64 = 40.0;
+
+/// The most [`PlannerSettings::max_ship_speed_mps`] may be (m/s).
+pub const MAX_SHIP_SPEED_LIMIT_MPS: f64 = 500.0;
+
 /// Planner settings.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -110,6 +118,10 @@ pub struct PlannerSettings {
     /// (`max_steps`) is the deterministic bound. (The search has its own,
     /// `search.max_time_ms`.)
     pub max_plan_time_ms: u64,
+    /// Fastest moving ship a scenario may hold (m/s). The safety checks are exact at any speed;
+    /// the bound catches a speed typed in the wrong unit. Default
+    /// [`DEFAULT_MAX_SHIP_SPEED_MPS`].
+    pub max_ship_speed_mps: f64,
     /// A cell with |δ| at least this counts as a steering action (deg).
     pub steering_threshold_deg: f64,
     /// How headings become rudder angles: through the library's cells themselves (default) or
@@ -168,6 +180,7 @@ impl Default for PlannerSettings {
             clearance_m: 50.0,
             max_steps: 200,
             max_plan_time_ms: 60_000,
+            max_ship_speed_mps: DEFAULT_MAX_SHIP_SPEED_MPS,
             steering_threshold_deg: 1.0,
             relations: Relations::Cells,
             heading_rule: HeadingRule::LookAhead,
@@ -316,6 +329,16 @@ impl Scenario {
             c.coordinate(format!("ships[{i}].y_north_m"), sh.y_north_m)?;
             c.finite(format!("ships[{i}].course_deg"), sh.course_deg)?;
             c.non_negative(format!("ships[{i}].speed_mps"), sh.speed_mps)?;
+            if sh.speed_mps > self.settings.max_ship_speed_mps {
+                return Err(c.err(
+                    format!("ships[{i}].speed_mps"),
+                    sh.speed_mps,
+                    &format!(
+                        "must be at most settings.max_ship_speed_mps ({} m/s; a value in knots or km/h by mistake?); raise that setting for a faster craft",
+                        self.settings.max_ship_speed_mps
+                    ),
+                ));
+            }
             c.positive(format!("ships[{i}].domain_radius_m"), sh.domain_radius_m)?;
             c.coordinate(format!("ships[{i}].domain_radius_m"), sh.domain_radius_m)?;
         }
@@ -331,6 +354,13 @@ impl Scenario {
                 "settings.turn_penalty_ratio".into(),
                 st.turn_penalty_ratio,
                 "must be at most 1000 (a turn worth more than 1000 cell radii of distance)",
+            ));
+        }
+        if !(st.max_ship_speed_mps > 0.0 && st.max_ship_speed_mps <= MAX_SHIP_SPEED_LIMIT_MPS) {
+            return Err(c.err(
+                "settings.max_ship_speed_mps".into(),
+                st.max_ship_speed_mps,
+                &format!("must be above 0 and at most {MAX_SHIP_SPEED_LIMIT_MPS} m/s"),
             ));
         }
         if st.max_plan_time_ms == 0 || st.max_plan_time_ms > 3_600_000 {

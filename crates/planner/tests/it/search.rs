@@ -300,3 +300,31 @@ fn the_step_rule_stops_at_its_time_budget() {
     let e = s.validate("test").expect_err("zero budget").to_string();
     assert!(e.contains("settings.max_plan_time_ms"), "{e}");
 }
+
+#[test]
+fn a_ship_faster_than_the_bound_is_refused_unless_the_bound_is_raised() {
+    // 100 m/s is beyond the default 40 m/s (a speed in km/h typed as m/s, say): refused naming
+    // the ship and the setting; with the setting raised the same scenario validates. A bound
+    // of 0 or beyond 500 m/s is itself refused.
+    let mut s = free(0.0, (0.0, 8000.0));
+    s.ships.push(MovingShip {
+        name: "quick".into(),
+        x_east_m: 5000.0,
+        y_north_m: 4000.0,
+        course_deg: 270.0,
+        speed_mps: 100.0,
+        domain_radius_m: 100.0,
+    });
+    let e = s.validate("test").expect_err("too fast").to_string();
+    assert!(
+        e.contains("ships[0].speed_mps") && e.contains("settings.max_ship_speed_mps"),
+        "{e}"
+    );
+    s.settings.max_ship_speed_mps = 120.0;
+    s.validate("test").expect("raised bound");
+    for bad in [0.0, 501.0, f64::NAN] {
+        s.settings.max_ship_speed_mps = bad;
+        let e = s.validate("test").expect_err("bad bound").to_string();
+        assert!(e.contains("settings.max_ship_speed_mps"), "{bad}: {e}");
+    }
+}
