@@ -8,7 +8,7 @@
 
 use std::collections::BTreeMap;
 
-use cgtc_planner::{plan_scenario, MovingShip, Obstacle, Scenario, Status};
+use cgtc_planner::{plan_scenario, plan_search, MovingShip, Obstacle, Planner, Scenario, Status};
 use proptest::prelude::*;
 use proptest::strategy::ValueTree;
 use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
@@ -110,7 +110,18 @@ fn reason_class(reason: &str) -> String {
     }
 }
 
-fn run(label: &str, cases: usize, mut next: impl FnMut() -> Scenario) {
+/// Which planner a property run uses.
+#[derive(Clone, Copy)]
+enum Which {
+    Step,
+    Search,
+}
+
+fn run(label: &str, cases: usize, next: impl FnMut() -> Scenario) {
+    run_with(Which::Step, label, cases, next)
+}
+
+fn run_with(which: Which, label: &str, cases: usize, mut next: impl FnMut() -> Scenario) {
     let l = lib();
     let (mut reached, mut failed, mut rejected) = (0usize, 0usize, 0usize);
     let mut reasons: BTreeMap<String, usize> = BTreeMap::new();
@@ -120,7 +131,13 @@ fn run(label: &str, cases: usize, mut next: impl FnMut() -> Scenario) {
     while planned < cases {
         let s = next();
         let max_steps = s.settings.max_steps;
-        let plan = match plan_scenario(s.clone(), Some(l.clone()), label) {
+        let planned_result = match which {
+            Which::Step => plan_scenario(s.clone(), Some(l.clone()), label),
+            Which::Search => {
+                Planner::new(s.clone(), l.clone(), label).and_then(|p| plan_search(&p))
+            }
+        };
+        let plan = match planned_result {
             Ok(p) => p,
             Err(_) => {
                 // Invalid input (start or destination inside an obstacle, overlapping domains):
@@ -186,4 +203,36 @@ fn random_encounters_never_give_a_false_safe() {
         let (h, ships) = strat.new_tree(&mut r).expect("value").current();
         build_encounter(h, &ships)
     });
+}
+
+#[test]
+fn random_encounters_planned_by_the_search_never_give_a_false_safe() {
+    // The default planner on the same kind of random encounters (another seed): every plan it
+    // returns as reached passes the audit and the independent closed-form re-check.
+    let mut r = runner(13);
+    let strat = encounter();
+    run_with(
+        Which::Search,
+        "search: moving-ship encounters",
+        150 * scale(),
+        || {
+            let (h, ships) = strat.new_tree(&mut r).expect("value").current();
+            build_encounter(h, &ships)
+        },
+    );
+}
+
+#[test]
+fn random_static_fields_planned_by_the_search_never_give_a_false_safe() {
+    let mut r = runner(17);
+    let strat = static_field();
+    run_with(
+        Which::Search,
+        "search: static fields",
+        300 * scale(),
+        || {
+            let (h, b, d, obs) = strat.new_tree(&mut r).expect("value").current();
+            build_static(h, b, d, &obs)
+        },
+    );
 }
