@@ -9,8 +9,11 @@
 //! Actions at each expansion: a fan of heading changes (`settings.search.fan_deg`, turned into
 //! rudder angles once per plan through the library's own cells), plus the paper's candidates as
 //! focused actions: the eq. 8 heading toward the destination, the tangents of the circles that
-//! block the way (the nearest one and the extreme ones), and the headings whose relative motion
-//! just clears each risky ship's domain sum (the velocity-obstacle boundary).
+//! block the way (of the nearest [`FOCUSED_BLOCKING_CIRCLES`] and the extreme ones), the first
+//! tangent of the shortest way round the grown discs ([`crate::bounds::GoalDistances`]), and
+//! the headings whose relative motion just clears each risky ship's domain sum (the
+//! velocity-obstacle boundary). Fan cells are prepared once per plan and tried by a bounding
+//! circle before they are laid.
 //!
 //! Duplicate detection as in Hybrid A*: states fall into buckets of (x, y) in fractions of R,
 //! heading, and (when ships move) time, plus which ships the own ship has acted for; a bucket
@@ -18,9 +21,17 @@
 //!
 //! Cost: distance sailed + `turn_penalty_ratio` × R per steering action (|δ| at least the
 //! steering threshold; the grid baseline's cost) + `rudder_weight` × R per degree of rudder +
-//! the COLREGs penalties of [`crate::colregs`] (each weighted in R). Heuristic: the straight
-//! distance to the destination less the arrival tolerance, admissible because every cost term is
-//! non-negative and the ship can sail no shorter than the straight line.
+//! the COLREGs penalties of [`crate::colregs`] (each weighted in R), judged per cell as the
+//! evaluator judges a whole track (`rules.rs`). Heuristic: the larger of the straight distance
+//! (plus one turn penalty where a turn is unavoidable) and the tangent graph's lower bound of the
+//! way round the grown discs (at most [`GOAL_GRAPH_MAX_DISCS`]), less the arrival tolerance;
+//! admissible because every cost term is non-negative and no path is shorter than either bound.
+//! It is weighted ([`DEFAULT_STATIC_WEIGHT`], [`DEFAULT_MOVING_WEIGHT`]).
+//!
+//! Phases: first a search that admits no rule-breaking edge (`compliant_first_share` of the
+//! budget), then the rules as weighted costs; each with the settings' weight, then with
+//! `fallback_weight`. When all find nothing, [`plan_search`] returns the step rule's audited plan
+//! if it reaches, and says so.
 //!
 //! Analytic expansion: from every expanded state the eq. 8 cell and the straight run from its
 //! end to the destination are tried (checked exactly, against obstacles and ships in time); the
