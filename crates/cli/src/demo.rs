@@ -25,6 +25,7 @@ pub fn run(args: DemoArgs) -> Result<ExitCode> {
     crate::write::create_dir(&args.out)?;
     let mut index = String::from("# cgtc demo\n\nEvery bundled scenario planned with the embedded `paper-usv` library (R = 600 m) and audited by an independent MMG re-simulation.\n\n| scenario | status | cells | distance (m) | steering | min clearance (m) | min ship distance (m) | audit | plot |\n|---|---|---|---|---|---|---|---|---|\n");
     let mut all_reached = true;
+    outln!("the paper's step rule (`--planner step`):");
     outln!(
         "{:16} {:8} {:>5} {:>10} {:>8} {:>10} {:>10} {:>7}",
         "scenario",
@@ -87,6 +88,15 @@ pub fn run(args: DemoArgs) -> Result<ExitCode> {
         "\nThe same scenarios with the search planner (`cgtc plan`'s default; the table above is the paper's step rule):\n\n| scenario | status | cells | distance (m) | steering | expansions | COLREGs (audited track) | plot |\n|---|---|---|---|---|---|---|---|"
     );
     outln!("\nthe search planner (the default of `cgtc plan`):");
+    outln!(
+        "{:16} {:8} {:>5} {:>10} {:>8} {:>10} COLREGs (audited track)",
+        "scenario",
+        "status",
+        "cells",
+        "distance",
+        "steering",
+        "expansions"
+    );
     for (name, _) in cgtc_planner::BUNDLED_SCENARIOS {
         let scenario = cgtc_planner::bundled_scenario(name)?;
         let plan = crate::plan_cmd::plan_with(

@@ -657,6 +657,11 @@ pub fn plan_search(planner: &Planner) -> Result<Plan, PlanError> {
                 "{} (the step rule's plan: the search found none: {search_reason})",
                 plan.reason
             );
+        } else {
+            plan.reason = format!(
+                "{}; the step rule, tried as a fallback, failed too: {}",
+                plan.reason, step.reason
+            );
         }
     }
     let track: Vec<[f64; 5]> = plan
