@@ -1,4 +1,5 @@
-//! One 35° turning-circle simulation per iteration; steps per second follow from the step count.
+//! One 35° turning-circle simulation per iteration (steps per second follow from the step count),
+//! and the bare integrator: 1000 RK4 steps of a turn under way, no track kept.
 use cgtc_mmg::{Helm, Ship, ShipState, Simulator, Vessel};
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 
@@ -34,5 +35,30 @@ fn turning(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, turning);
+/// Steps per second of [`Simulator::step`] alone: 1000 steps with 35° of rudder held, from a
+/// state already turning (the first 1000 steps of the turning test), no track kept.
+fn steps(c: &mut Criterion) {
+    const STEPS: u64 = 1000;
+    let mut g = c.benchmark_group("mmg_rk4");
+    g.throughput(Throughput::Elements(STEPS));
+    for name in ["paper-usv", "kvlcc2-l7"] {
+        let ship = Ship::new(Vessel::bundled(name).expect("bundled")).expect("valid");
+        let sim = Simulator::constant_rate(ship).expect("sim");
+        let u0 = sim.ship().vessel().service_speed_mps;
+        let start = sim.prepare(ShipState::straight(0.0, 0.0, 0.0, u0));
+        let helm = Helm::Hold(35f64.to_radians());
+        g.bench_function(format!("steps_1000/{name}"), |b| {
+            b.iter(|| {
+                let mut s = std::hint::black_box(start);
+                for _ in 0..STEPS {
+                    s = sim.step(&s, helm);
+                }
+                s
+            })
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, turning, steps);
 criterion_main!(benches);

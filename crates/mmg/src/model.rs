@@ -78,6 +78,63 @@ pub struct Ship {
     inv_m12: f64,
     inv_m21: f64,
     inv_m22: f64,
+    k: Coefficients,
+}
+
+/// The wake model with its constants folded: (1 − w_P) = `one_minus_w_p0` (1 + (1 −
+/// e^(−C1|β_P|))(C2 − 1)) or 1 − w_P0 e^(−k β_P²).
+#[derive(Debug, Clone, Copy)]
+enum Wake {
+    Standard {
+        one_minus_w_p0: f64,
+        c1: f64,
+        c2_plus_minus_1: f64,
+        c2_minus_minus_1: f64,
+    },
+    Exponential {
+        w_p0: f64,
+        k: f64,
+    },
+}
+
+/// Every product of vessel constants the force model needs, formed once in [`Ship::new`] so that
+/// one force evaluation does only the state-dependent arithmetic (the profile of the hot loop
+/// is in docs/performance.md).
+#[derive(Debug, Clone, Copy)]
+struct Coefficients {
+    lpp_m: f64,
+    wake: Wake,
+    /// x'_P.
+    x_p: f64,
+    /// K_T n² = k0 n² + (k1/D) n u_P + (k2/D²) u_P²: the thrust written without J, so the
+    /// evaluation needs no division.
+    k_t0: f64,
+    k_t1_over_d: f64,
+    k_t2_over_d2: f64,
+    /// (1 − t_P) ρ D⁴: X_P = this × K_T n².
+    thrust: f64,
+    /// 8 D²/π: the slipstream term 8 K_T n² D²/π = this × K_T n².
+    slip: f64,
+    /// η = min(D/H_R, 1) and 1 − η.
+    eta: f64,
+    one_minus_eta: f64,
+    kappa: f64,
+    /// ε².
+    epsilon2: f64,
+    l_r: f64,
+    gamma_minus: f64,
+    gamma_plus: f64,
+    /// ½ ρ A_R f_α: F_N = this × U_R² sin α_R.
+    normal: f64,
+    /// −(1 − t_R), −(1 + a_H) and −(x_R + a_H x_H) L: the rudder's surge, sway and yaw factors.
+    x_rudder: f64,
+    y_rudder: f64,
+    n_rudder_m: f64,
+    /// x_G m, m + m_x, m + m_y and 1/(m + m_x) for the equations of motion.
+    xg_mass: f64,
+    mass_plus_mx: f64,
+    mass_plus_my: f64,
+    inv_mass_plus_mx: f64,
 }
 
 impl Ship {
@@ -102,7 +159,50 @@ impl Ship {
         let m21 = x_g * mass;
         let m22 = i_zg + x_g * x_g * mass + j_z;
         let det = m11 * m22 - m12 * m21;
+        let pr = &vessel.propeller;
+        let rd = &vessel.rudder;
+        let dp = pr.diameter_m;
+        let wake = match pr.wake_model {
+            WakeModel::Standard {
+                c1,
+                c2_plus,
+                c2_minus,
+            } => Wake::Standard {
+                one_minus_w_p0: 1.0 - pr.w_p0,
+                c1,
+                c2_plus_minus_1: c2_plus - 1.0,
+                c2_minus_minus_1: c2_minus - 1.0,
+            },
+            WakeModel::Exponential { k } => Wake::Exponential { w_p0: pr.w_p0, k },
+        };
+        let eta = (dp / rd.height_m).min(1.0);
+        let k = Coefficients {
+            lpp_m: l,
+            wake,
+            x_p: pr.x_p,
+            k_t0: pr.k_t[0],
+            k_t1_over_d: pr.k_t[1] / dp,
+            k_t2_over_d2: pr.k_t[2] / (dp * dp),
+            thrust: (1.0 - pr.t_p) * rho * dp.powi(4),
+            slip: 8.0 * dp * dp / std::f64::consts::PI,
+            eta,
+            one_minus_eta: 1.0 - eta,
+            kappa: rd.kappa,
+            epsilon2: rd.epsilon * rd.epsilon,
+            l_r: rd.l_r,
+            gamma_minus: rd.gamma_minus,
+            gamma_plus: rd.gamma_plus,
+            normal: 0.5 * rho * rd.area_m2 * rd.f_alpha,
+            x_rudder: -(1.0 - rd.t_r),
+            y_rudder: -(1.0 + rd.a_h),
+            n_rudder_m: -(rd.x_r * l + rd.a_h * rd.x_h * l),
+            xg_mass: x_g * mass,
+            mass_plus_mx: mass + m_x,
+            mass_plus_my: mass + m_y,
+            inv_mass_plus_mx: 1.0 / (mass + m_x),
+        };
         Ok(Ship {
+            k,
             mass_kg: mass,
             added_mass_x_kg: m_x,
             added_mass_y_kg: m_y,
@@ -134,18 +234,23 @@ impl Ship {
     }
 
     /// Effective wake fraction factor (1 − w_P) at the propeller drift angle β_P.
+    #[inline]
     fn one_minus_wake(&self, beta_p: f64) -> f64 {
-        let pr = &self.vessel.propeller;
-        match pr.wake_model {
-            WakeModel::Standard {
+        match self.k.wake {
+            Wake::Standard {
+                one_minus_w_p0,
                 c1,
-                c2_plus,
-                c2_minus,
+                c2_plus_minus_1,
+                c2_minus_minus_1,
             } => {
-                let c2 = if beta_p > 0.0 { c2_plus } else { c2_minus };
-                (1.0 - pr.w_p0) * (1.0 + (1.0 - (-c1 * beta_p.abs()).exp()) * (c2 - 1.0))
+                let c2_minus_1 = if beta_p > 0.0 {
+                    c2_plus_minus_1
+                } else {
+                    c2_minus_minus_1
+                };
+                one_minus_w_p0 * (1.0 + (1.0 - (-c1 * beta_p.abs()).exp()) * c2_minus_1)
             }
-            WakeModel::Exponential { k } => 1.0 - pr.w_p0 * (-k * beta_p * beta_p).exp(),
+            Wake::Exponential { w_p0, k } => 1.0 - w_p0 * (-k * beta_p * beta_p).exp(),
         }
     }
 
@@ -158,21 +263,43 @@ impl Ship {
     /// All force components at body velocities (`u`, `v` at midship, `r`), rudder angle
     /// `delta_rad` (positive = starboard helm) and propeller rate `n_rps`.
     pub fn forces(&self, u: f64, v: f64, r: f64, delta_rad: f64, n_rps: f64) -> Forces {
-        let vs = &self.vessel;
-        let l = vs.particulars.lpp_m;
-        let rho = vs.particulars.water_density_kgpm3;
-        let speed = (u * u + v * v).sqrt();
+        let (sin_delta, cos_delta) = delta_rad.sin_cos();
+        self.forces_at(u, v, r, sin_delta, cos_delta, n_rps)
+    }
+
+    /// [`Self::forces`] with the rudder angle given by its sine and cosine (the integrator
+    /// evaluates four stages at no more than three rudder angles, and a held rudder at one).
+    ///
+    /// Written for the hot loop: one `atan2` (the drift angle, which the wake and the rudder's
+    /// inflow need as an angle), one `exp` (the wake), four square roots and one division. The
+    /// rudder's angle of attack α_R = δ − atan2(v_R, u_R) enters only as
+    /// U_R² sin α_R = U_R (u_R sin δ − v_R cos δ), and the thrust as K_T n² (no advance ratio).
+    #[inline]
+    pub(crate) fn forces_at(
+        &self,
+        u: f64,
+        v: f64,
+        r: f64,
+        sin_delta: f64,
+        cos_delta: f64,
+        n_rps: f64,
+    ) -> Forces {
+        let k = &self.k;
+        let h = &self.vessel.hull;
+        let l = k.lpp_m;
+        let speed2 = u * u + v * v;
+        let speed = speed2.sqrt();
         if speed < MIN_SPEED_MPS {
             return Forces::default();
         }
-        let vp = v / speed;
-        let rp = r * l / speed;
+        let inv_speed = 1.0 / speed;
+        let vp = v * inv_speed;
+        let rp = r * l * inv_speed;
         let beta = (-v).atan2(u);
-        let q_ld = self.half_rho_ld * speed * speed;
-        let q_l2d = self.half_rho_l2d * speed * speed;
+        let q_ld = self.half_rho_ld * speed2;
+        let q_l2d = self.half_rho_l2d * speed2;
 
         // Hull.
-        let h = &vs.hull;
         let (v2, r2) = (vp * vp, rp * rp);
         let x_h =
             q_ld * (-h.r0 + h.x_vv * v2 + h.x_vr * vp * rp + h.x_rr * r2 + h.x_vvvv * v2 * v2);
@@ -191,42 +318,37 @@ impl Ship {
                 + h.n_vrr * vp * r2
                 + h.n_rrr * r2 * rp);
 
-        // Propeller.
-        let pr = &vs.propeller;
-        let dp = pr.diameter_m;
-        let beta_p = beta - pr.x_p * rp;
+        // Propeller: K_T n² = k0 n² + k1 n u_P/D + k2 (u_P/D)².
+        let beta_p = beta - k.x_p * rp;
         let u_p = u * self.one_minus_wake(beta_p); // axial inflow u(1 − w_P)
-        let (k_t, x_p) = if n_rps > 0.0 {
-            let j = u_p / (n_rps * dp);
-            let k_t = self.k_t(j);
-            (k_t, (1.0 - pr.t_p) * rho * n_rps * n_rps * dp.powi(4) * k_t)
+        let k_t_n2 = if n_rps > 0.0 {
+            (k.k_t0 * n_rps + k.k_t1_over_d * u_p) * n_rps + k.k_t2_over_d2 * u_p * u_p
         } else {
-            (0.0, 0.0)
+            0.0
         };
+        let x_p = k.thrust * k_t_n2;
 
         // Rudder. u_R written without dividing by J so that it stays finite as J → 0:
         // u_P·√(1 + 8K_T/(πJ²)) = √(u_P² + 8 K_T n² D²/π).
-        let rd = &vs.rudder;
-        let eta = (dp / rd.height_m).min(1.0);
-        let slip = (u_p * u_p
-            + 8.0 * k_t.max(0.0) * n_rps * n_rps * dp * dp / std::f64::consts::PI)
-            .max(0.0)
-            .sqrt();
-        let in_slip = u_p + rd.kappa * (slip - u_p);
-        let u_r = rd.epsilon * (eta * in_slip * in_slip + (1.0 - eta) * u_p * u_p).sqrt();
-        let beta_r = beta - rd.l_r * rp;
+        let u_p2 = u_p * u_p;
+        let slip = (u_p2 + k.slip * k_t_n2.max(0.0)).max(0.0).sqrt();
+        let in_slip = u_p + k.kappa * (slip - u_p);
+        // u_R² first, so that u_R and U_R = √(u_R² + v_R²) are two independent square roots.
+        let u_r2 = k.epsilon2 * (k.eta * in_slip * in_slip + k.one_minus_eta * u_p2);
+        let u_r = u_r2.sqrt();
+        let beta_r = beta - k.l_r * rp;
         let gamma = if beta_r < 0.0 {
-            rd.gamma_minus
+            k.gamma_minus
         } else {
-            rd.gamma_plus
+            k.gamma_plus
         };
         let v_r = speed * gamma * beta_r;
-        let alpha_r = delta_rad - v_r.atan2(u_r);
-        let f_n = 0.5 * rho * rd.area_m2 * (u_r * u_r + v_r * v_r) * rd.f_alpha * alpha_r.sin();
-        let (sd, cd) = delta_rad.sin_cos();
-        let x_r = -(1.0 - rd.t_r) * f_n * sd;
-        let y_r = -(1.0 + rd.a_h) * f_n * cd;
-        let n_r = -(rd.x_r * l + rd.a_h * rd.x_h * l) * f_n * cd;
+        // ½ρA f_α U_R² sin(δ − atan2(v_R, u_R)), the sine expanded (u_R ≥ 0; U_R = 0 gives 0).
+        let big_u_r = (u_r2 + v_r * v_r).sqrt();
+        let f_n = k.normal * big_u_r * (u_r * sin_delta - v_r * cos_delta);
+        let x_r = k.x_rudder * f_n * sin_delta;
+        let y_r = k.y_rudder * f_n * cos_delta;
+        let n_r = k.n_rudder_m * f_n * cos_delta;
 
         Forces {
             x_hull_n: x_h,
@@ -252,13 +374,26 @@ impl Ship {
         delta_rad: f64,
         n_rps: f64,
     ) -> Accelerations {
-        let f = self.forces(u, v, r, delta_rad, n_rps);
-        let m = self.mass_kg;
-        let x_g = self.vessel.particulars.lcg_m;
-        let u_dot = (f.x_n() + (m + self.added_mass_y_kg) * v * r + x_g * m * r * r)
-            / (m + self.added_mass_x_kg);
-        let rhs_y = f.y_n() - (m + self.added_mass_x_kg) * u * r;
-        let rhs_n = f.n_nm() - x_g * m * u * r;
+        let (sin_delta, cos_delta) = delta_rad.sin_cos();
+        self.accelerations_at(u, v, r, sin_delta, cos_delta, n_rps)
+    }
+
+    /// [`Self::accelerations`] with the rudder angle given by its sine and cosine.
+    #[inline]
+    pub(crate) fn accelerations_at(
+        &self,
+        u: f64,
+        v: f64,
+        r: f64,
+        sin_delta: f64,
+        cos_delta: f64,
+        n_rps: f64,
+    ) -> Accelerations {
+        let f = self.forces_at(u, v, r, sin_delta, cos_delta, n_rps);
+        let k = &self.k;
+        let u_dot = (f.x_n() + k.mass_plus_my * v * r + k.xg_mass * r * r) * k.inv_mass_plus_mx;
+        let rhs_y = f.y_n() - k.mass_plus_mx * u * r;
+        let rhs_n = f.n_nm() - k.xg_mass * u * r;
         Accelerations {
             u_dot,
             v_dot: self.inv_m11 * rhs_y + self.inv_m12 * rhs_n,

@@ -9,7 +9,6 @@
 //! time), evaluated at the RK4 stage times. The rudder therefore never exceeds its rate or limit,
 //! and a schedule's switching times need not fall on step boundaries.
 
-use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
 use crate::error::MmgError;
@@ -230,7 +229,15 @@ pub struct Simulator {
     rate_radps: f64,
 }
 
-type Vec6 = SVector<f64, 6>;
+/// The integrated state [x_east, y_north, ψ, u, v, r] (a plain array: fixed indices, no bounds
+/// checks left after inlining).
+type Vec6 = [f64; 6];
+
+/// y + a x, element by element.
+#[inline]
+fn axpy(y: &Vec6, a: f64, x: &Vec6) -> Vec6 {
+    std::array::from_fn(|i| y[i] + x[i] * a)
+}
 
 impl Simulator {
     /// The default step for a ship: [`DEFAULT_STEP_S`] at 100 m length, scaled with √(L/100 m)
@@ -333,34 +340,43 @@ impl Simulator {
         }
     }
 
-    /// y = [x_east, y_north, ψ, u, v, r]
-    fn derivative(&self, y: &Vec6, delta: f64) -> Vec6 {
+    /// dy/dt at y = [x_east, y_north, ψ, u, v, r] with the rudder at an angle of sine `sd` and
+    /// cosine `cd`.
+    #[inline]
+    fn derivative(&self, y: &Vec6, sd: f64, cd: f64) -> Vec6 {
         let (u, v, r) = (y[3], y[4], y[5]);
         let n = self.propeller_rps(u);
-        let acc = self.ship.accelerations(u, v, r, delta, n);
+        let acc = self.ship.accelerations_at(u, v, r, sd, cd, n);
         let vel = body_to_world_velocity(u, v, y[2]);
-        Vec6::from([vel.x, vel.y, r, acc.u_dot, acc.v_dot, acc.r_dot])
+        [vel.x, vel.y, r, acc.u_dot, acc.v_dot, acc.r_dot]
     }
 
     /// Advances one step.
     pub fn step(&self, s: &ShipState, helm: Helm<'_>) -> ShipState {
         let h = self.step_s;
-        let y = Vec6::from([
+        let y: Vec6 = [
             s.x_east_m,
             s.y_north_m,
             s.heading_rad,
             s.u_mps,
             s.v_mps,
             s.r_radps,
-        ]);
+        ];
         let d0 = s.rudder_rad;
         let d_half = self.gear(helm, d0, s.t_s, 0.5 * h);
         let d1 = self.gear(helm, d0, s.t_s, h);
-        let k1 = self.derivative(&y, d0);
-        let k2 = self.derivative(&(y + k1 * (0.5 * h)), d_half);
-        let k3 = self.derivative(&(y + k2 * (0.5 * h)), d_half);
-        let k4 = self.derivative(&(y + k3 * h), d1);
-        let y1 = y + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0);
+        // Three rudder angles at most (stages 2 and 3 share the mid-step one); a rudder at rest
+        // is one angle: its sine and cosine are formed once.
+        let sc0 = d0.sin_cos();
+        let sc_half = if d_half == d0 { sc0 } else { d_half.sin_cos() };
+        let sc1 = if d1 == d_half { sc_half } else { d1.sin_cos() };
+        let k1 = self.derivative(&y, sc0.0, sc0.1);
+        let k2 = self.derivative(&axpy(&y, 0.5 * h, &k1), sc_half.0, sc_half.1);
+        let k3 = self.derivative(&axpy(&y, 0.5 * h, &k2), sc_half.0, sc_half.1);
+        let k4 = self.derivative(&axpy(&y, h, &k3), sc1.0, sc1.1);
+        let w = h / 6.0;
+        let y1: Vec6 =
+            std::array::from_fn(|i| y[i] + (k1[i] + k2[i] * 2.0 + k3[i] * 2.0 + k4[i]) * w);
         ShipState {
             t_s: s.t_s + h,
             x_east_m: y1[0],
