@@ -57,14 +57,20 @@ pub fn plan_with(
     origin: &str,
 ) -> Result<Plan> {
     let planner = cgtc_planner::Planner::new(scenario.clone(), library.clone(), origin)?;
-    Ok(match kind {
-        PlannerKind::Step => planner.plan()?,
-        PlannerKind::Search => cgtc_planner::plan_search(&planner)?,
-        PlannerKind::Grid => {
-            let units = cgtc_planner::GridUnits::build(planner.vessel(), &library)?;
-            planner.plan_grid(&units)?
-        }
-    })
+    let units = match kind {
+        PlannerKind::Grid => Some(cgtc_planner::GridUnits::build(planner.vessel(), &library)?),
+        _ => None,
+    };
+    // Every planner's audits are measured the same way (the search's fallback to the step
+    // rule included), so `timing.audit_us` means one thing for all of them.
+    let (plan, audit_us) = cgtc_planner::audit::measure_audits(|| match (kind, &units) {
+        (PlannerKind::Grid, Some(units)) => planner.plan_grid(units),
+        (PlannerKind::Search, _) => cgtc_planner::plan_search(&planner),
+        _ => planner.plan(),
+    });
+    let mut plan = plan?;
+    plan.audit_time_us = audit_us;
+    Ok(plan)
 }
 
 fn finite(v: f64) -> Value {
@@ -132,6 +138,10 @@ pub fn plan_json(plan: &Plan, scenario: &Scenario) -> Value {
         "min_distance_per_ship_m": s.min_distance_per_ship_m.iter().map(|v| finite(*v)).collect::<Vec<_>>(),
         "final_distance_m": s.final_distance_m,
         "plan_time_us": plan.plan_time_us,
+        "timing": {
+            "plan_us": plan.plan_time_us.saturating_sub(plan.audit_time_us),
+            "audit_us": plan.audit_time_us,
+        },
         "audit": audit,
         "attempts": plan.attempts,
         "encounters": encounters_json(&plan.encounters),
@@ -359,6 +369,7 @@ pub fn run(args: PlanArgs) -> Result<ExitCode> {
     let mut plan = plan_with(args.planner, scenario.clone(), library, &origin)?;
     if args.no_timing {
         plan.plan_time_us = 0;
+        plan.audit_time_us = 0;
     }
     let domain = scenario.own_ship.domain_radius_m.unwrap_or(radius);
     let doc = plan_json(&plan, &scenario);
@@ -438,7 +449,11 @@ pub fn run(args: PlanArgs) -> Result<ExitCode> {
                 }
             );
         }
-        outln!("  planned in {} µs", plan.plan_time_us);
+        outln!(
+            "  planned in {} µs (of which the audit {} µs)",
+            plan.plan_time_us,
+            plan.audit_time_us
+        );
         if let Some(dir) = &args.out {
             outln!(
                 "  wrote plan.json, trajectory.csv, plot.svg to {}",

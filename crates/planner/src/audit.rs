@@ -28,17 +28,35 @@ pub const MAX_STITCH_ERROR_RATIO: f64 = 0.01;
 /// real track are the same path.
 pub const STITCH_DRIFT_RATIO: f64 = 0.002;
 
-/// Re-simulates `plan` and measures it. `domain_m` is the own ship's domain radius and
-/// `radius_m` the cells' circle radius (for the stitching tolerance).
-pub fn audit(
+/// The audit's integration step as a multiple of the simulator's default step
+/// ([`Simulator::default_step_s`], 0.1 s × √(L/100 m); 0.080 s for paper-usv). Chosen by the
+/// convergence study in `crates/planner/tests/it/audit_step.rs` (table in
+/// docs/performance.md): the largest power of two whose re-simulated track stays within
+/// [`AUDIT_TRACK_TOLERANCE_M`] of the track at half the step, over every bundled scenario's
+/// plan by both planners. The distance checks are exact per segment with the chord allowance,
+/// so a longer step loses no safety.
+pub const AUDIT_STEP_MULTIPLE: f64 = 1.0;
+
+/// How far (m) the audit's re-simulated track may lie from the converged one: the accuracy the
+/// audit step is chosen for (5 cm, far below every clearance and the stitching tolerance).
+pub const AUDIT_TRACK_TOLERANCE_M: f64 = 0.05;
+
+/// The audit's integration step (s) for a vessel: [`AUDIT_STEP_MULTIPLE`] default steps.
+pub fn audit_step_s(vessel: &Vessel) -> Result<f64, PlanError> {
+    let ship = Ship::new(vessel.clone())?;
+    Ok(AUDIT_STEP_MULTIPLE * Simulator::default_step_s(&ship))
+}
+
+/// Re-simulates `plan` as one continuous MMG run with integration step `step_s` (the speed
+/// governor at the service speed, from the scenario's start): every state, the first at t = 0.
+pub fn resimulate(
     scenario: &Scenario,
     vessel: &Vessel,
     plan: &Plan,
-    domain_m: f64,
-    radius_m: f64,
-) -> Result<AuditReport, PlanError> {
+    step_s: f64,
+) -> Result<Vec<ShipState>, PlanError> {
     let ship = Ship::new(vessel.clone())?;
-    let sim = Simulator::governed(ship)?;
+    let sim = Simulator::governed(ship)?.with_step(step_s)?;
     let o = &scenario.own_ship;
     let start = ShipState::straight(
         o.x_east_m,
@@ -67,6 +85,40 @@ pub fn audit(
             )?
         }
     };
+    Ok(track)
+}
+
+/// Re-simulates `plan` and measures it. `domain_m` is the own ship's domain radius and
+/// `radius_m` the cells' circle radius (for the stitching tolerance).
+pub fn audit(
+    scenario: &Scenario,
+    vessel: &Vessel,
+    plan: &Plan,
+    domain_m: f64,
+    radius_m: f64,
+) -> Result<AuditReport, PlanError> {
+    let step_s = audit_step_s(vessel)?;
+    audit_with_step(scenario, vessel, plan, domain_m, radius_m, step_s)
+}
+
+/// [`audit`] with a given integration step (s), for convergence studies.
+pub fn audit_with_step(
+    scenario: &Scenario,
+    vessel: &Vessel,
+    plan: &Plan,
+    domain_m: f64,
+    radius_m: f64,
+    step_s: f64,
+) -> Result<AuditReport, PlanError> {
+    let started = std::time::Instant::now();
+    let o = &scenario.own_ship;
+    let start = ShipState::straight(
+        o.x_east_m,
+        o.y_north_m,
+        deg_to_rad(o.heading_deg),
+        vessel.service_speed_mps,
+    );
+    let track = resimulate(scenario, vessel, plan, step_s)?;
     let clearance = scenario.settings.clearance_m;
     // Exact per segment of the re-simulated track (closest approach in time for ships,
     // point-to-segment for obstacles), never a sampled minimum.
@@ -156,7 +208,7 @@ pub fn audit(
             d.arrival_tolerance_m
         ));
     }
-    Ok(AuditReport {
+    let report = AuditReport {
         passed: failures.is_empty(),
         min_margin_m: min_margin.is_finite().then_some(min_margin),
         max_stitch_error_m: max_stitch,
@@ -171,5 +223,22 @@ pub fn audit(
             vessel.service_speed_mps,
             &scenario.settings.colregs,
         ),
-    })
+    };
+    AUDIT_TIME_US.with(|c| c.set(c.get() + started.elapsed().as_micros()));
+    Ok(report)
+}
+
+thread_local! {
+    /// Wall-clock time (µs) of every audit run on this thread so far (read by [`measure_audits`]).
+    static AUDIT_TIME_US: std::cell::Cell<u128> = const { std::cell::Cell::new(0) };
+}
+
+/// Runs `f` and returns its result with the wall-clock time (µs) spent in audits on this thread
+/// while it ran: how a plan's time splits into planning and auditing whatever planner (and
+/// fallback) ran the audits. Nested calls each see their own share.
+pub fn measure_audits<T>(f: impl FnOnce() -> T) -> (T, u128) {
+    let before = AUDIT_TIME_US.with(std::cell::Cell::get);
+    let out = f();
+    let after = AUDIT_TIME_US.with(std::cell::Cell::get);
+    (out, after.saturating_sub(before))
 }

@@ -339,8 +339,17 @@ fn lay(
 }
 
 impl Planner {
-    /// Plans with the grid-based baseline and audits the result.
+    /// Plans with the grid-based baseline and audits the result (`audit_time_us` is the
+    /// audit's share of `plan_time_us`).
     pub fn plan_grid(&self, units: &GridUnits) -> Result<Plan, PlanError> {
+        let (plan, audit_us) = crate::audit::measure_audits(|| self.plan_grid_unmeasured(units));
+        plan.map(|mut p| {
+            p.audit_time_us = audit_us;
+            p
+        })
+    }
+
+    fn plan_grid_unmeasured(&self, units: &GridUnits) -> Result<Plan, PlanError> {
         let started = std::time::Instant::now();
         let mut plan = self.attempt_grid(units);
         if !plan.steps.is_empty() {

@@ -234,6 +234,11 @@ pub struct Plan {
     pub audit: Option<AuditReport>,
     /// Wall-clock planning time including the audit and any alternatives (µs).
     pub plan_time_us: u128,
+    /// The part of `plan_time_us` spent in audits (µs): every re-simulation the planner ran for
+    /// this plan, failed alternatives and fallbacks included (measured by
+    /// [`crate::audit::measure_audits`]; 0 when nothing was audited or timing is off).
+    #[serde(default)]
+    pub audit_time_us: u128,
     /// The planning alternatives tried, in order, with their outcomes.
     pub attempts: Vec<String>,
     /// The checking-helm gain k (s) of the library's cells, if it was built in that mode: after

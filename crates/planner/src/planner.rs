@@ -319,8 +319,16 @@ impl Planner {
     }
 
     /// Plans with the alternatives in turn; returns the first plan whose audit passes, or the
-    /// first attempt's failure.
+    /// first attempt's failure. `plan_time_us` is the whole time, `audit_time_us` its audits.
     pub fn plan(&self) -> Result<Plan, PlanError> {
+        let (plan, audit_us) = crate::audit::measure_audits(|| self.plan_unmeasured());
+        plan.map(|mut p| {
+            p.audit_time_us = audit_us;
+            p
+        })
+    }
+
+    fn plan_unmeasured(&self) -> Result<Plan, PlanError> {
         let started = Instant::now();
         let mut attempts = Vec::new();
         let mut first: Option<Plan> = None;
@@ -380,6 +388,7 @@ impl Planner {
             steps,
             audit: None,
             plan_time_us: 0,
+            audit_time_us: 0,
             attempts: Vec::new(),
             checking_helm_gain_s: self.library.settings.checking_helm_gain_s,
             encounters: Vec::new(),

@@ -264,3 +264,38 @@ fn a_closed_stdout_is_not_a_panic() {
     assert!(!err.contains("panicked"), "{err}");
     assert_eq!(out.status.code(), Some(0), "{err}");
 }
+
+/// `timing` splits `plan_time_us` into planning and audit for every planner, and `--no-timing`
+/// zeroes all three.
+#[test]
+fn timing_splits_plan_and_audit_for_every_planner() {
+    for planner in ["step", "search", "grid"] {
+        let args = [
+            "plan",
+            &scenario("small-obstacle"),
+            "--json",
+            "--planner",
+            planner,
+        ];
+        let out = cgtc(&args);
+        assert!(out.status.success(), "{planner}");
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("json");
+        let total = v["plan_time_us"].as_u64().expect("plan_time_us");
+        let plan_us = v["timing"]["plan_us"].as_u64().expect("timing.plan_us");
+        let audit_us = v["timing"]["audit_us"].as_u64().expect("timing.audit_us");
+        assert_eq!(plan_us + audit_us, total, "{planner}");
+        assert!(
+            audit_us > 0,
+            "{planner}: an audited plan spent time in its audit"
+        );
+        let mut quiet = args.to_vec();
+        quiet.push("--no-timing");
+        let v: serde_json::Value = serde_json::from_slice(&cgtc(&quiet).stdout).expect("json");
+        assert_eq!(v["plan_time_us"], 0, "{planner}");
+        assert_eq!(
+            v["timing"],
+            serde_json::json!({"plan_us": 0, "audit_us": 0}),
+            "{planner}"
+        );
+    }
+}

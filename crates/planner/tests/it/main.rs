@@ -2,6 +2,7 @@
 //! bound, property
 //! tests, bad input.
 
+mod audit_step;
 mod bad_input;
 mod bounds;
 mod colregs;

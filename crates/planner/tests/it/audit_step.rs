@@ -1,0 +1,113 @@
+//! The convergence study that fixes the audit's integration step
+//! (`cgtc_planner::audit::AUDIT_STEP_MULTIPLE`): every bundled scenario planned by the step rule
+//! (`Planner::plan`) and by the search (`plan_search`), each plan re-simulated at steps of
+//! 1, 2, 4, … default steps and at half of each; the difference of the two tracks at the coarse
+//! track's samples estimates the coarse track's error (RK4: the error at h is 16/15 of it). The
+//! table is printed and copied into docs/performance.md:
+//!
+//! `cargo test -p cgtc-planner --release --test it audit_step -- --ignored --nocapture`
+//!
+//! Ignored by default: it plans 16 times and re-simulates each plan a dozen times (a study, not a
+//! check of behaviour; the verdicts at the adopted step are what the ordinary tests check).
+
+use cgtc_mmg::{Ship, ShipState, Simulator, Vessel};
+use cgtc_planner::audit::{
+    audit_with_step, resimulate, AUDIT_STEP_MULTIPLE, AUDIT_TRACK_TOLERANCE_M,
+};
+use cgtc_planner::{plan_search, Plan, Planner, Scenario};
+
+use crate::lib;
+
+/// The step multiples studied.
+const MULTIPLES: [f64; 7] = [1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0];
+
+/// Largest distance (m) between the positions of the track at step h and the track at h/2, at
+/// the coarse track's samples (sample i of the coarse track is sample 2i of the fine one).
+fn track_difference_m(coarse: &[ShipState], fine: &[ShipState]) -> f64 {
+    coarse
+        .iter()
+        .enumerate()
+        .filter_map(|(i, c)| fine.get(2 * i).map(|f| (c, f)))
+        .map(|(c, f)| (c.x_east_m - f.x_east_m).hypot(c.y_north_m - f.y_north_m))
+        .fold(0.0, f64::max)
+}
+
+fn plans() -> Vec<(String, Scenario, Plan, f64, f64)> {
+    let l = lib();
+    let mut out = Vec::new();
+    for (name, _) in cgtc_planner::BUNDLED_SCENARIOS {
+        let s = cgtc_planner::bundled_scenario(name).expect("scenario");
+        let planner = Planner::new(s.clone(), l.clone(), name).expect("planner");
+        let (domain, radius) = (planner.domain_m(), planner.radius_m());
+        let step = planner.plan().expect("plan");
+        let search = plan_search(&planner).expect("plan");
+        out.push((
+            format!("{name} (step rule)"),
+            s.clone(),
+            step,
+            domain,
+            radius,
+        ));
+        out.push((format!("{name} (search)"), s, search, domain, radius));
+    }
+    out
+}
+
+#[test]
+#[ignore = "a study: prints the table of docs/performance.md"]
+fn audit_step_convergence_study() {
+    let vessel = Vessel::bundled("paper-usv").expect("vessel");
+    let h0 = Simulator::default_step_s(&Ship::new(vessel.clone()).expect("ship"));
+    let plans = plans();
+    let mut worst = vec![0.0f64; MULTIPLES.len()];
+    println!(
+        "| plan | {} |",
+        MULTIPLES.map(|m| format!("{m}×")).join(" | ")
+    );
+    println!("|---|{}", "---|".repeat(MULTIPLES.len()));
+    for (label, s, plan, _, _) in &plans {
+        let mut row = Vec::new();
+        for (k, m) in MULTIPLES.iter().enumerate() {
+            let h = m * h0;
+            let coarse = resimulate(s, &vessel, plan, h).expect("coarse");
+            let fine = resimulate(s, &vessel, plan, 0.5 * h).expect("fine");
+            let d = track_difference_m(&coarse, &fine);
+            worst[k] = worst[k].max(d);
+            row.push(format!("{d:.2e}"));
+        }
+        println!("| {label} | {} |", row.join(" | "));
+    }
+    println!(
+        "| **largest** | {} |",
+        worst
+            .iter()
+            .map(|d| format!("**{d:.2e}**"))
+            .collect::<Vec<_>>()
+            .join(" | ")
+    );
+    let chosen = MULTIPLES
+        .iter()
+        .zip(&worst)
+        .filter(|(_, d)| **d <= AUDIT_TRACK_TOLERANCE_M)
+        .map(|(m, _)| *m)
+        .fold(0.0, f64::max);
+    println!("default step {h0:.4} s; largest multiple within {AUDIT_TRACK_TOLERANCE_M} m: {chosen} ({:.3} s); adopted {AUDIT_STEP_MULTIPLE}", chosen * h0);
+    assert!(
+        AUDIT_STEP_MULTIPLE <= chosen,
+        "the adopted multiple {AUDIT_STEP_MULTIPLE} is beyond what the study allows ({chosen})"
+    );
+    // The verdicts at the adopted step are those at the default step.
+    for (label, s, plan, domain, radius) in &plans {
+        let at = |h: f64| audit_with_step(s, &vessel, plan, *domain, *radius, h).expect("audit");
+        let (a, b) = (at(h0), at(AUDIT_STEP_MULTIPLE * h0));
+        assert_eq!(
+            a.passed, b.passed,
+            "{label}: {:?} vs {:?}",
+            a.failures, b.failures
+        );
+        println!(
+            "{label}: passed {} at both; min margin {:?} m vs {:?} m",
+            a.passed, a.min_margin_m, b.min_margin_m
+        );
+    }
+}
