@@ -47,6 +47,17 @@ pub fn audit_step_s(vessel: &Vessel) -> Result<f64, PlanError> {
     Ok(AUDIT_STEP_MULTIPLE * Simulator::default_step_s(&ship))
 }
 
+/// The own ship at the scenario's start, running straight at the service speed.
+fn start_state(scenario: &Scenario, vessel: &Vessel) -> ShipState {
+    let o = &scenario.own_ship;
+    ShipState::straight(
+        o.x_east_m,
+        o.y_north_m,
+        deg_to_rad(o.heading_deg),
+        vessel.service_speed_mps,
+    )
+}
+
 /// Re-simulates `plan` as one continuous MMG run with integration step `step_s` (the speed
 /// governor at the service speed, from the scenario's start): every state, the first at t = 0.
 pub fn resimulate(
@@ -57,13 +68,7 @@ pub fn resimulate(
 ) -> Result<Vec<ShipState>, PlanError> {
     let ship = Ship::new(vessel.clone())?;
     let sim = Simulator::governed(ship)?.with_step(step_s)?;
-    let o = &scenario.own_ship;
-    let start = ShipState::straight(
-        o.x_east_m,
-        o.y_north_m,
-        deg_to_rad(o.heading_deg),
-        vessel.service_speed_mps,
-    );
+    let start = start_state(scenario, vessel);
     let schedule = plan.rudder_schedule();
     let track = match plan.checking_helm_gain_s {
         None => sim.run_schedule(start, &schedule)?,
@@ -111,13 +116,7 @@ pub fn audit_with_step(
     step_s: f64,
 ) -> Result<AuditReport, PlanError> {
     let started = std::time::Instant::now();
-    let o = &scenario.own_ship;
-    let start = ShipState::straight(
-        o.x_east_m,
-        o.y_north_m,
-        deg_to_rad(o.heading_deg),
-        vessel.service_speed_mps,
-    );
+    let start = start_state(scenario, vessel);
     let track = resimulate(scenario, vessel, plan, step_s)?;
     let clearance = scenario.settings.clearance_m;
     // Exact per segment of the re-simulated track (closest approach in time for ships,
