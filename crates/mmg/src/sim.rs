@@ -353,7 +353,11 @@ impl Simulator {
 
     /// Advances one step.
     pub fn step(&self, s: &ShipState, helm: Helm<'_>) -> ShipState {
-        let h = self.step_s;
+        self.step_by(s, helm, self.step_s)
+    }
+
+    /// Advances by `h` seconds (one RK4 step of that length).
+    fn step_by(&self, s: &ShipState, helm: Helm<'_>, h: f64) -> ShipState {
         let y: Vec6 = [
             s.x_east_m,
             s.y_north_m,
@@ -481,6 +485,52 @@ impl Simulator {
             });
         }
         Ok(())
+    }
+
+    /// [`Self::run_schedule`] with steps that end where the right-hand side has a kink: at
+    /// each command time and where the gear's ramp toward a command ends (both known in closed
+    /// form), and at the schedule's end. Within each step the rudder is then smooth, so RK4
+    /// keeps its order and a longer step keeps its accuracy. Steps are at most `step_s`.
+    pub fn run_schedule_aligned(
+        &self,
+        initial: ShipState,
+        schedule: &RudderSchedule,
+    ) -> Result<Vec<ShipState>, MmgError> {
+        schedule.validate()?;
+        let end = initial.t_s + schedule.duration_s;
+        // A kink closer than this to a step's start or end is not worth a step of its own.
+        let min_step = 1e-6 * self.step_s;
+        let mut s = self.prepare(initial);
+        self.check(&s)?;
+        let mut track = Vec::with_capacity(
+            ((schedule.duration_s / self.step_s).ceil() as usize + 2 * schedule.commands.len() + 2)
+                .min(1 << 16),
+        );
+        track.push(s);
+        let helm = Helm::Schedule(schedule);
+        while s.t_s < end - min_step {
+            let t = s.t_s;
+            let mut stop = (t + self.step_s).min(end);
+            if let Some(ts) = schedule.switches_in(t + min_step, stop).next() {
+                stop = ts;
+            }
+            let target = schedule
+                .command_rad(t)
+                .clamp(-self.limit_rad, self.limit_rad);
+            let gap = (target - s.rudder_rad).abs();
+            if gap > 0.0 && self.rate_radps > 0.0 {
+                let ramp_end = t + gap / self.rate_radps;
+                if ramp_end > t + min_step && ramp_end < stop {
+                    stop = ramp_end;
+                }
+            }
+            let mut next = self.step_by(&s, helm, stop - t);
+            next.t_s = stop;
+            s = next;
+            self.check(&s)?;
+            track.push(s);
+        }
+        Ok(track)
     }
 
     /// Simulates a rudder schedule from `initial` for the schedule's duration. The schedule is

@@ -33,9 +33,10 @@ pub const STITCH_DRIFT_RATIO: f64 = 0.002;
 /// convergence study in `crates/planner/tests/it/audit_step.rs` (table in
 /// docs/performance.md): the largest power of two whose re-simulated track stays within
 /// [`AUDIT_TRACK_TOLERANCE_M`] of the track at half the step, over every bundled scenario's
-/// plan by both planners. The distance checks are exact per segment with the chord allowance,
-/// so a longer step loses no safety.
-pub const AUDIT_STEP_MULTIPLE: f64 = 1.0;
+/// plan by both planners (1.6 cm at 4×, 5.6 cm at 8×), with steps that end at the rudder's
+/// kinks ([`Simulator::run_schedule_aligned`]). The distance checks are exact per segment with
+/// the chord allowance, so a longer step loses no safety.
+pub const AUDIT_STEP_MULTIPLE: f64 = 4.0;
 
 /// How far (m) the audit's re-simulated track may lie from the converged one: the accuracy the
 /// audit step is chosen for (5 cm, far below every clearance and the stitching tolerance).
@@ -71,7 +72,7 @@ pub fn resimulate(
     let start = start_state(scenario, vessel);
     let schedule = plan.rudder_schedule();
     let track = match plan.checking_helm_gain_s {
-        None => sim.run_schedule(start, &schedule)?,
+        None => sim.run_schedule_aligned(start, &schedule)?,
         Some(k) => {
             // The checking helm from each step's release to its end, the schedule otherwise.
             let end = schedule.duration_s;

@@ -22,12 +22,16 @@ use crate::lib;
 const MULTIPLES: [f64; 7] = [1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0];
 
 /// Largest distance (m) between the positions of the track at step h and the track at h/2, at
-/// the coarse track's samples (sample i of the coarse track is sample 2i of the fine one).
+/// the coarse track's samples (the fine track interpolated linearly between its samples, which
+/// lie at most h/2 apart; the coarse samples are among the fine ones but for rounding).
 fn track_difference_m(coarse: &[ShipState], fine: &[ShipState]) -> f64 {
     coarse
         .iter()
-        .enumerate()
-        .filter_map(|(i, c)| fine.get(2 * i).map(|f| (c, f)))
+        .filter_map(|c| {
+            let k = fine.partition_point(|f| f.t_s < c.t_s - 1e-9);
+            let f = fine.get(k)?;
+            (f.t_s - c.t_s).abs().lt(&1e-6).then_some((c, f))
+        })
         .map(|(c, f)| (c.x_east_m - f.x_east_m).hypot(c.y_north_m - f.y_north_m))
         .fold(0.0, f64::max)
 }
@@ -107,6 +111,25 @@ fn audit_step_convergence_study() {
         );
         println!(
             "{label}: passed {} at both; min margin {:?} m vs {:?} m",
+            a.passed, a.min_margin_m, b.min_margin_m
+        );
+    }
+    // And on the 20 seeded fields, the step rule's plans.
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/fields");
+    for k in 1..=20 {
+        let s = Scenario::load(&root.join(format!("field-{k:02}.ron"))).expect("field");
+        let planner = Planner::new(s.clone(), lib(), "field").expect("planner");
+        let plan = planner.plan().expect("plan");
+        let (d, r) = (planner.domain_m(), planner.radius_m());
+        let at = |h: f64| audit_with_step(&s, &vessel, &plan, d, r, h).expect("audit");
+        let (a, b) = (at(h0), at(AUDIT_STEP_MULTIPLE * h0));
+        assert_eq!(
+            a.passed, b.passed,
+            "field-{k:02}: {:?} vs {:?}",
+            a.failures, b.failures
+        );
+        println!(
+            "field-{k:02}: passed {} at both; min margin {:?} m vs {:?} m",
             a.passed, a.min_margin_m, b.min_margin_m
         );
     }
