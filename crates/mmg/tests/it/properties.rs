@@ -225,3 +225,59 @@ fn pull_out_decay_agrees_with_the_linear_time_constant_on_each_side() {
         );
     }
 }
+
+/// The kink-aligned run (the audit's) ends exactly at the schedule's end, lands a step end on
+/// every command time, and agrees with the fixed-step run (both converge to the same track).
+#[test]
+fn the_aligned_run_ends_on_commands_and_agrees_with_the_fixed_step_run() {
+    let s = crate::sim("paper-usv");
+    let schedule = RudderSchedule {
+        commands: vec![
+            RudderCommand {
+                t_s: 3.33,
+                rudder_deg: 20.0,
+            },
+            RudderCommand {
+                t_s: 17.71,
+                rudder_deg: 0.0,
+            },
+            RudderCommand {
+                t_s: 31.05,
+                rudder_deg: -12.5,
+            },
+        ],
+        duration_s: 60.01,
+    };
+    let start = ShipState::straight(0.0, 0.0, 0.0, s.ship().vessel().service_speed_mps);
+    let aligned = s.run_schedule_aligned(start, &schedule).expect("aligned");
+    let last = aligned.last().expect("states");
+    assert!((last.t_s - 60.01).abs() < 1e-9, "ends at {}", last.t_s);
+    for c in &schedule.commands {
+        assert!(
+            aligned.iter().any(|x| (x.t_s - c.t_s).abs() < 1e-9),
+            "no step ends at the command time {}",
+            c.t_s
+        );
+    }
+    let fixed = s
+        .with_step(0.25 * s.step_s())
+        .expect("sim")
+        .run_schedule(start, &schedule)
+        .expect("fixed");
+    let f = fixed
+        .iter()
+        .min_by(|a, b| {
+            (a.t_s - last.t_s)
+                .abs()
+                .total_cmp(&(b.t_s - last.t_s).abs())
+        })
+        .expect("states");
+    // The fixed run's nearest sample may lie up to a quarter step from 60.01 s: compare after
+    // moving it along its velocity.
+    let dt = last.t_s - f.t_s;
+    let (sn, cs) = f.heading_rad.sin_cos();
+    let x = f.x_east_m + dt * (f.u_mps * sn + f.v_mps * cs);
+    let y = f.y_north_m + dt * (f.u_mps * cs - f.v_mps * sn);
+    let d = (x - last.x_east_m).hypot(y - last.y_north_m);
+    assert!(d < 0.05, "aligned and fixed-step runs differ by {d} m");
+}
