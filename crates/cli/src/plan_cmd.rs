@@ -426,12 +426,19 @@ pub fn run(args: PlanArgs) -> Result<ExitCode> {
                 a.max_stitch_error_m
             );
         }
-        for e in &plan.encounters {
+        // The verdicts judged on the audit's re-simulated track when there is one (every
+        // planner's), in the names plan.json uses.
+        let name = |v: serde_json::Value| v.as_str().map_or_else(|| v.to_string(), String::from);
+        let encounters = plan
+            .audit
+            .as_ref()
+            .map_or(&plan.encounters, |a| &a.encounters);
+        for e in encounters {
             outln!(
-                "  ship {}: {:?}, {:?}; first action {}; passed {}; {}",
+                "  ship {}: {}, {}; first action {}; passed {}; {}",
                 e.ship,
-                e.kind,
-                e.role,
+                name(serde_json::json!(e.kind)),
+                name(serde_json::json!(e.role)),
                 match (e.first_action_t_s, e.first_action_deg) {
                     (Some(t), Some(d)) => format!("{d:+.0}° at {t:.0} s"),
                     _ => "none".into(),

@@ -245,9 +245,18 @@ impl Check<'_> {
 impl Scenario {
     /// Parses and validates a scenario; `origin` names it in errors.
     pub fn from_ron(text: &str, origin: &str) -> Result<Scenario, PlanError> {
-        let s: Scenario = ron::from_str(text).map_err(|e| PlanError::Parse {
-            origin: origin.to_string(),
-            message: format!("malformed scenario RON: {e}"),
+        let s: Scenario = ron::from_str(text).map_err(|e| {
+            let text = e.to_string();
+            // RON's words for a bare value where an option is declared do not say what to write.
+            let hint = if text.contains("Expected option") {
+                " (this field is optional: write Some(value), e.g. Some(600.0), or None)"
+            } else {
+                ""
+            };
+            PlanError::Parse {
+                origin: origin.to_string(),
+                message: format!("malformed scenario RON: {text}{hint}"),
+            }
         })?;
         s.validate(origin)?;
         Ok(s)

@@ -328,3 +328,14 @@ fn a_ship_faster_than_the_bound_is_refused_unless_the_bound_is_raised() {
         assert!(e.contains("settings.max_ship_speed_mps"), "{bad}: {e}");
     }
 }
+
+#[test]
+fn a_bare_value_for_an_optional_field_says_how_to_write_it() {
+    // `domain_radius_m: 600.0` where the field is an option: the parse error says to write
+    // Some(…) or None.
+    let text = r#"Scenario(name: "x", own_ship: OwnShip(vessel: "paper-usv", x_east_m: 0.0, y_north_m: 0.0, heading_deg: 0.0, domain_radius_m: 600.0), destination: Destination(x_east_m: 0.0, y_north_m: 5000.0, arrival_tolerance_m: 300.0))"#;
+    let e = Scenario::from_ron(text, "test")
+        .expect_err("bare option")
+        .to_string();
+    assert!(e.contains("Some(value)") && e.contains("None"), "{e}");
+}
