@@ -569,25 +569,28 @@ impl GoalDistances {
         if self.clear(p, &self.goal, usize::MAX) {
             return straight;
         }
-        // Circles in the order of their cheap bound dist(p, c) + the least node distance; a
-        // circle's exact term (the least |p − v| + D(v) over its nodes) is at least that bound,
-        // so the scan stops once the bound passes the best term found.
-        let mut order: Vec<(f64, usize)> = self
-            .circles
-            .iter()
-            .zip(&self.least_m)
-            .enumerate()
-            .filter(|(_, (_, l))| l.is_finite())
-            .map(|(k, (c, l))| (((p - c.center).norm() - c.radius_m).max(0.0) + l, k))
-            .collect();
-        order.sort_by(|a, b| a.0.total_cmp(&b.0));
-        let mut best = f64::INFINITY;
-        for (bound, k) in order {
-            if bound >= best {
-                break;
-            }
-            for (q, &(_, dist)) in self.node_points[k].iter().zip(&self.nodes[k]) {
-                best = best.min((q - p).norm() + dist);
+        // A circle's exact term (the least |p − v| + D(v) over its nodes) is at least its cheap
+        // bound dist(p, c) + its least node distance, so a circle whose bound does not beat the
+        // best term found is skipped; the circle of the least bound goes first, so that the
+        // bound prunes from the start. No allocation: this runs for every child of a search.
+        let bound = |k: usize| {
+            let c = &self.circles[k];
+            ((p - c.center).norm() - c.radius_m).max(0.0) + self.least_m[k]
+        };
+        let exact = |k: usize| {
+            self.node_points[k]
+                .iter()
+                .zip(&self.nodes[k])
+                .map(|(q, &(_, dist))| (q - p).norm() + dist)
+                .fold(f64::INFINITY, f64::min)
+        };
+        let first = (0..self.circles.len())
+            .filter(|&k| self.least_m[k].is_finite())
+            .min_by(|&a, &b| bound(a).total_cmp(&bound(b)));
+        let mut best = first.map_or(f64::INFINITY, exact);
+        for k in 0..self.circles.len() {
+            if Some(k) != first && self.least_m[k].is_finite() && bound(k) < best {
+                best = best.min(exact(k));
             }
         }
         straight.max(if best.is_finite() { best } else { straight })

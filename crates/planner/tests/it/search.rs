@@ -92,10 +92,7 @@ fn a_tiny_budget_is_told_apart_from_an_empty_lattice() {
     let planner = Planner::new(s.clone(), lib(), "test").expect("planner");
     let (plan, stats) = SearchPlanner::new(&planner).attempt();
     assert_eq!(stats.outcome, SearchOutcome::BudgetExceeded);
-    let plan = cgtc_planner::Plan {
-        search: Some(stats),
-        ..plan
-    };
+    assert_eq!(stats.expansions, 1);
     assert_eq!(plan.status, Status::Failed);
     assert!(plan.reason.contains("budget exceeded"), "{}", plan.reason);
     // It names the budget that ran out and carries no measured time, so it is the same text
@@ -104,10 +101,6 @@ fn a_tiny_budget_is_told_apart_from_an_empty_lattice() {
         plan.reason.contains("settings.search.max_expansions") && !plan.reason.contains(" ms"),
         "{}",
         plan.reason
-    );
-    assert_eq!(
-        plan.search.as_ref().map(|x| x.outcome),
-        Some(SearchOutcome::BudgetExceeded)
     );
 }
 
