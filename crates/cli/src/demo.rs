@@ -102,7 +102,7 @@ pub fn run(args: DemoArgs) -> Result<ExitCode> {
         let plan = crate::plan_cmd::plan_with(
             crate::plan_cmd::PlannerKind::Search,
             scenario.clone(),
-            lib.clone(),
+            &lib,
             name,
         )?;
         let dir = args.out.join("scenarios").join(name).join("search");

@@ -391,7 +391,7 @@ fn evaluate_one(
         Ok(s) => s,
         Err(e) => return json!({"file": file, "status": "error", "reason": e.to_string()}),
     };
-    let plan = match plan_with(kind, scenario.clone(), library.clone(), &file) {
+    let plan = match plan_with(kind, scenario.clone(), library, &file) {
         Ok(p) => p,
         Err(e) => {
             return json!({"file": file, "scenario": scenario.name, "status": "error", "reason": format!("{e:#}")})

@@ -121,6 +121,7 @@ fn free_water_with(heading_deg: f64, radius: f64, relations: cgtc_planner::Relat
     Scenario {
         name: format!("free water from {heading_deg}°"),
         description: String::new(),
+        origin: None,
         own_ship: cgtc_planner::OwnShip {
             vessel: "paper-usv".into(),
             x_east_m: 0.0,

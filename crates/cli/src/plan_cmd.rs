@@ -1,6 +1,5 @@
 //! `cgtc plan SCENARIO`: plan, audit, and write plan.json, trajectory.csv and plot.svg.
 
-use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -9,7 +8,6 @@ use cgtc_cells::CellLibrary;
 use cgtc_planner::{Plan, Scenario, Status};
 use cgtc_plot::{diverging_color, padded_extent, Figure, Style};
 use clap::Args;
-use serde_json::{json, Value};
 
 /// Exit code of a plan that failed.
 pub const EXIT_PLAN_FAILED: u8 = 3;
@@ -21,9 +19,12 @@ pub struct PlanArgs {
     /// A cell library file (default: the scenario's, else the embedded default).
     #[arg(long)]
     pub library: Option<PathBuf>,
-    /// Write plan.json, trajectory.csv and plot.svg into this folder.
+    /// Write plan.json, trajectory.csv, plot.svg and plan.geojson into this folder.
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Write the plan as GeoJSON to this file (WGS84 when the scenario has an origin).
+    #[arg(long)]
+    pub geojson: Option<PathBuf>,
     /// Print plan.json to stdout instead of a table.
     #[arg(long)]
     pub json: bool,
@@ -37,7 +38,7 @@ pub struct PlanArgs {
     pub planner: PlannerKind,
 }
 
-/// Which planner.
+/// Which planner (the CLI's names for [`cgtc_planner::PlannerKind`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum PlannerKind {
     /// The paper's step rule on the circle grid (one step at a time).
@@ -49,144 +50,32 @@ pub enum PlannerKind {
     Grid,
 }
 
-/// Plans `scenario` with the chosen planner.
+impl From<PlannerKind> for cgtc_planner::PlannerKind {
+    fn from(k: PlannerKind) -> Self {
+        match k {
+            PlannerKind::Step => cgtc_planner::PlannerKind::Step,
+            PlannerKind::Search => cgtc_planner::PlannerKind::Search,
+            PlannerKind::Grid => cgtc_planner::PlannerKind::Grid,
+        }
+    }
+}
+
+/// Plans `scenario` with the chosen planner ([`cgtc_planner::plan_with`]).
 pub fn plan_with(
     kind: PlannerKind,
     scenario: Scenario,
-    library: CellLibrary,
+    library: &CellLibrary,
     origin: &str,
 ) -> Result<Plan> {
-    let planner = cgtc_planner::Planner::new(scenario.clone(), library.clone(), origin)?;
-    let units = match kind {
-        PlannerKind::Grid => Some(cgtc_planner::GridUnits::build(planner.vessel(), &library)?),
-        _ => None,
-    };
-    // Every planner's audits are measured the same way (the search's fallback to the step
-    // rule included), so `timing.audit_us` means one thing for all of them.
-    let (plan, audit_us) = cgtc_planner::audit::measure_audits(|| match (kind, &units) {
-        (PlannerKind::Grid, Some(units)) => planner.plan_grid(units),
-        (PlannerKind::Search, _) => cgtc_planner::plan_search(&planner),
-        _ => planner.plan(),
-    });
-    let mut plan = plan?;
-    plan.audit_time_us = audit_us;
-    Ok(plan)
+    Ok(cgtc_planner::plan_with(
+        kind.into(),
+        scenario,
+        library,
+        origin,
+    )?)
 }
 
-fn finite(v: f64) -> Value {
-    if v.is_finite() {
-        json!(v)
-    } else {
-        Value::Null
-    }
-}
-
-/// The plan.json document.
-pub fn plan_json(plan: &Plan, scenario: &Scenario) -> Value {
-    let steps: Vec<Value> = plan
-        .steps
-        .iter()
-        .map(|s| {
-            json!({
-                "rudder_deg": s.rudder_deg,
-                "heading_deg": s.start.heading_deg,
-                "x_m": s.start.x_east_m,
-                "y_m": s.start.y_north_m,
-                "t_s": s.start_t_s,
-                "reason": s.reason.label(),
-                "reason_detail": s.reason,
-                "heading_change_deg": s.heading_change_deg,
-                "central_angle_deg": s.central_angle_deg,
-                "release_t_s": s.release_t_s,
-                "end_x_m": s.end.x_east_m,
-                "end_y_m": s.end.y_north_m,
-                "end_heading_deg": s.end.heading_deg,
-                "end_t_s": s.end_t_s,
-                "partial": s.partial,
-            })
-        })
-        .collect();
-    let min = |v: &[f64]| v.iter().copied().fold(f64::INFINITY, f64::min);
-    let audit = plan.audit.as_ref().map(|a| {
-        json!({
-            "passed": a.passed,
-            "min_margin_m": a.min_margin_m,
-            "max_stitch_error_m": a.max_stitch_error_m,
-            "max_stitch_heading_error_deg": a.max_stitch_heading_error_deg,
-            "clearance_per_obstacle_m": a.clearance_per_obstacle_m.iter().map(|v| finite(*v)).collect::<Vec<_>>(),
-            "distance_per_ship_m": a.distance_per_ship_m.iter().map(|v| finite(*v)).collect::<Vec<_>>(),
-            "final_distance_m": a.final_distance_m,
-            "failures": a.failures,
-        })
-    });
-    let s = &plan.summary;
-    json!({
-        "scenario": plan.scenario,
-        "vessel": plan.vessel,
-        "status": match plan.status { Status::Reached => "reached", Status::Failed => "failed" },
-        "reason": plan.reason,
-        "steps": steps,
-        "distance_m": s.distance_m,
-        "time_s": s.time_s,
-        "steering_count": s.steering_count,
-        "steering_threshold_deg": scenario.settings.steering_threshold_deg,
-        "steering_cost_deg": s.steering_cost_deg,
-        "total_heading_change_deg": s.total_heading_change_deg,
-        "min_clearance_m": finite(min(&s.min_clearance_per_obstacle_m)),
-        "min_clearance_per_obstacle_m": s.min_clearance_per_obstacle_m.iter().map(|v| finite(*v)).collect::<Vec<_>>(),
-        "min_ship_distance_m": finite(min(&s.min_distance_per_ship_m)),
-        "min_distance_per_ship_m": s.min_distance_per_ship_m.iter().map(|v| finite(*v)).collect::<Vec<_>>(),
-        "final_distance_m": s.final_distance_m,
-        "plan_time_us": plan.plan_time_us,
-        "timing": {
-            "plan_us": plan.plan_time_us.saturating_sub(plan.audit_time_us),
-            "audit_us": plan.audit_time_us,
-        },
-        "audit": audit,
-        "attempts": plan.attempts,
-        "encounters": encounters_json(&plan.encounters),
-        "audit_encounters": plan.audit.as_ref().map(|a| encounters_json(&a.encounters)),
-        "search": plan.search,
-    })
-}
-
-/// The encounters as plan.json writes them (violations as their rule text).
-fn encounters_json(list: &[cgtc_planner::EncounterReport]) -> Value {
-    Value::Array(
-        list.iter()
-            .map(|e| {
-                json!({
-                    "ship": e.ship,
-                    "type": e.kind,
-                    "role": e.role,
-                    "initial_dcpa_m": e.initial_dcpa_m,
-                    "initial_tcpa_s": e.initial_tcpa_s,
-                    "first_action_t_s": e.first_action_t_s,
-                    "first_action_deg": e.first_action_deg,
-                    "min_distance_m": e.min_distance_m,
-                    "passed": e.passed,
-                    "compliant": e.compliant,
-                    "violations": e.violations.iter().map(|v| v.to_string()).collect::<Vec<_>>(),
-                })
-            })
-            .collect(),
-    )
-}
-
-/// trajectory.csv: every track sample of every step.
-pub fn trajectory_csv(plan: &Plan) -> String {
-    let mut csv = String::from("step,t_s,x_east_m,y_north_m,heading_deg,rudder_deg\n");
-    for (k, s) in plan.steps.iter().enumerate() {
-        for p in &s.track {
-            let _ = writeln!(
-                csv,
-                "{k},{:.3},{:.3},{:.3},{:.4},{:.4}",
-                p[0], p[1], p[2], p[3], p[4]
-            );
-        }
-    }
-    csv
-}
+pub use cgtc_planner::{plan_json, trajectory_csv};
 
 /// plot.svg: obstacles, domains, cell circles, the track coloured by rudder, ships with time marks.
 /// The scenario's obstacle circles, filled, each with its clearance ring dashed.
@@ -366,7 +255,7 @@ pub fn run(args: PlanArgs) -> Result<ExitCode> {
         },
     };
     let radius = library.settings.radius_m;
-    let mut plan = plan_with(args.planner, scenario.clone(), library, &origin)?;
+    let mut plan = plan_with(args.planner, scenario.clone(), &library, &origin)?;
     if args.no_timing {
         plan.plan_time_us = 0;
         plan.audit_time_us = 0;
@@ -379,6 +268,15 @@ pub fn run(args: PlanArgs) -> Result<ExitCode> {
         write(dir, "plan.json", &text)?;
         write(dir, "trajectory.csv", &trajectory_csv(&plan))?;
         write(dir, "plot.svg", &plot_svg(&plan, &scenario, radius, domain))?;
+    }
+    if args.out.is_some() || args.geojson.is_some() {
+        let geo = serde_json::to_string(&cgtc_planner::plan_geojson(&plan, &scenario, domain)?)?;
+        if let Some(dir) = &args.out {
+            write(dir, "plan.geojson", &geo)?;
+        }
+        if let Some(path) = &args.geojson {
+            crate::write::write_file(path, &geo)?;
+        }
     }
     if args.json {
         outln!("{text}");
@@ -463,7 +361,7 @@ pub fn run(args: PlanArgs) -> Result<ExitCode> {
         );
         if let Some(dir) = &args.out {
             outln!(
-                "  wrote plan.json, trajectory.csv, plot.svg to {}",
+                "  wrote plan.json, trajectory.csv, plot.svg, plan.geojson to {}",
                 dir.display()
             );
         }

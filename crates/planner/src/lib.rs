@@ -15,14 +15,19 @@
 //! re-simulation that uses only the ship model and the scenario.
 //!
 //! Dependencies: `cgtc-mmg`, `cgtc-cells`, `cgtc-fit` (root finding), `nalgebra` (geometry),
-//! `serde` + `ron` (scenarios), `thiserror`.
+//! `serde` + `ron` (scenarios), `serde_json` (plan.json, written here so that every front end
+//! writes the same bytes), `thiserror`.
 #![deny(missing_docs)]
 
 pub mod audit;
 pub mod bounds;
 pub mod colregs;
 pub mod error;
+pub mod geo;
+mod geo_scenario;
+pub mod geojson;
 pub mod grid;
+pub mod output;
 pub mod plan;
 pub mod planner;
 pub mod scenario;
@@ -33,7 +38,10 @@ pub mod world;
 pub use audit::audit;
 pub use colregs::{ColregsSettings, EncounterKind, EncounterReport, Passed, Role, Violation};
 pub use error::PlanError;
+pub use geo::{GeoFrame, LatLon};
+pub use geojson::plan_geojson;
 pub use grid::{GridUnit, GridUnits};
+pub use output::{plan_json, plan_with, trajectory_csv, PlannerKind};
 pub use plan::{AuditReport, Plan, Side, Status, Step, StepReason, Summary};
 pub use planner::{start_margin_m, PlanOptions, Planner, SidePolicy, ALTERNATIVES};
 pub use scenario::{

@@ -14,6 +14,11 @@ pub struct Scenario {
     /// What the scenario shows.
     #[serde(default)]
     pub description: String,
+    /// The geographic origin of the east-north plane (WGS84). With one, positions may be given
+    /// in latitude/longitude (they are converted when the scenario is read, so a `Scenario` is
+    /// always metric) and outputs such as GeoJSON are written in WGS84. See [`crate::geo`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub origin: Option<crate::geo::LatLon>,
     /// The own ship.
     pub own_ship: OwnShip,
     /// Where to go.
@@ -245,7 +250,7 @@ impl Check<'_> {
 impl Scenario {
     /// Parses and validates a scenario; `origin` names it in errors.
     pub fn from_ron(text: &str, origin: &str) -> Result<Scenario, PlanError> {
-        let s: Scenario = ron::from_str(text).map_err(|e| {
+        let s: crate::geo_scenario::RawScenario = ron::from_str(text).map_err(|e| {
             let text = e.to_string();
             // RON's words for a bare value where an option is declared do not say what to write.
             let hint = if text.contains("Expected option") {
@@ -258,8 +263,23 @@ impl Scenario {
                 message: format!("malformed scenario RON: {text}{hint}"),
             }
         })?;
-        s.validate(origin)?;
-        Ok(s)
+        s.finish(origin)
+    }
+
+    /// Parses and validates a scenario written as JSON (the same fields as the RON format; what
+    /// the Python package passes); `origin` names it in errors.
+    pub fn from_json(text: &str, origin: &str) -> Result<Scenario, PlanError> {
+        let s: crate::geo_scenario::RawScenario =
+            serde_json::from_str(text).map_err(|e| PlanError::Parse {
+                origin: origin.to_string(),
+                message: format!("malformed scenario JSON: {e}"),
+            })?;
+        s.finish(origin)
+    }
+
+    /// The scenario as JSON (the same fields as the RON format, positions in metres).
+    pub fn to_json(&self) -> String {
+        serde_json::to_string(self).unwrap_or_default()
     }
 
     /// Reads a scenario file.

@@ -7,6 +7,7 @@ mod bad_input;
 mod bounds;
 mod colregs;
 mod free_water;
+mod geo;
 mod look_ahead;
 mod properties;
 mod scenarios;
@@ -20,6 +21,7 @@ pub fn free(heading_deg: f64, dest: (f64, f64)) -> Scenario {
     Scenario {
         name: "test".into(),
         description: String::new(),
+        origin: None,
         own_ship: OwnShip {
             vessel: "paper-usv".into(),
             x_east_m: 0.0,

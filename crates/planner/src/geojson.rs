@@ -1,0 +1,238 @@
+//! A plan as GeoJSON (RFC 7946), for QGIS and any map viewer: the planned track, the cell
+//! ends, the obstacles, the moving ships' tracks and domains, the destination.
+//!
+//! With a scenario origin the coordinates are WGS84 longitude/latitude (through
+//! [`crate::geo`]) and headings are true headings; without one they are the plane's east/north
+//! metres, and the collection says so in a foreign member `cgtc_frame` (RFC 7946 §6.1), since
+//! GeoJSON itself knows only WGS84. Circles (obstacles, domains, the arrival circle) are
+//! polygons of [`CIRCLE_VERTICES`] vertices, counterclockwise as §3.1.6 asks. A plan whose
+//! features cross the antimeridian is refused with an error: GeoJSON would need them split there
+//! (§3.1.9), which this writer does not do.
+
+use serde_json::{json, Map, Value};
+
+use crate::error::PlanError;
+use crate::geo::GeoFrame;
+use crate::plan::Plan;
+use crate::scenario::{MovingShip, Scenario};
+
+/// Vertices of a circle drawn as a polygon.
+pub const CIRCLE_VERTICES: usize = 72;
+
+/// Longitude/latitude rounding (deg): 1e-8° is ≈ 1 mm.
+const DEG_DECIMALS: f64 = 1e8;
+
+struct Writer<'a> {
+    frame: Option<GeoFrame>,
+    scenario: &'a Scenario,
+}
+
+fn round(v: f64, scale: f64) -> f64 {
+    (v * scale).round() / scale
+}
+
+impl Writer<'_> {
+    fn err(&self, message: String) -> PlanError {
+        PlanError::Infeasible {
+            origin: self.scenario.name.clone(),
+            message: format!("GeoJSON: {message}"),
+        }
+    }
+
+    /// A GeoJSON position of a plane point.
+    fn position(&self, x: f64, y: f64) -> Result<Value, PlanError> {
+        match &self.frame {
+            None => Ok(json!([round(x, 1e3), round(y, 1e3)])),
+            Some(f) => {
+                let p = f.to_latlon(x, y).map_err(|e| self.err(e.to_string()))?;
+                Ok(json!([
+                    round(p.lon_deg, DEG_DECIMALS),
+                    round(p.lat_deg, DEG_DECIMALS)
+                ]))
+            }
+        }
+    }
+
+    /// A heading as the map should show it: true with an origin, the plane's without.
+    fn heading(&self, x: f64, y: f64, grid_deg: f64) -> Result<f64, PlanError> {
+        match &self.frame {
+            None => Ok(grid_deg),
+            Some(f) => f
+                .true_heading_deg(x, y, grid_deg)
+                .map_err(|e| self.err(e.to_string())),
+        }
+    }
+
+    fn circle(&self, x: f64, y: f64, r: f64) -> Result<Value, PlanError> {
+        let mut ring = Vec::with_capacity(CIRCLE_VERTICES + 1);
+        for k in 0..=CIRCLE_VERTICES {
+            // Mathematical angle from east, increasing: counterclockwise on the map.
+            let a = std::f64::consts::TAU * (k % CIRCLE_VERTICES) as f64 / CIRCLE_VERTICES as f64;
+            ring.push(self.position(x + r * a.cos(), y + r * a.sin())?);
+        }
+        Ok(json!({"type": "Polygon", "coordinates": [ring]}))
+    }
+}
+
+fn feature(geometry: Value, properties: Value) -> Value {
+    json!({"type": "Feature", "geometry": geometry, "properties": properties})
+}
+
+fn ship_at(sh: &MovingShip, t: f64) -> (f64, f64) {
+    let c = sh.course_deg.to_radians();
+    (
+        sh.x_east_m + sh.speed_mps * t * c.sin(),
+        sh.y_north_m + sh.speed_mps * t * c.cos(),
+    )
+}
+
+/// The plan as a GeoJSON FeatureCollection. `domain_m` is the own ship's domain radius.
+pub fn plan_geojson(plan: &Plan, scenario: &Scenario, domain_m: f64) -> Result<Value, PlanError> {
+    let frame = match scenario.origin {
+        Some(o) => Some(GeoFrame::new(o).map_err(|e| PlanError::Infeasible {
+            origin: scenario.name.clone(),
+            message: format!("GeoJSON: the origin: {e}"),
+        })?),
+        None => None,
+    };
+    let w = Writer { frame, scenario };
+    let mut features = Vec::new();
+    let points: Vec<(usize, &[f64; 5])> = plan
+        .steps
+        .iter()
+        .enumerate()
+        .flat_map(|(k, s)| s.track.iter().map(move |p| (k, p)))
+        .collect();
+    if points.len() >= 2 {
+        let mut coords = Vec::with_capacity(points.len());
+        let (mut t, mut heading, mut rudder, mut step) = (vec![], vec![], vec![], vec![]);
+        for (k, p) in &points {
+            coords.push(w.position(p[1], p[2])?);
+            t.push(round(p[0], 1e3));
+            heading.push(round(w.heading(p[1], p[2], p[3])?, 1e4));
+            rudder.push(round(p[4], 1e4));
+            step.push(*k);
+        }
+        features.push(feature(
+            json!({"type": "LineString", "coordinates": coords}),
+            json!({
+                "kind": "track",
+                "scenario": plan.scenario,
+                "vessel": plan.vessel,
+                "status": match plan.status { crate::Status::Reached => "reached", crate::Status::Failed => "failed" },
+                "distance_m": plan.summary.distance_m,
+                "time_s": plan.summary.time_s,
+                // One value per coordinate, in order (the per-point properties of a LineString).
+                "t_s": t,
+                "heading_deg": heading,
+                "rudder_deg": rudder,
+                "step": step,
+            }),
+        ));
+    }
+    for (k, s) in plan.steps.iter().enumerate() {
+        features.push(feature(
+            json!({"type": "Point", "coordinates": w.position(s.end.x_east_m, s.end.y_north_m)?}),
+            json!({
+                "kind": "cell_end",
+                "step": k,
+                "t_s": round(s.end_t_s, 1e3),
+                "heading_deg": round(w.heading(s.end.x_east_m, s.end.y_north_m, s.end.heading_deg)?, 1e4),
+                "rudder_deg": round(s.rudder_deg, 1e4),
+                "reason": s.reason.label(),
+            }),
+        ));
+    }
+    let clearance = scenario.settings.clearance_m;
+    for (i, ob) in scenario.obstacles.iter().enumerate() {
+        features.push(feature(
+            w.circle(ob.x_east_m, ob.y_north_m, ob.radius_m)?,
+            json!({"kind": "obstacle", "index": i, "name": ob.name, "radius_m": ob.radius_m, "clearance_m": clearance}),
+        ));
+    }
+    let end_t = plan.summary.time_s.max(0.0);
+    for (j, sh) in scenario.ships.iter().enumerate() {
+        let (x0, y0) = ship_at(sh, 0.0);
+        let (x1, y1) = ship_at(sh, end_t);
+        features.push(feature(
+            json!({"type": "LineString", "coordinates": [w.position(x0, y0)?, w.position(x1, y1)?]}),
+            json!({"kind": "ship_track", "ship": j, "name": sh.name, "t_s": [0.0, round(end_t, 1e3)],
+                   "course_deg": round(w.heading(x0, y0, sh.course_deg)?, 1e4), "speed_mps": sh.speed_mps}),
+        ));
+        // The domain at t = 0 and at the own ship's closest approach on the planned track.
+        let closest = points
+            .iter()
+            .map(|(_, p)| {
+                let (x, y) = ship_at(sh, p[0]);
+                ((p[1] - x).hypot(p[2] - y), p[0])
+            })
+            .min_by(|a, b| a.0.total_cmp(&b.0));
+        let mut times = vec![0.0];
+        if let Some((_, t)) = closest {
+            times.push(t);
+        }
+        for (n, t) in times.into_iter().enumerate() {
+            let (x, y) = ship_at(sh, t);
+            features.push(feature(
+                w.circle(x, y, sh.domain_radius_m)?,
+                json!({"kind": "ship_domain", "ship": j, "name": sh.name, "t_s": round(t, 1e3),
+                       "at": if n == 0 { "start" } else { "closest_approach" }, "radius_m": sh.domain_radius_m}),
+            ));
+        }
+    }
+    let o = &scenario.own_ship;
+    features.push(feature(
+        w.circle(o.x_east_m, o.y_north_m, domain_m)?,
+        json!({"kind": "own_domain", "t_s": 0.0, "radius_m": domain_m}),
+    ));
+    let d = &scenario.destination;
+    features.push(feature(
+        json!({"type": "Point", "coordinates": w.position(d.x_east_m, d.y_north_m)?}),
+        json!({"kind": "destination", "arrival_tolerance_m": d.arrival_tolerance_m}),
+    ));
+    features.push(feature(
+        w.circle(d.x_east_m, d.y_north_m, d.arrival_tolerance_m)?,
+        json!({"kind": "arrival_circle", "radius_m": d.arrival_tolerance_m}),
+    ));
+    if w.frame.is_some() {
+        check_longitudes(&features).map_err(|m| w.err(m))?;
+    }
+    let mut doc = Map::new();
+    doc.insert("type".into(), json!("FeatureCollection"));
+    if w.frame.is_none() {
+        doc.insert(
+            "cgtc_frame".into(),
+            json!("local east-north plane, metres (the scenario has no origin, so not WGS84)"),
+        );
+    }
+    doc.insert("features".into(), Value::Array(features));
+    Ok(Value::Object(doc))
+}
+
+/// Refuses a collection whose features jump across the antimeridian (see the module docs).
+fn check_longitudes(features: &[Value]) -> Result<(), String> {
+    fn walk(v: &Value, out: &mut Vec<f64>) {
+        match v {
+            Value::Array(a) if a.len() == 2 && a.iter().all(Value::is_number) => {
+                out.push(a[0].as_f64().unwrap_or(0.0));
+            }
+            Value::Array(a) => a.iter().for_each(|x| walk(x, out)),
+            _ => {}
+        }
+    }
+    let mut lons = Vec::new();
+    for f in features {
+        walk(&f["geometry"]["coordinates"], &mut lons);
+    }
+    let (lo, hi) = lons
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+            (a.min(x), b.max(x))
+        });
+    if hi - lo > 180.0 {
+        return Err(format!(
+            "the plan crosses the antimeridian (longitudes {lo:.3}° to {hi:.3}°), which GeoJSON would need split (RFC 7946 §3.1.9); not supported"
+        ));
+    }
+    Ok(())
+}

@@ -1,0 +1,194 @@
+//! What a plan is written as: plan.json and trajectory.csv, one definition for the CLI, the
+//! Python package and any other front end (so that their outputs are the same bytes), and the
+//! choice of planner by name.
+
+use std::fmt::Write as _;
+
+use cgtc_cells::CellLibrary;
+use serde_json::{json, Value};
+
+use crate::colregs::EncounterReport;
+use crate::error::PlanError;
+use crate::grid::GridUnits;
+use crate::plan::{Plan, Status};
+use crate::planner::Planner;
+use crate::scenario::Scenario;
+
+/// Which planner.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[non_exhaustive]
+pub enum PlannerKind {
+    /// The paper's step rule on the circle grid (one step at a time).
+    Step,
+    /// The search over the circle grid in space and time, with COLREGs (the default).
+    #[default]
+    Search,
+    /// The grid-based trajectory-unit baseline.
+    Grid,
+}
+
+impl PlannerKind {
+    /// The planner's name as the CLI and plan files write it.
+    pub fn name(self) -> &'static str {
+        match self {
+            PlannerKind::Step => "step",
+            PlannerKind::Search => "search",
+            PlannerKind::Grid => "grid",
+        }
+    }
+}
+
+impl std::str::FromStr for PlannerKind {
+    type Err = String;
+    /// `search`, `step` (alias `cgtc`) or `grid`.
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s {
+            "search" => Ok(PlannerKind::Search),
+            "step" | "cgtc" => Ok(PlannerKind::Step),
+            "grid" => Ok(PlannerKind::Grid),
+            other => Err(format!(
+                "unknown planner `{}`: one of search, step (alias cgtc), grid",
+                other.escape_debug()
+            )),
+        }
+    }
+}
+
+/// Plans `scenario` with the chosen planner.
+pub fn plan_with(
+    kind: PlannerKind,
+    scenario: Scenario,
+    library: &CellLibrary,
+    origin: &str,
+) -> Result<Plan, PlanError> {
+    let planner = Planner::new(scenario, library.clone(), origin)?;
+    let units = match kind {
+        PlannerKind::Grid => Some(GridUnits::build(planner.vessel(), library)?),
+        _ => None,
+    };
+    // Every planner's audits are measured the same way (the search's fallback to the step
+    // rule included), so `timing.audit_us` means one thing for all of them.
+    let (plan, audit_us) = crate::audit::measure_audits(|| match (kind, &units) {
+        (PlannerKind::Grid, Some(units)) => planner.plan_grid(units),
+        (PlannerKind::Search, _) => crate::plan_search(&planner),
+        _ => planner.plan(),
+    });
+    let mut plan = plan?;
+    plan.audit_time_us = audit_us;
+    Ok(plan)
+}
+
+fn finite(v: f64) -> Value {
+    if v.is_finite() {
+        json!(v)
+    } else {
+        Value::Null
+    }
+}
+
+/// The plan.json document.
+pub fn plan_json(plan: &Plan, scenario: &Scenario) -> Value {
+    let steps: Vec<Value> = plan
+        .steps
+        .iter()
+        .map(|s| {
+            json!({
+                "rudder_deg": s.rudder_deg,
+                "heading_deg": s.start.heading_deg,
+                "x_m": s.start.x_east_m,
+                "y_m": s.start.y_north_m,
+                "t_s": s.start_t_s,
+                "reason": s.reason.label(),
+                "reason_detail": s.reason,
+                "heading_change_deg": s.heading_change_deg,
+                "central_angle_deg": s.central_angle_deg,
+                "release_t_s": s.release_t_s,
+                "end_x_m": s.end.x_east_m,
+                "end_y_m": s.end.y_north_m,
+                "end_heading_deg": s.end.heading_deg,
+                "end_t_s": s.end_t_s,
+                "partial": s.partial,
+            })
+        })
+        .collect();
+    let min = |v: &[f64]| v.iter().copied().fold(f64::INFINITY, f64::min);
+    let audit = plan.audit.as_ref().map(|a| {
+        json!({
+            "passed": a.passed,
+            "min_margin_m": a.min_margin_m,
+            "max_stitch_error_m": a.max_stitch_error_m,
+            "max_stitch_heading_error_deg": a.max_stitch_heading_error_deg,
+            "clearance_per_obstacle_m": a.clearance_per_obstacle_m.iter().map(|v| finite(*v)).collect::<Vec<_>>(),
+            "distance_per_ship_m": a.distance_per_ship_m.iter().map(|v| finite(*v)).collect::<Vec<_>>(),
+            "final_distance_m": a.final_distance_m,
+            "failures": a.failures,
+        })
+    });
+    let s = &plan.summary;
+    json!({
+        "scenario": plan.scenario,
+        "vessel": plan.vessel,
+        "status": match plan.status { Status::Reached => "reached", Status::Failed => "failed" },
+        "reason": plan.reason,
+        "steps": steps,
+        "distance_m": s.distance_m,
+        "time_s": s.time_s,
+        "steering_count": s.steering_count,
+        "steering_threshold_deg": scenario.settings.steering_threshold_deg,
+        "steering_cost_deg": s.steering_cost_deg,
+        "total_heading_change_deg": s.total_heading_change_deg,
+        "min_clearance_m": finite(min(&s.min_clearance_per_obstacle_m)),
+        "min_clearance_per_obstacle_m": s.min_clearance_per_obstacle_m.iter().map(|v| finite(*v)).collect::<Vec<_>>(),
+        "min_ship_distance_m": finite(min(&s.min_distance_per_ship_m)),
+        "min_distance_per_ship_m": s.min_distance_per_ship_m.iter().map(|v| finite(*v)).collect::<Vec<_>>(),
+        "final_distance_m": s.final_distance_m,
+        "plan_time_us": plan.plan_time_us,
+        "timing": {
+            "plan_us": plan.plan_time_us.saturating_sub(plan.audit_time_us),
+            "audit_us": plan.audit_time_us,
+        },
+        "audit": audit,
+        "attempts": plan.attempts,
+        "encounters": encounters_json(&plan.encounters),
+        "audit_encounters": plan.audit.as_ref().map(|a| encounters_json(&a.encounters)),
+        "search": plan.search,
+    })
+}
+
+/// The encounters as plan.json writes them (violations as their rule text).
+fn encounters_json(list: &[EncounterReport]) -> Value {
+    Value::Array(
+        list.iter()
+            .map(|e| {
+                json!({
+                    "ship": e.ship,
+                    "type": e.kind,
+                    "role": e.role,
+                    "initial_dcpa_m": e.initial_dcpa_m,
+                    "initial_tcpa_s": e.initial_tcpa_s,
+                    "first_action_t_s": e.first_action_t_s,
+                    "first_action_deg": e.first_action_deg,
+                    "min_distance_m": e.min_distance_m,
+                    "passed": e.passed,
+                    "compliant": e.compliant,
+                    "violations": e.violations.iter().map(|v| v.to_string()).collect::<Vec<_>>(),
+                })
+            })
+            .collect(),
+    )
+}
+
+/// trajectory.csv: every track sample of every step.
+pub fn trajectory_csv(plan: &Plan) -> String {
+    let mut csv = String::from("step,t_s,x_east_m,y_north_m,heading_deg,rudder_deg\n");
+    for (k, s) in plan.steps.iter().enumerate() {
+        for p in &s.track {
+            let _ = writeln!(
+                csv,
+                "{k},{:.3},{:.3},{:.3},{:.4},{:.4}",
+                p[0], p[1], p[2], p[3], p[4]
+            );
+        }
+    }
+    csv
+}
