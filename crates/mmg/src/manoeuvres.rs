@@ -144,6 +144,14 @@ impl Simulator {
 
     /// The turning-circle test with rudder `rudder_deg` (positive = starboard).
     pub fn turning_circle(&self, rudder_deg: f64) -> Result<TurningResult, MmgError> {
+        self.turning_circle_track(rudder_deg).map(|(r, _)| r)
+    }
+
+    /// [`Simulator::turning_circle`] and the simulated track (to 540° of heading change).
+    pub fn turning_circle_track(
+        &self,
+        rudder_deg: f64,
+    ) -> Result<(TurningResult, Vec<ShipState>), MmgError> {
         let v = self.ship().vessel();
         check_angle("rudder_deg", rudder_deg, v.steering.limit_deg)?;
         let start = self.approach();
@@ -190,7 +198,7 @@ impl Simulator {
             crate::PropellerMode::Constant { rps } => rps,
             crate::PropellerMode::Governor(g) => g.base_rps,
         };
-        Ok(TurningResult {
+        let result = TurningResult {
             vessel: v.name.clone(),
             rudder_deg,
             approach_speed_mps: v.service_speed_mps,
@@ -209,18 +217,24 @@ impl Simulator {
             kick_m: kick,
             stern_kick_m: stern_kick,
             imo_pass,
-        })
+        };
+        Ok((result, track))
     }
 
     /// The zig-zag test `angle`/`angle`, first to starboard.
     pub fn zigzag(&self, angle_deg: f64) -> Result<ZigzagResult, MmgError> {
+        self.zigzag_track(angle_deg).map(|(r, _)| r)
+    }
+
+    /// [`Simulator::zigzag`] and the simulated track (to the third switch of the rudder).
+    pub fn zigzag_track(&self, angle_deg: f64) -> Result<(ZigzagResult, Vec<ShipState>), MmgError> {
         let v = self.ship().vessel();
         check_angle("angle_deg", angle_deg, v.steering.limit_deg)?;
         let a = deg_to_rad(angle_deg.abs());
         let mut cmd = a;
         let switches = std::cell::Cell::new(0usize);
         let mut peaks = [0.0f64; 2];
-        self.run(
+        let track = self.run(
             self.approach(),
             |s| {
                 // Switch when the heading passes the check angle on the commanded side.
@@ -266,7 +280,7 @@ impl Simulator {
         } else {
             None
         };
-        Ok(ZigzagResult {
+        let result = ZigzagResult {
             vessel: v.name.clone(),
             angle_deg: angle_deg.abs(),
             approach_speed_mps: v.service_speed_mps,
@@ -274,7 +288,8 @@ impl Simulator {
             second_overshoot_deg: second,
             l_over_v_s: l_over_v,
             imo_pass,
-        })
+        };
+        Ok((result, track))
     }
 
     /// The initial turning test: 10° starboard rudder, distance travelled to 10° heading change.

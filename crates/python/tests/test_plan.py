@@ -1,0 +1,122 @@
+"""Planning from Python: the CLI's bytes, the track array, GeoJSON, threads and processes."""
+
+import json
+import multiprocessing
+import subprocess
+import threading
+from concurrent.futures import ProcessPoolExecutor
+
+import geojson
+import numpy as np
+import pytest
+
+import cgtc
+
+
+def _cli_plan(cli, repo, tmp_path, name, planner):
+    out = tmp_path / f"{name}-{planner}"
+    scenario = repo / "scenarios" / f"{name}.ron"
+    r = subprocess.run(
+        [cli, "plan", str(scenario), "--planner", planner, "--out", str(out), "--no-timing"],
+        capture_output=True,
+        text=True,
+    )
+    assert r.returncode in (0, 3), r.stderr
+    return out
+
+
+@pytest.mark.parametrize(
+    "name,planner",
+    [("two-ships", "search"), ("three-ships", "search"), ("multi-obstacle", "step"), ("small-obstacle", "grid")],
+)
+def test_a_bundled_scenario_gives_the_clis_plan_byte_for_byte(cli, repo, tmp_path, name, planner):
+    out = _cli_plan(cli, repo, tmp_path, name, planner)
+    p = cgtc.plan(cgtc.bundled_scenario(name), planner=planner)
+    assert p.json(no_timing=True) == (out / "plan.json").read_text()
+    assert p.trajectory_csv() == (out / "trajectory.csv").read_text()
+    assert p._native.geojson() == (out / "plan.geojson").read_text()
+    # And from the file path, as the CLI reads it.
+    q = cgtc.plan(repo / "scenarios" / f"{name}.ron", planner=planner)
+    assert q.json(no_timing=True) == p.json(no_timing=True)
+
+
+def test_the_track_is_a_structured_array_that_follows_the_steps():
+    p = cgtc.plan(cgtc.bundled_scenario("situation-3"))
+    assert p.reached, p.reason
+    t = p.track
+    assert t.dtype.names == ("step", "t_s", "x_east_m", "y_north_m", "heading_deg", "rudder_deg")
+    assert np.all(np.diff(t["t_s"]) >= 0)
+    steps = p.summary["steps"]
+    assert t["step"].max() == len(steps) - 1
+    # Each step's first sample is the step's start in plan.json.
+    for k, s in enumerate(steps):
+        first = t[t["step"] == k][0]
+        assert first["t_s"] == pytest.approx(s["t_s"], abs=1e-9)
+        assert first["x_east_m"] == pytest.approx(s["x_m"], abs=1e-6)
+        assert first["y_north_m"] == pytest.approx(s["y_m"], abs=1e-6)
+    assert p.summary["audit"]["passed"] is True
+
+
+def test_an_unknown_planner_names_the_planner():
+    with pytest.raises(cgtc.InvalidFieldError) as e:
+        cgtc.plan(cgtc.bundled_scenario("small-obstacle"), planner="dijkstra")
+    assert e.value.field == "planner"
+
+
+def test_a_geographic_plan_has_latitudes_and_valid_geojson(repo):
+    p = cgtc.plan(repo / "scenarios" / "geo" / "channel-crossing.ron")
+    assert p.reached, p.reason
+    t = p.track
+    assert "lat_deg" in t.dtype.names and "lon_deg" in t.dtype.names
+    # The start is the origin, where the scenario puts the own ship.
+    assert t["lat_deg"][0] == pytest.approx(50.30, abs=1e-9)
+    assert t["lon_deg"][0] == pytest.approx(-1.00, abs=1e-9)
+    doc = geojson.loads(json.dumps(p.geojson()))
+    assert doc.is_valid, doc.errors()
+    assert doc["type"] == "FeatureCollection"
+    kinds = [f["properties"]["kind"] for f in doc["features"]]
+    assert kinds.count("ship_track") == 2 and kinds.count("obstacle") == 1
+    track = next(f for f in doc["features"] if f["properties"]["kind"] == "track")
+    assert len(track["geometry"]["coordinates"]) == len(t)
+    assert len(track["properties"]["rudder_deg"]) == len(t)
+
+
+def test_a_metric_plans_geojson_is_valid_and_says_it_is_not_wgs84():
+    g = cgtc.plan(cgtc.bundled_scenario("two-ships")).geojson()
+    assert "not WGS84" in g["cgtc_frame"]
+    assert geojson.loads(json.dumps(g)).is_valid
+
+
+def _plan_to_dict(scenario):
+    # A top-level function: what a process pool ships is a dict in and a dict out.
+    return cgtc.plan(scenario).to_dict(no_timing=True)
+
+
+def test_plans_through_a_process_pool_equal_plans_in_process():
+    scenarios = [cgtc.bundled_scenario(n) for n in ("two-ships", "situation-1", "small-obstacle")]
+    ctx = multiprocessing.get_context("spawn")
+    with ProcessPoolExecutor(max_workers=2, mp_context=ctx) as pool:
+        remote = list(pool.map(_plan_to_dict, scenarios))
+    local = [_plan_to_dict(s) for s in scenarios]
+    assert remote == local
+    assert all(r["status"] == "reached" for r in remote)
+
+
+def test_threads_plan_the_same_plans_as_one():
+    scenarios = [cgtc.bundled_scenario(n) for n in cgtc.bundled_scenarios()]
+    serial = [p.json(no_timing=True) for p in cgtc.plan_many(scenarios, threads=1)]
+    threaded = [p.json(no_timing=True) for p in cgtc.plan_many(scenarios, threads=2)]
+    assert threaded == serial
+
+
+def test_planning_releases_the_gil():
+    # While a thread plans, this thread keeps running Python: with the GIL held for the whole
+    # native call it would be stopped (a few iterations at most, at the switch points).
+    scenarios = [cgtc.bundled_scenario("three-ships")] * 6
+    worker = threading.Thread(target=lambda: cgtc.plan_many(scenarios, threads=1))
+    count = 0
+    worker.start()
+    while worker.is_alive():
+        count += 1
+    worker.join()
+    assert count > 10_000, count
