@@ -28,7 +28,7 @@ use crate::error::PlanError;
 use crate::plan::{Plan, Side, Status, Step, StepReason, Summary};
 use crate::scenario::{HeadingRule, Relations, Scenario};
 use crate::sight::{self, Circle};
-use crate::world::{segment_point_distance, track_length_m};
+use crate::world::{segment_point_distance, track_length_m, World};
 
 /// Extra distance the planner keeps beyond the clearance and the ship domains in its own checks,
 /// so that the difference between library cells and the continuous re-simulation cannot turn a
@@ -136,6 +136,8 @@ pub struct Planner {
     buffer_m: f64,
     /// The library's δ → (θ, α), evaluated thousands of times per plan.
     angles: AngleTable,
+    /// The scenario's world: the exact per-segment safety checks.
+    world: World,
 }
 
 fn bearing_deg(from: &Point2<f64>, to: &Point2<f64>) -> f64 {
@@ -300,6 +302,7 @@ impl Planner {
             }
         }
         Ok(Planner {
+            world: World::new(&scenario, domain_m, radius_m),
             buffer_m: PLANNING_BUFFER_RATIO * radius_m,
             angles: library.angle_table(),
             scenario,
@@ -309,6 +312,11 @@ impl Planner {
             radius_m,
             speed_mps,
         })
+    }
+
+    /// The scenario's world (obstacle index, ships, exact safety checks).
+    pub fn world(&self) -> &World {
+        &self.world
     }
 
     /// The cell library.
@@ -1147,36 +1155,12 @@ impl Planner {
         best.map(|(_, rudder, reason)| (rudder, reason))
     }
 
-    /// True when every sample of the cell (laid from time `t0`) keeps out of every obstacle by
-    /// the clearance plus the buffer, and out of every ship domain by the buffer.
+    /// True when the cell (laid from time `t0`) keeps out of every obstacle by the clearance
+    /// plus the buffer, and out of every ship domain by the buffer: exactly, per segment of its
+    /// track (closest approach in time to each ship, segment to circle for each obstacle, with
+    /// the chord allowance), through the same [`World`] checks as the search and the audit.
     pub(crate) fn safe(&self, track: &[[f64; 5]], t0: f64, buffer: f64) -> bool {
-        let keep = self.scenario.settings.clearance_m + buffer;
-        // Only the obstacles that the track's bounding circle about its first sample reaches
-        // can be entered (the same test, fewer obstacles: crowded water stays cheap).
-        let Some(first) = track.first() else {
-            return true;
-        };
-        let origin = Point2::new(first[1], first[2]);
-        let reach = track
-            .iter()
-            .map(|p| (Point2::new(p[1], p[2]) - origin).norm())
-            .fold(0.0, f64::max);
-        let near: Vec<(Point2<f64>, f64)> = self
-            .scenario
-            .obstacles
-            .iter()
-            .map(|ob| (Point2::new(ob.x_east_m, ob.y_north_m), ob.radius_m + keep))
-            .filter(|(c, limit)| (c - origin).norm() < reach + limit)
-            .collect();
-        track.iter().all(|p| {
-            let here = Point2::new(p[1], p[2]);
-            near.iter().all(|(c, limit)| (here - c).norm() >= *limit)
-                && (0..self.scenario.ships.len()).all(|j| {
-                    let (o, _) = self.ship_at(j, t0 + p[0]);
-                    (here - o).norm()
-                        >= self.domain_m + self.scenario.ships[j].domain_radius_m + buffer
-                })
-        })
+        self.world.track_is_clear(track, t0, buffer)
     }
 
     /// True when, from the end of `cell`, at least one escape cell (the largest turn to each

@@ -7,6 +7,7 @@ mod bad_input;
 mod bounds;
 mod colregs;
 mod free_water;
+mod fuzz;
 mod geo;
 mod look_ahead;
 mod properties;
