@@ -262,7 +262,15 @@ fn each_invariant_is_named() {
     );
 }
 
-/// A small deterministic generator (SplitMix64): the same cases on every run.
+/// `CGTC_FUZZ_SEED` (default 0) varies the sequence for a long pass.
+fn seed() -> u64 {
+    std::env::var("CGTC_FUZZ_SEED")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(0)
+}
+
+/// A small deterministic generator (SplitMix64): the same cases on every run of a seed.
 struct Rng(u64);
 
 impl Rng {
@@ -388,7 +396,7 @@ fn seeded_edits_are_refused_with_a_typed_error_and_never_panic() {
         .ok()
         .and_then(|v| v.parse().ok())
         .unwrap_or(DEFAULT_CASES);
-    let mut rng = Rng(0x005e_ed13);
+    let mut rng = Rng(0x005e_ed13 ^ seed());
     let mut accepted = 0;
     for case in 0..cases {
         let mut lib = base().clone();

@@ -18,6 +18,14 @@ fn cases() -> usize {
         .unwrap_or(DEFAULT_CASES)
 }
 
+/// `CGTC_FUZZ_SEED` (default 0) varies the sequence for a long pass.
+fn seed() -> u64 {
+    std::env::var("CGTC_FUZZ_SEED")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(0)
+}
+
 /// SplitMix64: the same cases on every run.
 struct Rng(u64);
 
@@ -100,7 +108,7 @@ fn no_panic(what: &str, f: impl FnOnce()) {
 
 #[test]
 fn mutated_vessel_files_never_panic() {
-    let mut rng = Rng(13);
+    let mut rng = Rng(13 ^ seed());
     let base = Vessel::bundled("paper-usv").expect("bundled").to_ron();
     let mut simulated = 0;
     for case in 0..cases() {
@@ -129,7 +137,7 @@ fn mutated_vessel_files_never_panic() {
 
 #[test]
 fn mutated_rudder_schedules_never_panic() {
-    let mut rng = Rng(31);
+    let mut rng = Rng(31 ^ seed());
     let base = "RudderSchedule(commands: [(t_s: 0.0, rudder_deg: 20.0), (t_s: 12.5, rudder_deg: -20.0), (t_s: 30.0, rudder_deg: 0.0)], duration_s: 60.0)";
     let ship = Ship::new(Vessel::bundled("paper-usv").expect("bundled")).expect("ship");
     let sim = Simulator::constant_rate(ship).expect("sim");
