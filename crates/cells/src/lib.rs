@@ -86,6 +86,17 @@ impl BundledLibrary {
 }
 
 /// The default library: `paper-usv` with R = 600 m (the paper's own-ship domain).
+///
+/// ```
+/// let lib = cgtc_cells::default_library()?;
+/// // Every cell ends on the circle of radius R about its start (the circle grid).
+/// let start = cgtc_cells::Pose { x_east_m: 100.0, y_north_m: -50.0, heading_deg: 30.0 };
+/// let cell = lib.generate(&start, 12.5)?;
+/// let r = (cell.end.x_east_m - 100.0).hypot(cell.end.y_north_m + 50.0);
+/// assert!((r - lib.settings.radius_m).abs() < 1e-6 * lib.settings.radius_m);
+/// assert!(cell.end.heading_deg > 30.0); // a starboard rudder turns to starboard
+/// # Ok::<(), cgtc_cells::CellError>(())
+/// ```
 pub fn default_library() -> Result<CellLibrary, CellError> {
     BUNDLED[0].load()
 }

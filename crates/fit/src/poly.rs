@@ -135,6 +135,16 @@ fn check_inputs(x: &[f64], y: &[f64]) -> Result<(), FitError> {
 }
 
 /// Least-squares polynomial of `degree` through (x, y), via QR on centred, scaled abscissae.
+///
+/// ```
+/// // Points of y = 1 + 2x − x² are fitted exactly by degree 2.
+/// let x = [0.0, 1.0, 2.0, 3.0, 4.0];
+/// let y: Vec<f64> = x.iter().map(|x| 1.0 + 2.0 * x - x * x).collect();
+/// let f = cgtc_fit::fit(&x, &y, 2)?;
+/// assert!(f.residual_std < 1e-12);
+/// assert!((f.polynomial.eval(5.0) - (1.0 + 10.0 - 25.0)).abs() < 1e-9);
+/// # Ok::<(), cgtc_fit::FitError>(())
+/// ```
 pub fn fit(x: &[f64], y: &[f64], degree: usize) -> Result<Fit, FitError> {
     check_inputs(x, y)?;
     let n = x.len();

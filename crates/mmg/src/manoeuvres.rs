@@ -143,6 +143,16 @@ impl Simulator {
     }
 
     /// The turning-circle test with rudder `rudder_deg` (positive = starboard).
+    ///
+    /// ```
+    /// use cgtc_mmg::{Ship, Simulator, Vessel};
+    /// let sim = Simulator::constant_rate(Ship::new(Vessel::bundled("kvlcc2-l7")?)?)?;
+    /// let t = sim.turning_circle(35.0)?;
+    /// // The IMO criteria: advance at most 4.5 L, tactical diameter at most 5 L.
+    /// assert_eq!(t.imo_pass, Some(true));
+    /// assert!(t.advance_over_l < 4.5 && t.tactical_diameter_over_l < 5.0);
+    /// # Ok::<(), cgtc_mmg::MmgError>(())
+    /// ```
     pub fn turning_circle(&self, rudder_deg: f64) -> Result<TurningResult, MmgError> {
         self.turning_circle_track(rudder_deg).map(|(r, _)| r)
     }

@@ -239,7 +239,8 @@ struct Focus {
 }
 
 impl Planner {
-    /// Checks the scenario against the library and the vessel.
+    /// Checks the scenario against the library and the vessel (the scenario's
+    /// `own_ship.vessel`, a bundled name or a vessel file).
     pub fn new(
         scenario: Scenario,
         library: CellLibrary,
@@ -247,6 +248,30 @@ impl Planner {
     ) -> Result<Planner, PlanError> {
         scenario.validate(origin)?;
         let vessel = Vessel::load(&scenario.own_ship.vessel)?;
+        Planner::with_vessel(scenario, library, vessel, origin)
+    }
+
+    /// [`Planner::new`] with the vessel given (in memory, no file read); the library must be
+    /// built for it. `own_ship.vessel` is then only the scenario's label.
+    ///
+    /// ```
+    /// use cgtc_planner::{plan_search, Planner, Status};
+    /// let scenario = cgtc_planner::bundled_scenario("situation-3")?;
+    /// let vessel = cgtc_mmg::Vessel::bundled("paper-usv")?;
+    /// let library = cgtc_cells::default_library()?;
+    /// let planner = Planner::with_vessel(scenario, library, vessel, "situation 3")?;
+    /// let plan = plan_search(&planner)?;
+    /// assert_eq!(plan.status, Status::Reached);
+    /// assert!(plan.audit.as_ref().is_some_and(|a| a.passed));
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn with_vessel(
+        scenario: Scenario,
+        library: CellLibrary,
+        vessel: Vessel,
+        origin: &str,
+    ) -> Result<Planner, PlanError> {
+        scenario.validate(origin)?;
         library.check_vessel(&vessel)?;
         let radius_m = library.settings.radius_m;
         let speed_mps = library.speed_mps;

@@ -109,3 +109,67 @@ fn bad_shard_and_bad_search_settings_exit_2() {
         &["settings.search.max_expansions"],
     );
 }
+
+#[test]
+fn the_library_and_every_planners_files_are_the_same_bytes_in_two_processes() {
+    // Determinism across processes (not two runs in one process): a cell library built twice,
+    // and plan.json, trajectory.csv, plot.svg and plan.geojson of each planner.
+    let dir = tempfile::tempdir().expect("tempdir");
+    let d = dir.path();
+    let lib = |name: &str| d.join(name).display().to_string();
+    for out in ["a.ron", "b.ron"] {
+        let r = cgtc(&[
+            "cells",
+            "build",
+            "--vessel",
+            "paper-usv",
+            "--radius",
+            "600",
+            "--out",
+            &lib(out),
+        ]);
+        assert_eq!(
+            r.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&r.stderr)
+        );
+    }
+    let a = std::fs::read(d.join("a.ron")).expect("a");
+    assert_eq!(a, std::fs::read(d.join("b.ron")).expect("b"));
+    // And the embedded default is that same library.
+    let committed = format!(
+        "{}/../cells/libraries/paper-usv-r600.ron",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    assert_eq!(a, std::fs::read(committed).expect("committed"));
+    for planner in ["search", "step", "grid"] {
+        let run = |k: &str| {
+            let out = d.join(format!("{planner}-{k}"));
+            let r = cgtc(&[
+                "plan",
+                &scenario("multi-obstacle"),
+                "--planner",
+                planner,
+                "--no-timing",
+                "--out",
+                &out.display().to_string(),
+            ]);
+            assert_eq!(
+                r.status.code(),
+                Some(0),
+                "{planner}: {}",
+                String::from_utf8_lossy(&r.stderr)
+            );
+            out
+        };
+        let (x, y) = (run("x"), run("y"));
+        for f in ["plan.json", "trajectory.csv", "plot.svg", "plan.geojson"] {
+            assert_eq!(
+                std::fs::read(x.join(f)).expect("x"),
+                std::fs::read(y.join(f)).expect("y"),
+                "{planner}: {f} differs between two processes"
+            );
+        }
+    }
+}
