@@ -163,6 +163,9 @@ pub fn audit_with_step(
     }
     // Stitching: planned end pose of each step against the continuous run at that time.
     let at = |t: f64| -> ShipState {
+        if track.len() < 2 {
+            return track.first().copied().unwrap_or(start);
+        }
         let k = track
             .partition_point(|s| s.t_s < t)
             .clamp(1, track.len() - 1);

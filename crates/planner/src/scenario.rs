@@ -422,6 +422,13 @@ impl Scenario {
                 format!("{what}[{i}] `{name}`")
             }
         };
+        let to_go = (d.x_east_m - o.x_east_m).hypot(d.y_north_m - o.y_north_m);
+        if to_go <= d.arrival_tolerance_m {
+            return Err(infeasible(format!(
+                "the start is already within the arrival tolerance of the destination ({to_go:.1} m ≤ {} m): nothing to plan",
+                d.arrival_tolerance_m
+            )));
+        }
         for (i, ob) in self.obstacles.iter().enumerate() {
             let keep = ob.radius_m + st.clearance_m;
             let ds =
