@@ -53,40 +53,41 @@ pub use search::{
 };
 pub use world::World;
 
-/// The scenarios of `scenarios/`, embedded so that the CLI, the tests and the benchmarks use one
+/// The bundled scenarios (`crates/planner/scenarios/`, linked from the top-level `scenarios/`),
+/// embedded so that the CLI, the tests and the benchmarks use one
 /// list and run from anywhere: (name, RON text).
 pub const BUNDLED_SCENARIOS: &[(&str, &str)] = &[
     (
         "small-obstacle",
-        include_str!("../../../scenarios/small-obstacle.ron"),
+        include_str!("../scenarios/small-obstacle.ron"),
     ),
     (
         "large-obstacle",
-        include_str!("../../../scenarios/large-obstacle.ron"),
+        include_str!("../scenarios/large-obstacle.ron"),
     ),
     (
         "multi-obstacle",
-        include_str!("../../../scenarios/multi-obstacle.ron"),
+        include_str!("../scenarios/multi-obstacle.ron"),
     ),
     (
         "situation-1",
-        include_str!("../../../scenarios/situation-1.ron"),
+        include_str!("../scenarios/situation-1.ron"),
     ),
     (
         "situation-2",
-        include_str!("../../../scenarios/situation-2.ron"),
+        include_str!("../scenarios/situation-2.ron"),
     ),
     (
         "situation-3",
-        include_str!("../../../scenarios/situation-3.ron"),
+        include_str!("../scenarios/situation-3.ron"),
     ),
     (
         "two-ships",
-        include_str!("../../../scenarios/two-ships.ron"),
+        include_str!("../scenarios/two-ships.ron"),
     ),
     (
         "three-ships",
-        include_str!("../../../scenarios/three-ships.ron"),
+        include_str!("../scenarios/three-ships.ron"),
     ),
 ];
 
