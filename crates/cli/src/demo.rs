@@ -18,7 +18,7 @@ pub struct DemoArgs {
 }
 
 pub fn run(args: DemoArgs) -> Result<ExitCode> {
-    let lib = cgtc_cells::default_library()?;
+    let lib = std::sync::Arc::new(cgtc_cells::default_library()?);
     let exp = crate::experiments::run_all(&lib)?;
     crate::experiments::write_outputs(&exp, &args.out)?;
     let radius = lib.settings.radius_m;
@@ -39,7 +39,7 @@ pub fn run(args: DemoArgs) -> Result<ExitCode> {
     );
     for (name, _) in cgtc_planner::BUNDLED_SCENARIOS {
         let scenario = cgtc_planner::bundled_scenario(name)?;
-        let plan = cgtc_planner::plan_scenario(scenario.clone(), Some(lib.clone()), name)?;
+        let plan = cgtc_planner::plan_scenario(scenario.clone(), Some((*lib).clone()), name)?;
         let dir = args.out.join("scenarios").join(name);
         crate::write::create_dir(&dir)?;
         let domain = scenario.own_ship.domain_radius_m.unwrap_or(radius);

@@ -153,7 +153,7 @@ pub fn run(args: EvaluateArgs) -> Result<ExitCode> {
             .map(|(_, f)| f)
             .collect();
     }
-    let library = cgtc_cells::default_library()?;
+    let library = std::sync::Arc::new(cgtc_cells::default_library()?);
     let turn_radius_m = full_rudder_turn_radius_m(&library)?;
     let done = AtomicUsize::new(0);
     let total = files.len();
@@ -382,7 +382,7 @@ fn compare(pair: &[PathBuf]) -> Result<ExitCode> {
 fn evaluate_one(
     path: &Path,
     kind: PlannerKind,
-    library: &CellLibrary,
+    library: &std::sync::Arc<CellLibrary>,
     turn_radius_m: f64,
     no_timing: bool,
 ) -> Value {

@@ -64,13 +64,13 @@ impl From<PlannerKind> for cgtc_planner::PlannerKind {
 pub fn plan_with(
     kind: PlannerKind,
     scenario: Scenario,
-    library: &CellLibrary,
+    library: &std::sync::Arc<CellLibrary>,
     origin: &str,
 ) -> Result<Plan> {
     Ok(cgtc_planner::plan_with(
         kind.into(),
         scenario,
-        library,
+        std::sync::Arc::clone(library),
         origin,
     )?)
 }
@@ -255,6 +255,7 @@ pub fn run(args: PlanArgs) -> Result<ExitCode> {
         },
     };
     let radius = library.settings.radius_m;
+    let library = std::sync::Arc::new(library);
     let mut plan = plan_with(args.planner, scenario.clone(), &library, &origin)?;
     if args.no_timing {
         plan.plan_time_us = 0;

@@ -69,26 +69,11 @@ pub const BUNDLED_SCENARIOS: &[(&str, &str)] = &[
         "multi-obstacle",
         include_str!("../scenarios/multi-obstacle.ron"),
     ),
-    (
-        "situation-1",
-        include_str!("../scenarios/situation-1.ron"),
-    ),
-    (
-        "situation-2",
-        include_str!("../scenarios/situation-2.ron"),
-    ),
-    (
-        "situation-3",
-        include_str!("../scenarios/situation-3.ron"),
-    ),
-    (
-        "two-ships",
-        include_str!("../scenarios/two-ships.ron"),
-    ),
-    (
-        "three-ships",
-        include_str!("../scenarios/three-ships.ron"),
-    ),
+    ("situation-1", include_str!("../scenarios/situation-1.ron")),
+    ("situation-2", include_str!("../scenarios/situation-2.ron")),
+    ("situation-3", include_str!("../scenarios/situation-3.ron")),
+    ("two-ships", include_str!("../scenarios/two-ships.ron")),
+    ("three-ships", include_str!("../scenarios/three-ships.ron")),
 ];
 
 /// A bundled scenario by name, parsed and validated.

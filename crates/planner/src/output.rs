@@ -55,15 +55,18 @@ impl std::str::FromStr for PlannerKind {
 }
 
 /// Plans `scenario` with the chosen planner.
+///
+/// `library` is shared: pass an `Arc<CellLibrary>` to plan many scenarios with one library
+/// without copying it (a `CellLibrary` by value works too).
 pub fn plan_with(
     kind: PlannerKind,
     scenario: Scenario,
-    library: &CellLibrary,
+    library: impl Into<std::sync::Arc<CellLibrary>>,
     origin: &str,
 ) -> Result<Plan, PlanError> {
-    let planner = Planner::new(scenario, library.clone(), origin)?;
+    let planner = Planner::new(scenario, library, origin)?;
     let units = match kind {
-        PlannerKind::Grid => Some(GridUnits::build(planner.vessel(), library)?),
+        PlannerKind::Grid => Some(GridUnits::build(planner.vessel(), planner.library())?),
         _ => None,
     };
     // Every planner's audits are measured the same way (the search's fallback to the step

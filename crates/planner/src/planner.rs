@@ -128,7 +128,8 @@ struct Disc {
 #[derive(Debug, Clone)]
 pub struct Planner {
     scenario: Scenario,
-    library: CellLibrary,
+    /// Shared, never copied: one library serves every plan of a batch or a thread pool.
+    library: std::sync::Arc<CellLibrary>,
     vessel: Vessel,
     domain_m: f64,
     radius_m: f64,
@@ -243,7 +244,7 @@ impl Planner {
     /// `own_ship.vessel`, a bundled name or a vessel file).
     pub fn new(
         scenario: Scenario,
-        library: CellLibrary,
+        library: impl Into<std::sync::Arc<CellLibrary>>,
         origin: &str,
     ) -> Result<Planner, PlanError> {
         scenario.validate(origin)?;
@@ -267,10 +268,11 @@ impl Planner {
     /// ```
     pub fn with_vessel(
         scenario: Scenario,
-        library: CellLibrary,
+        library: impl Into<std::sync::Arc<CellLibrary>>,
         vessel: Vessel,
         origin: &str,
     ) -> Result<Planner, PlanError> {
+        let library: std::sync::Arc<CellLibrary> = library.into();
         scenario.validate(origin)?;
         library.check_vessel(&vessel)?;
         let radius_m = library.settings.radius_m;

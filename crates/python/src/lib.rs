@@ -422,7 +422,7 @@ fn plan(
     let origin = origin.to_string();
     let s = scenario.clone();
     let plan = py
-        .detach(move || cgtc_planner::plan_with(kind, s, &library, &origin))
+        .detach(move || cgtc_planner::plan_with(kind, s, library, &origin))
         .map_err(plan_err)?;
     Ok(PlanResult {
         plan,

@@ -221,8 +221,8 @@ fn closed_form_violations(s: &Scenario, plan: &cgtc_planner::Plan, domain_m: f64
 
 /// Plans an accepted scenario with `kind`; a reached plan must pass the closed-form check.
 fn plan_and_check(s: &Scenario, kind: PlannerKind, what: &str) {
-    let lib = crate::lib();
-    match plan_with(kind, s.clone(), &lib, what) {
+    let lib = std::sync::Arc::new(crate::lib());
+    match plan_with(kind, s.clone(), lib.clone(), what) {
         Ok(p) if p.status == Status::Reached => {
             let domain = s.own_ship.domain_radius_m.unwrap_or(lib.settings.radius_m);
             let bad = closed_form_violations(s, &p, domain);
@@ -362,7 +362,7 @@ fn the_corpus_of_hostile_inputs_gives_the_documented_outcomes() {
         .collect();
     files.sort();
     assert!(files.len() >= 8, "{} corpus files", files.len());
-    let lib = crate::lib();
+    let lib = std::sync::Arc::new(crate::lib());
     for f in files {
         let text = std::fs::read_to_string(&f).expect("read");
         let name = f.display().to_string();
@@ -378,7 +378,7 @@ fn the_corpus_of_hostile_inputs_gives_the_documented_outcomes() {
                 assert_eq!(got, field, "{name}");
             }
             (_, "infeasible", Ok(s)) => {
-                let r = plan_with(PlannerKind::Search, s, &lib, &name);
+                let r = plan_with(PlannerKind::Search, s, lib.clone(), &name);
                 assert!(
                     matches!(r, Err(PlanError::Infeasible { .. })),
                     "{name}: {r:?}"
@@ -389,7 +389,7 @@ fn the_corpus_of_hostile_inputs_gives_the_documented_outcomes() {
             }
             (_, "reached", Ok(s)) => {
                 for kind in [PlannerKind::Search, PlannerKind::Step] {
-                    let p = plan_with(kind, s.clone(), &lib, &name).expect("plans");
+                    let p = plan_with(kind, s.clone(), lib.clone(), &name).expect("plans");
                     assert_eq!(p.status, Status::Reached, "{name} ({kind:?}): {}", p.reason);
                     let domain = s.own_ship.domain_radius_m.unwrap_or(lib.settings.radius_m);
                     assert_eq!(closed_form_violations(&s, &p, domain), Vec::<String>::new());
@@ -409,8 +409,8 @@ fn the_closed_form_check_sees_what_it_must() {
     // A reached plan passes; the same plan judged against a scenario with a rock on its track,
     // or with a ship that crosses between two samples at 40 m/s, does not.
     let s = cgtc_planner::bundled_scenario("small-obstacle").expect("bundled");
-    let lib = crate::lib();
-    let p = plan_with(PlannerKind::Step, s.clone(), &lib, "t").expect("plans");
+    let lib = std::sync::Arc::new(crate::lib());
+    let p = plan_with(PlannerKind::Step, s.clone(), lib.clone(), "t").expect("plans");
     assert_eq!(p.status, Status::Reached);
     assert!(closed_form_violations(&s, &p, 600.0).is_empty());
     let mut rock = s.clone();

@@ -252,8 +252,8 @@ fn rfc7946_violations(doc: &Value) -> Vec<String> {
 #[test]
 fn the_geojson_of_a_geographic_plan_is_valid_and_lies_on_the_plan() {
     let s = Scenario::from_ron(&channel_crossing_text(), "channel").expect("valid");
-    let lib = crate::lib();
-    let plan = plan_with(PlannerKind::Search, s.clone(), &lib, "channel").expect("plans");
+    let lib = std::sync::Arc::new(crate::lib());
+    let plan = plan_with(PlannerKind::Search, s.clone(), lib.clone(), "channel").expect("plans");
     assert_eq!(
         plan.status,
         cgtc_planner::Status::Reached,
@@ -300,8 +300,8 @@ fn the_geojson_of_a_geographic_plan_is_valid_and_lies_on_the_plan() {
 #[test]
 fn a_metric_plan_says_its_geojson_is_not_wgs84_and_the_antimeridian_is_refused() {
     let s = cgtc_planner::bundled_scenario("small-obstacle").expect("bundled");
-    let lib = crate::lib();
-    let plan = plan_with(PlannerKind::Step, s.clone(), &lib, "small").expect("plans");
+    let lib = std::sync::Arc::new(crate::lib());
+    let plan = plan_with(PlannerKind::Step, s.clone(), lib.clone(), "small").expect("plans");
     let doc = plan_geojson(&plan, &s, 600.0).expect("geojson");
     assert!(doc["cgtc_frame"]
         .as_str()
