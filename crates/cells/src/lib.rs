@@ -37,7 +37,7 @@ pub use cell::{Cell, CellSimulator, CellTrack, Residuals};
 pub use error::CellError;
 pub use generator::{exact_cell, track_distance_m, AngleTable, Pose, WorldCell};
 pub use library::{
-    check_bundled, first_difference, regenerate_bundled_text, BuildOptions, CellLibrary,
+    calibrate, check_bundled, first_difference, regenerate_bundled_text, BuildOptions, CellLibrary,
     FORMAT_VERSION, GENERATED_HEADER,
 };
 pub use relations::{Relation, RelationalFunctions};

@@ -190,6 +190,63 @@ fn progress_bar(len: usize, enabled: bool) -> indicatif::ProgressBar {
     pb
 }
 
+/// Steps 1 and 2 of [`CellLibrary::build`]: the hold time T_h (s) at which the port-limit cell
+/// turns exactly −90°, and the starboard cut (deg): the rudder angle where +90° is reached, or
+/// the starboard limit. Exposed so that the identification of a vessel
+/// (`crate::identify`) calibrates exactly as the library does.
+pub fn calibrate(
+    cs: &CellSimulator,
+    vessel: &Vessel,
+    settings: &CellSettings,
+) -> Result<(f64, f64), CellError> {
+    let limit = vessel.steering.limit_deg;
+    let name = vessel.name.clone();
+    let calib = |what: String| CellError::Calibration {
+        vessel: name.clone(),
+        what,
+    };
+
+    // 1. Hold time: the port-limit cell turns exactly −90°.
+    let target = -MAX_HEADING_CHANGE_DEG;
+    let theta = |hold: f64| cs.heading_change_deg(-limit, hold);
+    let at_zero = theta(0.0)?;
+    if at_zero <= target {
+        return Err(calib(format!(
+            "even with no hold the port-limit cell turns {at_zero:.2}° (beyond {target}°): the radius {} m is too large for a 90° library, or the ship too agile",
+            settings.radius_m
+        )));
+    }
+    let max_hold = MAX_HOLD_FACTOR * settings.radius_m / vessel.service_speed_mps;
+    let mut hi = 10.0f64.min(max_hold);
+    loop {
+        let t = theta(hi)?;
+        if t < target {
+            break;
+        }
+        if hi >= max_hold {
+            return Err(calib(format!(
+                "the port-limit cell never reaches {target}° before crossing the circle of {} m (it turns {t:.2}° with a {hi:.0} s hold): the radius is too small for this ship",
+                settings.radius_m
+            )));
+        }
+        hi = (hi * 2.0).min(max_hold);
+    }
+    let hold = solve(|h| Ok(theta(h)? - target), 0.0, hi)
+        .map_err(|e| e.into_cell_error(|m| calib(format!("hold-time calibration: {m}"))))?;
+
+    // 2. Starboard cut: where +90° is reached (or the starboard limit).
+    let theta_stbd = |d: f64| cs.heading_change_deg(d, hold);
+    let at_limit = theta_stbd(limit)?;
+    let rudder_max = if at_limit <= MAX_HEADING_CHANGE_DEG {
+        limit
+    } else {
+        solve(|d| Ok(theta_stbd(d)? - MAX_HEADING_CHANGE_DEG), 0.0, limit)
+            .map_err(|e| e.into_cell_error(|m| calib(format!("starboard cut: {m}"))))?
+    };
+
+    Ok((hold, rudder_max))
+}
+
 impl CellLibrary {
     /// Builds the library of `vessel` with `settings`.
     pub fn build(
@@ -213,48 +270,11 @@ impl CellLibrary {
                 max_cells,
             });
         }
+        let (hold, rudder_max) = calibrate(&cs, vessel, settings)?;
         let name = vessel.name.clone();
         let calib = |what: String| CellError::Calibration {
             vessel: name.clone(),
             what,
-        };
-
-        // 1. Hold time: the port-limit cell turns exactly −90°.
-        let target = -MAX_HEADING_CHANGE_DEG;
-        let theta = |hold: f64| cs.heading_change_deg(-limit, hold);
-        let at_zero = theta(0.0)?;
-        if at_zero <= target {
-            return Err(calib(format!(
-                "even with no hold the port-limit cell turns {at_zero:.2}° (beyond {target}°): the radius {} m is too large for a 90° library, or the ship too agile",
-                settings.radius_m
-            )));
-        }
-        let max_hold = MAX_HOLD_FACTOR * settings.radius_m / vessel.service_speed_mps;
-        let mut hi = 10.0f64.min(max_hold);
-        loop {
-            let t = theta(hi)?;
-            if t < target {
-                break;
-            }
-            if hi >= max_hold {
-                return Err(calib(format!(
-                    "the port-limit cell never reaches {target}° before crossing the circle of {} m (it turns {t:.2}° with a {hi:.0} s hold): the radius is too small for this ship",
-                    settings.radius_m
-                )));
-            }
-            hi = (hi * 2.0).min(max_hold);
-        }
-        let hold = solve(|h| Ok(theta(h)? - target), 0.0, hi)
-            .map_err(|e| e.into_cell_error(|m| calib(format!("hold-time calibration: {m}"))))?;
-
-        // 2. Starboard cut: where +90° is reached (or the starboard limit).
-        let theta_stbd = |d: f64| cs.heading_change_deg(d, hold);
-        let at_limit = theta_stbd(limit)?;
-        let rudder_max = if at_limit <= MAX_HEADING_CHANGE_DEG {
-            limit
-        } else {
-            solve(|d| Ok(theta_stbd(d)? - MAX_HEADING_CHANGE_DEG), 0.0, limit)
-                .map_err(|e| e.into_cell_error(|m| calib(format!("starboard cut: {m}"))))?
         };
 
         // 3. The cells, in parallel, collected in order.

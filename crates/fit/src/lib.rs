@@ -11,6 +11,8 @@
 //!   square a condition number that already grows like 10^degree).
 //! * [`fit_degrees`] and [`select_degree`] make the paper's Fig. 14 criterion ("after the third
 //!   power the change of standard deviation is small") precise: see [`LEVEL_OFF_FRACTION`].
+//! * [`levenberg_marquardt`] is the non-linear least squares behind the identification of a
+//!   ship from the paper's data (box bounds, central-difference Jacobian, covariance s²(JᵀJ)⁻¹).
 //! * [`pearson`] is eq. 2; [`find_root`] is a bracketed root finder (eq. 8 of the paper and any
 //!   monotone inversion); [`Polynomial::invert`] inverts a monotone fit on its domain.
 //!
@@ -18,8 +20,11 @@
 //! build lean), `thiserror`; `serde` behind the `serde` feature for storing fits.
 #![deny(missing_docs)]
 
+mod lm;
 mod poly;
 mod root;
+
+pub use lm::{levenberg_marquardt, LmError, LmOptions, LmProblem, LmSolution, LmStop};
 
 pub use poly::{
     fit, fit_degrees, pearson, select_degree, DegreeSelection, Fit, Polynomial, LEVEL_OFF_FRACTION,

@@ -117,3 +117,5 @@ fn bad_input_is_an_error() {
         Err(FitError::Degenerate { which: "y" })
     ));
 }
+
+mod lm;
