@@ -15,8 +15,14 @@
 //! - `experiments [--check]`: write the paper's experiments into `docs/experiments/` with
 //!   `cgtc experiments`; with `--check`, fail if the committed copy differs (a test in the `cgtc`
 //!   crate runs the same check).
+//! - `identify-paper-ship [--check]`: fit the chosen MMG parameters of `paper-usv` to the
+//!   paper's Fig. 13 points and write `crates/mmg/vessels/paper-usv-identified.ron` and the
+//!   generated section of `docs/vessels.md`; with `--check`, fail if either committed text
+//!   differs (see [`identify`]).
 //! - `ci`: format check, clippy with warnings as errors, the library check, and the tests with
 //!   insta in check mode.
+
+mod identify;
 
 use std::path::PathBuf;
 use std::process::Command;
@@ -484,6 +490,7 @@ fn ci() -> Result<()> {
         &[],
     )?;
     regenerate_cells(true)?;
+    identify::run(&root(), true, write_whole)?;
     experiments(true)?;
     cargo(&["test", "--workspace"], &[("INSTA_UPDATE", "no")])
 }
@@ -497,9 +504,10 @@ fn main() -> Result<()> {
         Some("generate-encounters") => generate_encounters(),
         Some("generate-static-fields") => generate_static_fields(flag("--check")),
         Some("experiments") => experiments(flag("--check")),
+        Some("identify-paper-ship") => identify::run(&root(), flag("--check"), write_whole),
         Some("ci") => ci(),
         other => {
-            bail!("unknown task {other:?}; tasks: regenerate-cells [--check], experiments [--check], generate-fields, generate-encounters, generate-static-fields [--check], ci")
+            bail!("unknown task {other:?}; tasks: regenerate-cells [--check], experiments [--check], generate-fields, generate-encounters, generate-static-fields [--check], identify-paper-ship [--check], ci")
         }
     }
 }
@@ -511,6 +519,50 @@ mod tests {
     #[test]
     fn the_committed_static_fields_are_fresh() {
         if let Err(e) = generate_static_fields(true) {
+            panic!("{e:#}");
+        }
+    }
+
+    #[test]
+    fn the_generated_section_is_spliced_between_its_markers_only() {
+        let section = format!(
+            "{}\nnew\n{}\n",
+            identify::BEGIN_MARKER,
+            identify::END_MARKER
+        );
+        let check = |doc: &str, want: &str| {
+            assert_eq!(
+                identify::splice_section(doc, &section).expect("spliced"),
+                want
+            );
+        };
+        let old = format!(
+            "{}\nold\n{}\n",
+            identify::BEGIN_MARKER,
+            identify::END_MARKER
+        );
+        check(&format!("a\n{old}b\n"), &format!("a\n{section}b\n"));
+        check(&old, &section);
+        check(&format!("a\n{old}"), &format!("a\n{section}"));
+        for bad in [
+            "no markers".to_string(),
+            identify::BEGIN_MARKER.to_string(),
+            format!("{}\n{}", identify::END_MARKER, identify::BEGIN_MARKER),
+        ] {
+            let e = identify::splice_section(&bad, &section).expect_err("refused");
+            assert!(e.to_string().contains("marker"), "{e}");
+        }
+    }
+
+    /// The whole identification again (about a minute in release, several in the test profile):
+    /// `cargo test -p xtask --release -- --ignored`, or `cargo xtask identify-paper-ship --check`
+    /// (which `cargo xtask ci` runs).
+    #[test]
+    #[ignore = "reruns the whole fit; run with --ignored, or use `cargo xtask identify-paper-ship --check`"]
+    fn the_committed_identification_is_fresh() {
+        if let Err(e) = identify::run(&root(), true, |_, _| {
+            anyhow::bail!("the check must not write")
+        }) {
             panic!("{e:#}");
         }
     }

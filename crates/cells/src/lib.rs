@@ -21,6 +21,10 @@
 //!   checksum is easy to recompute after an edit; [`validate`]), and refuses to serve a vessel it
 //!   was not built from. Files are read with a size limit and only when they are regular files.
 //!
+//! [`identify`] fits chosen MMG parameters of a vessel so that its library's θ(δ) matches given
+//! points (the paper's Fig. 13): the library's calibration is reused, so the fit is of the
+//! library itself.
+//!
 //! Dependencies: `cgtc-mmg`, `cgtc-fit`, `nalgebra` (poses), `rayon` (parallel generation),
 //! `serde` + `ron` (storage), `thiserror`, `indicatif` (a progress bar on terminals only).
 #![deny(missing_docs)]
@@ -28,6 +32,7 @@
 pub mod cell;
 pub mod error;
 pub mod generator;
+pub mod identify;
 pub mod library;
 pub mod relations;
 pub mod settings;

@@ -24,7 +24,7 @@ mod lm;
 mod poly;
 mod root;
 
-pub use lm::{levenberg_marquardt, LmError, LmOptions, LmProblem, LmSolution, LmStop};
+pub use lm::{covariance, levenberg_marquardt, LmError, LmOptions, LmProblem, LmSolution, LmStop};
 
 pub use poly::{
     fit, fit_degrees, pearson, select_degree, DegreeSelection, Fit, Polynomial, LEVEL_OFF_FRACTION,

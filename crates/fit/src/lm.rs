@@ -11,7 +11,8 @@
 //! The step solves (JᵀJ + λ diag(JᵀJ)) Δ = −Jᵀr (Marquardt's scaling, so the damping is
 //! invariant to the units of each parameter); a step that lowers the cost is taken and λ shrinks
 //! tenfold, otherwise λ grows tenfold. Bounds are kept by projecting each trial point onto the
-//! box; a parameter that ends on a bound is reported as such and has no meaningful standard
+//! box; a trial point whose residuals fail is rejected as a worse one (only a failure at the
+//! current point or in the Jacobian stops the solver, with the error). A parameter that ends on a bound is reported as such and has no meaningful standard
 //! error (its covariance row is that of the other parameters' conditional fit).
 
 use faer::prelude::*;
@@ -122,6 +123,9 @@ pub enum LmError<E> {
     },
 }
 
+/// The residual function as the solver calls it (counting, checking finiteness).
+type Evaluator<'a, E> = dyn FnMut(&[f64]) -> Result<Vec<f64>, LmError<E>> + 'a;
+
 fn project(x: &mut [f64], lo: &[f64], hi: &[f64]) {
     for ((v, l), h) in x.iter_mut().zip(lo).zip(hi) {
         *v = v.clamp(*l, *h);
@@ -183,24 +187,22 @@ pub fn levenberg_marquardt<E: std::fmt::Display>(
         Ok(r)
     };
     // Central differences, one-sided at a bound.
-    let jacobian = |x: &[f64],
-                    eval: &mut dyn FnMut(&[f64]) -> Result<Vec<f64>, LmError<E>>,
-                    m: usize|
-     -> Result<Vec<Vec<f64>>, LmError<E>> {
-        let mut jac = vec![vec![0.0; n]; m];
-        for j in 0..n {
-            let h = difference_step[j];
-            let (mut xp, mut xm) = (x.to_vec(), x.to_vec());
-            xp[j] = (x[j] + h).min(upper[j]);
-            xm[j] = (x[j] - h).max(lower[j]);
-            let (rp, rm) = (eval(&xp)?, eval(&xm)?);
-            let dx = xp[j] - xm[j];
-            for i in 0..m {
-                jac[i][j] = (rp[i] - rm[i]) / dx;
+    let jacobian =
+        |x: &[f64], eval: &mut Evaluator<'_, E>, m: usize| -> Result<Vec<Vec<f64>>, LmError<E>> {
+            let mut jac = vec![vec![0.0; n]; m];
+            for j in 0..n {
+                let h = difference_step[j];
+                let (mut xp, mut xm) = (x.to_vec(), x.to_vec());
+                xp[j] = (x[j] + h).min(upper[j]);
+                xm[j] = (x[j] - h).max(lower[j]);
+                let (rp, rm) = (eval(&xp)?, eval(&xm)?);
+                let dx = xp[j] - xm[j];
+                for i in 0..m {
+                    jac[i][j] = (rp[i] - rm[i]) / dx;
+                }
             }
-        }
-        Ok(jac)
-    };
+            Ok(jac)
+        };
 
     let mut x = start.clone();
     let mut r = eval(&x)?;
@@ -215,10 +217,21 @@ pub fn levenberg_marquardt<E: std::fmt::Display>(
         iterations += 1;
         let jac = jacobian(&x, &mut eval, m)?;
         let jtj = Mat::<f64>::from_fn(n, n, |a, b| (0..m).map(|i| jac[i][a] * jac[i][b]).sum());
-        let jtr: Vec<f64> = (0..n).map(|a| (0..m).map(|i| jac[i][a] * r[i]).sum()).collect();
+        let jtr: Vec<f64> = (0..n)
+            .map(|a| (0..m).map(|i| jac[i][a] * r[i]).sum())
+            .collect();
+        // Active set: a parameter on a bound that the descent direction −Jᵀr pushes outwards
+        // is held there for this iteration (its step is zero), so the others are not dragged
+        // by a step that the projection would cut anyway.
+        let held: Vec<bool> = (0..n)
+            .map(|p| (x[p] >= upper[p] && jtr[p] < 0.0) || (x[p] <= lower[p] && jtr[p] > 0.0))
+            .collect();
         let mut accepted = None;
         while lambda <= options.max_lambda {
             let a = Mat::<f64>::from_fn(n, n, |p, q| {
+                if held[p] || held[q] {
+                    return if p == q { 1.0 } else { 0.0 };
+                }
                 let d = if p == q {
                     lambda * jtj[(p, p)].max(1e-300)
                 } else {
@@ -226,7 +239,7 @@ pub fn levenberg_marquardt<E: std::fmt::Display>(
                 };
                 jtj[(p, q)] + d
             });
-            let b = Mat::<f64>::from_fn(n, 1, |p, _| -jtr[p]);
+            let b = Mat::<f64>::from_fn(n, 1, |p, _| if held[p] { 0.0 } else { -jtr[p] });
             let Ok(llt) = a.llt(Side::Lower) else {
                 lambda *= 10.0;
                 continue;
@@ -234,7 +247,13 @@ pub fn levenberg_marquardt<E: std::fmt::Display>(
             let step = llt.solve(&b);
             let mut trial: Vec<f64> = (0..n).map(|p| x[p] + step[(p, 0)]).collect();
             project(&mut trial, lower, upper);
-            let rt = eval(&trial)?;
+            // A trial point where the residuals cannot be computed (a simulation that fails,
+            // a NaN) is rejected like one of higher cost: the damping grows and the step
+            // shrinks back towards the last good point.
+            let Ok(rt) = eval(&trial) else {
+                lambda *= 10.0;
+                continue;
+            };
             let ct = sum_sq(&rt);
             if ct < cost {
                 accepted = Some((trial, rt, ct));
@@ -246,9 +265,8 @@ pub fn levenberg_marquardt<E: std::fmt::Display>(
         let Some((trial, rt, ct)) = accepted else {
             break LmStop::Damping;
         };
-        let small_step = (0..n).all(|p| {
-            (trial[p] - x[p]).abs() < options.step_tolerance * difference_step[p]
-        });
+        let small_step =
+            (0..n).all(|p| (trial[p] - x[p]).abs() < options.step_tolerance * difference_step[p]);
         let small_fall = cost - ct <= options.cost_tolerance * cost;
         x = trial;
         r = rt;
@@ -267,13 +285,7 @@ pub fn levenberg_marquardt<E: std::fmt::Display>(
     } else {
         f64::NAN
     };
-    let jtj = Mat::<f64>::from_fn(n, n, |a, b| (0..m).map(|i| jac[i][a] * jac[i][b]).sum());
-    let covariance = jtj.llt(Side::Lower).ok().map(|llt| {
-        let inv = llt.solve(Mat::<f64>::identity(n, n));
-        (0..n)
-            .map(|a| (0..n).map(|b| residual_variance * inv[(a, b)]).collect())
-            .collect::<Vec<Vec<f64>>>()
-    });
+    let covariance = covariance(&jac, residual_variance);
     let std_errors = covariance
         .as_ref()
         .map(|c| (0..n).map(|j| c[j][j].max(0.0).sqrt()).collect());
@@ -293,4 +305,24 @@ pub fn levenberg_marquardt<E: std::fmt::Display>(
         evaluations,
         stop,
     })
+}
+
+/// The covariance s² (JᵀJ)⁻¹ of a least-squares estimate from the rows of its Jacobian
+/// (row-major, each row one residual) and the residual variance s²; `None` when JᵀJ is not
+/// positive definite (a parameter the residuals do not determine).
+pub fn covariance(jacobian: &[Vec<f64>], residual_variance: f64) -> Option<Vec<Vec<f64>>> {
+    let n = jacobian.first().map_or(0, Vec::len);
+    if n == 0 || jacobian.iter().any(|row| row.len() != n) {
+        return None;
+    }
+    let jtj = Mat::<f64>::from_fn(n, n, |a, b| {
+        jacobian.iter().map(|row| row[a] * row[b]).sum()
+    });
+    let llt = jtj.llt(Side::Lower).ok()?;
+    let inv = llt.solve(Mat::<f64>::identity(n, n));
+    Some(
+        (0..n)
+            .map(|a| (0..n).map(|b| residual_variance * inv[(a, b)]).collect())
+            .collect(),
+    )
 }

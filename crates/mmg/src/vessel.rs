@@ -187,6 +187,10 @@ const BUNDLED: &[(&str, &str)] = &[
     ("kvlcc2-l7", include_str!("../vessels/kvlcc2-l7.ron")),
     ("kvlcc2", include_str!("../vessels/kvlcc2.ron")),
     ("paper-usv", include_str!("../vessels/paper-usv.ron")),
+    (
+        "paper-usv-identified",
+        include_str!("../vessels/paper-usv-identified.ron"),
+    ),
 ];
 
 impl Vessel {

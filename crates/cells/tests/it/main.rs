@@ -4,6 +4,7 @@
 mod files;
 mod generator;
 mod hostile;
+mod identify;
 mod library;
 mod splicing;
 

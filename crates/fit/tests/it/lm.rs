@@ -65,8 +65,16 @@ fn a_straight_line_fit_gives_the_closed_form_estimate_and_covariance() {
         &LmOptions::default(),
     )
     .expect("solves");
-    assert!((sol.params[0] - a).abs() < 1e-9, "a {} vs {a}", sol.params[0]);
-    assert!((sol.params[1] - b).abs() < 1e-9, "b {} vs {b}", sol.params[1]);
+    assert!(
+        (sol.params[0] - a).abs() < 1e-9,
+        "a {} vs {a}",
+        sol.params[0]
+    );
+    assert!(
+        (sol.params[1] - b).abs() < 1e-9,
+        "b {} vs {b}",
+        sol.params[1]
+    );
     assert!((sol.ssr - ssr).abs() < 1e-12);
     assert!((sol.residual_variance - s2).abs() < 1e-12);
     let c = sol.covariance.expect("covariance");

@@ -1,0 +1,359 @@
+//! Identification of the paper's ship from the paper's own numbers: a few MMG parameters of a
+//! base vessel fitted by Levenberg–Marquardt ([`cgtc_fit::levenberg_marquardt`]) so that the
+//! heading changes θ(δ) of its trajectory cells match the twelve points of the paper's Fig. 13.
+//!
+//! The residual of a parameter vector is exactly what the cell library of that vessel would
+//! hold: the hold time is calibrated as [`crate::library::calibrate`] does (the port-limit cell
+//! turns −90°, the paper's own protocol), the starboard cut is found, and the cells of the twelve
+//! rudder angles are simulated with the library's settings. So the fitted θ(δ) is the library's
+//! θ(δ), not a proxy. Everything is sequential and in a fixed order: the same base vessel gives
+//! the same bits.
+//!
+//! The parameters, their bounds and why they were chosen are in [`PAPER_SHIP_PARAMETERS`] and
+//! `docs/vessels.md`; the command is `cargo xtask identify-paper-ship [--check]`.
+
+use cgtc_fit::{covariance, levenberg_marquardt, LmOptions, LmProblem, LmSolution, LmStop};
+use cgtc_mmg::{Ship, Simulator, Vessel};
+
+use crate::cell::CellSimulator;
+use crate::error::CellError;
+use crate::library::calibrate;
+use crate::settings::CellSettings;
+
+/// The rudder angles of the paper's Fig. 13 points (deg).
+pub const FIG13_RUDDER_DEG: [f64; 12] = [
+    -35.0, -29.0, -23.0, -17.0, -11.0, -5.0, 1.0, 7.0, 13.0, 19.0, 25.0, 31.0,
+];
+/// The heading changes of the paper's Fig. 13 points (deg), as printed.
+pub const FIG13_HEADING_DEG: [f64; 12] = [
+    -89.2433, -80.761, -69.3535, -54.8467, -37.0651, -17.0874, 3.8501, 26.1262, 46.9387, 64.3923,
+    78.3661, 89.3798,
+];
+/// The circle radius of the paper's cells (m): the own-ship domain of its experiments.
+pub const PAPER_RADIUS_M: f64 = 600.0;
+/// The paper's propeller rate (rpm), which the identified ship must keep at its service speed.
+pub const PAPER_PROPELLER_RPM: f64 = 180.0;
+/// Significant digits kept of each identified value in the vessel file: finer digits are far
+/// below the estimate's uncertainty and would only make the file hard to read.
+pub const IDENTIFIED_SIGNIFICANT_DIGITS: i32 = 4;
+
+/// The identified ship's worst Fig. 13 cell must end with a yaw-rate residual |r| L/U of at
+/// most this fraction of the rule-1 tolerance, so that the cells between the points (and the
+/// ±90° ends) keep a margin: beyond it the fit pays [`STABILITY_PENALTY_DEG`] per unit of excess
+/// ratio. Without it the fit trades course stability for turning (the unconstrained optimum's
+/// cells end at up to 12 × the tolerance, and no library could be built from it).
+pub const YAW_RESIDUAL_MARGIN: f64 = 0.8;
+/// Weight of the stability constraint (degrees of residual per unit of excess ratio): large
+/// against the Fig. 13 residuals, so the constraint is met to a few per cent.
+pub const STABILITY_PENALTY_DEG: f64 = 100.0;
+
+/// One identified parameter: where it lives in the vessel, its bounds and its difference step.
+#[derive(Debug, Clone, Copy)]
+pub struct Parameter {
+    /// Field path in the vessel file, e.g. `hull.n_r`.
+    pub field: &'static str,
+    /// Symbol for the report, e.g. `N'_r`.
+    pub symbol: &'static str,
+    /// Lowest plausible value.
+    pub lower: f64,
+    /// Highest plausible value.
+    pub upper: f64,
+    /// Central-difference step of the Jacobian (in the parameter's unit).
+    pub difference_step: f64,
+    /// Where the bounds come from.
+    pub bounds_reason: &'static str,
+    /// Reads the parameter.
+    pub get: fn(&Vessel) -> f64,
+    /// Writes the parameter.
+    pub set: fn(&mut Vessel, f64),
+}
+
+/// The identified parameters of the paper's ship (see `docs/vessels.md` for the argument).
+pub const PAPER_SHIP_PARAMETERS: &[Parameter] = &[
+    Parameter {
+        field: "steering.rate_degps",
+        symbol: "δ̇_max (°/s)",
+        lower: 2.32,
+        upper: 7.0,
+        difference_step: 0.01,
+        bounds_reason: "SOLAS II-1/29 minimum (35° to 30° in 28 s) up to the fast gears of small naval and offshore ships",
+        get: |v| v.steering.rate_degps,
+        set: |v, x| v.steering.rate_degps = x,
+    },
+    Parameter {
+        field: "hull.n_r",
+        symbol: "N'_r",
+        lower: -0.12,
+        upper: -0.04,
+        difference_step: 2e-4,
+        bounds_reason: "Kijima's −(0.54k − k²) = −0.067 for this hull; KVLCC2 −0.049; ±0.04 about the regression",
+        get: |v| v.hull.n_r,
+        set: |v, x| v.hull.n_r = x,
+    },
+    Parameter {
+        field: "hull.n_rrr",
+        symbol: "N'_rrr",
+        lower: -0.1,
+        upper: 0.0,
+        difference_step: 5e-4,
+        bounds_reason: "KVLCC2 −0.013; the cubic yaw damping is negative and small against N'_r for published ships",
+        get: |v| v.hull.n_rrr,
+        set: |v, x| v.hull.n_rrr = x,
+    },
+    Parameter {
+        field: "hull.n_vvr",
+        symbol: "N'_vvr",
+        lower: -1.0,
+        upper: 0.0,
+        difference_step: 2e-3,
+        bounds_reason: "KVLCC2 −0.294; Kijima's regression gives −0.14 at this C_b B/L (outside its range)",
+        get: |v| v.hull.n_vvr,
+        set: |v, x| v.hull.n_vvr = x,
+    },
+    Parameter {
+        field: "rudder.gamma_minus - rudder.gamma_plus",
+        symbol: "γ_R⁻ − γ_R⁺",
+        lower: -0.3,
+        upper: 0.3,
+        difference_step: 1e-3,
+        bounds_reason: "the port/starboard split of the flow-straightening coefficient about a fixed mean (the mean sets the course-stability margin the cells need); KVLCC2's split is −0.245",
+        get: |v| v.rudder.gamma_minus - v.rudder.gamma_plus,
+        set: |v, x| {
+            let mean = 0.5 * (v.rudder.gamma_minus + v.rudder.gamma_plus);
+            v.rudder.gamma_minus = mean + 0.5 * x;
+            v.rudder.gamma_plus = mean - 0.5 * x;
+        },
+    },
+    Parameter {
+        field: "rudder.area_m2",
+        symbol: "A_R (m²)",
+        lower: 8.0,
+        upper: 20.0,
+        difference_step: 0.02,
+        bounds_reason: "A_R/(L d) from 1/50 (merchant practice) to 1/20 (high-manoeuvrability rudders)",
+        get: |v| v.rudder.area_m2,
+        set: |v, x| v.rudder.area_m2 = x,
+    },
+];
+
+/// What the cells of one vessel give at the Fig. 13 rudder angles.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Fig13Response {
+    /// Calibrated hold time (s).
+    pub hold_time_s: f64,
+    /// Starboard cut: where the cells reach +90° (deg of rudder).
+    pub rudder_max_deg: f64,
+    /// θ of the cell at each Fig. 13 rudder angle (deg).
+    pub heading_deg: Vec<f64>,
+    /// Largest rule-1 yaw-rate residual |r| L/U over those cells.
+    pub max_yaw_residual_nd: f64,
+}
+
+impl Fig13Response {
+    /// θ(δ) − θ_paper(δ) at each point (deg).
+    pub fn residuals_deg(&self) -> Vec<f64> {
+        self.residuals_against(&FIG13_HEADING_DEG)
+    }
+
+    /// θ(δ) − target(δ) at each point (deg).
+    pub fn residuals_against(&self, target_deg: &[f64]) -> Vec<f64> {
+        self.heading_deg
+            .iter()
+            .zip(target_deg)
+            .map(|(a, b)| a - b)
+            .collect()
+    }
+
+    /// The stability constraint as a residual: zero while the worst yaw residual is within
+    /// [`YAW_RESIDUAL_MARGIN`] of `tolerance_nd`.
+    pub fn stability_penalty_deg(&self, tolerance_nd: f64) -> f64 {
+        let ratio = self.max_yaw_residual_nd / (YAW_RESIDUAL_MARGIN * tolerance_nd);
+        STABILITY_PENALTY_DEG * (ratio - 1.0).max(0.0)
+    }
+
+    /// Root mean square and largest absolute residual against the paper (deg).
+    pub fn rms_and_worst_deg(&self) -> (f64, f64) {
+        let r = self.residuals_deg();
+        let rms = (r.iter().map(|x| x * x).sum::<f64>() / r.len() as f64).sqrt();
+        (rms, r.iter().fold(0.0, |a, x| a.max(x.abs())))
+    }
+}
+
+/// The library settings of the paper's ship: the defaults at R = 600 m with the vessel's
+/// default integration step (what `crates/cells/libraries/paper-usv-r600.ron` is built with).
+pub fn paper_settings(vessel: &Vessel) -> Result<CellSettings, CellError> {
+    let ship = Ship::new(vessel.clone())?;
+    Ok(CellSettings::new(
+        PAPER_RADIUS_M,
+        Simulator::default_step_s(&ship),
+    ))
+}
+
+/// The library's θ at the Fig. 13 rudder angles for `vessel`. A rudder angle beyond the
+/// starboard cut is simulated all the same (its θ then exceeds 90°, which the fit penalises).
+pub fn fig13_response(
+    vessel: &Vessel,
+    settings: &CellSettings,
+) -> Result<Fig13Response, CellError> {
+    let ship = Ship::new(vessel.clone())?;
+    let cs = CellSimulator::new(ship, settings)?;
+    let (hold, rudder_max) = calibrate(&cs, vessel, settings)?;
+    let mut heading_deg = Vec::with_capacity(FIG13_RUDDER_DEG.len());
+    let mut max_yaw: f64 = 0.0;
+    for d in FIG13_RUDDER_DEG {
+        let c = cs.cell(d, hold)?;
+        heading_deg.push(c.heading_change_deg);
+        max_yaw = max_yaw.max(c.residuals.yaw_rate_nd.abs());
+    }
+    Ok(Fig13Response {
+        hold_time_s: hold,
+        rudder_max_deg: rudder_max,
+        heading_deg,
+        max_yaw_residual_nd: max_yaw,
+    })
+}
+
+/// `value` rounded to `digits` significant digits.
+pub fn round_significant(value: f64, digits: i32) -> f64 {
+    if value == 0.0 || !value.is_finite() {
+        return value;
+    }
+    let scale = 10f64.powi(digits - 1 - value.abs().log10().floor() as i32);
+    (value * scale).round() / scale
+}
+
+/// The result of an identification.
+#[derive(Debug, Clone)]
+pub struct Identification {
+    /// The parameters fitted.
+    pub parameters: Vec<Parameter>,
+    /// Their values in the base vessel.
+    pub base_values: Vec<f64>,
+    /// The base vessel's response.
+    pub base_response: Fig13Response,
+    /// The solver's result (unrounded optimum; its last residual is the stability penalty).
+    pub solution: LmSolution,
+    /// Standard error of each parameter from the Fig. 13 rows of the Jacobian at the optimum,
+    /// √diag(s² (JᵀJ)⁻¹) with s² = Σr² / (12 − n_free), over the parameters inside their bounds;
+    /// `None` for a parameter on a bound (the bound, not the data, fixes it) or when JᵀJ is
+    /// singular.
+    pub std_errors: Vec<Option<f64>>,
+    /// Correlations of the estimates (same source); `None` where either parameter is on a
+    /// bound.
+    pub correlation: Vec<Vec<Option<f64>>>,
+    /// The residual variance s² (deg²) behind the standard errors.
+    pub residual_variance_deg2: f64,
+    /// The identified vessel (values rounded to [`IDENTIFIED_SIGNIFICANT_DIGITS`]).
+    pub vessel: Vessel,
+    /// The identified vessel's response (of the rounded values).
+    pub response: Fig13Response,
+}
+
+/// Fits `parameters` of `base` to the heading changes `target_deg` at the Fig. 13 rudder angles
+/// (the paper's [`FIG13_HEADING_DEG`], or any other data), starting from the base values
+/// (clamped into the bounds), under the stability constraint. The identified vessel is named
+/// `name`.
+pub fn identify(
+    base: &Vessel,
+    parameters: &[Parameter],
+    target_deg: &[f64; 12],
+    name: &str,
+    description: &str,
+) -> Result<Identification, CellError> {
+    let settings = paper_settings(base)?;
+    let base_values: Vec<f64> = parameters.iter().map(|p| (p.get)(base)).collect();
+    let base_response = fig13_response(base, &settings)?;
+    let tolerance = settings.tolerances.yaw_rate_nd;
+    let with = |x: &[f64]| {
+        let mut v = base.clone();
+        for (p, value) in parameters.iter().zip(x) {
+            (p.set)(&mut v, *value);
+        }
+        v
+    };
+    let problem = LmProblem {
+        start: parameters
+            .iter()
+            .zip(&base_values)
+            .map(|(p, v)| v.clamp(p.lower, p.upper))
+            .collect(),
+        lower: parameters.iter().map(|p| p.lower).collect(),
+        upper: parameters.iter().map(|p| p.upper).collect(),
+        difference_step: parameters.iter().map(|p| p.difference_step).collect(),
+    };
+    let solution = levenberg_marquardt(
+        |x: &[f64]| {
+            fig13_response(&with(x), &settings).map(|r| {
+                let mut res = r.residuals_against(target_deg);
+                res.push(r.stability_penalty_deg(tolerance));
+                res
+            })
+        },
+        &problem,
+        &LmOptions::default(),
+    )
+    .map_err(|e| CellError::Calibration {
+        vessel: base.name.clone(),
+        what: format!("identification: {e}"),
+    })?;
+    let (std_errors, correlation, residual_variance_deg2) =
+        uncertainty(&solution, FIG13_RUDDER_DEG.len());
+    let rounded: Vec<f64> = solution
+        .params
+        .iter()
+        .map(|v| round_significant(*v, IDENTIFIED_SIGNIFICANT_DIGITS))
+        .collect();
+    let mut vessel = with(&rounded);
+    vessel.name = name.to_string();
+    vessel.description = description.to_string();
+    vessel.validate(&format!("identified vessel `{name}`"))?;
+    let response = fig13_response(&vessel, &settings)?;
+    Ok(Identification {
+        parameters: parameters.to_vec(),
+        base_values,
+        base_response,
+        solution,
+        std_errors,
+        correlation,
+        residual_variance_deg2,
+        vessel,
+        response,
+    })
+}
+
+/// Standard errors, correlations and the residual variance (deg²).
+type Uncertainty = (Vec<Option<f64>>, Vec<Vec<Option<f64>>>, f64);
+
+/// Standard errors and correlations over the parameters inside their bounds, from the first
+/// `points` rows (the data, not the stability constraint) of the Jacobian at the optimum.
+fn uncertainty(sol: &LmSolution, points: usize) -> Uncertainty {
+    let n = sol.params.len();
+    let free: Vec<usize> = (0..n).filter(|j| !sol.at_bound[*j]).collect();
+    let dof = points.saturating_sub(free.len()).max(1);
+    let s2 = sol.residuals[..points].iter().map(|r| r * r).sum::<f64>() / dof as f64;
+    let rows: Vec<Vec<f64>> = sol.jacobian[..points]
+        .iter()
+        .map(|row| free.iter().map(|j| row[*j]).collect())
+        .collect();
+    let mut se = vec![None; n];
+    let mut corr = vec![vec![None; n]; n];
+    if let Some(c) = covariance(&rows, s2) {
+        for (a, ja) in free.iter().enumerate() {
+            se[*ja] = Some(c[a][a].max(0.0).sqrt());
+            for (b, jb) in free.iter().enumerate() {
+                corr[*ja][*jb] = Some(c[a][b] / (c[a][a] * c[b][b]).sqrt());
+            }
+        }
+    }
+    (se, corr, s2)
+}
+
+/// A short name of why the solver stopped.
+pub fn stop_reason(stop: LmStop) -> &'static str {
+    match stop {
+        LmStop::Cost => "the cost stopped falling",
+        LmStop::Step => "the step became negligible",
+        LmStop::Damping => "no lower cost nearby (damping limit)",
+        LmStop::Iterations => "iteration limit",
+    }
+}

@@ -1,0 +1,108 @@
+//! The identification: the empirical ship's misfit as measured on main, the recovery of known
+//! parameters from data made by a known ship, and the committed identified vessel.
+
+use cgtc_cells::identify::{
+    fig13_response, identify, paper_settings, round_significant, Parameter, FIG13_HEADING_DEG,
+    PAPER_SHIP_PARAMETERS,
+};
+use cgtc_mmg::Vessel;
+
+fn parameter(field: &str) -> Parameter {
+    *PAPER_SHIP_PARAMETERS
+        .iter()
+        .find(|p| p.field == field)
+        .expect("a parameter of the identification")
+}
+
+#[test]
+fn rounding_keeps_significant_digits() {
+    let check = |v: f64, d: i32, want: f64| assert_eq!(round_significant(v, d), want, "{v}");
+    check(-0.067_449, 4, -0.06745);
+    check(15.365_39, 4, 15.37);
+    check(6.999_96, 4, 7.0);
+    check(0.0, 4, 0.0);
+    check(-1234.5, 2, -1200.0);
+}
+
+#[test]
+fn the_empirical_ship_misses_fig13_as_the_issue_measured() {
+    // Issue 11, measured on main with the committed library: RMS 13.3°, worst 21.3° at −17°.
+    let v = Vessel::bundled("paper-usv").expect("vessel");
+    let r = fig13_response(&v, &paper_settings(&v).expect("settings")).expect("response");
+    let (rms, worst) = r.rms_and_worst_deg();
+    assert!((rms - 13.3).abs() < 0.05, "rms {rms}");
+    assert!((worst - 21.3).abs() < 0.05, "worst {worst}");
+    let res = r.residuals_deg();
+    assert!(
+        (res[3].abs() - worst).abs() < 1e-12,
+        "worst at −17°: {res:?}"
+    );
+    // And the library's calibration: −90° at the port limit.
+    assert!((r.heading_deg[0] + 90.0).abs() < 1e-6);
+}
+
+#[test]
+fn known_parameters_are_recovered_from_data_made_with_them() {
+    // Data made by a ship whose parameters are known: paper-usv with N'_rrr = −0.04 and a
+    // γ split of +0.06 (inside the stability margin, so the constraint is not active). Fitting those two parameters of paper-usv to that ship's θ(δ) must
+    // find them again, with a residual at the level of the calibration's tolerance.
+    let base = Vessel::bundled("paper-usv").expect("vessel");
+    let params = [
+        parameter("hull.n_rrr"),
+        parameter("rudder.gamma_minus - rudder.gamma_plus"),
+    ];
+    let truth_values = [-0.04, 0.06];
+    let mut truth = base.clone();
+    for (p, v) in params.iter().zip(truth_values) {
+        (p.set)(&mut truth, v);
+    }
+    let settings = paper_settings(&truth).expect("settings");
+    let data = fig13_response(&truth, &settings).expect("truth response");
+    let target: [f64; 12] = data.heading_deg.clone().try_into().expect("12 points");
+    let id = identify(&base, &params, &target, "recovered", "test").expect("identifies");
+    for (k, want) in truth_values.iter().enumerate() {
+        let got = id.solution.params[k];
+        assert!(
+            (got - want).abs() < 1e-6,
+            "{}: {got} vs {want}",
+            params[k].field
+        );
+    }
+    let ssr: f64 = id.solution.residuals[..12].iter().map(|r| r * r).sum();
+    assert!(ssr < 1e-12, "ssr {ssr}");
+    assert_eq!(
+        id.solution.residuals[12], 0.0,
+        "the stability constraint is not active"
+    );
+    assert!(id.std_errors.iter().all(Option::is_some));
+    // The target was not the paper's.
+    assert_ne!(target, FIG13_HEADING_DEG);
+}
+
+#[test]
+fn the_committed_identified_vessel_keeps_its_promises() {
+    // The bundled identified vessel (written by `cargo xtask identify-paper-ship`): the same
+    // ship as paper-usv but for the identified fields, and cells within the stability margin.
+    let base = Vessel::bundled("paper-usv").expect("vessel");
+    let v = Vessel::bundled("paper-usv-identified").expect("identified vessel");
+    let mut same = v.clone();
+    for p in PAPER_SHIP_PARAMETERS {
+        (p.set)(&mut same, (p.get)(&base));
+    }
+    same.name = base.name.clone();
+    same.description = base.description.clone();
+    // The γ split keeps the mean (to rounding): compare the mean, then the rest exactly.
+    let mean = |v: &Vessel| 0.5 * (v.rudder.gamma_minus + v.rudder.gamma_plus);
+    assert!((mean(&v) - mean(&base)).abs() < 1e-12);
+    same.rudder.gamma_minus = base.rudder.gamma_minus;
+    same.rudder.gamma_plus = base.rudder.gamma_plus;
+    assert_eq!(same, base, "only the identified fields differ");
+    for p in PAPER_SHIP_PARAMETERS {
+        let x = (p.get)(&v);
+        assert!((p.lower..=p.upper).contains(&x), "{} = {x}", p.field);
+    }
+    let r = fig13_response(&v, &paper_settings(&v).expect("settings")).expect("response");
+    assert!(r.max_yaw_residual_nd < 1e-3, "{}", r.max_yaw_residual_nd);
+    let (rms, _) = r.rms_and_worst_deg();
+    assert!(rms < 13.3, "better than the empirical estimate: {rms}");
+}
