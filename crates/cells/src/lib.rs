@@ -36,6 +36,7 @@ pub mod identify;
 pub mod library;
 pub mod relations;
 pub mod settings;
+pub mod splice;
 pub mod validate;
 
 pub use cell::{Cell, CellSimulator, CellTrack, Residuals};

@@ -79,3 +79,57 @@ fn six_spliced_cells_match_one_continuous_simulation() {
     );
     assert!(dh < SPLICE_HEADING_DEG, "heading {dh}°");
 }
+
+/// Issue 11's splicing target: ten cells spliced agree with one continuous run within 1 m and
+/// 0.05°.
+const EXACT_SPLICE_POSITION_M: f64 = 1.0;
+/// Heading part of the target (deg).
+const EXACT_SPLICE_HEADING_DEG: f64 = 0.05;
+
+#[test]
+fn ten_cells_spliced_with_their_sensitivity_match_one_continuous_run() {
+    use cgtc_cells::splice::{splice_error, Splicing};
+    let lib = default_lib();
+    let vessel = Vessel::bundled(&lib.vessel).expect("vessel");
+    let cs = CellSimulator::new(Ship::new(vessel).expect("ship"), &lib.settings).expect("sim");
+    let mixed = [12.0, -7.3, 30.0, -20.0, 3.0, -35.0, 22.0, -1.0, 17.0, -28.0];
+    for (name, rudders) in [
+        ("ten +22° cells", vec![22.0; 10]),
+        ("ten −35° cells", vec![-35.0; 10]),
+        ("a mixed sequence of ten", mixed.to_vec()),
+    ] {
+        let before = splice_error(&cs, lib.hold_time_s, &rudders, Splicing::EndPose).expect("a");
+        let tail = splice_error(&cs, lib.hold_time_s, &rudders, Splicing::Tail).expect("b");
+        let after = splice_error(&cs, lib.hold_time_s, &rudders, Splicing::Sensitivity).expect("c");
+        eprintln!(
+            "{name}: at the end pose {:.3} m {:+.4}°; with the tail {:.3} m {:+.4}°; with the sensitivity {:.3} m {:+.4}°",
+            before.position_m, before.heading_deg, tail.position_m, tail.heading_deg, after.position_m, after.heading_deg
+        );
+        assert!(
+            after.position_m < EXACT_SPLICE_POSITION_M
+                && after.heading_deg.abs() < EXACT_SPLICE_HEADING_DEG,
+            "{name}: {after:?}"
+        );
+        assert!(after.position_m < before.position_m, "{name}");
+    }
+    // The issue's measurement on main, reproduced: six +22° cells at their end poses are
+    // 3.6 m and 0.28° off, of the sign of the turn (the ship keeps turning after each cell).
+    let six = splice_error(&cs, lib.hold_time_s, &[22.0; 6], Splicing::EndPose).expect("six");
+    assert!((six.position_m - 3.6).abs() < 0.05, "{six:?}");
+    assert!((six.heading_deg + 0.28).abs() < 0.005, "{six:?}");
+}
+
+#[test]
+fn a_single_cell_is_its_own_continuous_run() {
+    use cgtc_cells::splice::{splice_error, Splicing};
+    let lib = default_lib();
+    let vessel = Vessel::bundled(&lib.vessel).expect("vessel");
+    let cs = CellSimulator::new(Ship::new(vessel).expect("ship"), &lib.settings).expect("sim");
+    for d in [lib.rudder_min_deg, -7.3, 22.0] {
+        let e = splice_error(&cs, lib.hold_time_s, &[d], Splicing::EndPose).expect("one");
+        assert!(
+            e.position_m < 1e-3 && e.heading_deg.abs() < 1e-4,
+            "{d}: {e:?}"
+        );
+    }
+}

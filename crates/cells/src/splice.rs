@@ -1,0 +1,250 @@
+//! Splicing cells exactly: the *tail* of a cell, and the splicing error of a sequence of cells
+//! against one continuous simulation.
+//!
+//! A cell ends on its circle within the rule-1 tolerances, but not in exactly the steady state:
+//! the yaw rate left at the end (always of the sign of the turn, |r| L/U up to 6e-4 for
+//! paper-usv) keeps turning the ship by 0.007–0.047° after the cell, and the stored cell leaves
+//! that out. Laid end to end, the cells then drift from what the ship sails when it is given
+//! their rudder orders one after another.
+//!
+//! The tail carries that residual into the next cell's laying. Simulate on from the cell's end
+//! with the rudder at zero until the ship has settled (every residual decays with the
+//! course-stable ship's time constants); the settled motion is a straight run at u₀ on a heading
+//! ψ_e + Δψ, which extrapolated back to the end time passes through a *virtual start* pose. The
+//! next cell, laid at the virtual start instead of the end pose, is — to first order in the
+//! residuals, by superposition of the linearised motion — the continuous run's next cell. The tail
+//! (Δψ and the virtual start's offset, in the cell's end frame) is a property of the cell alone.
+
+use cgtc_mmg::frame::rad_to_deg;
+use cgtc_mmg::{Helm, RudderCommand, RudderSchedule, ShipState};
+use serde::{Deserialize, Serialize};
+
+use crate::cell::CellSimulator;
+use crate::error::CellError;
+use crate::generator::Pose;
+
+/// How long the tail is simulated after the cell's end (s): 300 s is more than 20 slow yaw
+/// time constants of the bundled ships (T₁ ≤ 14.3 s) and 30 governor time constants, so the
+/// residuals have decayed by more than e⁻²⁰ (to below 1e-12 of the cell's turn).
+pub const TAIL_DURATION_S: f64 = 300.0;
+
+/// What a cell's end residual still does after the cell: the pose, in the cell's end frame
+/// (x to starboard, y forward, metres; heading relative to the end heading), from which a cell
+/// laid in the steady state sails as the continuous run does.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Tail {
+    /// Starboard offset of the virtual start (m).
+    pub x_m: f64,
+    /// Forward offset of the virtual start (m).
+    pub y_m: f64,
+    /// Heading the ship still turns after the cell (deg, of the sign of the turn).
+    pub heading_deg: f64,
+}
+
+impl Tail {
+    /// The virtual start of the next cell when this cell ends at `end`.
+    pub fn next_start(&self, end: &Pose) -> Pose {
+        let p = end.to_world(self.x_m, self.y_m);
+        Pose {
+            x_east_m: p.x,
+            y_north_m: p.y,
+            heading_deg: end.heading_deg + self.heading_deg,
+        }
+    }
+}
+
+impl CellSimulator {
+    /// The tail of the cell of `rudder_deg` with hold `hold_s`.
+    pub fn tail(&self, rudder_deg: f64, hold_s: f64) -> Result<Tail, CellError> {
+        let states = self.run(rudder_deg, hold_s)?;
+        let end = states[states.len() - 1];
+        let u0 = self.simulator().ship().vessel().service_speed_mps;
+        let after = self.simulator().run(
+            end,
+            |_| Helm::Hold(0.0),
+            |_| false,
+            end.t_s + TAIL_DURATION_S,
+        )?;
+        let last = after[after.len() - 1];
+        // The settled straight run, extrapolated back to the end time.
+        let back = u0 * (last.t_s - end.t_s);
+        let vx = last.x_east_m - back * last.heading_rad.sin();
+        let vy = last.y_north_m - back * last.heading_rad.cos();
+        // Into the end frame: forward along the end heading, x to starboard.
+        let (dx, dy) = (vx - end.x_east_m, vy - end.y_north_m);
+        let (s, c) = end.heading_rad.sin_cos();
+        Ok(Tail {
+            x_m: dx * c - dy * s,
+            y_m: dx * s + dy * c,
+            heading_deg: rad_to_deg(last.heading_rad - end.heading_rad),
+        })
+    }
+}
+
+/// Relative size of the start perturbations of [`CellSimulator::sensitivity`]: 1e-3 of u₀ in
+/// sway and surge and of u₀/L in yaw, the size of the rule-1 tolerances (so the derivative is
+/// taken at the scale of the residuals it will be applied to).
+pub const SENSITIVITY_PERTURBATION: f64 = 1e-3;
+
+/// First-order response of a cell to a start that is not exactly steady: the derivatives of the
+/// state at the cell's (nominal) end time with respect to the start's sway v, yaw rate r and surge
+/// u. Rows: end x (m, cell frame), end y (m), end heading (deg), end v (m/s), end r (rad/s),
+/// end u (m/s); columns: start v (m/s), r (rad/s), u (m/s).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Sensitivity {
+    /// The 6 × 3 derivative matrix, row-major.
+    pub d_end: [[f64; 3]; 6],
+}
+
+impl CellSimulator {
+    /// The state at `duration_s` of the cell of `rudder_deg` started from straight running
+    /// with the start state changed by (dv, dr, du).
+    fn state_at(
+        &self,
+        rudder_deg: f64,
+        hold_s: f64,
+        duration_s: f64,
+        start: [f64; 3],
+    ) -> Result<ShipState, CellError> {
+        let u0 = self.simulator().ship().vessel().service_speed_mps;
+        let mut s0 = ShipState::straight(0.0, 0.0, 0.0, u0 + start[2]);
+        s0.v_mps = start[0];
+        s0.r_radps = start[1];
+        let sched = self.schedule(rudder_deg, hold_s, 0.0, duration_s);
+        let track = self.simulator().run_schedule_aligned(s0, &sched)?;
+        Ok(track[track.len() - 1])
+    }
+
+    /// The [`Sensitivity`] of the cell of `rudder_deg` (central differences about the steady
+    /// start, at the cell's own duration).
+    pub fn sensitivity(&self, rudder_deg: f64, hold_s: f64) -> Result<Sensitivity, CellError> {
+        let v = self.simulator().ship().vessel();
+        let u0 = v.service_speed_mps;
+        let duration = self.cell(rudder_deg, hold_s)?.duration_s;
+        let h = [
+            SENSITIVITY_PERTURBATION * u0,
+            SENSITIVITY_PERTURBATION * u0 / v.particulars.lpp_m,
+            SENSITIVITY_PERTURBATION * u0,
+        ];
+        let mut d_end = [[0.0; 3]; 6];
+        for j in 0..3 {
+            let (mut plus, mut minus) = ([0.0; 3], [0.0; 3]);
+            plus[j] = h[j];
+            minus[j] = -h[j];
+            let a = self.state_at(rudder_deg, hold_s, duration, plus)?;
+            let b = self.state_at(rudder_deg, hold_s, duration, minus)?;
+            let rows = [
+                a.x_east_m - b.x_east_m,
+                a.y_north_m - b.y_north_m,
+                rad_to_deg(a.heading_rad - b.heading_rad),
+                a.v_mps - b.v_mps,
+                a.r_radps - b.r_radps,
+                a.u_mps - b.u_mps,
+            ];
+            for (i, d) in rows.iter().enumerate() {
+                d_end[i][j] = d / (2.0 * h[j]);
+            }
+        }
+        Ok(Sensitivity { d_end })
+    }
+}
+
+/// How a sequence of cells is laid end to end.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Splicing {
+    /// Each cell at the previous cell's end pose (what the planner does).
+    EndPose,
+    /// Each cell at the previous cell's virtual start ([`Tail::next_start`]).
+    Tail,
+    /// Each cell at the previous end pose, its end corrected by its [`Sensitivity`] to the
+    /// previous cell's end residual (v, r, u − u₀), which is carried on from cell to cell.
+    Sensitivity,
+}
+
+/// How far cells laid end to end end from one continuous simulation of their rudder orders.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SpliceError {
+    /// Distance between the spliced and the continuous end positions (m).
+    pub position_m: f64,
+    /// Difference of the end headings, spliced − continuous (deg).
+    pub heading_deg: f64,
+    /// Duration of the sequence (s).
+    pub duration_s: f64,
+}
+
+/// Lays the cells of `rudders_deg` end to end from the origin heading north as `splicing` says
+/// and compares the last end with one continuous simulation of all the
+/// rudder orders (steps aligned to the orders, so the comparison measures the splicing, not the
+/// step grid).
+pub fn splice_error(
+    cs: &CellSimulator,
+    hold_s: f64,
+    rudders_deg: &[f64],
+    splicing: Splicing,
+) -> Result<SpliceError, CellError> {
+    let u0 = cs.simulator().ship().vessel().service_speed_mps;
+    let mut pose = Pose {
+        x_east_m: 0.0,
+        y_north_m: 0.0,
+        heading_deg: 0.0,
+    };
+    let mut end = pose;
+    let mut commands = Vec::with_capacity(2 * rudders_deg.len());
+    let mut t0 = 0.0;
+    // The residual state (v, r, u − u₀) carried into the next cell (sensitivity splicing).
+    let mut carried = [0.0; 3];
+    for &d in rudders_deg {
+        let cell = cs.cell(d, hold_s)?;
+        commands.push(RudderCommand {
+            t_s: t0,
+            rudder_deg: d,
+        });
+        commands.push(RudderCommand {
+            t_s: t0 + cell.release_s,
+            rudder_deg: 0.0,
+        });
+        let n = cell.track.len() - 1;
+        let mut local = [
+            cell.end_x_m,
+            cell.end_y_m,
+            cell.heading_change_deg,
+            cell.track.v_mps[n],
+            cgtc_mmg::frame::deg_to_rad(cell.track.r_degps[n]),
+            cell.track.u_mps[n],
+        ];
+        if splicing == Splicing::Sensitivity {
+            let s = cs.sensitivity(d, hold_s)?;
+            for (i, row) in s.d_end.iter().enumerate() {
+                local[i] += row[0] * carried[0] + row[1] * carried[1] + row[2] * carried[2];
+            }
+            carried = [local[3], local[4], local[5] - u0];
+        }
+        let p = pose.to_world(local[0], local[1]);
+        end = Pose {
+            x_east_m: p.x,
+            y_north_m: p.y,
+            heading_deg: pose.heading_deg + local[2],
+        };
+        pose = match splicing {
+            Splicing::Tail => cs.tail(d, hold_s)?.next_start(&end),
+            Splicing::EndPose | Splicing::Sensitivity => end,
+        };
+        t0 += cell.duration_s;
+    }
+    let schedule = RudderSchedule {
+        commands,
+        duration_s: t0,
+    };
+    let track = cs
+        .simulator()
+        .run_schedule_aligned(ShipState::straight(0.0, 0.0, 0.0, u0), &schedule)?;
+    let last = track[track.len() - 1];
+    Ok(SpliceError {
+        position_m: ((last.x_east_m - end.x_east_m).powi(2)
+            + (last.y_north_m - end.y_north_m).powi(2))
+        .sqrt(),
+        heading_deg: end.heading_deg - rad_to_deg(last.heading_rad),
+        duration_s: t0,
+    })
+}
