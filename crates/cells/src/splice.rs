@@ -14,6 +14,26 @@
 //! next cell, laid at the virtual start instead of the end pose, is — to first order in the
 //! residuals, by superposition of the linearised motion — the continuous run's next cell. The tail
 //! (Δψ and the virtual start's offset, in the cell's end frame) is a property of the cell alone.
+//!
+//! The tail is not enough: the residual decays during the next cell's *turn*, where the
+//! dynamics are not those of straight running, so superposition about straight running leaves
+//! 10–20 % of the error (and a mixed sequence is no better). The [`Sensitivity`] is exact to
+//! first order: the derivatives of the cell's end (pose and state, at its own duration) with
+//! respect to its start's v, r and u, taken along the cell itself; carrying the end residual
+//! (v, r, u − u₀) from cell to cell through it reproduces the continuous run.
+//!
+//! Measured on the default library (paper-usv, R = 600 m; test
+//! `ten_cells_spliced_with_their_sensitivity_match_one_continuous_run`), spliced − continuous at
+//! the end of ten cells:
+//!
+//! | sequence | at the end poses | with the tail | with the sensitivity |
+//! |---|---|---|---|
+//! | ten +22° | 5.84 m, −0.503° | 0.96 m, −0.082° | 0.017 m, −0.0014° |
+//! | ten −35° | 1.07 m, +0.148° | 0.14 m, +0.019° | 0.000 m, −0.0000° |
+//! | mixed ten | 2.04 m, −0.062° | 2.17 m, +0.052° | 0.017 m, −0.0004° |
+//!
+//! (six +22° cells at the end poses: 3.64 m, −0.279°, the measurement on main.) The
+//! planner does not use either yet: it lays each cell at the previous end pose.
 
 use cgtc_mmg::frame::rad_to_deg;
 use cgtc_mmg::{Helm, RudderCommand, RudderSchedule, ShipState};
