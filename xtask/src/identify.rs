@@ -48,9 +48,13 @@ fn fmt_value(v: f64) -> String {
     )
 }
 
-/// A standard error to two significant digits.
+/// A standard error to two significant digits (trailing zeros kept: 1.0, not 1).
 fn fmt_se(v: f64) -> String {
-    format!("{}", cgtc_mmg::Compact(round_significant(v, 2)))
+    if !(v.is_finite() && v > 0.0) {
+        return format!("{v}");
+    }
+    let decimals = (1 - v.log10().floor() as i32).max(0) as usize;
+    format!("{:.*}", decimals, round_significant(v, 2))
 }
 
 /// Runs the identification and renders both outputs.
@@ -73,6 +77,12 @@ pub fn outputs() -> Result<Outputs> {
         },
     )
     .context("the identified vessel's cell library cannot be built")?;
+    let (rms, worst) = id.response.rms_and_worst_deg();
+    eprintln!(
+        "identified {IDENTIFIED_VESSEL}: Fig. 13 RMS {rms:.2}°, worst {worst:.2}° ({} iterations, {})",
+        id.solution.iterations,
+        stop_reason(id.solution.stop)
+    );
     let vessel_text = vessel_text(&id);
     let section = section(&base, &id, &lib)?;
     Ok(Outputs {
@@ -97,10 +107,12 @@ fn vessel_text(id: &Identification) -> String {
         "// its uncertainty and the residual at every point are in docs/vessels.md."
     );
     for (k, p) in id.parameters.iter().enumerate() {
-        let se = id.std_errors[k].map_or("n/a (on a bound)".to_string(), fmt_se);
+        let se = id.std_errors[k].map_or(" (on its bound)".to_string(), |e| {
+            format!(" ± {}", fmt_se(e))
+        });
         let _ = writeln!(
             t,
-            "// {} = {} ± {se} (paper-usv {})",
+            "// {} = {}{se} (paper-usv {})",
             p.field,
             fmt_value((p.get)(&id.vessel)),
             fmt_value(id.base_values[k])
@@ -184,10 +196,12 @@ fn section(base: &Vessel, id: &Identification, lib: &CellLibrary) -> Result<Stri
     );
     let _ = writeln!(w, "|---|---|---|---|---|---|");
     for (k, p) in id.parameters.iter().enumerate() {
-        let se = id.std_errors[k].map_or("— (on its bound)".to_string(), fmt_se);
+        let se = id.std_errors[k].map_or(" (no standard error: on its bound)".to_string(), |e| {
+            format!(" ± {}", fmt_se(e))
+        });
         let _ = writeln!(
             w,
-            "| {} | `{}` | {} | {} ± {se} | [{}, {}] | {} |",
+            "| {} | `{}` | {} | {}{se} | [{}, {}] | {} |",
             p.symbol,
             p.field,
             fmt_value(id.base_values[k]),
