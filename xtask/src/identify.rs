@@ -192,9 +192,20 @@ fn section(base: &Vessel, id: &Identification, lib: &CellLibrary) -> Result<Stri
     let _ = writeln!(w);
     let _ = writeln!(
         w,
-        "| parameter | field | paper-usv | identified ± standard error | plausible range | on a bound |"
+        "| parameter | field | paper-usv | identified ± standard error | plausible range | on a bound: ∂RMS/∂x at the optimum |"
     );
     let _ = writeln!(w, "|---|---|---|---|---|---|");
+    // The data's pull on a parameter held by its bound: the first-order change of the Fig. 13
+    // RMS per unit of the parameter, from the data rows of the Jacobian (negative into the
+    // box's outside means the data would move the parameter beyond the bound).
+    let points = FIG13_RUDDER_DEG.len();
+    let rms_opt = (s.residuals[..points].iter().map(|r| r * r).sum::<f64>() / points as f64).sqrt();
+    let pull = |k: usize| -> f64 {
+        let d_ssr: f64 = (0..points)
+            .map(|i| 2.0 * s.residuals[i] * s.jacobian[i][k])
+            .sum();
+        d_ssr / (2.0 * points as f64 * rms_opt)
+    };
     for (k, p) in id.parameters.iter().enumerate() {
         let se = id.std_errors[k].map_or(" (no standard error: on its bound)".to_string(), |e| {
             format!(" ± {}", fmt_se(e))
@@ -208,7 +219,11 @@ fn section(base: &Vessel, id: &Identification, lib: &CellLibrary) -> Result<Stri
             fmt_value((p.get)(&id.vessel)),
             fmt_value(p.lower),
             fmt_value(p.upper),
-            if s.at_bound[k] { "**yes**" } else { "no" }
+            if s.at_bound[k] {
+                format!("**yes**: {:+.3} °/unit", pull(k))
+            } else {
+                "no".to_string()
+            }
         );
     }
     let _ = writeln!(w);
