@@ -21,6 +21,10 @@
 //!   checksum is easy to recompute after an edit; [`validate`]), and refuses to serve a vessel it
 //!   was not built from. Files are read with a size limit and only when they are regular files.
 //!
+//! [`identify`] fits chosen MMG parameters of a vessel so that its library's θ(δ) matches given
+//! points (the paper's Fig. 13): the library's calibration is reused, so the fit is of the
+//! library itself.
+//!
 //! Dependencies: `cgtc-mmg`, `cgtc-fit`, `nalgebra` (poses), `rayon` (parallel generation),
 //! `serde` + `ron` (storage), `thiserror`, `indicatif` (a progress bar on terminals only).
 #![deny(missing_docs)]
@@ -28,16 +32,18 @@
 pub mod cell;
 pub mod error;
 pub mod generator;
+pub mod identify;
 pub mod library;
 pub mod relations;
 pub mod settings;
+pub mod splice;
 pub mod validate;
 
 pub use cell::{Cell, CellSimulator, CellTrack, Residuals};
 pub use error::CellError;
 pub use generator::{exact_cell, track_distance_m, AngleTable, Pose, WorldCell};
 pub use library::{
-    check_bundled, first_difference, regenerate_bundled_text, BuildOptions, CellLibrary,
+    calibrate, check_bundled, first_difference, regenerate_bundled_text, BuildOptions, CellLibrary,
     FORMAT_VERSION, GENERATED_HEADER,
 };
 pub use relations::{Relation, RelationalFunctions};
