@@ -11,15 +11,7 @@ fn build(c: &mut Criterion) {
     for (name, parallel) in [("sequential", false), ("rayon", true)] {
         g.bench_function(format!("paper-usv-r600/{name}"), |bench| {
             bench.iter(|| {
-                CellLibrary::build(
-                    &vessel,
-                    &settings,
-                    BuildOptions {
-                        parallel,
-                        progress: false,
-                    },
-                )
-                .expect("build")
+                CellLibrary::build(&vessel, &settings, BuildOptions { parallel }).expect("build")
             })
         });
     }

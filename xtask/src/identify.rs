@@ -68,15 +68,8 @@ pub fn outputs() -> Result<Outputs> {
         DESCRIPTION,
     )?;
     let settings = paper_settings(&id.vessel)?;
-    let lib = CellLibrary::build(
-        &id.vessel,
-        &settings,
-        BuildOptions {
-            parallel: false,
-            progress: false,
-        },
-    )
-    .context("the identified vessel's cell library cannot be built")?;
+    let lib = CellLibrary::build(&id.vessel, &settings, BuildOptions { parallel: false })
+        .context("the identified vessel's cell library cannot be built")?;
     let (rms, worst) = id.response.rms_and_worst_deg();
     eprintln!(
         "identified {IDENTIFIED_VESSEL}: Fig. 13 RMS {rms:.2}°, worst {worst:.2}° ({} iterations, {})",

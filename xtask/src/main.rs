@@ -64,10 +64,7 @@ fn cargo(args: &[&str], envs: &[(&str, &str)]) -> Result<()> {
 }
 
 fn regenerate_cells(check: bool) -> Result<()> {
-    let options = BuildOptions {
-        parallel: true,
-        progress: true,
-    };
+    let options = BuildOptions { parallel: true };
     for b in BUNDLED {
         let path = root().join("crates/cells/libraries").join(b.file);
         let committed = std::fs::read_to_string(&path).unwrap_or_default();

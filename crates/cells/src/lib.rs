@@ -26,7 +26,8 @@
 //! library itself.
 //!
 //! Dependencies: `cgtc-mmg`, `cgtc-fit`, `nalgebra` (poses), `rayon` (parallel generation),
-//! `serde` + `ron` (storage), `thiserror`, `indicatif` (a progress bar on terminals only).
+//! `serde` + `ron` (storage), `thiserror`. Progress is reported through a callback
+//! (`CellLibrary::build_with_progress`); the CLI draws the bar.
 #![deny(missing_docs)]
 
 pub mod cell;
@@ -44,7 +45,7 @@ pub use error::CellError;
 pub use generator::{exact_cell, track_distance_m, AngleTable, Pose, WorldCell};
 pub use library::{
     calibrate, check_bundled, first_difference, regenerate_bundled_text, BuildOptions, CellLibrary,
-    FORMAT_VERSION, GENERATED_HEADER,
+    Progress, FORMAT_VERSION, GENERATED_HEADER,
 };
 pub use relations::{Relation, RelationalFunctions};
 pub use settings::{CellSettings, Tolerances};

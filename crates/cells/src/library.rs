@@ -30,9 +30,12 @@ pub const GENERATED_HEADER: &str =
 pub struct BuildOptions {
     /// Generate cells on the rayon thread pool (ordered collection: same bytes either way).
     pub parallel: bool,
-    /// Show a progress bar on stderr when it is a terminal and `CI` is not set.
-    pub progress: bool,
 }
+
+/// A build's progress report: called with (cells done, cells in all) as cells finish, from the
+/// generating threads. The library shows nothing itself; a front end draws what it likes (the
+/// CLI a progress bar on terminals).
+pub type Progress<'a> = &'a (dyn Fn(usize, usize) + Sync);
 
 /// The speed governor in force during generation (the propeller mode of the cells).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -174,22 +177,6 @@ pub fn rudder_grid(min_deg: f64, max_deg: f64, step_deg: f64) -> Vec<f64> {
     out
 }
 
-fn progress_bar(len: usize, enabled: bool) -> indicatif::ProgressBar {
-    use std::io::IsTerminal;
-    let show = enabled && std::io::stderr().is_terminal() && std::env::var_os("CI").is_none();
-    if !show {
-        return indicatif::ProgressBar::hidden();
-    }
-    let pb = indicatif::ProgressBar::new(len as u64);
-    if let Ok(style) =
-        indicatif::ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} cells ({elapsed})")
-    {
-        pb.set_style(style.progress_chars("=> "));
-    }
-    pb.set_message("generating cells");
-    pb
-}
-
 /// Steps 1 and 2 of [`CellLibrary::build`]: the hold time T_h (s) at which the port-limit cell
 /// turns exactly −90°, and the starboard cut (deg): the rudder angle where +90° is reached, or
 /// the starboard limit. Exposed so that the identification of a vessel
@@ -254,6 +241,16 @@ impl CellLibrary {
         settings: &CellSettings,
         options: BuildOptions,
     ) -> Result<CellLibrary, CellError> {
+        Self::build_with_progress(vessel, settings, options, &|_, _| {})
+    }
+
+    /// [`CellLibrary::build`], reporting each finished cell to `progress`.
+    pub fn build_with_progress(
+        vessel: &Vessel,
+        settings: &CellSettings,
+        options: BuildOptions,
+        progress: Progress<'_>,
+    ) -> Result<CellLibrary, CellError> {
         settings.validate()?;
         let ship = Ship::new(vessel.clone())?;
         let cs = CellSimulator::new(ship, settings)?;
@@ -279,10 +276,11 @@ impl CellLibrary {
 
         // 3. The cells, in parallel, collected in order.
         let grid = rudder_grid(-limit, rudder_max, settings.rudder_step_deg);
-        let pb = progress_bar(grid.len(), options.progress);
+        let done = std::sync::atomic::AtomicUsize::new(0);
         let make = |d: &f64| {
             let c = cs.cell(*d, hold);
-            pb.inc(1);
+            let n = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+            progress(n, grid.len());
             c
         };
         let cells: Vec<Cell> = if options.parallel {
@@ -290,7 +288,6 @@ impl CellLibrary {
         } else {
             grid.iter().map(make).collect::<Result<_, _>>()?
         };
-        pb.finish_and_clear();
 
         // 4. Rule 1 at every end.
         let tol = settings.tolerances;

@@ -109,14 +109,17 @@ pub fn run(cmd: CellsCommand) -> Result<ExitCode> {
             if let Some(k) = checking_helm {
                 settings = settings.with_checking_helm(k);
             }
-            let lib = CellLibrary::build(
+            let bar = progress_bar();
+            let lib = CellLibrary::build_with_progress(
                 &v,
                 &settings,
-                BuildOptions {
-                    parallel: true,
-                    progress: true,
+                BuildOptions { parallel: true },
+                &|done, total| {
+                    bar.set_length(total as u64);
+                    bar.set_position(done as u64);
                 },
             )?;
+            bar.finish_and_clear();
             crate::write::write_file(&out, lib.to_file_text())?;
             outln!(
                 "wrote {} cells for {} (R = {} m, T_h = {:.3} s, rudder {:.2}° … {:.2}°) to {}",
@@ -188,4 +191,20 @@ pub fn run(cmd: CellsCommand) -> Result<ExitCode> {
         }
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// A progress bar on stderr when it is a terminal and `CI` is not set (hidden otherwise).
+fn progress_bar() -> indicatif::ProgressBar {
+    use std::io::IsTerminal;
+    if !std::io::stderr().is_terminal() || std::env::var_os("CI").is_some() {
+        return indicatif::ProgressBar::hidden();
+    }
+    let pb = indicatif::ProgressBar::new(0);
+    if let Ok(style) =
+        indicatif::ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} cells ({elapsed})")
+    {
+        pb.set_style(style.progress_chars("=> "));
+    }
+    pb.set_message("generating cells");
+    pb
 }

@@ -184,10 +184,7 @@ impl Library {
         if let Some(r) = rudder_step_deg {
             settings.rudder_step_deg = r;
         }
-        let options = cgtc_cells::BuildOptions {
-            parallel,
-            progress: false,
-        };
+        let options = cgtc_cells::BuildOptions { parallel };
         let l = py
             .detach(|| CellLibrary::build(&vessel, &settings, options))
             .map_err(cell_err)?;

@@ -18,16 +18,9 @@ fn parallel_and_sequential_builds_are_byte_identical() {
     let mut s = b.settings().expect("settings");
     s.rudder_step_deg = 5.0; // a small library is enough to show determinism
     let build = |parallel| {
-        CellLibrary::build(
-            &v,
-            &s,
-            BuildOptions {
-                parallel,
-                progress: false,
-            },
-        )
-        .expect("build")
-        .to_file_text()
+        CellLibrary::build(&v, &s, BuildOptions { parallel })
+            .expect("build")
+            .to_file_text()
     };
     let (par, seq, again) = (build(true), build(false), build(true));
     assert_eq!(par, seq);
