@@ -555,3 +555,43 @@ fn libraries_that_pass_validation_never_make_the_planner_panic() {
         }
     }
 }
+
+#[test]
+fn every_corpus_input_exits_with_its_documented_code() {
+    // The hostile-input corpus (crates/planner/tests/corpus, each file's first line says what it
+    // must give) through the binary: refused or infeasible → 2, reached → 0, safe → 0 or 3;
+    // never a panic (101) or an abort.
+    let dir = format!("{}/../planner/tests/corpus", env!("CARGO_MANIFEST_DIR"));
+    let mut n = 0;
+    for e in std::fs::read_dir(&dir).expect("corpus") {
+        let p = e.expect("entry").path();
+        if p.extension().is_none_or(|x| x != "ron") {
+            continue;
+        }
+        let text = std::fs::read_to_string(&p).expect("read");
+        let expect = text
+            .lines()
+            .next()
+            .unwrap_or_default()
+            .replace("// expect: ", "");
+        let out = cgtc_within(
+            &["plan", path_str(&p), "--no-timing"],
+            Duration::from_secs(120),
+        );
+        let code = out.status.code();
+        let ok = match expect.split(' ').next() {
+            Some("refused" | "infeasible") => code == Some(2),
+            Some("reached") => code == Some(0),
+            Some("safe") => matches!(code, Some(0 | 3)),
+            _ => false,
+        };
+        assert!(
+            ok,
+            "{}: expected {expect}, exit {code:?}: {}",
+            p.display(),
+            String::from_utf8_lossy(&out.stderr)
+        );
+        n += 1;
+    }
+    assert!(n >= 15, "{n} corpus files");
+}
