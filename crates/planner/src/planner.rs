@@ -293,6 +293,24 @@ impl Planner {
                 });
             }
         }
+        // Every cell ends on its circle of radius R, so no plan has fewer cells than
+        // (distance − tolerance) / R: a route longer than max_steps allows is refused here,
+        // not searched until a budget runs out.
+        let (o, d) = (&scenario.own_ship, &scenario.destination);
+        let to_go_m = (d.x_east_m - o.x_east_m).hypot(d.y_north_m - o.y_north_m);
+        let fewest = ((to_go_m - d.arrival_tolerance_m) / radius_m)
+            .ceil()
+            .max(1.0);
+        if fewest > scenario.settings.max_steps as f64 {
+            return Err(PlanError::InvalidField {
+                origin: origin.to_string(),
+                field: "settings.max_steps".into(),
+                value: scenario.settings.max_steps as f64,
+                requirement: format!(
+                    "the destination is {to_go_m:.0} m away: at least {fewest:.0} cells of R = {radius_m} m are needed; raise settings.max_steps"
+                ),
+            });
+        }
         let domain_m = scenario.own_ship.domain_radius_m.unwrap_or(radius_m);
         let o = &scenario.own_ship;
         // The planners' first cell keeps the clearance plus the planning buffer from every

@@ -23,9 +23,12 @@ fn failing_scenario(dir: &Path) -> PathBuf {
     let text = std::fs::read_to_string(scenario("small-obstacle")).expect("read");
     let text = text.replacen(
         "obstacles:",
-        "settings: PlannerSettings(max_steps: 2),\n    obstacles:",
+        "settings: PlannerSettings(max_steps: 13),\n    obstacles:",
         1,
     );
+    // A rock of 3 km across the way: the 13 cells that the 8 km route needs at the least (a
+    // shorter max_steps is refused on loading) cannot go round it.
+    let text = text.replacen("radius_m: 300.0)", "radius_m: 3000.0)", 1);
     std::fs::write(&p, text).expect("write");
     p
 }

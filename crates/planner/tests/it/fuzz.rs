@@ -377,6 +377,15 @@ fn the_corpus_of_hostile_inputs_gives_the_documented_outcomes() {
             (Some(("refused", field)), _, Err(PlanError::InvalidField { field: got, .. })) => {
                 assert_eq!(got, field, "{name}");
             }
+            // Bounds that need the library (R) are checked when the planner is made.
+            (Some(("refused", field)), _, Ok(s)) => {
+                match plan_with(PlannerKind::Search, s, lib.clone(), &name) {
+                    Err(PlanError::InvalidField { field: got, .. }) => {
+                        assert_eq!(got, field, "{name}")
+                    }
+                    other => panic!("{name}: expected refused {field}, got {other:?}"),
+                }
+            }
             (_, "infeasible", Ok(s)) => {
                 let r = plan_with(PlannerKind::Search, s, lib.clone(), &name);
                 assert!(
