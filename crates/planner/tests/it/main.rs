@@ -9,6 +9,7 @@ mod colregs;
 mod free_water;
 mod fuzz;
 mod geo;
+mod graze;
 mod look_ahead;
 mod properties;
 mod scenarios;
