@@ -115,11 +115,8 @@ pub fn plot_svg(plan: &Plan, scenario: &Scenario, radius_m: f64, domain_m: f64) 
     }
     let end_t = plan.summary.time_s;
     let ship_pos = |sh: &cgtc_planner::MovingShip, t: f64| {
-        let c = sh.course_deg.to_radians();
-        (
-            sh.x_east_m + sh.speed_mps * t * c.sin(),
-            sh.y_north_m + sh.speed_mps * t * c.cos(),
-        )
+        let p = cgtc_planner::world::Target::from(sh).position_at(t);
+        (p.x, p.y)
     };
     for sh in &scenario.ships {
         for t in [0.0, end_t] {

@@ -15,6 +15,7 @@ use crate::error::PlanError;
 use crate::geo::GeoFrame;
 use crate::plan::Plan;
 use crate::scenario::{MovingShip, Scenario};
+use crate::world::Target;
 
 /// Vertices of a circle drawn as a polygon.
 pub const CIRCLE_VERTICES: usize = 72;
@@ -25,6 +26,8 @@ const DEG_DECIMALS: f64 = 1e8;
 struct Writer<'a> {
     frame: Option<GeoFrame>,
     scenario: &'a Scenario,
+    /// Smallest and largest longitude written (deg), for the antimeridian check.
+    lon_range: std::cell::Cell<(f64, f64)>,
 }
 
 fn round(v: f64, scale: f64) -> f64 {
@@ -45,6 +48,8 @@ impl Writer<'_> {
             None => Ok(json!([round(x, 1e3), round(y, 1e3)])),
             Some(f) => {
                 let p = f.to_latlon(x, y).map_err(|e| self.err(e.to_string()))?;
+                let (lo, hi) = self.lon_range.get();
+                self.lon_range.set((lo.min(p.lon_deg), hi.max(p.lon_deg)));
                 Ok(json!([
                     round(p.lon_deg, DEG_DECIMALS),
                     round(p.lat_deg, DEG_DECIMALS)
@@ -79,11 +84,8 @@ fn feature(geometry: Value, properties: Value) -> Value {
 }
 
 fn ship_at(sh: &MovingShip, t: f64) -> (f64, f64) {
-    let c = sh.course_deg.to_radians();
-    (
-        sh.x_east_m + sh.speed_mps * t * c.sin(),
-        sh.y_north_m + sh.speed_mps * t * c.cos(),
-    )
+    let p = Target::from(sh).position_at(t);
+    (p.x, p.y)
 }
 
 /// The plan as a GeoJSON FeatureCollection. `domain_m` is the own ship's domain radius.
@@ -95,7 +97,11 @@ pub fn plan_geojson(plan: &Plan, scenario: &Scenario, domain_m: f64) -> Result<V
         })?),
         None => None,
     };
-    let w = Writer { frame, scenario };
+    let w = Writer {
+        frame,
+        scenario,
+        lon_range: std::cell::Cell::new((f64::INFINITY, f64::NEG_INFINITY)),
+    };
     let mut features = Vec::new();
     let points: Vec<(usize, &[f64; 5])> = plan
         .steps
@@ -194,8 +200,11 @@ pub fn plan_geojson(plan: &Plan, scenario: &Scenario, domain_m: f64) -> Result<V
         w.circle(d.x_east_m, d.y_north_m, d.arrival_tolerance_m)?,
         json!({"kind": "arrival_circle", "radius_m": d.arrival_tolerance_m}),
     ));
-    if w.frame.is_some() {
-        check_longitudes(&features).map_err(|m| w.err(m))?;
+    let (lo, hi) = w.lon_range.get();
+    if hi - lo > 180.0 {
+        return Err(w.err(format!(
+            "the plan crosses the antimeridian (longitudes {lo:.3}° to {hi:.3}°), which GeoJSON would need split (RFC 7946 §3.1.9); not supported"
+        )));
     }
     let mut doc = Map::new();
     doc.insert("type".into(), json!("FeatureCollection"));
@@ -207,32 +216,4 @@ pub fn plan_geojson(plan: &Plan, scenario: &Scenario, domain_m: f64) -> Result<V
     }
     doc.insert("features".into(), Value::Array(features));
     Ok(Value::Object(doc))
-}
-
-/// Refuses a collection whose features jump across the antimeridian (see the module docs).
-fn check_longitudes(features: &[Value]) -> Result<(), String> {
-    fn walk(v: &Value, out: &mut Vec<f64>) {
-        match v {
-            Value::Array(a) if a.len() == 2 && a.iter().all(Value::is_number) => {
-                out.push(a[0].as_f64().unwrap_or(0.0));
-            }
-            Value::Array(a) => a.iter().for_each(|x| walk(x, out)),
-            _ => {}
-        }
-    }
-    let mut lons = Vec::new();
-    for f in features {
-        walk(&f["geometry"]["coordinates"], &mut lons);
-    }
-    let (lo, hi) = lons
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
-            (a.min(x), b.max(x))
-        });
-    if hi - lo > 180.0 {
-        return Err(format!(
-            "the plan crosses the antimeridian (longitudes {lo:.3}° to {hi:.3}°), which GeoJSON would need split (RFC 7946 §3.1.9); not supported"
-        ));
-    }
-    Ok(())
 }

@@ -81,6 +81,18 @@ pub struct Target {
     pub domain_radius_m: f64,
 }
 
+impl From<&crate::scenario::MovingShip> for Target {
+    fn from(s: &crate::scenario::MovingShip) -> Target {
+        Target {
+            start: Point2::new(s.x_east_m, s.y_north_m),
+            velocity: heading_unit(deg_to_rad(s.course_deg)) * s.speed_mps,
+            course_deg: s.course_deg,
+            speed_mps: s.speed_mps,
+            domain_radius_m: s.domain_radius_m,
+        }
+    }
+}
+
 impl Target {
     /// Where the ship is at `t_s`.
     pub fn position_at(&self, t_s: f64) -> Point2<f64> {
@@ -313,17 +325,7 @@ impl World {
                 radius_m: o.radius_m,
             })
             .collect();
-        let ships = scenario
-            .ships
-            .iter()
-            .map(|s| Target {
-                start: Point2::new(s.x_east_m, s.y_north_m),
-                velocity: heading_unit(deg_to_rad(s.course_deg)) * s.speed_mps,
-                course_deg: s.course_deg,
-                speed_mps: s.speed_mps,
-                domain_radius_m: s.domain_radius_m,
-            })
-            .collect();
+        let ships = scenario.ships.iter().map(Target::from).collect();
         let clearance_m = scenario.settings.clearance_m;
         let bucket_m = if bucket_m.is_finite() && bucket_m > 0.0 {
             bucket_m

@@ -36,7 +36,7 @@ def test_the_zigzag_is_the_clis(cli):
 
 def test_no_rudder_is_a_straight_line_at_the_service_speed():
     t = cgtc.simulate("paper-usv", [], 100.0, governor=True)
-    u0 = 6.1733  # paper-usv's service speed (docs/vessels.md)
+    u0 = cgtc.Library.default().speed_mps  # the library's speed: paper-usv's service speed
     assert np.all(t["x_east_m"] == 0.0)
     assert t["y_north_m"][-1] == pytest.approx(u0 * t["t_s"][-1], rel=1e-6)
     # The run ends on the first fixed step at or past the duration.
