@@ -63,7 +63,18 @@ pub fn bearing_rad(from: &Point2<f64>, to: &Point2<f64>) -> f64 {
 #[inline]
 pub fn body_to_world_velocity(u_mps: f64, v_mps: f64, heading_rad: f64) -> Vector2<f64> {
     let (s, c) = heading_rad.sin_cos();
-    Vector2::new(u_mps * s + v_mps * c, u_mps * c - v_mps * s)
+    let (east, north) = body_to_world_sc(u_mps, v_mps, s, c);
+    Vector2::new(east, north)
+}
+
+/// [`body_to_world_velocity`] with the heading given by its sine and cosine (the integrator
+/// forms them by rotation): (east, north).
+#[inline]
+pub fn body_to_world_sc(u_mps: f64, v_mps: f64, sin_heading: f64, cos_heading: f64) -> (f64, f64) {
+    (
+        u_mps * sin_heading + v_mps * cos_heading,
+        u_mps * cos_heading - v_mps * sin_heading,
+    )
 }
 
 /// Components of a world-frame vector along the heading (forward) and to starboard of it.

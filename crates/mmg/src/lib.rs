@@ -31,6 +31,7 @@ pub mod model;
 pub mod propulsion;
 pub mod sim;
 pub mod stability;
+mod trig;
 pub mod vessel;
 
 pub use display::Compact;

@@ -270,8 +270,9 @@ impl Ship {
     /// [`Self::forces`] with the rudder angle given by its sine and cosine (the integrator
     /// evaluates four stages at no more than three rudder angles, and a held rudder at one).
     ///
-    /// Written for the hot loop: one `atan2` (the drift angle, which the wake and the rudder's
-    /// inflow need as an angle), one `exp` (the wake), four square roots and one division. The
+    /// Written for the hot loop: one `atan` (the drift angle, which the wake and the rudder's
+    /// inflow need as an angle), one `exp` (the wake), four square roots and two divisions
+    /// (side by side with the first root). The
     /// rudder's angle of attack α_R = δ − atan2(v_R, u_R) enters only as
     /// U_R² sin α_R = U_R (u_R sin δ − v_R cos δ), and the thrust as K_T n² (no advance ratio).
     #[inline]
@@ -292,10 +293,17 @@ impl Ship {
         if speed < MIN_SPEED_MPS {
             return Forces::default();
         }
-        let inv_speed = 1.0 / speed;
+        // 1/U as U/U², so that the division runs beside the square root instead of after it.
+        let inv_speed = speed * (1.0 / speed2);
         let vp = v * inv_speed;
         let rp = r * l * inv_speed;
-        let beta = (-v).atan2(u);
+        // β = atan2(−v, u); ahead (u > 0, always so in a simulation that has not diverged) it is
+        // atan(−v/u), which the library evaluates faster than the four-quadrant function.
+        let beta = if u > 0.0 {
+            (-v / u).atan()
+        } else {
+            (-v).atan2(u)
+        };
         let q_ld = self.half_rho_ld * speed2;
         let q_l2d = self.half_rho_l2d * speed2;
 

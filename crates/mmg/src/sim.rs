@@ -17,9 +17,10 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::MmgError;
-use crate::frame::{body_to_world_velocity, deg_to_rad};
+use crate::frame::{body_to_world_sc, deg_to_rad};
 use crate::model::Ship;
 use crate::propulsion::PropellerMode;
+use crate::trig::{rotate, sin_cos_small};
 
 /// Default integration step (s) for full-scale ships; [`Simulator::default_step_s`] scales it
 /// with the ship's length so model-scale ships get proportionally smaller steps.
@@ -345,15 +346,15 @@ impl Simulator {
         }
     }
 
-    /// dy/dt at y = [x_east, y_north, ψ, u, v, r] with the rudder at an angle of sine `sd` and
-    /// cosine `cd`.
-    #[inline]
-    fn derivative(&self, y: &Vec6, sd: f64, cd: f64) -> Vec6 {
+    /// dy/dt at y = [x_east, y_north, ψ, u, v, r], given the sine and cosine of the heading
+    /// (`psi`) and of the rudder angle (`rudder`).
+    #[inline(always)]
+    fn derivative(&self, y: &Vec6, psi: (f64, f64), rudder: (f64, f64)) -> Vec6 {
         let (u, v, r) = (y[3], y[4], y[5]);
         let n = self.propeller_rps(u);
-        let acc = self.ship.accelerations_at(u, v, r, sd, cd, n);
-        let vel = body_to_world_velocity(u, v, y[2]);
-        [vel.x, vel.y, r, acc.u_dot, acc.v_dot, acc.r_dot]
+        let acc = self.ship.accelerations_at(u, v, r, rudder.0, rudder.1, n);
+        let (east, north) = body_to_world_sc(u, v, psi.0, psi.1);
+        [east, north, r, acc.u_dot, acc.v_dot, acc.r_dot]
     }
 
     /// Advances one step.
@@ -362,6 +363,10 @@ impl Simulator {
     }
 
     /// Advances by `h` seconds (one RK4 step of that length).
+    ///
+    /// Transcendental work per step: one `sin_cos` of the heading at the step's start; the
+    /// stage headings' sines and cosines follow by rotation through the stage's small heading
+    /// increment, and the rudder angles' by the inlined series ([`crate::trig`]).
     fn step_by(&self, s: &ShipState, helm: Helm<'_>, h: f64) -> ShipState {
         let y: Vec6 = [
             s.x_east_m,
@@ -376,13 +381,30 @@ impl Simulator {
         let d1 = self.gear(helm, d0, s.t_s, h);
         // Three rudder angles at most (stages 2 and 3 share the mid-step one); a rudder at rest
         // is one angle: its sine and cosine are formed once.
-        let sc0 = d0.sin_cos();
-        let sc_half = if d_half == d0 { sc0 } else { d_half.sin_cos() };
-        let sc1 = if d1 == d_half { sc_half } else { d1.sin_cos() };
-        let k1 = self.derivative(&y, sc0.0, sc0.1);
-        let k2 = self.derivative(&axpy(&y, 0.5 * h, &k1), sc_half.0, sc_half.1);
-        let k3 = self.derivative(&axpy(&y, 0.5 * h, &k2), sc_half.0, sc_half.1);
-        let k4 = self.derivative(&axpy(&y, h, &k3), sc1.0, sc1.1);
+        let sc0 = sin_cos_small(d0);
+        let sc_half = if d_half == d0 {
+            sc0
+        } else {
+            sin_cos_small(d_half)
+        };
+        let sc1 = if d1 == d_half {
+            sc_half
+        } else {
+            sin_cos_small(d1)
+        };
+        let (sp, cp) = y[2].sin_cos();
+        let k1 = self.derivative(&y, (sp, cp), sc0);
+        let k2 = self.derivative(
+            &axpy(&y, 0.5 * h, &k1),
+            rotate(sp, cp, 0.5 * h * k1[2]),
+            sc_half,
+        );
+        let k3 = self.derivative(
+            &axpy(&y, 0.5 * h, &k2),
+            rotate(sp, cp, 0.5 * h * k2[2]),
+            sc_half,
+        );
+        let k4 = self.derivative(&axpy(&y, h, &k3), rotate(sp, cp, h * k3[2]), sc1);
         let w = h / 6.0;
         let y1: Vec6 =
             std::array::from_fn(|i| y[i] + (k1[i] + k2[i] * 2.0 + k3[i] * 2.0 + k4[i]) * w);

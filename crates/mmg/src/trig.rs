@@ -1,0 +1,125 @@
+//! Sine and cosine of small angles, inlined for the integrator's hot loop.
+//!
+//! The rudder angle never exceeds the steering limit (35° = 0.61 rad on every bundled ship) and
+//! the heading moves by well under 0.1 rad within one RK4 stage, so the integrator only ever
+//! needs the sine and cosine of angles below [`SMALL_ANGLE_RAD`]. There the Taylor series,
+//! evaluated in the square of the angle, is as accurate as the library function (the first
+//! omitted terms, x¹⁷/17! and x¹⁸/18! at 0.75 rad, are 3e-17 and 1e-18 of the value: below
+//! half an ulp) and, inlined, costs a few multiplications instead of a call that the
+//! out-of-order core cannot look past. Larger angles go to the library function.
+//!
+//! The series' coefficients are 1/k! with alternating signs: nothing is fitted.
+
+/// Largest |angle| (rad) evaluated by the series; beyond it [`f64::sin_cos`] is called.
+pub const SMALL_ANGLE_RAD: f64 = 0.75;
+
+/// (−1)ᵏ/(2k+1)!, k = 0…7: sin x = x Σ sₖ x²ᵏ.
+const SIN: [f64; 8] = [
+    1.0,
+    -1.0 / 6.0,
+    1.0 / 120.0,
+    -1.0 / 5_040.0,
+    1.0 / 362_880.0,
+    -1.0 / 39_916_800.0,
+    1.0 / 6_227_020_800.0,
+    -1.0 / 1_307_674_368_000.0,
+];
+
+/// (−1)ᵏ/(2k)!, k = 0…8: cos x = Σ cₖ x²ᵏ.
+const COS: [f64; 9] = [
+    1.0,
+    -1.0 / 2.0,
+    1.0 / 24.0,
+    -1.0 / 720.0,
+    1.0 / 40_320.0,
+    -1.0 / 3_628_800.0,
+    1.0 / 479_001_600.0,
+    -1.0 / 87_178_291_200.0,
+    1.0 / 20_922_789_888_000.0,
+];
+
+/// (sin x, cos x), by the series for |x| ≤ [`SMALL_ANGLE_RAD`] and by [`f64::sin_cos`] beyond.
+///
+/// Agrees with the library function to a few units in the last place (tested below over the
+/// whole small range).
+#[inline]
+pub fn sin_cos_small(x: f64) -> (f64, f64) {
+    if !(x.abs() <= SMALL_ANGLE_RAD) {
+        return x.sin_cos();
+    }
+    let x2 = x * x;
+    let x4 = x2 * x2;
+    let x8 = x4 * x4;
+    // Estrin's scheme: pairs, then pairs of pairs, so the chain is short.
+    let s = (SIN[0] + SIN[1] * x2 + (SIN[2] + SIN[3] * x2) * x4)
+        + (SIN[4] + SIN[5] * x2 + (SIN[6] + SIN[7] * x2) * x4) * x8;
+    let c = (COS[0] + COS[1] * x2 + (COS[2] + COS[3] * x2) * x4)
+        + (COS[4] + COS[5] * x2 + (COS[6] + COS[7] * x2) * x4) * x8
+        + COS[8] * (x8 * x8);
+    (x * s, c)
+}
+
+/// (sin(a + d), cos(a + d)) from (sin a, cos a) and a small increment `d` (rad): the angle
+/// addition formulas, with the increment's sine and cosine from [`sin_cos_small`].
+#[inline]
+pub fn rotate(sin_a: f64, cos_a: f64, d: f64) -> (f64, f64) {
+    let (sd, cd) = sin_cos_small(d);
+    (sin_a * cd + cos_a * sd, cos_a * cd - sin_a * sd)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Units in the last place between `a` and the reference `b` (relative to |b|, and to 1e-300
+    /// near zero).
+    fn ulps(a: f64, b: f64) -> f64 {
+        (a - b).abs() / (b.abs().max(1e-300) * f64::EPSILON)
+    }
+
+    #[test]
+    fn series_matches_the_library_over_the_small_range() {
+        // 200 001 angles across ±0.75 rad, including 0 and both ends.
+        let (mut worst_sin, mut worst_cos) = (0.0f64, 0.0f64);
+        for i in -100_000..=100_000 {
+            let x = SMALL_ANGLE_RAD * f64::from(i) / 100_000.0;
+            let (s, c) = sin_cos_small(x);
+            let (s_ref, c_ref) = x.sin_cos();
+            if x != 0.0 {
+                worst_sin = worst_sin.max(ulps(s, s_ref));
+            } else {
+                assert_eq!(s, 0.0);
+            }
+            worst_cos = worst_cos.max(ulps(c, c_ref));
+        }
+        // The library is within 1 ulp of the truth; the series' rounding adds about two more.
+        assert!(worst_sin <= 4.0, "sin: {worst_sin} ulp");
+        assert!(worst_cos <= 4.0, "cos: {worst_cos} ulp");
+    }
+
+    #[test]
+    fn large_and_non_finite_angles_go_to_the_library() {
+        for x in [0.76, -2.0, 10.0, 1e6] {
+            assert_eq!(sin_cos_small(x), x.sin_cos());
+        }
+        let (s, c) = sin_cos_small(f64::NAN);
+        assert!(s.is_nan() && c.is_nan());
+    }
+
+    #[test]
+    fn rotation_is_the_angle_sum() {
+        // sin/cos of a + d against the library at a + d, for headings of several turns.
+        for a in [0.0, 1.0, -2.5, 40.0, 1234.5] {
+            let (sa, ca) = f64::sin_cos(a);
+            for d in [-0.1, -1e-3, 0.0, 2e-4, 0.05, 0.3] {
+                let (s, c) = rotate(sa, ca, d);
+                let (s_ref, c_ref) = (a + d).sin_cos();
+                // Absolute: the library's sin(a + d) carries the rounding of a + d itself
+                // (|a| ulp), which the rotation does not.
+                let tol = 8.0 * f64::EPSILON * (1.0 + a.abs());
+                assert!((s - s_ref).abs() <= tol, "sin({a} + {d}): {s} vs {s_ref}");
+                assert!((c - c_ref).abs() <= tol, "cos({a} + {d}): {c} vs {c_ref}");
+            }
+        }
+    }
+}
