@@ -15,13 +15,16 @@
 //! * **One frame.** Positions are in the world frame of the whole workspace (x east, y north,
 //!   headings clockwise from north); the body frame is MMG's (x forward, y starboard). The
 //!   conversion lives in [`frame`] only.
-//! * **Determinism.** Fixed steps, no adaptive control, no hidden state: the same inputs give the
-//!   same bits, which the cell library's byte-identical regeneration relies on.
+//! * **Determinism.** Fixed steps for the cells, no hidden state: the same inputs give the same
+//!   bits, which the cell library's byte-identical regeneration relies on. The adaptive
+//!   integrator the planner's audit uses ([`Simulator::run_schedule_adaptive`]) chooses its
+//!   steps from the inputs alone, so it is deterministic too.
 //!
 //! Dependencies: `nalgebra` (state vectors and geometry), `serde` + `ron` (vessel files),
 //! `thiserror` (the error enum).
 #![deny(missing_docs)]
 
+mod adaptive;
 pub mod display;
 pub mod error;
 pub mod frame;
@@ -34,6 +37,7 @@ pub mod stability;
 mod trig;
 pub mod vessel;
 
+pub use adaptive::{AdaptiveSettings, AdaptiveStats};
 pub use display::Compact;
 pub use error::MmgError;
 pub use io::{read_text_file, ReadError};

@@ -102,6 +102,34 @@ impl ShipState {
         (self.u_mps * self.u_mps + self.v_mps * self.v_mps).sqrt()
     }
 
+    /// The integrated part [x_east, y_north, ψ, u, v, r].
+    pub(crate) fn to_vec6(self) -> Vec6 {
+        [
+            self.x_east_m,
+            self.y_north_m,
+            self.heading_rad,
+            self.u_mps,
+            self.v_mps,
+            self.r_radps,
+        ]
+    }
+
+    /// The state at `t_s` with the integrated part `y`, the rudder at `rudder_rad` and the
+    /// propeller rate `sim`'s mode sets.
+    pub(crate) fn from_vec6(t_s: f64, y: &Vec6, rudder_rad: f64, sim: &Simulator) -> Self {
+        ShipState {
+            t_s,
+            x_east_m: y[0],
+            y_north_m: y[1],
+            heading_rad: y[2],
+            u_mps: y[3],
+            v_mps: y[4],
+            r_radps: y[5],
+            rudder_rad,
+            propeller_rps: sim.propeller_rps(y[3]),
+        }
+    }
+
     fn is_finite(&self) -> bool {
         [
             self.x_east_m,
@@ -199,7 +227,7 @@ impl RudderSchedule {
 
     /// Switching times strictly inside (t0, t1), found by a binary search for the first one
     /// after `t0` (O(log n) plus the switches returned).
-    fn switches_in(&self, t0: f64, t1: f64) -> impl Iterator<Item = f64> + '_ {
+    pub(crate) fn switches_in(&self, t0: f64, t1: f64) -> impl Iterator<Item = f64> + '_ {
         let first = self.commands.partition_point(|c| c.t_s <= t0);
         self.commands[first..]
             .iter()
@@ -237,7 +265,7 @@ pub struct Simulator {
 
 /// The integrated state [x_east, y_north, ψ, u, v, r] (a plain array: fixed indices, no bounds
 /// checks left after inlining).
-type Vec6 = [f64; 6];
+pub(crate) type Vec6 = [f64; 6];
 
 /// y + a x, element by element.
 #[inline]
@@ -317,7 +345,7 @@ impl Simulator {
     }
 
     /// Rudder angle after the gear has followed `helm` from angle `start` at `t0` for `tau` s.
-    fn gear(&self, helm: Helm<'_>, start: f64, t0: f64, tau: f64) -> f64 {
+    pub(crate) fn gear(&self, helm: Helm<'_>, start: f64, t0: f64, tau: f64) -> f64 {
         let follow = |from: f64, cmd: f64, dt: f64| -> f64 {
             let target = cmd.clamp(-self.limit_rad, self.limit_rad);
             let max_move = self.rate_radps * dt;
@@ -349,7 +377,7 @@ impl Simulator {
     /// dy/dt at y = [x_east, y_north, ψ, u, v, r], given the sine and cosine of the heading
     /// (`psi`) and of the rudder angle (`rudder`).
     #[inline(always)]
-    fn derivative(&self, y: &Vec6, psi: (f64, f64), rudder: (f64, f64)) -> Vec6 {
+    pub(crate) fn derivative(&self, y: &Vec6, psi: (f64, f64), rudder: (f64, f64)) -> Vec6 {
         let (u, v, r) = (y[3], y[4], y[5]);
         let n = self.propeller_rps(u);
         let acc = self.ship.accelerations_at(u, v, r, rudder.0, rudder.1, n);
@@ -427,7 +455,17 @@ impl Simulator {
         s
     }
 
-    fn check(&self, s: &ShipState) -> Result<(), MmgError> {
+    /// The steering limit (rad).
+    pub(crate) fn limit_rad(&self) -> f64 {
+        self.limit_rad
+    }
+
+    /// The steering rate (rad/s).
+    pub(crate) fn rate_radps(&self) -> f64 {
+        self.rate_radps
+    }
+
+    pub(crate) fn check(&self, s: &ShipState) -> Result<(), MmgError> {
         if !s.is_finite() {
             return Err(MmgError::Diverged {
                 vessel: self.ship.vessel().name.clone(),

@@ -44,7 +44,7 @@ const COS: [f64; 9] = [
 /// whole small range).
 #[inline]
 pub fn sin_cos_small(x: f64) -> (f64, f64) {
-    if !(x.abs() <= SMALL_ANGLE_RAD) {
+    if x.is_nan() || x.abs() > SMALL_ANGLE_RAD {
         return x.sin_cos();
     }
     let x2 = x * x;

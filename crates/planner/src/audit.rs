@@ -9,7 +9,7 @@
 //! and the arrival.
 
 use cgtc_mmg::frame::{deg_to_rad, rad_to_deg, wrap_180_deg};
-use cgtc_mmg::{checking_helm, Helm, Ship, ShipState, Simulator, Vessel};
+use cgtc_mmg::{checking_helm, AdaptiveSettings, Helm, Ship, ShipState, Simulator, Vessel};
 
 use crate::error::PlanError;
 use crate::plan::{AuditReport, Plan};
@@ -59,9 +59,38 @@ fn start_state(scenario: &Scenario, vessel: &Vessel) -> ShipState {
     )
 }
 
-/// Re-simulates `plan` as one continuous MMG run with integration step `step_s` (the speed
-/// governor at the service speed, from the scenario's start): every state, the first at t = 0.
+/// The error control of the audit's re-simulation: [`AdaptiveSettings::default`], whose
+/// tolerances the convergence study in `crates/planner/tests/it/audit_step.rs` checked against
+/// the converged track of every bundled plan (docs/performance.md).
+pub fn audit_integration() -> AdaptiveSettings {
+    AdaptiveSettings::default()
+}
+
+/// Re-simulates `plan` as one continuous MMG run (the speed governor at the service speed, from
+/// the scenario's start) with the adaptive Dormand–Prince integrator ([`audit_integration`]),
+/// every step ending at the plan's command times, the gear's ramp ends and each planned step's
+/// end: every state, the first at t = 0. A plan made in the checking-helm mode (a feedback
+/// helm, sampled per step) is integrated with fixed RK4 steps of [`audit_step_s`].
 pub fn resimulate(
+    scenario: &Scenario,
+    vessel: &Vessel,
+    plan: &Plan,
+) -> Result<Vec<ShipState>, PlanError> {
+    if plan.checking_helm_gain_s.is_some() {
+        return resimulate_fixed(scenario, vessel, plan, audit_step_s(vessel)?);
+    }
+    let ship = Ship::new(vessel.clone())?;
+    let sim = Simulator::governed(ship)?;
+    let start = start_state(scenario, vessel);
+    let schedule = plan.rudder_schedule();
+    let stops: Vec<f64> = plan.steps.iter().map(|s| s.end_t_s).collect();
+    let (track, _) = sim.run_schedule_adaptive(start, &schedule, &stops, &audit_integration())?;
+    Ok(track)
+}
+
+/// Re-simulates `plan` with fixed RK4 steps of `step_s` that end at the rudder's kinks
+/// ([`Simulator::run_schedule_aligned`]), for convergence studies and the checking-helm mode.
+pub fn resimulate_fixed(
     scenario: &Scenario,
     vessel: &Vessel,
     plan: &Plan,
@@ -94,8 +123,8 @@ pub fn resimulate(
     Ok(track)
 }
 
-/// Re-simulates `plan` and measures it. `domain_m` is the own ship's domain radius and
-/// `radius_m` the cells' circle radius (for the stitching tolerance).
+/// Re-simulates `plan` ([`resimulate`]) and measures it. `domain_m` is the own ship's domain
+/// radius and `radius_m` the cells' circle radius (for the stitching tolerance).
 pub fn audit(
     scenario: &Scenario,
     vessel: &Vessel,
@@ -103,11 +132,15 @@ pub fn audit(
     domain_m: f64,
     radius_m: f64,
 ) -> Result<AuditReport, PlanError> {
-    let step_s = audit_step_s(vessel)?;
-    audit_with_step(scenario, vessel, plan, domain_m, radius_m, step_s)
+    let started = std::time::Instant::now();
+    let track = resimulate(scenario, vessel, plan)?;
+    let report = measure(scenario, vessel, plan, domain_m, radius_m, &track);
+    AUDIT_TIME_US.with(|c| c.set(c.get() + started.elapsed().as_micros()));
+    Ok(report)
 }
 
-/// [`audit`] with a given integration step (s), for convergence studies.
+/// [`audit`] with the plan re-simulated at fixed RK4 steps of `step_s` ([`resimulate_fixed`]),
+/// for convergence studies.
 pub fn audit_with_step(
     scenario: &Scenario,
     vessel: &Vessel,
@@ -116,9 +149,20 @@ pub fn audit_with_step(
     radius_m: f64,
     step_s: f64,
 ) -> Result<AuditReport, PlanError> {
-    let started = std::time::Instant::now();
+    let track = resimulate_fixed(scenario, vessel, plan, step_s)?;
+    Ok(measure(scenario, vessel, plan, domain_m, radius_m, &track))
+}
+
+/// The audit's measurements of a re-simulated `track` of `plan`.
+fn measure(
+    scenario: &Scenario,
+    vessel: &Vessel,
+    plan: &Plan,
+    domain_m: f64,
+    radius_m: f64,
+    track: &[ShipState],
+) -> AuditReport {
     let start = start_state(scenario, vessel);
-    let track = resimulate(scenario, vessel, plan, step_s)?;
     let clearance = scenario.settings.clearance_m;
     // Exact per segment of the re-simulated track (closest approach in time for ships,
     // point-to-segment for obstacles), never a sampled minimum.
@@ -211,7 +255,7 @@ pub fn audit_with_step(
             d.arrival_tolerance_m
         ));
     }
-    let report = AuditReport {
+    AuditReport {
         passed: failures.is_empty(),
         min_margin_m: min_margin.is_finite().then_some(min_margin),
         max_stitch_error_m: max_stitch,
@@ -226,9 +270,7 @@ pub fn audit_with_step(
             vessel.service_speed_mps,
             &scenario.settings.colregs,
         ),
-    };
-    AUDIT_TIME_US.with(|c| c.set(c.get() + started.elapsed().as_micros()));
-    Ok(report)
+    }
 }
 
 thread_local! {
