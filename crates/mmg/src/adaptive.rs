@@ -441,9 +441,10 @@ mod tests {
         let d = (end.x_east_m - f_end.x_east_m).hypot(end.y_north_m - f_end.y_north_m);
         assert!(d < 5e-3, "end positions {d} m apart");
         assert!((end.heading_rad - f_end.heading_rad).abs() < 1e-6);
-        // Far fewer evaluations than the fixed step's 4 per step.
+        // Under a quarter of the evaluations of RK4 at the default step (4 per step).
+        let fixed_evaluations = 4.0 * 600.0 / sim.step_s();
         assert!(
-            stats.evaluations * 4 < 4 * (fine.len() - 1) / 4,
+            (stats.evaluations as f64) < fixed_evaluations / 4.0,
             "{stats:?}"
         );
         assert_eq!(stats.accepted + 1, track.len());
