@@ -23,6 +23,31 @@ fn planning(c: &mut Criterion) {
     g.finish();
 }
 
+/// The audit alone (re-simulation and every check) of the step rule's and the search's plan of
+/// each bundled scenario.
+fn audits(c: &mut Criterion) {
+    let lib = cgtc_cells::default_library().expect("library");
+    let vessel = cgtc_mmg::Vessel::bundled("paper-usv").expect("vessel");
+    let mut g = c.benchmark_group("audit");
+    g.sample_size(20);
+    for (name, _) in cgtc_planner::BUNDLED_SCENARIOS {
+        let s = cgtc_planner::bundled_scenario(name).expect("scenario");
+        let planner = Planner::new(s.clone(), lib.clone(), name).expect("planner");
+        let (domain, radius) = (planner.domain_m(), planner.radius_m());
+        for (label, plan) in [
+            ("step_rule", planner.plan().expect("plan")),
+            ("search", cgtc_planner::plan_search(&planner).expect("plan")),
+        ] {
+            g.bench_function(format!("{name}/{label}"), |b| {
+                b.iter(|| {
+                    cgtc_planner::audit::audit(&s, &vessel, &plan, domain, radius).expect("audit")
+                })
+            });
+        }
+    }
+    g.finish();
+}
+
 /// Grid baseline against the circle grid on the same fields (both with their audit), and the
 /// one-off cost of shooting the grid's trajectory units.
 fn grid_vs_cgtc(c: &mut Criterion) {
@@ -185,5 +210,5 @@ fn search(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, planning, grid_vs_cgtc, crowding, search);
+criterion_group!(benches, planning, audits, grid_vs_cgtc, crowding, search);
 criterion_main!(benches);

@@ -25,8 +25,8 @@
 //! same bits.
 
 use crate::error::MmgError;
+use crate::fast::{rotate, sin_cos_small};
 use crate::sim::{Helm, RudderSchedule, ShipState, Simulator, Vec6};
-use crate::trig::{rotate, sin_cos_small};
 
 /// Stage times c_i of the Dormand–Prince pair.
 const C: [f64; 7] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
@@ -511,14 +511,18 @@ mod tests {
     fn bad_settings_and_stops_are_refused_by_name() {
         let sim = sim();
         let start = ShipState::straight(0.0, 0.0, 0.0, sim.ship().vessel().service_speed_mps);
-        let mut set = AdaptiveSettings::default();
-        set.heading_tol_rad = -1.0;
+        let set = AdaptiveSettings {
+            heading_tol_rad: -1.0,
+            ..AdaptiveSettings::default()
+        };
         let e = sim
             .run_schedule_adaptive(start, &schedule(), &[], &set)
             .expect_err("negative tolerance");
         assert!(e.to_string().contains("adaptive.heading_tol_rad"), "{e}");
-        set = AdaptiveSettings::default();
-        set.max_step_s = f64::NAN;
+        let set = AdaptiveSettings {
+            max_step_s: f64::NAN,
+            ..AdaptiveSettings::default()
+        };
         let e = sim
             .run_schedule_adaptive(start, &schedule(), &[], &set)
             .expect_err("NaN step");

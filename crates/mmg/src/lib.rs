@@ -27,6 +27,7 @@
 mod adaptive;
 pub mod display;
 pub mod error;
+mod fast;
 pub mod frame;
 pub mod io;
 pub mod manoeuvres;
@@ -34,7 +35,6 @@ pub mod model;
 pub mod propulsion;
 pub mod sim;
 pub mod stability;
-mod trig;
 pub mod vessel;
 
 pub use adaptive::{AdaptiveSettings, AdaptiveStats};

@@ -234,7 +234,7 @@ impl Ship {
     }
 
     /// Effective wake fraction factor (1 − w_P) at the propeller drift angle β_P.
-    #[inline]
+    #[inline(always)]
     fn one_minus_wake(&self, beta_p: f64) -> f64 {
         match self.k.wake {
             Wake::Standard {
@@ -275,7 +275,7 @@ impl Ship {
     /// (side by side with the first root). The
     /// rudder's angle of attack α_R = δ − atan2(v_R, u_R) enters only as
     /// U_R² sin α_R = U_R (u_R sin δ − v_R cos δ), and the thrust as K_T n² (no advance ratio).
-    #[inline]
+    #[inline(always)]
     pub(crate) fn forces_at(
         &self,
         u: f64,
@@ -387,7 +387,7 @@ impl Ship {
     }
 
     /// [`Self::accelerations`] with the rudder angle given by its sine and cosine.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn accelerations_at(
         &self,
         u: f64,

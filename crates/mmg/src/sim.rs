@@ -17,10 +17,10 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::MmgError;
+use crate::fast::{rotate, sin_cos_small};
 use crate::frame::{body_to_world_sc, deg_to_rad};
 use crate::model::Ship;
 use crate::propulsion::PropellerMode;
-use crate::trig::{rotate, sin_cos_small};
 
 /// Default integration step (s) for full-scale ships; [`Simulator::default_step_s`] scales it
 /// with the ship's length so model-scale ships get proportionally smaller steps.
@@ -394,7 +394,7 @@ impl Simulator {
     ///
     /// Transcendental work per step: one `sin_cos` of the heading at the step's start; the
     /// stage headings' sines and cosines follow by rotation through the stage's small heading
-    /// increment, and the rudder angles' by the inlined series ([`crate::trig`]).
+    /// increment, and the rudder angles' by the inlined series ([`crate::fast`]).
     fn step_by(&self, s: &ShipState, helm: Helm<'_>, h: f64) -> ShipState {
         let y: Vec6 = [
             s.x_east_m,

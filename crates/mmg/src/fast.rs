@@ -1,5 +1,14 @@
 //! Sine and cosine of small angles, inlined for the integrator's hot loop.
 //!
+//! Why not the library function: a call costs tens of nanoseconds of which much is the call
+//! itself — every floating-point register is caller-saved, so the values live in a force
+//! evaluation are stored and reloaded around it, and the out-of-order core cannot overlap it
+//! with the surrounding arithmetic. Inlined, the series is a short chain of multiplications the
+//! compiler interleaves with the rest of the step. It agrees with the library to a few units
+//! in the last place (tests below), so results change only at the rounding level. (Inlined
+//! arctangent and exponential were tried for the drift angle and the wake and measured no
+//! faster than the library's: docs/performance.md.)
+//!
 //! The rudder angle never exceeds the steering limit (35° = 0.61 rad on every bundled ship) and
 //! the heading moves by well under 0.1 rad within one RK4 stage, so the integrator only ever
 //! needs the sine and cosine of angles below [`SMALL_ANGLE_RAD`]. There the Taylor series,
@@ -9,7 +18,7 @@
 //! out-of-order core cannot look past. Larger angles go to the library function.
 //!
 //! The series' coefficients are 1/k! with alternating signs: nothing is fitted.
-
+//!
 /// Largest |angle| (rad) evaluated by the series; beyond it [`f64::sin_cos`] is called.
 pub const SMALL_ANGLE_RAD: f64 = 0.75;
 
