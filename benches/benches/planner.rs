@@ -74,11 +74,14 @@ fn grid_vs_cgtc(c: &mut Criterion) {
         let tangent = Planner::new(t, lib.clone(), name).expect("planner");
         let planner = Planner::new(s, lib.clone(), name).expect("planner");
         let label = name.trim_start_matches("fields/");
+        let grid =
+            cgtc_planner::GridPlanner::new(planner.scenario(), planner.vessel(), &units, name)
+                .expect("grid planner");
         g.bench_function(format!("{label}/cgtc_with_audit"), |b| {
             b.iter(|| planner.plan().expect("plan"))
         });
         g.bench_function(format!("{label}/grid_with_audit"), |b| {
-            b.iter(|| planner.plan_grid(&units).expect("plan"))
+            b.iter(|| grid.plan().expect("plan"))
         });
         g.bench_function(format!("{label}/cgtc_search"), |b| {
             b.iter(|| planner.attempt(ALTERNATIVES[0]))
@@ -87,7 +90,7 @@ fn grid_vs_cgtc(c: &mut Criterion) {
             b.iter(|| tangent.attempt(ALTERNATIVES[0]))
         });
         g.bench_function(format!("{label}/grid_search"), |b| {
-            b.iter(|| planner.attempt_grid(&units))
+            b.iter(|| grid.attempt())
         });
     }
     g.finish();
@@ -202,8 +205,11 @@ fn search(c: &mut Criterion) {
             b.iter(|| planner.attempt(ALTERNATIVES[0]))
         });
         if planner.scenario().ships.is_empty() {
+            let grid =
+                cgtc_planner::GridPlanner::new(planner.scenario(), planner.vessel(), &units, label)
+                    .expect("grid planner");
             g.bench_function(format!("{label}/grid_search"), |b| {
-                b.iter(|| planner.attempt_grid(&units))
+                b.iter(|| grid.attempt())
             });
         }
     }

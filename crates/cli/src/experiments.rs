@@ -11,7 +11,7 @@ use std::process::ExitCode;
 
 use anyhow::Result;
 use cgtc_cells::CellLibrary;
-use cgtc_planner::{GridUnits, HeadingRule, Plan, Planner, Scenario, Status};
+use cgtc_planner::{GridPlanner, GridUnits, HeadingRule, Plan, Planner, Scenario, Status};
 use cgtc_plot::{padded_extent, Figure, Style};
 use clap::Args;
 use serde_json::{json, Value};
@@ -152,7 +152,7 @@ struct Both {
 fn plan_both(s: &Scenario, lib: &CellLibrary, units: &GridUnits) -> Result<Both> {
     let p = Planner::new(s.clone(), lib.clone(), &s.name)?;
     let mut circle = p.plan()?;
-    let mut grid = p.plan_grid(units)?;
+    let mut grid = GridPlanner::new(p.scenario(), p.vessel(), units, &s.name)?.plan()?;
     circle.plan_time_us = 0;
     grid.plan_time_us = 0;
     Ok(Both { circle, grid })
@@ -481,10 +481,10 @@ pub fn run_all(lib: &CellLibrary) -> Result<Outputs> {
         let mut grid_rows = Vec::new();
         for h in [0.0, 45.0, 90.0] {
             let s = free_water(h, radius);
-            grid_rows.push((
-                h,
-                Planner::new(s, lib.clone(), "fig 23")?.plan_grid(&units)?,
-            ));
+            grid_rows.push((h, {
+                let p = Planner::new(s, lib.clone(), "fig 23")?;
+                GridPlanner::new(p.scenario(), p.vessel(), &units, "fig 23")?.plan()?
+            }));
         }
         let tol = s0.destination.arrival_tolerance_m;
         let (mut xs, mut ys): (Vec<f64>, Vec<f64>) = a.iter().copied().unzip();
@@ -771,7 +771,8 @@ pub fn run_all(lib: &CellLibrary) -> Result<Outputs> {
         let (mut st_r, mut di_r, mut ts_r) = (Vec::new(), Vec::new(), Vec::new());
         for (name, _) in FIELD_FILES {
             let s = scenario(name)?;
-            let gp = Planner::new(s.clone(), lib.clone(), name)?.attempt_grid(&u);
+            let p = Planner::new(s.clone(), lib.clone(), name)?;
+            let gp = GridPlanner::new(p.scenario(), p.vessel(), &u, name)?.attempt();
             let c = plan_circle(&with_rule(&s, HeadingRule::LookAhead, Some(ratio_r)), lib)?;
             let t = &circle_by_field[*name].1;
             if gp.status == Status::Reached && gp.summary.steering_count > 0 {
@@ -785,7 +786,8 @@ pub fn run_all(lib: &CellLibrary) -> Result<Outputs> {
             }
         }
         let pl_s = scenario("multi-obstacle")?;
-        let pl = Planner::new(pl_s.clone(), lib.clone(), "multi-obstacle")?.attempt_grid(&u);
+        let p = Planner::new(pl_s.clone(), lib.clone(), "multi-obstacle")?;
+        let pl = GridPlanner::new(p.scenario(), p.vessel(), &u, "multi-obstacle")?.attempt();
         let pc = plan_circle(
             &with_rule(&pl_s, HeadingRule::LookAhead, Some(ratio_r)),
             lib,

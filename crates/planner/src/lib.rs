@@ -40,7 +40,7 @@ pub use colregs::{ColregsSettings, EncounterKind, EncounterReport, Passed, Role,
 pub use error::PlanError;
 pub use geo::{GeoFrame, LatLon};
 pub use geojson::plan_geojson;
-pub use grid::{GridUnit, GridUnits};
+pub use grid::{GridPlanner, GridUnit, GridUnits};
 pub use output::{plan_json, plan_with, trajectory_csv, PlannerKind};
 pub use plan::{AuditReport, Plan, Side, Status, Step, StepReason, Summary};
 pub use planner::{start_margin_m, PlanOptions, Planner, SidePolicy, ALTERNATIVES};

@@ -72,7 +72,10 @@ pub fn plan_with(
     // Every planner's audits are measured the same way (the search's fallback to the step
     // rule included), so `timing.audit_us` means one thing for all of them.
     let (plan, audit_us) = crate::audit::measure_audits(|| match (kind, &units) {
-        (PlannerKind::Grid, Some(units)) => planner.plan_grid(units),
+        (PlannerKind::Grid, Some(units)) => {
+            crate::grid::GridPlanner::new(planner.scenario(), planner.vessel(), units, origin)?
+                .plan()
+        }
         (PlannerKind::Search, _) => crate::plan_search(&planner),
         _ => planner.plan(),
     });

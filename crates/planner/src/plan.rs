@@ -1,6 +1,7 @@
 //! What a plan is: its steps, the reason for each, its summary and its audit.
 
 use cgtc_cells::Pose;
+use nalgebra::Point2;
 use serde::{Deserialize, Serialize};
 
 /// Port or starboard.
@@ -252,11 +253,89 @@ pub struct Plan {
     pub search: Option<crate::search::SearchStats>,
 }
 
+impl Summary {
+    /// Plan-wide figures of a list of steps in `scenario`: distance, time, steering, and the
+    /// smallest distances to every obstacle and ship at the steps' track samples.
+    pub fn of(scenario: &crate::scenario::Scenario, steps: &[Step]) -> Summary {
+        let thr = scenario.settings.steering_threshold_deg;
+        let mut distance = 0.0;
+        let mut clear = vec![f64::INFINITY; scenario.obstacles.len()];
+        let mut dist = vec![f64::INFINITY; scenario.ships.len()];
+        for s in steps {
+            distance += crate::world::track_length_m(&s.track);
+            for p in &s.track {
+                let here = Point2::new(p[1], p[2]);
+                for (k, ob) in scenario.obstacles.iter().enumerate() {
+                    clear[k] = clear[k]
+                        .min((here - Point2::new(ob.x_east_m, ob.y_north_m)).norm() - ob.radius_m);
+                }
+                for (j, d) in dist.iter_mut().enumerate() {
+                    *d = d.min((here - ship_position(scenario, j, p[0])).norm());
+                }
+            }
+        }
+        let end = steps.last().map_or(
+            Point2::new(scenario.own_ship.x_east_m, scenario.own_ship.y_north_m),
+            |s| s.end.point(),
+        );
+        Summary {
+            distance_m: distance,
+            time_s: steps.last().map_or(0.0, |s| s.end_t_s),
+            steering_count: steps.iter().filter(|s| s.rudder_deg.abs() >= thr).count(),
+            // `+ 0.0` turns the empty sum's −0 into 0.
+            steering_cost_deg: steps.iter().map(|s| s.rudder_deg.abs()).sum::<f64>() + 0.0,
+            total_heading_change_deg: steps
+                .iter()
+                .map(|s| s.heading_change_deg.abs())
+                .sum::<f64>()
+                + 0.0,
+            min_clearance_per_obstacle_m: clear,
+            min_distance_per_ship_m: dist,
+            final_distance_m: (Point2::new(
+                scenario.destination.x_east_m,
+                scenario.destination.y_north_m,
+            ) - end)
+                .norm(),
+        }
+    }
+}
+
+/// Position of ship `j` of `scenario` at `t_s` (m).
+fn ship_position(scenario: &crate::scenario::Scenario, j: usize, t_s: f64) -> Point2<f64> {
+    crate::world::Target::from(&scenario.ships[j]).position_at(t_s)
+}
+
 /// Rudder angles below this magnitude (deg) are no steering: [`Plan::rudder_schedule`] gives
 /// them no commands (1e-9° is far below any steering gear's resolution).
 pub const NEGLIGIBLE_RUDDER_DEG: f64 = 1e-9;
 
 impl Plan {
+    /// A plan of these steps before any audit: the summary filled in, no audit, no timing.
+    pub(crate) fn unaudited(
+        scenario: &crate::scenario::Scenario,
+        vessel: &str,
+        checking_helm_gain_s: Option<f64>,
+        steps: Vec<Step>,
+        status: Status,
+        reason: String,
+    ) -> Plan {
+        Plan {
+            scenario: scenario.name.clone(),
+            vessel: vessel.to_string(),
+            status,
+            reason,
+            summary: Summary::of(scenario, &steps),
+            steps,
+            audit: None,
+            plan_time_us: 0,
+            audit_time_us: 0,
+            attempts: Vec::new(),
+            checking_helm_gain_s,
+            encounters: Vec::new(),
+            search: None,
+        }
+    }
+
     /// The plan's rudder schedule: δ₀ at each step's start, 0 at its release.
     pub fn rudder_schedule(&self) -> cgtc_mmg::RudderSchedule {
         let mut commands: Vec<cgtc_mmg::RudderCommand> = Vec::new();

@@ -257,16 +257,6 @@ impl Planner {
         &self.vessel
     }
 
-    /// The planning buffer for a whole route to the destination (fixed part plus drift over
-    /// 1.5 times the straight distance).
-    pub(crate) fn planning_buffer_m(&self) -> f64 {
-        let o = &self.scenario.own_ship;
-        let d = ((self.scenario.destination.x_east_m - o.x_east_m).powi(2)
-            + (self.scenario.destination.y_north_m - o.y_north_m).powi(2))
-        .sqrt();
-        self.buffer_m + crate::audit::STITCH_DRIFT_RATIO * 1.5 * d
-    }
-
     /// One planning run with fixed options and the built-in heading rule the scenario's
     /// `settings.heading_rule` selects (no audit).
     pub fn attempt(&self, opts: PlanOptions) -> Plan {

@@ -18,18 +18,18 @@
 //! node as heuristic, checking every unit against obstacles and, on the clock of its path,
 //! against moving ships.
 
-use std::cmp::Ordering;
-use std::collections::{BinaryHeap, HashMap};
-
-use cgtc_cells::{CellLibrary, Pose};
+use cgtc_cells::CellLibrary;
 use cgtc_fit::find_root;
 use cgtc_mmg::frame::{deg_to_rad, heading_unit, rad_to_deg};
 use cgtc_mmg::{PropellerMode, RudderCommand, RudderSchedule, Ship, ShipState, Simulator, Vessel};
 use nalgebra::{Point2, Vector2};
 
 use crate::error::PlanError;
-use crate::plan::{Plan, Status, Step, StepReason};
-use crate::planner::Planner;
+
+mod astar;
+mod search;
+
+pub use search::GridPlanner;
 
 /// Penalty per steering action in the A* cost, as a fraction of the grid spacing.
 /// The same value as the circle grid look-ahead's default turn cost, so both weigh a turn alike.
@@ -66,6 +66,10 @@ pub struct GridUnit {
 /// The unit set of one vessel and spacing.
 #[derive(Debug, Clone)]
 pub struct GridUnits {
+    /// The vessel the units were shot for.
+    pub vessel: String,
+    /// The checking-helm gain of the library the units follow (`None`: the paper's rule 2).
+    pub checking_helm_gain_s: Option<f64>,
     /// Grid spacing (m) = the cell radius R.
     pub spacing_m: f64,
     /// Units of both classes.
@@ -76,6 +80,7 @@ pub struct GridUnits {
     pub steering_penalty_ratio: f64,
 }
 
+/// `v` turned clockwise by `quarter_turns` × 90°.
 fn rotate(v: (f64, f64), quarter_turns: i32) -> (f64, f64) {
     match quarter_turns.rem_euclid(4) {
         0 => v,
@@ -85,6 +90,7 @@ fn rotate(v: (f64, f64), quarter_turns: i32) -> (f64, f64) {
     }
 }
 
+/// [`rotate`] on grid steps.
 fn rotate_i(v: (i32, i32), quarter_turns: i32) -> (i32, i32) {
     match quarter_turns.rem_euclid(4) {
         0 => v,
@@ -274,247 +280,12 @@ impl GridUnits {
             }
         }
         Ok(GridUnits {
+            vessel: vessel.name.clone(),
+            checking_helm_gain_s: library.settings.checking_helm_gain_s,
             spacing_m: r,
             units,
             missing,
             steering_penalty_ratio: STEERING_PENALTY_RATIO,
         })
-    }
-}
-
-/// A search state: node east, node north, heading index (0–7, × 45°).
-type State = (i32, i32, i32);
-
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct Open {
-    f: f64,
-    g: f64,
-    state: State,
-}
-
-impl Eq for Open {}
-
-impl Ord for Open {
-    fn cmp(&self, other: &Self) -> Ordering {
-        // Min-heap on f, then g, then the state, all total: the search is deterministic.
-        other
-            .f
-            .total_cmp(&self.f)
-            .then_with(|| other.g.total_cmp(&self.g))
-            .then_with(|| other.state.cmp(&self.state))
-    }
-}
-
-impl PartialOrd for Open {
-    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
-        Some(self.cmp(other))
-    }
-}
-
-/// A unit laid in the world from a grid state.
-fn lay(
-    u: &GridUnit,
-    origin: &Point2<f64>,
-    node: (i32, i32),
-    heading_index: i32,
-    spacing: f64,
-) -> (Vec<[f64; 5]>, (i32, i32), i32) {
-    let q = heading_index.div_euclid(2);
-    let start = origin + Vector2::new(f64::from(node.0) * spacing, f64::from(node.1) * spacing);
-    let h0 = 45.0 * f64::from(heading_index);
-    let track = u
-        .track
-        .iter()
-        .map(|p| {
-            let (x, y) = rotate((p[1], p[2]), q);
-            [p[0], start.x + x, start.y + y, h0 + p[3], p[4]]
-        })
-        .collect();
-    let (di, dj) = rotate_i(u.end_node, q);
-    (
-        track,
-        (node.0 + di, node.1 + dj),
-        (heading_index + u.turn).rem_euclid(8),
-    )
-}
-
-impl Planner {
-    /// Plans with the grid-based baseline and audits the result (`audit_time_us` is the
-    /// audit's share of `plan_time_us`).
-    pub fn plan_grid(&self, units: &GridUnits) -> Result<Plan, PlanError> {
-        let (plan, audit_us) = crate::audit::measure_audits(|| self.plan_grid_unmeasured(units));
-        plan.map(|mut p| {
-            p.audit_time_us = audit_us;
-            p
-        })
-    }
-
-    fn plan_grid_unmeasured(&self, units: &GridUnits) -> Result<Plan, PlanError> {
-        let started = std::time::Instant::now();
-        let mut plan = self.attempt_grid(units);
-        if !plan.steps.is_empty() {
-            let report = crate::audit::audit(
-                self.scenario(),
-                self.vessel(),
-                &plan,
-                self.domain_m(),
-                units.spacing_m,
-            )?;
-            if plan.status == Status::Reached && !report.passed {
-                plan.status = Status::Failed;
-                plan.reason = format!("the audit failed: {}", report.failures.join("; "));
-            }
-            plan.audit = Some(report);
-        }
-        plan.attempts = vec![format!(
-            "grid A*, steering penalty {} R: {:?} ({})",
-            units.steering_penalty_ratio, plan.status, plan.reason
-        )];
-        plan.plan_time_us = started.elapsed().as_micros();
-        Ok(plan)
-    }
-
-    /// One grid search without the audit (for benchmarks and comparisons).
-    pub fn attempt_grid(&self, units: &GridUnits) -> Plan {
-        let s = self.scenario();
-        let spacing = units.spacing_m;
-        let origin = Point2::new(s.own_ship.x_east_m, s.own_ship.y_north_m);
-        let dest = Point2::new(s.destination.x_east_m, s.destination.y_north_m);
-        let fail = |reason: String| self.finish_plan(Vec::new(), Status::Failed, reason);
-        let h = s.own_ship.heading_deg / 45.0;
-        if (h - h.round()).abs() > 1e-9 {
-            return fail(format!(
-                "the grid planner starts only on one of its eight headings (multiples of 45°), not {}°",
-                s.own_ship.heading_deg
-            ));
-        }
-        let h_start = (h.round() as i32).rem_euclid(8);
-        let goal = (
-            ((dest.x - origin.x) / spacing).round() as i32,
-            ((dest.y - origin.y) / spacing).round() as i32,
-        );
-        let goal_p =
-            origin + Vector2::new(f64::from(goal.0) * spacing, f64::from(goal.1) * spacing);
-        let off = (goal_p - dest).norm();
-        if off > s.destination.arrival_tolerance_m {
-            return fail(format!(
-                "the destination is {off:.0} m from the nearest grid node (arrival tolerance {} m): the grid cannot reach it",
-                s.destination.arrival_tolerance_m
-            ));
-        }
-        let penalty = units.steering_penalty_ratio * spacing;
-        let heur = |n: (i32, i32)| {
-            (Vector2::new(f64::from(goal.0 - n.0), f64::from(goal.1 - n.1)) * spacing).norm()
-        };
-        let span = ((dest - origin).norm() / spacing).ceil() as i32 + 10;
-        let start = (0, 0, h_start);
-        let mut open = BinaryHeap::new();
-        let mut best_g: HashMap<State, f64> = HashMap::new();
-        // Came-from: state → (previous state, unit index, time at the unit's start).
-        let mut came: HashMap<State, (State, usize, f64)> = HashMap::new();
-        let mut time_at: HashMap<State, f64> = HashMap::new();
-        best_g.insert(start, 0.0);
-        time_at.insert(start, 0.0);
-        open.push(Open {
-            f: heur((0, 0)),
-            g: 0.0,
-            state: start,
-        });
-        let buffer = self.planning_buffer_m();
-        let mut expansions = 0usize;
-        let mut reached: Option<State> = None;
-        while let Some(Open { g, state, .. }) = open.pop() {
-            if g > best_g.get(&state).copied().unwrap_or(f64::INFINITY) {
-                continue;
-            }
-            if (state.0, state.1) == goal {
-                reached = Some(state);
-                break;
-            }
-            expansions += 1;
-            if expansions > MAX_EXPANSIONS {
-                break;
-            }
-            let t0 = time_at.get(&state).copied().unwrap_or(0.0);
-            for (ui, u) in units.units.iter().enumerate() {
-                if u.class != (state.2 % 2) as usize {
-                    continue;
-                }
-                let (track, node, hd) = lay(u, &origin, (state.0, state.1), state.2, spacing);
-                if node.0.abs() > span + goal.0.abs() || node.1.abs() > span + goal.1.abs() {
-                    continue;
-                }
-                if !self.safe(&track, t0, buffer) {
-                    continue;
-                }
-                let ng = g + u.length_m + if u.rudder_deg != 0.0 { penalty } else { 0.0 };
-                let next = (node.0, node.1, hd);
-                if ng < best_g.get(&next).copied().unwrap_or(f64::INFINITY) {
-                    best_g.insert(next, ng);
-                    came.insert(next, (state, ui, t0));
-                    time_at.insert(next, t0 + u.duration_s);
-                    open.push(Open {
-                        f: ng + heur(node),
-                        g: ng,
-                        state: next,
-                    });
-                }
-            }
-        }
-        let Some(end) = reached else {
-            return fail(format!(
-                "the A* search found no safe unit sequence to the grid node nearest the destination ({expansions} expansions)"
-            ));
-        };
-        // Walk back.
-        let mut chain = Vec::new();
-        let mut cur = end;
-        while let Some(&(prev, ui, t0)) = came.get(&cur) {
-            chain.push((prev, ui, t0));
-            cur = prev;
-        }
-        chain.reverse();
-        let steps: Vec<Step> = chain
-            .iter()
-            .map(|&(prev, ui, t0)| {
-                let u = &units.units[ui];
-                let (track, _, _) = lay(u, &origin, (prev.0, prev.1), prev.2, spacing);
-                let first = track[0];
-                let last = track[track.len() - 1];
-                Step {
-                    rudder_deg: u.rudder_deg,
-                    heading_change_deg: 45.0 * f64::from(u.turn),
-                    central_angle_deg: rad_to_deg((last[1] - first[1]).atan2(last[2] - first[2]))
-                        - first[3],
-                    start: Pose {
-                        x_east_m: first[1],
-                        y_north_m: first[2],
-                        heading_deg: first[3],
-                    },
-                    end: Pose {
-                        x_east_m: last[1],
-                        y_north_m: last[2],
-                        heading_deg: last[3],
-                    },
-                    start_t_s: t0,
-                    command_t_s: t0 + u.lead_in_s,
-                    end_t_s: t0 + u.duration_s,
-                    release_t_s: t0 + u.lead_in_s + u.release_s,
-                    partial: false,
-                    reason: StepReason::GridUnit {
-                        turn_deg: 45.0 * f64::from(u.turn),
-                    },
-                    track: track
-                        .iter()
-                        .map(|p| [t0 + p[0], p[1], p[2], p[3], p[4]])
-                        .collect(),
-                }
-            })
-            .collect();
-        self.finish_plan(
-            steps,
-            Status::Reached,
-            format!("arrived at the grid node nearest the destination ({off:.0} m from it)"),
-        )
     }
 }
