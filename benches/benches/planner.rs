@@ -180,11 +180,11 @@ fn search(c: &mut Criterion) {
         let sp = cgtc_planner::SearchPlanner::new(&planner);
         let (plan, stats) = sp.attempt();
         eprintln!(
-            "{label}: search {:?}, {} expansions, {} cells checked, {} steps",
-            plan.status,
+            "{label}: search arrived {}, {} expansions, {} cells checked, {} steps",
+            plan.arrived(),
             stats.expansions,
             stats.cells_checked,
-            plan.steps.len()
+            plan.steps().len()
         );
         g.bench_function(format!("{label}/search"), |b| b.iter(|| sp.attempt()));
         if !planner.scenario().obstacles.is_empty() {

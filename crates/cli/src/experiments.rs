@@ -772,22 +772,25 @@ pub fn run_all(lib: &CellLibrary) -> Result<Outputs> {
         for (name, _) in FIELD_FILES {
             let s = scenario(name)?;
             let p = Planner::new(s.clone(), lib.clone(), name)?;
-            let gp = GridPlanner::new(p.scenario(), p.vessel(), &u, name)?.attempt();
+            let ga = GridPlanner::new(p.scenario(), p.vessel(), &u, name)?.attempt();
+            let (arrived, gp) = (ga.arrived(), ga.summary());
             let c = plan_circle(&with_rule(&s, HeadingRule::LookAhead, Some(ratio_r)), lib)?;
             let t = &circle_by_field[*name].1;
-            if gp.status == Status::Reached && gp.summary.steering_count > 0 {
+            if arrived && gp.steering_count > 0 {
                 if c.status == Status::Reached {
-                    st_r.push(c.summary.steering_count as f64 / gp.summary.steering_count as f64);
-                    di_r.push(c.summary.distance_m / gp.summary.distance_m);
+                    st_r.push(c.summary.steering_count as f64 / gp.steering_count as f64);
+                    di_r.push(c.summary.distance_m / gp.distance_m);
                 }
                 if t.status == Status::Reached {
-                    ts_r.push(t.summary.steering_count as f64 / gp.summary.steering_count as f64);
+                    ts_r.push(t.summary.steering_count as f64 / gp.steering_count as f64);
                 }
             }
         }
         let pl_s = scenario("multi-obstacle")?;
         let p = Planner::new(pl_s.clone(), lib.clone(), "multi-obstacle")?;
-        let pl = GridPlanner::new(p.scenario(), p.vessel(), &u, "multi-obstacle")?.attempt();
+        let pl_attempt =
+            GridPlanner::new(p.scenario(), p.vessel(), &u, "multi-obstacle")?.attempt();
+        let pl = pl_attempt.summary();
         let pc = plan_circle(
             &with_rule(&pl_s, HeadingRule::LookAhead, Some(ratio_r)),
             lib,
@@ -796,12 +799,12 @@ pub fn run_all(lib: &CellLibrary) -> Result<Outputs> {
         let _ = writeln!(
             r,
             "| {ratio_r} R | {a:.2} | {b2:.3} | {tt:.2} | {} / {:.1} | {} / {:.1} |",
-            pl.summary.steering_count,
-            pl.summary.distance_m / radius,
+            pl.steering_count,
+            pl.distance_m / radius,
             pc.summary.steering_count,
             pc.summary.distance_m / radius
         );
-        sensitivity.push(json!({"penalty_r": ratio_r, "median_steering_ratio": a, "median_distance_ratio": b2, "median_steering_ratio_tangent_rule": tt, "paper_like_grid_steering": pl.summary.steering_count, "paper_like_grid_units": pl.summary.distance_m / radius, "paper_like_circle_steering": pc.summary.steering_count, "paper_like_circle_units": pc.summary.distance_m / radius}));
+        sensitivity.push(json!({"penalty_r": ratio_r, "median_steering_ratio": a, "median_distance_ratio": b2, "median_steering_ratio_tangent_rule": tt, "paper_like_grid_steering": pl.steering_count, "paper_like_grid_units": pl.distance_m / radius, "paper_like_circle_steering": pc.summary.steering_count, "paper_like_circle_units": pc.summary.distance_m / radius}));
     }
     let num = |v: &Value, k: &str| v[k].as_f64().unwrap_or(f64::NAN);
     let zero = &sensitivity[0];

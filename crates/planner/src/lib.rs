@@ -42,7 +42,7 @@ pub use geo::{GeoFrame, LatLon};
 pub use geojson::plan_geojson;
 pub use grid::{GridPlanner, GridUnit, GridUnits};
 pub use output::{plan_json, plan_with, trajectory_csv, PlannerKind};
-pub use plan::{AuditReport, Plan, Side, Status, Step, StepReason, Summary};
+pub use plan::{Attempt, AuditReport, Plan, Side, Status, Step, StepReason, Summary};
 pub use planner::{start_margin_m, PlanOptions, Planner, SidePolicy, ALTERNATIVES};
 pub use scenario::{
     Destination, HeadingRule, MovingShip, Obstacle, OwnShip, PlannerSettings, Relations, Scenario,

@@ -12,7 +12,7 @@ use nalgebra::{Point2, Vector2};
 use super::astar::{astar, Outcome, Successor};
 use super::{rotate, rotate_i, GridUnit, GridUnits, MAX_EXPANSIONS};
 use crate::error::PlanError;
-use crate::plan::{Plan, Status, Step, StepReason};
+use crate::plan::{Attempt, Plan, Status, Step, StepReason};
 use crate::scenario::Scenario;
 use crate::world::World;
 
@@ -97,17 +97,6 @@ impl<'a> GridPlanner<'a> {
             + crate::audit::STITCH_DRIFT_RATIO * 1.5 * d
     }
 
-    fn finish(&self, steps: Vec<Step>, status: Status, reason: String) -> Plan {
-        Plan::unaudited(
-            self.scenario,
-            &self.vessel.name,
-            self.units.checking_helm_gain_s,
-            steps,
-            status,
-            reason,
-        )
-    }
-
     /// Plans with the grid baseline and audits the result (`audit_time_us` is the audit's
     /// share of `plan_time_us`).
     pub fn plan(&self) -> Result<Plan, PlanError> {
@@ -120,21 +109,12 @@ impl<'a> GridPlanner<'a> {
 
     fn plan_unmeasured(&self) -> Result<Plan, PlanError> {
         let started = std::time::Instant::now();
-        let mut plan = self.attempt();
-        if !plan.steps.is_empty() {
-            let report = crate::audit::audit(
-                self.scenario,
-                self.vessel,
-                &plan,
-                self.domain_m,
-                self.units.spacing_m,
-            )?;
-            if plan.status == Status::Reached && !report.passed {
-                plan.status = Status::Failed;
-                plan.reason = format!("the audit failed: {}", report.failures.join("; "));
-            }
-            plan.audit = Some(report);
-        }
+        let mut plan = self.attempt().audit(
+            self.scenario,
+            self.vessel,
+            self.domain_m,
+            self.units.spacing_m,
+        )?;
         plan.attempts = vec![format!(
             "grid A*, steering penalty {} R: {:?} ({})",
             self.units.steering_penalty_ratio, plan.status, plan.reason
@@ -144,7 +124,7 @@ impl<'a> GridPlanner<'a> {
     }
 
     /// One grid search without the audit (for benchmarks and comparisons).
-    pub fn attempt(&self) -> Plan {
+    pub fn attempt(&self) -> Attempt {
         let s = self.scenario;
         let units = self.units;
         let spacing = units.spacing_m;
@@ -265,5 +245,17 @@ impl<'a> GridPlanner<'a> {
             Status::Reached,
             format!("arrived at the grid node nearest the destination ({off:.0} m from it)"),
         )
+    }
+
+    /// [`Self::attempt`]'s plan (failed attempts end here too).
+    fn finish(&self, steps: Vec<Step>, status: Status, reason: String) -> Attempt {
+        Attempt::new(Plan::unaudited(
+            self.scenario,
+            &self.vessel.name,
+            self.units.checking_helm_gain_s,
+            steps,
+            status,
+            reason,
+        ))
     }
 }

@@ -36,9 +36,8 @@ use cgtc_cells::{AngleTable, CellLibrary, Pose};
 use cgtc_mmg::Vessel;
 use nalgebra::{Point2, Vector2};
 
-use crate::audit::audit;
 use crate::error::PlanError;
-use crate::plan::{Plan, Status, Step};
+use crate::plan::{Attempt, Plan, Status, Step};
 use crate::scenario::{HeadingRule, Scenario};
 use crate::world::{track_length_m, World};
 
@@ -208,25 +207,16 @@ impl Planner {
         let mut attempts = Vec::new();
         let mut first: Option<Plan> = None;
         for opts in ALTERNATIVES {
-            let mut plan = self.attempt_within(opts, started);
+            let mut plan = Attempt::new(self.attempt_within(opts, started)).audit(
+                &self.scenario,
+                &self.vessel,
+                self.domain_m,
+                self.radius_m,
+            )?;
             let label = format!(
                 "side {:?}, virtual disc × {}",
                 opts.side, opts.virtual_scale
             );
-            if !plan.steps.is_empty() {
-                let report = audit(
-                    &self.scenario,
-                    &self.vessel,
-                    &plan,
-                    self.domain_m,
-                    self.radius_m,
-                )?;
-                if plan.status == Status::Reached && !report.passed {
-                    plan.status = Status::Failed;
-                    plan.reason = format!("the audit failed: {}", report.failures.join("; "));
-                }
-                plan.audit = Some(report);
-            }
             attempts.push(format!("{label}: {:?} ({})", plan.status, plan.reason));
             if plan.status == Status::Reached {
                 plan.attempts = attempts;
@@ -259,15 +249,15 @@ impl Planner {
 
     /// One planning run with fixed options and the built-in heading rule the scenario's
     /// `settings.heading_rule` selects (no audit).
-    pub fn attempt(&self, opts: PlanOptions) -> Plan {
-        self.attempt_within(opts, Instant::now())
+    pub fn attempt(&self, opts: PlanOptions) -> Attempt {
+        Attempt::new(self.attempt_within(opts, Instant::now()))
     }
 
     /// One planning run with fixed options and a given heading rule (no audit): the rule
     /// proposes each cell's rudder angle, the planner checks it (the nearest safe rudder that
     /// leaves an escape), lays the cell and moves on.
-    pub fn attempt_with(&self, rule: &impl StepRule, opts: PlanOptions) -> Plan {
-        self.attempt_with_rule(rule, opts, Instant::now())
+    pub fn attempt_with(&self, rule: &impl StepRule, opts: PlanOptions) -> Attempt {
+        Attempt::new(self.attempt_with_rule(rule, opts, Instant::now()))
     }
 
     /// [`Planner::attempt`] within `settings.max_plan_time_ms` counted from `started`.

@@ -47,11 +47,10 @@ use std::time::Instant;
 use cgtc_cells::{Cell, Pose, WorldCell};
 use cgtc_mmg::frame::{bearing_rad, rad_to_deg, wrap_180_deg};
 
-use crate::audit::audit;
 use crate::bounds::GoalDistances;
 use crate::colregs::{self, ColregsSettings, EncounterKind};
 use crate::error::PlanError;
-use crate::plan::{Plan, Status, Step, StepReason};
+use crate::plan::{Attempt, Plan, Status, Step, StepReason};
 use crate::planner::{Planner, PLANNING_BUFFER_RATIO, TANGENT_MARGIN_RATIO};
 use crate::sight::Circle;
 use crate::world::{track_length_m, World};
@@ -119,8 +118,15 @@ impl<'a> SearchPlanner<'a> {
         ctx.buffer0_m + crate::audit::STITCH_DRIFT_RATIO * (sailed_m + 2.0 * ctx.r_m)
     }
 
-    /// Searches (no audit): the plan and what the search did.
-    pub fn attempt(&self) -> (Plan, SearchStats) {
+    /// Searches (no audit): the attempt and what the search did.
+    pub fn attempt(&self) -> (Attempt, SearchStats) {
+        let (mut plan, stats) = self.attempt_plan();
+        plan.search = Some(stats.clone());
+        (Attempt::new(plan), stats)
+    }
+
+    /// [`Self::attempt`] as an unaudited plan.
+    fn attempt_plan(&self) -> (Plan, SearchStats) {
         let started = Instant::now();
         let p = self.planner;
         let lib = p.library();
@@ -625,21 +631,13 @@ impl<'a> SearchPlanner<'a> {
 pub fn plan_search(planner: &Planner) -> Result<Plan, PlanError> {
     let started = Instant::now();
     let sp = SearchPlanner::new(planner);
-    let (mut plan, stats) = sp.attempt();
-    if !plan.steps.is_empty() {
-        let report = audit(
-            planner.scenario(),
-            planner.vessel(),
-            &plan,
-            planner.domain_m(),
-            planner.radius_m(),
-        )?;
-        if plan.status == Status::Reached && !report.passed {
-            plan.status = Status::Failed;
-            plan.reason = format!("the audit failed: {}", report.failures.join("; "));
-        }
-        plan.audit = Some(report);
-    }
+    let (attempt, stats) = sp.attempt();
+    let mut plan = attempt.audit(
+        planner.scenario(),
+        planner.vessel(),
+        planner.domain_m(),
+        planner.radius_m(),
+    )?;
     let mut attempts = vec![format!(
         "search: {:?}, {} expansions, {} cells checked: {:?} ({})",
         stats.outcome, stats.expansions, stats.cells_checked, plan.status, plan.reason

@@ -90,18 +90,24 @@ fn a_tiny_budget_is_told_apart_from_an_empty_lattice() {
     let mut s = cgtc_planner::bundled_scenario("multi-obstacle").expect("bundled");
     s.settings.search.max_expansions = 1;
     let planner = Planner::new(s.clone(), lib(), "test").expect("planner");
-    let (plan, stats) = SearchPlanner::new(&planner).attempt();
+    let (attempt, stats) = SearchPlanner::new(&planner).attempt();
     assert_eq!(stats.outcome, SearchOutcome::BudgetExceeded);
     assert_eq!(stats.expansions, 1);
-    assert_eq!(plan.status, Status::Failed);
-    assert!(plan.reason.contains("budget exceeded"), "{}", plan.reason);
+    assert!(!attempt.arrived());
+    let reason = attempt.reason();
+    assert!(reason.contains("budget exceeded"), "{reason}");
     // It names the budget that ran out and carries no measured time, so it is the same text
     // on every run.
     assert!(
-        plan.reason.contains("settings.search.max_expansions") && !plan.reason.contains(" ms"),
-        "{}",
-        plan.reason
+        reason.contains("settings.search.max_expansions") && !reason.contains(" ms"),
+        "{reason}"
     );
+    // Audited, it is a failed plan with the same reason.
+    let plan = attempt
+        .audit(&s, planner.vessel(), planner.domain_m(), planner.radius_m())
+        .expect("audit");
+    assert_eq!(plan.status, Status::Failed);
+    assert!(plan.reason.contains("budget exceeded"), "{}", plan.reason);
 }
 
 #[test]
@@ -281,13 +287,12 @@ fn the_step_rule_stops_at_its_time_budget() {
     s.settings.max_steps = 10_000;
     s.settings.max_plan_time_ms = 1;
     let planner = Planner::new(s.clone(), lib(), "test").expect("planner");
-    let plan = planner.attempt(cgtc_planner::ALTERNATIVES[0]);
-    assert_eq!(plan.status, Status::Failed);
+    let attempt = planner.attempt(cgtc_planner::ALTERNATIVES[0]);
+    assert!(!attempt.arrived());
+    let reason = attempt.reason();
     assert!(
-        plan.reason.contains("budget exceeded")
-            && plan.reason.contains("settings.max_plan_time_ms"),
-        "{}",
-        plan.reason
+        reason.contains("budget exceeded") && reason.contains("settings.max_plan_time_ms"),
+        "{reason}"
     );
     s.settings.max_plan_time_ms = 0;
     let e = s.validate("test").expect_err("zero budget").to_string();
