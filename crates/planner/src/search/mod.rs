@@ -56,10 +56,13 @@ use crate::sight::Circle;
 use crate::world::{track_length_m, World};
 
 mod actions;
+mod context;
 mod lattice;
 mod rules;
+mod run;
 mod settings;
 
+use context::Ctx;
 use lattice::{FanCell, Key, KeyBuild, Node, Open, Run, ROOT};
 use rules::Rules;
 pub use settings::{
@@ -75,25 +78,6 @@ pub struct SearchPlanner<'a> {
     world: World,
     settings: SearchSettings,
     colregs: ColregsSettings,
-}
-
-struct Ctx<'a> {
-    fan: Vec<FanCell>,
-    /// The δ = 0 cell, for the straight runs of the completions.
-    zero: Cell,
-    /// Library cell indices by |δ|, the arrival's order of preference.
-    arrival_order: Vec<usize>,
-    rules: Rules,
-    penalty_m: f64,
-    thr_deg: f64,
-    r_m: f64,
-    speed_mps: f64,
-    buffer0_m: f64,
-    circles: Vec<Circle>,
-    /// The shortest ways to the destination among the discs grown by the clearance and the
-    /// least buffer, when there are few enough discs ([`GOAL_GRAPH_MAX_DISCS`]).
-    graph: Option<GoalDistances>,
-    planner: &'a Planner,
 }
 
 impl<'a> SearchPlanner<'a> {
@@ -130,51 +114,8 @@ impl<'a> SearchPlanner<'a> {
         let started = Instant::now();
         let p = self.planner;
         let lib = p.library();
-        let sc = p.scenario();
-        let r_m = p.radius_m();
-        let (lo, hi) = lib.heading_range_deg();
-        let mut fan: Vec<FanCell> = Vec::new();
-        for &d in &self.settings.fan_deg {
-            let rudder = if d == 0.0 {
-                0.0
-            } else if d <= lo || d >= hi {
-                if d < 0.0 {
-                    lib.rudder_min_deg
-                } else {
-                    lib.rudder_max_deg
-                }
-            } else {
-                p.rudder_for_heading(d).0
-            };
-            if fan.iter().any(|f| (f.rudder_deg - rudder).abs() < 1e-9) {
-                continue;
-            }
-            if let Ok(c) = lib.interpolate(rudder) {
-                fan.push(FanCell::new(rudder, c));
-            }
-        }
-        let o = &sc.own_ship;
-        let start = Pose {
-            x_east_m: o.x_east_m,
-            y_north_m: o.y_north_m,
-            heading_deg: o.heading_deg,
-        };
-        let classes: Vec<(EncounterKind, f64, f64)> = (0..self.world.ships().len())
-            .map(|j| {
-                colregs::classify(
-                    &self.world,
-                    j,
-                    &start.point(),
-                    start.heading_deg,
-                    p.speed_mps(),
-                    &self.colregs,
-                )
-            })
-            .collect();
-        let kinds = classes.iter().map(|c| c.0).collect();
-        let margin =
-            sc.settings.clearance_m + PLANNING_BUFFER_RATIO * r_m + TANGENT_MARGIN_RATIO * r_m;
-        let Ok(zero) = lib.interpolate(0.0) else {
+        let max_steps = p.scenario().settings.max_steps;
+        let Some(ctx) = self.context() else {
             return (
                 p.finish_plan(
                     Vec::new(),
@@ -190,285 +131,7 @@ impl<'a> SearchPlanner<'a> {
                 },
             );
         };
-        let mut arrival_order: Vec<usize> = (0..lib.cells.len()).collect();
-        arrival_order.sort_by(|&a, &b| {
-            lib.cells[a]
-                .rudder_deg
-                .abs()
-                .total_cmp(&lib.cells[b].rudder_deg.abs())
-        });
-        let ctx = Ctx {
-            fan,
-            zero,
-            arrival_order,
-            rules: Rules {
-                enabled: self.colregs.enabled,
-                kinds,
-                classes,
-                start: start.point(),
-                psi0_deg: start.heading_deg,
-                speed_mps: p.speed_mps(),
-                settings: self.colregs.clone(),
-                r_m,
-            },
-            penalty_m: sc.settings.turn_penalty_ratio * r_m,
-            thr_deg: sc.settings.steering_threshold_deg,
-            r_m,
-            speed_mps: p.speed_mps(),
-            buffer0_m: PLANNING_BUFFER_RATIO * r_m,
-            circles: self
-                .world
-                .discs()
-                .iter()
-                .map(|d| Circle {
-                    center: d.center,
-                    radius_m: d.radius_m + margin,
-                })
-                .collect(),
-            graph: None,
-            planner: p,
-        };
-        let dest = self.world.destination();
-        let tol = self.world.arrival_tolerance_m();
-        let mut ctx = ctx;
-        let grown: Vec<Circle> = self
-            .world
-            .discs()
-            .iter()
-            .map(|d| Circle {
-                center: d.center,
-                radius_m: d.radius_m + sc.settings.clearance_m + ctx.buffer0_m,
-            })
-            .collect();
-        // Subtracting the tolerance from a distance to the destination bounds the way to the
-        // tolerance disc only when no grown disc reaches into it.
-        let tolerance_clear = grown
-            .iter()
-            .all(|c| (c.center - dest).norm() >= c.radius_m + tol);
-        if self.settings.visibility_graph
-            && !grown.is_empty()
-            && grown.len() <= GOAL_GRAPH_MAX_DISCS
-            && tolerance_clear
-        {
-            ctx.graph = GoalDistances::new(&dest, &grown);
-        }
-        let ctx = ctx;
-        // Heuristic: the straight distance less the tolerance, plus one turn penalty where the
-        // destination cannot be reached without a steering action: the cells below the
-        // steering threshold turn by at most `theta_free` each, one per R of the way.
-        let moving = !self.world.ships().is_empty();
-        let thr = sc.settings.steering_threshold_deg;
-        let ctx_penalty = sc.settings.turn_penalty_ratio * r_m;
-        let theta_free = [-thr, thr]
-            .iter()
-            .filter_map(|d| {
-                lib.angles(d.clamp(lib.rudder_min_deg, lib.rudder_max_deg))
-                    .ok()
-            })
-            .map(|(t, _)| t.abs())
-            .fold(0.0f64, f64::max);
-        let weight = self.settings.heuristic_weight.unwrap_or(if moving {
-            DEFAULT_MOVING_WEIGHT
-        } else {
-            DEFAULT_STATIC_WEIGHT
-        });
-        let h = |pose: &Pose| {
-            let q = pose.point();
-            let dist = (dest - q).norm();
-            if dist <= tol {
-                return 0.0;
-            }
-            let rel = wrap_180_deg(rad_to_deg(bearing_rad(&q, &dest)) - pose.heading_deg).abs();
-            let cells = (dist / r_m).ceil() + 1.0;
-            let free = cells * theta_free + rad_to_deg((tol / dist).min(1.0).asin());
-            let turn = if rel > free { ctx_penalty } else { 0.0 };
-            let around = ctx
-                .graph
-                .as_ref()
-                .map_or(0.0, |g| g.lower_bound_m(&q) - tol);
-            (dist - tol + turn).max(around)
-        };
-        let xy = self.settings.xy_bucket_ratio * r_m;
-        let key = |n: &Node| {
-            let hd = cgtc_mmg::frame::wrap_360_deg(n.pose.heading_deg);
-            (
-                (n.pose.x_east_m / xy).floor() as i64,
-                (n.pose.y_north_m / xy).floor() as i64,
-                (hd / self.settings.heading_bucket_deg).floor() as i64,
-                if moving {
-                    (n.t_s / self.settings.time_bucket_s).floor() as i64
-                } else {
-                    0
-                },
-                n.acted,
-            )
-        };
-        let max_steps = sc.settings.max_steps;
-        // One search; `strict` prunes every edge and completion that breaks a rule.
-        let run = |strict: bool, weight: f64, budget: usize| -> Run {
-            let mut nodes: Vec<Node> = vec![Node {
-                pose: start,
-                t_s: 0.0,
-                g: 0.0,
-                sailed_m: 0.0,
-                parent: ROOT,
-                rudder_deg: 0.0,
-                reason: StepReason::Goal,
-                acted: 0,
-                depth: 0,
-            }];
-            let mut closed: HashSet<Key, KeyBuild> = HashSet::default();
-            let mut best_g: HashMap<Key, f64, KeyBuild> = HashMap::default();
-            let mut open = BinaryHeap::new();
-            open.push(Open {
-                f: weight * h(&start),
-                g: 0.0,
-                id: 0,
-            });
-            let mut best: Option<(f64, usize, Vec<Step>)> = None;
-            let (mut expansions, mut checked) = (0usize, 0usize);
-            let mut outcome = SearchOutcome::Exhausted;
-            let mut timed_out = false;
-            let mut depth_limited = false;
-            while let Some(Open { f, id, .. }) = open.pop() {
-                if let Some((c, _, _)) = &best {
-                    if *c <= (1.0 + self.settings.suboptimality) * f + tol {
-                        outcome = SearchOutcome::Found;
-                        break;
-                    }
-                }
-                let k = key(&nodes[id]);
-                if !closed.insert(k) {
-                    continue;
-                }
-                let out_of_time =
-                    started.elapsed().as_millis() > u128::from(self.settings.max_time_ms);
-                if expansions >= budget || out_of_time {
-                    outcome = SearchOutcome::BudgetExceeded;
-                    timed_out = out_of_time;
-                    break;
-                }
-                expansions += 1;
-                let node = nodes[id].clone();
-                // Analytic expansion.
-                let goal = p.goal_choice(&node.pose);
-                if let Some((cost, steps, _)) = self
-                    .complete(&ctx, &node, &goal, max_steps - node.depth.min(max_steps))
-                    .filter(|c| !strict || !c.2)
-                {
-                    checked += 1;
-                    let total = node.g + cost;
-                    if best.as_ref().is_none_or(|b| total < b.0) {
-                        best = Some((total, id, steps));
-                    }
-                }
-                if node.depth + 1 >= max_steps {
-                    depth_limited = true;
-                    continue;
-                }
-                let buffer = self.buffer(&ctx, node.sailed_m + r_m);
-                let mut tries: Vec<(f64, Option<WorldCell>, Pose, f64, f64, StepReason)> =
-                    Vec::new();
-                for fc in &ctx.fan {
-                    checked += 1;
-                    let c = node.pose.to_world(fc.center_x_m, fc.center_y_m);
-                    let t1 = node.t_s + fc.cell.duration_s;
-                    // The coarse test first: a fan cell whose circle is clear needs no laying
-                    // unless the rules must see its track.
-                    let coarse = self
-                        .world
-                        .circle_is_clear(&c, fc.radius_m, node.t_s, t1, buffer);
-                    let laid = (!coarse || ctx.rules.active()).then(|| fc.cell.lay_at(&node.pose));
-                    if let Some(w) = laid.as_ref().filter(|_| !coarse) {
-                        if !self.world.track_is_clear_with(
-                            &w.track,
-                            Some(&fc.allow),
-                            node.t_s,
-                            buffer,
-                        ) {
-                            continue;
-                        }
-                    }
-                    let end = node.pose.to_world(fc.cell.end_x_m, fc.cell.end_y_m);
-                    let end = Pose {
-                        x_east_m: end.x,
-                        y_north_m: end.y,
-                        heading_deg: node.pose.heading_deg + fc.cell.heading_change_deg,
-                    };
-                    let reason = StepReason::SearchFan {
-                        heading_change_deg: fc.cell.heading_change_deg,
-                    };
-                    tries.push((
-                        fc.rudder_deg,
-                        laid,
-                        end,
-                        fc.length_m,
-                        fc.cell.duration_s,
-                        reason,
-                    ));
-                }
-                for (rudder, cell, reason) in self.actions(&ctx, &node, &goal) {
-                    checked += 1;
-                    if !self.world.track_is_clear(&cell.track, node.t_s, buffer) {
-                        continue;
-                    }
-                    let len = track_length_m(&cell.track);
-                    let (end, dur) = (cell.end, cell.duration_s);
-                    tries.push((rudder, Some(cell), end, len, dur, reason));
-                }
-                for (rudder, cell, end, len, duration_s, reason) in tries {
-                    let (rule_cost, acted) = if let Some(cell) = cell.filter(|_| ctx.rules.active())
-                    {
-                        ctx.rules.cost(
-                            &self.world,
-                            node.acted,
-                            &cell.track,
-                            node.t_s,
-                            node.pose.heading_deg,
-                            end.heading_deg,
-                        )
-                    } else {
-                        (0.0, node.acted)
-                    };
-                    if strict && rule_cost > 0.0 {
-                        continue;
-                    }
-                    let g = node.g + len + self.steer_cost(&ctx, rudder) + rule_cost;
-                    let child = Node {
-                        pose: end,
-                        t_s: node.t_s + duration_s,
-                        g,
-                        sailed_m: node.sailed_m + len,
-                        parent: id,
-                        rudder_deg: rudder,
-                        reason,
-                        acted,
-                        depth: node.depth + 1,
-                    };
-                    let ck = key(&child);
-                    if closed.contains(&ck) || best_g.get(&ck).is_some_and(|b| *b <= g) {
-                        continue;
-                    }
-                    best_g.insert(ck, g);
-                    let f = g + weight * h(&child.pose);
-                    nodes.push(child);
-                    open.push(Open {
-                        f,
-                        g,
-                        id: nodes.len() - 1,
-                    });
-                }
-            }
-            Run {
-                nodes,
-                best,
-                expansions,
-                checked,
-                outcome,
-                timed_out,
-                depth_limited,
-            }
-        };
+        let weight = ctx.weight;
         // The phases, each a fresh search on what is left of the expansion budget: compliant
         // first (when some ship carries a duty), then the rules as weighted costs, then the
         // same with the fallback weight, which finds some safe plan where the first weight
@@ -515,7 +178,7 @@ impl<'a> SearchPlanner<'a> {
             }
             // What earlier phases left unused (a lattice closed early) goes to this one.
             let budget = budget + spare;
-            let r = run(strict, w, budget);
+            let r = self.run(&ctx, started, strict, w, budget);
             spare = budget.saturating_sub(r.expansions);
             expansions += r.expansions;
             checked += r.checked;

@@ -1,0 +1,225 @@
+//! Judging a track against the duties toward every ship (rules 8 and 13–17).
+
+use super::*;
+
+/// Judges a track (samples `(t s absolute, x m, y m, heading deg, rudder deg)`, starting at
+/// t = 0 on a steady course at `own_speed_mps`) against the duties toward every ship.
+pub fn evaluate(
+    world: &World,
+    track: &[[f64; 5]],
+    own_speed_mps: f64,
+    settings: &ColregsSettings,
+) -> Vec<EncounterReport> {
+    let Some(first) = track.first() else {
+        return Vec::new();
+    };
+    let start = Point2::new(first[1], first[2]);
+    let psi0 = first[3];
+    let kinds: Vec<(EncounterKind, f64, f64)> = (0..world.ships().len())
+        .map(|j| classify(world, j, &start, psi0, own_speed_mps, settings))
+        .collect();
+    let mut out = Vec::new();
+    for (j, &(kind, dcpa0, tcpa0)) in kinds.iter().enumerate() {
+        let s = &world.ships()[j];
+        let sum = world.domain_sum_m(j);
+        // Exact closest approach on the track.
+        let (mut dmin, mut t_cpa, mut seg_cpa) = (f64::INFINITY, first[0], 0usize);
+        for (i, w) in track.windows(2).enumerate() {
+            let (d, t) = closest_approach(
+                &Point2::new(w[0][1], w[0][2]),
+                &Point2::new(w[1][1], w[1][2]),
+                w[0][0],
+                w[1][0],
+                &s.start,
+                &s.velocity,
+            );
+            if d < dmin {
+                (dmin, t_cpa, seg_cpa) = (d, t, i);
+            }
+        }
+        if track.len() == 1 {
+            dmin = (start - s.start).norm();
+        }
+        let mut violations = Vec::new();
+        if dmin < sum {
+            violations.push(Violation::DomainEntered {
+                distance_m: dmin,
+                required_m: sum,
+            });
+        }
+        // The first action before the closest approach, and its size.
+        let dev = |p: &[f64; 5]| wrap_180_deg(p[3] - psi0);
+        let before: Vec<&[f64; 5]> = track.iter().filter(|p| p[0] <= t_cpa).collect();
+        let first_i = before
+            .iter()
+            .position(|p| dev(p).abs() >= settings.detect_deg);
+        let (first_t, first_deg, first_range, first_tcpa, excused) = match first_i {
+            Some(i) => {
+                let sign = dev(before[i]).signum();
+                let size = before[i..]
+                    .iter()
+                    .map(|p| dev(p))
+                    .filter(|d| d.signum() == sign)
+                    .fold(0.0f64, |m, d| if d.abs() > m.abs() { d } else { m });
+                // The action began with the helm order: the first sample of the last rudder
+                // rising edge at or before sample i (a rudder of at least RUDDER_ORDER_DEG),
+                // or sample i itself when the rudder never rose.
+                let begin = (1..=i)
+                    .rev()
+                    .find(|&k| {
+                        before[k][4].abs() >= RUDDER_ORDER_DEG
+                            && before[k - 1][4].abs() < RUDDER_ORDER_DEG
+                    })
+                    .map_or(before[i], |k| before[k]);
+                let t_begin = begin[0];
+                let here = Point2::new(begin[1], begin[2]);
+                let q = s.position_at(t_begin) - here;
+                let w = s.velocity - heading_unit(deg_to_rad(begin[3])) * own_speed_mps;
+                let excused = stand_on_excused(
+                    world,
+                    &kinds,
+                    j,
+                    &here,
+                    begin[3],
+                    own_speed_mps,
+                    t_begin,
+                    settings,
+                );
+                (Some(t_begin), Some(size), q.norm(), cpa(&q, &w).1, excused)
+            }
+            None => (None, None, f64::INFINITY, f64::INFINITY, false),
+        };
+        // How the ships passed.
+        let passed = {
+            let seg = &track[seg_cpa.min(track.len() - 1)];
+            let u = heading_unit(deg_to_rad(seg[3]));
+            let own_at = {
+                // Own position at the closest approach, on its segment.
+                let a = &track[seg_cpa.min(track.len() - 1)];
+                let b = &track[(seg_cpa + 1).min(track.len() - 1)];
+                let f = if b[0] > a[0] {
+                    ((t_cpa - a[0]) / (b[0] - a[0])).clamp(0.0, 1.0)
+                } else {
+                    0.0
+                };
+                Point2::new(a[1] + (b[1] - a[1]) * f, a[2] + (b[2] - a[2]) * f)
+            };
+            let q = s.position_at(t_cpa) - own_at;
+            let stbd = Vector2::new(u.y, -u.x);
+            let side = if q.dot(&stbd) > 0.0 {
+                Passed::Starboard
+            } else {
+                Passed::Port
+            };
+            match kind {
+                EncounterKind::CrossingGiveWay | EncounterKind::CrossingStandOn => {
+                    crossing_of_course_line(track, s.start, s.velocity).unwrap_or(side)
+                }
+                _ => side,
+            }
+        };
+        let action_distance = settings.action_distance_ratio * sum;
+        let permitted = settings.action_permitted_ratio * sum;
+        let extremis = settings.in_extremis_ratio * sum;
+        match kind.role() {
+            Role::GiveWay => match (first_t, first_deg) {
+                (None, _) | (_, None) => {
+                    if dmin < settings.action_distance_ratio * sum {
+                        violations.push(Violation::NoAction);
+                    }
+                }
+                (Some(_), Some(size)) => {
+                    if first_range < action_distance && first_tcpa < settings.action_tcpa_s {
+                        violations.push(Violation::LateAction {
+                            range_m: first_range,
+                            action_distance_m: action_distance,
+                        });
+                    }
+                    if size.abs() < settings.min_alteration_deg - ALTERATION_TOLERANCE_DEG {
+                        violations.push(Violation::NotSubstantial {
+                            alteration_deg: size,
+                        });
+                    }
+                    if kind.starboard_required() && size < 0.0 {
+                        violations.push(Violation::PortTurn {
+                            alteration_deg: size,
+                        });
+                    }
+                }
+            },
+            Role::StandOn => {
+                if let (Some(_), Some(size)) = (first_t, first_deg) {
+                    // A duty to another ship at that time excuses the alteration.
+                    if first_range > permitted && first_tcpa > settings.permitted_tcpa_s && !excused
+                    {
+                        violations.push(Violation::StandOnActedEarly {
+                            range_m: first_range,
+                            permitted_m: permitted,
+                        });
+                    }
+                    if kind == EncounterKind::CrossingStandOn
+                        && size < 0.0
+                        && first_range > extremis
+                        && !excused
+                    {
+                        violations.push(Violation::PortTurnForPortShip);
+                    }
+                }
+            }
+            Role::None => {}
+        }
+        match (kind, passed) {
+            (EncounterKind::CrossingGiveWay, Passed::Ahead) => {
+                violations.push(Violation::CrossedAhead)
+            }
+            (EncounterKind::HeadOn, Passed::Starboard) => {
+                violations.push(Violation::StarboardToStarboard)
+            }
+            _ => {}
+        }
+        out.push(EncounterReport {
+            ship: j,
+            kind,
+            role: kind.role(),
+            initial_dcpa_m: dcpa0,
+            initial_tcpa_s: tcpa0,
+            first_action_t_s: first_t,
+            first_action_deg: first_deg,
+            min_distance_m: dmin,
+            passed: Some(passed),
+            compliant: violations.is_empty(),
+            violations,
+        });
+    }
+    out
+}
+
+/// Where the own track first crosses the course line of a ship (`start`, `velocity`): ahead of
+/// it or astern. `None` if it never does.
+pub fn crossing_of_course_line(
+    track: &[[f64; 5]],
+    start: Point2<f64>,
+    velocity: Vector2<f64>,
+) -> Option<Passed> {
+    let speed = velocity.norm();
+    if speed <= 0.0 {
+        return None;
+    }
+    let v = velocity / speed;
+    let rel = |p: &[f64; 5]| Point2::new(p[1], p[2]) - (start + velocity * p[0]);
+    let cross = |r: &Vector2<f64>| v.x * r.y - v.y * r.x;
+    for w in track.windows(2) {
+        let (r0, r1) = (rel(&w[0]), rel(&w[1]));
+        let (c0, c1) = (cross(&r0), cross(&r1));
+        if c0 == 0.0 || c0.signum() != c1.signum() {
+            let f = if c0 == c1 { 0.0 } else { c0 / (c0 - c1) };
+            let along = (r0 + (r1 - r0) * f).dot(&v);
+            return Some(if along > 0.0 {
+                Passed::Ahead
+            } else {
+                Passed::Astern
+            });
+        }
+    }
+    None
+}

@@ -1,0 +1,224 @@
+//! What a search needs, prepared once per plan: the fan cells, the rules' classification of
+//! every ship, the grown discs and their tangent graph, the heuristic and the bucket key.
+
+use super::*;
+use nalgebra::Point2;
+
+/// What one search needs, prepared once per plan.
+pub(super) struct Ctx<'a> {
+    /// The start pose.
+    pub(super) start: Pose,
+    /// The destination and its arrival tolerance (m).
+    pub(super) dest: Point2<f64>,
+    pub(super) tol_m: f64,
+    /// The largest heading change of a cell below the steering threshold (deg).
+    pub(super) theta_free_deg: f64,
+    /// The heuristic's weight of the first phase.
+    pub(super) weight: f64,
+    /// True when ships move (time enters the bucket key).
+    pub(super) moving: bool,
+    /// Bucket sizes: x–y (m), heading (deg), time (s).
+    pub(super) xy_m: f64,
+    pub(super) heading_bucket_deg: f64,
+    pub(super) time_bucket_s: f64,
+    pub(super) fan: Vec<FanCell>,
+    /// The δ = 0 cell, for the straight runs of the completions.
+    pub(super) zero: Cell,
+    /// Library cell indices by |δ|, the arrival's order of preference.
+    pub(super) arrival_order: Vec<usize>,
+    pub(super) rules: Rules,
+    pub(super) penalty_m: f64,
+    pub(super) thr_deg: f64,
+    pub(super) r_m: f64,
+    pub(super) speed_mps: f64,
+    pub(super) buffer0_m: f64,
+    pub(super) circles: Vec<Circle>,
+    /// The shortest ways to the destination among the discs grown by the clearance and the
+    /// least buffer, when there are few enough discs ([`GOAL_GRAPH_MAX_DISCS`]).
+    pub(super) graph: Option<GoalDistances>,
+    pub(super) planner: &'a Planner,
+}
+
+impl<'a> SearchPlanner<'a> {
+    /// The context of one plan; `None` when the library has no δ = 0 cell.
+    pub(super) fn context(&self) -> Option<Ctx<'a>> {
+        let p = self.planner;
+        let lib = p.library();
+        let sc = p.scenario();
+        let r_m = p.radius_m();
+        let (lo, hi) = lib.heading_range_deg();
+        let mut fan: Vec<FanCell> = Vec::new();
+        for &d in &self.settings.fan_deg {
+            let rudder = if d == 0.0 {
+                0.0
+            } else if d <= lo || d >= hi {
+                if d < 0.0 {
+                    lib.rudder_min_deg
+                } else {
+                    lib.rudder_max_deg
+                }
+            } else {
+                p.rudder_for_heading(d).0
+            };
+            if fan.iter().any(|f| (f.rudder_deg - rudder).abs() < 1e-9) {
+                continue;
+            }
+            if let Ok(c) = lib.interpolate(rudder) {
+                fan.push(FanCell::new(rudder, c));
+            }
+        }
+        let o = &sc.own_ship;
+        let start = Pose {
+            x_east_m: o.x_east_m,
+            y_north_m: o.y_north_m,
+            heading_deg: o.heading_deg,
+        };
+        let classes: Vec<(EncounterKind, f64, f64)> = (0..self.world.ships().len())
+            .map(|j| {
+                colregs::classify(
+                    &self.world,
+                    j,
+                    &start.point(),
+                    start.heading_deg,
+                    p.speed_mps(),
+                    &self.colregs,
+                )
+            })
+            .collect();
+        let kinds = classes.iter().map(|c| c.0).collect();
+        let margin =
+            sc.settings.clearance_m + PLANNING_BUFFER_RATIO * r_m + TANGENT_MARGIN_RATIO * r_m;
+        let Ok(zero) = lib.interpolate(0.0) else {
+            return None;
+        };
+        let mut arrival_order: Vec<usize> = (0..lib.cells.len()).collect();
+        arrival_order.sort_by(|&a, &b| {
+            lib.cells[a]
+                .rudder_deg
+                .abs()
+                .total_cmp(&lib.cells[b].rudder_deg.abs())
+        });
+        // Heuristic: the straight distance less the tolerance, plus one turn penalty where the
+        // destination cannot be reached without a steering action: the cells below the
+        // steering threshold turn by at most `theta_free` each, one per R of the way.
+        let moving = !self.world.ships().is_empty();
+        let thr = sc.settings.steering_threshold_deg;
+        let theta_free = [-thr, thr]
+            .iter()
+            .filter_map(|d| {
+                lib.angles(d.clamp(lib.rudder_min_deg, lib.rudder_max_deg))
+                    .ok()
+            })
+            .map(|(t, _)| t.abs())
+            .fold(0.0f64, f64::max);
+        let weight = self.settings.heuristic_weight.unwrap_or(if moving {
+            DEFAULT_MOVING_WEIGHT
+        } else {
+            DEFAULT_STATIC_WEIGHT
+        });
+        let ctx = Ctx {
+            start,
+            dest: self.world.destination(),
+            tol_m: self.world.arrival_tolerance_m(),
+            theta_free_deg: theta_free,
+            weight,
+            moving,
+            xy_m: self.settings.xy_bucket_ratio * r_m,
+            heading_bucket_deg: self.settings.heading_bucket_deg,
+            time_bucket_s: self.settings.time_bucket_s,
+            fan,
+            zero,
+            arrival_order,
+            rules: Rules {
+                enabled: self.colregs.enabled,
+                kinds,
+                classes,
+                start: start.point(),
+                psi0_deg: start.heading_deg,
+                speed_mps: p.speed_mps(),
+                settings: self.colregs.clone(),
+                r_m,
+            },
+            penalty_m: sc.settings.turn_penalty_ratio * r_m,
+            thr_deg: sc.settings.steering_threshold_deg,
+            r_m,
+            speed_mps: p.speed_mps(),
+            buffer0_m: PLANNING_BUFFER_RATIO * r_m,
+            circles: self
+                .world
+                .discs()
+                .iter()
+                .map(|d| Circle {
+                    center: d.center,
+                    radius_m: d.radius_m + margin,
+                })
+                .collect(),
+            graph: None,
+            planner: p,
+        };
+        let dest = self.world.destination();
+        let tol = self.world.arrival_tolerance_m();
+        let mut ctx = ctx;
+        let grown: Vec<Circle> = self
+            .world
+            .discs()
+            .iter()
+            .map(|d| Circle {
+                center: d.center,
+                radius_m: d.radius_m + sc.settings.clearance_m + ctx.buffer0_m,
+            })
+            .collect();
+        // Subtracting the tolerance from a distance to the destination bounds the way to the
+        // tolerance disc only when no grown disc reaches into it.
+        let tolerance_clear = grown
+            .iter()
+            .all(|c| (c.center - dest).norm() >= c.radius_m + tol);
+        if self.settings.visibility_graph
+            && !grown.is_empty()
+            && grown.len() <= GOAL_GRAPH_MAX_DISCS
+            && tolerance_clear
+        {
+            ctx.graph = GoalDistances::new(&dest, &grown);
+        }
+        Some(ctx)
+    }
+}
+
+impl Ctx<'_> {
+    /// The heuristic at `pose` (m), unweighted: the larger of the straight distance (plus one
+    /// turn penalty where a turn is unavoidable) and the tangent graph's bound, less the
+    /// arrival tolerance.
+    pub(super) fn heuristic(&self, pose: &Pose) -> f64 {
+        let (dest, tol, r_m) = (self.dest, self.tol_m, self.r_m);
+        let q = pose.point();
+        let dist = (dest - q).norm();
+        if dist <= tol {
+            return 0.0;
+        }
+        let rel = wrap_180_deg(rad_to_deg(bearing_rad(&q, &dest)) - pose.heading_deg).abs();
+        let cells = (dist / r_m).ceil() + 1.0;
+        let free = cells * self.theta_free_deg + rad_to_deg((tol / dist).min(1.0).asin());
+        let turn = if rel > free { self.penalty_m } else { 0.0 };
+        let around = self
+            .graph
+            .as_ref()
+            .map_or(0.0, |g| g.lower_bound_m(&q) - tol);
+        (dist - tol + turn).max(around)
+    }
+
+    /// The duplicate-detection bucket of a node.
+    pub(super) fn key(&self, n: &Node) -> Key {
+        let hd = cgtc_mmg::frame::wrap_360_deg(n.pose.heading_deg);
+        (
+            (n.pose.x_east_m / self.xy_m).floor() as i64,
+            (n.pose.y_north_m / self.xy_m).floor() as i64,
+            (hd / self.heading_bucket_deg).floor() as i64,
+            if self.moving {
+                (n.t_s / self.time_bucket_s).floor() as i64
+            } else {
+                0
+            },
+            n.acted,
+        )
+    }
+}

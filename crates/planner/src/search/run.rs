@@ -1,0 +1,181 @@
+//! One best-first search over the lattice (a phase of [`SearchPlanner::attempt`]): expansions
+//! with the analytic completion, the fan and the focused actions, each edge checked exactly.
+
+use super::*;
+
+impl SearchPlanner<'_> {
+    /// One search from the start with heuristic weight `weight` and at most `budget`
+    /// expansions; `strict` prunes every edge and completion that breaks a rule. `started` is
+    /// when the plan began (the wall-clock budget counts from it).
+    pub(super) fn run(
+        &self,
+        ctx: &Ctx<'_>,
+        started: Instant,
+        strict: bool,
+        weight: f64,
+        budget: usize,
+    ) -> Run {
+        let p = self.planner;
+        let (start, tol, r_m) = (ctx.start, ctx.tol_m, ctx.r_m);
+        let max_steps = p.scenario().settings.max_steps;
+        let h = |pose: &Pose| ctx.heuristic(pose);
+        let key = |n: &Node| ctx.key(n);
+        let mut nodes: Vec<Node> = vec![Node {
+            pose: start,
+            t_s: 0.0,
+            g: 0.0,
+            sailed_m: 0.0,
+            parent: ROOT,
+            rudder_deg: 0.0,
+            reason: StepReason::Goal,
+            acted: 0,
+            depth: 0,
+        }];
+        let mut closed: HashSet<Key, KeyBuild> = HashSet::default();
+        let mut best_g: HashMap<Key, f64, KeyBuild> = HashMap::default();
+        let mut open = BinaryHeap::new();
+        open.push(Open {
+            f: weight * h(&start),
+            g: 0.0,
+            id: 0,
+        });
+        let mut best: Option<(f64, usize, Vec<Step>)> = None;
+        let (mut expansions, mut checked) = (0usize, 0usize);
+        let mut outcome = SearchOutcome::Exhausted;
+        let mut timed_out = false;
+        let mut depth_limited = false;
+        while let Some(Open { f, id, .. }) = open.pop() {
+            if let Some((c, _, _)) = &best {
+                if *c <= (1.0 + self.settings.suboptimality) * f + tol {
+                    outcome = SearchOutcome::Found;
+                    break;
+                }
+            }
+            let k = key(&nodes[id]);
+            if !closed.insert(k) {
+                continue;
+            }
+            let out_of_time = started.elapsed().as_millis() > u128::from(self.settings.max_time_ms);
+            if expansions >= budget || out_of_time {
+                outcome = SearchOutcome::BudgetExceeded;
+                timed_out = out_of_time;
+                break;
+            }
+            expansions += 1;
+            let node = nodes[id].clone();
+            // Analytic expansion.
+            let goal = p.goal_choice(&node.pose);
+            if let Some((cost, steps, _)) = self
+                .complete(ctx, &node, &goal, max_steps - node.depth.min(max_steps))
+                .filter(|c| !strict || !c.2)
+            {
+                checked += 1;
+                let total = node.g + cost;
+                if best.as_ref().is_none_or(|b| total < b.0) {
+                    best = Some((total, id, steps));
+                }
+            }
+            if node.depth + 1 >= max_steps {
+                depth_limited = true;
+                continue;
+            }
+            let buffer = self.buffer(ctx, node.sailed_m + r_m);
+            let mut tries: Vec<(f64, Option<WorldCell>, Pose, f64, f64, StepReason)> = Vec::new();
+            for fc in &ctx.fan {
+                checked += 1;
+                let c = node.pose.to_world(fc.center_x_m, fc.center_y_m);
+                let t1 = node.t_s + fc.cell.duration_s;
+                // The coarse test first: a fan cell whose circle is clear needs no laying
+                // unless the rules must see its track.
+                let coarse = self
+                    .world
+                    .circle_is_clear(&c, fc.radius_m, node.t_s, t1, buffer);
+                let laid = (!coarse || ctx.rules.active()).then(|| fc.cell.lay_at(&node.pose));
+                if let Some(w) = laid.as_ref().filter(|_| !coarse) {
+                    if !self
+                        .world
+                        .track_is_clear_with(&w.track, Some(&fc.allow), node.t_s, buffer)
+                    {
+                        continue;
+                    }
+                }
+                let end = node.pose.to_world(fc.cell.end_x_m, fc.cell.end_y_m);
+                let end = Pose {
+                    x_east_m: end.x,
+                    y_north_m: end.y,
+                    heading_deg: node.pose.heading_deg + fc.cell.heading_change_deg,
+                };
+                let reason = StepReason::SearchFan {
+                    heading_change_deg: fc.cell.heading_change_deg,
+                };
+                tries.push((
+                    fc.rudder_deg,
+                    laid,
+                    end,
+                    fc.length_m,
+                    fc.cell.duration_s,
+                    reason,
+                ));
+            }
+            for (rudder, cell, reason) in self.actions(ctx, &node, &goal) {
+                checked += 1;
+                if !self.world.track_is_clear(&cell.track, node.t_s, buffer) {
+                    continue;
+                }
+                let len = track_length_m(&cell.track);
+                let (end, dur) = (cell.end, cell.duration_s);
+                tries.push((rudder, Some(cell), end, len, dur, reason));
+            }
+            for (rudder, cell, end, len, duration_s, reason) in tries {
+                let (rule_cost, acted) = if let Some(cell) = cell.filter(|_| ctx.rules.active()) {
+                    ctx.rules.cost(
+                        &self.world,
+                        node.acted,
+                        &cell.track,
+                        node.t_s,
+                        node.pose.heading_deg,
+                        end.heading_deg,
+                    )
+                } else {
+                    (0.0, node.acted)
+                };
+                if strict && rule_cost > 0.0 {
+                    continue;
+                }
+                let g = node.g + len + self.steer_cost(ctx, rudder) + rule_cost;
+                let child = Node {
+                    pose: end,
+                    t_s: node.t_s + duration_s,
+                    g,
+                    sailed_m: node.sailed_m + len,
+                    parent: id,
+                    rudder_deg: rudder,
+                    reason,
+                    acted,
+                    depth: node.depth + 1,
+                };
+                let ck = key(&child);
+                if closed.contains(&ck) || best_g.get(&ck).is_some_and(|b| *b <= g) {
+                    continue;
+                }
+                best_g.insert(ck, g);
+                let f = g + weight * h(&child.pose);
+                nodes.push(child);
+                open.push(Open {
+                    f,
+                    g,
+                    id: nodes.len() - 1,
+                });
+            }
+        }
+        Run {
+            nodes,
+            best,
+            expansions,
+            checked,
+            outcome,
+            timed_out,
+            depth_limited,
+        }
+    }
+}

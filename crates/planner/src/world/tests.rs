@@ -1,0 +1,110 @@
+use super::*;
+
+#[test]
+fn closest_approach_of_a_fast_ship_between_two_samples() {
+    // Own ship still at the origin for 10 s; a 40 m/s ship passes 1.7 m east of it, at
+    // closest approach at t = 5 s, between the samples t = 0 and t = 10 (at both of which
+    // it is 200 m away). Hand solution: distance 1.7 m at t = 5 s.
+    let o = Point2::new(0.0, 0.0);
+    let (d, t) = closest_approach(
+        &o,
+        &o,
+        0.0,
+        10.0,
+        &Point2::new(1.7, -200.0),
+        &Vector2::new(0.0, 40.0),
+    );
+    assert!(
+        (d - 1.7).abs() < 1e-12 && (t - 5.0).abs() < 1e-12,
+        "{d} {t}"
+    );
+}
+
+#[test]
+fn closest_approach_is_clamped_to_the_segment() {
+    // Relative motion away from the target all along: the minimum is at the start.
+    let (d, t) = closest_approach(
+        &Point2::new(10.0, 0.0),
+        &Point2::new(20.0, 0.0),
+        3.0,
+        4.0,
+        &Point2::new(0.0, 0.0),
+        &Vector2::zeros(),
+    );
+    assert!((d - 10.0).abs() < 1e-12 && (t - 3.0).abs() < 1e-12);
+}
+
+#[test]
+fn sagitta_of_a_quarter_circle() {
+    // A quarter circle of radius 100 m: chord 100√2, sagitta 100 (1 − cos 45°) = 29.29 m;
+    // the allowance is that times (1 + π/2) plus the along-track allowance.
+    let chord = 100.0 * 2f64.sqrt();
+    let sag = 100.0 * (1.0 - (std::f64::consts::FRAC_PI_4).cos());
+    let want = sag * (1.0 + std::f64::consts::FRAC_PI_2) + SAMPLE_ALONG_TRACK_ALLOWANCE_M;
+    assert!((chord_allowance_m(chord, 90.0) - want).abs() < 1e-9);
+}
+
+#[test]
+fn margins_by_branch_and_bound_are_the_minimum_over_every_segment() {
+    // The pruned margins must equal the plain minimum over all segments, to the bit, on
+    // wandering tracks among many discs and a few ships.
+    let mut seed: u64 = 77;
+    let mut next = move || {
+        seed = seed
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        (seed >> 11) as f64 / (1u64 << 53) as f64
+    };
+    for case in 0..5 {
+        let mut text = String::from("Scenario(name: \"m\", own_ship: OwnShip(vessel: \"paper-usv\", x_east_m: 0.0, y_north_m: 0.0, heading_deg: 0.0), destination: Destination(x_east_m: 0.0, y_north_m: 50000.0, arrival_tolerance_m: 300.0), obstacles: [");
+        for i in 0..300 {
+            let (x, y, r) = (
+                -20_000.0 + 40_000.0 * next(),
+                5_000.0 + 40_000.0 * next(),
+                50.0 + 400.0 * next(),
+            );
+            text.push_str(&format!(
+                "Obstacle(name: \"o{i}\", x_east_m: {x}, y_north_m: {y}, radius_m: {r}),"
+            ));
+        }
+        text.push_str("], ships: [");
+        for i in 0..3 {
+            let (x, y, c, v) = (
+                -10_000.0 + 20_000.0 * next(),
+                10_000.0 * next(),
+                360.0 * next(),
+                15.0 * next(),
+            );
+            text.push_str(&format!("MovingShip(name: \"s{i}\", x_east_m: {x}, y_north_m: {y}, course_deg: {c}, speed_mps: {v}, domain_radius_m: 500.0),"));
+        }
+        text.push_str("])");
+        let sc = Scenario::from_ron(&text, "test").expect("scenario");
+        let w = World::new(&sc, 600.0, 600.0);
+        let (mut x, mut y, mut h) = (0.0f64, 0.0f64, 0.0f64);
+        let mut track = Vec::new();
+        for k in 0..2000 {
+            h += 8.0 * (next() - 0.5);
+            x += 12.0 * deg_to_rad(h).sin();
+            y += 12.0 * deg_to_rad(h).cos();
+            track.push([2.0 * k as f64, x, y, h, 0.0]);
+        }
+        let m = w.margins(&track);
+        let segs = segments(&track, 0.0);
+        for (k, d) in w.discs().iter().enumerate() {
+            let brute = segs
+                .iter()
+                .map(|(a, b, _, _, al)| segment_point_distance(a, b, &d.center).0 - d.radius_m - al)
+                .fold(f64::INFINITY, f64::min);
+            assert_eq!(m.obstacle_distance_m[k], brute, "case {case}, disc {k}");
+        }
+        for (j, s) in w.ships().iter().enumerate() {
+            let brute = segs
+                .iter()
+                .map(|(a, b, ta, tb, al)| {
+                    closest_approach(a, b, *ta, *tb, &s.start, &s.velocity).0 - al
+                })
+                .fold(f64::INFINITY, f64::min);
+            assert_eq!(m.ship_distance_m[j], brute, "case {case}, ship {j}");
+        }
+    }
+}
