@@ -19,6 +19,7 @@
 //! writes the same bytes), `thiserror`.
 #![deny(missing_docs)]
 
+mod attempt;
 pub mod audit;
 pub mod bounds;
 pub mod colregs;
@@ -35,6 +36,7 @@ pub mod search;
 pub mod sight;
 pub mod world;
 
+pub use attempt::Attempt;
 pub use audit::audit;
 pub use colregs::{ColregsSettings, EncounterKind, EncounterReport, Passed, Role, Violation};
 pub use error::PlanError;
@@ -42,7 +44,7 @@ pub use geo::{GeoFrame, LatLon};
 pub use geojson::plan_geojson;
 pub use grid::{GridPlanner, GridUnit, GridUnits};
 pub use output::{plan_json, plan_with, trajectory_csv, PlannerKind};
-pub use plan::{Attempt, AuditReport, Plan, Side, Status, Step, StepReason, Summary};
+pub use plan::{AuditReport, Plan, Side, Status, Step, StepReason, Summary};
 pub use planner::{start_margin_m, PlanOptions, Planner, SidePolicy, ALTERNATIVES};
 pub use scenario::{
     Destination, HeadingRule, MovingShip, Obstacle, OwnShip, PlannerSettings, Relations, Scenario,

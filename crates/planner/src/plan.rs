@@ -218,7 +218,7 @@ pub struct AuditReport {
     pub encounters: Vec<crate::colregs::EncounterReport>,
 }
 
-/// A plan: the outcome of a planner's `plan`, always through [`Attempt::audit`], so that
+/// A plan: the outcome of a planner's `plan`, always through [`crate::Attempt::audit`], so that
 /// `status` is [`Status::Reached`] only when the audit passed. Not constructible outside this
 /// crate; a plan read back from plan.json is data, not a verdict.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -308,84 +308,6 @@ impl Summary {
 /// Position of ship `j` of `scenario` at `t_s` (m).
 fn ship_position(scenario: &crate::scenario::Scenario, j: usize, t_s: f64) -> Point2<f64> {
     crate::world::Target::from(&scenario.ships[j]).position_at(t_s)
-}
-
-/// A plan as one planning attempt made it, before its audit.
-///
-/// It never claims "reached": [`Attempt::arrived`] says only that the planner's own checks
-/// brought it to the destination. [`Attempt::audit`], the only way from an attempt to a
-/// [`Plan`], re-simulates it independently and returns a reached plan only if that audit
-/// passes. (Every planner's `plan` runs its attempts through it.)
-#[derive(Debug, Clone, PartialEq)]
-pub struct Attempt {
-    /// The unaudited plan: `status` Reached means arrived, `audit` is `None`.
-    plan: Plan,
-}
-
-impl Attempt {
-    /// Wraps an unaudited plan.
-    pub(crate) fn new(plan: Plan) -> Attempt {
-        debug_assert!(plan.audit.is_none());
-        Attempt { plan }
-    }
-
-    /// True when the planner's own checks brought the attempt to the destination.
-    pub fn arrived(&self) -> bool {
-        self.plan.status == Status::Reached
-    }
-
-    /// Why the attempt ended so.
-    pub fn reason(&self) -> &str {
-        &self.plan.reason
-    }
-
-    /// The steps.
-    pub fn steps(&self) -> &[Step] {
-        &self.plan.steps
-    }
-
-    /// Plan-wide figures of the steps.
-    pub fn summary(&self) -> &Summary {
-        &self.plan.summary
-    }
-
-    /// What the search did (search planner only).
-    pub fn search_stats(&self) -> Option<&crate::search::SearchStats> {
-        self.plan.search.as_ref()
-    }
-
-    /// The attempt's rudder schedule ([`Plan::rudder_schedule`]).
-    pub fn rudder_schedule(&self) -> cgtc_mmg::RudderSchedule {
-        self.plan.rudder_schedule()
-    }
-
-    /// The audit ([`crate::audit::audit`]): the plan, reached only when the attempt arrived and
-    /// the re-simulated track passes every check; otherwise failed, with the audit's failures
-    /// as the reason. `domain_m` is the own domain radius and `radius_m` the cell radius R.
-    pub fn audit(
-        self,
-        scenario: &crate::scenario::Scenario,
-        vessel: &cgtc_mmg::Vessel,
-        domain_m: f64,
-        radius_m: f64,
-    ) -> Result<Plan, crate::error::PlanError> {
-        let mut plan = self.plan;
-        if plan.steps.is_empty() {
-            if plan.status == Status::Reached {
-                plan.status = Status::Failed;
-                plan.reason =
-                    "nothing was planned: an attempt without steps reaches nothing".into();
-            }
-            return Ok(plan);
-        }
-        let report = crate::audit::audit(scenario, vessel, &plan, domain_m, radius_m)?;
-        if plan.status == Status::Reached && !report.passed {
-            plan.status = Status::Failed;
-            plan.reason = format!("the audit failed: {}", report.failures.join("; "));
-        }
-        plan.audit = Some(report);
-        Ok(plan)
-    }
 }
 
 /// Rudder angles below this magnitude (deg) are no steering: [`Plan::rudder_schedule`] gives

@@ -11,8 +11,9 @@ use nalgebra::{Point2, Vector2};
 
 use super::astar::{astar, Outcome, Successor};
 use super::{rotate, rotate_i, GridUnit, GridUnits, MAX_EXPANSIONS};
+use crate::attempt::Attempt;
 use crate::error::PlanError;
-use crate::plan::{Attempt, Plan, Status, Step, StepReason};
+use crate::plan::{Plan, Status, Step, StepReason};
 use crate::scenario::Scenario;
 use crate::world::World;
 

@@ -36,8 +36,9 @@ use cgtc_cells::{AngleTable, CellLibrary, Pose};
 use cgtc_mmg::Vessel;
 use nalgebra::{Point2, Vector2};
 
+use crate::attempt::Attempt;
 use crate::error::PlanError;
-use crate::plan::{Attempt, Plan, Status, Step};
+use crate::plan::{Plan, Status, Step};
 use crate::scenario::{HeadingRule, Scenario};
 use crate::world::{track_length_m, World};
 

@@ -47,10 +47,11 @@ use std::time::Instant;
 use cgtc_cells::{Cell, Pose, WorldCell};
 use cgtc_mmg::frame::{bearing_rad, rad_to_deg, wrap_180_deg};
 
+use crate::attempt::Attempt;
 use crate::bounds::GoalDistances;
 use crate::colregs::{self, ColregsSettings, EncounterKind};
 use crate::error::PlanError;
-use crate::plan::{Attempt, Plan, Status, Step, StepReason};
+use crate::plan::{Plan, Status, Step, StepReason};
 use crate::planner::{Planner, PLANNING_BUFFER_RATIO, TANGENT_MARGIN_RATIO};
 use crate::sight::Circle;
 use crate::world::{track_length_m, World};
