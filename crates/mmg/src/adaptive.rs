@@ -25,7 +25,7 @@
 //! same bits.
 
 use crate::error::MmgError;
-use crate::fast::{rotate, sin_cos_small};
+use crate::fast::{rotate, sin_cos_small, Memo};
 use crate::sim::{Helm, RudderSchedule, ShipState, Simulator, Vec6};
 
 /// Stage times c_i of the Dormand–Prince pair.
@@ -179,6 +179,7 @@ impl Simulator {
         let mut k: [Vec6; 7] = [*k1; 7];
         let sc0 = sin_cos_small(d0);
         let mut last = (d0, sc0);
+        let mut memo = Memo::default();
         for i in 1..7 {
             let yi: Vec6 = std::array::from_fn(|m| {
                 let mut acc = 0.0;
@@ -195,7 +196,7 @@ impl Simulator {
             if d != last.0 {
                 last = (d, sin_cos_small(d));
             }
-            k[i] = self.derivative(&yi, rotate(sp, cp, yi[2] - y[2]), last.1);
+            k[i] = self.derivative(&yi, rotate(sp, cp, yi[2] - y[2]), last.1, &mut memo);
         }
         let mut y_new = [0.0; 6];
         let mut err = [0.0; 6];
@@ -286,7 +287,12 @@ impl Simulator {
         self.check(&s)?;
         let mut track = vec![s];
         let mut y = s.to_vec6();
-        let mut k1 = self.derivative(&y, y[2].sin_cos(), sin_cos_small(s.rudder_rad));
+        let mut k1 = self.derivative(
+            &y,
+            y[2].sin_cos(),
+            sin_cos_small(s.rudder_rad),
+            &mut Memo::default(),
+        );
         stats.evaluations += 1;
         // The first trial step: the fixed integrator's; the control takes it from there.
         let mut h_next = self.step_s();

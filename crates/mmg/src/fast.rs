@@ -76,6 +76,77 @@ pub fn rotate(sin_a: f64, cos_a: f64, d: f64) -> (f64, f64) {
     (sin_a * cd + cos_a * sd, cos_a * cd - sin_a * sd)
 }
 
+/// Largest difference from the step's first evaluation that [`Memo`] forms by a series (the
+/// reduced argument of the arctangent, the exponent's difference): 1/64.
+pub const MEMO_DIFFERENCE: f64 = 1.0 / 64.0;
+
+/// The arctangent (of the drift angle's tangent) and the exponential (of the wake) at the first
+/// force evaluation of one RK4 step, from which the step's later evaluations — the same ship a
+/// fraction of a second later — form theirs by the difference formulas:
+///
+/// - atan z = atan z₁ + atan w with w = (z − z₁)/(1 + z z₁) (valid for 1 + z z₁ > 0), atan w by
+///   its series to w⁹ (the next term, w¹¹/11, is below 1e-18 of w at |w| ≤ 1/64);
+/// - eᵃ = eᵃ¹ · e^(a − a₁), the second factor by its series to the 7th power (the next term is
+///   below 1e-19 at |a − a₁| ≤ 1/64).
+///
+/// Both identities are exact; the series are evaluated in Estrin's pairs. A difference beyond
+/// [`MEMO_DIFFERENCE`] goes to the library. A fresh (`default`) memo records the first call.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Memo {
+    atan: Option<(f64, f64)>,
+    exp: Option<(f64, f64)>,
+}
+
+impl Memo {
+    /// atan z (the first call by the library, and recorded).
+    #[inline(always)]
+    pub fn atan(&mut self, z: f64) -> f64 {
+        match self.atan {
+            Some((z1, a1)) => {
+                let den = 1.0 + z * z1;
+                let w = (z - z1) / den;
+                if den > 0.0 && w.abs() <= MEMO_DIFFERENCE {
+                    let w2 = w * w;
+                    let w4 = w2 * w2;
+                    let p = (1.0 - w2 * (1.0 / 3.0))
+                        + (1.0 / 5.0 - w2 * (1.0 / 7.0)) * w4
+                        + (w4 * w4) * (1.0 / 9.0);
+                    a1 + w * p
+                } else {
+                    z.atan()
+                }
+            }
+            None => {
+                let a = z.atan();
+                self.atan = Some((z, a));
+                a
+            }
+        }
+    }
+
+    /// eᵃ (the first call by the library, and recorded).
+    #[inline(always)]
+    pub fn exp(&mut self, a: f64) -> f64 {
+        match self.exp {
+            Some((a1, e1)) if (a - a1).abs() <= MEMO_DIFFERENCE => {
+                let d = a - a1;
+                let d2 = d * d;
+                let d4 = d2 * d2;
+                let p = ((1.0 + d) + (0.5 + d * (1.0 / 6.0)) * d2)
+                    + ((1.0 / 24.0 + d * (1.0 / 120.0)) + (1.0 / 720.0 + d * (1.0 / 5040.0)) * d2)
+                        * d4;
+                e1 * p
+            }
+            Some(_) => a.exp(),
+            None => {
+                let e = a.exp();
+                self.exp = Some((a, e));
+                e
+            }
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -104,6 +175,37 @@ mod tests {
         // The library is within 1 ulp of the truth; the series' rounding adds about two more.
         assert!(worst_sin <= 4.0, "sin: {worst_sin} ulp");
         assert!(worst_cos <= 4.0, "cos: {worst_cos} ulp");
+    }
+
+    #[test]
+    fn memo_differences_match_the_library() {
+        // From references across the drift angles and wake exponents a ship meets, to values
+        // up to the largest difference either side (and beyond, where the library answers).
+        // The error is measured in ulps of the larger of the two terms summed (a₁ and the
+        // result): where the sum cancels to near zero its relative error grows, its absolute
+        // error does not, and an absolute 1e-19 rad of drift angle is what the model sees.
+        let (mut worst_atan, mut worst_exp) = (0.0f64, 0.0f64);
+        for z1 in [-0.6, -0.2, -1e-3, 0.0, 1e-4, 0.05, 0.3, 0.7] {
+            let mut m = Memo::default();
+            let a1 = m.atan(z1);
+            assert_eq!(a1, f64::atan(z1));
+            for i in -2_000..=2_000 {
+                let z = z1 + 0.03 * f64::from(i) / 2_000.0;
+                let (got, want) = (m.atan(z), z.atan());
+                let scale = a1.abs().max(want.abs()).max(1e-300);
+                worst_atan = worst_atan.max((got - want).abs() / (scale * f64::EPSILON));
+            }
+        }
+        for a1 in [-2.0, -0.7, -0.01, 0.0] {
+            let mut m = Memo::default();
+            assert_eq!(m.exp(a1), f64::exp(a1));
+            for i in -2_000..=2_000 {
+                let a = a1 + 0.03 * f64::from(i) / 2_000.0;
+                worst_exp = worst_exp.max(ulps(m.exp(a), a.exp()));
+            }
+        }
+        assert!(worst_atan <= 4.0, "atan: {worst_atan} ulp");
+        assert!(worst_exp <= 4.0, "exp: {worst_exp} ulp");
     }
 
     #[test]

@@ -6,6 +6,7 @@
 //! no repeated set-up.
 
 use crate::error::MmgError;
+use crate::fast::Memo;
 use crate::vessel::{Vessel, WakeModel};
 
 /// Below this speed (m/s) the non-dimensional hull forces are undefined; the model treats the
@@ -233,9 +234,12 @@ impl Ship {
         self.mass_kg / self.half_rho_l2d
     }
 
-    /// Effective wake fraction factor (1 − w_P) at the propeller drift angle β_P.
+    /// Effective wake fraction factor (1 − w_P) at the propeller drift angle β_P. The
+    /// exponential is formed from the step's first evaluation in `memo` when there is one
+    /// (e^a = e^a₁ · e^(a − a₁), the second factor by its series), and recorded there when
+    /// there is none.
     #[inline(always)]
-    fn one_minus_wake(&self, beta_p: f64) -> f64 {
+    fn one_minus_wake(&self, beta_p: f64, memo: &mut Memo) -> f64 {
         match self.k.wake {
             Wake::Standard {
                 one_minus_w_p0,
@@ -248,9 +252,10 @@ impl Ship {
                 } else {
                     c2_minus_minus_1
                 };
-                one_minus_w_p0 * (1.0 + (1.0 - (-c1 * beta_p.abs()).exp()) * c2_minus_1)
+                let e = memo.exp(-c1 * beta_p.abs());
+                one_minus_w_p0 * (1.0 + (1.0 - e) * c2_minus_1)
             }
-            Wake::Exponential { w_p0, k } => 1.0 - w_p0 * (-k * beta_p * beta_p).exp(),
+            Wake::Exponential { w_p0, k } => 1.0 - w_p0 * memo.exp(-k * beta_p * beta_p),
         }
     }
 
@@ -264,26 +269,27 @@ impl Ship {
     /// `delta_rad` (positive = starboard helm) and propeller rate `n_rps`.
     pub fn forces(&self, u: f64, v: f64, r: f64, delta_rad: f64, n_rps: f64) -> Forces {
         let (sin_delta, cos_delta) = delta_rad.sin_cos();
-        self.forces_at(u, v, r, sin_delta, cos_delta, n_rps)
+        self.forces_at(u, v, r, (sin_delta, cos_delta), n_rps, &mut Memo::default())
     }
 
     /// [`Self::forces`] with the rudder angle given by its sine and cosine (the integrator
     /// evaluates four stages at no more than three rudder angles, and a held rudder at one).
     ///
     /// Written for the hot loop: one `atan` (the drift angle, which the wake and the rudder's
-    /// inflow need as an angle), one `exp` (the wake), four square roots and two divisions
-    /// (side by side with the first root). The
-    /// rudder's angle of attack α_R = δ − atan2(v_R, u_R) enters only as
-    /// U_R² sin α_R = U_R (u_R sin δ − v_R cos δ), and the thrust as K_T n² (no advance ratio).
+    /// inflow need as an angle) and one `exp` (the wake) — each by the library at a step's first
+    /// evaluation and by the difference formulas of [`Memo`] at the others — four square roots
+    /// and two divisions (side by side with the first root). The rudder's angle of attack
+    /// α_R = δ − atan2(v_R, u_R) enters only as U_R² sin α_R = U_R (u_R sin δ − v_R cos δ), and
+    /// the thrust as K_T n² (no advance ratio).
     #[inline(always)]
     pub(crate) fn forces_at(
         &self,
         u: f64,
         v: f64,
         r: f64,
-        sin_delta: f64,
-        cos_delta: f64,
+        (sin_delta, cos_delta): (f64, f64),
         n_rps: f64,
+        memo: &mut Memo,
     ) -> Forces {
         let k = &self.k;
         let h = &self.vessel.hull;
@@ -300,7 +306,7 @@ impl Ship {
         // β = atan2(−v, u); ahead (u > 0, always so in a simulation that has not diverged) it is
         // atan(−v/u), which the library evaluates faster than the four-quadrant function.
         let beta = if u > 0.0 {
-            (-v / u).atan()
+            memo.atan(-v / u)
         } else {
             (-v).atan2(u)
         };
@@ -328,7 +334,7 @@ impl Ship {
 
         // Propeller: K_T n² = k0 n² + k1 n u_P/D + k2 (u_P/D)².
         let beta_p = beta - k.x_p * rp;
-        let u_p = u * self.one_minus_wake(beta_p); // axial inflow u(1 − w_P)
+        let u_p = u * self.one_minus_wake(beta_p, memo); // axial inflow u(1 − w_P)
         let k_t_n2 = if n_rps > 0.0 {
             (k.k_t0 * n_rps + k.k_t1_over_d * u_p) * n_rps + k.k_t2_over_d2 * u_p * u_p
         } else {
@@ -383,7 +389,7 @@ impl Ship {
         n_rps: f64,
     ) -> Accelerations {
         let (sin_delta, cos_delta) = delta_rad.sin_cos();
-        self.accelerations_at(u, v, r, sin_delta, cos_delta, n_rps)
+        self.accelerations_at(u, v, r, (sin_delta, cos_delta), n_rps, &mut Memo::default())
     }
 
     /// [`Self::accelerations`] with the rudder angle given by its sine and cosine.
@@ -393,11 +399,11 @@ impl Ship {
         u: f64,
         v: f64,
         r: f64,
-        sin_delta: f64,
-        cos_delta: f64,
+        rudder_sin_cos: (f64, f64),
         n_rps: f64,
+        memo: &mut Memo,
     ) -> Accelerations {
-        let f = self.forces_at(u, v, r, sin_delta, cos_delta, n_rps);
+        let f = self.forces_at(u, v, r, rudder_sin_cos, n_rps, memo);
         let k = &self.k;
         let u_dot = (f.x_n() + k.mass_plus_my * v * r + k.xg_mass * r * r) * k.inv_mass_plus_mx;
         let rhs_y = f.y_n() - k.mass_plus_mx * u * r;

@@ -17,7 +17,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::MmgError;
-use crate::fast::{rotate, sin_cos_small};
+use crate::fast::{rotate, sin_cos_small, Memo};
 use crate::frame::{body_to_world_sc, deg_to_rad};
 use crate::model::Ship;
 use crate::propulsion::PropellerMode;
@@ -377,10 +377,16 @@ impl Simulator {
     /// dy/dt at y = [x_east, y_north, ψ, u, v, r], given the sine and cosine of the heading
     /// (`psi`) and of the rudder angle (`rudder`).
     #[inline(always)]
-    pub(crate) fn derivative(&self, y: &Vec6, psi: (f64, f64), rudder: (f64, f64)) -> Vec6 {
+    pub(crate) fn derivative(
+        &self,
+        y: &Vec6,
+        psi: (f64, f64),
+        rudder: (f64, f64),
+        memo: &mut Memo,
+    ) -> Vec6 {
         let (u, v, r) = (y[3], y[4], y[5]);
         let n = self.propeller_rps(u);
-        let acc = self.ship.accelerations_at(u, v, r, rudder.0, rudder.1, n);
+        let acc = self.ship.accelerations_at(u, v, r, rudder, n, memo);
         let (east, north) = body_to_world_sc(u, v, psi.0, psi.1);
         [east, north, r, acc.u_dot, acc.v_dot, acc.r_dot]
     }
@@ -421,18 +427,21 @@ impl Simulator {
             sin_cos_small(d1)
         };
         let (sp, cp) = y[2].sin_cos();
-        let k1 = self.derivative(&y, (sp, cp), sc0);
+        let mut memo = Memo::default();
+        let k1 = self.derivative(&y, (sp, cp), sc0, &mut memo);
         let k2 = self.derivative(
             &axpy(&y, 0.5 * h, &k1),
             rotate(sp, cp, 0.5 * h * k1[2]),
             sc_half,
+            &mut memo,
         );
         let k3 = self.derivative(
             &axpy(&y, 0.5 * h, &k2),
             rotate(sp, cp, 0.5 * h * k2[2]),
             sc_half,
+            &mut memo,
         );
-        let k4 = self.derivative(&axpy(&y, h, &k3), rotate(sp, cp, h * k3[2]), sc1);
+        let k4 = self.derivative(&axpy(&y, h, &k3), rotate(sp, cp, h * k3[2]), sc1, &mut memo);
         let w = h / 6.0;
         let y1: Vec6 =
             std::array::from_fn(|i| y[i] + (k1[i] + k2[i] * 2.0 + k3[i] * 2.0 + k4[i]) * w);
