@@ -15,17 +15,27 @@
 //!   ship from the paper's data (box bounds, central-difference Jacobian, covariance s²(JᵀJ)⁻¹).
 //! * [`pearson`] is eq. 2; [`find_root`] is a bracketed root finder (eq. 8 of the paper and any
 //!   monotone inversion); [`Polynomial::invert`] inverts a monotone fit on its domain.
+//! * [`find_root_batched`] is the root finder for functions that cost a simulation: a fixed
+//!   number of points per iteration ([`BATCH_POINTS`]), evaluated at the same time on rayon
+//!   ([`Evaluation::Parallel`], [`find_root_parallel`]) with the `parallel` feature, and the
+//!   same bits whatever the thread count.
 //!
 //! Dependencies: `faer` (QR; `default-features = false, features = ["std", "linalg"]` keeps the
-//! build lean), `thiserror`; `serde` behind the `serde` feature for storing fits.
+//! build lean), `thiserror`; `serde` behind the `serde` feature for storing fits, `rayon`
+//! behind the `parallel` feature (its tests run with `cargo test -p cgtc-fit --features
+//! parallel`, and in `cargo test --workspace`, where `cgtc-cells` turns the feature on).
 #![deny(missing_docs)]
 
+mod batch;
 mod lm;
 mod poly;
 mod root;
 
 pub use lm::{covariance, levenberg_marquardt, LmError, LmOptions, LmProblem, LmSolution, LmStop};
 
+#[cfg(feature = "parallel")]
+pub use batch::find_root_parallel;
+pub use batch::{find_root_batched, Evaluation, BATCH_POINTS};
 pub use poly::{
     fit, fit_degrees, pearson, select_degree, DegreeSelection, Fit, Polynomial, LEVEL_OFF_FRACTION,
 };
