@@ -45,7 +45,7 @@ pub use error::CellError;
 pub use generator::{exact_cell, track_distance_m, AngleTable, Pose, WorldCell};
 pub use library::{
     calibrate, check_bundled, first_difference, regenerate_bundled_text, BuildOptions, CellLibrary,
-    Progress, FORMAT_VERSION, GENERATED_HEADER,
+    Progress, CALIBRATION_TOLERANCE, FIRST_HOLD_GUESS_S, FORMAT_VERSION, GENERATED_HEADER,
 };
 pub use relations::{Relation, RelationalFunctions};
 pub use settings::{CellSettings, Tolerances};

@@ -1,10 +1,10 @@
 //! The cell library: calibration of the hold time, parallel generation, fits, RON storage with
 //! a fingerprint of what it was built from and a checksum of what it contains.
 
-use cgtc_fit::find_root;
+use cgtc_fit::{find_root_batched, Evaluation, BATCH_POINTS};
 use cgtc_mmg::{Ship, Vessel};
-use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 use crate::cell::{Cell, CellSimulator};
 use crate::error::CellError;
@@ -33,7 +33,8 @@ pub struct BuildOptions {
 }
 
 /// A build's progress report: called with (cells done, cells in all) as cells finish, from the
-/// generating threads. The library shows nothing itself; a front end draws what it likes (the
+/// generating threads. Cells in all is an upper bound (the cells up to the starboard limit)
+/// until the starboard cut is known, the exact count after. The library shows nothing itself; a front end draws what it likes (the
 /// CLI a progress bar on terminals).
 pub type Progress<'a> = &'a (dyn Fn(usize, usize) + Sync);
 
@@ -130,6 +131,12 @@ enum SolveError {
     Root(cgtc_fit::FitError),
 }
 
+impl From<cgtc_fit::FitError> for SolveError {
+    fn from(e: cgtc_fit::FitError) -> Self {
+        SolveError::Root(e)
+    }
+}
+
 impl SolveError {
     fn into_cell_error(self, root: impl FnOnce(String) -> CellError) -> CellError {
         match self {
@@ -139,26 +146,38 @@ impl SolveError {
     }
 }
 
-/// Bracketed root of a function that simulates (and may fail): the first simulation error is
-/// returned as it is, not hidden behind a NaN.
-fn solve(f: impl Fn(f64) -> Result<f64, CellError>, lo: f64, hi: f64) -> Result<f64, SolveError> {
-    let mut err: Option<CellError> = None;
-    let r = find_root(
-        |x| match f(x) {
-            Ok(v) => v,
-            Err(e) => {
-                err.get_or_insert(e);
-                f64::NAN
-            }
-        },
+/// Bracketed root of `f` (which simulates, and may fail) between `lo` and `hi`, whose values the
+/// caller already has: [`find_root_batched`], two simulations per iteration side by side when
+/// `evaluation` is parallel. The first simulation error (in increasing x within an iteration)
+/// is returned as it is, not hidden behind a NaN.
+fn solve(
+    f: impl Fn(f64) -> Result<f64, CellError> + Sync,
+    lo: (f64, f64),
+    hi: (f64, f64),
+    evaluation: Evaluation,
+) -> Result<f64, SolveError> {
+    find_root_batched(
+        |x| f(x).map_err(SolveError::Cell),
         lo,
         hi,
         CALIBRATION_TOLERANCE,
-    );
-    match (err, r) {
-        (Some(e), _) => Err(SolveError::Cell(e)),
-        (None, r) => r.map_err(SolveError::Root),
+        evaluation,
+    )
+}
+
+/// How a build evaluates independent simulations: on rayon, or one after the other. The
+/// library is the same bytes either way.
+fn evaluation(options: BuildOptions) -> Evaluation {
+    if options.parallel {
+        Evaluation::Parallel
+    } else {
+        Evaluation::Sequential
     }
+}
+
+/// The k-th sampled rudder angle from `min_deg` (deg).
+fn grid_point(min_deg: f64, step_deg: f64, k: u32) -> f64 {
+    min_deg + f64::from(k) * step_deg
 }
 
 /// Sampled rudder angles: multiples of the step from the port limit, then the starboard cut.
@@ -166,7 +185,7 @@ pub fn rudder_grid(min_deg: f64, max_deg: f64, step_deg: f64) -> Vec<f64> {
     let mut out = Vec::new();
     let mut k = 0u32;
     loop {
-        let d = min_deg + f64::from(k) * step_deg;
+        let d = grid_point(min_deg, step_deg, k);
         if d > max_deg - 1e-9 * step_deg {
             break;
         }
@@ -177,61 +196,141 @@ pub fn rudder_grid(min_deg: f64, max_deg: f64, step_deg: f64) -> Vec<f64> {
     out
 }
 
+/// The rudder angles of [`rudder_grid`] that are below −step/2 (deg): the starboard cut is at
+/// least 0 (it is searched in [0, limit]), so these begin the grid whatever the cut, and their
+/// cells can be generated before it is known.
+fn port_grid(min_deg: f64, step_deg: f64) -> Vec<f64> {
+    (0u32..)
+        .map(|k| grid_point(min_deg, step_deg, k))
+        .take_while(|&d| d < -0.5 * step_deg)
+        .collect()
+}
+
+/// The first hold time tried by the calibration's search for an upper bracket (s); each next
+/// one doubles it, up to [`MAX_HOLD_FACTOR`] R/u₀.
+pub const FIRST_HOLD_GUESS_S: f64 = 10.0;
+
 /// Steps 1 and 2 of [`CellLibrary::build`]: the hold time T_h (s) at which the port-limit cell
 /// turns exactly −90°, and the starboard cut (deg): the rudder angle where +90° is reached, or
 /// the starboard limit. Exposed so that the identification of a vessel
-/// (`crate::identify`) calibrates exactly as the library does.
+/// (`crate::identify`) calibrates exactly as the library does; its simulations run on the
+/// rayon pool (the result does not depend on the thread count).
 pub fn calibrate(
     cs: &CellSimulator,
     vessel: &Vessel,
     settings: &CellSettings,
 ) -> Result<(f64, f64), CellError> {
-    let limit = vessel.steering.limit_deg;
-    let name = vessel.name.clone();
-    let calib = |what: String| CellError::Calibration {
-        vessel: name.clone(),
-        what,
-    };
+    let hold = hold_time(cs, vessel, settings, Evaluation::Parallel)?;
+    let cut = starboard_cut(cs, vessel, hold, Evaluation::Parallel)?;
+    Ok((hold, cut))
+}
 
-    // 1. Hold time: the port-limit cell turns exactly −90°.
+fn calibration_error(vessel: &Vessel, what: String) -> CellError {
+    CellError::Calibration {
+        vessel: vessel.name.clone(),
+        what,
+    }
+}
+
+/// Step 1: the hold time (s) at which the port-limit cell turns exactly −90°. The search for an
+/// upper bracket tries 0 s, [`FIRST_HOLD_GUESS_S`] and its doublings two at a time (side by
+/// side when `evaluation` is parallel) and stops at the first that turns beyond −90°; the root
+/// is then found between it and the hold tried before, with the values already simulated.
+fn hold_time(
+    cs: &CellSimulator,
+    vessel: &Vessel,
+    settings: &CellSettings,
+    evaluation: Evaluation,
+) -> Result<f64, CellError> {
+    let limit = vessel.steering.limit_deg;
+    let calib = |what: String| calibration_error(vessel, what);
     let target = -MAX_HEADING_CHANGE_DEG;
     let theta = |hold: f64| cs.heading_change_deg(-limit, hold);
-    let at_zero = theta(0.0)?;
-    if at_zero <= target {
-        return Err(calib(format!(
-            "even with no hold the port-limit cell turns {at_zero:.2}° (beyond {target}°): the radius {} m is too large for a 90° library, or the ship too agile",
-            settings.radius_m
-        )));
-    }
     let max_hold = MAX_HOLD_FACTOR * settings.radius_m / vessel.service_speed_mps;
-    let mut hi = 10.0f64.min(max_hold);
+    let mut candidates = vec![0.0];
+    let mut hold = FIRST_HOLD_GUESS_S.min(max_hold);
     loop {
-        let t = theta(hi)?;
-        if t < target {
+        candidates.push(hold);
+        if hold >= max_hold {
             break;
         }
-        if hi >= max_hold {
-            return Err(calib(format!(
-                "the port-limit cell never reaches {target}° before crossing the circle of {} m (it turns {t:.2}° with a {hi:.0} s hold): the radius is too small for this ship",
-                settings.radius_m
-            )));
-        }
-        hi = (hi * 2.0).min(max_hold);
+        hold = (hold * 2.0).min(max_hold);
     }
-    let hold = solve(|h| Ok(theta(h)? - target), 0.0, hi)
-        .map_err(|e| e.into_cell_error(|m| calib(format!("hold-time calibration: {m}"))))?;
+    // The last hold tried and its heading change (deg).
+    let mut before: Option<(f64, f64)> = None;
+    for batch in candidates.chunks(BATCH_POINTS) {
+        // In order, as a sequential search would meet them: a later candidate's error does not
+        // count when an earlier one already brackets the root.
+        for (&hold, t) in batch.iter().zip(evaluation.map(&theta, batch)) {
+            let t = t?;
+            match before {
+                None if t <= target => {
+                    return Err(calib(format!(
+                        "even with no hold the port-limit cell turns {t:.2}° (beyond {target}°): the radius {} m is too large for a 90° library, or the ship too agile",
+                        settings.radius_m
+                    )))
+                }
+                Some((lo, t_lo)) if t < target => {
+                    return solve(
+                        |h| Ok(theta(h)? - target),
+                        (lo, t_lo - target),
+                        (hold, t - target),
+                        evaluation,
+                    )
+                    .map_err(|e| {
+                        e.into_cell_error(|m| calib(format!("hold-time calibration: {m}")))
+                    });
+                }
+                _ => before = Some((hold, t)),
+            }
+        }
+    }
+    let (hold, t) = before.unwrap_or((max_hold, f64::NAN));
+    Err(calib(format!(
+        "the port-limit cell never reaches {target}° before crossing the circle of {} m (it turns {t:.2}° with a {hold:.0} s hold): the radius is too small for this ship",
+        settings.radius_m
+    )))
+}
 
-    // 2. Starboard cut: where +90° is reached (or the starboard limit).
-    let theta_stbd = |d: f64| cs.heading_change_deg(d, hold);
-    let at_limit = theta_stbd(limit)?;
-    let rudder_max = if at_limit <= MAX_HEADING_CHANGE_DEG {
-        limit
-    } else {
-        solve(|d| Ok(theta_stbd(d)? - MAX_HEADING_CHANGE_DEG), 0.0, limit)
-            .map_err(|e| e.into_cell_error(|m| calib(format!("starboard cut: {m}"))))?
+/// Step 2: the starboard cut (deg) for hold time `hold_s`: the rudder angle in [0, limit] where
+/// the cell turns exactly +90°, or the starboard limit when its cell turns less. The limit and 0
+/// are simulated together.
+fn starboard_cut(
+    cs: &CellSimulator,
+    vessel: &Vessel,
+    hold_s: f64,
+    evaluation: Evaluation,
+) -> Result<f64, CellError> {
+    let limit = vessel.steering.limit_deg;
+    let theta = |d: f64| cs.heading_change_deg(d, hold_s);
+    let mut ends = evaluation.map(&theta, &[limit, 0.0]).into_iter();
+    let (Some(at_limit), Some(at_zero)) = (ends.next(), ends.next()) else {
+        unreachable!("two points give two values")
     };
+    let at_limit = at_limit?;
+    if at_limit <= MAX_HEADING_CHANGE_DEG {
+        return Ok(limit);
+    }
+    solve(
+        |d| Ok(theta(d)? - MAX_HEADING_CHANGE_DEG),
+        (0.0, at_zero? - MAX_HEADING_CHANGE_DEG),
+        (limit, at_limit - MAX_HEADING_CHANGE_DEG),
+        evaluation,
+    )
+    .map_err(|e| e.into_cell_error(|m| calibration_error(vessel, format!("starboard cut: {m}"))))
+}
 
-    Ok((hold, rudder_max))
+/// Runs `a` and `b` with `rayon::join` when `parallel`, else one after the other.
+fn join<A: Send, B: Send>(
+    parallel: bool,
+    a: impl FnOnce() -> A + Send,
+    b: impl FnOnce() -> B + Send,
+) -> (A, B) {
+    if parallel {
+        rayon::join(a, b)
+    } else {
+        (a(), b())
+    }
 }
 
 impl CellLibrary {
@@ -267,27 +366,46 @@ impl CellLibrary {
                 max_cells,
             });
         }
-        let (hold, rudder_max) = calibrate(&cs, vessel, settings)?;
+        let evaluation = evaluation(options);
+        let hold = hold_time(&cs, vessel, settings, evaluation)?;
         let name = vessel.name.clone();
         let calib = |what: String| CellError::Calibration {
             vessel: name.clone(),
             what,
         };
 
-        // 3. The cells, in parallel, collected in order.
-        let grid = rudder_grid(-limit, rudder_max, settings.rudder_step_deg);
-        let done = std::sync::atomic::AtomicUsize::new(0);
-        let make = |d: &f64| {
-            let c = cs.cell(*d, hold);
-            let n = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
-            progress(n, grid.len());
+        // 2 and 3. The starboard cut, and the cells in order. The port-side cells need only the
+        // hold time, so they are generated while the cut is searched for; the cells from 0° to
+        // the cut follow it. Until the cut is known the progress reports cells up to the
+        // starboard limit in all.
+        let step = settings.rudder_step_deg;
+        let port = port_grid(-limit, step);
+        let total = AtomicUsize::new(implied as usize);
+        let done = AtomicUsize::new(0);
+        let make = |d: f64| {
+            let c = cs.cell(d, hold);
+            let n = done.fetch_add(1, Ordering::Relaxed) + 1;
+            progress(n, total.load(Ordering::Relaxed));
             c
         };
-        let cells: Vec<Cell> = if options.parallel {
-            grid.par_iter().map(make).collect::<Result<_, _>>()?
-        } else {
-            grid.iter().map(make).collect::<Result<_, _>>()?
-        };
+        let (starboard, port_cells) = join(
+            options.parallel,
+            || -> Result<_, CellError> {
+                let rudder_max = starboard_cut(&cs, vessel, hold, evaluation)?;
+                let grid = rudder_grid(-limit, rudder_max, step);
+                total.store(grid.len(), Ordering::Relaxed);
+                let rest = grid.get(port.len()..).unwrap_or_default();
+                Ok((rudder_max, evaluation.map(&make, rest)))
+            },
+            || evaluation.map(&make, &port),
+        );
+        // A calibration error first, then the first failing cell in increasing rudder angle:
+        // the same error whatever the thread count.
+        let (rudder_max, starboard_cells) = starboard?;
+        let cells: Vec<Cell> = port_cells
+            .into_iter()
+            .chain(starboard_cells)
+            .collect::<Result<_, _>>()?;
 
         // 4. Rule 1 at every end.
         let tol = settings.tolerances;
@@ -485,5 +603,23 @@ pub fn check_bundled(
             "{} is stale or edited: line {line} is `{old}`, the generator writes `{new}`: run `cargo xtask regenerate-cells`",
             bundled.file
         )),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_port_grid_begins_the_grid_whatever_the_cut() {
+        for step_deg in [0.1, 0.3, 0.5, 5.0, 7.0] {
+            let port = port_grid(-35.0, step_deg);
+            assert!(port.last().is_some_and(|&d| d < 0.0), "{step_deg}");
+            for cut_deg in [0.0, 1e-12, 0.05, 30.571_538_957, 35.0] {
+                let grid = rudder_grid(-35.0, cut_deg, step_deg);
+                assert!(grid.len() > port.len(), "{step_deg} {cut_deg}");
+                assert_eq!(grid[..port.len()], port[..], "{step_deg} {cut_deg}");
+            }
+        }
     }
 }

@@ -85,3 +85,30 @@ fn a_library_for_another_vessel_is_refused() {
     lib.check_vessel(&cgtc_mmg::Vessel::bundled("paper-usv").expect("vessel"))
         .expect("same vessel");
 }
+
+/// The RON of a 5°-step library built on a rayon pool of `threads` threads.
+fn build_on_threads(threads: usize, parallel: bool) -> String {
+    let b = &BUNDLED[0];
+    let v = cgtc_mmg::Vessel::bundled(b.vessel).expect("vessel");
+    let mut s = b.settings().expect("settings");
+    s.rudder_step_deg = 5.0;
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .expect("thread pool")
+        .install(|| {
+            CellLibrary::build(&v, &s, BuildOptions { parallel })
+                .expect("build")
+                .to_file_text()
+        })
+}
+
+#[test]
+fn one_thread_and_two_threads_build_the_same_bytes() {
+    // The calibration's root finding evaluates a fixed number of points per iteration and the
+    // port-side cells are generated while the starboard cut is searched for: neither may make
+    // the result depend on the thread count.
+    let sequential = build_on_threads(1, false);
+    assert_eq!(build_on_threads(1, true), sequential);
+    assert_eq!(build_on_threads(2, true), sequential);
+}

@@ -142,3 +142,36 @@ fn checking_helm_mode_makes_cells_for_a_course_unstable_hull() {
     plain.tolerances = cgtc_cells::Tolerances::default();
     assert!(cgtc_cells::CellLibrary::build(&v, &plain, Default::default()).is_err());
 }
+
+#[test]
+fn the_calibration_meets_its_tolerance_on_both_sides() {
+    // The hold time is within CALIBRATION_TOLERANCE of where the port-limit cell turns −90°,
+    // the starboard cut within it of where the cell turns +90°: the heading change crosses the
+    // target between the value − tolerance and the value + tolerance.
+    let lib = default_lib();
+    let v = cgtc_mmg::Vessel::bundled("paper-usv").expect("bundled");
+    let cs = cgtc_cells::CellSimulator::new(cgtc_mmg::Ship::new(v).expect("ship"), &lib.settings)
+        .expect("simulator");
+    let tol = cgtc_cells::CALIBRATION_TOLERANCE;
+    let (hold, cut) = (lib.hold_time_s, lib.rudder_max_deg);
+    let theta = |d: f64, h: f64| cs.heading_change_deg(d, h).expect("simulates");
+    assert!(theta(-35.0, hold - tol) > -90.0 && theta(-35.0, hold + tol) < -90.0);
+    assert!(theta(cut - tol, hold) < 90.0 && theta(cut + tol, hold) > 90.0);
+}
+
+#[test]
+fn a_radius_too_small_for_the_port_limit_cell_to_turn_90_is_refused_with_the_reason() {
+    // With R = 40 m the ship crosses the circle before it can turn −90° whatever the hold:
+    // the search for an upper bracket runs out at MAX_HOLD_FACTOR R/u₀ and says so.
+    let v = cgtc_mmg::Vessel::bundled("paper-usv").expect("bundled");
+    let step = cgtc_mmg::Simulator::default_step_s(&cgtc_mmg::Ship::new(v.clone()).expect("ship"));
+    let s = cgtc_cells::CellSettings::new(40.0, step);
+    let Err(err) = cgtc_cells::CellLibrary::build(&v, &s, Default::default()) else {
+        panic!("a 40 m library is refused");
+    };
+    let text = err.to_string();
+    assert!(
+        text.contains("never reaches -90°") && text.contains("the radius is too small"),
+        "{text}"
+    );
+}
