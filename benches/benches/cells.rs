@@ -1,6 +1,11 @@
-//! Cell library build (sequential vs rayon), one relational fit, one on-line generation.
+//! Cell library build (sequential vs rayon, the default 0.5° step and a 0.1° step), one
+//! relational fit, one on-line generation. Run with `RAYON_NUM_THREADS=1` and `=2` to see how
+//! the build scales with threads.
 use cgtc_cells::{BuildOptions, CellLibrary, Pose, BUNDLED};
 use criterion::{criterion_group, criterion_main, Criterion};
+
+/// Rudder step of the fine library (deg): a fifth of the default 0.5°.
+const FINE_RUDDER_STEP_DEG: f64 = 0.1;
 
 fn build(c: &mut Criterion) {
     let b = &BUNDLED[0];
@@ -15,6 +20,16 @@ fn build(c: &mut Criterion) {
             })
         });
     }
+    // Five times as many cells (≈ 650) after the same calibration: the parallel part dominates.
+    let fine = cgtc_cells::CellSettings {
+        rudder_step_deg: FINE_RUDDER_STEP_DEG,
+        ..settings.clone()
+    };
+    g.bench_function("paper-usv-r600-step0.1/rayon", |bench| {
+        bench.iter(|| {
+            CellLibrary::build(&vessel, &fine, BuildOptions { parallel: true }).expect("build")
+        })
+    });
     g.finish();
 }
 
