@@ -3,6 +3,7 @@
 
 use cgtc_fit::{find_root_batched, Evaluation, BATCH_POINTS};
 use cgtc_mmg::{Ship, Vessel};
+use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -92,12 +93,29 @@ pub struct CellLibrary {
 
 /// FNV-1a 64-bit hash, hex. Stable across platforms and Rust versions (unlike `DefaultHasher`).
 pub fn fnv1a_hex(bytes: &[u8]) -> String {
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for b in bytes {
-        h ^= u64::from(*b);
-        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    let mut h = Fnv1a::new();
+    h.feed(bytes);
+    h.hex()
+}
+
+/// FNV-1a 64 fed piece by piece: the hash of the pieces' concatenation.
+struct Fnv1a(u64);
+
+impl Fnv1a {
+    fn new() -> Self {
+        Fnv1a(0xcbf2_9ce4_8422_2325)
     }
-    format!("{h:016x}")
+
+    fn feed(&mut self, bytes: &[u8]) {
+        for b in bytes {
+            self.0 ^= u64::from(*b);
+            self.0 = self.0.wrapping_mul(0x0000_0100_0000_01b3);
+        }
+    }
+
+    fn hex(&self) -> String {
+        format!("{:016x}", self.0)
+    }
 }
 
 fn ron_compact<T: Serialize>(value: &T) -> String {
@@ -118,8 +136,56 @@ fn library_fingerprint(vessel: &Vessel, settings: &CellSettings) -> String {
     fnv1a_hex(text.as_bytes())
 }
 
-/// Checksum of everything in the library but the checksum itself.
-fn content_checksum(lib: &CellLibrary) -> String {
+/// Checksum of everything in the library but the checksum itself: FNV-1a of the compact RON of
+/// the library with an empty checksum. Writing that RON is ≈ 8 % of a build of the default
+/// library, so the cells' RON is written one cell per task (on rayon when `parallel`) and hashed
+/// in order between the RON of the rest, cut where the empty cell list is: the same bytes as the
+/// RON of the whole (a test compares the two), so files written before load as they did.
+fn content_checksum(lib: &CellLibrary, parallel: bool) -> String {
+    let shell = CellLibrary {
+        format_version: lib.format_version,
+        vessel: lib.vessel.clone(),
+        vessel_fingerprint: lib.vessel_fingerprint.clone(),
+        fingerprint: lib.fingerprint.clone(),
+        settings: lib.settings.clone(),
+        speed_mps: lib.speed_mps,
+        lpp_m: lib.lpp_m,
+        rudder_rate_degps: lib.rudder_rate_degps,
+        hold_time_s: lib.hold_time_s,
+        propeller_mode: lib.propeller_mode.clone(),
+        rudder_min_deg: lib.rudder_min_deg,
+        rudder_max_deg: lib.rudder_max_deg,
+        cells: Vec::new(),
+        fits: lib.fits.clone(),
+        content_checksum: String::new(),
+    };
+    let text = ron_compact(&shell);
+    // The last occurrence: only the fits (fixed names and numbers) and the empty checksum come
+    // after the cells, while the vessel's name, before them, may hold any text.
+    const EMPTY_CELLS: &str = "cells:[]";
+    let Some(at) = text.rfind(EMPTY_CELLS) else {
+        return content_checksum_of_whole(lib);
+    };
+    let (head, tail) = text.split_at(at + EMPTY_CELLS.len() - 1);
+    let cells: Vec<String> = if parallel {
+        lib.cells.par_iter().map(ron_compact).collect()
+    } else {
+        lib.cells.iter().map(ron_compact).collect()
+    };
+    let mut h = Fnv1a::new();
+    h.feed(head.as_bytes());
+    for (i, cell) in cells.iter().enumerate() {
+        if i > 0 {
+            h.feed(b",");
+        }
+        h.feed(cell.as_bytes());
+    }
+    h.feed(tail.as_bytes());
+    h.hex()
+}
+
+/// [`content_checksum`] the plain way: the RON of a copy of the whole library.
+fn content_checksum_of_whole(lib: &CellLibrary) -> String {
     let mut copy = lib.clone();
     copy.content_checksum = String::new();
     fnv1a_hex(ron_compact(&copy).as_bytes())
@@ -468,7 +534,7 @@ impl CellLibrary {
             cells,
             fits,
         };
-        lib.content_checksum = content_checksum(&lib);
+        lib.content_checksum = content_checksum(&lib, options.parallel);
         Ok(lib)
     }
 
@@ -496,7 +562,7 @@ impl CellLibrary {
                 expected: FORMAT_VERSION,
             });
         }
-        let computed = content_checksum(&lib);
+        let computed = content_checksum(&lib, false);
         if computed != lib.content_checksum {
             return Err(CellError::Corrupted {
                 origin: origin.to_string(),
@@ -609,6 +675,19 @@ pub fn check_bundled(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_checksum_by_pieces_is_the_checksum_of_the_whole() {
+        let b = &crate::BUNDLED[0];
+        let mut lib = b.load().expect("the default library");
+        // A vessel name holding the text where the pieces are cut does not confuse the cut.
+        for name in [lib.vessel.clone(), "odd cells:[] name".to_string()] {
+            lib.vessel = name;
+            let whole = content_checksum_of_whole(&lib);
+            assert_eq!(content_checksum(&lib, false), whole);
+            assert_eq!(content_checksum(&lib, true), whole);
+        }
+    }
 
     #[test]
     fn the_port_grid_begins_the_grid_whatever_the_cut() {
