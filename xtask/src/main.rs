@@ -3,8 +3,9 @@
 //! - `regenerate-cells [--check]`: rebuild every committed cell library
 //!   (`crates/cells/libraries/*.ron`); with `--check`, fail if a committed file differs from what
 //!   the generator writes (a plain test in `cgtc-cells` runs the same check).
-//! - `generate-fields`: write the 20 seeded multi-obstacle fields of `scenarios/fields/` (the
-//!   Table 2 comparison of the experiments; generated once, before looking at any result).
+//! - `generate-fields`: write the 20 seeded multi-obstacle fields of the experiments into
+//!   `crates/experiments/fields/` (embedded by `cgtc-experiments`; `scenarios/fields/` links to
+//!   them): the Table 2 comparison, generated once, before looking at any result.
 //! - `generate-encounters`: write the 500 seeded encounters of `scenarios/encounters/` (one to
 //!   three ships on collision courses, TCPA 10–30 min, some with static obstacles; generated
 //!   and committed before any comparison).
@@ -107,8 +108,11 @@ const FIELDS_SEED: u64 = 20_261_211;
 /// Grid spacing R of the default library (m).
 const SPACING_M: f64 = 600.0;
 
+/// `cargo xtask generate-fields`: the seeded fields, written where `cgtc-experiments` embeds them
+/// (the real files; the links of `scenarios/fields/` point at them, and a rename over a link
+/// would replace the link).
 fn generate_fields() -> Result<()> {
-    let dir = root().join("scenarios/fields");
+    let dir = root().join("crates/experiments/fields");
     std::fs::create_dir_all(&dir)?;
     let mut rng = SplitMix(FIELDS_SEED);
     for k in 1..=20 {

@@ -1,0 +1,41 @@
+//! [`ExperimentError`]: what can stop an experiment (a planner, the ship model, a fit of the
+//! paper's tables) or the writing of its outputs.
+
+use cgtc_fit::FitError;
+use cgtc_mmg::MmgError;
+use cgtc_planner::PlanError;
+
+/// Why an experiment, or writing its outputs, failed.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum ExperimentError {
+    /// A planner, a scenario or the grid units refused something (the message names the
+    /// scenario and the field).
+    #[error(transparent)]
+    Plan(#[from] PlanError),
+    /// The ship model refused something (the bundled vessel).
+    #[error(transparent)]
+    Mmg(#[from] MmgError),
+    /// The degree selection of the paper's Fig. 13 table failed.
+    #[error("the paper's Fig. 13 table cannot be fitted: {0}")]
+    Fit(#[from] FitError),
+    /// A scenario the experiments bundle lacks what an experiment needs (a bug in this crate).
+    #[error("{scenario}: {message}")]
+    Scenario {
+        /// The scenario's name.
+        scenario: String,
+        /// What is missing.
+        message: String,
+    },
+    /// `results.json` could not be serialised.
+    #[error("cannot serialise results.json: {0}")]
+    Json(#[from] serde_json::Error),
+    /// An output file or folder could not be written; the previous file, if any, is unchanged.
+    #[error("cannot write {path}: {message} (choose another output folder or free the path)")]
+    Write {
+        /// The file or folder.
+        path: String,
+        /// What failed.
+        message: String,
+    },
+}

@@ -1,0 +1,405 @@
+//! Table 1 and Fig. 23: free water toward a destination at bearing 37°. Table 1's five rudder
+//! commands from ten initial headings use the fitted relational functions, as the paper does
+//! (its small last commands come from them); Fig. 23 draws the paths with the cells themselves
+//! beside the grid baseline's from the three headings it can start on.
+
+use std::fmt::Write as _;
+
+use cgtc_planner::{Destination, GridPlanner, OwnShip, Plan, Planner, PlannerSettings, Relations};
+use cgtc_planner::Scenario;
+use cgtc_plot::{padded_extent, Figure, Style};
+use serde_json::{json, Value};
+
+use crate::common::{status_name, track_points};
+use crate::paper::{paper_theta, PAPER_TABLE1};
+use crate::{Context, Result};
+
+/// Destination distance of the free-water experiments (Table 1, Fig. 23), in R.
+pub const FREE_WATER_DISTANCE_R: f64 = 8.0;
+/// Destination bearing of the free-water experiments (deg), the paper's.
+pub const FREE_WATER_BEARING_DEG: f64 = 37.0;
+/// Arrival tolerance of the free-water destination (m).
+const ARRIVAL_TOLERANCE_M: f64 = 300.0;
+/// The initial headings the grid baseline can start on (deg).
+const GRID_HEADINGS_DEG: [f64; 3] = [0.0, 45.0, 90.0];
+/// Tolerance of the root θ(α₀) = 0 (deg).
+const ALPHA0_TOLERANCE_DEG: f64 = 1e-9;
+
+/// Free water from `heading_deg` toward [`FREE_WATER_BEARING_DEG`] at [`FREE_WATER_DISTANCE_R`]
+/// × `radius_m`, with the heading-to-rudder `relations` given.
+pub fn free_water_scenario(heading_deg: f64, radius_m: f64, relations: Relations) -> Scenario {
+    let b = FREE_WATER_BEARING_DEG.to_radians();
+    let d = FREE_WATER_DISTANCE_R * radius_m;
+    Scenario {
+        name: format!("free water from {heading_deg}°"),
+        description: String::new(),
+        origin: None,
+        own_ship: OwnShip {
+            vessel: crate::VESSEL.into(),
+            x_east_m: 0.0,
+            y_north_m: 0.0,
+            heading_deg,
+            speed_mps: None,
+            domain_radius_m: Some(radius_m),
+        },
+        destination: Destination {
+            x_east_m: d * b.sin(),
+            y_north_m: d * b.cos(),
+            arrival_tolerance_m: ARRIVAL_TOLERANCE_M,
+        },
+        obstacles: Vec::new(),
+        ships: Vec::new(),
+        settings: PlannerSettings {
+            relations,
+            ..Default::default()
+        },
+    }
+}
+
+/// One plan from one initial heading.
+#[derive(Debug, Clone)]
+pub struct HeadingPlan {
+    /// The initial heading (deg).
+    pub initial_heading_deg: f64,
+    /// The plan.
+    pub plan: Plan,
+}
+
+/// One row of Table 1.
+#[derive(Debug, Clone)]
+pub struct Table1Row {
+    /// The initial heading (deg).
+    pub initial_heading_deg: f64,
+    /// Our first (up to) five command rudder angles (deg).
+    pub rudder_deg: Vec<f64>,
+    /// The paper's five (deg).
+    pub paper_rudder_deg: [f64; 5],
+    /// The plan (fitted relations) the commands come from.
+    pub plan: Plan,
+}
+
+/// How a table of command sequences behaves (ours and the paper's are read the same way).
+#[derive(Debug, Clone, PartialEq)]
+pub struct CommandShape {
+    /// The two neighbouring initial headings (deg) between which the first command changes sign.
+    pub first_command_sign_change_between_deg: Option<(f64, f64)>,
+    /// |δ2| < |δ1| from every initial heading.
+    pub second_smaller_than_first: bool,
+    /// |δ| itself does not grow at any step, from every heading.
+    pub magnitude_shrinking: bool,
+    /// The distance to the settled value shrinks at every step until it is inside the settled
+    /// band (the spread of the fifth commands), from every heading.
+    pub shrinks_toward_settled_value: bool,
+    /// The mean fifth command (deg): where the commands settle (NaN if none has five).
+    pub settled_rudder_deg: f64,
+    /// The largest distance of a fifth command from [`CommandShape::settled_rudder_deg`] (deg).
+    pub settled_spread_deg: f64,
+    /// The largest fifth command (deg).
+    pub fifth_command_max_deg: f64,
+    /// The smallest fifth command (deg).
+    pub fifth_command_min_deg: f64,
+}
+
+impl CommandShape {
+    /// The shape of `commands[k]`, the commands from initial heading `headings_deg[k]`.
+    pub fn of(headings_deg: &[f64], commands: &[Vec<f64>]) -> CommandShape {
+        let d1: Vec<f64> = commands
+            .iter()
+            .map(|d| d.first().copied().unwrap_or(0.0))
+            .collect();
+        let first_command_sign_change_between_deg = d1
+            .windows(2)
+            .position(|w| w[0].signum() != w[1].signum())
+            .map(|k| (headings_deg[k], headings_deg[k + 1]));
+        let magnitude_shrinking = commands
+            .iter()
+            .all(|d| d.windows(2).all(|w| w[1].abs() <= w[0].abs()));
+        let second_smaller_than_first = commands
+            .iter()
+            .all(|d| d.len() >= 2 && d[1].abs() < d[0].abs());
+        let last: Vec<f64> = commands.iter().filter_map(|d| d.get(4).copied()).collect();
+        let settled = if last.is_empty() {
+            f64::NAN
+        } else {
+            last.iter().sum::<f64>() / last.len() as f64
+        };
+        let spread = last.iter().map(|d| (d - settled).abs()).fold(0.0, f64::max);
+        // "Shrinks step by step" read as the paper's own table behaves: the distance to the
+        // settled value shrinks at every step (read literally, |δ| does not shrink in the
+        // paper's table either: from 0° it goes 0.159, 0.059, 0.146). Once inside the settled
+        // band (the spread of the fifth commands) a command may wander within it.
+        let shrinks_toward_settled_value = commands.iter().all(|d| {
+            d.windows(2)
+                .all(|w| (w[1] - settled).abs() <= (w[0] - settled).abs().max(spread))
+        });
+        CommandShape {
+            first_command_sign_change_between_deg,
+            second_smaller_than_first,
+            magnitude_shrinking,
+            shrinks_toward_settled_value,
+            settled_rudder_deg: settled,
+            settled_spread_deg: spread,
+            fifth_command_max_deg: last.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+            fifth_command_min_deg: last.iter().copied().fold(f64::INFINITY, f64::min),
+        }
+    }
+
+    /// The shape of the paper's Table 1.
+    pub fn paper() -> CommandShape {
+        let headings: Vec<f64> = PAPER_TABLE1.iter().map(|(h, _)| *h).collect();
+        let commands: Vec<Vec<f64>> = PAPER_TABLE1.iter().map(|(_, d)| d.to_vec()).collect();
+        CommandShape::of(&headings, &commands)
+    }
+}
+
+/// Table 1 and Fig. 23.
+#[derive(Debug, Clone)]
+pub struct FreeWater {
+    /// The cell radius R (m) of the library planned with.
+    pub radius_m: f64,
+    /// The destination's distance (m): [`FREE_WATER_DISTANCE_R`] × R.
+    pub distance_m: f64,
+    /// Table 1, one row per initial heading 0°, 10°, …, 90°.
+    pub table1: Vec<Table1Row>,
+    /// How our commands behave.
+    pub shape: CommandShape,
+    /// The fitted δ(θ = 0) (deg).
+    pub neutral_rudder_deg: f64,
+    /// δ(α₀) of the fitted δ(α), where the fitted θ(α₀) = 0 (deg): eq. 8's neutral rudder.
+    pub neutral_rudder_eq8_deg: f64,
+    /// Residual std (deg) of the fitted θ(α).
+    pub theta_of_alpha_residual_std_deg: f64,
+    /// Residual std (deg) of the fitted δ(α).
+    pub delta_of_alpha_residual_std_deg: f64,
+    /// Our cells' heading change at δ = 7° (deg), beside the paper's Fig. 13.
+    pub theta_at_7_deg: f64,
+    /// Fig. 23 (c): the circle grid with the cells themselves (default relations), from every
+    /// Table 1 heading.
+    pub cell_plans: Vec<HeadingPlan>,
+    /// The largest |δ| after the first command over [`FreeWater::cell_plans`] (deg).
+    pub later_max_rudder_deg: f64,
+    /// Fig. 23 (b): the grid baseline from 0°, 45° and 90°.
+    pub grid_plans: Vec<HeadingPlan>,
+    /// The circle grid from the grid's three headings (the Fig. 23 table).
+    pub circle_at_grid_headings: Vec<HeadingPlan>,
+    /// Fig. 23 (a): the shortest 8-connected grid-node path, diagonal first (x east, y north, m).
+    pub no_dynamics_path: Vec<(f64, f64)>,
+    /// The destination (x east, y north, m).
+    pub destination_m: (f64, f64),
+    /// Its arrival tolerance (m).
+    pub arrival_tolerance_m: f64,
+    /// Distance from the destination to the grid node the grid planner must reach (m).
+    pub node_offset_m: f64,
+}
+
+/// Plans Table 1 and Fig. 23.
+pub fn run(ctx: &Context) -> Result<FreeWater> {
+    let lib = &ctx.library;
+    let radius = ctx.radius_m();
+    let plan = |h: f64, relations: Relations, origin: &str| -> Result<Plan> {
+        let s = free_water_scenario(h, radius, relations);
+        Ok(Planner::new(s, lib.clone(), origin)?.plan()?)
+    };
+    let neutral_rudder_deg = lib.fits.delta_of_theta.eval(0.0);
+    // The neutral rudder of eq. 8 with the fitted θ(α), δ(α): δ(α₀) where θ(α₀) = 0.
+    let (a_lo, a_hi) = lib.fits.theta_of_alpha.fit.domain;
+    let alpha0 = cgtc_fit::find_root(
+        |a| lib.fits.theta_of_alpha.eval(a),
+        a_lo,
+        a_hi,
+        ALPHA0_TOLERANCE_DEG,
+    )
+    .unwrap_or(f64::NAN);
+    let mut table1 = Vec::new();
+    for (h, paper) in PAPER_TABLE1 {
+        let plan = plan(h, Relations::Fitted, "table 1")?;
+        table1.push(Table1Row {
+            initial_heading_deg: h,
+            rudder_deg: plan.steps.iter().take(5).map(|s| s.rudder_deg).collect(),
+            paper_rudder_deg: paper,
+            plan,
+        });
+    }
+    let headings: Vec<f64> = table1.iter().map(|r| r.initial_heading_deg).collect();
+    let commands: Vec<Vec<f64>> = table1.iter().map(|r| r.rudder_deg.clone()).collect();
+    let mut cell_plans = Vec::new();
+    for (h, _) in PAPER_TABLE1 {
+        cell_plans.push(HeadingPlan {
+            initial_heading_deg: h,
+            plan: plan(h, Relations::Cells, "fig 23")?,
+        });
+    }
+    let later_max_rudder_deg = cell_plans
+        .iter()
+        .flat_map(|p| p.plan.steps.iter().skip(1).map(|s| s.rudder_deg.abs()))
+        .fold(0.0, f64::max);
+
+    // Fig. 23: (a) without dynamics, (b) grid (0, 45, 90), (c) circle grid (0…90).
+    let s0 = free_water_scenario(0.0, radius, Relations::Cells);
+    let dest = (s0.destination.x_east_m, s0.destination.y_north_m);
+    let gi = (dest.0 / radius).round() as i32;
+    let gj = (dest.1 / radius).round() as i32;
+    let diag = gi.min(gj);
+    let no_dynamics_path = vec![
+        (0.0, 0.0),
+        (f64::from(diag) * radius, f64::from(diag) * radius),
+        (f64::from(gi) * radius, f64::from(gj) * radius),
+    ];
+    let mut grid_plans = Vec::new();
+    let mut circle_at_grid_headings = Vec::new();
+    for h in GRID_HEADINGS_DEG {
+        let s = free_water_scenario(h, radius, Relations::Cells);
+        let p = Planner::new(s, lib.clone(), "fig 23")?;
+        grid_plans.push(HeadingPlan {
+            initial_heading_deg: h,
+            plan: GridPlanner::new(p.scenario(), p.vessel(), &ctx.units, "fig 23")?.plan()?,
+        });
+        circle_at_grid_headings.push(HeadingPlan {
+            initial_heading_deg: h,
+            plan: plan(h, Relations::Cells, "fig 23")?,
+        });
+    }
+    Ok(FreeWater {
+        radius_m: radius,
+        distance_m: FREE_WATER_DISTANCE_R * radius,
+        shape: CommandShape::of(&headings, &commands),
+        table1,
+        neutral_rudder_deg,
+        neutral_rudder_eq8_deg: lib.fits.delta_of_alpha.eval(alpha0),
+        theta_of_alpha_residual_std_deg: lib.fits.theta_of_alpha.fit.residual_std,
+        delta_of_alpha_residual_std_deg: lib.fits.delta_of_alpha.fit.residual_std,
+        theta_at_7_deg: lib
+            .interpolate(7.0)
+            .map_or(f64::NAN, |c| c.heading_change_deg),
+        cell_plans,
+        later_max_rudder_deg,
+        grid_plans,
+        circle_at_grid_headings,
+        no_dynamics_path,
+        destination_m: dest,
+        arrival_tolerance_m: s0.destination.arrival_tolerance_m,
+        node_offset_m: ((f64::from(gi) * radius - dest.0).powi(2)
+            + (f64::from(gj) * radius - dest.1).powi(2))
+        .sqrt(),
+    })
+}
+
+fn yes(b: bool) -> &'static str {
+    if b {
+        "yes"
+    } else {
+        "no"
+    }
+}
+
+impl FreeWater {
+    /// The report's sections "Table 1" and "Fig. 23".
+    pub fn report(&self) -> String {
+        self.table1_report() + &self.fig23_report()
+    }
+
+    /// The report's section "Table 1".
+    pub fn table1_report(&self) -> String {
+        let mut r = String::new();
+        let _ = writeln!(r, "## Table 1: command rudder angles toward a destination at bearing 37°\n\nDestination {FREE_WATER_DISTANCE_R} R = {:.0} m away (the paper does not give the distance); headings become rudder angles through the fitted relational functions, as in the paper. Ours, with the paper's in brackets:\n\n| initial heading | δ1 | δ2 | δ3 | δ4 | δ5 |\n|---|---|---|---|---|---|", self.distance_m);
+        for row in &self.table1 {
+            let cells: Vec<String> = (0..5)
+                .map(|k| match row.rudder_deg.get(k) {
+                    Some(x) => format!("{:.4} ({:.4})", x + 0.0, row.paper_rudder_deg[k]),
+                    None => format!("— ({:.4})", row.paper_rudder_deg[k]),
+                })
+                .collect();
+            let _ = writeln!(r, "| {}° | {} |", row.initial_heading_deg, cells.join(" | "));
+        }
+        let (ours, paper) = (&self.shape, CommandShape::paper());
+        let between = |c: Option<(f64, f64)>| {
+            c.map_or("— (no sign change)".to_string(), |(a, b)| {
+                format!("{a}° and {b}°")
+            })
+        };
+        let (settled, spread) = (ours.settled_rudder_deg, ours.settled_spread_deg);
+        let (neutral, neutral_eq8) = (self.neutral_rudder_deg, self.neutral_rudder_eq8_deg);
+        let later_max = self.later_max_rudder_deg;
+        let d1 = self
+            .table1
+            .first()
+            .and_then(|row| row.rudder_deg.first())
+            .copied()
+            .unwrap_or(0.0);
+        let paper_d1 = PAPER_TABLE1[0].1[0];
+        let _ = writeln!(r, "\nShape: δ1 changes sign between initial headings {} (the paper: between {}); |δ2| < |δ1| from every initial heading: {}; |δ| itself shrinking at every step from every heading: {} (the paper's own table: {}); the distance to the settled value shrinking at every step until it is inside the settled band, from every heading: {} (the paper's: {}); the fifth commands settle at {settled:+.3}° ± {spread:.3}° where the paper's settle at {:.2}° to {:.2}°. That settled value is our *neutral rudder angle of the fitted relations*: the fixed point where the residuals of the fitted θ(α) and δ(α) (std {:.2}° and {:.2}°) balance the small bearing change as the ship closes the destination. It is a property of the fits, not of the ship, whose cells go straight at δ = 0 exactly; for reference, the fitted δ(θ = 0) is {neutral:.3}° and δ(α₀) with θ(α₀) = 0 is {neutral_eq8:.3}°. With the planner's default `relations: Cells` it inverts the cells themselves, and the largest command after the first, over all ten initial headings, is {later_max:.4}°. From 0° our first command is {:.2}° against the paper's {:.2}°: the first cell must turn about 30° toward the destination, and our ship needs {} rudder than the paper's for that (Fig. 13: at 7° the paper's cells turn {:.0}°, ours {:.0}°).\n", between(ours.first_command_sign_change_between_deg), between(paper.first_command_sign_change_between_deg), yes(ours.second_smaller_than_first), yes(ours.magnitude_shrinking), yes(paper.magnitude_shrinking), yes(ours.shrinks_toward_settled_value), yes(paper.shrinks_toward_settled_value), paper.fifth_command_max_deg, paper.fifth_command_min_deg, self.theta_of_alpha_residual_std_deg, self.delta_of_alpha_residual_std_deg, d1, paper_d1, if d1.abs() > paper_d1.abs() { "more" } else { "less" }, paper_theta(7.0), self.theta_at_7_deg);
+        r
+    }
+
+    /// The report's section "Fig. 23".
+    pub fn fig23_report(&self) -> String {
+        let mut r = String::new();
+        let _ = writeln!(r, "## Fig. 23: paths in free water\n\n![Fig. 23](figures/fig23-paths.svg)\n\n| initial heading | grid: distance (m) / steering | circle grid: distance (m) / steering |\n|---|---|---|");
+        for (g, c) in self.grid_plans.iter().zip(&self.circle_at_grid_headings) {
+            let (g, h, c) = (&g.plan.summary, g.initial_heading_deg, &c.plan.summary);
+            let cs = format!("{:.0} / {}", c.distance_m, c.steering_count);
+            let _ = writeln!(
+                r,
+                "| {h}° | {:.0} / {} | {cs} |",
+                g.distance_m, g.steering_count
+            );
+        }
+        let _ = writeln!(r, "\nThe grid planner can start only on 0°, 45° and 90° and must reach a grid node (here {:.0} m from the destination); the circle grid starts on any heading and aims at the destination itself.\n", self.node_offset_m);
+        r
+    }
+
+    /// Fig. 23: the three kinds of path in free water.
+    pub fn figures(&self) -> Vec<(String, String)> {
+        let (dest, tol) = (self.destination_m, self.arrival_tolerance_m);
+        let (mut xs, mut ys): (Vec<f64>, Vec<f64>) = self.no_dynamics_path.iter().copied().unzip();
+        xs.extend([dest.0 - tol, dest.0 + tol]);
+        ys.extend([dest.1 - tol, dest.1 + tol]);
+        for p in self.grid_plans.iter().chain(&self.cell_plans) {
+            for (x, y) in track_points(&p.plan) {
+                xs.push(x);
+                ys.push(y);
+            }
+        }
+        let (x_range, y_range) = padded_extent(&xs, &ys, self.radius_m);
+        let mut f = Figure::new(760.0, 680.0, x_range, y_range, true);
+        f.labels(
+            "Fig. 23: (a) without dynamics, (b) grid based, (c) circle grid",
+            "east (m)",
+            "north (m)",
+        );
+        f.polyline(&self.no_dynamics_path, Style::dashed("#000", 1.5));
+        f.legend(
+            "#000",
+            "(a) without dynamics: grid nodes joined by straight lines",
+        );
+        for g in &self.grid_plans {
+            f.polyline(&track_points(&g.plan), Style::line("#ff7f0e", 1.5));
+        }
+        f.legend("#ff7f0e", "(b) grid based, initial heading 0°, 45°, 90°");
+        for p in &self.cell_plans {
+            f.polyline(&track_points(&p.plan), Style::line("#1f77b4", 1.2));
+        }
+        f.legend(
+            "#1f77b4",
+            "(c) circle grid, initial heading 0°, 10°, …, 90°",
+        );
+        f.circle(dest.0, dest.1, tol, Style::line("#2ca02c", 1.2));
+        vec![("fig23-paths.svg".into(), f.to_svg())]
+    }
+
+    /// `results.json`'s `table1`.
+    pub fn table1_json(&self) -> Value {
+        Value::Array(
+            self.table1
+                .iter()
+                .map(|row| json!({"initial_heading_deg": row.initial_heading_deg, "rudder_deg": row.rudder_deg, "paper_rudder_deg": row.paper_rudder_deg, "status": status_name(&row.plan)}))
+                .collect(),
+        )
+    }
+
+    /// `results.json`'s `table1_shape`.
+    pub fn shape_json(&self) -> Value {
+        let s = &self.shape;
+        json!({"first_command_sign_change_between_deg": s.first_command_sign_change_between_deg.map(|(a, b)| vec![a, b]), "second_smaller_than_first": s.second_smaller_than_first, "shrinks_toward_settled_value": s.shrinks_toward_settled_value, "settled_rudder_deg": s.settled_rudder_deg, "settled_spread_deg": s.settled_spread_deg})
+    }
+}

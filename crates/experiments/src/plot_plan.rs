@@ -1,0 +1,163 @@
+//! A plan drawn as `plot.svg`: the one definition that `cgtc plan --out`, `cgtc demo` and the
+//! moving-ship figures of the experiments (Figs. 26, 28, 30) use.
+
+use cgtc_planner::{Plan, Scenario};
+use cgtc_plot::{diverging_color, padded_extent, Figure, Style};
+
+/// The scenario's obstacle circles, filled, each with its clearance ring dashed.
+pub fn draw_obstacles(f: &mut Figure, scenario: &Scenario) {
+    for ob in &scenario.obstacles {
+        f.circle(
+            ob.x_east_m,
+            ob.y_north_m,
+            ob.radius_m,
+            Style::filled("#555", "#999", 0.5),
+        );
+        if scenario.settings.clearance_m > 0.0 {
+            f.circle(
+                ob.x_east_m,
+                ob.y_north_m,
+                ob.radius_m + scenario.settings.clearance_m,
+                Style::dashed("#999", 0.8),
+            );
+        }
+    }
+}
+
+/// `plot.svg` of a plan: obstacles (with their clearance), the own domain (`domain_m`), the
+/// circle of radius `radius_m` around every step's start, virtual obstacles, the track coloured by
+/// rudder angle, moving ships with time marks beside the own ship's position at the same times,
+/// and the destination. Deterministic text.
+pub fn plot_svg(plan: &Plan, scenario: &Scenario, radius_m: f64, domain_m: f64) -> String {
+    let o = &scenario.own_ship;
+    let d = &scenario.destination;
+    let mut xs = vec![o.x_east_m, d.x_east_m];
+    let mut ys = vec![o.y_north_m, d.y_north_m];
+    for s in &plan.steps {
+        for p in &s.track {
+            xs.push(p[1]);
+            ys.push(p[2]);
+        }
+    }
+    for ob in &scenario.obstacles {
+        xs.extend([ob.x_east_m - ob.radius_m, ob.x_east_m + ob.radius_m]);
+        ys.extend([ob.y_north_m - ob.radius_m, ob.y_north_m + ob.radius_m]);
+    }
+    let end_t = plan.summary.time_s;
+    let ship_pos = |sh: &cgtc_planner::MovingShip, t: f64| {
+        let p = cgtc_planner::world::Target::from(sh).position_at(t);
+        (p.x, p.y)
+    };
+    for sh in &scenario.ships {
+        for t in [0.0, end_t] {
+            let (x, y) = ship_pos(sh, t);
+            xs.push(x);
+            ys.push(y);
+        }
+    }
+    let (x_range, y_range) = padded_extent(&xs, &ys, 0.6 * radius_m);
+    let mut f = Figure::new(900.0, 760.0, x_range, y_range, true);
+    let title = format!(
+        "{}: {:?}, {} cells, {:.0} m, {} steering actions",
+        plan.scenario,
+        plan.status,
+        plan.steps.len(),
+        plan.summary.distance_m,
+        plan.summary.steering_count
+    );
+    f.labels(&title, "east (m)", "north (m)");
+    draw_obstacles(&mut f, scenario);
+    for s in &plan.steps {
+        f.circle(
+            s.start.x_east_m,
+            s.start.y_north_m,
+            radius_m,
+            Style::dashed("#cde", 0.6),
+        );
+        if let cgtc_planner::StepReason::VirtualObstacle {
+            x_east_m,
+            y_north_m,
+            radius_m: rx,
+            ..
+        } = s.reason
+        {
+            f.circle(
+                x_east_m,
+                y_north_m,
+                rx.max(1.0),
+                Style {
+                    color: "#d62728",
+                    width: 1.0,
+                    dash: "3 3",
+                    fill: "#d62728",
+                    opacity: 0.08,
+                },
+            );
+        }
+    }
+    let span = 35.0;
+    for s in &plan.steps {
+        for w in s.track.windows(2) {
+            f.polyline(
+                &[(w[0][1], w[0][2]), (w[1][1], w[1][2])],
+                Style::line(&diverging_color(w[0][4] / span), 2.0),
+            );
+        }
+        f.dot(s.start.x_east_m, s.start.y_north_m, 2.5, "#000");
+    }
+    // Ships: course line, domain at t = 0 and at the own ship's closest approach, time marks.
+    let marks = 6;
+    for (j, sh) in scenario.ships.iter().enumerate() {
+        let (x0, y0) = ship_pos(sh, 0.0);
+        let (x1, y1) = ship_pos(sh, end_t);
+        f.polyline(&[(x0, y0), (x1, y1)], Style::line("#8c564b", 1.0));
+        for m in 0..=marks {
+            let t = end_t * m as f64 / marks as f64;
+            let (x, y) = ship_pos(sh, t);
+            f.dot(x, y, 2.0, "#8c564b");
+            f.text(
+                x,
+                y,
+                &format!(
+                    "{}: {:.0} s",
+                    if sh.name.is_empty() {
+                        format!("ship {j}")
+                    } else {
+                        sh.name.clone()
+                    },
+                    t
+                ),
+                "#8c564b",
+            );
+            // The own ship at the same time.
+            if let Some(p) = plan
+                .steps
+                .iter()
+                .flat_map(|s| s.track.iter())
+                .find(|p| p[0] >= t)
+            {
+                f.dot(p[1], p[2], 2.0, "#1f77b4");
+                f.text(p[1], p[2], &format!("{t:.0} s"), "#1f77b4");
+            }
+        }
+        f.circle(x0, y0, sh.domain_radius_m, Style::dashed("#8c564b", 0.8));
+    }
+    f.circle(
+        o.x_east_m,
+        o.y_north_m,
+        domain_m,
+        Style::dashed("#1f77b4", 0.8),
+    );
+    f.circle(
+        d.x_east_m,
+        d.y_north_m,
+        d.arrival_tolerance_m,
+        Style::line("#2ca02c", 1.5),
+    );
+    f.text(d.x_east_m, d.y_north_m, "destination", "#2ca02c");
+    f.legend(&diverging_color(-1.0), "track, port rudder");
+    f.legend(&diverging_color(1.0), "track, starboard rudder");
+    f.legend("#999", "obstacle (dashed: clearance)");
+    f.legend("#8c564b", "moving ship, time marks");
+    f.to_svg()
+}
