@@ -19,7 +19,7 @@ pub struct DemoArgs {
 
 pub fn run(args: DemoArgs) -> Result<ExitCode> {
     let lib = std::sync::Arc::new(cgtc_cells::default_library()?);
-    let exp = crate::experiments::run_all(&lib)?;
+    let exp = cgtc_experiments::run_all(&lib)?;
     crate::experiments::write_outputs(&exp, &args.out)?;
     let radius = lib.settings.radius_m;
     crate::write::create_dir(&args.out)?;
