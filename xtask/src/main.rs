@@ -14,8 +14,9 @@
 //!   `docs/validation.md`); with `--check`, fail if a committed field differs (the test
 //!   `the_committed_static_fields_are_fresh` runs the same check).
 //! - `experiments [--check]`: write the paper's experiments into `docs/experiments/` with
-//!   `cgtc experiments`; with `--check`, fail if the committed copy differs (a test in the `cgtc`
-//!   crate runs the same check).
+//!   `cgtc_experiments::run_all` (in this process, the embedded default library: what
+//!   `cgtc experiments` writes); with `--check`, fail if the committed copy differs (a test in the
+//!   `cgtc` crate runs the same check through the CLI).
 //! - `identify-paper-ship [--check]`: fit the chosen MMG parameters of `paper-usv` to the
 //!   paper's Fig. 13 points and write `crates/mmg/vessels/paper-usv-identified.ron` and the
 //!   generated section of `docs/vessels.md`; with `--check`, fail if either committed text
@@ -437,43 +438,27 @@ fn generate_static_fields(check: bool) -> Result<()> {
     Ok(())
 }
 
+/// `cargo xtask experiments [--check]`: the paper's experiments with the embedded default
+/// library, written into (or, with `check`, compared with) `docs/experiments/`.
 fn experiments(check: bool) -> Result<()> {
     let target = root().join("docs/experiments");
-    let tmp = std::env::temp_dir().join(format!("cgtc-experiments-{}", std::process::id()));
-    let out = if check { tmp.clone() } else { target.clone() };
-    let out_s = out.display().to_string();
-    cargo(
-        &[
-            "run",
-            "--quiet",
-            "--release",
-            "-p",
-            "cgtc",
-            "--",
-            "experiments",
-            "--out",
-            &out_s,
-        ],
-        &[],
-    )?;
-    if check {
-        let mut files = vec![PathBuf::from("report.md"), PathBuf::from("results.json")];
-        for e in std::fs::read_dir(tmp.join("figures"))? {
-            files.push(PathBuf::from("figures").join(e?.file_name()));
-        }
-        for f in files {
-            let fresh = std::fs::read_to_string(tmp.join(&f))?;
-            let committed = std::fs::read_to_string(target.join(&f)).unwrap_or_default();
-            if fresh != committed {
-                bail!(
-                    "docs/experiments/{} is stale: run `cargo xtask experiments`",
-                    f.display()
-                );
-            }
-        }
-        let _ = std::fs::remove_dir_all(&tmp);
-        eprintln!("docs/experiments: up to date");
+    let library = cgtc_cells::default_library()?;
+    let outputs = cgtc_experiments::run_all(&library)?;
+    if !check {
+        cgtc_experiments::write_outputs(&outputs, &target)?;
+        eprintln!("docs/experiments: written");
+        return Ok(());
     }
+    for (file, fresh) in outputs.files()? {
+        let committed = std::fs::read_to_string(target.join(&file)).unwrap_or_default();
+        if fresh != committed {
+            bail!(
+                "docs/experiments/{} is stale: run `cargo xtask experiments`",
+                file.display()
+            );
+        }
+    }
+    eprintln!("docs/experiments: up to date");
     Ok(())
 }
 
