@@ -163,9 +163,55 @@ pub(crate) fn comparison_figure(title: &str, c: &Comparison, radius: f64) -> Str
         &c.scenario,
         &[
             (&c.grid, "#ff7f0e", "grid based"),
-            (&c.tangent_rule, "#2ca02c", "circle grid, paper's tangent rule"),
-            (&c.look_ahead, "#1f77b4", "circle grid, look-ahead (default)"),
+            (
+                &c.tangent_rule,
+                "#2ca02c",
+                "circle grid, paper's tangent rule",
+            ),
+            (
+                &c.look_ahead,
+                "#1f77b4",
+                "circle grid, look-ahead (default)",
+            ),
         ],
         radius,
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn check_median(values: &[f64], expected: f64) {
+        let m = median(values.to_vec());
+        assert!(
+            m == expected || (m.is_nan() && expected.is_nan()),
+            "median of {values:?}: {m}, expected {expected}"
+        );
+    }
+
+    #[test]
+    fn medians_of_odd_even_and_empty_lists() {
+        check_median(&[], f64::NAN);
+        check_median(&[3.0], 3.0);
+        check_median(&[3.0, 1.0, 2.0], 2.0);
+        check_median(&[4.0, 1.0, 3.0, 2.0], 2.5);
+        check_median(&[1.0, 1.0], 1.0);
+    }
+
+    fn check_ratio(c: f64, g: f64, expected: f64) {
+        let r = ratio(c, g);
+        assert!(
+            r == expected || (r.is_nan() && expected.is_nan()),
+            "{c}/{g}: {r}"
+        );
+    }
+
+    #[test]
+    fn ratios_against_a_grid_that_did_nothing_are_nan() {
+        check_ratio(3.0, 6.0, 0.5);
+        check_ratio(0.0, 2.0, 0.0);
+        check_ratio(3.0, 0.0, f64::NAN);
+        check_ratio(3.0, -1.0, f64::NAN);
+    }
 }

@@ -124,11 +124,12 @@ impl FitComparison {
         }
         f.legend("#1f77b4", "our cells");
         f.legend("#d62728", "the paper's Fig. 13 table");
-        let (paper_std, ours_std) = (
-            &self.paper.std_by_degree_deg,
-            &self.ours.std_by_degree_deg,
-        );
-        let ymax = paper_std.iter().chain(ours_std).copied().fold(0.0, f64::max);
+        let (paper_std, ours_std) = (&self.paper.std_by_degree_deg, &self.ours.std_by_degree_deg);
+        let ymax = paper_std
+            .iter()
+            .chain(ours_std)
+            .copied()
+            .fold(0.0, f64::max);
         let mut g = Figure::new(640.0, 440.0, (0.5, 7.5), (0.0, 1.05 * ymax), false);
         g.labels(
             "Fig. 14: residual standard deviation by degree",

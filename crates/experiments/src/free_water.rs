@@ -5,8 +5,8 @@
 
 use std::fmt::Write as _;
 
-use cgtc_planner::{Destination, GridPlanner, OwnShip, Plan, Planner, PlannerSettings, Relations};
 use cgtc_planner::Scenario;
+use cgtc_planner::{Destination, GridPlanner, OwnShip, Plan, Planner, PlannerSettings, Relations};
 use cgtc_plot::{padded_extent, Figure, Style};
 use serde_json::{json, Value};
 
@@ -309,7 +309,12 @@ impl FreeWater {
                     None => format!("— ({:.4})", row.paper_rudder_deg[k]),
                 })
                 .collect();
-            let _ = writeln!(r, "| {}° | {} |", row.initial_heading_deg, cells.join(" | "));
+            let _ = writeln!(
+                r,
+                "| {}° | {} |",
+                row.initial_heading_deg,
+                cells.join(" | ")
+            );
         }
         let (ours, paper) = (&self.shape, CommandShape::paper());
         let between = |c: Option<(f64, f64)>| {
@@ -401,5 +406,50 @@ impl FreeWater {
     pub fn shape_json(&self) -> Value {
         let s = &self.shape;
         json!({"first_command_sign_change_between_deg": s.first_command_sign_change_between_deg.map(|(a, b)| vec![a, b]), "second_smaller_than_first": s.second_smaller_than_first, "shrinks_toward_settled_value": s.shrinks_toward_settled_value, "settled_rudder_deg": s.settled_rudder_deg, "settled_spread_deg": s.settled_spread_deg})
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn check(commands: &[&[f64]], sign_change: Option<(f64, f64)>, shrinking: bool, toward: bool) {
+        let headings: Vec<f64> = (0..commands.len()).map(|k| 10.0 * k as f64).collect();
+        let commands: Vec<Vec<f64>> = commands.iter().map(|c| c.to_vec()).collect();
+        let s = CommandShape::of(&headings, &commands);
+        assert_eq!(
+            (
+                s.first_command_sign_change_between_deg,
+                s.magnitude_shrinking,
+                s.shrinks_toward_settled_value
+            ),
+            (sign_change, shrinking, toward),
+            "{commands:?}"
+        );
+    }
+
+    #[test]
+    fn command_shapes() {
+        check(&[&[2.0, 1.0, 0.5, 0.2, 0.1]], None, true, true);
+        check(
+            &[&[2.0, 1.0, 0.0, 0.0, 0.0], &[-2.0, -1.0, 0.0, 0.0, 0.0]],
+            Some((0.0, 10.0)),
+            true,
+            true,
+        );
+        // Past the settled value and back: |δ| grows, the distance to the settled value does not.
+        check(&[&[1.0, 0.1, -0.1, -0.2, -0.2]], None, false, true);
+        check(&[&[1.0, 0.1, 0.5, 0.0, 0.0]], None, false, false);
+    }
+
+    #[test]
+    fn the_papers_table_1_is_read_as_the_report_says() {
+        let p = CommandShape::paper();
+        assert_eq!(p.first_command_sign_change_between_deg, Some((30.0, 40.0)));
+        assert!(!p.magnitude_shrinking && p.shrinks_toward_settled_value);
+        assert_eq!(
+            (p.fifth_command_max_deg, p.fifth_command_min_deg),
+            (-0.146, -0.251)
+        );
     }
 }

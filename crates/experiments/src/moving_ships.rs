@@ -132,10 +132,7 @@ impl MovingShips {
             .situations
             .iter()
             .all(|s| s.min_distance_m > s.domain_sum_m);
-        let as_paper = self
-            .situations
-            .iter()
-            .all(|s| s.steered == s.paper_steered);
+        let as_paper = self.situations.iter().all(|s| s.steered == s.paper_steered);
         let _ = writeln!(r, "\n![s3](figures/fig30-situation-3-snapshot.svg)\n![s3 distance](figures/fig31-situation-3-distance.svg)\n\nAll three stay above the sum of the domains: {}; only situation 3 steers: {} (the paper: yes and yes). Our distances differ because the encounter geometry is ours. In situation 3 the disc of minimal radius R_x (eqs. 14–20) makes the own ship pass astern close to the limit (the paper: 1777 m); the per-cell check, not the disc, keeps the last metres.\n", yes(apart), yes(as_paper));
         r
     }
@@ -166,10 +163,7 @@ impl MovingShips {
             f.polyline(&[(0.0, sum), (tmax, sum)], Style::dashed("#d62728", 1.2));
             f.legend("#1f77b4", "planned distance");
             f.legend("#d62728", "sum of the domain radii");
-            figures.push((
-                format!("fig{distance}-{}-distance.svg", s.name),
-                f.to_svg(),
-            ));
+            figures.push((format!("fig{distance}-{}-distance.svg", s.name), f.to_svg()));
         }
         figures
     }

@@ -139,7 +139,7 @@ impl MultiObstacle {
                 }
             )
         };
-        let _ = writeln!(r, "The paper's claim is that the circle grid steers half as often as the grid and sails a shorter path. On our paper-like field, counting a steering action from |δ| ≥ 1° (the project's count, fixed before any comparison): with the look-ahead, {}; with the paper's tangent rule, {}.\n", verdict(&circle), verdict(tangent));
+        let _ = writeln!(r, "The paper's claim is that the circle grid steers half as often as the grid and sails a shorter path. On our paper-like field, counting a steering action from |δ| ≥ 1° (the project's count, fixed before any comparison): with the look-ahead, {}; with the paper's tangent rule, {}.\n", verdict(circle), verdict(tangent));
         // How the count depends on its threshold.
         let _ = writeln!(r, "The count depends on where a steering action starts. The same three plans counted from other thresholds:\n\n| steering counted from \\|δ\\| ≥ | grid | look-ahead | tangent rule | look-ahead / grid | within half |\n|---|---|---|---|---|---|");
         for thr in STEERING_THRESHOLDS_DEG {

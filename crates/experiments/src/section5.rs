@@ -131,11 +131,13 @@ impl Section5 {
 /// Runs every experiment of the paper's Section 5 with `library` and renders the outputs
 /// ([`Section5::run`], then [`Section5::outputs`]).
 ///
-/// ```no_run
+/// ```
 /// let library = cgtc_cells::default_library()?;
 /// let outputs = cgtc_experiments::run_all(&library)?;
 /// assert!(outputs.report.starts_with("# The paper's experiments, reproduced"));
-/// cgtc_experiments::write_outputs(&outputs, std::path::Path::new("cgtc-experiments"))?;
+/// assert_eq!(outputs.results["dynamic"].as_array().map(Vec::len), Some(3));
+/// assert_eq!(outputs.files()?.len(), 2 + outputs.figures.len());
+/// // cgtc_experiments::write_outputs(&outputs, std::path::Path::new("out"))? writes them.
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub fn run_all(library: &CellLibrary) -> Result<Outputs> {
