@@ -28,14 +28,15 @@ pub const MAX_STITCH_ERROR_RATIO: f64 = 0.01;
 /// real track are the same path.
 pub const STITCH_DRIFT_RATIO: f64 = 0.002;
 
-/// The audit's integration step as a multiple of the simulator's default step
-/// ([`Simulator::default_step_s`], 0.1 s × √(L/100 m); 0.080 s for paper-usv). Chosen by the
-/// convergence study in `crates/planner/tests/it/audit_step.rs` (table in
-/// docs/performance.md): the largest power of two whose re-simulated track stays within
-/// [`AUDIT_TRACK_TOLERANCE_M`] of the track at half the step, over every bundled scenario's
-/// plan by both planners (1.6 cm at 4×, 5.6 cm at 8×), with steps that end at the rudder's
-/// kinks ([`Simulator::run_schedule_aligned`]). The distance checks are exact per segment with
-/// the chord allowance, so a longer step loses no safety.
+/// The fixed RK4 step of [`resimulate_fixed`] as a multiple of the simulator's default step
+/// ([`Simulator::default_step_s`], 0.1 s × √(L/100 m); 0.080 s for paper-usv): what the audit
+/// integrates a plan of a checking-helm library with (its helm is sampled per step), and the
+/// reference of the convergence studies. Chosen by the study in
+/// `crates/planner/tests/it/audit_step.rs` (table in docs/performance.md): the largest power of
+/// two whose track stays within [`AUDIT_TRACK_TOLERANCE_M`] of the track at half the step, over
+/// every bundled scenario's plan by both planners (1.6 cm at 4×, 5.6 cm at 8×), with steps that
+/// end at the rudder's kinks ([`Simulator::run_schedule_aligned`]). Every other plan is
+/// re-simulated adaptively ([`audit_integration`]).
 pub const AUDIT_STEP_MULTIPLE: f64 = 4.0;
 
 /// How far (m) the audit's re-simulated track may lie from the converged one: the accuracy the
