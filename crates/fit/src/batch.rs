@@ -95,25 +95,8 @@ pub fn find_root_batched<E: From<FitError> + Send>(
     evaluation: Evaluation,
 ) -> Result<f64, E> {
     let ((mut a, mut fa), (mut b, mut fb)) = if lo.0 <= hi.0 { (lo, hi) } else { (hi, lo) };
-    for (x, v) in [(a, fa), (b, fb)] {
-        if !v.is_finite() {
-            return Err(FitError::NotFiniteValue { x }.into());
-        }
-    }
-    if fa == 0.0 {
-        return Ok(a);
-    }
-    if fb == 0.0 {
-        return Ok(b);
-    }
-    if fa.signum() == fb.signum() {
-        return Err(FitError::NoBracket {
-            lo: a,
-            hi: b,
-            f_lo: fa,
-            f_hi: fb,
-        }
-        .into());
+    if let Some(root) = crate::root::check_bracket((a, fa), (b, fb))? {
+        return Ok(root);
     }
     // Every point evaluated so far but the bracket ends: all lie outside the bracket, since
     // each new bracket lies between two neighbouring evaluated points.

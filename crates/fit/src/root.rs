@@ -7,6 +7,34 @@ use crate::FitError;
 /// 200 iterations reach the resolution of f64 on any finite bracket.
 pub const ROOT_MAX_ITERATIONS: usize = 200;
 
+/// The checks both root finders make of a bracket's ends (a ≤ b): each value finite, an end that
+/// is a root returned as `Some`, and a sign change between them; `None` for a good bracket.
+pub(crate) fn check_bracket(
+    (a, fa): (f64, f64),
+    (b, fb): (f64, f64),
+) -> Result<Option<f64>, FitError> {
+    for (x, v) in [(a, fa), (b, fb)] {
+        if !v.is_finite() {
+            return Err(FitError::NotFiniteValue { x });
+        }
+    }
+    if fa == 0.0 {
+        return Ok(Some(a));
+    }
+    if fb == 0.0 {
+        return Ok(Some(b));
+    }
+    if fa.signum() == fb.signum() {
+        return Err(FitError::NoBracket {
+            lo: a,
+            hi: b,
+            f_lo: fa,
+            f_hi: fb,
+        });
+    }
+    Ok(None)
+}
+
 /// Finds x in [lo, hi] with f(x) = 0, to an absolute tolerance `x_tol` in x. f(lo) and f(hi)
 /// must have opposite signs (or one of them be zero).
 pub fn find_root(
@@ -18,25 +46,8 @@ pub fn find_root(
     let (mut a, mut b) = if lo <= hi { (lo, hi) } else { (hi, lo) };
     let mut fa = f(a);
     let mut fb = f(b);
-    if !fa.is_finite() {
-        return Err(FitError::NotFiniteValue { x: a });
-    }
-    if !fb.is_finite() {
-        return Err(FitError::NotFiniteValue { x: b });
-    }
-    if fa == 0.0 {
-        return Ok(a);
-    }
-    if fb == 0.0 {
-        return Ok(b);
-    }
-    if fa.signum() == fb.signum() {
-        return Err(FitError::NoBracket {
-            lo: a,
-            hi: b,
-            f_lo: fa,
-            f_hi: fb,
-        });
+    if let Some(root) = check_bracket((a, fa), (b, fb))? {
+        return Ok(root);
     }
     let mut side = 0i8;
     for i in 0..ROOT_MAX_ITERATIONS {
