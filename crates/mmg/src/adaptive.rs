@@ -434,8 +434,8 @@ mod tests {
         let (track, stats) = sim
             .run_schedule_adaptive(start, &sched, &[], &AdaptiveSettings::default())
             .expect("adaptive");
-        // The reference: RK4 aligned with the kinks at a quarter of the default step (its own
-        // error is below 1e-6 m on such a schedule: it converges as h⁴).
+        // The reference: RK4 aligned with the kinks at a quarter of the default step. The bound
+        // is a tenth of the audit's 0.05 m track tolerance (measured: 0.55 mm, 1.1e-7 rad).
         let fine = sim
             .with_step(0.25 * sim.step_s())
             .expect("fine")
@@ -492,12 +492,18 @@ mod tests {
         assert_eq!(stats.rejected, 0);
         let end = track.last().expect("end");
         let u0 = sim.ship().vessel().service_speed_mps;
-        // Straight at the service speed: 3000 s × u0 along heading 1 rad.
-        let x = 3000.0 * u0 * 1f64.sin();
+        // Steady straight running at the service speed: 3000 s × u0 along heading 1 rad, to the
+        // rounding of 100 steps (measured 4e-11 m in 15.6 km; bound 1e-9 of the distance).
+        let (x, y) = (3000.0 * u0 * 1f64.sin(), 3000.0 * u0 * 1f64.cos());
         assert!(
-            (end.x_east_m - x).abs() < 1e-3 * x,
+            (end.x_east_m - x).abs() < 1e-9 * x,
             "{} vs {x}",
             end.x_east_m
+        );
+        assert!(
+            (end.y_north_m - y).abs() < 1e-9 * y,
+            "{} vs {y}",
+            end.y_north_m
         );
     }
 

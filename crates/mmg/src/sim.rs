@@ -131,17 +131,7 @@ impl ShipState {
     }
 
     fn is_finite(&self) -> bool {
-        [
-            self.x_east_m,
-            self.y_north_m,
-            self.heading_rad,
-            self.u_mps,
-            self.v_mps,
-            self.r_radps,
-            self.rudder_rad,
-        ]
-        .iter()
-        .all(|x| x.is_finite())
+        self.to_vec6().iter().all(|x| x.is_finite()) && self.rudder_rad.is_finite()
     }
 }
 
@@ -402,14 +392,7 @@ impl Simulator {
     /// stage headings' sines and cosines follow by rotation through the stage's small heading
     /// increment, and the rudder angles' by the inlined series ([`crate::fast`]).
     fn step_by(&self, s: &ShipState, helm: Helm<'_>, h: f64) -> ShipState {
-        let y: Vec6 = [
-            s.x_east_m,
-            s.y_north_m,
-            s.heading_rad,
-            s.u_mps,
-            s.v_mps,
-            s.r_radps,
-        ];
+        let y = s.to_vec6();
         let d0 = s.rudder_rad;
         let d_half = self.gear(helm, d0, s.t_s, 0.5 * h);
         let d1 = self.gear(helm, d0, s.t_s, h);
@@ -445,17 +428,7 @@ impl Simulator {
         let w = h / 6.0;
         let y1: Vec6 =
             std::array::from_fn(|i| y[i] + (k1[i] + k2[i] * 2.0 + k3[i] * 2.0 + k4[i]) * w);
-        ShipState {
-            t_s: s.t_s + h,
-            x_east_m: y1[0],
-            y_north_m: y1[1],
-            heading_rad: y1[2],
-            u_mps: y1[3],
-            v_mps: y1[4],
-            r_radps: y1[5],
-            rudder_rad: d1,
-            propeller_rps: self.propeller_rps(y1[3]),
-        }
+        ShipState::from_vec6(s.t_s + h, &y1, d1, self)
     }
 
     /// The state with the propeller rate the mode sets for it (for a fresh initial state).

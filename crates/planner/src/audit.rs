@@ -9,7 +9,9 @@
 //! and the arrival.
 
 use cgtc_mmg::frame::{deg_to_rad, rad_to_deg, wrap_180_deg};
-use cgtc_mmg::{checking_helm, AdaptiveSettings, Helm, Ship, ShipState, Simulator, Vessel};
+use cgtc_mmg::{
+    checking_helm, AdaptiveSettings, AdaptiveStats, Helm, Ship, ShipState, Simulator, Vessel,
+};
 
 use crate::error::PlanError;
 use crate::plan::{AuditReport, Plan};
@@ -80,13 +82,22 @@ pub fn resimulate(
     if plan.checking_helm_gain_s.is_some() {
         return resimulate_fixed(scenario, vessel, plan, audit_step_s(vessel)?);
     }
+    Ok(resimulate_adaptive(scenario, vessel, plan)?.0)
+}
+
+/// The adaptive re-simulation of [`resimulate`] with the integrator's counts (for studies and
+/// benchmarks); the plan's helm is its schedule (a checking-helm plan is not followed here).
+pub fn resimulate_adaptive(
+    scenario: &Scenario,
+    vessel: &Vessel,
+    plan: &Plan,
+) -> Result<(Vec<ShipState>, AdaptiveStats), PlanError> {
     let ship = Ship::new(vessel.clone())?;
     let sim = Simulator::governed(ship)?;
     let start = start_state(scenario, vessel);
     let schedule = plan.rudder_schedule();
     let stops: Vec<f64> = plan.steps.iter().map(|s| s.end_t_s).collect();
-    let (track, _) = sim.run_schedule_adaptive(start, &schedule, &stops, &audit_integration())?;
-    Ok(track)
+    Ok(sim.run_schedule_adaptive(start, &schedule, &stops, &audit_integration())?)
 }
 
 /// Re-simulates `plan` with fixed RK4 steps of `step_s` that end at the rudder's kinks

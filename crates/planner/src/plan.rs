@@ -266,6 +266,8 @@ impl Summary {
         let mut distance = 0.0;
         let mut clear = vec![f64::INFINITY; scenario.obstacles.len()];
         let mut dist = vec![f64::INFINITY; scenario.ships.len()];
+        // Each ship's straight line, formed once (not per track sample).
+        let ships: Vec<crate::world::Target> = scenario.ships.iter().map(Into::into).collect();
         for s in steps {
             distance += crate::world::track_length_m(&s.track);
             for p in &s.track {
@@ -274,8 +276,8 @@ impl Summary {
                     clear[k] = clear[k]
                         .min((here - Point2::new(ob.x_east_m, ob.y_north_m)).norm() - ob.radius_m);
                 }
-                for (j, d) in dist.iter_mut().enumerate() {
-                    *d = d.min((here - ship_position(scenario, j, p[0])).norm());
+                for (d, ship) in dist.iter_mut().zip(&ships) {
+                    *d = d.min((here - ship.position_at(p[0])).norm());
                 }
             }
         }
@@ -303,11 +305,6 @@ impl Summary {
                 .norm(),
         }
     }
-}
-
-/// Position of ship `j` of `scenario` at `t_s` (m).
-fn ship_position(scenario: &crate::scenario::Scenario, j: usize, t_s: f64) -> Point2<f64> {
-    crate::world::Target::from(&scenario.ships[j]).position_at(t_s)
 }
 
 /// Rudder angles below this magnitude (deg) are no steering: [`Plan::rudder_schedule`] gives

@@ -12,7 +12,7 @@
 
 use cgtc_mmg::{Ship, ShipState, Simulator, Vessel};
 use cgtc_planner::audit::{
-    audit, audit_integration, audit_with_step, resimulate, resimulate_fixed, AUDIT_STEP_MULTIPLE,
+    audit, audit_with_step, resimulate, resimulate_adaptive, resimulate_fixed, AUDIT_STEP_MULTIPLE,
     AUDIT_TRACK_TOLERANCE_M,
 };
 use cgtc_planner::{plan_search, Plan, Planner, Scenario};
@@ -168,24 +168,12 @@ fn adaptive_audit_study() {
     let vessel = Vessel::bundled("paper-usv").expect("vessel");
     let ship = Ship::new(vessel.clone()).expect("ship");
     let h0 = Simulator::default_step_s(&ship);
-    let sim = Simulator::governed(ship).expect("sim");
     println!("| plan | adaptive steps (rejected) | evaluations | RK4 4× evaluations | largest distance to the converged track (m) |");
     println!("|---|---|---|---|---|");
     let mut worst = 0.0f64;
     for (label, s, plan, domain, radius) in &plans() {
         let reference = resimulate_fixed(s, &vessel, plan, 0.5 * h0).expect("reference");
-        let adaptive = resimulate(s, &vessel, plan).expect("adaptive");
-        let stops: Vec<f64> = plan.steps.iter().map(|st| st.end_t_s).collect();
-        let o = &s.own_ship;
-        let start = ShipState::straight(
-            o.x_east_m,
-            o.y_north_m,
-            o.heading_deg.to_radians(),
-            vessel.service_speed_mps,
-        );
-        let (_, stats) = sim
-            .run_schedule_adaptive(start, &plan.rudder_schedule(), &stops, &audit_integration())
-            .expect("adaptive");
+        let (adaptive, stats) = resimulate_adaptive(s, &vessel, plan).expect("adaptive");
         let fixed4 = resimulate_fixed(s, &vessel, plan, AUDIT_STEP_MULTIPLE * h0).expect("4x");
         let d = distance_to_reference_m(&adaptive, &reference);
         worst = worst.max(d);
