@@ -186,31 +186,77 @@ fn wrap360(a: f64) -> f64 {
     a.rem_euclid(360.0)
 }
 
-/// `cargo xtask generate-encounters`: the seeded encounter suite of `scenarios/encounters/`.
-/// Each encounter: the own ship at the origin on a random heading with its destination straight
-/// ahead; one to three ships each set on a collision course with it — at its time of closest
-/// approach (TCPA 10–30 min) it is within half the domain sum of the own ship's position on the
-/// straight course — of a kind drawn from [`KINDS`], slower and faster; a quarter also hold one to
-/// three static obstacles off the route.
-fn generate_encounters() -> Result<()> {
-    let dir = root().join("scenarios/encounters");
-    std::fs::create_dir_all(&dir)?;
-    let mut rng = SplitMix(ENCOUNTERS_SEED);
-    let sum = OWN_DOMAIN_M + TARGET_DOMAIN_M;
+/// What [`generate_encounters`] draws. [`EncounterSpec::suite`] is the committed suite of
+/// `scenarios/encounters/`; [`EncounterSpec::held_out`] a harder set with other seeds that is
+/// written outside the repository and planned only to check that what the suite measures carries
+/// over (more ships, smaller and unequal domains, sooner encounters, obstacles beside the route
+/// during the encounter).
+struct EncounterSpec {
+    seed: u64,
+    count: usize,
+    /// Draw thresholds for one, two, three ships; above the last, `max_ships`.
+    ship_thresholds: &'static [f64],
+    tcpa_s: (f64, f64),
+    /// `None`: every target's domain is [`TARGET_DOMAIN_M`]; `Some((lo, hi))`: drawn per ship.
+    target_domain_m: Option<(f64, f64)>,
+    /// Share of encounters with static obstacles.
+    obstacle_share: f64,
+    /// Distance of an obstacle's edge from the straight route (m).
+    obstacle_across_m: (f64, f64),
+    /// Where the file says it comes from.
+    origin: &'static str,
+}
+
+impl EncounterSpec {
+    fn suite() -> Self {
+        Self {
+            seed: ENCOUNTERS_SEED,
+            count: ENCOUNTERS,
+            ship_thresholds: &[0.4, 0.75],
+            tcpa_s: (600.0, 1800.0),
+            target_domain_m: None,
+            obstacle_share: 0.25,
+            obstacle_across_m: (1500.0, 3500.0),
+            origin: "`cargo xtask generate-encounters`",
+        }
+    }
+
+    fn held_out(seed: u64, count: usize) -> Self {
+        Self {
+            seed,
+            count,
+            ship_thresholds: &[0.25, 0.5, 0.75],
+            tcpa_s: (300.0, 1800.0),
+            target_domain_m: Some((300.0, 900.0)),
+            obstacle_share: 0.5,
+            obstacle_across_m: (400.0, 2500.0),
+            origin: "`cargo xtask generate-encounters --held-out`",
+        }
+    }
+}
+
+/// `cargo xtask generate-encounters [--held-out [--seed N] [--count N] --dir DIR]`: without
+/// flags, the seeded encounter suite of `scenarios/encounters/`. Each encounter: the own ship at
+/// the origin on a random heading with its destination straight ahead; one to three ships (four
+/// in the held-out set) each set on a collision course with it — at its time of closest approach
+/// it is within half the domain sum of the own ship's position on the straight course — of a
+/// kind drawn from [`KINDS`], slower and faster; a share also hold one to three static obstacles
+/// off the route.
+fn generate_encounters(spec: &EncounterSpec, dir: &std::path::Path) -> Result<()> {
+    std::fs::create_dir_all(dir)?;
+    let mut rng = SplitMix(spec.seed);
     let mut written = 0;
     let mut k = 0usize;
-    while written < ENCOUNTERS {
+    while written < spec.count {
         k += 1;
         let heading = (rng.range(0.0, 360.0) * 10.0).round() / 10.0;
         let u = (heading.to_radians().sin(), heading.to_radians().cos());
-        let n_ships = match rng.next() {
-            x if x < 0.4 => 1,
-            x if x < 0.75 => 2,
-            _ => 3,
-        };
+        let draw = rng.next();
+        let n_ships = 1 + spec.ship_thresholds.iter().filter(|&&t| draw >= t).count();
         let mut ships = Vec::new();
         let mut latest: f64 = 0.0;
         let mut labels = Vec::new();
+        let mut far = true;
         for i in 0..n_ships {
             // The first ship's kind cycles so that every kind is equally represented.
             let kind = if i == 0 {
@@ -218,7 +264,7 @@ fn generate_encounters() -> Result<()> {
             } else {
                 (rng.next() * KINDS.len() as f64) as usize % KINDS.len()
             };
-            let tcpa = rng.range(600.0, 1800.0);
+            let tcpa = rng.range(spec.tcpa_s.0, spec.tcpa_s.1);
             latest = latest.max(tcpa);
             let (course, speed) = match kind {
                 0 => (
@@ -242,6 +288,11 @@ fn generate_encounters() -> Result<()> {
                     OWN_SPEED_MPS * rng.range(1.4, 2.0),
                 ),
             };
+            let domain = match spec.target_domain_m {
+                None => TARGET_DOMAIN_M,
+                Some((lo, hi)) => (rng.range(lo, hi) / 10.0).round() * 10.0,
+            };
+            let sum = OWN_DOMAIN_M + domain;
             let v = (
                 speed * course.to_radians().sin(),
                 speed * course.to_radians().cos(),
@@ -253,27 +304,26 @@ fn generate_encounters() -> Result<()> {
             let off = rng.range(-0.5, 0.5) * sum;
             let (ox, oy) = (-w.1 / wl * off, w.0 / wl * off);
             let start = (c.0 + ox - v.0 * tcpa, c.1 + oy - v.1 * tcpa);
+            // Every ship must start outside the domain sum (with a margin of one domain).
+            far &= (start.0 * start.0 + start.1 * start.1).sqrt() > sum + domain;
             labels.push(KINDS[kind]);
-            ships.push((start, course, speed));
+            ships.push((start, course, speed, domain));
         }
         // Destination straight ahead, beyond the last closest approach.
         let dist = OWN_SPEED_MPS * latest + rng.range(4000.0, 6000.0);
         let dest = (u.0 * dist, u.1 * dist);
-        // Every ship must start outside the domain sum (with a margin of one domain).
-        let far = ships
-            .iter()
-            .all(|((x, y), _, _)| (x * x + y * y).sqrt() > sum + TARGET_DOMAIN_M);
         if !far {
             continue;
         }
         let mut obstacles = Vec::new();
-        if rng.next() < 0.25 {
+        if rng.next() < spec.obstacle_share {
             let n = 1 + (rng.next() * 3.0) as usize;
             for _ in 0..n {
                 let along = rng.range(0.15, 0.85) * dist;
                 let side = if rng.next() < 0.5 { -1.0 } else { 1.0 };
                 let r = rng.range(200.0, 800.0);
-                let across = side * (r + rng.range(1500.0, 3500.0));
+                let across =
+                    side * (r + rng.range(spec.obstacle_across_m.0, spec.obstacle_across_m.1));
                 let x = u.0 * along + u.1 * across;
                 let y = u.1 * along - u.0 * across;
                 obstacles.push((x, y, r));
@@ -281,7 +331,9 @@ fn generate_encounters() -> Result<()> {
         }
         let name = format!("enc-{written:03}");
         let mut text = format!(
-            "// generated by `cargo xtask generate-encounters` (seed {ENCOUNTERS_SEED}), do not edit\n// {name}: {}{}.\nScenario(\n    name: \"{name}\",\n    description: \"Seeded encounter {written:03}: {}\",\n    own_ship: OwnShip(vessel: \"paper-usv\", x_east_m: 0.0, y_north_m: 0.0, heading_deg: {heading:.1}, domain_radius_m: Some({OWN_DOMAIN_M:.1})),\n    destination: Destination(x_east_m: {:.1}, y_north_m: {:.1}, arrival_tolerance_m: 300.0),\n",
+            "// generated by {} (seed {}), do not edit\n// {name}: {}{}.\nScenario(\n    name: \"{name}\",\n    description: \"Seeded encounter {written:03}: {}\",\n    own_ship: OwnShip(vessel: \"paper-usv\", x_east_m: 0.0, y_north_m: 0.0, heading_deg: {heading:.1}, domain_radius_m: Some({OWN_DOMAIN_M:.1})),\n    destination: Destination(x_east_m: {:.1}, y_north_m: {:.1}, arrival_tolerance_m: 300.0),\n",
+            spec.origin,
+            spec.seed,
             labels.join(", "),
             if obstacles.is_empty() { "" } else { ", with static obstacles" },
             labels.join(", "),
@@ -298,9 +350,9 @@ fn generate_encounters() -> Result<()> {
             text.push_str("    ],\n");
         }
         text.push_str("    ships: [\n");
-        for (i, ((x, y), course, speed)) in ships.iter().enumerate() {
+        for (i, ((x, y), course, speed, domain)) in ships.iter().enumerate() {
             text.push_str(&format!(
-                "        MovingShip(name: \"t{i} {}\", x_east_m: {x:.1}, y_north_m: {y:.1}, course_deg: {course:.1}, speed_mps: {speed:.2}, domain_radius_m: {TARGET_DOMAIN_M:.1}),\n",
+                "        MovingShip(name: \"t{i} {}\", x_east_m: {x:.1}, y_north_m: {y:.1}, course_deg: {course:.1}, speed_mps: {speed:.2}, domain_radius_m: {domain:.1}),\n",
                 labels[i]
             ));
         }
@@ -487,7 +539,31 @@ fn main() -> Result<()> {
     match args.first().map(String::as_str) {
         Some("regenerate-cells") => regenerate_cells(flag("--check")),
         Some("generate-fields") => generate_fields(),
-        Some("generate-encounters") => generate_encounters(),
+        Some("generate-encounters") if flag("--held-out") => {
+            let value = |f: &str| {
+                args.iter()
+                    .position(|a| a == f)
+                    .and_then(|i| args.get(i + 1))
+                    .cloned()
+            };
+            let seed = value("--seed")
+                .map_or(Ok(1), |v| v.parse())
+                .context("--seed")?;
+            let count = value("--count")
+                .map_or(Ok(500), |v| v.parse())
+                .context("--count")?;
+            let Some(dir) = value("--dir") else {
+                bail!("--held-out needs --dir DIR (the held-out set is not written into the repository)");
+            };
+            generate_encounters(
+                &EncounterSpec::held_out(seed, count),
+                std::path::Path::new(&dir),
+            )
+        }
+        Some("generate-encounters") => generate_encounters(
+            &EncounterSpec::suite(),
+            &root().join("scenarios/encounters"),
+        ),
         Some("generate-static-fields") => generate_static_fields(flag("--check")),
         Some("experiments") => experiments(flag("--check")),
         Some("identify-paper-ship") => identify::run(&root(), flag("--check"), write_whole),

@@ -64,11 +64,12 @@ pub fn evaluate(
                 // The action began with the helm order: the first sample of the last rudder
                 // rising edge at or before sample i (a rudder of at least RUDDER_ORDER_DEG),
                 // or sample i itself when the rudder never rose.
-                let begin = (1..=i)
+                // The track starts steady, so a helm order in its first sample rose there.
+                let begin = (0..=i)
                     .rev()
                     .find(|&k| {
                         before[k][4].abs() >= RUDDER_ORDER_DEG
-                            && before[k - 1][4].abs() < RUDDER_ORDER_DEG
+                            && (k == 0 || before[k - 1][4].abs() < RUDDER_ORDER_DEG)
                     })
                     .map_or(before[i], |k| before[k]);
                 let t_begin = begin[0];
@@ -129,7 +130,22 @@ pub fn evaluate(
                     }
                 }
                 (Some(_), Some(size)) => {
-                    if first_range < action_distance && first_tcpa < settings.action_tcpa_s {
+                    let at_once = first_t.is_some_and(|t| {
+                        t <= first[0] + settings.immediate_action_s
+                            && in_action_window(
+                                world,
+                                j,
+                                &start,
+                                psi0,
+                                own_speed_mps,
+                                first[0],
+                                settings,
+                            )
+                    });
+                    if first_range < action_distance
+                        && first_tcpa < settings.action_tcpa_s
+                        && !at_once
+                    {
                         violations.push(Violation::LateAction {
                             range_m: first_range,
                             action_distance_m: action_distance,
@@ -192,6 +208,26 @@ pub fn evaluate(
         });
     }
     out
+}
+
+/// True when ship `j` is inside the give-way ship's action window — range below the action
+/// distance and time to the closest approach below the action TCPA — seen from the own ship at
+/// `p` on `heading_deg` at `t_s`: an action begun there is late unless the encounter began there
+/// and the action comes at once ([`ColregsSettings::immediate_action_s`]).
+pub fn in_action_window(
+    world: &World,
+    j: usize,
+    p: &Point2<f64>,
+    heading_deg: f64,
+    own_speed_mps: f64,
+    t_s: f64,
+    settings: &ColregsSettings,
+) -> bool {
+    let s = &world.ships()[j];
+    let q = s.position_at(t_s) - p;
+    let w = s.velocity - heading_unit(deg_to_rad(heading_deg)) * own_speed_mps;
+    q.norm() < settings.action_distance_ratio * world.domain_sum_m(j)
+        && cpa(&q, &w).1 < settings.action_tcpa_s
 }
 
 /// Where the own track first crosses the course line of a ship (`start`, `velocity`): ahead of

@@ -48,7 +48,7 @@ pub use classify::{
     classify, classify_bearings, cpa, relative_bearings, stand_on_action_permitted,
     stand_on_excused,
 };
-pub use evaluate::{crossing_of_course_line, evaluate};
+pub use evaluate::{crossing_of_course_line, evaluate, in_action_window};
 pub use report::{EncounterKind, EncounterReport, Passed, Role, Violation};
 
 /// A rudder angle at least this is a helm order (deg); below it the helm is amidships.
@@ -85,6 +85,12 @@ pub struct ColregsSettings {
     /// the courses of that moment is still above this (s): 8 min, the time a 6 m/s ship needs
     /// to close 4.5 km head-on at 9.4 m/s. Either makes an action early.
     pub action_tcpa_s: f64,
+    /// Where the encounter already begins inside the action distance and the action TCPA (a
+    /// ship met late, or a plan made late), acting early is no longer possible and the duty is
+    /// to act at once: a first action whose helm order comes within this time of the track's
+    /// start (s) is not late. 30 s: a watch officer's reaction time, and a quarter of the time
+    /// one cell of the default library takes.
+    pub immediate_action_s: f64,
     /// The stand-on ship may act alone once the range is below this many domain sums (rule
     /// 17(a)(ii)); 2 × 1.5 km = 3 km.
     pub action_permitted_ratio: f64,
@@ -117,6 +123,7 @@ impl Default for ColregsSettings {
             risk_horizon_s: 2400.0,
             action_distance_ratio: 3.0,
             action_tcpa_s: 480.0,
+            immediate_action_s: 30.0,
             action_permitted_ratio: 2.0,
             permitted_tcpa_s: 300.0,
             in_extremis_ratio: 1.25,
@@ -139,6 +146,7 @@ impl ColregsSettings {
             ("action_distance_ratio", self.action_distance_ratio),
             ("action_permitted_ratio", self.action_permitted_ratio),
             ("action_tcpa_s", self.action_tcpa_s),
+            ("immediate_action_s", self.immediate_action_s),
             ("permitted_tcpa_s", self.permitted_tcpa_s),
             ("in_extremis_ratio", self.in_extremis_ratio),
             ("min_alteration_deg", self.min_alteration_deg),
@@ -160,6 +168,13 @@ impl ColregsSettings {
                 "risk_horizon_s",
                 self.risk_horizon_s,
                 "must be above 0 and at most 86400 s (one day)",
+            );
+        }
+        if self.immediate_action_s > 600.0 {
+            return bad(
+                "immediate_action_s",
+                self.immediate_action_s,
+                "must be at most 600 s (ten minutes is not at once)",
             );
         }
         if self.in_extremis_ratio < 1.0 {

@@ -86,6 +86,19 @@ impl<'a> SearchPlanner<'a> {
             })
             .collect();
         let kinds = classes.iter().map(|c| c.0).collect();
+        let inside_at_start = (0..self.world.ships().len())
+            .map(|j| {
+                colregs::in_action_window(
+                    &self.world,
+                    j,
+                    &start.point(),
+                    start.heading_deg,
+                    p.speed_mps(),
+                    0.0,
+                    &self.colregs,
+                )
+            })
+            .collect();
         let margin =
             sc.settings.clearance_m + PLANNING_BUFFER_RATIO * r_m + TANGENT_MARGIN_RATIO * r_m;
         let Ok(zero) = lib.interpolate(0.0) else {
@@ -133,6 +146,7 @@ impl<'a> SearchPlanner<'a> {
                 enabled: self.colregs.enabled,
                 kinds,
                 classes,
+                inside_at_start,
                 start: start.point(),
                 psi0_deg: start.heading_deg,
                 speed_mps: p.speed_mps(),

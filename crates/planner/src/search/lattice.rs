@@ -59,6 +59,20 @@ pub(super) struct Run {
     pub(super) depth_limited: bool,
 }
 
+impl Run {
+    /// Length of the plan found (m): the sailed distance to its last state plus its
+    /// completion; infinite when there is none.
+    pub(super) fn plan_length_m(&self) -> f64 {
+        self.best.as_ref().map_or(f64::INFINITY, |(_, last, tail)| {
+            self.nodes[*last].sailed_m
+                + tail
+                    .iter()
+                    .map(|s| crate::world::track_length_m(&s.track))
+                    .sum::<f64>()
+        })
+    }
+}
+
 /// A bucket key: x, y, heading and time buckets, and the acted-bits.
 pub(super) type Key = (i64, i64, i64, i64, u8);
 

@@ -179,7 +179,7 @@ impl<'a> SearchPlanner<'a> {
             }
             // What earlier phases left unused (a lattice closed early) goes to this one.
             let budget = budget + spare;
-            let r = self.run(&ctx, started, strict, w, budget);
+            let r = self.run(&ctx, started, strict, w, budget, None);
             spare = budget.saturating_sub(r.expansions);
             expansions += r.expansions;
             checked += r.checked;
@@ -193,6 +193,38 @@ impl<'a> SearchPlanner<'a> {
             }
             if proven {
                 skip_strict = true;
+            }
+        }
+        // In static water, a plan far from the heuristic's bound is searched for once more
+        // with weight 1, pruned by its cost ([`SearchSettings::refine_above_ratio`]).
+        let refine = match (self.settings.refine_above_ratio, result.as_ref()) {
+            (Some(ratio), Some((SearchPhase::Weighted, r))) if self.world.ships().is_empty() => {
+                let h0 = ctx.heuristic(&ctx.start);
+                r.best
+                    .as_ref()
+                    .filter(|_| r.plan_length_m() > ratio * h0)
+                    .map(|b| b.0)
+            }
+            _ => None,
+        };
+        let budget = self
+            .settings
+            .refine_max_expansions
+            .min(total.saturating_sub(expansions));
+        if let Some(cost) = refine.filter(|_| weight > 1.0 && budget > 0) {
+            let again = self.run(&ctx, started, false, 1.0, budget, Some(cost));
+            expansions += again.expansions;
+            checked += again.checked;
+            // Only a plan better on both counts replaces the first: cheaper, and shorter,
+            // which is what the second search was run for (a cheaper plan may trade length
+            // for fewer steering actions; the first plan's cost already weighs that trade).
+            let first_length = result
+                .as_ref()
+                .map_or(f64::INFINITY, |(_, r)| r.plan_length_m());
+            if again.best.as_ref().is_some_and(|(c, _, _)| *c < cost)
+                && again.plan_length_m() < first_length
+            {
+                result = Some((SearchPhase::Refined, again));
             }
         }
         // `phases` is never empty and its first entry always runs; kept total, not assumed.

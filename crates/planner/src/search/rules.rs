@@ -14,6 +14,8 @@ pub(super) struct Rules {
     pub(super) kinds: Vec<EncounterKind>,
     /// The classification at t = 0: (kind, DCPA, TCPA) per ship.
     pub(super) classes: Vec<(EncounterKind, f64, f64)>,
+    /// Per ship: the plan begins inside its action window ([`colregs::in_action_window`]).
+    pub(super) inside_at_start: Vec<bool>,
     pub(super) start: Point2<f64>,
     pub(super) psi0_deg: f64,
     pub(super) speed_mps: f64,
@@ -91,7 +93,12 @@ impl Rules {
                 let tcpa = colregs::cpa(&q, &(s.velocity - own_v)).1;
                 match kind.role() {
                     Role::GiveWay => {
-                        if range < st.action_distance_ratio * sum && tcpa < st.action_tcpa_s {
+                        // Begun at once where the encounter began inside the window: not late.
+                        let at_once = t0 <= st.immediate_action_s && self.inside_at_start[j];
+                        if range < st.action_distance_ratio * sum
+                            && tcpa < st.action_tcpa_s
+                            && !at_once
+                        {
                             cost += st.late_or_small_weight * self.r_m;
                         }
                         if dev.abs() < st.min_alteration_deg + ALTERATION_PLANNING_MARGIN_DEG {

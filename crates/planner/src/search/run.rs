@@ -6,7 +6,8 @@ use super::*;
 impl SearchPlanner<'_> {
     /// One search from the start with heuristic weight `weight` and at most `budget`
     /// expansions; `strict` prunes every edge and completion that breaks a rule. `started` is
-    /// when the plan began (the wall-clock budget counts from it).
+    /// when the plan began (the wall-clock budget counts from it). `bound`: the cost of a plan
+    /// already in hand; a state whose admissible estimate g + h reaches it is not opened.
     pub(super) fn run(
         &self,
         ctx: &Ctx<'_>,
@@ -14,6 +15,7 @@ impl SearchPlanner<'_> {
         strict: bool,
         weight: f64,
         budget: usize,
+        bound: Option<f64>,
     ) -> Run {
         let p = self.planner;
         let (start, tol, r_m) = (ctx.start, ctx.tol_m, ctx.r_m);
@@ -158,8 +160,12 @@ impl SearchPlanner<'_> {
                 if closed.contains(&ck) || best_g.get(&ck).is_some_and(|b| *b <= g) {
                     continue;
                 }
+                let hc = h(&child.pose);
+                if bound.is_some_and(|b| g + hc >= b) {
+                    continue;
+                }
                 best_g.insert(ck, g);
-                let f = g + weight * h(&child.pose);
+                let f = g + weight * hc;
                 nodes.push(child);
                 open.push(Open {
                     f,

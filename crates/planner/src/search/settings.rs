@@ -45,6 +45,15 @@ pub struct SearchSettings {
     /// shortest way to the destination as the heuristic and its first tangent as an action;
     /// false: the straight-line heuristic alone.
     pub visibility_graph: bool,
+    /// In static water, when the plan a weighted search found is longer than this many times
+    /// the admissible heuristic's distance at the start, search once more with weight 1 (A*,
+    /// pruned by the plan in hand) on what is left of the budget, at most
+    /// [`Self::refine_max_expansions`], and keep the cheaper plan. `None`: never. The default
+    /// 1.15 is the path-length target of `docs/validation.md`: a plan within it is not searched
+    /// again, so the quick plans of open water pay nothing.
+    pub refine_above_ratio: Option<f64>,
+    /// Expansion budget of that second search.
+    pub refine_max_expansions: usize,
 }
 
 impl Default for SearchSettings {
@@ -65,6 +74,8 @@ impl Default for SearchSettings {
             compliant_first_share: 0.5,
             fallback_weight: DEFAULT_FALLBACK_WEIGHT,
             visibility_graph: true,
+            refine_above_ratio: Some(1.15),
+            refine_max_expansions: 5_000,
         }
     }
 }
@@ -117,6 +128,22 @@ impl SearchSettings {
             if !w.is_finite() || !(1.0..=10.0).contains(&w) {
                 return bad("heuristic_weight", w, "must be from 1 to 10");
             }
+        }
+        if let Some(r) = self.refine_above_ratio {
+            if !r.is_finite() || r < 1.0 {
+                return bad(
+                    "refine_above_ratio",
+                    r,
+                    "must be a finite ratio of at least 1 (or absent: no refinement)",
+                );
+            }
+        }
+        if self.refine_max_expansions > 10_000_000 {
+            return bad(
+                "refine_max_expansions",
+                self.refine_max_expansions as f64,
+                "must be at most 10000000",
+            );
         }
         if !(1.0..=10.0).contains(&self.fallback_weight) {
             return bad(
@@ -172,8 +199,8 @@ pub struct SearchStats {
     pub phase: SearchPhase,
 }
 
-/// The phases of a search (see [`SearchSettings::compliant_first_share`] and
-/// [`SearchSettings::fallback_weight`]).
+/// The phases of a search (see [`SearchSettings::compliant_first_share`],
+/// [`SearchSettings::fallback_weight`] and [`SearchSettings::refine_above_ratio`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 #[non_exhaustive]
@@ -184,6 +211,9 @@ pub enum SearchPhase {
     Weighted,
     /// The rules as weighted costs, the fallback weight.
     Fallback,
+    /// Static water: the weighted search's plan, searched again with weight 1 and found
+    /// cheaper ([`SearchSettings::refine_above_ratio`]).
+    Refined,
 }
 
 /// The heuristic weight with moving ships when the settings name none (see

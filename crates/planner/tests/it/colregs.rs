@@ -10,12 +10,10 @@
 //! every 5 s; a turn is an instantaneous heading change at a sample, which carries a ±20°
 //! rudder marker (+ starboard), so the helm order and the heading change fall on the same time.
 //!
-//! Disputed (ignored, see the report of the check): every track with a turn. The brief's
-//! convention is that a rudder of at least 0.5° marks the helm order, so an action begins at the
-//! first such sample; the evaluator dates it one sample earlier, where the rudder is still
-//! amidships and the heading unchanged, which moves every range at an action by one sample and
-//! flips the verdicts that sit near a threshold (late action, acted early, in extremis). Both
-//! track forms are kept: an instantaneous turn ([`track`]) and a one-sample arc ([`arc_track`]).
+//! An action begins at the first sample of the helm order's rising edge (a rudder of at least
+//! 0.5°): the sample that carries the marker, or the track's first sample when the marker is
+//! already there (the track starts steady). Both track forms are kept: an instantaneous turn
+//! ([`track`]) and a one-sample arc ([`arc_track`]).
 //!
 //! Shorthand in the derivations: p = target − own (m), w = v_target − v_own (m/s),
 //! TCPA = −p·w / |w|², DCPA = |p × w| / |w|; s40 = sin 40° = 0.6428, c40 = cos 40° = 0.7660,
@@ -866,6 +864,60 @@ fn crossing_give_way_action_inside_the_action_distance_is_late_arc() {
         violations: &[V::Late(565.685)],
     };
     check(&[gw()], &arc_track(&[(520.0, 60.0)], 1200.0), 0, w);
+}
+// An encounter that begins inside the action window: target at (400, 400) on 270 at 5 m/s;
+// collision at (0, 400) at 80 s. At t = 0: p = (400, 400), range 565.69 < 3 D = 600, w = (−5, −5),
+// TCPA = 4000/50 = 80 s < 480: acting early is impossible, acting at once (helm order within
+// `immediate_action_s` = 30 s of the start) is not late. β = +45°, α = −45°: crossing give-way.
+
+fn inside() -> MovingShip {
+    ship(400.0, 400.0, 270.0, 5.0)
+}
+#[test]
+fn crossing_give_way_begun_inside_the_window_acting_at_once_is_not_late() {
+    // Heading 090 at 5 s (own (0, 25)): own (5(t − 5), 25), target (400 − 5t, 400); p = (425 −
+    // 10t, 375), least at t = 42.5 s: 375 m (before the turn the range is at least 530 m). Own
+    // stays on y = 25 and never crosses the target's course line y = 400.
+    let w = Want {
+        kind: EncounterKind::CrossingGiveWay,
+        cpa0: (0.0, 80.0),
+        first: First::At(5.0, 90.0),
+        min_distance_m: 375.0,
+        passed: None,
+        violations: &[],
+    };
+    check(&[inside()], &track(&[(5.0, 90.0)], 600.0), 0, w);
+}
+#[test]
+fn crossing_give_way_begun_inside_the_window_acting_after_35_s_is_late() {
+    // Heading 090 at 35 s: own (0, 175), target (225, 400), range 225√2 = 318.20 < 600, and on
+    // the old course w = (−5, −5), TCPA = 2250/50 = 45 s < 480: late (35 s > 30 s after the
+    // start). Then own (5(t − 35), 175), p = (575 − 10t, 225): least 225 m at t = 57.5 s.
+    let w = Want {
+        kind: EncounterKind::CrossingGiveWay,
+        cpa0: (0.0, 80.0),
+        first: First::At(35.0, 90.0),
+        min_distance_m: 225.0,
+        passed: None,
+        violations: &[V::Late(318.198)],
+    };
+    check(&[inside()], &track(&[(35.0, 90.0)], 600.0), 0, w);
+}
+#[test]
+fn a_helm_order_in_the_first_sample_begins_the_action_at_the_start() {
+    // As the at-once case, with the rudder marker already on the sample at t = 0 (the order
+    // given at the start, the heading changing by the next sample): the action begins at 0 s.
+    let mut t = track(&[(5.0, 90.0)], 600.0);
+    t[0][4] = 20.0;
+    let w = Want {
+        kind: EncounterKind::CrossingGiveWay,
+        cpa0: (0.0, 80.0),
+        first: First::At(0.0, 90.0),
+        min_distance_m: 375.0,
+        passed: None,
+        violations: &[],
+    };
+    check(&[inside()], &t, 0, w);
 }
 #[test]
 fn crossing_give_way_too_close_enters_the_domain() {
