@@ -40,11 +40,7 @@ fn fit_and_generate(c: &mut Criterion) {
     c.bench_function("fit/theta_of_delta_degree_selection_1_to_7", |b| {
         b.iter(|| cgtc_fit::select_degree(std::hint::black_box(&d), &t, 7).expect("fit"))
     });
-    let start = Pose {
-        x_east_m: 100.0,
-        y_north_m: 200.0,
-        heading_deg: 30.0,
-    };
+    let start = Pose::new(100.0, 200.0, 30.0);
     c.bench_function("generator/interpolated_cell", |b| {
         b.iter(|| {
             lib.generate(&start, std::hint::black_box(12.34))

@@ -15,6 +15,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::CellError;
 use crate::settings::CellSettings;
+use crate::splice::{Carry, Sensitivity};
 
 /// Longest simulated time of one cell, in multiples of R/u₀ (a cell that has not crossed its
 /// circle by then circles forever).
@@ -90,8 +91,31 @@ pub struct Cell {
     pub release_s: f64,
     /// Rule-1 residuals at the end.
     pub residuals: Residuals,
+    /// The state at the end relative to steady running (from a steady start): what the cell
+    /// passes to the next one laid at its end.
+    pub end_carry: Carry,
+    /// How the end moves when the start is not steady: the first-order correction that makes
+    /// cells laid end to end sail as one continuous run of their rudder orders
+    /// ([`crate::splice`]).
+    pub sensitivity: Sensitivity,
     /// The resampled track.
     pub track: CellTrack,
+}
+
+impl Cell {
+    /// For a start carrying `carry`: the end's correction in the cell frame (x m, y m,
+    /// heading deg) and the state the cell ends in.
+    pub fn carried(&self, carry: &Carry) -> ([f64; 3], Carry) {
+        let (d, e) = self.sensitivity.apply(carry);
+        (
+            d,
+            Carry {
+                v_mps: self.end_carry.v_mps + e[0],
+                r_radps: self.end_carry.r_radps + e[1],
+                du_mps: self.end_carry.du_mps + e[2],
+            },
+        )
+    }
 }
 
 /// Simulates cells of one vessel with fixed settings and hold time.
@@ -160,18 +184,13 @@ impl CellSimulator {
         let v = self.sim.ship().vessel();
         let u0 = v.service_speed_mps;
         let max_t = MAX_CELL_TIME_FACTOR * self.radius_m / u0 + self.release_s(rudder_deg, hold_s);
-        let sched = self.schedule(rudder_deg, hold_s, 0.0, max_t);
         let r2 = self.radius_m * self.radius_m;
-        let release = self.release_s(rudder_deg, hold_s);
-        let gain = self.checking_helm_gain_s;
-        let mut track = self.sim.run(
+        let mut track = self.run_from(
             ShipState::straight(0.0, 0.0, 0.0, u0),
-            |s| match gain {
-                Some(k) if s.t_s >= release => checking_helm(k, s),
-                _ => Helm::Schedule(&sched),
-            },
-            |s| s.x_east_m * s.x_east_m + s.y_north_m * s.y_north_m >= r2,
+            rudder_deg,
+            hold_s,
             max_t,
+            |s| s.x_east_m * s.x_east_m + s.y_north_m * s.y_north_m >= r2,
         )?;
         let n = track.len();
         let last = track[n - 1];
@@ -198,14 +217,47 @@ impl CellSimulator {
         Ok(track)
     }
 
+    /// The cell's helm (the rudder order, the release, and the checking helm if the settings
+    /// ask for it) from `initial` until `stop` or `max_t_s`, on the simulator's step grid.
+    pub(crate) fn run_from(
+        &self,
+        initial: ShipState,
+        rudder_deg: f64,
+        hold_s: f64,
+        max_t_s: f64,
+        stop: impl FnMut(&ShipState) -> bool,
+    ) -> Result<Vec<ShipState>, CellError> {
+        let sched = self.schedule(rudder_deg, hold_s, 0.0, max_t_s);
+        let release = self.release_s(rudder_deg, hold_s);
+        let gain = self.checking_helm_gain_s;
+        Ok(self.sim.run(
+            initial,
+            |s| match gain {
+                Some(k) if s.t_s >= release => checking_helm(k, s),
+                _ => Helm::Schedule(&sched),
+            },
+            stop,
+            max_t_s,
+        )?)
+    }
+
     /// The heading change (deg) of the cell, without building the whole cell.
     pub fn heading_change_deg(&self, rudder_deg: f64, hold_s: f64) -> Result<f64, CellError> {
         let track = self.run(rudder_deg, hold_s)?;
         Ok(rad_to_deg(track[track.len() - 1].heading_rad))
     }
 
-    /// Builds the cell for `rudder_deg` with hold time `hold_s`.
+    /// Builds the cell for `rudder_deg` with hold time `hold_s`, with its [`Sensitivity`]
+    /// (six more simulations of the cell).
     pub fn cell(&self, rudder_deg: f64, hold_s: f64) -> Result<Cell, CellError> {
+        let mut c = self.cell_shape(rudder_deg, hold_s)?;
+        c.sensitivity = self.sensitivity_at(rudder_deg, hold_s, c.duration_s)?;
+        Ok(c)
+    }
+
+    /// The cell without its sensitivity (left at zero): its track, end and residuals, for a
+    /// caller that needs only those (the identification's fit, the sensitivity itself).
+    pub fn cell_shape(&self, rudder_deg: f64, hold_s: f64) -> Result<Cell, CellError> {
         let states = self.run(rudder_deg, hold_s)?;
         let v = self.sim.ship().vessel();
         let u0 = v.service_speed_mps;
@@ -263,6 +315,12 @@ impl CellSimulator {
                 yaw_rate_nd: end.r_radps * l / end.speed_mps(),
                 rudder_deg: rad_to_deg(end.rudder_rad),
             },
+            end_carry: Carry {
+                v_mps: end.v_mps,
+                r_radps: end.r_radps,
+                du_mps: end.u_mps - u0,
+            },
+            sensitivity: Sensitivity::default(),
             track,
         })
     }

@@ -15,8 +15,12 @@ use serde::{Deserialize, Serialize};
 use crate::cell::{Cell, CellSimulator, CellTrack};
 use crate::error::CellError;
 use crate::library::CellLibrary;
+use crate::splice::Carry;
 
-/// A pose in the world frame.
+/// A pose in the world frame, with the state the ship is in there relative to steady straight
+/// running ([`Carry`]): steady at a start, a cell's end state at a cell's end. A cell laid at a
+/// pose starts from that state ([`Cell::lay_at`], [`CellLibrary::generate`]), so cells laid end
+/// to end sail as one continuous run of their rudder orders, to first order in the residuals.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Pose {
     /// East (m).
@@ -25,9 +29,23 @@ pub struct Pose {
     pub y_north_m: f64,
     /// Heading, clockwise from north (deg).
     pub heading_deg: f64,
+    /// The state carried from the cell that ended here (not written: a plan's poses are for
+    /// reading, and a pose read back starts steady).
+    #[serde(skip)]
+    pub carry: Carry,
 }
 
 impl Pose {
+    /// A pose in steady straight running.
+    pub fn new(x_east_m: f64, y_north_m: f64, heading_deg: f64) -> Pose {
+        Pose {
+            x_east_m,
+            y_north_m,
+            heading_deg,
+            carry: Carry::STEADY,
+        }
+    }
+
     /// The position as a point.
     pub fn point(&self) -> Point2<f64> {
         Point2::new(self.x_east_m, self.y_north_m)
@@ -64,46 +82,160 @@ pub struct WorldCell {
     pub track: Vec<[f64; 5]>,
 }
 
-fn lay(cell_like: &Cell, start: &Pose) -> WorldCell {
-    let tr: &CellTrack = &cell_like.track;
-    // The frame of `start` once (what `Pose::to_world` computes per point).
+/// The correction of a cell laid at a pose that carries `carry`: the end's shift in the cell
+/// frame (x m, y m, heading deg) and the end state. Between start and end the shift grows with
+/// the fraction of the duration (the response to the start state builds up along the cell; the
+/// samples move by at most the end's shift, which the planners' buffers and the audit's
+/// re-simulation cover).
+struct Correction {
+    d: [f64; 3],
+    carry: Carry,
+}
+
+impl Correction {
+    fn of(cell: &Cell, start: &Pose) -> Correction {
+        let (d, carry) = cell.carried(&start.carry);
+        Correction { d, carry }
+    }
+
+    fn interpolated(a: &Cell, b: &Cell, w: f64, start: &Pose) -> Correction {
+        let s = a.sensitivity.lerp(&b.sensitivity, w);
+        let (d, e) = s.apply(&start.carry);
+        let own = a.end_carry.lerp(&b.end_carry, w);
+        Correction {
+            d,
+            carry: Carry {
+                v_mps: own.v_mps + e[0],
+                r_radps: own.r_radps + e[1],
+                du_mps: own.du_mps + e[2],
+            },
+        }
+    }
+}
+
+/// Lays `n` cell-frame samples `[t, x, y, heading change, rudder]` at `start` with `corr`.
+fn lay_samples(
+    n: usize,
+    sample: impl Fn(usize) -> [f64; 5],
+    start: &Pose,
+    corr: &Correction,
+    duration_s: f64,
+) -> Vec<[f64; 5]> {
     let fwd = heading_unit(deg_to_rad(start.heading_deg));
     let stbd = Vector2::new(fwd.y, -fwd.x);
     let origin = start.point();
-    let track = (0..tr.len())
+    (0..n)
         .map(|i| {
-            let p = origin + fwd * tr.y_m[i] + stbd * tr.x_m[i];
+            // [t, x, y, heading change, rudder] in the cell frame.
+            let [t, x, y, h, rudder] = sample(i);
+            let f = if duration_s > 0.0 {
+                (t / duration_s).clamp(0.0, 1.0)
+            } else {
+                1.0
+            };
+            let p = origin + fwd * (y + f * corr.d[1]) + stbd * (x + f * corr.d[0]);
+            [t, p.x, p.y, start.heading_deg + h + f * corr.d[2], rudder]
+        })
+        .collect()
+}
+
+fn lay(cell_like: &Cell, start: &Pose) -> WorldCell {
+    let tr: &CellTrack = &cell_like.track;
+    let corr = Correction::of(cell_like, start);
+    let track = lay_samples(
+        tr.len(),
+        |i| {
             [
                 tr.t_s[i],
-                p.x,
-                p.y,
-                start.heading_deg + tr.heading_deg[i],
+                tr.x_m[i],
+                tr.y_m[i],
+                tr.heading_deg[i],
                 tr.rudder_deg[i],
             ]
-        })
-        .collect();
-    let end = start.to_world(cell_like.end_x_m, cell_like.end_y_m);
+        },
+        start,
+        &corr,
+        cell_like.duration_s,
+    );
+    finish(
+        cell_like.rudder_deg,
+        (cell_like.heading_change_deg, cell_like.central_angle_deg),
+        (cell_like.end_x_m, cell_like.end_y_m),
+        cell_like.duration_s,
+        cell_like.release_s,
+        start,
+        &corr,
+        track,
+    )
+}
+
+/// The laid cell from its nominal end (cell frame) and the correction.
+#[allow(clippy::too_many_arguments)]
+fn finish(
+    rudder_deg: f64,
+    (theta_deg, alpha_deg): (f64, f64),
+    (ex, ey): (f64, f64),
+    duration_s: f64,
+    release_s: f64,
+    start: &Pose,
+    corr: &Correction,
+    track: Vec<[f64; 5]>,
+) -> WorldCell {
+    let (x, y) = (ex + corr.d[0], ey + corr.d[1]);
+    let heading_change_deg = theta_deg + corr.d[2];
+    let end = start.to_world(x, y);
     WorldCell {
-        rudder_deg: cell_like.rudder_deg,
-        heading_change_deg: cell_like.heading_change_deg,
-        central_angle_deg: cell_like.central_angle_deg,
+        rudder_deg,
+        heading_change_deg,
+        // From a steady start the nominal angle itself (bit for bit), else the shifted end's.
+        central_angle_deg: if corr.d == [0.0; 3] {
+            alpha_deg
+        } else {
+            cgtc_mmg::frame::rad_to_deg(x.atan2(y))
+        },
         start: *start,
         end: Pose {
             x_east_m: end.x,
             y_north_m: end.y,
-            heading_deg: start.heading_deg + cell_like.heading_change_deg,
+            heading_deg: start.heading_deg + heading_change_deg,
+            carry: corr.carry,
         },
-        duration_s: cell_like.duration_s,
-        release_s: cell_like.release_s,
+        duration_s,
+        release_s,
         track,
     }
 }
 
 impl Cell {
-    /// This cell (in its own frame) laid at `start` in the world: what [`CellLibrary::generate`]
-    /// does after interpolating, for a caller that lays the same cell at many poses.
+    /// This cell (in its own frame) laid at `start` in the world, from the state `start`
+    /// carries: what [`CellLibrary::generate`] does after interpolating, for a caller that lays
+    /// the same cell at many poses.
     pub fn lay_at(&self, start: &Pose) -> WorldCell {
         lay(self, start)
+    }
+
+    /// The end pose (with its carried state) of this cell laid at `start`, without the track;
+    /// the same numbers as `self.lay_at(start).end`.
+    pub fn end_at(&self, start: &Pose) -> Pose {
+        let corr = Correction::of(self, start);
+        finish(
+            self.rudder_deg,
+            (self.heading_change_deg, self.central_angle_deg),
+            (self.end_x_m, self.end_y_m),
+            self.duration_s,
+            self.release_s,
+            start,
+            &corr,
+            Vec::new(),
+        )
+        .end
+    }
+
+    /// Largest shift of any sample of this cell laid at `start` against the same cell laid
+    /// from steady running (m): bounded by the end's shift.
+    pub fn carry_shift_m(&self, start: &Pose) -> f64 {
+        let (d, _) = self.carried(&start.carry);
+        d[0].hypot(d[1])
     }
 }
 
@@ -180,6 +312,8 @@ impl CellLibrary {
                 yaw_rate_nd: lerp(a.residuals.yaw_rate_nd, b.residuals.yaw_rate_nd),
                 rudder_deg: 0.0,
             },
+            end_carry: a.end_carry.lerp(&b.end_carry, w),
+            sensitivity: a.sensitivity.lerp(&b.sensitivity, w),
             track,
         })
     }
@@ -206,43 +340,39 @@ impl CellLibrary {
         let r = self.settings.radius_m;
         let (ex, ey) = (r * deg_to_rad(alpha).sin(), r * deg_to_rad(alpha).cos());
         let (ta, tb) = (&a.track, &b.track);
-        let fwd = heading_unit(deg_to_rad(start.heading_deg));
-        let stbd = Vector2::new(fwd.y, -fwd.x);
-        let origin = start.point();
         let n = ta.len().min(tb.len());
-        let track = (0..n)
-            .map(|i| {
+        let corr = Correction::interpolated(a, b, w, start);
+        let duration_s = lerp(a.duration_s, b.duration_s);
+        let track = lay_samples(
+            n,
+            |i| {
                 let (x, y) = if i + 1 == n {
                     (ex, ey)
                 } else {
                     (lerp(ta.x_m[i], tb.x_m[i]), lerp(ta.y_m[i], tb.y_m[i]))
                 };
-                let p = origin + fwd * y + stbd * x;
                 [
                     lerp(ta.t_s[i], tb.t_s[i]),
-                    p.x,
-                    p.y,
-                    start.heading_deg + lerp(ta.heading_deg[i], tb.heading_deg[i]),
+                    x,
+                    y,
+                    lerp(ta.heading_deg[i], tb.heading_deg[i]),
                     lerp(ta.rudder_deg[i], tb.rudder_deg[i]),
                 ]
-            })
-            .collect();
-        let heading_change_deg = lerp(a.heading_change_deg, b.heading_change_deg);
-        let end = start.to_world(ex, ey);
-        Ok(WorldCell {
-            rudder_deg,
-            heading_change_deg,
-            central_angle_deg: alpha,
-            start: *start,
-            end: Pose {
-                x_east_m: end.x,
-                y_north_m: end.y,
-                heading_deg: start.heading_deg + heading_change_deg,
             },
-            duration_s: lerp(a.duration_s, b.duration_s),
-            release_s: rudder_deg.abs() / self.rudder_rate_degps + self.hold_time_s,
+            start,
+            &corr,
+            duration_s,
+        );
+        Ok(finish(
+            rudder_deg,
+            (lerp(a.heading_change_deg, b.heading_change_deg), alpha),
+            (ex, ey),
+            duration_s,
+            rudder_deg.abs() / self.rudder_rate_degps + self.hold_time_s,
+            start,
+            &corr,
             track,
-        })
+        ))
     }
 }
 

@@ -201,7 +201,7 @@ pub fn fig13_response(
     let mut heading_deg = Vec::with_capacity(FIG13_RUDDER_DEG.len());
     let mut max_yaw: f64 = 0.0;
     for d in FIG13_RUDDER_DEG {
-        let c = cs.cell(d, hold)?;
+        let c = cs.cell_shape(d, hold)?;
         heading_deg.push(c.heading_change_deg);
         max_yaw = max_yaw.max(c.residuals.yaw_rate_nd.abs());
     }

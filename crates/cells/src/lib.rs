@@ -49,6 +49,7 @@ pub use library::{
 };
 pub use relations::{Relation, RelationalFunctions};
 pub use settings::{CellSettings, Tolerances};
+pub use splice::{Carry, Sensitivity};
 
 /// The libraries committed in `crates/cells/libraries/` and embedded in the crate: name, vessel,
 /// radius (m), file name and text.
@@ -97,7 +98,7 @@ impl BundledLibrary {
 /// ```
 /// let lib = cgtc_cells::default_library()?;
 /// // Every cell ends on the circle of radius R about its start (the circle grid).
-/// let start = cgtc_cells::Pose { x_east_m: 100.0, y_north_m: -50.0, heading_deg: 30.0 };
+/// let start = cgtc_cells::Pose::new(100.0, -50.0, 30.0);
 /// let cell = lib.generate(&start, 12.5)?;
 /// let r = (cell.end.x_east_m - 100.0).hypot(cell.end.y_north_m + 50.0);
 /// assert!((r - lib.settings.radius_m).abs() < 1e-6 * lib.settings.radius_m);

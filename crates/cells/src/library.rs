@@ -14,7 +14,7 @@ use crate::settings::{implied_cell_count, max_cells_for, CellSettings, MAX_HEADI
 
 /// Version of the file format and of the generator; part of the fingerprint, so a change of
 /// either invalidates committed libraries.
-pub const FORMAT_VERSION: u32 = 1;
+pub const FORMAT_VERSION: u32 = 2;
 
 /// Tolerance of the hold-time calibration (s) and of the starboard cut (deg of rudder).
 pub const CALIBRATION_TOLERANCE: f64 = 1e-9;

@@ -32,8 +32,15 @@
 //! | ten −35° | 1.07 m, +0.148° | 0.14 m, +0.019° | 0.000 m, −0.0000° |
 //! | mixed ten | 2.04 m, −0.062° | 2.17 m, +0.052° | 0.017 m, −0.0004° |
 //!
-//! (six +22° cells at the end poses: 3.64 m, −0.279°, the measurement on main.) The
-//! planner does not use either yet: it lays each cell at the previous end pose.
+//! (six +22° cells at the end poses: 3.64 m, −0.279°, the measurement on main.)
+//!
+//! The planners use the sensitivity: every library cell stores its end state
+//! ([`crate::Cell::end_carry`]) and its [`Sensitivity`], a [`Pose`] carries the state the ship
+//! is in there ([`Carry`]), and [`crate::Cell::lay_at`] / [`crate::CellLibrary::generate`] lay a
+//! cell from that state and hand the end state on in the end pose. Laid so (test
+//! `library_cells_laid_at_carried_poses_match_one_continuous_run`), ten +22° cells end 0.017 m
+//! and 0.0014° from the continuous run, ten −35° cells 0.000 m, and the mixed ten, most of them
+//! interpolated between library cells, 0.19 m and 0.003°.
 
 use cgtc_mmg::frame::rad_to_deg;
 use cgtc_mmg::{Helm, RudderCommand, RudderSchedule, ShipState};
@@ -66,11 +73,7 @@ impl Tail {
     /// The virtual start of the next cell when this cell ends at `end`.
     pub fn next_start(&self, end: &Pose) -> Pose {
         let p = end.to_world(self.x_m, self.y_m);
-        Pose {
-            x_east_m: p.x,
-            y_north_m: p.y,
-            heading_deg: end.heading_deg + self.heading_deg,
-        }
+        Pose::new(p.x, p.y, end.heading_deg + self.heading_deg)
     }
 }
 
@@ -111,15 +114,77 @@ pub const SENSITIVITY_PERTURBATION: f64 = 1e-3;
 /// state at the cell's (nominal) end time with respect to the start's sway v, yaw rate r and surge
 /// u. Rows: end x (m, cell frame), end y (m), end heading (deg), end v (m/s), end r (rad/s),
 /// end u (m/s); columns: start v (m/s), r (rad/s), u (m/s).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Sensitivity {
     /// The 6 × 3 derivative matrix, row-major.
     pub d_end: [[f64; 3]; 6],
 }
 
+impl Sensitivity {
+    /// For a start carrying `c`: the change of the end (x m and y m in the cell frame, heading
+    /// deg) and of the end state (v m/s, r rad/s, u m/s).
+    pub fn apply(&self, c: &Carry) -> ([f64; 3], [f64; 3]) {
+        let x = [c.v_mps, c.r_radps, c.du_mps];
+        let row =
+            |i: usize| self.d_end[i][0] * x[0] + self.d_end[i][1] * x[1] + self.d_end[i][2] * x[2];
+        ([row(0), row(1), row(2)], [row(3), row(4), row(5)])
+    }
+
+    /// Linear interpolation towards `other` by `w` (0: self, 1: other).
+    pub fn lerp(&self, other: &Sensitivity, w: f64) -> Sensitivity {
+        let mut d_end = self.d_end;
+        for (row, o) in d_end.iter_mut().zip(&other.d_end) {
+            for (a, b) in row.iter_mut().zip(o) {
+                *a += (b - *a) * w;
+            }
+        }
+        Sensitivity { d_end }
+    }
+}
+
+/// The ship's state at a cell end relative to steady straight running at u₀: sway, yaw rate and
+/// surge excess. Rule 1 bounds it (|v|/u₀, |r| L/U and |u − u₀|/u₀ below the tolerances); laid
+/// end to end, each cell passes it to the next through its [`Sensitivity`], and a pose that
+/// carries it ([`Pose::carry`]) describes the ship completely to first order.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Carry {
+    /// Sway v (m/s).
+    pub v_mps: f64,
+    /// Yaw rate r (rad/s, positive to starboard).
+    pub r_radps: f64,
+    /// Surge u − u₀ (m/s).
+    pub du_mps: f64,
+}
+
+impl Carry {
+    /// Steady straight running: nothing carried.
+    pub const STEADY: Carry = Carry {
+        v_mps: 0.0,
+        r_radps: 0.0,
+        du_mps: 0.0,
+    };
+
+    /// Linear interpolation towards `other` by `w`.
+    pub fn lerp(&self, other: &Carry, w: f64) -> Carry {
+        let l = |a: f64, b: f64| a + (b - a) * w;
+        Carry {
+            v_mps: l(self.v_mps, other.v_mps),
+            r_radps: l(self.r_radps, other.r_radps),
+            du_mps: l(self.du_mps, other.du_mps),
+        }
+    }
+
+    /// True when every component is finite.
+    pub fn is_finite(&self) -> bool {
+        self.v_mps.is_finite() && self.r_radps.is_finite() && self.du_mps.is_finite()
+    }
+}
+
 impl CellSimulator {
     /// The state at `duration_s` of the cell of `rudder_deg` started from straight running
-    /// with the start state changed by (dv, dr, du).
+    /// with the start state changed by (dv, dr, du), on the cell's own helm and step grid.
     fn state_at(
         &self,
         rudder_deg: f64,
@@ -131,17 +196,34 @@ impl CellSimulator {
         let mut s0 = ShipState::straight(0.0, 0.0, 0.0, u0 + start[2]);
         s0.v_mps = start[0];
         s0.r_radps = start[1];
-        let sched = self.schedule(rudder_deg, hold_s, 0.0, duration_s);
-        let track = self.simulator().run_schedule_aligned(s0, &sched)?;
-        Ok(track[track.len() - 1])
+        let track = self.run_from(s0, rudder_deg, hold_s, duration_s, |_| false)?;
+        // The step grid runs past the end by less than a step: interpolate back to it.
+        let n = track.len();
+        let (a, b) = (track[n.saturating_sub(2)], track[n - 1]);
+        let f = if b.t_s > a.t_s {
+            ((duration_s - a.t_s) / (b.t_s - a.t_s)).clamp(0.0, 1.0)
+        } else {
+            1.0
+        };
+        Ok(a.lerp(&b, f))
     }
 
     /// The [`Sensitivity`] of the cell of `rudder_deg` (central differences about the steady
     /// start, at the cell's own duration).
     pub fn sensitivity(&self, rudder_deg: f64, hold_s: f64) -> Result<Sensitivity, CellError> {
+        let duration = self.cell_shape(rudder_deg, hold_s)?.duration_s;
+        self.sensitivity_at(rudder_deg, hold_s, duration)
+    }
+
+    /// [`Self::sensitivity`] for a cell whose duration is known.
+    pub(crate) fn sensitivity_at(
+        &self,
+        rudder_deg: f64,
+        hold_s: f64,
+        duration_s: f64,
+    ) -> Result<Sensitivity, CellError> {
         let v = self.simulator().ship().vessel();
         let u0 = v.service_speed_mps;
-        let duration = self.cell(rudder_deg, hold_s)?.duration_s;
         let h = [
             SENSITIVITY_PERTURBATION * u0,
             SENSITIVITY_PERTURBATION * u0 / v.particulars.lpp_m,
@@ -152,8 +234,8 @@ impl CellSimulator {
             let (mut plus, mut minus) = ([0.0; 3], [0.0; 3]);
             plus[j] = h[j];
             minus[j] = -h[j];
-            let a = self.state_at(rudder_deg, hold_s, duration, plus)?;
-            let b = self.state_at(rudder_deg, hold_s, duration, minus)?;
+            let a = self.state_at(rudder_deg, hold_s, duration_s, plus)?;
+            let b = self.state_at(rudder_deg, hold_s, duration_s, minus)?;
             let rows = [
                 a.x_east_m - b.x_east_m,
                 a.y_north_m - b.y_north_m,
@@ -204,11 +286,7 @@ pub fn splice_error(
     splicing: Splicing,
 ) -> Result<SpliceError, CellError> {
     let u0 = cs.simulator().ship().vessel().service_speed_mps;
-    let mut pose = Pose {
-        x_east_m: 0.0,
-        y_north_m: 0.0,
-        heading_deg: 0.0,
-    };
+    let mut pose = Pose::new(0.0, 0.0, 0.0);
     let mut end = pose;
     let mut commands = Vec::with_capacity(2 * rudders_deg.len());
     let mut t0 = 0.0;
@@ -234,18 +312,14 @@ pub fn splice_error(
             cell.track.u_mps[n],
         ];
         if splicing == Splicing::Sensitivity {
-            let s = cs.sensitivity(d, hold_s)?;
+            let s = cell.sensitivity;
             for (i, row) in s.d_end.iter().enumerate() {
                 local[i] += row[0] * carried[0] + row[1] * carried[1] + row[2] * carried[2];
             }
             carried = [local[3], local[4], local[5] - u0];
         }
         let p = pose.to_world(local[0], local[1]);
-        end = Pose {
-            x_east_m: p.x,
-            y_north_m: p.y,
-            heading_deg: pose.heading_deg + local[2],
-        };
+        end = Pose::new(p.x, p.y, pose.heading_deg + local[2]);
         pose = match splicing {
             Splicing::Tail => cs.tail(d, hold_s)?.next_start(&end),
             Splicing::EndPose | Splicing::Sensitivity => end,

@@ -214,6 +214,12 @@ impl Check<'_> {
                 ));
             }
         }
+        self.finite(f("end_carry.v_mps"), c.end_carry.v_mps)?;
+        self.finite(f("end_carry.r_radps"), c.end_carry.r_radps)?;
+        self.finite(f("end_carry.du_mps"), c.end_carry.du_mps)?;
+        for (k, row) in c.sensitivity.d_end.iter().enumerate() {
+            self.all_finite(f(&format!("sensitivity.d_end[{k}]")), row)?;
+        }
         // Track: every array of the expected length, finite, time from 0 forward to the end.
         let tr = &c.track;
         let n = lib.settings.track_samples;
@@ -263,6 +269,29 @@ impl Check<'_> {
                 last_t,
                 format!("the last sample must be at the duration {} s", c.duration_s),
             ));
+        }
+        // The end state is the track's last sample, relative to steady running.
+        let k = n - 1;
+        for (what, stored, sampled) in [
+            ("end_carry.v_mps", c.end_carry.v_mps, tr.v_mps[k]),
+            (
+                "end_carry.r_radps",
+                c.end_carry.r_radps,
+                cgtc_mmg::frame::deg_to_rad(tr.r_degps[k]),
+            ),
+            (
+                "end_carry.du_mps",
+                c.end_carry.du_mps,
+                tr.u_mps[k] - lib.speed_mps,
+            ),
+        ] {
+            if (stored - sampled).abs() > 1e-12 * lib.speed_mps.max(1.0) {
+                return Err(self.num(
+                    f(what),
+                    stored,
+                    format!("must be the last track sample's state relative to steady running ({sampled})"),
+                ));
+            }
         }
         for (what, v, bound) in [
             ("track.x_m", &tr.x_m, r_m + slack_m),

@@ -229,11 +229,7 @@ fn static_figures(
     let r_m = library.settings.radius_m;
     let world = World::new(scenario, domain_m, r_m);
     let own = &scenario.own_ship;
-    let start = Pose {
-        x_east_m: own.x_east_m,
-        y_north_m: own.y_north_m,
-        heading_deg: own.heading_deg,
-    };
+    let start = Pose::new(own.x_east_m, own.y_north_m, own.heading_deg);
     let dest = world.destination();
     let bearing_deg = rad_to_deg(bearing_rad(&start.point(), &dest));
     let off_deg = wrap_180_deg(own.heading_deg - bearing_deg).abs();

@@ -24,10 +24,13 @@ pub const MAX_STITCH_ERROR_RATIO: f64 = 0.01;
 
 /// Stitching error the audit accepts, growing part, as a fraction of the distance sailed. A
 /// cell ends with a small residual yaw rate (rule 1, |r| L/U ≤ 1e-3); decaying, it turns the
-/// real ship by up to ≈ 0.05° more than the stitched cells, and a heading offset displaces the
-/// track in proportion to the distance sailed after it (0.1° ≈ 0.17 % of the distance). The
-/// real track is what the safety margins are measured on; this bound only says the plan and the
-/// real track are the same path.
+/// real ship by up to ≈ 0.05° more than a cell laid from steady running, and a heading offset
+/// displaces the track in proportion to the distance sailed after it (0.1° ≈ 0.17 % of the
+/// distance). The CGTC planners lay each cell from the state the previous one ended in
+/// ([`cgtc_cells::Carry`]), which leaves only the interpolation between library cells: at most
+/// 0.74 m over the bundled scenarios; the grid baseline's units end on their nodes, residual
+/// included (up to 4.5 m). The bound is kept for both. The real track is what the safety
+/// margins are measured on; this bound only says the plan and the real track are the same path.
 pub const STITCH_DRIFT_RATIO: f64 = 0.002;
 
 /// The fixed RK4 step of [`resimulate_fixed`] as a multiple of the simulator's default step

@@ -12,11 +12,7 @@ const INTERPOLATION_FRACTION: f64 = 0.005;
 fn interpolation_is_within_half_a_percent_of_r_over_the_whole_range() {
     let lib = default_lib();
     let ship = Ship::new(Vessel::bundled(&lib.vessel).expect("vessel")).expect("ship");
-    let start = Pose {
-        x_east_m: 1000.0,
-        y_north_m: -500.0,
-        heading_deg: 37.0,
-    };
+    let start = Pose::new(1000.0, -500.0, 37.0);
     // Midpoints between library cells are where linear interpolation is worst.
     let mut worst = (0.0, 0.0);
     for w in lib.cells.windows(2) {
@@ -49,26 +45,12 @@ fn library_cells_are_reproduced_exactly_and_rotate_with_the_pose() {
     let lib = default_lib();
     let c = &lib.cells[40];
     let at_origin = lib
-        .generate(
-            &Pose {
-                x_east_m: 0.0,
-                y_north_m: 0.0,
-                heading_deg: 0.0,
-            },
-            c.rudder_deg,
-        )
+        .generate(&Pose::new(0.0, 0.0, 0.0), c.rudder_deg)
         .expect("gen");
     assert!((at_origin.end.x_east_m - c.end_x_m).abs() < 1e-9);
     // Heading east: the cell frame's north becomes east, its east becomes south.
     let east = lib
-        .generate(
-            &Pose {
-                x_east_m: 10.0,
-                y_north_m: 20.0,
-                heading_deg: 90.0,
-            },
-            c.rudder_deg,
-        )
+        .generate(&Pose::new(10.0, 20.0, 90.0), c.rudder_deg)
         .expect("gen");
     assert!((east.end.x_east_m - (10.0 + c.end_y_m)).abs() < 1e-9);
     assert!((east.end.y_north_m - (20.0 - c.end_x_m)).abs() < 1e-9);
@@ -80,11 +62,7 @@ fn library_cells_are_reproduced_exactly_and_rotate_with_the_pose() {
 #[test]
 fn out_of_range_rudder_is_an_error() {
     let lib = default_lib();
-    let p = Pose {
-        x_east_m: 0.0,
-        y_north_m: 0.0,
-        heading_deg: 0.0,
-    };
+    let p = Pose::new(0.0, 0.0, 0.0);
     for d in [f64::NAN, -35.5, lib.rudder_max_deg + 0.1] {
         assert!(lib.generate(&p, d).is_err(), "{d}");
     }
@@ -95,18 +73,7 @@ fn generate_is_the_interpolated_cell_laid_at_the_pose_bit_for_bit() {
     // `generate` skips building the interpolated cell; it must give the very numbers of
     // laying that cell (`interpolate` + `lay_at`), at library rudders and between them.
     let lib = default_lib();
-    let poses = [
-        Pose {
-            x_east_m: 0.0,
-            y_north_m: 0.0,
-            heading_deg: 0.0,
-        },
-        Pose {
-            x_east_m: -1234.5,
-            y_north_m: 987.25,
-            heading_deg: 237.3,
-        },
-    ];
+    let poses = [Pose::new(0.0, 0.0, 0.0), Pose::new(-1234.5, 987.25, 237.3)];
     let mut rudders: Vec<f64> = lib.cells.iter().map(|c| c.rudder_deg).collect();
     let (lo, hi) = (lib.rudder_min_deg, lib.rudder_max_deg);
     rudders.extend([lo + 0.01, -7.3, -0.01, 0.37, 12.345, hi - 0.1]);

@@ -34,11 +34,7 @@ fn load_and_use(text: &str) -> Result<Result<CellLibrary, CellError>, String> {
     catch_unwind(AssertUnwindSafe(|| {
         let r = CellLibrary::from_file_text(text, "edited.ron");
         if let Ok(lib) = &r {
-            let pose = Pose {
-                x_east_m: 10.0,
-                y_north_m: -5.0,
-                heading_deg: 30.0,
-            };
+            let pose = Pose::new(10.0, -5.0, 30.0);
             for k in 0..=20 {
                 let d = lib.rudder_min_deg
                     + (lib.rudder_max_deg - lib.rudder_min_deg) * f64::from(k) / 20.0;

@@ -27,11 +27,7 @@ fn six_spliced_cells_match_one_continuous_simulation() {
         3.0,
         -20.0,
     ];
-    let mut pose = Pose {
-        x_east_m: 0.0,
-        y_north_m: 0.0,
-        heading_deg: 0.0,
-    };
+    let mut pose = Pose::new(0.0, 0.0, 0.0);
     let mut commands = Vec::new();
     let mut t0 = 0.0;
     for &d in &rudders {
@@ -45,11 +41,7 @@ fn six_spliced_cells_match_one_continuous_simulation() {
             rudder_deg: 0.0,
         });
         let end = pose.to_world(cell.end_x_m, cell.end_y_m);
-        pose = Pose {
-            x_east_m: end.x,
-            y_north_m: end.y,
-            heading_deg: pose.heading_deg + cell.heading_change_deg,
-        };
+        pose = Pose::new(end.x, end.y, pose.heading_deg + cell.heading_change_deg);
         t0 += cell.duration_s;
     }
     let schedule = RudderSchedule {
@@ -130,6 +122,76 @@ fn a_single_cell_is_its_own_continuous_run() {
         assert!(
             e.position_m < 1e-3 && e.heading_deg.abs() < 1e-4,
             "{d}: {e:?}"
+        );
+    }
+}
+
+/// What the planners do: each cell generated from the library at the previous cell's end pose,
+/// which carries that cell's end state ([`Pose::carry`]); compared with one continuous run of
+/// the same rudder orders (the continuous run from `cgtc-mmg` directly, steps aligned to the
+/// orders), the 1 m and 0.05° after ten cells.
+#[test]
+fn library_cells_laid_at_carried_poses_match_one_continuous_run() {
+    let lib = default_lib();
+    let vessel = Vessel::bundled(&lib.vessel).expect("vessel");
+    let cs = CellSimulator::new(Ship::new(vessel).expect("ship"), &lib.settings).expect("sim");
+    let mixed = [12.0, -7.3, 30.0, -20.0, 3.0, -35.0, 22.0, -1.0, 17.0, -28.0];
+    for (name, rudders) in [
+        ("ten +22° cells", vec![22.0; 10]),
+        ("ten −35° cells", vec![-35.0; 10]),
+        ("a mixed sequence of ten", mixed.to_vec()),
+    ] {
+        let (mut carried, mut steady) = (Pose::new(0.0, 0.0, 0.0), Pose::new(0.0, 0.0, 0.0));
+        let mut commands = Vec::new();
+        let mut t0 = 0.0;
+        for &d in &rudders {
+            let cell = lib.generate(&carried, d).expect("cell");
+            commands.push(RudderCommand {
+                t_s: t0,
+                rudder_deg: d,
+            });
+            commands.push(RudderCommand {
+                t_s: t0 + cell.release_s,
+                rudder_deg: 0.0,
+            });
+            t0 += cell.duration_s;
+            carried = cell.end;
+            // The same cell laid from steady running at the previous end: what laying at the
+            // end pose alone gives.
+            let plain = lib.generate(&steady, d).expect("cell");
+            steady = Pose::new(
+                plain.end.x_east_m,
+                plain.end.y_north_m,
+                plain.end.heading_deg,
+            );
+        }
+        let schedule = RudderSchedule {
+            commands,
+            duration_s: t0,
+        };
+        let track = cs
+            .simulator()
+            .run_schedule_aligned(ShipState::straight(0.0, 0.0, 0.0, lib.speed_mps), &schedule)
+            .expect("continuous run");
+        let last = track[track.len() - 1];
+        let off = |p: &Pose| {
+            (
+                (last.x_east_m - p.x_east_m).hypot(last.y_north_m - p.y_north_m),
+                p.heading_deg - rad_to_deg(last.heading_rad),
+            )
+        };
+        let (dp, dh) = off(&carried);
+        let (dp0, dh0) = off(&steady);
+        eprintln!(
+            "{name}: laid at carried poses {dp:.3} m {dh:+.4}°; at steady end poses {dp0:.3} m {dh0:+.4}°"
+        );
+        assert!(
+            dp < EXACT_SPLICE_POSITION_M && dh.abs() < EXACT_SPLICE_HEADING_DEG,
+            "{name}: {dp} m, {dh}°"
+        );
+        assert!(
+            dp < dp0,
+            "{name}: the carried state must help ({dp} against {dp0} m)"
         );
     }
 }

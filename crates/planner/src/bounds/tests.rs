@@ -3,11 +3,7 @@ use super::*;
 const RHO: f64 = 500.0;
 
 fn pose(x: f64, y: f64, heading_deg: f64) -> Pose {
-    Pose {
-        x_east_m: x,
-        y_north_m: y,
-        heading_deg,
-    }
+    Pose::new(x, y, heading_deg)
 }
 
 fn circle(x: f64, y: f64, r: f64) -> Circle {

@@ -216,16 +216,8 @@ impl<'a> GridPlanner<'a> {
                     heading_change_deg: 45.0 * f64::from(u.turn),
                     central_angle_deg: rad_to_deg((last[1] - first[1]).atan2(last[2] - first[2]))
                         - first[3],
-                    start: Pose {
-                        x_east_m: first[1],
-                        y_north_m: first[2],
-                        heading_deg: first[3],
-                    },
-                    end: Pose {
-                        x_east_m: last[1],
-                        y_north_m: last[2],
-                        heading_deg: last[3],
-                    },
+                    start: Pose::new(first[1], first[2], first[3]),
+                    end: Pose::new(last[1], last[2], last[3]),
                     start_t_s: t0,
                     command_t_s: t0 + u.lead_in_s,
                     end_t_s: t0 + u.duration_s,

@@ -74,11 +74,7 @@ pub(crate) fn cut_at_closest_approach(
     cell.track.truncate(at + 1);
     cell.track.push(cut);
     cell.duration_s = cut[0];
-    cell.end = Pose {
-        x_east_m: cut[1],
-        y_north_m: cut[2],
-        heading_deg: cut[3],
-    };
+    cell.end = Pose::new(cut[1], cut[2], cut[3]);
     Some(cell)
 }
 
@@ -161,16 +157,8 @@ mod tests {
         assert!((d - 30.0).abs() < 1e-12 && seg == 2 && (frac - 0.5).abs() < 1e-12);
         let cell = WorldCell {
             rudder_deg: 0.0,
-            start: Pose {
-                x_east_m: 0.0,
-                y_north_m: 0.0,
-                heading_deg: 0.0,
-            },
-            end: Pose {
-                x_east_m: 0.0,
-                y_north_m: 600.0,
-                heading_deg: 0.0,
-            },
+            start: Pose::new(0.0, 0.0, 0.0),
+            end: Pose::new(0.0, 600.0, 0.0),
             duration_s: 60.0,
             release_s: 0.0,
             central_angle_deg: 0.0,

@@ -273,11 +273,7 @@ impl Planner {
     fn attempt_with_rule(&self, rule: &impl StepRule, opts: PlanOptions, started: Instant) -> Plan {
         let budget_ms = u128::from(self.scenario.settings.max_plan_time_ms);
         let o = &self.scenario.own_ship;
-        let mut pose = Pose {
-            x_east_m: o.x_east_m,
-            y_north_m: o.y_north_m,
-            heading_deg: o.heading_deg,
-        };
+        let mut pose = Pose::new(o.x_east_m, o.y_north_m, o.heading_deg);
         let mut t = 0.0;
         let mut steps: Vec<Step> = Vec::new();
         let mut memory = RuleMemory::new(self.scenario.ships.len());

@@ -89,9 +89,12 @@ impl SearchPlanner<'_> {
                 let t1 = node.t_s + fc.cell.duration_s;
                 // The coarse test first: a fan cell whose circle is clear needs no laying
                 // unless the rules must see its track.
-                let coarse = self
-                    .world
-                    .circle_is_clear(&c, fc.radius_m, node.t_s, t1, buffer);
+                // The circle bounds the cell laid from steady running; the state the node
+                // carries shifts its samples by at most the end's shift.
+                let shift = fc.cell.carry_shift_m(&node.pose);
+                let coarse =
+                    self.world
+                        .circle_is_clear(&c, fc.radius_m + shift, node.t_s, t1, buffer);
                 let laid = (!coarse || ctx.rules.active()).then(|| fc.cell.lay_at(&node.pose));
                 if let Some(w) = laid.as_ref().filter(|_| !coarse) {
                     if !self
@@ -101,12 +104,7 @@ impl SearchPlanner<'_> {
                         continue;
                     }
                 }
-                let end = node.pose.to_world(fc.cell.end_x_m, fc.cell.end_y_m);
-                let end = Pose {
-                    x_east_m: end.x,
-                    y_north_m: end.y,
-                    heading_deg: node.pose.heading_deg + fc.cell.heading_change_deg,
-                };
+                let end = fc.cell.end_at(&node.pose);
                 let reason = StepReason::SearchFan {
                     heading_change_deg: fc.cell.heading_change_deg,
                 };

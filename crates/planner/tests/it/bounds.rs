@@ -11,11 +11,11 @@ use nalgebra::Point2;
 use crate::{free, lib};
 
 fn start_pose(s: &Scenario) -> Pose {
-    Pose {
-        x_east_m: s.own_ship.x_east_m,
-        y_north_m: s.own_ship.y_north_m,
-        heading_deg: s.own_ship.heading_deg,
-    }
+    Pose::new(
+        s.own_ship.x_east_m,
+        s.own_ship.y_north_m,
+        s.own_ship.heading_deg,
+    )
 }
 
 fn obstacle(x: f64, y: f64, r: f64) -> Obstacle {

@@ -4,6 +4,9 @@ use cgtc_planner::{plan_scenario, Status, StepReason};
 
 use crate::{free, lib};
 
+/// Largest heading change a cell's carried end state adds to the next cell (deg).
+const CARRIED_TURN_DEG: f64 = 0.05;
+
 #[test]
 fn every_initial_heading_reaches_a_destination_8r_away() {
     let l = lib();
@@ -24,9 +27,13 @@ fn every_initial_heading_reaches_a_destination_8r_away() {
         );
         assert!(audit.passed, "heading {h}: {:?}", audit.failures);
         for s in &plan.steps {
+            // A library cell turns at most 90°; laid from the state the previous cell ended in,
+            // it turns by that cell's residual more (rule 1 keeps it below 0.05°: a decaying
+            // end yaw rate |r| ≤ 1e-3 U/L turns the ship by at most ≈ 0.047°, splice.rs).
             assert!(
-                s.heading_change_deg.abs() <= 90.0 + 1e-6,
-                "heading {h}: a cell beyond 90°"
+                s.heading_change_deg.abs() <= 90.0 + CARRIED_TURN_DEG,
+                "heading {h}: a cell beyond 90° (by more than a carried residual): {}",
+                s.heading_change_deg
             );
             assert!(
                 s.rudder_deg >= l.rudder_min_deg - 1e-9 && s.rudder_deg <= l.rudder_max_deg + 1e-9

@@ -41,8 +41,10 @@ fn a_hold_is_the_straight_zero_rudder_cell() {
         assert!(!holds.is_empty(), "{relations:?}: no hold step");
         for st in holds {
             assert_eq!(st.rudder_deg, 0.0);
-            // Rule 1: the δ = 0 cell starts and ends straight on the same heading.
-            assert!(st.heading_change_deg.abs() < 1e-9, "{st:?}");
+            // Rule 1: the δ = 0 cell from steady running ends straight on the same heading;
+            // laid from the state a turning cell ended in, it turns by that cell's residual
+            // only (below 0.05°: a decaying end yaw rate |r| ≤ 1e-3 U/L, splice.rs).
+            assert!(st.heading_change_deg.abs() < 0.05, "{st:?}");
         }
     }
 }
