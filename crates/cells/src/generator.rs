@@ -318,6 +318,17 @@ impl CellLibrary {
         })
     }
 
+    /// What laying the cell of `rudder_deg` from the state `carry` adds to its heading change θ
+    /// (deg): the heading row of its interpolated [`crate::Sensitivity`] applied to `carry`.
+    pub fn carried_heading_change_deg(
+        &self,
+        rudder_deg: f64,
+        carry: &Carry,
+    ) -> Result<f64, CellError> {
+        let (a, b, w) = self.neighbours(rudder_deg)?;
+        Ok(a.sensitivity.lerp(&b.sensitivity, w).apply(carry).0[2])
+    }
+
     /// Heading change θ and central angle α (deg) of the cell for `rudder_deg`, interpolated
     /// between its two neighbours exactly as [`Self::interpolate`] does, without building the
     /// track: the exact relation behind the fitted relational functions.

@@ -38,6 +38,23 @@ impl Planner {
         }
     }
 
+    /// [`Self::rudder_for_heading`] for a cell laid at `pose`: the heading change the state the
+    /// pose carries adds (a few hundredths of a degree after a turn) is taken off the target
+    /// once, at the first rudder's sensitivity, so the cell ends on the heading asked for.
+    pub(crate) fn rudder_for_heading_at(&self, pose: &Pose, rel_deg: f64) -> (f64, Option<Side>) {
+        let first = self.rudder_for_heading(rel_deg);
+        if pose.carry == cgtc_cells::Carry::STEADY || first.1.is_some() {
+            return first;
+        }
+        match self
+            .library
+            .carried_heading_change_deg(first.0, &pose.carry)
+        {
+            Ok(extra) if extra.is_finite() => self.rudder_for_heading(rel_deg - extra),
+            _ => first,
+        }
+    }
+
     /// Eq. 8 solved on the cells themselves: the rudder angle δ whose cell ends at T(α(δ))
     /// looking at the destination with its end heading θ(δ); returns (δ, θ).
     fn goal_rudder_exact(&self, pose: &Pose) -> Option<(f64, f64)> {

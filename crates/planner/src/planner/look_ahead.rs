@@ -103,7 +103,7 @@ impl Planner {
             if rel.abs() < 1e-9 || rel <= lo || rel >= hi {
                 return None;
             }
-            let rudder = self.rudder_for_heading(rel).0;
+            let rudder = self.rudder_for_heading_at(pose, rel).0;
             lib.generate(pose, rudder).ok().map(|c| (rudder, c))
         };
         let mut cells: Vec<(bool, f64, WorldCell)> = Vec::new();

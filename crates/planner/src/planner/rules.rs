@@ -307,7 +307,8 @@ impl Planner {
         let c: Point2<f64> = pose.point();
         let (owner, side, discs) = (tan.owner, tan.side, &tan.discs);
         let heading = tan.direct_deg + tan.rel_to_dest_deg;
-        let (rudder, limited) = self.rudder_for_heading(wrap_180_deg(heading - pose.heading_deg));
+        let (rudder, limited) =
+            self.rudder_for_heading_at(pose, wrap_180_deg(heading - pose.heading_deg));
         let reason = match (limited, owner) {
             (Some(s), _) => StepReason::MaxTurn { side: s },
             (None, Owner::Obstacle(k)) => StepReason::Tangent { obstacle: k, side },

@@ -110,7 +110,7 @@ impl<'a> SearchPlanner<'a> {
                     if rel > lo && rel < hi && rel.abs() > 1e-9 {
                         let side = Side::of(rel);
                         focused.push((
-                            ctx.planner.rudder_for_heading(rel).0,
+                            ctx.planner.rudder_for_heading_at(&node.pose, rel).0,
                             StepReason::SearchClearShip { ship: j, side },
                         ));
                     }
@@ -143,7 +143,7 @@ impl<'a> SearchPlanner<'a> {
     ) -> (f64, StepReason) {
         let p = ctx.planner;
         let rel = wrap_180_deg(heading_deg - node.pose.heading_deg);
-        let (mut rudder, _) = p.rudder_for_heading(rel);
+        let (mut rudder, _) = p.rudder_for_heading_at(&node.pose, rel);
         if let Ok(c) = p.library().generate(&node.pose, rudder) {
             let end = c.end.point();
             let circle = &ctx.circles[k];
@@ -152,7 +152,7 @@ impl<'a> SearchPlanner<'a> {
                 let (l, r) = tangent_span(&end, &circle.center, circle.radius_m, direct);
                 let h2 = direct + if side == Side::Port { l } else { r };
                 rudder = p
-                    .rudder_for_heading(wrap_180_deg(h2 - node.pose.heading_deg))
+                    .rudder_for_heading_at(&node.pose, wrap_180_deg(h2 - node.pose.heading_deg))
                     .0;
             }
         }

@@ -87,14 +87,21 @@ impl Rules {
                     bits |= bit;
                 }
                 let sum = world.domain_sum_m(j);
-                let q = s.position_at(t0) - a0;
+                // Where the evaluator dates the action: the piece's first sample with a helm
+                // order (the rudder ramps up from the cell's start), on that sample's heading.
+                let begin = track
+                    .iter()
+                    .find(|p| p[4].abs() >= colregs::RUDDER_ORDER_DEG)
+                    .unwrap_or(&track[0]);
+                let (tb, ab) = (origin_s + begin[0], Point2::new(begin[1], begin[2]));
+                let q = s.position_at(tb) - ab;
                 let range = q.norm();
-                let own_v = heading_unit(deg_to_rad(h0_deg)) * self.speed_mps;
+                let own_v = heading_unit(deg_to_rad(begin[3])) * self.speed_mps;
                 let tcpa = colregs::cpa(&q, &(s.velocity - own_v)).1;
                 match kind.role() {
                     Role::GiveWay => {
                         // Begun at once where the encounter began inside the window: not late.
-                        let at_once = t0 <= st.immediate_action_s && self.inside_at_start[j];
+                        let at_once = tb <= st.immediate_action_s && self.inside_at_start[j];
                         if range < st.action_distance_ratio * sum
                             && tcpa < st.action_tcpa_s
                             && !at_once
@@ -113,10 +120,10 @@ impl Rules {
                             world,
                             &self.classes,
                             j,
-                            &a0,
-                            h0_deg,
+                            &ab,
+                            begin[3],
                             self.speed_mps,
-                            t0,
+                            tb,
                             st,
                         );
                         if range > st.action_permitted_ratio * sum
