@@ -49,11 +49,13 @@ use crate::world::{segment_point_distance, World};
 mod dubins;
 mod goal;
 mod graph;
+mod walls;
 
 pub use dubins::dubins_to_point;
 pub use goal::GoalDistances;
 pub use graph::shortest_path_among_circles;
 use graph::{segment_clear, Graph};
+pub use walls::{walling_group, WALL_CHECK_MAX_DISCS};
 
 /// Relative tolerance of the grazing tests (of the largest coordinate plus radius in the
 /// problem): the tangent construction rounds at about 1e-15 of that, so 1e-9 holds with a wide

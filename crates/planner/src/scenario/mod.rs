@@ -359,6 +359,34 @@ impl Scenario {
                 )));
             }
         }
+        let grown: Vec<crate::sight::Circle> = self
+            .obstacles
+            .iter()
+            .map(|ob| crate::sight::Circle {
+                center: nalgebra::Point2::new(ob.x_east_m, ob.y_north_m),
+                radius_m: ob.radius_m + st.clearance_m,
+            })
+            .collect();
+        if let Some(group) = crate::bounds::walling_group(
+            &nalgebra::Point2::new(o.x_east_m, o.y_north_m),
+            &nalgebra::Point2::new(d.x_east_m, d.y_north_m),
+            d.arrival_tolerance_m,
+            &grown,
+        ) {
+            let names: Vec<String> = group
+                .iter()
+                .take(6)
+                .map(|&i| label(&self.obstacles[i].name, i, "obstacles"))
+                .collect();
+            let more = group.len().saturating_sub(names.len());
+            return Err(infeasible(format!(
+                "the destination cannot be reached: {} overlapping obstacles ({}{}), grown by the clearance {} m, wall it off from the start",
+                group.len(),
+                names.join(", "),
+                if more > 0 { format!(" and {more} more") } else { String::new() },
+                st.clearance_m
+            )));
+        }
         Ok(())
     }
 }

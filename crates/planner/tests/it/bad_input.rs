@@ -32,6 +32,31 @@ fn start_or_destination_inside_an_obstacle() {
 }
 
 #[test]
+fn a_destination_walled_off_by_overlapping_obstacles() {
+    // Ten circles of radius 450 m on a circle of radius 1500 m about the destination: centres
+    // 2 · 1500 · sin 18° = 927 m apart, less than 2 · (450 + 50) m with the clearance: closed;
+    // the inner edge keeps 1500 − 500 = 1000 m from the destination, more than the 300 m
+    // tolerance.
+    let mut s = free(0.0, (0.0, 8000.0));
+    for k in 0..10 {
+        let a = f64::from(k) * std::f64::consts::TAU / 10.0;
+        s.obstacles
+            .push(ob(1500.0 * a.cos(), 8000.0 + 1500.0 * a.sin(), 450.0));
+    }
+    check(
+        s.clone(),
+        &[
+            "cannot be reached",
+            "10 overlapping obstacles",
+            "wall it off",
+        ],
+    );
+    // With one left out the gap is 2 · 1500 · sin 36° − 2 · 500 = 763 m: planned, not refused.
+    s.obstacles.remove(4);
+    assert!(plan_scenario(s, Some(lib()), "gap.ron").is_ok());
+}
+
+#[test]
 fn overlapping_start_domain() {
     let mut s = free(0.0, (0.0, 5000.0));
     s.ships.push(MovingShip {
