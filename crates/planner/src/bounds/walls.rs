@@ -58,7 +58,7 @@ pub fn walling_group(
         .into_values()
         .filter(|m| (3..=WALL_CHECK_MAX_DISCS).contains(&m.len()))
     {
-        let circles: Vec<Circle> = members.iter().map(|&i| discs[i].clone()).collect();
+        let circles: Vec<Circle> = members.iter().map(|&i| discs[i]).collect();
         let (lo, hi) = circles.iter().fold(
             (
                 Point2::new(f64::INFINITY, f64::INFINITY),
