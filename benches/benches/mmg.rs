@@ -10,7 +10,7 @@ fn turning(c: &mut Criterion) {
         let sim = Simulator::constant_rate(ship).expect("sim");
         // The test integrates until the heading has changed 540°: count those steps exactly.
         let u0 = sim.ship().vessel().service_speed_mps;
-        let stop = cgtc_mmg::manoeuvres::STEADY_TURN_SAMPLE_DEG.to_radians();
+        let stop = cgtc_mmg::STEADY_TURN_SAMPLE_DEG.to_radians();
         let track = sim
             .run(
                 ShipState::straight(0.0, 0.0, 0.0, u0),

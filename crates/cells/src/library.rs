@@ -505,7 +505,7 @@ impl CellLibrary {
         let fits = RelationalFunctions::fit(&cells, settings.max_degree)?;
         let gov = match cs.simulator().mode() {
             cgtc_mmg::PropellerMode::Governor(g) => g,
-            cgtc_mmg::PropellerMode::Constant { .. } => {
+            _ => {
                 return Err(calib(
                     "cells must be generated with the speed governor".into(),
                 ))
@@ -576,7 +576,7 @@ impl CellLibrary {
 
     /// Reads and checks a library file.
     pub fn load(path: &std::path::Path) -> Result<CellLibrary, CellError> {
-        let text = cgtc_mmg::read_text_file(path, cgtc_mmg::io::MAX_LIBRARY_FILE_BYTES)?;
+        let text = cgtc_mmg::read_text_file(path, cgtc_mmg::MAX_LIBRARY_FILE_BYTES)?;
         Self::from_file_text(&text, &path.display().to_string())
     }
 

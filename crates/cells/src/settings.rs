@@ -56,7 +56,7 @@ pub const MAX_RADIUS_M: f64 = 5.0e4;
 pub const MAX_LIBRARY_CELLS: usize = 10_000;
 /// Most track samples a library may hold in all (cells × `track_samples`): 400 000 samples of 8
 /// numbers are 26 MB in memory and ~60 MB of RON, within the file limit
-/// (`cgtc_mmg::io::MAX_LIBRARY_FILE_BYTES`). The bundled library holds 8 113.
+/// (`cgtc_mmg::MAX_LIBRARY_FILE_BYTES`). The bundled library holds 8 113.
 pub const MAX_LIBRARY_SAMPLES: usize = 400_000;
 
 /// The number of cells [`crate::library::rudder_grid`] makes for a rudder range and step,

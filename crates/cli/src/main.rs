@@ -68,12 +68,17 @@ fn main() -> ExitCode {
     match result {
         Ok(code) => code,
         Err(e) => {
-            // One line: the chain of causes joined.
-            let msg = e
-                .chain()
-                .map(|c| c.to_string())
-                .collect::<Vec<_>>()
-                .join(": ");
+            // One line: the chain of causes joined. The libraries' errors keep their source
+            // and also say it in their own message, so a cause the line already ends with is
+            // not repeated.
+            let mut msg = String::new();
+            for cause in e.chain().map(|c| c.to_string()) {
+                if msg.is_empty() {
+                    msg = cause;
+                } else if !msg.ends_with(&cause) {
+                    msg = format!("{msg}: {cause}");
+                }
+            }
             write::err_line(&format!("error: {}", write::escape_line(&msg)));
             ExitCode::from(if write::is_output_error(&e) {
                 write::EXIT_OUTPUT_FAILED

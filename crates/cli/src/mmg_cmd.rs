@@ -155,9 +155,8 @@ pub fn run(cmd: MmgCommand) -> Result<ExitCode> {
                 Simulator::constant_rate(ship)?
             };
             let path = rudder_schedule.display().to_string();
-            let text =
-                cgtc_mmg::read_text_file(&rudder_schedule, cgtc_mmg::io::MAX_INPUT_FILE_BYTES)
-                    .context("cannot read the rudder schedule")?;
+            let text = cgtc_mmg::read_text_file(&rudder_schedule, cgtc_mmg::MAX_INPUT_FILE_BYTES)
+                .context("cannot read the rudder schedule")?;
             let schedule: RudderSchedule = ron::from_str(&text)
                 .map_err(|e| anyhow::anyhow!("{path}: malformed rudder schedule: {e}"))?;
             sim.check_schedule(&schedule)

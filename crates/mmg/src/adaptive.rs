@@ -153,6 +153,7 @@ impl AdaptiveSettings {
 
 /// Counts of one adaptive run, for studies and benchmarks.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[non_exhaustive]
 pub struct AdaptiveStats {
     /// Accepted steps.
     pub accepted: usize,

@@ -2,6 +2,7 @@
 
 /// Everything that can go wrong in the MMG layer.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum MmgError {
     /// A vessel name that is neither bundled nor a file.
     #[error("unknown vessel `{name}`: use one of the bundled vessels ({known}) or the path of a vessel .ron file")]
@@ -14,21 +15,14 @@ pub enum MmgError {
     /// A file that could not be read (missing, not a regular file, too large, not UTF-8).
     #[error(transparent)]
     Read(#[from] crate::io::ReadError),
-    /// A file that could not be read.
-    #[error("cannot read {path}: {message}")]
-    Io {
-        /// The path.
-        path: String,
-        /// The operating system's reason.
-        message: String,
-    },
     /// Text that is not a valid description.
-    #[error("{origin}: malformed RON: {message}")]
+    #[error("{origin}: malformed RON: {source}")]
     Parse {
         /// Where the text came from.
         origin: String,
-        /// The parser's message (with line and column).
-        message: String,
+        /// The parser's error (its message has the line and column; boxed, as it is large).
+        #[source]
+        source: Box<ron::error::SpannedError>,
     },
     /// A numeric field out of its valid range.
     #[error("{origin}: field `{field}` = {}: {requirement}", crate::Compact(*.value))]
@@ -55,19 +49,19 @@ pub enum MmgError {
     /// No propeller rate balances the resistance at the requested speed.
     #[error("no self-propulsion point for {vessel} at {} m/s: {reason}", crate::Compact(*.speed_mps))]
     NoSelfPropulsion {
-        /// Vessel name.
+        /// The vessel's name.
         vessel: String,
-        /// Requested speed.
+        /// The speed asked for (m/s).
         speed_mps: f64,
-        /// Why.
+        /// Why no rate balances it (e.g. the resistance exceeds the largest thrust).
         reason: String,
     },
     /// A simulation whose state stopped being finite or physical.
     #[error("simulation of {vessel} diverged at t = {t_s:.2} s: {what}")]
     Diverged {
-        /// Vessel name.
+        /// The vessel's name.
         vessel: String,
-        /// Simulation time.
+        /// The simulation time (s) of the first state that is not finite or physical.
         t_s: f64,
         /// What went wrong.
         what: String,
@@ -77,9 +71,9 @@ pub enum MmgError {
     Incomplete {
         /// Which manoeuvre.
         manoeuvre: String,
-        /// Vessel name.
+        /// The vessel's name.
         vessel: String,
-        /// The time limit.
+        /// The time limit (s) the manoeuvre ran to.
         limit_s: f64,
         /// What was not reached.
         what: String,
@@ -87,9 +81,9 @@ pub enum MmgError {
     /// An argument of a simulation or manoeuvre out of range.
     #[error("`{field}` = {}: {requirement}", crate::Compact(*.value))]
     InvalidArgument {
-        /// The argument.
+        /// The argument's name, e.g. `duration_s`.
         field: String,
-        /// The value.
+        /// The value given (in the unit the name carries).
         value: f64,
         /// What it must satisfy.
         requirement: String,

@@ -5,6 +5,11 @@
 //! forward, `y` starboard, yaw rate positive to starboard. Because the MMG earth frame is
 //! (x₀ north, y₀ east, ψ clockwise from north), the world frame is the MMG earth frame with its two
 //! axes swapped; the conversion below is the only place that knows this.
+//!
+//! The one public module of the crate: its functions are small free conversions that every
+//! layer above calls by the dozen (`frame::deg_to_rad`, `frame::bearing_rad`, …), and the module
+//! name says which convention they belong to; re-exported flat at the crate root they would read
+//! as ship-model API and crowd it.
 
 use nalgebra::{Point2, Vector2};
 

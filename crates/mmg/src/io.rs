@@ -12,6 +12,7 @@
 
 use std::io::Read as _;
 use std::path::Path;
+use std::sync::Arc;
 
 /// The UTF-8 byte-order mark.
 pub const UTF8_BOM: char = '\u{feff}';
@@ -28,20 +29,25 @@ pub const MAX_INPUT_FILE_BYTES: u64 = 16 * 1024 * 1024;
 pub const MAX_LIBRARY_FILE_BYTES: u64 = 64 * 1024 * 1024;
 
 /// Why a file could not be read.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+///
+/// Equality compares an operating-system error by its kind and message (`std::io::Error` has no
+/// `PartialEq` of its own), so two reads of the same missing file give equal errors.
+#[derive(Debug, Clone, thiserror::Error)]
+#[non_exhaustive]
 pub enum ReadError {
     /// The operating system refused (missing file, no permission, …).
-    #[error("cannot read {path}: {message}")]
+    #[error("cannot read {path}: {source}")]
     Io {
-        /// The path.
+        /// The path, as given.
         path: String,
-        /// The operating system's reason.
-        message: String,
+        /// The operating system's reason (shared, so that the error stays `Clone`).
+        #[source]
+        source: Arc<std::io::Error>,
     },
     /// Not a regular file (a FIFO, a device, a socket, a directory).
     #[error("cannot read {path}: it is {kind}, not a regular file; give the path of a file")]
     NotRegular {
-        /// The path.
+        /// The path, as given.
         path: String,
         /// What it is instead (`a directory`, `a FIFO`, …).
         kind: &'static str,
@@ -51,7 +57,7 @@ pub enum ReadError {
         "cannot read {path}: larger than the limit of {limit_bytes} bytes for this kind of file"
     )]
     TooLarge {
-        /// The path.
+        /// The path, as given.
         path: String,
         /// The limit (bytes).
         limit_bytes: u64,
@@ -59,11 +65,35 @@ pub enum ReadError {
     /// Not UTF-8 text.
     #[error("cannot read {path}: not UTF-8 text (invalid byte at offset {offset})")]
     NotUtf8 {
-        /// The path.
+        /// The path, as given.
         path: String,
         /// Offset of the first invalid byte.
         offset: usize,
     },
+}
+
+impl PartialEq for ReadError {
+    fn eq(&self, other: &Self) -> bool {
+        use ReadError::{Io, NotRegular, NotUtf8, TooLarge};
+        match (self, other) {
+            (Io { path: a, source: x }, Io { path: b, source: y }) => {
+                a == b && x.kind() == y.kind() && x.to_string() == y.to_string()
+            }
+            (NotRegular { path: a, kind: x }, NotRegular { path: b, kind: y }) => a == b && x == y,
+            (
+                TooLarge {
+                    path: a,
+                    limit_bytes: x,
+                },
+                TooLarge {
+                    path: b,
+                    limit_bytes: y,
+                },
+            ) => a == b && x == y,
+            (NotUtf8 { path: a, offset: x }, NotUtf8 { path: b, offset: y }) => a == b && x == y,
+            _ => false,
+        }
+    }
 }
 
 fn kind_of(ft: &std::fs::FileType) -> &'static str {
@@ -97,7 +127,7 @@ pub fn read_text_file(path: &Path, max_bytes: u64) -> Result<String, ReadError> 
     let shown = path.display().to_string();
     let io = |e: std::io::Error| ReadError::Io {
         path: shown.clone(),
-        message: e.to_string(),
+        source: Arc::new(e),
     };
     // `metadata` follows symbolic links, so a link to a FIFO is refused as a FIFO.
     let meta = std::fs::metadata(path).map_err(io)?;

@@ -25,25 +25,30 @@
 #![deny(missing_docs)]
 
 mod adaptive;
-pub mod display;
-pub mod error;
+mod display;
+mod error;
 mod fast;
 pub mod frame;
-pub mod io;
-pub mod manoeuvres;
-pub mod model;
-pub mod propulsion;
-pub mod sim;
-pub mod stability;
-pub mod vessel;
+mod io;
+mod manoeuvres;
+mod model;
+mod propulsion;
+mod sim;
+mod stability;
+mod vessel;
 
 pub use adaptive::{AdaptiveSettings, AdaptiveStats};
 pub use display::Compact;
 pub use error::MmgError;
-pub use io::{read_text_file, ReadError};
-pub use manoeuvres::{InitialTurningResult, TurningResult, ZigzagResult};
+pub use io::{read_text_file, ReadError, MAX_INPUT_FILE_BYTES, MAX_LIBRARY_FILE_BYTES};
+pub use manoeuvres::{InitialTurningResult, TurningResult, ZigzagResult, STEADY_TURN_SAMPLE_DEG};
 pub use model::{Accelerations, Forces, Ship};
 pub use propulsion::{PropellerMode, SpeedGovernor};
-pub use sim::{checking_helm, Helm, RudderCommand, RudderSchedule, ShipState, Simulator};
+pub use sim::{
+    checking_helm, Helm, RudderCommand, RudderSchedule, ShipState, Simulator,
+    MAX_SCHEDULE_COMMANDS, MAX_SIMULATION_STEPS,
+};
 pub use stability::{CourseStability, LinearStability};
-pub use vessel::{Vessel, WakeModel};
+pub use vessel::{
+    Engine, Hull, Inertia, Particulars, Propeller, Rudder, SteeringGear, Vessel, WakeModel,
+};

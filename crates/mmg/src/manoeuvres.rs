@@ -20,6 +20,7 @@ pub const STEADY_TURN_SAMPLE_DEG: f64 = 540.0;
 
 /// Results of a turning-circle test.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[non_exhaustive]
 pub struct TurningResult {
     /// Vessel name.
     pub vessel: String,
@@ -61,6 +62,7 @@ pub struct TurningResult {
 
 /// Results of a zig-zag test.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[non_exhaustive]
 pub struct ZigzagResult {
     /// Vessel name.
     pub vessel: String,
@@ -80,6 +82,7 @@ pub struct ZigzagResult {
 
 /// Results of the initial turning test (10° rudder).
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[non_exhaustive]
 pub struct InitialTurningResult {
     /// Vessel name.
     pub vessel: String,

@@ -15,6 +15,7 @@ pub const MIN_SPEED_MPS: f64 = 1e-6;
 
 /// Forces (N) and yaw moment (N·m) on the ship, by component, in the body frame.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[non_exhaustive]
 pub struct Forces {
     /// Hull surge force X_H.
     pub x_hull_n: f64,

@@ -22,6 +22,7 @@ pub const SELF_PROPULSION_RESIDUAL_RATIO: f64 = 1e-9;
 
 /// How the propeller rate is set during a simulation.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub enum PropellerMode {
     /// A fixed propeller rate (rps).
     Constant {

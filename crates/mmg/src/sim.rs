@@ -228,6 +228,7 @@ impl RudderSchedule {
 
 /// How the rudder is commanded during one step.
 #[derive(Debug, Clone, Copy)]
+#[non_exhaustive]
 pub enum Helm<'a> {
     /// A constant command over the step (feedback steering samples once per step).
     Hold(f64),
@@ -244,6 +245,27 @@ pub fn checking_helm(gain_s: f64, state: &ShipState) -> Helm<'static> {
 }
 
 /// Fixed-step RK4 simulator of one ship.
+///
+/// ```
+/// use cgtc_mmg::{Helm, Ship, ShipState, Simulator, Vessel};
+/// let vessel = Vessel::bundled("paper-usv")?;
+/// let u0 = vessel.service_speed_mps;
+/// // The speed governor holds the service speed; with the rudder amidships the ship runs
+/// // straight: a minute due east covers u₀ metres a second and keeps the heading.
+/// let sim = Simulator::governed(Ship::new(vessel)?)?;
+/// let east = std::f64::consts::FRAC_PI_2;
+/// let start = ShipState::straight(0.0, 0.0, east, u0);
+/// let track = sim.run(start, |_| Helm::Hold(0.0), |_| false, 60.0)?;
+/// let end = track.last().expect("the initial state at least");
+/// assert!((end.t_s - 60.0).abs() <= sim.step_s());
+/// assert!((end.x_east_m - end.t_s * u0).abs() < 1e-6 * end.x_east_m);
+/// assert!(end.y_north_m.abs() < 1e-6 && (end.heading_rad - east).abs() < 1e-9);
+///
+/// // 35° of starboard rudder turns the ship to starboard (heading grows clockwise).
+/// let turn = sim.run(track[0], |_| Helm::Hold(35f64.to_radians()), |_| false, 60.0)?;
+/// assert!(turn.last().expect("states").heading_rad > east + 0.5);
+/// # Ok::<(), cgtc_mmg::MmgError>(())
+/// ```
 #[derive(Debug, Clone)]
 pub struct Simulator {
     ship: Ship,

@@ -20,6 +20,7 @@ use crate::model::Ship;
 
 /// Linear stability on both sides of the γ_R switch.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[non_exhaustive]
 pub struct CourseStability {
     /// Motions with β_R ≥ 0 (starboard turns), linearised with γ_R⁺.
     pub starboard: LinearStability,
@@ -40,6 +41,7 @@ impl CourseStability {
 
 /// Linear stability figures of a ship at its service speed, for one side of the γ_R switch.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[non_exhaustive]
 pub struct LinearStability {
     /// Total (hull + rudder) non-dimensional derivatives.
     pub y_v: f64,

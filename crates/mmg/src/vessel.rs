@@ -10,6 +10,20 @@ use serde::{Deserialize, Serialize};
 use crate::error::MmgError;
 
 /// One ship: main particulars, inertia, hull, propeller, rudder, steering gear and engine.
+///
+/// ```
+/// use cgtc_mmg::{MmgError, Vessel};
+/// let v = Vessel::bundled("paper-usv")?;
+/// // A vessel file is RON: what `to_ron` writes, `from_ron` reads back (and validates).
+/// assert_eq!(Vessel::from_ron(&v.to_ron(), "round trip")?, v);
+/// // A field out of range is refused with its path.
+/// let bad = v.to_ron().replacen("lpp_m: ", "lpp_m: -", 1);
+/// match Vessel::from_ron(&bad, "bad.ron") {
+///     Err(MmgError::InvalidField { field, .. }) => assert_eq!(field, "particulars.lpp_m"),
+///     other => panic!("expected an invalid field, got {other:?}"),
+/// }
+/// # Ok::<(), MmgError>(())
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Vessel {
@@ -112,6 +126,7 @@ pub struct Propeller {
 
 /// Propeller wake models; both appear in public MMG implementations.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[non_exhaustive]
 pub enum WakeModel {
     /// The standard method's form: (1 − w_P)/(1 − w_P0) = 1 + (1 − exp(−C1|β_P|))(C2 − 1),
     /// C2 = `c2_plus` for β_P > 0 and `c2_minus` otherwise.
@@ -231,9 +246,9 @@ impl Vessel {
 
     /// Parses and validates RON text; `origin` names the source in errors.
     pub fn from_ron(text: &str, origin: &str) -> Result<Vessel, MmgError> {
-        let vessel: Vessel = ron::from_str(text).map_err(|e| MmgError::Parse {
+        let vessel: Vessel = ron::from_str(text).map_err(|source| MmgError::Parse {
             origin: origin.to_string(),
-            message: e.to_string(),
+            source: Box::new(source),
         })?;
         vessel.validate(origin)?;
         Ok(vessel)

@@ -49,7 +49,7 @@ fn mmg_failure(e: MmgError) -> Failure {
     let message = e.to_string();
     let (kind, field) = match e {
         MmgError::UnknownVessel { .. } => ("unknown_vessel", Some("vessel".to_string())),
-        MmgError::Read(_) | MmgError::Io { .. } => ("io", None),
+        MmgError::Read(_) => ("io", None),
         MmgError::Parse { .. } => ("parse", None),
         MmgError::InvalidField { field, .. }
         | MmgError::InvalidText { field, .. }

@@ -268,7 +268,7 @@ fn devices_fifos_directories_and_huge_files_are_refused_quickly() {
     // A sparse file larger than the limit is refused without being read.
     let big = dir.path().join("big.ron");
     let f = std::fs::File::create(&big).expect("create");
-    f.set_len(cgtc_mmg::io::MAX_INPUT_FILE_BYTES + 1)
+    f.set_len(cgtc_mmg::MAX_INPUT_FILE_BYTES + 1)
         .expect("set_len");
     assert_bad_input(
         &cgtc_within(&["plan", path_str(&big)], limit),

@@ -56,10 +56,14 @@ fn malformed_ron_is_a_parse_error_with_a_position() {
         "",
         "not ron at all",
     ] {
-        match Vessel::from_ron(broken, "broken.ron") {
-            Err(MmgError::Parse { origin, message }) => {
+        let e = Vessel::from_ron(broken, "broken.ron").expect_err("malformed");
+        match &e {
+            MmgError::Parse { origin, source } => {
                 assert_eq!(origin, "broken.ron");
-                assert!(!message.is_empty());
+                assert!(!source.to_string().is_empty());
+                // The parser's error is kept as the source, and the message still says it.
+                let cause = std::error::Error::source(&e).expect("a source");
+                assert!(e.to_string().ends_with(&cause.to_string()), "{e}");
             }
             other => panic!("expected a parse error, got {other:?}"),
         }
@@ -162,7 +166,7 @@ fn schedule_lookup_is_a_binary_search_with_the_same_result() {
 
 #[test]
 fn a_schedule_with_too_many_commands_is_refused() {
-    use cgtc_mmg::sim::MAX_SCHEDULE_COMMANDS;
+    use cgtc_mmg::MAX_SCHEDULE_COMMANDS;
     use cgtc_mmg::{RudderCommand, RudderSchedule};
     let schedule = RudderSchedule {
         commands: (0..=MAX_SCHEDULE_COMMANDS)

@@ -196,7 +196,7 @@ impl Scenario {
     /// Reads a scenario file.
     pub fn load(path: &std::path::Path) -> Result<Scenario, PlanError> {
         let origin = path.display().to_string();
-        let text = cgtc_mmg::read_text_file(path, cgtc_mmg::io::MAX_INPUT_FILE_BYTES)
+        let text = cgtc_mmg::read_text_file(path, cgtc_mmg::MAX_INPUT_FILE_BYTES)
             .map_err(cgtc_mmg::MmgError::from)?;
         Self::from_ron(&text, &origin)
     }
