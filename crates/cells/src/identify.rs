@@ -355,5 +355,7 @@ pub fn stop_reason(stop: LmStop) -> &'static str {
         LmStop::Step => "the step became negligible",
         LmStop::Damping => "no lower cost nearby (damping limit)",
         LmStop::Iterations => "iteration limit",
+        // `LmStop` is non-exhaustive: a stopping rule added to the solver later.
+        _ => "another stopping rule of the solver",
     }
 }

@@ -35,6 +35,7 @@ const EXTRA_INTERPOLATION_POINTS: usize = 2;
 
 /// How the points of one iteration are evaluated. The result is the same either way.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum Evaluation {
     /// One after the other on the calling thread.
     Sequential,

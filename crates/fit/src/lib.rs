@@ -43,23 +43,24 @@ pub use root::{find_root, ROOT_MAX_ITERATIONS};
 
 /// Errors of the fitter.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum FitError {
     /// Not enough points for the requested degree.
     #[error("{points} points cannot determine a degree-{degree} polynomial with a residual estimate (need at least {needed})")]
     TooFewPoints {
-        /// Points given.
+        /// The number of (x, y) points given.
         points: usize,
-        /// Degree asked for.
+        /// The polynomial degree asked for.
         degree: usize,
-        /// Points needed.
+        /// The fewest points that determine that degree and leave a residual: degree + 2.
         needed: usize,
     },
     /// x and y of different lengths.
     #[error("x has {x} values but y has {y}")]
     LengthMismatch {
-        /// Length of x.
+        /// The number of abscissae.
         x: usize,
-        /// Length of y.
+        /// The number of ordinates.
         y: usize,
     },
     /// A NaN or infinite input.
@@ -67,23 +68,23 @@ pub enum FitError {
     NotFinite {
         /// `x` or `y`.
         which: &'static str,
-        /// Position.
+        /// Its index (0-based) in that input.
         index: usize,
-        /// Value.
+        /// The offending value: NaN or ±∞.
         value: f64,
     },
     /// All abscissae equal, or all ordinates equal where a correlation is asked for.
     #[error("the {which} values do not vary")]
     Degenerate {
-        /// Which input.
+        /// The input that does not vary: `x`, or `y` for a correlation.
         which: &'static str,
     },
     /// The root finder's bracket does not contain a sign change.
     #[error("no sign change in [{lo}, {hi}]: f(lo) = {f_lo}, f(hi) = {f_hi}")]
     NoBracket {
-        /// Lower end.
+        /// The bracket's lower end (in the function's argument).
         lo: f64,
-        /// Upper end.
+        /// The bracket's upper end.
         hi: f64,
         /// f at the lower end.
         f_lo: f64,
@@ -93,7 +94,7 @@ pub enum FitError {
     /// A function value that is not finite inside the bracket.
     #[error("the function is not finite at x = {x}")]
     NotFiniteValue {
-        /// Where.
+        /// The argument at which the function was evaluated.
         x: f64,
     },
 }

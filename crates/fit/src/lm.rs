@@ -20,6 +20,7 @@ use faer::Side;
 
 /// Settings of [`levenberg_marquardt`].
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub struct LmOptions {
     /// Most outer iterations (Jacobian evaluations).
     pub max_iterations: usize,
@@ -61,6 +62,7 @@ pub struct LmProblem {
 
 /// Why the solver stopped.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum LmStop {
     /// The cost stopped falling (relative change below the tolerance).
     Cost,
@@ -74,6 +76,7 @@ pub enum LmStop {
 
 /// The solution and what is known about its uncertainty.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct LmSolution {
     /// The parameters at the optimum.
     pub params: Vec<f64>,
@@ -101,6 +104,7 @@ pub struct LmSolution {
 
 /// What can go wrong.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum LmError<E> {
     /// The problem is malformed (lengths, bounds, steps, start outside the box).
     #[error("invalid least-squares problem: {0}")]
@@ -108,17 +112,17 @@ pub enum LmError<E> {
     /// The residual function failed at a point.
     #[error("the residual function failed at {at:?}: {error}")]
     Residual {
-        /// Where.
+        /// The parameter vector at which it failed.
         at: Vec<f64>,
-        /// Its error.
+        /// The residual function's own error.
         error: E,
     },
     /// The residual function gave a NaN or infinite value.
     #[error("residual {index} is not finite at {at:?}")]
     NotFinite {
-        /// Where.
+        /// The parameter vector at which it was evaluated.
         at: Vec<f64>,
-        /// Which residual.
+        /// The index (0-based) of the first residual that is not finite.
         index: usize,
     },
 }

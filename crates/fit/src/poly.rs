@@ -93,6 +93,7 @@ impl Polynomial {
 /// One least-squares fit.
 #[derive(Debug, Clone, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[non_exhaustive]
 pub struct Fit {
     /// The polynomial.
     pub polynomial: Polynomial,
@@ -210,6 +211,7 @@ pub fn fit_degrees(x: &[f64], y: &[f64], max_degree: usize) -> Result<Vec<Fit>, 
 /// The fits of every degree and the one chosen.
 #[derive(Debug, Clone, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[non_exhaustive]
 pub struct DegreeSelection {
     /// Fits of degree 1, 2, ….
     pub fits: Vec<Fit>,

@@ -37,6 +37,18 @@ pub(crate) fn check_bracket(
 
 /// Finds x in [lo, hi] with f(x) = 0, to an absolute tolerance `x_tol` in x. f(lo) and f(hi)
 /// must have opposite signs (or one of them be zero).
+///
+/// ```
+/// // The cube root of 2, bracketed by 1 and 2.
+/// let x = cgtc_fit::find_root(|x| x * x * x - 2.0, 1.0, 2.0, 1e-12)?;
+/// assert!((x - 2f64.cbrt()).abs() < 1e-12);
+/// // No sign change in the bracket is an error, not a guess.
+/// assert!(matches!(
+///     cgtc_fit::find_root(|x| x * x + 1.0, -1.0, 1.0, 1e-12),
+///     Err(cgtc_fit::FitError::NoBracket { .. })
+/// ));
+/// # Ok::<(), cgtc_fit::FitError>(())
+/// ```
 pub fn find_root(
     mut f: impl FnMut(f64) -> f64,
     lo: f64,
