@@ -16,18 +16,22 @@ fn build(c: &mut Criterion) {
     for (name, parallel) in [("sequential", false), ("rayon", true)] {
         g.bench_function(format!("paper-usv-r600/{name}"), |bench| {
             bench.iter(|| {
-                CellLibrary::build(&vessel, &settings, BuildOptions { parallel }).expect("build")
+                CellLibrary::build(
+                    &vessel,
+                    &settings,
+                    BuildOptions::default().with_parallel(parallel),
+                )
+                .expect("build")
             })
         });
     }
     // Five times as many cells (≈ 650) after the same calibration: the parallel part dominates.
-    let fine = cgtc_cells::CellSettings {
-        rudder_step_deg: FINE_RUDDER_STEP_DEG,
-        ..settings.clone()
-    };
+    let mut fine = settings.clone();
+    fine.rudder_step_deg = FINE_RUDDER_STEP_DEG;
     g.bench_function("paper-usv-r600-step0.1/rayon", |bench| {
         bench.iter(|| {
-            CellLibrary::build(&vessel, &fine, BuildOptions { parallel: true }).expect("build")
+            CellLibrary::build(&vessel, &fine, BuildOptions::default().with_parallel(true))
+                .expect("build")
         })
     });
     g.finish();

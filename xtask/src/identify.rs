@@ -68,7 +68,7 @@ pub fn outputs() -> Result<Outputs> {
         DESCRIPTION,
     )?;
     let settings = paper_settings(&id.vessel)?;
-    let lib = CellLibrary::build(&id.vessel, &settings, BuildOptions { parallel: false })
+    let lib = CellLibrary::build(&id.vessel, &settings, BuildOptions::default())
         .context("the identified vessel's cell library cannot be built")?;
     let (rms, worst) = id.response.rms_and_worst_deg();
     eprintln!(
@@ -400,7 +400,7 @@ pub fn run(root: &Path, check: bool, write: impl Fn(&Path, &str) -> Result<()>) 
         (&vessel_path, &committed_vessel, &out.vessel_text),
         (&doc_path, &doc, &new_doc),
     ] {
-        match cgtc_cells::first_difference(old, new) {
+        match crate::first_difference(old, new) {
             None => eprintln!("{}: up to date", path.display()),
             Some((line, a, b)) if check => bail!(
                 "{} is stale or edited: line {line} is `{a}`, the identification writes `{b}`: run `cargo xtask identify-paper-ship`",

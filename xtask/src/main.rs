@@ -30,7 +30,7 @@ use std::path::PathBuf;
 use std::process::Command;
 
 use anyhow::{bail, Context, Result};
-use cgtc_cells::{first_difference, regenerate_bundled_text, BuildOptions, BUNDLED};
+use cgtc_cells::{BuildOptions, CellLibrary, BUNDLED};
 
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -65,12 +65,36 @@ fn cargo(args: &[&str], envs: &[(&str, &str)]) -> Result<()> {
     Ok(())
 }
 
+/// The first line (1-based) where two texts differ, with both lines cut to 120 characters
+/// (`<end of file>` past the end of one); `None` if they are equal line by line.
+fn first_difference(committed: &str, regenerated: &str) -> Option<(usize, String, String)> {
+    let mut a = committed.lines();
+    let mut b = regenerated.lines();
+    let mut n = 0;
+    loop {
+        n += 1;
+        match (a.next(), b.next()) {
+            (None, None) => return None,
+            (x, y) if x != y => {
+                let cut = |s: Option<&str>| {
+                    s.map_or("<end of file>".to_string(), |s| {
+                        s.chars().take(120).collect()
+                    })
+                };
+                return Some((n, cut(x), cut(y)));
+            }
+            _ => {}
+        }
+    }
+}
+
 fn regenerate_cells(check: bool) -> Result<()> {
-    let options = BuildOptions { parallel: true };
+    let options = BuildOptions::default().with_parallel(true);
     for b in BUNDLED {
         let path = root().join("crates/cells/libraries").join(b.file);
         let committed = std::fs::read_to_string(&path).unwrap_or_default();
-        let text = regenerate_bundled_text(b, options)?;
+        let vessel = cgtc_mmg::Vessel::bundled(b.vessel)?;
+        let text = CellLibrary::build(&vessel, &b.settings()?, options)?.to_file_text();
         match first_difference(&committed, &text) {
             None => eprintln!("{}: up to date", b.file),
             Some((line, old, new)) if check => bail!(

@@ -23,6 +23,7 @@ pub const MAX_CELL_TIME_FACTOR: f64 = 20.0;
 /// End-state residuals against State A (rule 1).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
+#[non_exhaustive]
 pub struct Residuals {
     /// (u − u₀)/u₀ at the end.
     pub speed_error_ratio: f64,

@@ -4,6 +4,7 @@ use cgtc_mmg::MmgError;
 
 /// Everything that can go wrong building, storing or using a cell library.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum CellError {
     /// The ship model refused something.
     #[error(transparent)]
@@ -11,17 +12,17 @@ pub enum CellError {
     /// The fitter refused something.
     #[error("relational function {relation}: {source}")]
     Fit {
-        /// Which relation.
+        /// Which relational function, e.g. `theta_of_delta` (θ(δ)).
         relation: String,
-        /// Why.
+        /// The fitter's error.
         source: cgtc_fit::FitError,
     },
     /// A generator setting out of range.
     #[error("setting `{field}` = {}: {requirement}", cgtc_mmg::Compact(*.value))]
     InvalidSetting {
-        /// The setting.
+        /// The setting's field name in [`crate::CellSettings`], e.g. `radius_m`.
         field: &'static str,
-        /// Its value.
+        /// The value given (in the setting's unit).
         value: f64,
         /// What it must satisfy.
         requirement: &'static str,
@@ -29,17 +30,17 @@ pub enum CellError {
     /// A cell that breaks one of the paper's standardisation rules.
     #[error("{vessel}: cell δ0 = {rudder_deg:+.2}° breaks rule {rule}: {what} = {value:.3e}, tolerance {tolerance:.1e}; {hint}")]
     RuleViolation {
-        /// Vessel.
+        /// The vessel's name.
         vessel: String,
-        /// The cell's rudder angle.
+        /// The cell's rudder angle δ₀ (deg, positive to starboard).
         rudder_deg: f64,
         /// Rule number (1: same steady state at both ends; 3: end on the circle).
         rule: u8,
-        /// The quantity.
+        /// The quantity measured at the cell's end, e.g. `end yaw rate |r| (rad/s)`.
         what: &'static str,
-        /// Its value.
+        /// Its measured value (in the unit `what` names).
         value: f64,
-        /// Its tolerance.
+        /// The largest value the rule allows (same unit).
         tolerance: f64,
         /// What to do about it.
         hint: String,
@@ -47,27 +48,48 @@ pub enum CellError {
     /// The calibration of the hold time (or of the starboard cut) failed.
     #[error("{vessel}: {what}")]
     Calibration {
-        /// Vessel.
+        /// The vessel's name.
         vessel: String,
         /// What failed.
         what: String,
     },
+    /// The root finder of a calibration step (the hold time or the starboard cut) failed.
+    #[error("{vessel}: {step}: {source}")]
+    CalibrationRoot {
+        /// The vessel's name.
+        vessel: String,
+        /// The step: `hold-time calibration` or `starboard cut`.
+        step: &'static str,
+        /// The root finder's error.
+        #[source]
+        source: cgtc_fit::FitError,
+    },
+    /// The identification of a vessel from the paper's Fig. 13 ([`crate::identify`]) failed.
+    #[error("{vessel}: identification: {source}")]
+    Identification {
+        /// The name of the vessel the identification starts from.
+        vessel: String,
+        /// The Levenberg–Marquardt solver's error (boxed: it may hold a `CellError` itself).
+        #[source]
+        source: Box<cgtc_fit::LmError<CellError>>,
+    },
     /// A library file that cannot be parsed.
-    #[error("{origin}: not a cell library (malformed or truncated RON): {message}")]
+    #[error("{origin}: not a cell library (malformed or truncated RON): {source}")]
     Parse {
-        /// Where it came from.
+        /// Where the text came from (a path, or `bundled library <name>`).
         origin: String,
-        /// Parser message.
-        message: String,
+        /// The parser's error (its message has the line and column; boxed, as it is large).
+        #[source]
+        source: Box<ron::error::SpannedError>,
     },
     /// A library file whose content does not match its checksum.
     #[error("{origin}: the library's content does not match its checksum (stored {stored}, computed {computed}): the file was edited or corrupted; rebuild it with `cargo xtask regenerate-cells` or `cgtc cells build`")]
     Corrupted {
-        /// Where it came from.
+        /// Where the text came from (a path, or `bundled library <name>`).
         origin: String,
-        /// Stored checksum.
+        /// The checksum stored in the file (FNV-1a 64, hexadecimal).
         stored: String,
-        /// Recomputed checksum.
+        /// The checksum of the content as read.
         computed: String,
     },
     /// A library built for another vessel or other settings.
@@ -87,21 +109,21 @@ pub enum CellError {
         "{origin}: library format version {found}, this build reads version {expected}: rebuild it"
     )]
     Version {
-        /// Where it came from.
+        /// Where the text came from (a path, or `bundled library <name>`).
         origin: String,
-        /// Found version.
+        /// The file's `format_version`.
         found: u32,
-        /// Supported version.
+        /// The version this build reads ([`crate::FORMAT_VERSION`]).
         expected: u32,
     },
     /// A rudder angle outside the library.
     #[error("rudder angle {}° is outside the library's range [{min_deg}°, {max_deg}°]", cgtc_mmg::Compact(*.rudder_deg))]
     OutOfRange {
-        /// Asked.
+        /// The rudder angle asked for (deg).
         rudder_deg: f64,
-        /// Library minimum.
+        /// The library's smallest rudder angle (deg, the port limit).
         min_deg: f64,
-        /// Library maximum.
+        /// The library's largest rudder angle (deg, the starboard cut).
         max_deg: f64,
     },
     /// A rudder step that implies more cells than a library may hold.
@@ -120,7 +142,7 @@ pub enum CellError {
     /// (its checksum may be right: the checksum is easy to recompute after an edit).
     #[error("{origin}: invalid cell library: `{field}` = {value}: {requirement}; rebuild it with `cgtc cells build` or `cargo xtask regenerate-cells`")]
     InvalidLibrary {
-        /// Where it came from.
+        /// Where the text came from (a path, or `bundled library <name>`).
         origin: String,
         /// The field path, with the cell index: `cells[12].track.x_m`.
         field: String,
@@ -133,12 +155,4 @@ pub enum CellError {
     /// UTF-8).
     #[error(transparent)]
     Read(#[from] cgtc_mmg::ReadError),
-    /// A file that could not be read or written.
-    #[error("{path}: {message}")]
-    Io {
-        /// Path.
-        path: String,
-        /// Reason.
-        message: String,
-    },
 }

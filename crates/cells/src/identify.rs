@@ -3,14 +3,18 @@
 //! heading changes θ(δ) of its trajectory cells match the twelve points of the paper's Fig. 13.
 //!
 //! The residual of a parameter vector is exactly what the cell library of that vessel would
-//! hold: the hold time is calibrated as [`crate::library::calibrate`] does (the port-limit cell
-//! turns −90°, the paper's own protocol), the starboard cut is found, and the cells of the twelve
-//! rudder angles are simulated with the library's settings. So the fitted θ(δ) is the library's
+//! hold: the hold time is calibrated as [`crate::CellLibrary::build`] calibrates it (the
+//! port-limit cell turns −90°, the paper's own protocol), the starboard cut is found, and the
+//! cells of the twelve rudder angles are simulated with the library's settings. So the fitted θ(δ) is the library's
 //! θ(δ), not a proxy. Everything is sequential and in a fixed order: the same base vessel gives
 //! the same bits.
 //!
 //! The parameters, their bounds and why they were chosen are in [`PAPER_SHIP_PARAMETERS`] and
 //! `docs/vessels.md`; the command is `cargo xtask identify-paper-ship [--check]`.
+//!
+//! The crate's one public module: the paper's data and the procedure are one study, named
+//! through the module (`identify::FIG13_RUDDER_DEG`, `identify::identify`); at the crate root
+//! they would read as properties of every library.
 
 use cgtc_fit::{covariance, levenberg_marquardt, LmOptions, LmProblem, LmSolution, LmStop};
 use cgtc_mmg::{Ship, Simulator, Vessel};
@@ -138,6 +142,7 @@ pub const PAPER_SHIP_PARAMETERS: &[Parameter] = &[
 
 /// What the cells of one vessel give at the Fig. 13 rudder angles.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct Fig13Response {
     /// Calibrated hold time (s).
     pub hold_time_s: f64,
@@ -224,6 +229,7 @@ pub fn round_significant(value: f64, digits: i32) -> f64 {
 
 /// The result of an identification.
 #[derive(Debug, Clone)]
+#[non_exhaustive]
 pub struct Identification {
     /// The parameters fitted.
     pub parameters: Vec<Parameter>,
@@ -292,9 +298,9 @@ pub fn identify(
         &problem,
         &LmOptions::default(),
     )
-    .map_err(|e| CellError::Calibration {
+    .map_err(|e| CellError::Identification {
         vessel: base.name.clone(),
-        what: format!("identification: {e}"),
+        source: Box::new(e),
     })?;
     let (std_errors, correlation, residual_variance_deg2) =
         uncertainty(&solution, FIG13_RUDDER_DEG.len());

@@ -18,37 +18,44 @@
 //!   in order; no float is reduced across threads. The same settings give the same bytes.
 //! * **Files can be trusted.** A library refuses to load when its content does not match its
 //!   checksum or breaks any structural invariant the generator and the planner rely on (the
-//!   checksum is easy to recompute after an edit; [`validate`]), and refuses to serve a vessel it
-//!   was not built from. Files are read with a size limit and only when they are regular files.
+//!   checksum is easy to recompute after an edit; [`CellLibrary::from_file_text`]), and
+//!   refuses to serve a vessel it was not built from. Files are read with a size limit and
+//!   only when they are regular files.
 //!
 //! [`identify`] fits chosen MMG parameters of a vessel so that its library's θ(δ) matches given
 //! points (the paper's Fig. 13): the library's calibration is reused, so the fit is of the
-//! library itself.
+//! library itself. It is the one public module: the paper's data (the Fig. 13 points, the
+//! parameters fitted and their bounds) and the procedure belong together and are read as one
+//! study (`cargo xtask identify-paper-ship`); flattened into the crate root, `FIG13_RUDDER_DEG`
+//! or `PAPER_PROPELLER_RPM` would read as properties of every library. Everything else is
+//! re-exported at the root, and the modules are private.
 //!
 //! Dependencies: `cgtc-mmg`, `cgtc-fit`, `nalgebra` (poses), `rayon` (parallel generation),
 //! `serde` + `ron` (storage), `thiserror`. Progress is reported through a callback
 //! (`CellLibrary::build_with_progress`); the CLI draws the bar.
 #![deny(missing_docs)]
 
-pub mod cell;
-pub mod error;
-pub mod generator;
+mod cell;
+mod error;
+mod generator;
 pub mod identify;
-pub mod library;
-pub mod relations;
-pub mod settings;
-pub mod splice;
-pub mod validate;
+mod library;
+mod relations;
+mod settings;
+mod splice;
+mod validate;
 
 pub use cell::{Cell, CellSimulator, CellTrack, Residuals};
 pub use error::CellError;
 pub use generator::{exact_cell, track_distance_m, AngleTable, Pose, WorldCell};
 pub use library::{
-    calibrate, check_bundled, first_difference, regenerate_bundled_text, BuildOptions, CellLibrary,
-    Progress, CALIBRATION_TOLERANCE, FIRST_HOLD_GUESS_S, FORMAT_VERSION, GENERATED_HEADER,
+    BuildOptions, CellLibrary, GovernorRecord, Progress, CALIBRATION_TOLERANCE, FORMAT_VERSION,
 };
 pub use relations::{Relation, RelationalFunctions};
-pub use settings::{CellSettings, Tolerances};
+pub use settings::{
+    CellSettings, Tolerances, DEFAULT_RUDDER_STEP_DEG, MAX_LIBRARY_CELLS, MAX_LIBRARY_SAMPLES,
+};
+pub use splice::{splice_error, Sensitivity, SpliceError, Splicing, Tail};
 
 /// The libraries committed in `crates/cells/libraries/` and embedded in the crate: name, vessel,
 /// radius (m), file name and text.
@@ -63,7 +70,7 @@ pub const BUNDLED: &[BundledLibrary] = &[BundledLibrary {
 /// A committed, embedded library.
 #[derive(Debug, Clone, Copy)]
 pub struct BundledLibrary {
-    /// Name.
+    /// The library's name, e.g. `paper-usv-r600` (vessel and radius).
     pub name: &'static str,
     /// Vessel it is built for.
     pub vessel: &'static str,

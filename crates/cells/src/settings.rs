@@ -24,6 +24,7 @@ pub const CHECKING_HELM_RUDDER_TOLERANCE_DEG: f64 = 0.05;
 /// Rule-1 tolerances, stored with every library.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
+#[non_exhaustive]
 pub struct Tolerances {
     /// |u − u₀|/u₀.
     pub speed_error_ratio: f64,
@@ -86,6 +87,7 @@ pub const MAX_HEADING_CHANGE_DEG: f64 = 90.0;
 /// What a library is built with. Part of the fingerprint.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
+#[non_exhaustive]
 pub struct CellSettings {
     /// Circle grid radius R (m): every cell ends on the circle of this radius about its start.
     pub radius_m: f64,

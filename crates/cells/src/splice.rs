@@ -53,6 +53,7 @@ pub const TAIL_DURATION_S: f64 = 300.0;
 /// laid in the steady state sails as the continuous run does.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
+#[non_exhaustive]
 pub struct Tail {
     /// Starboard offset of the virtual start (m).
     pub x_m: f64,
@@ -112,6 +113,7 @@ pub const SENSITIVITY_PERTURBATION: f64 = 1e-3;
 /// u. Rows: end x (m, cell frame), end y (m), end heading (deg), end v (m/s), end r (rad/s),
 /// end u (m/s); columns: start v (m/s), r (rad/s), u (m/s).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[non_exhaustive]
 pub struct Sensitivity {
     /// The 6 × 3 derivative matrix, row-major.
     pub d_end: [[f64; 3]; 6],
@@ -172,6 +174,7 @@ impl CellSimulator {
 
 /// How a sequence of cells is laid end to end.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum Splicing {
     /// Each cell at the previous cell's end pose (what the planner does).
     EndPose,
@@ -184,6 +187,7 @@ pub enum Splicing {
 
 /// How far cells laid end to end end from one continuous simulation of their rudder orders.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub struct SpliceError {
     /// Distance between the spliced and the continuous end positions (m).
     pub position_m: f64,

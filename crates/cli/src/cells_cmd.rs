@@ -20,7 +20,7 @@ pub enum CellsCommand {
         #[arg(long, allow_hyphen_values = true)]
         radius: f64,
         /// Largest spacing of the sampled rudder angles in degrees.
-        #[arg(long, allow_hyphen_values = true, default_value_t = cgtc_cells::settings::DEFAULT_RUDDER_STEP_DEG)]
+        #[arg(long, allow_hyphen_values = true, default_value_t = cgtc_cells::DEFAULT_RUDDER_STEP_DEG)]
         rudder_step: f64,
         /// Output file.
         #[arg(long)]
@@ -113,7 +113,7 @@ pub fn run(cmd: CellsCommand) -> Result<ExitCode> {
             let lib = CellLibrary::build_with_progress(
                 &v,
                 &settings,
-                BuildOptions { parallel: true },
+                BuildOptions::default().with_parallel(true),
                 &|done, total| {
                     bar.set_length(total as u64);
                     bar.set_position(done as u64);

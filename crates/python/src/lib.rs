@@ -69,7 +69,7 @@ fn cell_failure(e: CellError) -> Failure {
         CellError::Mmg(m) => return mmg_failure(m),
         CellError::InvalidSetting { field, .. } => ("invalid_field", Some(field.to_string())),
         CellError::InvalidLibrary { field, .. } => ("library", Some(field.to_string())),
-        CellError::Read(_) | CellError::Io { .. } => ("io", None),
+        CellError::Read(_) => ("io", None),
         _ => ("library", None),
     };
     Failure {
@@ -184,7 +184,7 @@ impl Library {
         if let Some(r) = rudder_step_deg {
             settings.rudder_step_deg = r;
         }
-        let options = cgtc_cells::BuildOptions { parallel };
+        let options = cgtc_cells::BuildOptions::default().with_parallel(parallel);
         let l = py
             .detach(|| CellLibrary::build(&vessel, &settings, options))
             .map_err(cell_err)?;

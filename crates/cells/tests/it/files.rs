@@ -1,12 +1,39 @@
 //! Storage: determinism, freshness of the committed file, and refusal of bad files.
 
-use cgtc_cells::{check_bundled, BuildOptions, CellError, CellLibrary, BUNDLED};
+use cgtc_cells::{BuildOptions, BundledLibrary, CellError, CellLibrary, BUNDLED};
+
+/// Regenerates a bundled library and compares it with `committed` line by line: `Err` names
+/// the first line that differs (what `cargo xtask regenerate-cells --check` checks too).
+fn check_bundled(b: &BundledLibrary, committed: &str) -> Result<(), String> {
+    let vessel = cgtc_mmg::Vessel::bundled(b.vessel).map_err(|e| e.to_string())?;
+    let settings = b.settings().map_err(|e| e.to_string())?;
+    let text = CellLibrary::build(&vessel, &settings, BuildOptions::default())
+        .map_err(|e| e.to_string())?
+        .to_file_text();
+    let (mut old, mut new) = (committed.lines(), text.lines());
+    let mut line = 0;
+    loop {
+        line += 1;
+        match (old.next(), new.next()) {
+            (None, None) => return Ok(()),
+            (x, y) if x != y => {
+                return Err(format!(
+                    "{} is stale or edited: line {line} is `{}`, the generator writes `{}`: run `cargo xtask regenerate-cells`",
+                    b.file,
+                    x.unwrap_or("<end of file>"),
+                    y.unwrap_or("<end of file>"),
+                ))
+            }
+            _ => {}
+        }
+    }
+}
 
 #[test]
 fn the_committed_library_is_what_the_generator_writes() {
     // Sequential here; the xtask builds in parallel: the bytes must be the same either way.
     let b = &BUNDLED[0];
-    if let Err(msg) = check_bundled(b, b.text, BuildOptions::default()) {
+    if let Err(msg) = check_bundled(b, b.text) {
         panic!("{msg}");
     }
 }
@@ -18,7 +45,7 @@ fn parallel_and_sequential_builds_are_byte_identical() {
     let mut s = b.settings().expect("settings");
     s.rudder_step_deg = 5.0; // a small library is enough to show determinism
     let build = |parallel| {
-        CellLibrary::build(&v, &s, BuildOptions { parallel })
+        CellLibrary::build(&v, &s, BuildOptions::default().with_parallel(parallel))
             .expect("build")
             .to_file_text()
     };
@@ -41,7 +68,7 @@ fn an_edited_copy_fails_the_check_and_is_refused_on_load() {
     let path = dir.path().join(b.file);
     std::fs::write(&path, edited(b.text)).expect("write");
     let copy = std::fs::read_to_string(&path).expect("read");
-    let msg = check_bundled(b, &copy, BuildOptions::default()).expect_err("stale");
+    let msg = check_bundled(b, &copy).expect_err("stale");
     assert!(
         msg.contains("stale or edited") && msg.contains("regenerate-cells"),
         "{msg}"
@@ -57,7 +84,14 @@ fn a_truncated_file_is_a_parse_error() {
     let text = BUNDLED[0].text;
     for cut in [text.len() / 3, text.len() - 10, 100] {
         match CellLibrary::from_file_text(&text[..cut], "cut.ron") {
-            Err(CellError::Parse { origin, .. }) => assert_eq!(origin, "cut.ron"),
+            Err(e @ CellError::Parse { .. }) => {
+                // The parser's error is the source, and the message still ends with it.
+                let source = std::error::Error::source(&e)
+                    .expect("the ron error")
+                    .to_string();
+                assert!(e.to_string().starts_with("cut.ron: "), "{e}");
+                assert!(e.to_string().ends_with(&source), "{e}");
+            }
             other => panic!("expected a parse error, got {:?}", other.map(|l| l.vessel)),
         }
     }
@@ -97,7 +131,7 @@ fn build_on_threads(threads: usize, parallel: bool) -> String {
         .build()
         .expect("thread pool")
         .install(|| {
-            CellLibrary::build(&v, &s, BuildOptions { parallel })
+            CellLibrary::build(&v, &s, BuildOptions::default().with_parallel(parallel))
                 .expect("build")
                 .to_file_text()
         })

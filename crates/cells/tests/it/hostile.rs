@@ -8,8 +8,18 @@
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::OnceLock;
 
-use cgtc_cells::library::fnv1a_hex;
 use cgtc_cells::{CellError, CellLibrary, Pose, BUNDLED};
+
+/// FNV-1a 64 of `bytes` as 16 hexadecimal digits: the library's content checksum, written out
+/// here so that the test reseals an edited library without the crate's own code.
+fn fnv1a_hex(bytes: &[u8]) -> String {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in bytes {
+        h ^= u64::from(*b);
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    format!("{h:016x}")
+}
 
 /// Cases of the seeded pass in a plain `cargo test`.
 const DEFAULT_CASES: usize = 40;

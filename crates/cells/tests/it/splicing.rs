@@ -88,7 +88,7 @@ const EXACT_SPLICE_HEADING_DEG: f64 = 0.05;
 
 #[test]
 fn ten_cells_spliced_with_their_sensitivity_match_one_continuous_run() {
-    use cgtc_cells::splice::{splice_error, Splicing};
+    use cgtc_cells::{splice_error, Splicing};
     let lib = default_lib();
     let vessel = Vessel::bundled(&lib.vessel).expect("vessel");
     let cs = CellSimulator::new(Ship::new(vessel).expect("ship"), &lib.settings).expect("sim");
@@ -121,7 +121,7 @@ fn ten_cells_spliced_with_their_sensitivity_match_one_continuous_run() {
 
 #[test]
 fn a_single_cell_is_its_own_continuous_run() {
-    use cgtc_cells::splice::{splice_error, Splicing};
+    use cgtc_cells::{splice_error, Splicing};
     let lib = default_lib();
     let vessel = Vessel::bundled(&lib.vessel).expect("vessel");
     let cs = CellSimulator::new(Ship::new(vessel).expect("ship"), &lib.settings).expect("sim");

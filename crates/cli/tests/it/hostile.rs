@@ -189,7 +189,7 @@ fn edited_library(dir: &Path, edit: impl FnOnce(&mut cgtc_cells::CellLibrary)) -
     edit(&mut lib);
     lib.content_checksum = String::new();
     let compact = ron::to_string(&lib).expect("ron");
-    lib.content_checksum = cgtc_cells::library::fnv1a_hex(compact.as_bytes());
+    lib.content_checksum = fnv1a_hex(compact.as_bytes());
     let p = dir.join("edited.ron");
     std::fs::write(&p, lib.to_file_text()).expect("write");
     path_str(&p).to_string()
@@ -597,4 +597,15 @@ fn every_corpus_input_exits_with_its_documented_code() {
         n += 1;
     }
     assert!(n >= 15, "{n} corpus files");
+}
+
+/// FNV-1a 64 of `bytes` as 16 hexadecimal digits: the library's content checksum, written out
+/// here so that the test reseals an edited library without the crate's own code.
+fn fnv1a_hex(bytes: &[u8]) -> String {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in bytes {
+        h ^= u64::from(*b);
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    format!("{h:016x}")
 }
