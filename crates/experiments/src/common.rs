@@ -12,6 +12,7 @@ pub(crate) const STEERING_THRESHOLDS_DEG: [f64; 4] = [0.1, 0.5, 1.0, 2.0];
 
 /// One scenario planned three ways (plan timings zeroed, so results are deterministic).
 #[derive(Debug, Clone)]
+#[non_exhaustive]
 pub struct Comparison {
     /// The scenario as planned by the grid and the look-ahead (the tangent rule's differs only
     /// in `settings.heading_rule`).

@@ -31,11 +31,17 @@ pub enum ExperimentError {
     #[error("cannot serialise results.json: {0}")]
     Json(#[from] serde_json::Error),
     /// An output file or folder could not be written; the previous file, if any, is unchanged.
-    #[error("cannot write {path}: {message} (choose another output folder or free the path)")]
+    #[error(
+        "cannot write {path}: {what}: {source} (choose another output folder or free the path)"
+    )]
     Write {
         /// The file or folder.
         path: String,
-        /// What failed.
-        message: String,
+        /// The step that failed: `cannot create the folder`, `cannot write a temporary file
+        /// beside it` or `cannot rename it into place`.
+        what: &'static str,
+        /// The operating system's error.
+        #[source]
+        source: std::io::Error,
     },
 }

@@ -2,6 +2,9 @@
 //! comparison, embedded from this crate's `fields/` (written once by `cargo xtask
 //! generate-fields`, before any comparison; the top-level `scenarios/fields/` links to them), and
 //! the planner's bundled scenarios.
+//!
+//! Public as a module: the fields are data a study reads on its own (`fields::FIELDS`,
+//! `fields::scenario`), apart from the experiments that plan them.
 
 use cgtc_planner::Scenario;
 

@@ -1,5 +1,8 @@
 //! Figs. 13 and 14: heading change against rudder angle, and the polynomial degree chosen by the
 //! level-off rule, for the paper's Fig. 13 table (fitted here by `cgtc-fit`) and for our library.
+//!
+//! Public, as every experiment's module is: its `run` and result types are named through it
+//! (`fits::run`, `fits::FitComparison`).
 
 use std::fmt::Write as _;
 
@@ -15,6 +18,7 @@ const MAX_DEGREE: usize = 7;
 
 /// The degree selection of one θ(δ) data set.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct DegreeFit {
     /// Pearson's correlation of δ and θ.
     pub correlation: f64,
@@ -26,6 +30,7 @@ pub struct DegreeFit {
 
 /// Figs. 13/14: the paper's table against our cells.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct FitComparison {
     /// The paper's Fig. 13 table, fitted by `cgtc-fit` (the paper reports r = 0.9957, degree 3).
     pub paper: DegreeFit,

@@ -2,6 +2,9 @@
 //! commands from ten initial headings use the fitted relational functions, as the paper does
 //! (its small last commands come from them); Fig. 23 draws the paths with the cells themselves
 //! beside the grid baseline's from the three headings it can start on.
+//!
+//! Public, as every experiment's module is: its `run` and result types are named through it
+//! (`free_water::run`, `free_water::Table1Row`).
 
 use std::fmt::Write as _;
 
@@ -58,6 +61,7 @@ pub fn free_water_scenario(heading_deg: f64, radius_m: f64, relations: Relations
 
 /// One plan from one initial heading.
 #[derive(Debug, Clone)]
+#[non_exhaustive]
 pub struct HeadingPlan {
     /// The initial heading (deg).
     pub initial_heading_deg: f64,
@@ -67,6 +71,7 @@ pub struct HeadingPlan {
 
 /// One row of Table 1.
 #[derive(Debug, Clone)]
+#[non_exhaustive]
 pub struct Table1Row {
     /// The initial heading (deg).
     pub initial_heading_deg: f64,
@@ -80,6 +85,7 @@ pub struct Table1Row {
 
 /// How a table of command sequences behaves (ours and the paper's are read the same way).
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct CommandShape {
     /// The two neighbouring initial headings (deg) between which the first command changes sign.
     pub first_command_sign_change_between_deg: Option<(f64, f64)>,
@@ -154,6 +160,7 @@ impl CommandShape {
 
 /// Table 1 and Fig. 23.
 #[derive(Debug, Clone)]
+#[non_exhaustive]
 pub struct FreeWater {
     /// The cell radius R (m) of the library planned with.
     pub radius_m: f64,

@@ -35,20 +35,24 @@
 //! figures), `serde_json` (`results.json`), `thiserror`.
 #![deny(missing_docs)]
 
-pub mod error;
+// One public module per experiment: each has a `run(&Context)` and its own result types, so
+// the modules are the names (`fits::run`, `moving_ships::Situation`); flattened, seven `run`s
+// would need seven prefixes. `fields` (the 20 embedded seeded fields) and `paper` (the paper's
+// published tables) are data a study reads on its own. The rest is private and re-exported.
 pub mod fields;
 pub mod fits;
 pub mod free_water;
 pub mod moving_ships;
 pub mod multi_obstacle;
 pub mod one_obstacle;
-pub mod output;
 pub mod paper;
-pub mod plot_plan;
 pub mod seeded_fields;
 pub mod sensitivity;
 
 mod common;
+mod error;
+mod output;
+mod plot_plan;
 mod section5;
 
 use std::sync::Arc;
@@ -72,6 +76,7 @@ pub const VESSEL: &str = "paper-usv";
 /// What every experiment needs: the cell library, the vessel and the grid baseline's
 /// trajectory units shot for that vessel. Build it once and pass it to each experiment.
 #[derive(Debug, Clone)]
+#[non_exhaustive]
 pub struct Context {
     /// The cell library the circle grid plans with (shared by every planner built here).
     pub library: Arc<CellLibrary>,

@@ -2,6 +2,9 @@
 //! report gives the re-simulated minimum distance beside the sum of the two domains and whether
 //! the own ship steered, each beside the paper's, and draws a snapshot of the plan and the
 //! distance between the ships against time.
+//!
+//! Public, as every experiment's module is: its `run` and result types are named through it
+//! (`moving_ships::run`, `moving_ships::Situation`).
 
 use std::fmt::Write as _;
 
@@ -14,6 +17,7 @@ use crate::{fields, plot_svg, Context, ExperimentError, Result};
 
 /// One moving-ship situation.
 #[derive(Debug, Clone)]
+#[non_exhaustive]
 pub struct Situation {
     /// 1, 2 or 3.
     pub number: usize,
@@ -42,6 +46,7 @@ pub struct Situation {
 
 /// Figs. 26–31.
 #[derive(Debug, Clone)]
+#[non_exhaustive]
 pub struct MovingShips {
     /// The cell radius R (m) of the library planned with.
     pub radius_m: f64,

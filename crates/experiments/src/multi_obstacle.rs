@@ -1,6 +1,9 @@
 //! Fig. 25 and Table 2: the paper-like multi-obstacle field, planned by the grid baseline and by
 //! the circle grid with the look-ahead and with the paper's tangent rule; the paper's claim
 //! (half the steering, a shorter path) judged on it, also with other steering thresholds.
+//!
+//! Public, as every experiment's module is: its `run` and result types are named through it
+//! (`multi_obstacle::run`, `multi_obstacle::StartPass`).
 
 use std::fmt::Write as _;
 
@@ -16,6 +19,7 @@ pub const SCENARIO: &str = "multi-obstacle";
 
 /// How close the start heading, held to the destination's distance, passes an obstacle.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct StartPass {
     /// The obstacle passed closest.
     pub obstacle: String,
@@ -25,6 +29,7 @@ pub struct StartPass {
 
 /// The steering counts of the three plans from one threshold.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub struct ThresholdCounts {
     /// A steering action counts from |δ| ≥ this (deg).
     pub threshold_deg: f64,
@@ -38,6 +43,7 @@ pub struct ThresholdCounts {
 
 /// Fig. 25 / Table 2.
 #[derive(Debug, Clone)]
+#[non_exhaustive]
 pub struct MultiObstacle {
     /// The cell radius R (m) of the library planned with: the grid unit of Table 2's distances.
     pub radius_m: f64,

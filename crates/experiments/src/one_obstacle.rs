@@ -1,5 +1,8 @@
 //! Fig. 24: one small and one large obstacle, each planned by the grid baseline and by the
 //! circle grid with the look-ahead and with the paper's tangent rule alone.
+//!
+//! Public, as every experiment's module is: its `run` and result type are named through it
+//! (`one_obstacle::run`).
 
 use std::fmt::Write as _;
 
@@ -13,6 +16,7 @@ pub const SCENARIOS: [&str; 2] = ["small-obstacle", "large-obstacle"];
 
 /// Fig. 24.
 #[derive(Debug, Clone)]
+#[non_exhaustive]
 pub struct OneObstacle {
     /// The cell radius R (m) of the library planned with.
     pub radius_m: f64,

@@ -10,6 +10,7 @@ use crate::{ExperimentError, Result};
 
 /// Everything the experiments produce.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct Outputs {
     /// `results.json`.
     pub results: Value,
@@ -20,6 +21,16 @@ pub struct Outputs {
 }
 
 impl Outputs {
+    /// Outputs from their three parts (for rendering or testing outputs made another way;
+    /// [`crate::Section5::outputs`] makes the experiments' own).
+    pub fn new(report: String, results: Value, figures: Vec<(String, String)>) -> Outputs {
+        Outputs {
+            results,
+            report,
+            figures,
+        }
+    }
+
     /// Every file, as (path relative to the output folder, text): `report.md`, `results.json`
     /// (pretty-printed, with a final newline) and `figures/<name>`. The one definition of the
     /// folder's layout, for [`write_outputs`] and for anyone comparing or writing it another way.
@@ -43,9 +54,10 @@ impl Outputs {
 /// previous file whole.
 pub fn write_outputs(o: &Outputs, dir: &Path) -> Result<()> {
     let figures = dir.join("figures");
-    std::fs::create_dir_all(&figures).map_err(|e| ExperimentError::Write {
+    std::fs::create_dir_all(&figures).map_err(|source| ExperimentError::Write {
         path: figures.display().to_string(),
-        message: format!("cannot create the folder: {e}"),
+        what: "cannot create the folder",
+        source,
     })?;
     for (name, text) in o.files()? {
         write_whole(&dir.join(name), &text)?;
@@ -55,9 +67,10 @@ pub fn write_outputs(o: &Outputs, dir: &Path) -> Result<()> {
 
 /// `text` into `path` through `.<name>.tmp-<pid>` beside it and a rename.
 fn write_whole(path: &Path, text: &str) -> Result<()> {
-    let err = |what: &str, e: std::io::Error| ExperimentError::Write {
+    let err = |what: &'static str, source: std::io::Error| ExperimentError::Write {
         path: path.display().to_string(),
-        message: format!("{what}: {e}"),
+        what,
+        source,
     };
     let name = path
         .file_name()

@@ -1,5 +1,8 @@
 //! The paper's published numbers (Zhu et al., Section 5; transcribed in
 //! `shared/reference/paper-results.md`), against which every experiment is reported.
+//!
+//! Public as a module: the paper's published numbers, named as the paper's (`paper::…`), so that
+//! they are never mistaken for our results.
 
 /// The paper's Fig. 13 table: rudder δ (deg) → heading θ (deg).
 pub const PAPER_FIG13: [(f64, f64); 12] = [

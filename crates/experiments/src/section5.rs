@@ -18,6 +18,7 @@ use crate::{seeded_fields, sensitivity, Context, Outputs, Result};
 
 /// The paper's Section 5, every experiment's result.
 #[derive(Debug, Clone)]
+#[non_exhaustive]
 pub struct Section5 {
     /// The cell radius R (m) of the library.
     pub radius_m: f64,

@@ -1,6 +1,9 @@
 //! Table 2's claim tested on fields we did not choose: the 20 seeded fields of [`FIELDS`], each
 //! planned by the grid baseline and by the circle grid with the look-ahead and with the paper's
 //! tangent rule, and the medians of their ratios.
+//!
+//! Public, as every experiment's module is: its `run` and result types are named through it
+//! (`seeded_fields::run`, `seeded_fields::Medians`).
 
 use std::fmt::Write as _;
 
@@ -13,6 +16,7 @@ use crate::{Comparison, Context, Result};
 
 /// Medians of circle-grid/grid ratios over the fields both reached.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub struct Medians {
     /// Median steering count ratio (over the fields where it is finite).
     pub steering_ratio: f64,
@@ -28,6 +32,7 @@ pub struct Medians {
 
 /// One seeded field, planned three ways.
 #[derive(Debug, Clone)]
+#[non_exhaustive]
 pub struct Field {
     /// `field-01` … `field-20`.
     pub name: String,
@@ -37,6 +42,7 @@ pub struct Field {
 
 /// The 20 seeded fields.
 #[derive(Debug, Clone)]
+#[non_exhaustive]
 pub struct SeededFields {
     /// The cell radius R (m) of the library planned with: the grid unit of the distances.
     pub radius_m: f64,

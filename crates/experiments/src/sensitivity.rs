@@ -2,6 +2,9 @@
 //! cost of a turn. The grid's A* and the look-ahead are given the same penalty and re-run on the
 //! seeded fields and the paper-like field; the tangent rule has no penalty (its plans are the
 //! seeded fields').
+//!
+//! Public, as every experiment's module is: its `run` and result types are named through it
+//! (`sensitivity::run`, `sensitivity::PenaltyRow`).
 
 use std::fmt::Write as _;
 
@@ -19,6 +22,7 @@ pub const TURN_PENALTIES_R: [f64; 4] = [0.0, 0.25, 0.5, 1.0];
 
 /// One turn penalty's results.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub struct PenaltyRow {
     /// The penalty per steering action, a fraction of R (both planners).
     pub penalty_r: f64,
@@ -41,6 +45,7 @@ pub struct PenaltyRow {
 
 /// The turn-penalty sensitivity table, one row per [`TURN_PENALTIES_R`].
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct TurnPenaltySensitivity {
     /// The rows, in the order of [`TURN_PENALTIES_R`] (the first is penalty 0).
     pub rows: Vec<PenaltyRow>,

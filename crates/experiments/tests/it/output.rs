@@ -3,11 +3,11 @@
 use cgtc_experiments::{write_outputs, ExperimentError, Outputs};
 
 fn outputs() -> Outputs {
-    Outputs {
-        results: serde_json::json!({"b": 1, "a": [1.5]}),
-        report: "# report\n".into(),
-        figures: vec![("one.svg".into(), "<svg/>".into())],
-    }
+    Outputs::new(
+        "# report\n".into(),
+        serde_json::json!({"b": 1, "a": [1.5]}),
+        vec![("one.svg".into(), "<svg/>".into())],
+    )
 }
 
 fn check(dir: &std::path::Path, file: &str, expected: &str) {
@@ -42,4 +42,9 @@ fn a_folder_that_cannot_be_made_is_an_error_naming_it() {
     let e = write_outputs(&outputs(), &file).expect_err("not a folder");
     assert!(matches!(e, ExperimentError::Write { .. }), "{e}");
     assert!(e.to_string().contains("a-file"), "{e}");
+    // The operating system's error is kept as the source, and the message still says it.
+    let source = std::error::Error::source(&e)
+        .expect("the io error")
+        .to_string();
+    assert!(e.to_string().contains(&source), "{e}");
 }
