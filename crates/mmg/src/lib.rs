@@ -45,7 +45,7 @@ pub use manoeuvres::{InitialTurningResult, TurningResult, ZigzagResult, STEADY_T
 pub use model::{Accelerations, Forces, Ship};
 pub use propulsion::{PropellerMode, SpeedGovernor};
 pub use sim::{
-    checking_helm, Helm, RudderCommand, RudderSchedule, ShipState, Simulator,
+    checking_helm, Helm, RudderCommand, RudderSchedule, ShipState, Simulator, DEFAULT_STEP_S,
     MAX_SCHEDULE_COMMANDS, MAX_SIMULATION_STEPS,
 };
 pub use stability::{CourseStability, LinearStability};
