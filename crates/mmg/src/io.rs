@@ -30,22 +30,21 @@ pub const MAX_LIBRARY_FILE_BYTES: u64 = 64 * 1024 * 1024;
 
 /// Why a file could not be read.
 ///
-/// Equality compares an operating-system error by its kind and message (`std::io::Error` has no
-/// `PartialEq` of its own), so two reads of the same missing file give equal errors.
-#[derive(Debug, Clone, thiserror::Error)]
+/// [`ReadError::Io`] keeps the operating system's error: `source()` is that `std::io::Error`
+/// (shared through an `Arc`, so that the error stays `Clone`). Equality compares it by its kind
+/// and message (`std::io::Error` has no `PartialEq`), so two reads of the same missing file give
+/// equal errors.
+#[derive(Debug, Clone)]
 #[non_exhaustive]
 pub enum ReadError {
     /// The operating system refused (missing file, no permission, …).
-    #[error("cannot read {path}: {source}")]
     Io {
         /// The path, as given.
         path: String,
-        /// The operating system's reason (shared, so that the error stays `Clone`).
-        #[source]
+        /// The operating system's error.
         source: Arc<std::io::Error>,
     },
     /// Not a regular file (a FIFO, a device, a socket, a directory).
-    #[error("cannot read {path}: it is {kind}, not a regular file; give the path of a file")]
     NotRegular {
         /// The path, as given.
         path: String,
@@ -53,9 +52,6 @@ pub enum ReadError {
         kind: &'static str,
     },
     /// Larger than the limit.
-    #[error(
-        "cannot read {path}: larger than the limit of {limit_bytes} bytes for this kind of file"
-    )]
     TooLarge {
         /// The path, as given.
         path: String,
@@ -63,13 +59,43 @@ pub enum ReadError {
         limit_bytes: u64,
     },
     /// Not UTF-8 text.
-    #[error("cannot read {path}: not UTF-8 text (invalid byte at offset {offset})")]
     NotUtf8 {
         /// The path, as given.
         path: String,
         /// Offset of the first invalid byte.
         offset: usize,
     },
+}
+
+// Written out rather than derived: thiserror's source would be the `Arc`, and a caller
+// downcasting the source to `std::io::Error` would not find it.
+impl std::fmt::Display for ReadError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ReadError::Io { path, source } => write!(f, "cannot read {path}: {source}"),
+            ReadError::NotRegular { path, kind } => write!(
+                f,
+                "cannot read {path}: it is {kind}, not a regular file; give the path of a file"
+            ),
+            ReadError::TooLarge { path, limit_bytes } => write!(
+                f,
+                "cannot read {path}: larger than the limit of {limit_bytes} bytes for this kind of file"
+            ),
+            ReadError::NotUtf8 { path, offset } => write!(
+                f,
+                "cannot read {path}: not UTF-8 text (invalid byte at offset {offset})"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for ReadError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            ReadError::Io { source, .. } => Some(&**source),
+            _ => None,
+        }
+    }
 }
 
 impl PartialEq for ReadError {

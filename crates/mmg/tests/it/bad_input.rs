@@ -88,6 +88,15 @@ fn unknown_vessel_lists_the_bundled_ones() {
         matches!(err, MmgError::Read(cgtc_mmg::ReadError::Io { .. })),
         "{err:?}"
     );
+    // The operating system's error is the source (through the transparent `Read`), the message
+    // still ends with it, and the same failure twice gives equal errors.
+    let source = std::error::Error::source(&err).expect("the io error");
+    let io = source
+        .downcast_ref::<std::io::Error>()
+        .expect("an io::Error");
+    assert_eq!(io.kind(), std::io::ErrorKind::NotFound);
+    assert!(err.to_string().ends_with(&io.to_string()), "{err}");
+    assert_eq!(Vessel::load("/no/such/file.ron").expect_err("again"), err);
 }
 
 #[test]
