@@ -24,6 +24,7 @@ pub const CHECKING_HELM_RUDDER_TOLERANCE_DEG: f64 = 0.05;
 /// Rule-1 tolerances, stored with every library.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
+#[non_exhaustive]
 pub struct Tolerances {
     /// |u − u₀|/u₀.
     pub speed_error_ratio: f64,
@@ -56,7 +57,7 @@ pub const MAX_RADIUS_M: f64 = 5.0e4;
 pub const MAX_LIBRARY_CELLS: usize = 10_000;
 /// Most track samples a library may hold in all (cells × `track_samples`): 400 000 samples of 8
 /// numbers are 26 MB in memory and ~60 MB of RON, within the file limit
-/// (`cgtc_mmg::io::MAX_LIBRARY_FILE_BYTES`). The bundled library holds 8 113.
+/// (`cgtc_mmg::MAX_LIBRARY_FILE_BYTES`). The bundled library holds 8 113.
 pub const MAX_LIBRARY_SAMPLES: usize = 400_000;
 
 /// The number of cells [`crate::library::rudder_grid`] makes for a rudder range and step,
@@ -86,6 +87,7 @@ pub const MAX_HEADING_CHANGE_DEG: f64 = 90.0;
 /// What a library is built with. Part of the fingerprint.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
+#[non_exhaustive]
 pub struct CellSettings {
     /// Circle grid radius R (m): every cell ends on the circle of this radius about its start.
     pub radius_m: f64,

@@ -12,6 +12,7 @@
 
 use std::io::Read as _;
 use std::path::Path;
+use std::sync::Arc;
 
 /// The UTF-8 byte-order mark.
 pub const UTF8_BOM: char = '\u{feff}';
@@ -28,42 +29,97 @@ pub const MAX_INPUT_FILE_BYTES: u64 = 16 * 1024 * 1024;
 pub const MAX_LIBRARY_FILE_BYTES: u64 = 64 * 1024 * 1024;
 
 /// Why a file could not be read.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+///
+/// [`ReadError::Io`] keeps the operating system's error: `source()` is that `std::io::Error`
+/// (shared through an `Arc`, so that the error stays `Clone`). Equality compares it by its kind
+/// and message (`std::io::Error` has no `PartialEq`), so two reads of the same missing file give
+/// equal errors.
+#[derive(Debug, Clone)]
+#[non_exhaustive]
 pub enum ReadError {
     /// The operating system refused (missing file, no permission, …).
-    #[error("cannot read {path}: {message}")]
     Io {
-        /// The path.
+        /// The path, as given.
         path: String,
-        /// The operating system's reason.
-        message: String,
+        /// The operating system's error.
+        source: Arc<std::io::Error>,
     },
     /// Not a regular file (a FIFO, a device, a socket, a directory).
-    #[error("cannot read {path}: it is {kind}, not a regular file; give the path of a file")]
     NotRegular {
-        /// The path.
+        /// The path, as given.
         path: String,
         /// What it is instead (`a directory`, `a FIFO`, …).
         kind: &'static str,
     },
     /// Larger than the limit.
-    #[error(
-        "cannot read {path}: larger than the limit of {limit_bytes} bytes for this kind of file"
-    )]
     TooLarge {
-        /// The path.
+        /// The path, as given.
         path: String,
         /// The limit (bytes).
         limit_bytes: u64,
     },
     /// Not UTF-8 text.
-    #[error("cannot read {path}: not UTF-8 text (invalid byte at offset {offset})")]
     NotUtf8 {
-        /// The path.
+        /// The path, as given.
         path: String,
         /// Offset of the first invalid byte.
         offset: usize,
     },
+}
+
+// Written out rather than derived: thiserror's source would be the `Arc`, and a caller
+// downcasting the source to `std::io::Error` would not find it.
+impl std::fmt::Display for ReadError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ReadError::Io { path, source } => write!(f, "cannot read {path}: {source}"),
+            ReadError::NotRegular { path, kind } => write!(
+                f,
+                "cannot read {path}: it is {kind}, not a regular file; give the path of a file"
+            ),
+            ReadError::TooLarge { path, limit_bytes } => write!(
+                f,
+                "cannot read {path}: larger than the limit of {limit_bytes} bytes for this kind of file"
+            ),
+            ReadError::NotUtf8 { path, offset } => write!(
+                f,
+                "cannot read {path}: not UTF-8 text (invalid byte at offset {offset})"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for ReadError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            ReadError::Io { source, .. } => Some(&**source),
+            _ => None,
+        }
+    }
+}
+
+impl PartialEq for ReadError {
+    fn eq(&self, other: &Self) -> bool {
+        use ReadError::{Io, NotRegular, NotUtf8, TooLarge};
+        match (self, other) {
+            (Io { path: a, source: x }, Io { path: b, source: y }) => {
+                a == b && x.kind() == y.kind() && x.to_string() == y.to_string()
+            }
+            (NotRegular { path: a, kind: x }, NotRegular { path: b, kind: y }) => a == b && x == y,
+            (
+                TooLarge {
+                    path: a,
+                    limit_bytes: x,
+                },
+                TooLarge {
+                    path: b,
+                    limit_bytes: y,
+                },
+            ) => a == b && x == y,
+            (NotUtf8 { path: a, offset: x }, NotUtf8 { path: b, offset: y }) => a == b && x == y,
+            _ => false,
+        }
+    }
 }
 
 fn kind_of(ft: &std::fs::FileType) -> &'static str {
@@ -97,7 +153,7 @@ pub fn read_text_file(path: &Path, max_bytes: u64) -> Result<String, ReadError> 
     let shown = path.display().to_string();
     let io = |e: std::io::Error| ReadError::Io {
         path: shown.clone(),
-        message: e.to_string(),
+        source: Arc::new(e),
     };
     // `metadata` follows symbolic links, so a link to a FIFO is refused as a FIFO.
     let meta = std::fs::metadata(path).map_err(io)?;
