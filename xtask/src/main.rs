@@ -609,16 +609,17 @@ fn ci() -> Result<()> {
 fn main() -> Result<()> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let flag = |f: &str| args.iter().any(|a| a == f);
+    // The word after a flag (`--seed 7`).
+    let value = |f: &str| {
+        args.iter()
+            .position(|a| a == f)
+            .and_then(|i| args.get(i + 1))
+            .cloned()
+    };
     match args.first().map(String::as_str) {
         Some("regenerate-cells") => regenerate_cells(flag("--check")),
         Some("generate-fields") => generate_fields(),
         Some("generate-encounters") if flag("--held-out") => {
-            let value = |f: &str| {
-                args.iter()
-                    .position(|a| a == f)
-                    .and_then(|i| args.get(i + 1))
-                    .cloned()
-            };
             let seed = value("--seed")
                 .map_or(Ok(1), |v| v.parse())
                 .context("--seed")?;
@@ -638,12 +639,6 @@ fn main() -> Result<()> {
             &root().join("scenarios/encounters"),
         ),
         Some("generate-static-fields") if flag("--held-out") => {
-            let value = |f: &str| {
-                args.iter()
-                    .position(|a| a == f)
-                    .and_then(|i| args.get(i + 1))
-                    .cloned()
-            };
             let seed = value("--seed")
                 .map_or(Ok(11), |v| v.parse())
                 .context("--seed")?;

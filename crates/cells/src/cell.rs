@@ -107,15 +107,7 @@ impl Cell {
     /// For a start carrying `carry`: the end's correction in the cell frame (x m, y m,
     /// heading deg) and the state the cell ends in.
     pub fn carried(&self, carry: &Carry) -> ([f64; 3], Carry) {
-        let (d, e) = self.sensitivity.apply(carry);
-        (
-            d,
-            Carry {
-                v_mps: self.end_carry.v_mps + e[0],
-                r_radps: self.end_carry.r_radps + e[1],
-                du_mps: self.end_carry.du_mps + e[2],
-            },
-        )
+        crate::splice::carry_through(&self.sensitivity, &self.end_carry, carry)
     }
 }
 

@@ -99,17 +99,12 @@ impl Correction {
     }
 
     fn interpolated(a: &Cell, b: &Cell, w: f64, start: &Pose) -> Correction {
-        let s = a.sensitivity.lerp(&b.sensitivity, w);
-        let (d, e) = s.apply(&start.carry);
-        let own = a.end_carry.lerp(&b.end_carry, w);
-        Correction {
-            d,
-            carry: Carry {
-                v_mps: own.v_mps + e[0],
-                r_radps: own.r_radps + e[1],
-                du_mps: own.du_mps + e[2],
-            },
-        }
+        let (d, carry) = crate::splice::carry_through(
+            &a.sensitivity.lerp(&b.sensitivity, w),
+            &a.end_carry.lerp(&b.end_carry, w),
+            &start.carry,
+        );
+        Correction { d, carry }
     }
 }
 

@@ -145,6 +145,20 @@ impl Sensitivity {
     }
 }
 
+/// A cell of sensitivity `s` and own end state `own` laid from `carry`: the end's shift (cell
+/// frame x m, y m, heading deg) and the end state.
+pub(crate) fn carry_through(s: &Sensitivity, own: &Carry, carry: &Carry) -> ([f64; 3], Carry) {
+    let (d, e) = s.apply(carry);
+    (
+        d,
+        Carry {
+            v_mps: own.v_mps + e[0],
+            r_radps: own.r_radps + e[1],
+            du_mps: own.du_mps + e[2],
+        },
+    )
+}
+
 /// The ship's state at a cell end relative to steady straight running at u₀: sway, yaw rate and
 /// surge excess. Rule 1 bounds it (|v|/u₀, |r| L/U and |u − u₀|/u₀ below the tolerances); laid
 /// end to end, each cell passes it to the next through its [`Sensitivity`], and a pose that

@@ -12,6 +12,18 @@ const SPLICE_POSITION_FRACTION: f64 = 0.01;
 /// Allowed end-heading difference (deg).
 const SPLICE_HEADING_DEG: f64 = 1.0;
 
+/// The rudder orders of one cell started at `t0_s`: δ₀, then zero at the release.
+fn push_orders(commands: &mut Vec<RudderCommand>, t0_s: f64, rudder_deg: f64, release_s: f64) {
+    commands.push(RudderCommand {
+        t_s: t0_s,
+        rudder_deg,
+    });
+    commands.push(RudderCommand {
+        t_s: t0_s + release_s,
+        rudder_deg: 0.0,
+    });
+}
+
 #[test]
 fn six_spliced_cells_match_one_continuous_simulation() {
     let lib = default_lib();
@@ -32,14 +44,7 @@ fn six_spliced_cells_match_one_continuous_simulation() {
     let mut t0 = 0.0;
     for &d in &rudders {
         let cell = cs.cell(d, lib.hold_time_s).expect("cell");
-        commands.push(RudderCommand {
-            t_s: t0,
-            rudder_deg: d,
-        });
-        commands.push(RudderCommand {
-            t_s: t0 + cell.release_s,
-            rudder_deg: 0.0,
-        });
+        push_orders(&mut commands, t0, d, cell.release_s);
         let end = pose.to_world(cell.end_x_m, cell.end_y_m);
         pose = Pose::new(end.x, end.y, pose.heading_deg + cell.heading_change_deg);
         t0 += cell.duration_s;
@@ -146,14 +151,7 @@ fn library_cells_laid_at_carried_poses_match_one_continuous_run() {
         let mut t0 = 0.0;
         for &d in &rudders {
             let cell = lib.generate(&carried, d).expect("cell");
-            commands.push(RudderCommand {
-                t_s: t0,
-                rudder_deg: d,
-            });
-            commands.push(RudderCommand {
-                t_s: t0 + cell.release_s,
-                rudder_deg: 0.0,
-            });
+            push_orders(&mut commands, t0, d, cell.release_s);
             t0 += cell.duration_s;
             carried = cell.end;
             // The same cell laid from steady running at the previous end: what laying at the
