@@ -212,6 +212,7 @@ pub fn run(args: PlanArgs) -> Result<ExitCode> {
     }
     Ok(match plan.status {
         Status::Reached => ExitCode::SUCCESS,
-        Status::Failed => ExitCode::from(EXIT_PLAN_FAILED),
+        // Failed (and any status added later: only a reached plan exits 0).
+        _ => ExitCode::from(EXIT_PLAN_FAILED),
     })
 }

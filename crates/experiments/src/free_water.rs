@@ -33,6 +33,8 @@ const ALPHA0_TOLERANCE_DEG: f64 = 1e-9;
 pub fn free_water_scenario(heading_deg: f64, radius_m: f64, relations: Relations) -> Scenario {
     let b = FREE_WATER_BEARING_DEG.to_radians();
     let d = FREE_WATER_DISTANCE_R * radius_m;
+    let mut settings = PlannerSettings::default();
+    settings.relations = relations;
     Scenario {
         name: format!("free water from {heading_deg}°"),
         description: String::new(),
@@ -52,10 +54,7 @@ pub fn free_water_scenario(heading_deg: f64, radius_m: f64, relations: Relations
         },
         obstacles: Vec::new(),
         ships: Vec::new(),
-        settings: PlannerSettings {
-            relations,
-            ..Default::default()
-        },
+        settings,
     }
 }
 

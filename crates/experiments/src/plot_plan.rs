@@ -45,7 +45,7 @@ pub fn plot_svg(plan: &Plan, scenario: &Scenario, radius_m: f64, domain_m: f64) 
     }
     let end_t = plan.summary.time_s;
     let ship_pos = |sh: &cgtc_planner::MovingShip, t: f64| {
-        let p = cgtc_planner::world::Target::from(sh).position_at(t);
+        let p = cgtc_planner::Target::from(sh).position_at(t);
         (p.x, p.y)
     };
     for sh in &scenario.ships {

@@ -1,6 +1,7 @@
 //! The unaudited result of one planning attempt, and the audit as the only way from it to a
 //! [`Plan`].
 
+use crate::failure::FailureReason;
 use crate::plan::{Plan, Status, Step, Summary};
 
 /// A plan as one planning attempt made it, before its audit.
@@ -30,6 +31,11 @@ impl Attempt {
     /// Why the attempt ended so.
     pub fn reason(&self) -> &str {
         &self.plan.reason
+    }
+
+    /// Why the attempt failed (`None` when it arrived); its `Display` is [`Attempt::reason`].
+    pub fn failure(&self) -> Option<&FailureReason> {
+        self.plan.failure()
     }
 
     /// The steps.
@@ -65,16 +71,15 @@ impl Attempt {
         let mut plan = self.plan;
         if plan.steps.is_empty() {
             if plan.status == Status::Reached {
-                plan.status = Status::Failed;
-                plan.reason =
-                    "nothing was planned: an attempt without steps reaches nothing".into();
+                plan.fail(FailureReason::NothingPlanned);
             }
             return Ok(plan);
         }
         let report = crate::audit::audit(scenario, vessel, &plan, domain_m, radius_m)?;
         if plan.status == Status::Reached && !report.passed {
-            plan.status = Status::Failed;
-            plan.reason = format!("the audit failed: {}", report.failures.join("; "));
+            plan.fail(FailureReason::AuditFailed {
+                failures: report.failures.clone(),
+            });
         }
         plan.audit = Some(report);
         Ok(plan)

@@ -7,6 +7,11 @@
 //! along their courses on the same clock, and measures the real track against every obstacle
 //! and every ship, the stitching error between planned and re-simulated poses at every step end,
 //! and the arrival.
+//!
+//! A public module, not flattened into the crate root: its functions (the re-simulations, the
+//! audit with a chosen step) and its tolerances ([`MAX_STITCH_ERROR_RATIO`],
+//! [`AUDIT_STEP_MULTIPLE`], …) are what a user checks a plan, or the audit itself, against, and
+//! read as one unit under `audit::`. [`audit()`] is re-exported at the root.
 
 use cgtc_mmg::frame::{deg_to_rad, rad_to_deg, wrap_180_deg};
 use cgtc_mmg::{

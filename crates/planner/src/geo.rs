@@ -40,17 +40,17 @@
 use serde::{Deserialize, Serialize};
 
 /// WGS84 semi-major axis (m).
-pub const WGS84_A_M: f64 = 6_378_137.0;
+pub(crate) const WGS84_A_M: f64 = 6_378_137.0;
 /// WGS84 flattening.
-pub const WGS84_F: f64 = 1.0 / 298.257_223_563;
+pub(crate) const WGS84_F: f64 = 1.0 / 298.257_223_563;
 
 /// The largest scale error of the plane accepted for a scenario's positions (see the module
 /// docs): 1e-4, a track or run measured on the plane is short by at most 0.01 % of the true one.
-pub const MAX_SCALE_ERROR: f64 = 1.0e-4;
+pub(crate) const MAX_SCALE_ERROR: f64 = 1.0e-4;
 
 /// The distance from the origin (m, on the plane) within which the scale error stays within
 /// [`MAX_SCALE_ERROR`], for the mean Earth radius: `R · sin(acos(1 − MAX_SCALE_ERROR))`, ≈ 90 km.
-pub fn max_extent_m() -> f64 {
+pub(crate) fn max_extent_m() -> f64 {
     let c = (1.0 - MAX_SCALE_ERROR).acos();
     MEAN_RADIUS_M * c.sin()
 }
@@ -115,6 +115,7 @@ fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
 
 /// Why a geographic conversion was refused.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub enum GeoError {
     /// A latitude outside ±90° or a longitude outside ±180° (or not finite).
     OutOfRange(&'static str, f64),

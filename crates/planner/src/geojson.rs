@@ -18,7 +18,7 @@ use crate::scenario::{MovingShip, Scenario};
 use crate::world::Target;
 
 /// Vertices of a circle drawn as a polygon.
-pub const CIRCLE_VERTICES: usize = 72;
+pub(crate) const CIRCLE_VERTICES: usize = 72;
 
 /// Longitude/latitude rounding (deg): 1e-8° is ≈ 1 mm.
 const DEG_DECIMALS: f64 = 1e8;

@@ -14,6 +14,12 @@
 //! checked twice — per cell against the library track, and per plan against an independent
 //! re-simulation that uses only the ship model and the scenario.
 //!
+//! The crate's API is what this page lists: the modules are private and their public items
+//! re-exported here, except three toolkits a user reaches into, each a public module whose doc
+//! says why: [`colregs`] (the rules' classifier and evaluator), [`bounds`] (independent lower
+//! bounds of a path's length) and [`audit`](mod@audit) (the re-simulation and its tolerances). A failed
+//! plan says why as a [`FailureReason`] ([`Plan::failure`]); its text is the plan's `reason`.
+//!
 //! Dependencies: `cgtc-mmg`, `cgtc-cells`, `cgtc-fit` (root finding), `nalgebra` (geometry),
 //! `serde` + `ron` (scenarios), `serde_json` (plan.json, written here so that every front end
 //! writes the same bytes), `thiserror`.
@@ -23,29 +29,34 @@ mod attempt;
 pub mod audit;
 pub mod bounds;
 pub mod colregs;
-pub mod error;
-pub mod geo;
+mod error;
+mod failure;
+mod geo;
 mod geo_scenario;
-pub mod geojson;
-pub mod grid;
-pub mod output;
-pub mod plan;
-pub mod planner;
-pub mod scenario;
-pub mod search;
-pub mod sight;
-pub mod world;
+mod geojson;
+mod grid;
+mod output;
+mod plan;
+mod planner;
+mod scenario;
+mod search;
+mod sight;
+mod world;
 
 pub use attempt::Attempt;
 pub use audit::audit;
 pub use colregs::{ColregsSettings, EncounterKind, EncounterReport, Passed, Role, Violation};
 pub use error::PlanError;
-pub use geo::{GeoFrame, LatLon};
+pub use failure::FailureReason;
+pub use geo::{Ellipsoid, GeoError, GeoFrame, LatLon};
 pub use geojson::plan_geojson;
 pub use grid::{GridPlanner, GridUnit, GridUnits};
 pub use output::{plan_json, plan_with, trajectory_csv, PlannerKind};
-pub use plan::{AuditReport, Plan, Side, Status, Step, StepReason, Summary};
-pub use planner::{start_margin_m, PlanOptions, Planner, SidePolicy, ALTERNATIVES};
+pub use plan::{AuditReport, Plan, Side, Status, Step, StepReason, Summary, NEGLIGIBLE_RUDDER_DEG};
+pub use planner::{
+    start_margin_m, LookAheadRule, PlanOptions, Planner, RuleMemory, SidePolicy, StepInput,
+    StepRule, TangentRule, ALTERNATIVES, TANGENT_MARGIN_RATIO,
+};
 pub use scenario::{
     Destination, HeadingRule, MovingShip, Obstacle, OwnShip, PlannerSettings, Relations, Scenario,
     DEFAULT_TURN_PENALTY_RATIO,
@@ -53,7 +64,8 @@ pub use scenario::{
 pub use search::{
     plan_search, SearchOutcome, SearchPhase, SearchPlanner, SearchSettings, SearchStats,
 };
-pub use world::World;
+pub use sight::Circle;
+pub use world::{Disc, Margins, Target, World, SAMPLE_ALONG_TRACK_ALLOWANCE_M};
 
 /// The bundled scenarios (`crates/planner/scenarios/`, linked from the top-level `scenarios/`),
 /// embedded so that the CLI, the tests and the benchmarks use one
@@ -83,21 +95,59 @@ pub fn bundled_scenario(name: &str) -> Result<Scenario, PlanError> {
     let (_, text) = BUNDLED_SCENARIOS
         .iter()
         .find(|(n, _)| *n == name)
-        .ok_or_else(|| PlanError::Parse {
-            origin: name.to_string(),
-            message: format!(
-                "no bundled scenario of that name; bundled: {}",
-                BUNDLED_SCENARIOS
-                    .iter()
-                    .map(|(n, _)| *n)
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            ),
+        .ok_or_else(|| PlanError::UnknownScenario {
+            name: name.to_string(),
+            known: BUNDLED_SCENARIOS
+                .iter()
+                .map(|(n, _)| *n)
+                .collect::<Vec<_>>()
+                .join(", "),
         })?;
     Scenario::from_ron(text, &format!("bundled scenario {name}"))
 }
 
-/// Loads the library a scenario names (or the embedded default) and plans.
+/// Loads the library a scenario names (or the embedded default) and plans with the step rule
+/// ([`Planner::plan`]): the main entry point. The plan comes back audited; it is
+/// [`Status::Reached`] only when the independent re-simulation passed, and otherwise says why
+/// ([`Plan::failure`]).
+///
+/// A scenario built in code, with the bundled vessel `paper-usv` and the embedded default
+/// library (`library: None`):
+///
+/// ```
+/// use cgtc_planner::{plan_scenario, Destination, Obstacle, OwnShip, PlannerSettings, Scenario, Status};
+///
+/// let scenario = Scenario {
+///     name: "a rock ahead".into(),
+///     description: String::new(),
+///     origin: None,
+///     own_ship: OwnShip {
+///         vessel: "paper-usv".into(),
+///         x_east_m: 0.0,
+///         y_north_m: 0.0,
+///         heading_deg: 0.0,
+///         speed_mps: None,
+///         domain_radius_m: None,
+///     },
+///     destination: Destination { x_east_m: 0.0, y_north_m: 8_000.0, arrival_tolerance_m: 300.0 },
+///     obstacles: vec![Obstacle {
+///         name: "rock".into(),
+///         x_east_m: 100.0,
+///         y_north_m: 3_000.0,
+///         radius_m: 300.0,
+///     }],
+///     ships: Vec::new(),
+///     settings: PlannerSettings::default(),
+/// };
+/// let plan = plan_scenario(scenario, None, "in code")?;
+/// assert_eq!(plan.status, Status::Reached, "{}", plan.reason);
+/// assert!(plan.failure().is_none());
+/// // Reached means audited: one continuous MMG re-simulation kept clear of the rock.
+/// let audit = plan.audit.as_ref().expect("a reached plan is audited");
+/// assert!(audit.passed);
+/// assert!(audit.clearance_per_obstacle_m[0] > 0.0);
+/// # Ok::<(), cgtc_planner::PlanError>(())
+/// ```
 pub fn plan_scenario(
     scenario: Scenario,
     library: Option<cgtc_cells::CellLibrary>,

@@ -4,9 +4,12 @@ use cgtc_cells::Pose;
 use nalgebra::Point2;
 use serde::{Deserialize, Serialize};
 
+use crate::failure::FailureReason;
+
 /// Port or starboard.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
+#[non_exhaustive]
 pub enum Side {
     /// To port (left, negative angles).
     Port,
@@ -35,6 +38,7 @@ impl Side {
 /// Why a step was chosen.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case", tag = "kind")]
+#[non_exhaustive]
 pub enum StepReason {
     /// Heading toward the destination (eq. 8).
     Goal,
@@ -131,6 +135,7 @@ impl StepReason {
 
 /// One step of a plan: one cell (the last may be partial).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[non_exhaustive]
 pub struct Step {
     /// Rudder command δ₀ (deg).
     pub rudder_deg: f64,
@@ -162,6 +167,7 @@ pub struct Step {
 /// Whether the plan arrived.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
+#[non_exhaustive]
 pub enum Status {
     /// Arrived, and the audit passed.
     Reached,
@@ -171,6 +177,7 @@ pub enum Status {
 
 /// Plan-wide figures.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[non_exhaustive]
 pub struct Summary {
     /// Length of the track (m).
     pub distance_m: f64,
@@ -230,7 +237,7 @@ pub struct Plan {
     pub vessel: String,
     /// Reached or failed.
     pub status: Status,
-    /// Why it ended so.
+    /// Why it ended so: how it arrived, or the text of its [`Plan::failure`].
     pub reason: String,
     /// The steps.
     pub steps: Vec<Step>,
@@ -256,6 +263,10 @@ pub struct Plan {
     /// What the search did (search planner only).
     #[serde(default)]
     pub search: Option<crate::search::SearchStats>,
+    /// Why it failed, as a value ([`Plan::failure`]); `reason` is its text. Not in plan.json
+    /// (whose `reason` says it): a plan read back has none.
+    #[serde(skip)]
+    pub(crate) failure: Option<FailureReason>,
 }
 
 impl Summary {
@@ -312,20 +323,38 @@ impl Summary {
 pub const NEGLIGIBLE_RUDDER_DEG: f64 = 1e-9;
 
 impl Plan {
-    /// A plan of these steps before any audit: the summary filled in, no audit, no timing.
+    /// Why the plan failed (`None` for a reached plan, and for a plan read back from
+    /// plan.json); its `Display` is [`Plan::reason`](Plan#structfield.reason).
+    pub fn failure(&self) -> Option<&FailureReason> {
+        self.failure.as_ref()
+    }
+
+    /// Marks the plan failed for `failure`, its reason the failure's text.
+    pub(crate) fn fail(&mut self, failure: FailureReason) {
+        self.status = Status::Failed;
+        self.reason = failure.to_string();
+        self.failure = Some(failure);
+    }
+
+    /// A plan of these steps before any audit (reached with the given reason, or failed): the
+    /// summary filled in, no audit, no timing.
     pub(crate) fn unaudited(
         scenario: &crate::scenario::Scenario,
         vessel: &str,
         checking_helm_gain_s: Option<f64>,
         steps: Vec<Step>,
-        status: Status,
-        reason: String,
+        ended: Result<String, FailureReason>,
     ) -> Plan {
+        let (status, reason, failure) = match ended {
+            Ok(reason) => (Status::Reached, reason, None),
+            Err(f) => (Status::Failed, f.to_string(), Some(f)),
+        };
         Plan {
             scenario: scenario.name.clone(),
             vessel: vessel.to_string(),
             status,
             reason,
+            failure,
             summary: Summary::of(scenario, &steps),
             steps,
             audit: None,

@@ -20,7 +20,7 @@ pub struct Circle {
 }
 
 /// True when the segment `x` → `target` passes inside `circle` (closer than its radius).
-pub fn blocks(circle: &Circle, x: &Point2<f64>, target: &Point2<f64>) -> bool {
+pub(crate) fn blocks(circle: &Circle, x: &Point2<f64>, target: &Point2<f64>) -> bool {
     let w = x - target;
     let e = target - circle.center;
     let rho2 = circle.radius_m * circle.radius_m;
@@ -43,7 +43,7 @@ pub fn blocks(circle: &Circle, x: &Point2<f64>, target: &Point2<f64>) -> bool {
 
 /// Where the run `start + s u` (s ≥ 0, `u` a unit vector) first enters `circle`: `Some(0)` when
 /// `start` is inside, `None` when the run never enters.
-pub fn entry(circle: &Circle, start: &Point2<f64>, u: &Vector2<f64>) -> Option<f64> {
+pub(crate) fn entry(circle: &Circle, start: &Point2<f64>, u: &Vector2<f64>) -> Option<f64> {
     let w = start - circle.center;
     let cc = w.norm_squared() - circle.radius_m * circle.radius_m;
     if cc < 0.0 {
@@ -162,27 +162,16 @@ impl Caster {
     }
 }
 
-/// The interval of s ≥ 0 on the run `start + s u` from which `circle` blocks the view of
-/// `target` (an unbounded interval ends at infinity); `None` when it never does.
-pub fn shadow(
-    circle: &Circle,
-    start: &Point2<f64>,
-    u: &Vector2<f64>,
-    target: &Point2<f64>,
-) -> Option<(f64, f64)> {
-    Caster::new(circle, target).shadow(start, u, target)
-}
-
 /// The views of one target among a set of circles, prepared once for many runs.
 #[derive(Debug, Clone)]
-pub struct Views {
+pub(crate) struct Views {
     target: Point2<f64>,
     casters: Vec<Caster>,
 }
 
 impl Views {
     /// Prepares the views of `target` among `circles`.
-    pub fn new(circles: &[Circle], target: &Point2<f64>) -> Views {
+    pub(crate) fn new(circles: &[Circle], target: &Point2<f64>) -> Views {
         Views {
             target: *target,
             casters: circles.iter().map(|c| Caster::new(c, target)).collect(),
@@ -192,7 +181,12 @@ impl Views {
     /// The first s in [0, `s_max`] on the run `start + s u` from which no circle blocks the
     /// view of the target; `None` when there is none. (Also the best turn point of the run
     /// toward the target: s + |start + s u − target| never decreases along a run.)
-    pub fn first_clear(&self, start: &Point2<f64>, u: &Vector2<f64>, s_max: f64) -> Option<f64> {
+    pub(crate) fn first_clear(
+        &self,
+        start: &Point2<f64>,
+        u: &Vector2<f64>,
+        s_max: f64,
+    ) -> Option<f64> {
         let mut shadows: Vec<(f64, f64)> = self
             .casters
             .iter()
@@ -210,8 +204,9 @@ impl Views {
     }
 }
 
-/// [`Views::first_clear`] for one run.
-pub fn first_clear(
+/// [`Views::first_clear`] for one run (the tests' form).
+#[cfg(test)]
+fn first_clear(
     circles: &[Circle],
     start: &Point2<f64>,
     u: &Vector2<f64>,

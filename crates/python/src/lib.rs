@@ -84,9 +84,13 @@ fn plan_failure(e: PlanError) -> Failure {
     let (kind, field) = match e {
         PlanError::Mmg(m) => return mmg_failure(m),
         PlanError::Cells(c) => return cell_failure(c),
-        PlanError::Parse { .. } => ("parse", None),
+        PlanError::Parse { .. } | PlanError::Json { .. } | PlanError::UnknownScenario { .. } => {
+            ("parse", None)
+        }
         PlanError::InvalidField { field, .. } => ("invalid_field", Some(field)),
         PlanError::Infeasible { .. } => ("infeasible", None),
+        // A kind added later: reported with its message, as the least specific kind.
+        _ => ("infeasible", None),
     };
     Failure {
         kind,

@@ -32,6 +32,11 @@
 //! points, each tested against the n circles (an axis-aligned box rejects most tests at once):
 //! O(n³) tests, about 10⁸ at n = 300 (some tenths of a second); Dijkstra on the O(n²) tangent
 //! points is O(n² log n).
+//!
+//! A public module, not flattened into the crate root: the bounds judge any planner's paths
+//! (`cgtc evaluate` uses them) and take no part in planning, so at the root `lower_bound` or
+//! `dubins_to_point` would read as the planner's own steps. (The search uses
+//! [`GoalDistances`] as its heuristic, by the same code.)
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
@@ -69,6 +74,7 @@ const FULL_TURN_SNAP_RAD: f64 = 1e-9;
 
 /// The lower bound of a path's length from a start pose to a goal point.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub struct LowerBound {
     /// Shortest path among the clearance-grown obstacle circles (m).
     pub visibility_m: f64,

@@ -31,6 +31,12 @@
 //! Distances are in multiples of the domain sum of the pair, so that they scale from a large
 //! ship's nautical miles to a small USV's hundreds of metres (see the settings for the defaults
 //! and why).
+//!
+//! A public module, not flattened into the crate root: the classifier and the evaluator are a
+//! toolkit a user reaches into (classify one pair, judge the track of a planner of their own),
+//! and `classify`, `evaluate`, `cpa` or `HEAD_ON_DEG` read as the rules' terms only under
+//! `colregs::`. The report types every plan carries ([`EncounterReport`], [`EncounterKind`],
+//! [`Role`], [`Passed`], [`Violation`]) and [`ColregsSettings`] are re-exported at the root too.
 
 use std::fmt;
 

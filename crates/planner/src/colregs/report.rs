@@ -58,6 +58,7 @@ impl EncounterKind {
 /// How the own ship passed the other.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
+#[non_exhaustive]
 pub enum Passed {
     /// The other ship passed on the own port side.
     Port,
@@ -162,6 +163,7 @@ impl fmt::Display for Violation {
 
 /// One encounter as judged on a track.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[non_exhaustive]
 pub struct EncounterReport {
     /// Index into the scenario's ships.
     pub ship: usize,

@@ -33,11 +33,11 @@ pub use search::GridPlanner;
 
 /// Penalty per steering action in the A* cost, as a fraction of the grid spacing.
 /// The same value as the circle grid look-ahead's default turn cost, so both weigh a turn alike.
-pub const STEERING_PENALTY_RATIO: f64 = crate::scenario::DEFAULT_TURN_PENALTY_RATIO;
+pub(crate) const STEERING_PENALTY_RATIO: f64 = crate::scenario::DEFAULT_TURN_PENALTY_RATIO;
 /// Largest number of A* expansions before the search gives up.
-pub const MAX_EXPANSIONS: usize = 400_000;
+pub(crate) const MAX_EXPANSIONS: usize = 400_000;
 /// Track samples kept per unit (uniform in time).
-pub const UNIT_SAMPLES: usize = 61;
+pub(crate) const UNIT_SAMPLES: usize = 61;
 
 /// One trajectory unit in its own frame: start at the origin, heading north (axis class) or
 /// north-east (diagonal class).

@@ -13,7 +13,8 @@ use super::astar::{astar, Outcome, Successor};
 use super::{rotate, rotate_i, GridUnit, GridUnits, MAX_EXPANSIONS};
 use crate::attempt::Attempt;
 use crate::error::PlanError;
-use crate::plan::{Plan, Status, Step, StepReason};
+use crate::failure::FailureReason;
+use crate::plan::{Plan, Step, StepReason};
 use crate::scenario::Scenario;
 use crate::world::World;
 
@@ -131,13 +132,12 @@ impl<'a> GridPlanner<'a> {
         let spacing = units.spacing_m;
         let origin = Point2::new(s.own_ship.x_east_m, s.own_ship.y_north_m);
         let dest = Point2::new(s.destination.x_east_m, s.destination.y_north_m);
-        let fail = |reason: String| self.finish(Vec::new(), Status::Failed, reason);
+        let fail = |reason: FailureReason| self.finish(Vec::new(), Err(reason));
         let h = s.own_ship.heading_deg / 45.0;
         if (h - h.round()).abs() > 1e-9 {
-            return fail(format!(
-                "the grid planner starts only on one of its eight headings (multiples of 45°), not {}°",
-                s.own_ship.heading_deg
-            ));
+            return fail(FailureReason::GridStartHeading {
+                heading_deg: s.own_ship.heading_deg,
+            });
         }
         let h_start = (h.round() as i32).rem_euclid(8);
         let goal = (
@@ -148,10 +148,10 @@ impl<'a> GridPlanner<'a> {
             origin + Vector2::new(f64::from(goal.0) * spacing, f64::from(goal.1) * spacing);
         let off = (goal_p - dest).norm();
         if off > s.destination.arrival_tolerance_m {
-            return fail(format!(
-                "the destination is {off:.0} m from the nearest grid node (arrival tolerance {} m): the grid cannot reach it",
-                s.destination.arrival_tolerance_m
-            ));
+            return fail(FailureReason::GridOffGrid {
+                distance_m: off,
+                arrival_tolerance_m: s.destination.arrival_tolerance_m,
+            });
         }
         let penalty = units.steering_penalty_ratio * spacing;
         let heur = |n: &State| {
@@ -194,14 +194,13 @@ impl<'a> GridPlanner<'a> {
         let path = match outcome {
             Outcome::Reached { path, .. } => path,
             Outcome::Exhausted { expansions } => {
-                return fail(format!(
-                    "the A* search found no safe unit sequence to the grid node nearest the destination: the lattice holds none ({expansions} expansions)"
-                ))
+                return fail(FailureReason::GridExhausted { expansions })
             }
             Outcome::Budget { expansions } => {
-                return fail(format!(
-                    "the A* search found no safe unit sequence to the grid node nearest the destination within its budget of {MAX_EXPANSIONS} expansions ({expansions} expansions)"
-                ))
+                return fail(FailureReason::GridBudget {
+                    max_expansions: MAX_EXPANSIONS,
+                    expansions,
+                })
             }
         };
         let steps: Vec<Step> = path
@@ -235,20 +234,20 @@ impl<'a> GridPlanner<'a> {
             .collect();
         self.finish(
             steps,
-            Status::Reached,
-            format!("arrived at the grid node nearest the destination ({off:.0} m from it)"),
+            Ok(format!(
+                "arrived at the grid node nearest the destination ({off:.0} m from it)"
+            )),
         )
     }
 
     /// [`Self::attempt`]'s plan (failed attempts end here too).
-    fn finish(&self, steps: Vec<Step>, status: Status, reason: String) -> Attempt {
+    fn finish(&self, steps: Vec<Step>, ended: Result<String, FailureReason>) -> Attempt {
         Attempt::new(Plan::unaudited(
             self.scenario,
             &self.vessel.name,
             self.units.checking_helm_gain_s,
             steps,
-            status,
-            reason,
+            ended,
         ))
     }
 }

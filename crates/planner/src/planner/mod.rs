@@ -38,6 +38,7 @@ use nalgebra::{Point2, Vector2};
 
 use crate::attempt::Attempt;
 use crate::error::PlanError;
+use crate::failure::FailureReason;
 use crate::plan::{Plan, Status, Step};
 use crate::scenario::{HeadingRule, Scenario};
 use crate::world::{track_length_m, World};
@@ -59,11 +60,11 @@ pub use rules::{LookAheadRule, RuleMemory, StepInput, StepRule, TangentRule};
 /// so that the difference between library cells and the continuous re-simulation cannot turn a
 /// safe plan unsafe: the audit's stitching bound, 1 % of R plus 0.2 % of the distance sailed
 /// ([`crate::audit::MAX_STITCH_ERROR_RATIO`], [`crate::audit::STITCH_DRIFT_RATIO`]).
-pub const PLANNING_BUFFER_RATIO: f64 = crate::audit::MAX_STITCH_ERROR_RATIO;
+pub(crate) const PLANNING_BUFFER_RATIO: f64 = crate::audit::MAX_STITCH_ERROR_RATIO;
 
 /// How far outside every obstacle's clearance ring the start must lie for a plan to leave it
 /// (m), for cells of radius `radius_m`: the buffer both planners keep along their first cell,
-/// [`PLANNING_BUFFER_RATIO`] × R plus the drift allowance over three cell radii
+/// `PLANNING_BUFFER_RATIO` (the audit's [`crate::audit::MAX_STITCH_ERROR_RATIO`]) × R plus the drift allowance over three cell radii
 /// ([`crate::audit::STITCH_DRIFT_RATIO`]). [`Planner::new`] refuses a start inside it, so that a
 /// scenario it accepts is never stuck at its first step (9.6 m for R = 600 m).
 pub fn start_margin_m(radius_m: f64) -> f64 {
@@ -78,18 +79,19 @@ pub const TANGENT_MARGIN_RATIO: f64 = 0.1;
 
 /// The look-ahead's three-leg ways turn at most this many cells along the first run (a bound on
 /// the work per step in crowded water; 20 R = 12 km with the default library).
-pub const THREE_LEG_MAX_CELLS: usize = 20;
+pub(crate) const THREE_LEG_MAX_CELLS: usize = 20;
 
 /// The look-ahead searches three-leg ways from at most this many of its candidates (those whose
 /// cell ends nearest the destination), another bound on the work per step.
-pub const THREE_LEG_CANDIDATES: usize = 6;
+pub(crate) const THREE_LEG_CANDIDATES: usize = 6;
 
 /// The last cell is cut at the destination when its track passes within this fraction of the
 /// arrival tolerance (the rest is margin for the re-simulation).
-pub const ARRIVAL_FRACTION: f64 = 0.9;
+pub(crate) const ARRIVAL_FRACTION: f64 = 0.9;
 
 /// Which side tangents take.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum SidePolicy {
     /// The paper's rule: the side closer to the destination bearing, kept while in focus.
     Auto,
@@ -232,11 +234,7 @@ impl Planner {
             }
         }
         let mut plan = first.unwrap_or_else(|| {
-            self.finish_plan(
-                Vec::new(),
-                Status::Failed,
-                "no alternative was tried".into(),
-            )
+            self.finish_plan(Vec::new(), Err(FailureReason::NoAlternativeTried))
         });
         plan.attempts = attempts;
         plan.plan_time_us = started.elapsed().as_micros();
@@ -280,28 +278,26 @@ impl Planner {
         let mut sailed = 0.0;
         let dest = self.destination();
         let tol = self.scenario.destination.arrival_tolerance_m;
-        let finish = |steps: Vec<Step>, status: Status, reason: String| {
-            self.finish_plan(steps, status, reason)
-        };
+        let finish =
+            |steps: Vec<Step>, ended: Result<String, FailureReason>| self.finish_plan(steps, ended);
         for _ in 0..self.scenario.settings.max_steps {
             if started.elapsed().as_millis() > budget_ms {
                 return finish(
                     steps,
-                    Status::Failed,
-                    format!(
-                        "budget exceeded: no plan within the time budget of {budget_ms} ms (settings.max_plan_time_ms)"
-                    ),
+                    Err(FailureReason::TimeBudget {
+                        max_plan_time_ms: self.scenario.settings.max_plan_time_ms,
+                    }),
                 );
             }
             let here = pose.point();
             if (dest - here).norm() <= ARRIVAL_FRACTION * tol {
-                return finish(steps, Status::Reached, "at the destination".into());
+                return finish(steps, Ok("at the destination".into()));
             }
             let buffer =
                 self.buffer_m + crate::audit::STITCH_DRIFT_RATIO * (sailed + 2.0 * self.radius_m);
             if let Some(step) = self.try_arrival(&pose, t, buffer) {
                 steps.push(step);
-                return finish(steps, Status::Reached, "arrived".into());
+                return finish(steps, Ok("arrived".into()));
             }
             let input = StepInput {
                 pose,
@@ -313,11 +309,12 @@ impl Planner {
             let Some((cell, reason)) = self.choose_safe(&pose, t, rudder, reason, buffer) else {
                 return finish(
                     steps,
-                    Status::Failed,
-                    format!(
-                        "no safe cell from ({:.0}, {:.0}) heading {:.1}° at t = {t:.0} s: every rudder angle enters an obstacle or a ship domain",
-                        pose.x_east_m, pose.y_north_m, pose.heading_deg
-                    ),
+                    Err(FailureReason::NoSafeCell {
+                        x_east_m: pose.x_east_m,
+                        y_north_m: pose.y_north_m,
+                        heading_deg: pose.heading_deg,
+                        t_s: t,
+                    }),
                 );
             };
             let step = self.step_from(&cell, t, reason, false);
@@ -328,11 +325,9 @@ impl Planner {
         }
         finish(
             steps,
-            Status::Failed,
-            format!(
-                "not at the destination after the step limit of {} cells",
-                self.scenario.settings.max_steps
-            ),
+            Err(FailureReason::StepLimit {
+                max_steps: self.scenario.settings.max_steps,
+            }),
         )
     }
 }

@@ -1,19 +1,24 @@
 //! Steps, plan-wide summaries and the plans of an attempt (before their audit).
 
 use super::Planner;
-use crate::plan::{Plan, Status, Step, StepReason, Summary};
+use crate::failure::FailureReason;
+use crate::plan::{Plan, Step, StepReason, Summary};
 use cgtc_cells::WorldCell;
 
 impl Planner {
-    /// A plan of these steps (summary filled in, no audit yet).
-    pub(crate) fn finish_plan(&self, steps: Vec<Step>, status: Status, reason: String) -> Plan {
+    /// A plan of these steps, reached with the given reason or failed (summary filled in, no
+    /// audit yet).
+    pub(crate) fn finish_plan(
+        &self,
+        steps: Vec<Step>,
+        ended: Result<String, FailureReason>,
+    ) -> Plan {
         Plan::unaudited(
             &self.scenario,
             &self.vessel.name,
             self.library.settings.checking_helm_gain_s,
             steps,
-            status,
-            reason,
+            ended,
         )
     }
 

@@ -7,10 +7,8 @@ use crate::error::PlanError;
 
 mod settings;
 
-pub use settings::{
-    HeadingRule, PlannerSettings, Relations, DEFAULT_MAX_SHIP_SPEED_MPS,
-    DEFAULT_TURN_PENALTY_RATIO, MAX_SHIP_SPEED_LIMIT_MPS,
-};
+pub(crate) use settings::MAX_SHIP_SPEED_LIMIT_MPS;
+pub use settings::{HeadingRule, PlannerSettings, Relations, DEFAULT_TURN_PENALTY_RATIO};
 
 /// A planning problem.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -23,7 +21,7 @@ pub struct Scenario {
     pub description: String,
     /// The geographic origin of the east-north plane (WGS84). With one, positions may be given
     /// in latitude/longitude (they are converted when the scenario is read, so a `Scenario` is
-    /// always metric) and outputs such as GeoJSON are written in WGS84. See [`crate::geo`].
+    /// always metric) and outputs such as GeoJSON are written in WGS84. See [`crate::GeoFrame`].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub origin: Option<crate::geo::LatLon>,
     /// The own ship.
@@ -110,7 +108,7 @@ pub struct MovingShip {
 /// Largest coordinate magnitude accepted (m): 10 000 km, a quarter of the Earth's circumference.
 /// A flat-water local planner has no business beyond it, and the bound keeps grid indices and
 /// time sums far from overflow.
-pub const MAX_COORDINATE_M: f64 = 1.0e7;
+pub(crate) const MAX_COORDINATE_M: f64 = 1.0e7;
 
 struct Check<'a> {
     origin: &'a str,
@@ -162,16 +160,16 @@ impl Scenario {
     /// Parses and validates a scenario; `origin` names it in errors.
     pub fn from_ron(text: &str, origin: &str) -> Result<Scenario, PlanError> {
         let s: crate::geo_scenario::RawScenario = ron::from_str(text).map_err(|e| {
-            let text = e.to_string();
             // RON's words for a bare value where an option is declared do not say what to write.
-            let hint = if text.contains("Expected option") {
+            let hint = if e.to_string().contains("Expected option") {
                 " (this field is optional: write Some(value), e.g. Some(600.0), or None)"
             } else {
                 ""
             };
             PlanError::Parse {
                 origin: origin.to_string(),
-                message: format!("malformed scenario RON: {text}{hint}"),
+                source: Box::new(e),
+                hint,
             }
         })?;
         s.finish(origin)
@@ -181,9 +179,9 @@ impl Scenario {
     /// the Python package passes); `origin` names it in errors.
     pub fn from_json(text: &str, origin: &str) -> Result<Scenario, PlanError> {
         let s: crate::geo_scenario::RawScenario =
-            serde_json::from_str(text).map_err(|e| PlanError::Parse {
+            serde_json::from_str(text).map_err(|e| PlanError::Json {
                 origin: origin.to_string(),
-                message: format!("malformed scenario JSON: {e}"),
+                source: std::sync::Arc::new(e),
             })?;
         s.finish(origin)
     }

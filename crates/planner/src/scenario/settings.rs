@@ -5,14 +5,15 @@ use super::*;
 /// The default [`PlannerSettings::max_ship_speed_mps`] (m/s): 40 m/s (78 kn), above the fastest
 /// craft in service at sea (fast patrol boats and racing catamarans stay below it); 500 m/s
 /// (`MAX_SHIP_SPEED_LIMIT_MPS`) is the most the setting accepts.
-pub const DEFAULT_MAX_SHIP_SPEED_MPS: f64 = 40.0;
+pub(crate) const DEFAULT_MAX_SHIP_SPEED_MPS: f64 = 40.0;
 
 /// The most [`PlannerSettings::max_ship_speed_mps`] may be (m/s).
-pub const MAX_SHIP_SPEED_LIMIT_MPS: f64 = 500.0;
+pub(crate) const MAX_SHIP_SPEED_LIMIT_MPS: f64 = 500.0;
 
 /// Planner settings.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
+#[non_exhaustive]
 pub struct PlannerSettings {
     /// Cell library file; `None` for the embedded default.
     pub library: Option<String>,
@@ -26,8 +27,8 @@ pub struct PlannerSettings {
     /// `search.max_time_ms`.)
     pub max_plan_time_ms: u64,
     /// Fastest moving ship a scenario may hold (m/s). The safety checks are exact at any speed;
-    /// the bound catches a speed typed in the wrong unit. Default
-    /// [`DEFAULT_MAX_SHIP_SPEED_MPS`].
+    /// the bound catches a speed typed in the wrong unit. Default 40 m/s
+    /// (`DEFAULT_MAX_SHIP_SPEED_MPS`).
     pub max_ship_speed_mps: f64,
     /// A cell with |δ| at least this counts as a steering action (deg).
     pub steering_threshold_deg: f64,
@@ -53,6 +54,7 @@ pub const DEFAULT_TURN_PENALTY_RATIO: f64 = 0.5;
 
 /// How the planner picks a heading around static obstacles.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[non_exhaustive]
 pub enum HeadingRule {
     /// The paper's rule (Section 4.4): at every step the extreme tangent of the blocking circles
     /// on the side closer to the destination bearing, recomputed from the new position
@@ -70,6 +72,7 @@ pub enum HeadingRule {
 
 /// How the planner turns a wanted heading (or eq. 8) into a rudder angle.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[non_exhaustive]
 pub enum Relations {
     /// Invert the library's cells (interpolated in δ): the cell laid then turns exactly to the
     /// wanted heading, so no later step has to correct a fit error.

@@ -51,6 +51,7 @@ use crate::attempt::Attempt;
 use crate::bounds::GoalDistances;
 use crate::colregs::{self, ColregsSettings, EncounterKind};
 use crate::error::PlanError;
+use crate::failure::FailureReason;
 use crate::plan::{Plan, Status, Step, StepReason};
 use crate::planner::{Planner, PLANNING_BUFFER_RATIO, TANGENT_MARGIN_RATIO};
 use crate::sight::Circle;
@@ -66,9 +67,9 @@ mod settings;
 use context::Ctx;
 use lattice::{FanCell, Key, KeyBuild, Node, Open, Run, ROOT};
 use rules::Rules;
-pub use settings::{
-    SearchOutcome, SearchPhase, SearchSettings, SearchStats, ALTERATION_PLANNING_MARGIN_DEG,
-    DEFAULT_FALLBACK_WEIGHT, DEFAULT_MOVING_WEIGHT, DEFAULT_STATIC_WEIGHT,
+pub use settings::{SearchOutcome, SearchPhase, SearchSettings, SearchStats};
+pub(crate) use settings::{
+    ALTERATION_PLANNING_MARGIN_DEG, DEFAULT_MOVING_WEIGHT, DEFAULT_STATIC_WEIGHT,
     FOCUSED_BLOCKING_CIRCLES, GOAL_GRAPH_MAX_DISCS,
 };
 
@@ -118,11 +119,7 @@ impl<'a> SearchPlanner<'a> {
         let max_steps = p.scenario().settings.max_steps;
         let Some(ctx) = self.context() else {
             return (
-                p.finish_plan(
-                    Vec::new(),
-                    Status::Failed,
-                    "the cell library has no δ = 0 cell".into(),
-                ),
+                p.finish_plan(Vec::new(), Err(FailureReason::NoStraightCell)),
                 SearchStats {
                     expansions: 0,
                     cells_checked: 0,
@@ -268,24 +265,20 @@ impl<'a> SearchPlanner<'a> {
             let reason = match outcome {
                 // The reason names the budget, never a measured time: the same inputs give the
                 // same plan text (only the time budget itself depends on the machine).
-                SearchOutcome::BudgetExceeded if timed_out => format!(
-                    "budget exceeded: no plan within the time budget of {} ms (settings.search.max_time_ms), {expansions} expansions",
-                    self.settings.max_time_ms
-                ),
-                SearchOutcome::BudgetExceeded => format!(
-                    "budget exceeded: no plan within {expansions} expansions (settings.search.max_expansions)"
-                ),
-                _ if depth_limited => format!(
-                    "no safe plan within the step limit of {max_steps} cells (settings.max_steps): the open list ran empty after {expansions} expansions"
-                ),
-                _ => format!(
-                    "the search lattice holds no safe way: the open list ran empty after {expansions} expansions"
-                ),
+                SearchOutcome::BudgetExceeded if timed_out => FailureReason::SearchTimeBudget {
+                    max_time_ms: self.settings.max_time_ms,
+                    expansions,
+                },
+                SearchOutcome::BudgetExceeded => {
+                    FailureReason::SearchExpansionBudget { expansions }
+                }
+                _ if depth_limited => FailureReason::SearchStepLimit {
+                    max_steps,
+                    expansions,
+                },
+                _ => FailureReason::SearchExhausted { expansions },
             };
-            return (
-                p.finish_plan(Vec::new(), Status::Failed, reason),
-                stats(outcome, None),
-            );
+            return (p.finish_plan(Vec::new(), Err(reason)), stats(outcome, None));
         };
         let mut chain = Vec::new();
         let mut cur = last;
@@ -306,8 +299,9 @@ impl<'a> SearchPlanner<'a> {
         steps.extend(tail);
         let plan = p.finish_plan(
             steps,
-            Status::Reached,
-            format!("arrived (search: {expansions} expansions, cost {cost:.0})"),
+            Ok(format!(
+                "arrived (search: {expansions} expansions, cost {cost:.0})"
+            )),
         );
         (plan, stats(SearchOutcome::Found, Some(cost)))
     }
@@ -351,7 +345,14 @@ pub fn plan_search(planner: &Planner) -> Result<Plan, PlanError> {
                 "{} (the step rule's plan: the search found none: {search_reason})",
                 plan.reason
             );
+        } else if let (Some(search), Some(step_rule)) = (&plan.failure, &step.failure) {
+            let failure = FailureReason::FallbackFailed {
+                search: Box::new(search.clone()),
+                step_rule: Box::new(step_rule.clone()),
+            };
+            plan.fail(failure);
         } else {
+            // Not reached without a failure reason: not made by this crate's planners.
             plan.reason = format!(
                 "{}; the step rule, tried as a fallback, failed too: {}",
                 plan.reason, step.reason

@@ -28,8 +28,8 @@ pub struct SearchSettings {
     /// the arrival tolerance.
     pub suboptimality: f64,
     /// Weight on the heuristic (1 = A*; above 1 = weighted A*: fewer expansions, a plan within
-    /// that factor of the lattice's best). `None`: [`DEFAULT_STATIC_WEIGHT`] (1.1) in static
-    /// water, [`DEFAULT_MOVING_WEIGHT`] (2) with moving ships, where the time dimension
+    /// that factor of the lattice's best). `None`: `DEFAULT_STATIC_WEIGHT` (1.1) in static
+    /// water, `DEFAULT_MOVING_WEIGHT` (2) with moving ships, where the time dimension
     /// multiplies the states an admissible search must close.
     pub heuristic_weight: Option<f64>,
     /// Share of `max_expansions` given first to a search that admits no rule-breaking edge
@@ -41,7 +41,7 @@ pub struct SearchSettings {
     /// weighted rules), run when the settings' weight found no plan in the first half (at
     /// most that weight: one run per kind).
     pub fallback_weight: f64,
-    /// Use the tangent graph of the grown discs (when at most [`GOAL_GRAPH_MAX_DISCS`]): its
+    /// Use the tangent graph of the grown discs (when at most `GOAL_GRAPH_MAX_DISCS`, 80): its
     /// shortest way to the destination as the heuristic and its first tangent as an action;
     /// false: the straight-line heuristic alone.
     pub visibility_graph: bool,
@@ -186,6 +186,7 @@ pub enum SearchOutcome {
 
 /// What the search did.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[non_exhaustive]
 pub struct SearchStats {
     /// States expanded.
     pub expansions: usize,
@@ -221,29 +222,29 @@ pub enum SearchPhase {
 /// three encounters compliant at every weight): 1.5 needs 2560 expansions, 2 needs 356 for a
 /// path 1.4 % longer, 3 needs 141 for 2.7 % longer; on the 500 encounters, 2 against 1.5: the
 /// same share reached and compliant, median path +0.08 %, p90 +3.2 % (`docs/validation.md`).
-pub const DEFAULT_MOVING_WEIGHT: f64 = 2.0;
+pub(crate) const DEFAULT_MOVING_WEIGHT: f64 = 2.0;
 
 /// How far beyond [`crate::ColregsSettings::min_alteration_deg`] a give-way ship's first alteration is
 /// planned (deg): the audit's re-simulation of the spliced cells ends up to ~0.1° off the
 /// planned headings (measured on the encounter suite), so a plan aimed exactly at the threshold
 /// may be judged short of it on the track the ship sails.
-pub const ALTERATION_PLANNING_MARGIN_DEG: f64 = 0.5;
+pub(crate) const ALTERATION_PLANNING_MARGIN_DEG: f64 = 0.5;
 
 /// The heuristic weight in static water when the settings name none: measured on the 20
 /// seeded fields and the three bundled obstacle scenarios (`docs/validation.md`), 1.1 needs
 /// 2–30× fewer expansions than 1.0 (multi-obstacle: 24 against 747) for paths within 2.2 % of
 /// its length, a few of them shorter (the buckets make neither run exact).
-pub const DEFAULT_STATIC_WEIGHT: f64 = 1.1;
+pub(crate) const DEFAULT_STATIC_WEIGHT: f64 = 1.1;
 
 /// Most discs for which the search builds the tangent graph to the destination (its heuristic
 /// and its next-tangent action): the graph costs O(n³) visibility tests, about 1 ms at 60 discs;
 /// above this the straight-line heuristic alone is used (crowded fields of small discs, where
 /// it is close anyway: the 250-disc benchmark needs 102 expansions).
-pub const GOAL_GRAPH_MAX_DISCS: usize = 80;
+pub(crate) const GOAL_GRAPH_MAX_DISCS: usize = 80;
 
 /// Most blocking circles whose two tangents are tried as focused actions at one expansion (the
 /// nearest ones; the extreme tangents of all blocking circles are tried besides).
-pub const FOCUSED_BLOCKING_CIRCLES: usize = 8;
+pub(crate) const FOCUSED_BLOCKING_CIRCLES: usize = 8;
 
 /// The default [`SearchSettings::fallback_weight`].
-pub const DEFAULT_FALLBACK_WEIGHT: f64 = 4.0;
+pub(crate) const DEFAULT_FALLBACK_WEIGHT: f64 = 4.0;

@@ -17,7 +17,7 @@ impl World {
     }
 
     /// [`World::track_is_clear`] with the chord allowance of every segment given (`allow[i]`
-    /// for the segment from sample i to i + 1, at least [`chord_allowance_m`] of its chord and
+    /// for the segment from sample i to i + 1, at least `chord_allowance_m` of its chord and
     /// heading change; the allowances are those of the cell in its own frame, since a rigid
     /// motion keeps chords and heading changes), or computed when `None`.
     pub fn track_is_clear_with(

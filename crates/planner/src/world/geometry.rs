@@ -27,7 +27,11 @@ pub(super) fn segments(track: &[[f64; 5]], t0_s: f64) -> Vec<Segment> {
 }
 
 /// Distance from `p` to the segment a–b and the fraction along it of the closest point.
-pub fn segment_point_distance(a: &Point2<f64>, b: &Point2<f64>, p: &Point2<f64>) -> (f64, f64) {
+pub(crate) fn segment_point_distance(
+    a: &Point2<f64>,
+    b: &Point2<f64>,
+    p: &Point2<f64>,
+) -> (f64, f64) {
     let ab = b - a;
     let l2 = ab.norm_squared();
     let f = if l2 > 0.0 {
@@ -41,7 +45,7 @@ pub fn segment_point_distance(a: &Point2<f64>, b: &Point2<f64>, p: &Point2<f64>)
 /// Closest approach on `[t0, t1]` of an own ship moving linearly from `a0` (at `t0`) to `a1` (at
 /// `t1`) and a target at `b(t) = b_start + vb·t`: (minimum distance, time of it). The relative
 /// position is linear in t, so its squared length is a quadratic whose minimum is solved exactly.
-pub fn closest_approach(
+pub(crate) fn closest_approach(
     a0: &Point2<f64>,
     a1: &Point2<f64>,
     t0: f64,
@@ -69,7 +73,7 @@ pub fn closest_approach(
 /// (m): the sagitta `c/2 · tan(Δψ/4)` of a circular arc of chord `c` and heading change `Δψ`,
 /// grown by the factor `1 + |Δψ|` for the difference between the arc's and the chord's uniform
 /// parametrisations in time, plus [`SAMPLE_ALONG_TRACK_ALLOWANCE_M`].
-pub fn chord_allowance_m(chord_m: f64, heading_change_deg: f64) -> f64 {
+pub(crate) fn chord_allowance_m(chord_m: f64, heading_change_deg: f64) -> f64 {
     let d = deg_to_rad(heading_change_deg.abs()).min(std::f64::consts::PI);
     0.5 * chord_m * (d / 4.0).tan() * (1.0 + d) + SAMPLE_ALONG_TRACK_ALLOWANCE_M
 }

@@ -6,6 +6,7 @@ use super::*;
 /// the clearance) and per ship (distance minus the sum of domains), exact per segment, with the
 /// chord allowance already taken off.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct Margins {
     /// Per obstacle: smallest distance to the circle (m), chord allowance subtracted.
     pub obstacle_distance_m: Vec<f64>,

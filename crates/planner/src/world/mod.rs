@@ -26,7 +26,7 @@ mod geometry;
 mod index;
 mod margins;
 
-pub use geometry::{chord_allowance_m, closest_approach, segment_point_distance};
+pub(crate) use geometry::{chord_allowance_m, closest_approach, segment_point_distance};
 use geometry::{segments, Segment};
 use index::DiscIndex;
 pub use margins::Margins;
@@ -37,7 +37,7 @@ pub use margins::Margins;
 pub const SAMPLE_ALONG_TRACK_ALLOWANCE_M: f64 = 0.05;
 
 /// Length of a track's polyline (m).
-pub fn track_length_m(track: &[[f64; 5]]) -> f64 {
+pub(crate) fn track_length_m(track: &[[f64; 5]]) -> f64 {
     track
         .windows(2)
         .map(|w| ((w[1][1] - w[0][1]).powi(2) + (w[1][2] - w[0][2]).powi(2)).sqrt())

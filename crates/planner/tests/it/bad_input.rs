@@ -128,9 +128,15 @@ fn unknown_vessel_and_library_for_another_vessel() {
 fn malformed_scenario_files() {
     for text in ["Scenario(", "Scenario(name: 3)", "", "Scenario(name: \"x\", own_ship: OwnShip(vessel: \"paper-usv\", x_east_m: 0.0, y_north_m: 0.0, heading_deg: 0.0), destination: Destination(x_east_m: 0.0, y_north_m: 1.0, arrival_tolerance_m: 10.0), bogus: 1)"] {
         match Scenario::from_ron(text, "m.ron") {
-            Err(PlanError::Parse { origin, message }) => {
-                assert_eq!(origin, "m.ron");
-                assert!(message.contains("malformed"), "{message}");
+            Err(e @ PlanError::Parse { .. }) => {
+                let message = e.to_string();
+                assert!(message.starts_with("m.ron: malformed scenario RON: "), "{message}");
+                // The parser's error is kept as the source, and the message ends with it.
+                let source = std::error::Error::source(&e).expect("a source");
+                let ron = source
+                    .downcast_ref::<ron::error::SpannedError>()
+                    .expect("the RON error itself");
+                assert!(message.ends_with(&ron.to_string()), "{message}");
             }
             other => panic!("expected a parse error, got {other:?}"),
         }

@@ -4,7 +4,7 @@
 
 use cgtc_cells::Pose;
 use cgtc_planner::bounds::{full_rudder_turn_radius_m, lower_bound, shortest_path_among_circles};
-use cgtc_planner::sight::Circle;
+use cgtc_planner::Circle;
 use cgtc_planner::{plan_scenario, Obstacle, Scenario, Status, World};
 use nalgebra::Point2;
 

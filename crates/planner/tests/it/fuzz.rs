@@ -229,13 +229,8 @@ fn plan_and_check(s: &Scenario, kind: PlannerKind, what: &str) {
             assert!(bad.is_empty(), "{what} ({kind:?}): false safe: {bad:?}");
         }
         Ok(_) => {}
-        Err(
-            PlanError::InvalidField { .. }
-            | PlanError::Infeasible { .. }
-            | PlanError::Parse { .. }
-            | PlanError::Mmg(_)
-            | PlanError::Cells(_),
-        ) => {}
+        // Any refusal is fine here: the fuzz asks for no panic and no false safe.
+        Err(_) => {}
     }
 }
 

@@ -4,8 +4,8 @@
 use std::f64::consts::PI;
 
 use cgtc_planner::{
-    audit, bundled_scenario, plan_scenario, planner, HeadingRule, Obstacle, Scenario, Status,
-    StepReason,
+    audit, bundled_scenario, plan_scenario, HeadingRule, Obstacle, Scenario, Status, StepReason,
+    TANGENT_MARGIN_RATIO,
 };
 
 use crate::{free, independent_check, lib};
@@ -77,7 +77,7 @@ fn around_one_disc_two_turns_and_a_length_between_the_geometric_bounds() {
     let margin = clearance
         + audit::MAX_STITCH_ERROR_RATIO * radius
         + audit::STITCH_DRIFT_RATIO * 1.5 * 2.0 * d
-        + planner::TANGENT_MARGIN_RATIO * radius;
+        + TANGENT_MARGIN_RATIO * radius;
     let half_turn = ((r + margin) / d).asin();
     let leg = d / half_turn.cos();
     let polygon = 2.0 * leg;

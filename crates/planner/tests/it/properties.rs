@@ -173,7 +173,7 @@ fn run_with(which: Which, label: &str, cases: usize, mut next: impl FnMut() -> S
                     s.to_ron()
                 );
             }
-            Status::Failed => {
+            _ => {
                 failed += 1;
                 *reasons.entry(reason_class(&plan.reason)).or_default() += 1;
             }

@@ -1,8 +1,8 @@
 //! The plan's rudder schedule: no commands for the rounding-level rudders of open-water cells
 //! (issue 13: they doubled the schedule and, with a linear lookup, made long routes quadratic).
 
-use cgtc_planner::plan::NEGLIGIBLE_RUDDER_DEG;
 use cgtc_planner::plan_scenario;
+use cgtc_planner::NEGLIGIBLE_RUDDER_DEG;
 
 use crate::{free, lib};
 

@@ -2,8 +2,8 @@
 //! checks against a fast ship between samples, budgets, bad settings.
 
 use cgtc_planner::{
-    plan_search, MovingShip, Obstacle, Planner, Scenario, SearchOutcome, SearchPhase,
-    SearchPlanner, Status, World,
+    plan_search, FailureReason, MovingShip, Obstacle, Planner, Scenario, SearchOutcome,
+    SearchPhase, SearchPlanner, Status, World,
 };
 
 use crate::{free, independent_check, lib};
@@ -70,8 +70,8 @@ fn a_fast_ship_between_two_samples_is_seen() {
     let track = [[0.0, 0.0, 0.0, 0.0, 0.0], [2.0 * t, 0.0, 12000.0, 0.0, 0.0]];
     assert!(!world.track_is_clear(&track, 0.0, 0.0));
     let m = world.margins(&track);
-    let want = 1.7 * 40.0 / (40.0f64 * 40.0 + v * v).sqrt()
-        - cgtc_planner::world::SAMPLE_ALONG_TRACK_ALLOWANCE_M;
+    let want =
+        1.7 * 40.0 / (40.0f64 * 40.0 + v * v).sqrt() - cgtc_planner::SAMPLE_ALONG_TRACK_ALLOWANCE_M;
     assert!(
         (m.ship_distance_m[0] - want).abs() < 1e-9,
         "{m:?} vs {want}"
@@ -108,6 +108,15 @@ fn a_tiny_budget_is_told_apart_from_an_empty_lattice() {
         .expect("audit");
     assert_eq!(plan.status, Status::Failed);
     assert!(plan.reason.contains("budget exceeded"), "{}", plan.reason);
+    // The reason as a value: the budget that ran out, and the text is its Display.
+    assert_eq!(
+        plan.failure(),
+        Some(&FailureReason::SearchExpansionBudget { expansions: 1 })
+    );
+    assert_eq!(
+        plan.failure().map(ToString::to_string),
+        Some(plan.reason.clone())
+    );
 }
 
 #[test]
@@ -293,6 +302,12 @@ fn the_step_rule_stops_at_its_time_budget() {
     assert!(
         reason.contains("budget exceeded") && reason.contains("settings.max_plan_time_ms"),
         "{reason}"
+    );
+    assert_eq!(
+        attempt.failure(),
+        Some(&FailureReason::TimeBudget {
+            max_plan_time_ms: 1
+        })
     );
     s.settings.max_plan_time_ms = 0;
     let e = s.validate("test").expect_err("zero budget").to_string();
