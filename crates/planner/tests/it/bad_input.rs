@@ -144,6 +144,38 @@ fn malformed_scenario_files() {
 }
 
 #[test]
+fn malformed_scenario_json_keeps_the_parser_error_as_its_source() {
+    let e = Scenario::from_json("{\"name\": 3", "m.json").expect_err("malformed");
+    let message = e.to_string();
+    assert!(
+        message.starts_with("m.json: malformed scenario JSON: "),
+        "{message}"
+    );
+    let source = std::error::Error::source(&e).expect("a source");
+    let json = source
+        .downcast_ref::<serde_json::Error>()
+        .expect("the JSON error itself");
+    assert!(message.ends_with(&json.to_string()), "{message}");
+    // The same failure twice gives equal errors; another origin does not.
+    assert_eq!(
+        Scenario::from_json("{\"name\": 3", "m.json").err(),
+        Some(e.clone())
+    );
+    assert_ne!(Scenario::from_json("{\"name\": 3", "n.json").err(), Some(e));
+}
+
+#[test]
+fn an_unknown_bundled_scenario_names_the_bundled_ones() {
+    let e = cgtc_planner::bundled_scenario("nowhere").expect_err("not bundled");
+    assert!(matches!(e, PlanError::UnknownScenario { .. }), "{e:?}");
+    assert!(
+        e.to_string()
+            .starts_with("nowhere: no bundled scenario of that name; bundled: small-obstacle, "),
+        "{e}"
+    );
+}
+
+#[test]
 fn angles_beyond_ten_turns_and_too_many_obstacles_are_refused() {
     // Issue 13: headings of 1e14° failed later; 45·2³¹° was read as 315°.
     check(
