@@ -69,13 +69,13 @@ fn main() -> ExitCode {
         Ok(code) => code,
         Err(e) => {
             // One line: the chain of causes joined. The libraries' errors keep their source
-            // and also say it in their own message, so a cause the line already ends with is
-            // not repeated.
+            // and also say it in their own message (at its end, or followed by a hint), so a
+            // cause the line already holds is not repeated.
             let mut msg = String::new();
             for cause in e.chain().map(|c| c.to_string()) {
                 if msg.is_empty() {
                     msg = cause;
-                } else if !msg.ends_with(&cause) {
+                } else if !msg.contains(&cause) {
                     msg = format!("{msg}: {cause}");
                 }
             }
