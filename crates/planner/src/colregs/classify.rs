@@ -57,11 +57,9 @@ pub fn stand_on_action_permitted(
     t_s: f64,
     settings: &ColregsSettings,
 ) -> bool {
-    let s = &world.ships()[j];
-    let q = s.position_at(t_s) - here;
-    let w = s.velocity - heading_unit(deg_to_rad(heading_deg)) * own_speed_mps;
-    q.norm() <= settings.action_permitted_ratio * world.domain_sum_m(j)
-        || cpa(&q, &w).1 <= settings.permitted_tcpa_s
+    let (range, tcpa) = range_and_tcpa(world, j, here, heading_deg, own_speed_mps, t_s);
+    range <= settings.action_permitted_ratio * world.domain_sum_m(j)
+        || tcpa <= settings.permitted_tcpa_s
 }
 
 /// Whether an alteration begun at `t_s` (at `here`, on `heading_deg`) is excused toward the
@@ -118,4 +116,20 @@ pub fn classify(
     }
     let (beta, alpha) = relative_bearings(own, own_heading_deg, &s.start, s.course_deg);
     (classify_bearings(beta, alpha), dcpa, tcpa)
+}
+
+/// Range (m) to ship `j` and the time to the closest approach (s) on the present courses, seen
+/// from the own ship at `p` on `heading_deg` at `t_s`.
+pub(crate) fn range_and_tcpa(
+    world: &World,
+    j: usize,
+    p: &Point2<f64>,
+    heading_deg: f64,
+    own_speed_mps: f64,
+    t_s: f64,
+) -> (f64, f64) {
+    let s = &world.ships()[j];
+    let q = s.position_at(t_s) - p;
+    let w = s.velocity - heading_unit(deg_to_rad(heading_deg)) * own_speed_mps;
+    (q.norm(), cpa(&q, &w).1)
 }

@@ -223,11 +223,8 @@ pub fn in_action_window(
     t_s: f64,
     settings: &ColregsSettings,
 ) -> bool {
-    let s = &world.ships()[j];
-    let q = s.position_at(t_s) - p;
-    let w = s.velocity - heading_unit(deg_to_rad(heading_deg)) * own_speed_mps;
-    q.norm() < settings.action_distance_ratio * world.domain_sum_m(j)
-        && cpa(&q, &w).1 < settings.action_tcpa_s
+    let (range, tcpa) = range_and_tcpa(world, j, p, heading_deg, own_speed_mps, t_s);
+    range < settings.action_distance_ratio * world.domain_sum_m(j) && tcpa < settings.action_tcpa_s
 }
 
 /// Where the own track first crosses the course line of a ship (`start`, `velocity`): ahead of

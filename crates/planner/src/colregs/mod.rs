@@ -50,6 +50,8 @@ mod classify;
 mod evaluate;
 mod report;
 
+use classify::range_and_tcpa;
+
 pub use classify::{
     classify, classify_bearings, cpa, relative_bearings, stand_on_action_permitted,
     stand_on_excused,
