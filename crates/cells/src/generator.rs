@@ -152,14 +152,19 @@ fn lay(cell_like: &Cell, start: &Pose) -> WorldCell {
         &corr,
         cell_like.duration_s,
     );
+    finish_cell(cell_like, start, &corr, track)
+}
+
+/// [`finish`] for a cell of the library (or interpolated) laid whole.
+fn finish_cell(cell: &Cell, start: &Pose, corr: &Correction, track: Vec<[f64; 5]>) -> WorldCell {
     finish(
-        cell_like.rudder_deg,
-        (cell_like.heading_change_deg, cell_like.central_angle_deg),
-        (cell_like.end_x_m, cell_like.end_y_m),
-        cell_like.duration_s,
-        cell_like.release_s,
+        cell.rudder_deg,
+        (cell.heading_change_deg, cell.central_angle_deg),
+        (cell.end_x_m, cell.end_y_m),
+        cell.duration_s,
+        cell.release_s,
         start,
-        &corr,
+        corr,
         track,
     )
 }
@@ -212,18 +217,7 @@ impl Cell {
     /// The end pose (with its carried state) of this cell laid at `start`, without the track;
     /// the same numbers as `self.lay_at(start).end`.
     pub fn end_at(&self, start: &Pose) -> Pose {
-        let corr = Correction::of(self, start);
-        finish(
-            self.rudder_deg,
-            (self.heading_change_deg, self.central_angle_deg),
-            (self.end_x_m, self.end_y_m),
-            self.duration_s,
-            self.release_s,
-            start,
-            &corr,
-            Vec::new(),
-        )
-        .end
+        finish_cell(self, start, &Correction::of(self, start), Vec::new()).end
     }
 
     /// Largest shift of any sample of this cell laid at `start` against the same cell laid

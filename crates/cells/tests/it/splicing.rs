@@ -193,3 +193,22 @@ fn library_cells_laid_at_carried_poses_match_one_continuous_run() {
         );
     }
 }
+
+/// `Cell::end_at` is `lay_at(..).end` without the track, from a steady and from a carried pose,
+/// bit for bit (the search takes fan-cell ends from it and lays only the cells it must check).
+#[test]
+fn the_end_alone_is_the_laid_cells_end() {
+    let lib = default_lib();
+    let steady = Pose::new(120.0, -40.0, 33.0);
+    let carried = lib.generate(&steady, 22.0).expect("cell").end;
+    assert_ne!(carried.carry, cgtc_cells::Carry::STEADY);
+    for cell in [
+        &lib.cells[0],
+        &lib.cells[lib.cells.len() / 2],
+        &lib.cells[lib.cells.len() - 1],
+    ] {
+        for p in [steady, carried] {
+            assert_eq!(cell.end_at(&p), cell.lay_at(&p).end, "{}°", cell.rudder_deg);
+        }
+    }
+}
