@@ -108,10 +108,13 @@ impl Correction {
     }
 }
 
-/// Lays `n` cell-frame samples `[t, x, y, heading change, rudder]` at `start` with `corr`.
+/// Lays cell-frame samples `[t, x, y, heading change, rudder]` at `start` with `corr`.
+///
+/// Written over an iterator of samples (the columns zipped, no indexing) because the
+/// search lays thousands of cells per plan; the arithmetic per sample is the same whatever
+/// the source.
 fn lay_samples(
-    n: usize,
-    sample: impl Fn(usize) -> [f64; 5],
+    samples: impl Iterator<Item = [f64; 5]>,
     start: &Pose,
     corr: &Correction,
     duration_s: f64,
@@ -119,10 +122,9 @@ fn lay_samples(
     let fwd = heading_unit(deg_to_rad(start.heading_deg));
     let stbd = Vector2::new(fwd.y, -fwd.x);
     let origin = start.point();
-    (0..n)
-        .map(|i| {
+    samples
+        .map(|[t, x, y, h, rudder]| {
             // [t, x, y, heading change, rudder] in the cell frame.
-            let [t, x, y, h, rudder] = sample(i);
             let f = if duration_s > 0.0 {
                 (t / duration_s).clamp(0.0, 1.0)
             } else {
@@ -134,24 +136,21 @@ fn lay_samples(
         .collect()
 }
 
+/// The five laid columns of a cell track as samples, zipped.
+fn columns(tr: &CellTrack) -> impl Iterator<Item = [f64; 5]> + '_ {
+    tr.t_s
+        .iter()
+        .zip(&tr.x_m)
+        .zip(&tr.y_m)
+        .zip(&tr.heading_deg)
+        .zip(&tr.rudder_deg)
+        .map(|((((&t, &x), &y), &h), &r)| [t, x, y, h, r])
+}
+
 fn lay(cell_like: &Cell, start: &Pose) -> WorldCell {
     let tr: &CellTrack = &cell_like.track;
     let corr = Correction::of(cell_like, start);
-    let track = lay_samples(
-        tr.len(),
-        |i| {
-            [
-                tr.t_s[i],
-                tr.x_m[i],
-                tr.y_m[i],
-                tr.heading_deg[i],
-                tr.rudder_deg[i],
-            ]
-        },
-        start,
-        &corr,
-        cell_like.duration_s,
-    );
+    let track = lay_samples(columns(tr), start, &corr, cell_like.duration_s);
     finish_cell(cell_like, start, &corr, track)
 }
 
@@ -334,45 +333,87 @@ impl CellLibrary {
     /// The same numbers as laying [`Self::interpolate`]'s cell (the same operations in the same
     /// order), without building the cell's eight sample columns first.
     pub fn generate(&self, start: &Pose, rudder_deg: f64) -> Result<WorldCell, CellError> {
-        let (a, b, w) = self.neighbours(rudder_deg)?;
+        let g = self.interpolated(start, rudder_deg)?;
+        let (a, b, w) = (g.a, g.b, g.w);
         let lerp = |x: f64, y: f64| x + (y - x) * w;
-        let alpha = a.central_angle_deg + (b.central_angle_deg - a.central_angle_deg) * w;
-        let r = self.settings.radius_m;
-        let (ex, ey) = (r * deg_to_rad(alpha).sin(), r * deg_to_rad(alpha).cos());
         let (ta, tb) = (&a.track, &b.track);
         let n = ta.len().min(tb.len());
-        let corr = Correction::interpolated(a, b, w, start);
-        let duration_s = lerp(a.duration_s, b.duration_s);
-        let track = lay_samples(
-            n,
-            |i| {
+        // The last sample is the interpolated end on the circle, not the mix of the two ends.
+        let samples = columns(ta)
+            .zip(columns(tb))
+            .enumerate()
+            .map(|(i, (pa, pb))| {
                 let (x, y) = if i + 1 == n {
-                    (ex, ey)
+                    g.end_xy
                 } else {
-                    (lerp(ta.x_m[i], tb.x_m[i]), lerp(ta.y_m[i], tb.y_m[i]))
+                    (lerp(pa[1], pb[1]), lerp(pa[2], pb[2]))
                 };
                 [
-                    lerp(ta.t_s[i], tb.t_s[i]),
+                    lerp(pa[0], pb[0]),
                     x,
                     y,
-                    lerp(ta.heading_deg[i], tb.heading_deg[i]),
-                    lerp(ta.rudder_deg[i], tb.rudder_deg[i]),
+                    lerp(pa[3], pb[3]),
+                    lerp(pa[4], pb[4]),
                 ]
-            },
-            start,
-            &corr,
-            duration_s,
-        );
-        Ok(finish(
+            });
+        let track = lay_samples(samples, start, &g.corr, g.duration_s);
+        Ok(g.finish(rudder_deg, start, track))
+    }
+
+    /// The end pose (with its carried state) and the duration (s) of the cell for `rudder_deg`
+    /// laid at `start`, without its track: the same numbers as [`Self::generate`]'s `end` and
+    /// `duration_s`, for a caller that must know where a cell ends before it pays for the track.
+    pub fn generate_end(&self, start: &Pose, rudder_deg: f64) -> Result<(Pose, f64), CellError> {
+        let g = self.interpolated(start, rudder_deg)?;
+        let duration_s = g.duration_s;
+        Ok((g.finish(rudder_deg, start, Vec::new()).end, duration_s))
+    }
+
+    /// What [`Self::generate`] and [`Self::generate_end`] share: the neighbours, the
+    /// interpolated end and duration, the correction for the start's carried state.
+    fn interpolated(&self, start: &Pose, rudder_deg: f64) -> Result<Interpolated<'_>, CellError> {
+        let (a, b, w) = self.neighbours(rudder_deg)?;
+        let alpha = a.central_angle_deg + (b.central_angle_deg - a.central_angle_deg) * w;
+        let r = self.settings.radius_m;
+        Ok(Interpolated {
+            a,
+            b,
+            w,
+            alpha_deg: alpha,
+            end_xy: (r * deg_to_rad(alpha).sin(), r * deg_to_rad(alpha).cos()),
+            corr: Correction::interpolated(a, b, w, start),
+            duration_s: a.duration_s + (b.duration_s - a.duration_s) * w,
+            release_s: rudder_deg.abs() / self.rudder_rate_degps + self.hold_time_s,
+        })
+    }
+}
+
+/// A cell interpolated between two library neighbours, before its track is laid.
+struct Interpolated<'a> {
+    a: &'a Cell,
+    b: &'a Cell,
+    w: f64,
+    alpha_deg: f64,
+    end_xy: (f64, f64),
+    corr: Correction,
+    duration_s: f64,
+    release_s: f64,
+}
+
+impl Interpolated<'_> {
+    fn finish(&self, rudder_deg: f64, start: &Pose, track: Vec<[f64; 5]>) -> WorldCell {
+        let theta = self.a.heading_change_deg
+            + (self.b.heading_change_deg - self.a.heading_change_deg) * self.w;
+        finish(
             rudder_deg,
-            (lerp(a.heading_change_deg, b.heading_change_deg), alpha),
-            (ex, ey),
-            duration_s,
-            rudder_deg.abs() / self.rudder_rate_degps + self.hold_time_s,
+            (theta, self.alpha_deg),
+            self.end_xy,
+            self.duration_s,
+            self.release_s,
             start,
-            &corr,
+            &self.corr,
             track,
-        ))
+        )
     }
 }
 

@@ -212,3 +212,31 @@ fn the_end_alone_is_the_laid_cells_end() {
         }
     }
 }
+
+/// `CellLibrary::generate_end` is `generate(..)`'s end and duration without the track, for
+/// rudders between library cells and on them, from a steady and from a carried pose, bit for
+/// bit (the search prunes a focused cell by where it ends before laying it).
+#[test]
+fn the_generated_end_alone_is_the_generated_cells_end() {
+    let lib = default_lib();
+    let steady = Pose::new(-300.0, 75.0, 201.0);
+    let carried = lib.generate(&steady, -13.3).expect("cell").end;
+    assert_ne!(carried.carry, cgtc_cells::Carry::STEADY);
+    let on_cell = lib.cells[lib.cells.len() / 3].rudder_deg;
+    for rudder in [
+        lib.rudder_min_deg,
+        -7.77,
+        0.0,
+        on_cell,
+        3.1415,
+        lib.rudder_max_deg,
+    ] {
+        for p in [steady, carried] {
+            let cell = lib.generate(&p, rudder).expect("cell");
+            let (end, duration_s) = lib.generate_end(&p, rudder).expect("end");
+            assert_eq!(end, cell.end, "{rudder}°");
+            assert_eq!(duration_s.to_bits(), cell.duration_s.to_bits(), "{rudder}°");
+        }
+    }
+    assert!(lib.generate_end(&steady, lib.rudder_max_deg + 1.0).is_err());
+}

@@ -1,7 +1,7 @@
 //! The focused actions tried at an expansion, and the analytic completion to the destination
 //! (the eq. 8 cell, the straight run, the arrival).
 
-use cgtc_cells::{Pose, WorldCell};
+use cgtc_cells::Pose;
 use cgtc_mmg::frame::{bearing_rad, deg_to_rad, heading_unit, rad_to_deg, wrap_180_deg};
 use nalgebra::Vector2;
 
@@ -12,17 +12,17 @@ use crate::sight::{self, Circle};
 use crate::world::track_length_m;
 
 impl<'a> SearchPlanner<'a> {
-    /// The focused cells tried from `node` (the fan is tried apart), deduplicated by rudder
-    /// against each other and the fan.
+    /// The rudders of the focused cells tried from `node` (the fan is tried apart), each within
+    /// the library's range, deduplicated by rudder against each other and the fan.
     pub(super) fn actions(
         &self,
         ctx: &Ctx<'_>,
         node: &Node,
         goal: &(f64, StepReason, f64),
-    ) -> Vec<(f64, WorldCell, StepReason)> {
+    ) -> Vec<(f64, StepReason)> {
         let lib = ctx.planner.library();
         let (lo, hi) = lib.heading_range_deg();
-        let mut out: Vec<(f64, WorldCell, StepReason)> = Vec::new();
+        let mut out: Vec<(f64, StepReason)> = Vec::new();
         let here = node.pose.point();
         let mut focused: Vec<(f64, StepReason)> = Vec::new();
         focused.push((goal.0, goal.1.clone()));
@@ -120,12 +120,12 @@ impl<'a> SearchPlanner<'a> {
         for (rudder, reason) in focused {
             if !rudder.is_finite()
                 || ctx.fan.iter().any(|f| (f.rudder_deg - rudder).abs() < 0.05)
-                || out.iter().any(|(r, _, _)| (r - rudder).abs() < 0.05)
+                || out.iter().any(|(r, _)| (r - rudder).abs() < 0.05)
             {
                 continue;
             }
-            if let Ok(w) = lib.generate(&node.pose, rudder) {
-                out.push((rudder, w, reason));
+            if lib.angles(rudder).is_ok() {
+                out.push((rudder, reason));
             }
         }
         out

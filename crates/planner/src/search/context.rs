@@ -218,17 +218,22 @@ impl Ctx<'_> {
 
     /// The duplicate-detection bucket of a node.
     pub(super) fn key(&self, n: &Node) -> Key {
-        let hd = cgtc_mmg::frame::wrap_360_deg(n.pose.heading_deg);
+        self.key_of(&n.pose, n.t_s, n.acted)
+    }
+
+    /// The bucket of a state at `pose`, time `t_s`, with acted-bits `acted`.
+    pub(super) fn key_of(&self, pose: &Pose, t_s: f64, acted: u8) -> Key {
+        let hd = cgtc_mmg::frame::wrap_360_deg(pose.heading_deg);
         (
-            (n.pose.x_east_m / self.xy_m).floor() as i64,
-            (n.pose.y_north_m / self.xy_m).floor() as i64,
+            (pose.x_east_m / self.xy_m).floor() as i64,
+            (pose.y_north_m / self.xy_m).floor() as i64,
             (hd / self.heading_bucket_deg).floor() as i64,
             if self.moving {
-                (n.t_s / self.time_bucket_s).floor() as i64
+                (t_s / self.time_bucket_s).floor() as i64
             } else {
                 0
             },
-            n.acted,
+            acted,
         )
     }
 }

@@ -29,6 +29,19 @@ impl Rules {
         self.enabled && self.kinds.iter().any(|k| k.role() != Role::None)
     }
 
+    /// Every acted-bit [`Self::cost`] can set: one per ship with a duty (ships from the eighth
+    /// on share the last bit); none when the rules are off.
+    pub(super) fn duty_bits(&self) -> u8 {
+        if !self.enabled {
+            return 0;
+        }
+        self.kinds
+            .iter()
+            .enumerate()
+            .filter(|(_, k)| k.role() != Role::None)
+            .fold(0u8, |b, (j, _)| b | 1u8 << j.min(7))
+    }
+
     /// The cost of laying `track` (times from `origin_s`) from a state whose acted-bits are
     /// `acted` and heading `h0_deg`, ending on `h1_deg`; the new acted-bits. Each duty is
     /// judged as [`colregs::evaluate`] judges it on a whole track: the first alteration (its

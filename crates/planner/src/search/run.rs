@@ -3,6 +3,10 @@
 
 use super::*;
 
+/// Relative margin by which a cell's chord is shrunk to stay below its track length whatever
+/// the rounding of either sum (a cell of 60 segments rounds at the 1e-14 level).
+const CHORD_ROUNDING: f64 = 1e-9;
+
 impl SearchPlanner<'_> {
     /// One search from the start with heuristic weight `weight` and at most `budget`
     /// expansions; `strict` prunes every edge and completion that breaks a rule. `started` is
@@ -83,10 +87,35 @@ impl SearchPlanner<'_> {
             }
             let buffer = self.buffer(ctx, node.sailed_m + r_m);
             let mut tries: Vec<(f64, Option<WorldCell>, Pose, f64, f64, StepReason)> = Vec::new();
+            // A child whose bucket is closed (or holds a cheaper state) under every acted-bits it
+            // could end with is pruned below whatever its checks say: it is not checked.
+            let free_bits = ctx.rules.duty_bits() & !node.acted;
+            let settled = |end: &Pose, t1: f64, g_least: f64| {
+                if bound.is_some_and(|b| g_least + h(end) >= b) {
+                    return true;
+                }
+                let mut sub = free_bits;
+                loop {
+                    let ck = ctx.key_of(end, t1, node.acted | sub);
+                    if !(closed.contains(&ck) || best_g.get(&ck).is_some_and(|b| *b <= g_least)) {
+                        return false;
+                    }
+                    if sub == 0 {
+                        return true;
+                    }
+                    sub = (sub - 1) & free_bits;
+                }
+            };
             for fc in &ctx.fan {
+                let t1 = node.t_s + fc.cell.duration_s;
+                let end = fc.cell.end_at(&node.pose);
+                // The rule cost is never negative: the least cost the child can have.
+                let g_least = node.g + fc.length_m + self.steer_cost(ctx, fc.rudder_deg);
+                if settled(&end, t1, g_least) {
+                    continue;
+                }
                 checked += 1;
                 let c = node.pose.to_world(fc.center_x_m, fc.center_y_m);
-                let t1 = node.t_s + fc.cell.duration_s;
                 // The coarse test first: a fan cell whose circle is clear needs no laying
                 // unless the rules must see its track.
                 // The circle bounds the cell laid from steady running; the state the node
@@ -104,7 +133,6 @@ impl SearchPlanner<'_> {
                         continue;
                     }
                 }
-                let end = fc.cell.end_at(&node.pose);
                 let reason = StepReason::SearchFan {
                     heading_change_deg: fc.cell.heading_change_deg,
                 };
@@ -117,13 +145,28 @@ impl SearchPlanner<'_> {
                     reason,
                 ));
             }
-            for (rudder, cell, reason) in self.actions(ctx, &node, &goal) {
+            for (rudder, reason) in self.actions(ctx, &node, &goal) {
+                // Where the cell ends, before its track is laid: the chord from the start is
+                // no longer than the track (less a rounding margin).
+                let Ok((end, dur)) = p.library().generate_end(&node.pose, rudder) else {
+                    continue;
+                };
+                let chord = (end.point() - node.pose.point()).norm() * (1.0 - CHORD_ROUNDING);
+                if settled(
+                    &end,
+                    node.t_s + dur,
+                    node.g + chord + self.steer_cost(ctx, rudder),
+                ) {
+                    continue;
+                }
+                let Ok(cell) = p.library().generate(&node.pose, rudder) else {
+                    continue;
+                };
                 checked += 1;
                 if !self.world.track_is_clear(&cell.track, node.t_s, buffer) {
                     continue;
                 }
                 let len = track_length_m(&cell.track);
-                let (end, dur) = (cell.end, cell.duration_s);
                 tries.push((rudder, Some(cell), end, len, dur, reason));
             }
             for (rudder, cell, end, len, duration_s, reason) in tries {

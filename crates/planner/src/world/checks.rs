@@ -7,6 +7,43 @@ use super::*;
 /// circle is tried before its segments (a cell of 60 segments makes 8 pieces).
 const SHIP_CHUNK: usize = 8;
 
+/// How a segment's chord allowance is known: given (a cell's own, or 0 for a point), or to be
+/// formed from its chord and this heading change (deg) when needed.
+#[derive(Clone, Copy)]
+enum Allowance {
+    Given(f64),
+    Turn(f64),
+}
+
+/// One segment of a track under check: its ends, their times, its allowance.
+struct Seg {
+    a: Point2<f64>,
+    b: Point2<f64>,
+    ta: f64,
+    tb: f64,
+    allowance: Allowance,
+}
+
+impl Seg {
+    fn new(a: Point2<f64>, b: Point2<f64>, ta: f64, tb: f64, allowance: Allowance) -> Seg {
+        Seg {
+            a,
+            b,
+            ta,
+            tb,
+            allowance,
+        }
+    }
+
+    /// The chord allowance (m): as [`segments`] forms it.
+    fn allow(&self) -> f64 {
+        match self.allowance {
+            Allowance::Given(a) => a,
+            Allowance::Turn(turn_deg) => chord_allowance_m((self.b - self.a).norm(), turn_deg),
+        }
+    }
+}
+
 impl World {
     /// True when every segment of `track` (samples `(t from t0, x, y, heading, rudder)`, laid
     /// from absolute time `t0_s`) keeps out of every obstacle by the clearance plus `buffer_m`
@@ -42,30 +79,38 @@ impl World {
             hi.y = hi.y.max(p[2]);
         }
         // A bound on every segment's chord allowance for the coarse tests (the allowance grows
-        // with the chord and the heading change): one tangent per track instead of one per
-        // segment. The segments themselves are built only when some disc or ship is near.
-        let (mut chord2, mut turn) = (0.0f64, 0.0f64);
-        for w in track.windows(2) {
-            chord2 = chord2.max((w[1][1] - w[0][1]).powi(2) + (w[1][2] - w[0][2]).powi(2));
-            turn = turn.max((w[1][3] - w[0][3]).abs());
-        }
+        // with the chord and the heading change, and every operation of it rounds
+        // monotonically): one tangent per track instead of one per segment. The segments
+        // themselves are built only when some disc or ship is near, and a segment's own
+        // allowance is formed only when the bound does not already clear it.
         let worst_allow = match allow {
             Some(a) => a.iter().copied().fold(0.0, f64::max),
-            None if track.len() > 1 => chord_allowance_m(chord2.sqrt(), turn),
+            None if track.len() > 1 => {
+                let (mut chord2, mut turn) = (0.0f64, 0.0f64);
+                for w in track.windows(2) {
+                    chord2 = chord2.max((w[1][1] - w[0][1]).powi(2) + (w[1][2] - w[0][2]).powi(2));
+                    turn = turn.max((w[1][3] - w[0][3]).abs());
+                }
+                chord_allowance_m(chord2.sqrt(), turn)
+            }
             None => 0.0,
         };
-        let build = || match allow {
-            Some(a) => track
-                .windows(2)
-                .zip(a)
-                .map(|(w, &al)| {
-                    let (pa, pb) = (Point2::new(w[0][1], w[0][2]), Point2::new(w[1][1], w[1][2]));
-                    (pa, pb, t0_s + w[0][0], t0_s + w[1][0], al)
-                })
-                .collect(),
-            None => segments(track, t0_s),
+        // The segments are formed on the fly from the samples (no vector): segment i joins
+        // samples i and i + 1; a track of one sample is one point.
+        let n_seg = track.len().saturating_sub(1).max(1);
+        let seg = |i: usize| -> Seg {
+            let (p, q) = (&track[i], &track[(i + 1).min(track.len() - 1)]);
+            let (pa, pb) = (Point2::new(p[1], p[2]), Point2::new(q[1], q[2]));
+            let allowance = match allow {
+                _ if track.len() == 1 => Allowance::Given(0.0),
+                Some(a) => Allowance::Given(a[i]),
+                None => Allowance::Turn(q[3] - p[3]),
+            };
+            Seg::new(pa, pb, t0_s + p[0], t0_s + q[0], allowance)
         };
-        let mut segs: Option<Vec<Segment>> = None;
+        // `d` keeps `keep` plus the segment's allowance: surely so when it keeps `keep` plus
+        // the bound on every allowance, else the segment's own is formed and compared.
+        let keeps = |d: f64, keep: f64, sg: &Seg| d >= keep + worst_allow || d >= keep + sg.allow();
         let clear_of_discs = self.index.all_near(&lo, &hi, buffer_m + worst_allow, |k| {
             let d = &self.discs[k];
             let keep = d.radius_m + self.clearance_m + buffer_m;
@@ -75,11 +120,10 @@ impl World {
             if dx * dx + dy * dy >= (keep + worst_allow).powi(2) {
                 return true;
             }
-            segs.get_or_insert_with(build)
-                .iter()
-                .all(|(a, b, _, _, allow)| {
-                    segment_point_distance(a, b, &d.center).0 >= keep + allow
-                })
+            (0..n_seg).all(|i| {
+                let sg = seg(i);
+                keeps(segment_point_distance(&sg.a, &sg.b, &d.center).0, keep, &sg)
+            })
         });
         if !clear_of_discs {
             return false;
@@ -95,22 +139,29 @@ impl World {
             if (s.position_at(mid_t) - c).norm() > reach {
                 continue;
             }
-            let segs = segs.get_or_insert_with(build);
-            // Pieces of SHIP_CHUNK segments, each tried with the same bound first.
-            for chunk in segs.chunks(SHIP_CHUNK) {
-                let (mut clo, mut chi) = (chunk[0].0, chunk[0].0);
-                for (a, b, ..) in chunk {
-                    clo = Point2::new(clo.x.min(a.x).min(b.x), clo.y.min(a.y).min(b.y));
-                    chi = Point2::new(chi.x.max(a.x).max(b.x), chi.y.max(a.y).max(b.y));
+            // Pieces of SHIP_CHUNK segments (their samples first..=last), each tried with the
+            // same bound first.
+            for first in (0..n_seg).step_by(SHIP_CHUNK) {
+                let last = (first + SHIP_CHUNK).min(n_seg);
+                let samples = &track[first..=last.min(track.len() - 1)];
+                let (mut clo, mut chi) = (
+                    Point2::new(samples[0][1], samples[0][2]),
+                    Point2::new(samples[0][1], samples[0][2]),
+                );
+                for p in samples {
+                    clo = Point2::new(clo.x.min(p[1]), clo.y.min(p[2]));
+                    chi = Point2::new(chi.x.max(p[1]), chi.y.max(p[2]));
                 }
-                let (ta, tb) = (chunk[0].2, chunk[chunk.len() - 1].3);
+                let (ta, tb) = (seg(first).ta, seg(last - 1).tb);
                 let cc = Point2::new(0.5 * (clo.x + chi.x), 0.5 * (clo.y + chi.y));
                 let reach = 0.5 * (chi - clo).norm() + s.speed_mps * 0.5 * (tb - ta);
                 if (s.position_at(0.5 * (ta + tb)) - cc).norm() > reach + need + worst_allow {
                     continue;
                 }
-                for (a, b, ta, tb, allow) in chunk {
-                    if closest_approach(a, b, *ta, *tb, &s.start, &s.velocity).0 < need + allow {
+                for i in first..last {
+                    let sg = seg(i);
+                    let d = closest_approach(&sg.a, &sg.b, sg.ta, sg.tb, &s.start, &s.velocity).0;
+                    if !keeps(d, need, &sg) {
                         return false;
                     }
                 }

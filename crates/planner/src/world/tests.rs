@@ -108,3 +108,88 @@ fn margins_by_branch_and_bound_are_the_minimum_over_every_segment() {
         }
     }
 }
+
+#[test]
+fn track_checks_agree_with_every_segment_tried() {
+    // The clear-or-not verdict, with its coarse boxes, lazy allowances and pieces, must be the
+    // plain test of every segment against every disc and ship (eager allowances from
+    // `segments`, or the given ones), on short wandering tracks laid among discs and ships
+    // close enough that both verdicts occur often.
+    let mut seed: u64 = 2027;
+    let mut next = move || {
+        seed = seed
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        (seed >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let (mut clear, mut blocked) = (0usize, 0usize);
+    for case in 0..4 {
+        let mut text = String::from("Scenario(name: \"c\", own_ship: OwnShip(vessel: \"paper-usv\", x_east_m: -9000.0, y_north_m: -9000.0, heading_deg: 0.0), destination: Destination(x_east_m: 9000.0, y_north_m: 9000.0, arrival_tolerance_m: 300.0), obstacles: [");
+        for i in 0..40 {
+            let (x, y, r) = (
+                -4_000.0 + 8_000.0 * next(),
+                -4_000.0 + 8_000.0 * next(),
+                30.0 + 200.0 * next(),
+            );
+            text.push_str(&format!(
+                "Obstacle(name: \"o{i}\", x_east_m: {x}, y_north_m: {y}, radius_m: {r}),"
+            ));
+        }
+        text.push_str("], ships: [");
+        for i in 0..3 {
+            let (x, y, c, v) = (
+                -3_000.0 + 6_000.0 * next(),
+                -3_000.0 + 6_000.0 * next(),
+                360.0 * next(),
+                12.0 * next(),
+            );
+            text.push_str(&format!("MovingShip(name: \"s{i}\", x_east_m: {x}, y_north_m: {y}, course_deg: {c}, speed_mps: {v}, domain_radius_m: 300.0),"));
+        }
+        text.push_str("])");
+        let sc = Scenario::from_ron(&text, "test").expect("scenario");
+        let w = World::new(&sc, 200.0, 600.0);
+        for k in 0..400 {
+            let (mut x, mut y, mut h) = (
+                -4_000.0 + 8_000.0 * next(),
+                -4_000.0 + 8_000.0 * next(),
+                360.0 * next(),
+            );
+            let n = 1 + (next() * 61.0) as usize;
+            let turn = 6.0 * (next() - 0.5);
+            let mut track = Vec::new();
+            for i in 0..n {
+                track.push([5.0 * i as f64, x, y, h, 0.0]);
+                h += turn;
+                x += 10.0 * deg_to_rad(h).sin();
+                y += 10.0 * deg_to_rad(h).cos();
+            }
+            let (t0, buffer) = (300.0 * next(), 60.0 * next());
+            let segs = segments(&track, t0);
+            // Given allowances (as the search's fan cells carry): the eager ones, some grown.
+            let given: Vec<f64> = segs.iter().map(|s| s.4 * (1.0 + next())).collect();
+            for allow in [None, Some(&given[..])] {
+                let al = |i: usize, s: &Segment| allow.filter(|_| n > 1).map_or(s.4, |a| a[i]);
+                let brute = segs.iter().enumerate().all(|(i, s)| {
+                    w.discs().iter().all(|d| {
+                        segment_point_distance(&s.0, &s.1, &d.center).0
+                            >= d.radius_m + w.clearance_m() + buffer + al(i, s)
+                    }) && w.ships().iter().enumerate().all(|(j, sh)| {
+                        closest_approach(&s.0, &s.1, s.2, s.3, &sh.start, &sh.velocity).0
+                            >= w.domain_sum_m(j) + buffer + al(i, s)
+                    })
+                });
+                let got = w.track_is_clear_with(&track, allow.filter(|_| n > 1), t0, buffer);
+                assert_eq!(got, brute, "case {case}, track {k}, {n} samples, {allow:?}");
+                if got {
+                    clear += 1;
+                } else {
+                    blocked += 1;
+                }
+            }
+        }
+    }
+    assert!(
+        clear > 400 && blocked > 400,
+        "{clear} clear, {blocked} blocked"
+    );
+}
