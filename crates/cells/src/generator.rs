@@ -53,10 +53,34 @@ impl Pose {
 
     /// Maps a point of the cell frame (start at the origin heading north) into the world.
     pub fn to_world(&self, x_m: f64, y_m: f64) -> Point2<f64> {
+        self.axes().to_world(x_m, y_m)
+    }
+
+    /// The cell frame at this pose, its axes formed once: for a caller that maps many points
+    /// from one pose (the same numbers as [`Self::to_world`]).
+    pub fn axes(&self) -> Axes {
         // The cell frame's north axis becomes the heading; its east axis the starboard side.
         let fwd = heading_unit(deg_to_rad(self.heading_deg));
-        let stbd = Vector2::new(fwd.y, -fwd.x);
-        self.point() + fwd * y_m + stbd * x_m
+        Axes {
+            origin: self.point(),
+            fwd,
+            stbd: Vector2::new(fwd.y, -fwd.x),
+        }
+    }
+}
+
+/// A pose's cell frame in the world: its origin, forward (heading) and starboard unit vectors.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Axes {
+    origin: Point2<f64>,
+    fwd: Vector2<f64>,
+    stbd: Vector2<f64>,
+}
+
+impl Axes {
+    /// Maps a point of the cell frame into the world, as [`Pose::to_world`].
+    pub fn to_world(&self, x_m: f64, y_m: f64) -> Point2<f64> {
+        self.origin + self.fwd * y_m + self.stbd * x_m
     }
 }
 
@@ -181,11 +205,9 @@ fn finish(
     track: Vec<[f64; 5]>,
 ) -> WorldCell {
     let (x, y) = (ex + corr.d[0], ey + corr.d[1]);
-    let heading_change_deg = theta_deg + corr.d[2];
-    let end = start.to_world(x, y);
     WorldCell {
         rudder_deg,
-        heading_change_deg,
+        heading_change_deg: theta_deg + corr.d[2],
         // From a steady start the nominal angle itself (bit for bit), else the shifted end's.
         central_angle_deg: if corr.d == [0.0; 3] {
             alpha_deg
@@ -193,15 +215,21 @@ fn finish(
             cgtc_mmg::frame::rad_to_deg(x.atan2(y))
         },
         start: *start,
-        end: Pose {
-            x_east_m: end.x,
-            y_north_m: end.y,
-            heading_deg: start.heading_deg + heading_change_deg,
-            carry: corr.carry,
-        },
+        end: end_pose(theta_deg, (ex, ey), start, corr),
         duration_s,
         release_s,
         track,
+    }
+}
+
+/// The end pose of [`finish`]'s cell alone (what the ends-only callers need: no central angle).
+fn end_pose(theta_deg: f64, (ex, ey): (f64, f64), start: &Pose, corr: &Correction) -> Pose {
+    let end = start.to_world(ex + corr.d[0], ey + corr.d[1]);
+    Pose {
+        x_east_m: end.x,
+        y_north_m: end.y,
+        heading_deg: start.heading_deg + (theta_deg + corr.d[2]),
+        carry: corr.carry,
     }
 }
 
@@ -216,7 +244,13 @@ impl Cell {
     /// The end pose (with its carried state) of this cell laid at `start`, without the track;
     /// the same numbers as `self.lay_at(start).end`.
     pub fn end_at(&self, start: &Pose) -> Pose {
-        finish_cell(self, start, &Correction::of(self, start), Vec::new()).end
+        let corr = Correction::of(self, start);
+        end_pose(
+            self.heading_change_deg,
+            (self.end_x_m, self.end_y_m),
+            start,
+            &corr,
+        )
     }
 
     /// Largest shift of any sample of this cell laid at `start` against the same cell laid
@@ -365,8 +399,10 @@ impl CellLibrary {
     /// `duration_s`, for a caller that must know where a cell ends before it pays for the track.
     pub fn generate_end(&self, start: &Pose, rudder_deg: f64) -> Result<(Pose, f64), CellError> {
         let g = self.interpolated(start, rudder_deg)?;
-        let duration_s = g.duration_s;
-        Ok((g.finish(rudder_deg, start, Vec::new()).end, duration_s))
+        Ok((
+            end_pose(g.theta_deg(), g.end_xy, start, &g.corr),
+            g.duration_s,
+        ))
     }
 
     /// What [`Self::generate`] and [`Self::generate_end`] share: the neighbours, the
@@ -401,12 +437,14 @@ struct Interpolated<'a> {
 }
 
 impl Interpolated<'_> {
+    fn theta_deg(&self) -> f64 {
+        self.a.heading_change_deg + (self.b.heading_change_deg - self.a.heading_change_deg) * self.w
+    }
+
     fn finish(&self, rudder_deg: f64, start: &Pose, track: Vec<[f64; 5]>) -> WorldCell {
-        let theta = self.a.heading_change_deg
-            + (self.b.heading_change_deg - self.a.heading_change_deg) * self.w;
         finish(
             rudder_deg,
-            (theta, self.alpha_deg),
+            (self.theta_deg(), self.alpha_deg),
             self.end_xy,
             self.duration_s,
             self.release_s,

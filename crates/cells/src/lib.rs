@@ -47,7 +47,7 @@ mod validate;
 
 pub use cell::{Cell, CellSimulator, CellTrack, Residuals};
 pub use error::CellError;
-pub use generator::{exact_cell, track_distance_m, AngleTable, Pose, WorldCell};
+pub use generator::{exact_cell, track_distance_m, AngleTable, Axes, Pose, WorldCell};
 pub use library::{
     BuildOptions, CellLibrary, GovernorRecord, Progress, CALIBRATION_TOLERANCE, FORMAT_VERSION,
 };

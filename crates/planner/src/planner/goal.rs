@@ -61,11 +61,12 @@ impl Planner {
         let lib = &self.library;
         let dest = self.destination();
         let r = self.radius_m;
+        let axes = pose.axes();
         let g = |d: f64| {
             let Some((theta, a)) = self.angles.angles(d) else {
                 return f64::NAN;
             };
-            let t = pose.to_world(r * deg_to_rad(a).sin(), r * deg_to_rad(a).cos());
+            let t = axes.to_world(r * deg_to_rad(a).sin(), r * deg_to_rad(a).cos());
             theta - wrap_180_deg(bearing_deg(&t, &dest) - pose.heading_deg)
         };
         let root = heading_root(g, lib.rudder_min_deg, lib.rudder_max_deg)?;
@@ -80,8 +81,9 @@ impl Planner {
         let (a_lo, a_hi) = f.fit.domain;
         let dest = self.destination();
         let r = self.radius_m;
+        let axes = pose.axes();
         let g = |a: f64| {
-            let t = pose.to_world(r * deg_to_rad(a).sin(), r * deg_to_rad(a).cos());
+            let t = axes.to_world(r * deg_to_rad(a).sin(), r * deg_to_rad(a).cos());
             let want = wrap_180_deg(bearing_deg(&t, &dest) - pose.heading_deg);
             f.eval(a) - want
         };
