@@ -124,6 +124,10 @@ impl SearchPlanner<'_> {
                 let coarse =
                     self.world
                         .circle_is_clear(&c, fc.radius_m + shift, node.t_s, t1, buffer);
+                // A cell that ends inside a keep is not laid.
+                if !coarse && self.world.point_is_blocked(&end.point(), t1, buffer) {
+                    continue;
+                }
                 let laid = (!coarse || ctx.rules.active()).then(|| fc.cell.lay_at(&node.pose));
                 if let Some(w) = laid.as_ref().filter(|_| !coarse) {
                     if !self
@@ -159,10 +163,16 @@ impl SearchPlanner<'_> {
                 ) {
                     continue;
                 }
+                checked += 1;
+                if self
+                    .world
+                    .point_is_blocked(&end.point(), node.t_s + dur, buffer)
+                {
+                    continue;
+                }
                 let Ok(cell) = p.library().generate(&node.pose, rudder) else {
                     continue;
                 };
-                checked += 1;
                 if !self.world.track_is_clear(&cell.track, node.t_s, buffer) {
                     continue;
                 }

@@ -7,6 +7,10 @@ use super::*;
 /// circle is tried before its segments (a cell of 60 segments makes 8 pieces).
 const SHIP_CHUNK: usize = 8;
 
+/// How far inside a keep a point must lie for [`World::point_is_blocked`] (m): far above the
+/// rounding of a laid sample or of a closest approach, far below any clearance.
+pub const POINT_ROUNDING_M: f64 = 1e-6;
+
 /// How a segment's chord allowance is known: given (a cell's own, or 0 for a point), or to be
 /// formed from its chord and this heading change (deg) when needed.
 #[derive(Clone, Copy)]
@@ -168,6 +172,23 @@ impl World {
             }
         }
         true
+    }
+
+    /// True when the point `p` at absolute time `t_s` lies inside some obstacle's keep
+    /// (radius, clearance and `buffer_m`) or some ship's domain sum plus `buffer_m`, by more
+    /// than [`POINT_ROUNDING_M`]: a track with a sample there at that time fails
+    /// [`World::track_is_clear`] (a segment comes no farther from a point than its end does,
+    /// and its allowance is never negative). A cheap test of a cell whose end is known before
+    /// its track is laid; false says nothing.
+    pub fn point_is_blocked(&self, p: &Point2<f64>, t_s: f64, buffer_m: f64) -> bool {
+        let clear_of_discs = self.index.all_near(p, p, buffer_m, |k| {
+            let d = &self.discs[k];
+            (d.center - p).norm() >= d.radius_m + self.clearance_m + buffer_m - POINT_ROUNDING_M
+        });
+        !clear_of_discs
+            || self.ships.iter().enumerate().any(|(j, s)| {
+                (s.position_at(t_s) - p).norm() < self.domain_sum_m(j) + buffer_m - POINT_ROUNDING_M
+            })
     }
 
     /// True when a piece of track known to lie inside the circle (`center`, `radius_m`) — every

@@ -114,7 +114,8 @@ fn track_checks_agree_with_every_segment_tried() {
     // The clear-or-not verdict, with its coarse boxes, lazy allowances and pieces, must be the
     // plain test of every segment against every disc and ship (eager allowances from
     // `segments`, or the given ones), on short wandering tracks laid among discs and ships
-    // close enough that both verdicts occur often.
+    // close enough that both verdicts occur often; and a track whose end `point_is_blocked`
+    // is never clear.
     let mut seed: u64 = 2027;
     let mut next = move || {
         seed = seed
@@ -122,7 +123,7 @@ fn track_checks_agree_with_every_segment_tried() {
             .wrapping_add(1_442_695_040_888_963_407);
         (seed >> 11) as f64 / (1u64 << 53) as f64
     };
-    let (mut clear, mut blocked) = (0usize, 0usize);
+    let (mut clear, mut blocked, mut ends_blocked) = (0usize, 0usize, 0usize);
     for case in 0..4 {
         let mut text = String::from("Scenario(name: \"c\", own_ship: OwnShip(vessel: \"paper-usv\", x_east_m: -9000.0, y_north_m: -9000.0, heading_deg: 0.0), destination: Destination(x_east_m: 9000.0, y_north_m: 9000.0, arrival_tolerance_m: 300.0), obstacles: [");
         for i in 0..40 {
@@ -180,6 +181,12 @@ fn track_checks_agree_with_every_segment_tried() {
                 });
                 let got = w.track_is_clear_with(&track, allow.filter(|_| n > 1), t0, buffer);
                 assert_eq!(got, brute, "case {case}, track {k}, {n} samples, {allow:?}");
+                // A track whose end is blocked is never clear.
+                let last = track[n - 1];
+                if w.point_is_blocked(&Point2::new(last[1], last[2]), t0 + last[0], buffer) {
+                    assert!(!brute, "case {case}, track {k}: blocked end, clear track");
+                    ends_blocked += 1;
+                }
                 if got {
                     clear += 1;
                 } else {
