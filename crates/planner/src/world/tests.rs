@@ -199,4 +199,5 @@ fn track_checks_agree_with_every_segment_tried() {
         clear > 400 && blocked > 400,
         "{clear} clear, {blocked} blocked"
     );
+    assert!(ends_blocked > 100, "{ends_blocked} blocked ends");
 }
