@@ -98,13 +98,17 @@ pub struct Memo {
 }
 
 impl Memo {
-    /// atan z (the first call by the library, and recorded).
+    /// atan(n/d) for d > 0 (the first call by the library, and recorded as z₁ = n/d).
+    ///
+    /// The later calls form w = (z − z₁)/(1 + z z₁) as (n − z₁ d)/(d + z₁ n) — the same
+    /// quotient with both sides multiplied by d — so that they divide once instead of twice
+    /// (n/d, then the difference quotient); d + z₁ n > 0 is 1 + z z₁ > 0.
     #[inline(always)]
-    pub fn atan(&mut self, z: f64) -> f64 {
+    pub fn atan_ratio(&mut self, n: f64, d: f64) -> f64 {
         match self.atan {
             Some((z1, a1)) => {
-                let den = 1.0 + z * z1;
-                let w = (z - z1) / den;
+                let den = d + z1 * n;
+                let w = (n - z1 * d) / den;
                 if den > 0.0 && w.abs() <= MEMO_DIFFERENCE {
                     let w2 = w * w;
                     let w4 = w2 * w2;
@@ -113,10 +117,11 @@ impl Memo {
                         + (w4 * w4) * (1.0 / 9.0);
                     a1 + w * p
                 } else {
-                    z.atan()
+                    (n / d).atan()
                 }
             }
             None => {
+                let z = n / d;
                 let a = z.atan();
                 self.atan = Some((z, a));
                 a
@@ -185,15 +190,24 @@ mod tests {
         // result): where the sum cancels to near zero its relative error grows, its absolute
         // error does not, and an absolute 1e-19 rad of drift angle is what the model sees.
         let (mut worst_atan, mut worst_exp) = (0.0f64, 0.0f64);
-        for z1 in [-0.6, -0.2, -1e-3, 0.0, 1e-4, 0.05, 0.3, 0.7] {
-            let mut m = Memo::default();
-            let a1 = m.atan(z1);
-            assert_eq!(a1, f64::atan(z1));
-            for i in -2_000..=2_000 {
-                let z = z1 + 0.03 * f64::from(i) / 2_000.0;
-                let (got, want) = (m.atan(z), z.atan());
-                let scale = a1.abs().max(want.abs()).max(1e-300);
-                worst_atan = worst_atan.max((got - want).abs() / (scale * f64::EPSILON));
+        // The arctangent's argument is the ratio −v/u of sway and surge speeds: denominators
+        // from a slow model to a fast full-scale ship, the reference the library at the
+        // rounded ratio.
+        for d in [0.05, 1.179, 7.97, 15.5] {
+            for z1 in [-0.6, -0.2, -1e-3, 0.0, 1e-4, 0.05, 0.3, 0.7] {
+                let mut m = Memo::default();
+                let a1 = m.atan_ratio(z1 * d, d);
+                assert_eq!(a1, f64::atan(z1 * d / d));
+                for i in -2_000..=2_000 {
+                    let z = z1 + 0.03 * f64::from(i) / 2_000.0;
+                    // The sway speed a ratio z implies, and the same speed a step later.
+                    for dd in [d, d * (1.0 + 1e-3)] {
+                        let n = z * dd;
+                        let (got, want) = (m.atan_ratio(n, dd), (n / dd).atan());
+                        let scale = a1.abs().max(want.abs()).max(1e-300);
+                        worst_atan = worst_atan.max((got - want).abs() / (scale * f64::EPSILON));
+                    }
+                }
             }
         }
         for a1 in [-2.0, -0.7, -0.01, 0.0] {

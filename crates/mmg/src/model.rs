@@ -83,19 +83,22 @@ pub struct Ship {
     k: Coefficients,
 }
 
-/// The wake model with its constants folded: (1 − w_P) = `one_minus_w_p0` (1 + (1 −
-/// e^(−C1|β_P|))(C2 − 1)) or 1 − w_P0 e^(−k β_P²).
+/// The wake model with its constants folded, as (1 − w_P) = A − B eᵃ: the standard model
+/// (1 − w_P0)(1 + (1 − e^(−C1|β_P|))(C2 − 1)) has A = (1 − w_P0) C2 and B = (1 − w_P0)(C2 − 1)
+/// (one pair for each sign of β_P), the exponential one 1 − w_P0 e^(−k β_P²) has A = 1 and
+/// B = w_P0. Written so, the axial inflow u_P = u A − (u B) eᵃ waits on the exponential for one
+/// multiplication and one subtraction.
 #[derive(Debug, Clone, Copy)]
 enum Wake {
     Standard {
-        one_minus_w_p0: f64,
         c1: f64,
-        c2_plus_minus_1: f64,
-        c2_minus_minus_1: f64,
+        /// (A, B) for β_P > 0 (C2 = `c2_plus`) and otherwise (`c2_minus`).
+        plus: (f64, f64),
+        minus: (f64, f64),
     },
     Exponential {
-        w_p0: f64,
         k: f64,
+        w_p0: f64,
     },
 }
 
@@ -115,14 +118,20 @@ struct Coefficients {
     k_t2_over_d2: f64,
     /// (1 − t_P) ρ D⁴: X_P = this × K_T n².
     thrust: f64,
-    /// 8 D²/π: the slipstream term 8 K_T n² D²/π = this × K_T n².
-    slip: f64,
-    /// η = min(D/H_R, 1) and 1 − η.
-    eta: f64,
-    one_minus_eta: f64,
-    kappa: f64,
-    /// ε².
-    epsilon2: f64,
+    /// The slipstream's radicand S = u_P² + (8D²/π) K_T n² (for K_T > 0) as the quadratic
+    /// `slip_uu` u_P² + `slip_un` n u_P + `slip_nn` n², so that it waits on u_P for one
+    /// multiplication and one addition after u_P² instead of the whole K_T.
+    slip_uu: f64,
+    slip_un: f64,
+    slip_nn: f64,
+    /// u_R² = ε² (η (u_P + κ(√S − u_P))² + (1 − η) u_P²), the square expanded with (√S)² = S:
+    /// `u_r_uu` u_P² + `u_r_ss` S + `u_r_us` u_P √S with u_r_uu = ε²(η(1 − κ)² + 1 − η),
+    /// u_r_ss = ε²ηκ² and u_r_us = 2ε²ηκ(1 − κ) (η = min(D/H_R, 1)). Every term is ≥ 0
+    /// (0 ≤ κ ≤ 1, u_P ≥ 0), so nothing cancels; the square root √S is one multiplication and
+    /// one addition from u_R² instead of five operations.
+    u_r_uu: f64,
+    u_r_ss: f64,
+    u_r_us: f64,
     l_r: f64,
     gamma_minus: f64,
     gamma_plus: f64,
@@ -137,6 +146,28 @@ struct Coefficients {
     mass_plus_mx: f64,
     mass_plus_my: f64,
     inv_mass_plus_mx: f64,
+    /// The rudder's share of each acceleration per unit of U_R (u_R sin δ − v_R cos δ): u̇ gets
+    /// `acc_x` sin δ, v̇ `acc_v` cos δ and ṙ `acc_r` cos δ times it, where `acc_x` is ½ρA f_α ×
+    /// −(1 − t_R)/(m + m_x) and `acc_v`, `acc_r` are ½ρA f_α times the inverse sway–yaw mass
+    /// matrix applied to the sway and yaw factors (−(1 + a_H), −(x_R + a_H x_H) L).
+    acc_x: f64,
+    acc_v: f64,
+    acc_r: f64,
+}
+
+/// One force evaluation before the rudder normal force is split into its components: the hull
+/// forces, the propeller thrust, and the normal force ½ρA f_α U_R (u_R sin δ − v_R cos δ) as
+/// its two state-dependent factors.
+#[derive(Debug, Clone, Copy, Default)]
+struct Parts {
+    x_h: f64,
+    y_h: f64,
+    n_h: f64,
+    x_p: f64,
+    /// U_R.
+    big_u_r: f64,
+    /// u_R sin δ − v_R cos δ.
+    attack: f64,
 }
 
 impl Ship {
@@ -169,15 +200,26 @@ impl Ship {
                 c1,
                 c2_plus,
                 c2_minus,
-            } => Wake::Standard {
-                one_minus_w_p0: 1.0 - pr.w_p0,
-                c1,
-                c2_plus_minus_1: c2_plus - 1.0,
-                c2_minus_minus_1: c2_minus - 1.0,
-            },
-            WakeModel::Exponential { k } => Wake::Exponential { w_p0: pr.w_p0, k },
+            } => {
+                let w = 1.0 - pr.w_p0;
+                Wake::Standard {
+                    c1,
+                    plus: (w * c2_plus, w * (c2_plus - 1.0)),
+                    minus: (w * c2_minus, w * (c2_minus - 1.0)),
+                }
+            }
+            WakeModel::Exponential { k } => Wake::Exponential { k, w_p0: pr.w_p0 },
         };
         let eta = (dp / rd.height_m).min(1.0);
+        let kappa = rd.kappa;
+        let epsilon2 = rd.epsilon * rd.epsilon;
+        let slip = 8.0 * dp * dp / std::f64::consts::PI;
+        let (inv_m11, inv_m12, inv_m21, inv_m22) = (m22 / det, -m12 / det, -m21 / det, m11 / det);
+        let normal = 0.5 * rho * rd.area_m2 * rd.f_alpha;
+        let x_rudder = -(1.0 - rd.t_r);
+        let y_rudder = -(1.0 + rd.a_h);
+        let n_rudder_m = -(rd.x_r * l + rd.a_h * rd.x_h * l);
+        let inv_mass_plus_mx = 1.0 / (mass + m_x);
         let k = Coefficients {
             lpp_m: l,
             wake,
@@ -186,22 +228,26 @@ impl Ship {
             k_t1_over_d: pr.k_t[1] / dp,
             k_t2_over_d2: pr.k_t[2] / (dp * dp),
             thrust: (1.0 - pr.t_p) * rho * dp.powi(4),
-            slip: 8.0 * dp * dp / std::f64::consts::PI,
-            eta,
-            one_minus_eta: 1.0 - eta,
-            kappa: rd.kappa,
-            epsilon2: rd.epsilon * rd.epsilon,
+            slip_uu: 1.0 + slip * (pr.k_t[2] / (dp * dp)),
+            slip_un: slip * (pr.k_t[1] / dp),
+            slip_nn: slip * pr.k_t[0],
+            u_r_uu: epsilon2 * (eta * (1.0 - kappa) * (1.0 - kappa) + (1.0 - eta)),
+            u_r_ss: epsilon2 * eta * kappa * kappa,
+            u_r_us: 2.0 * epsilon2 * eta * kappa * (1.0 - kappa),
             l_r: rd.l_r,
             gamma_minus: rd.gamma_minus,
             gamma_plus: rd.gamma_plus,
-            normal: 0.5 * rho * rd.area_m2 * rd.f_alpha,
-            x_rudder: -(1.0 - rd.t_r),
-            y_rudder: -(1.0 + rd.a_h),
-            n_rudder_m: -(rd.x_r * l + rd.a_h * rd.x_h * l),
+            normal,
+            x_rudder,
+            y_rudder,
+            n_rudder_m,
             xg_mass: x_g * mass,
             mass_plus_mx: mass + m_x,
             mass_plus_my: mass + m_y,
-            inv_mass_plus_mx: 1.0 / (mass + m_x),
+            inv_mass_plus_mx,
+            acc_x: normal * x_rudder * inv_mass_plus_mx,
+            acc_v: normal * (inv_m11 * y_rudder + inv_m12 * n_rudder_m),
+            acc_r: normal * (inv_m21 * y_rudder + inv_m22 * n_rudder_m),
         };
         Ok(Ship {
             k,
@@ -212,10 +258,10 @@ impl Ship {
             added_inertia_z_kgm2: j_z,
             half_rho_ld: 0.5 * rho * l * d,
             half_rho_l2d,
-            inv_m11: m22 / det,
-            inv_m12: -m12 / det,
-            inv_m21: -m21 / det,
-            inv_m22: m11 / det,
+            inv_m11,
+            inv_m12,
+            inv_m21,
+            inv_m22,
             vessel,
         })
     }
@@ -235,29 +281,20 @@ impl Ship {
         self.mass_kg / self.half_rho_l2d
     }
 
-    /// Effective wake fraction factor (1 − w_P) at the propeller drift angle β_P. The
-    /// exponential is formed from the step's first evaluation in `memo` when there is one
-    /// (e^a = e^a₁ · e^(a − a₁), the second factor by its series), and recorded there when
-    /// there is none.
+    /// Axial inflow to the propeller u_P = u (1 − w_P) at surge speed `u` and propeller drift
+    /// angle β_P, as u A − (u B) eᵃ ([`Wake`]). The exponential is formed from the step's first
+    /// evaluation in `memo` when there is one (eᵃ = eᵃ¹ · e^(a − a₁), the second factor by its
+    /// series), and recorded there when there is none.
     #[inline(always)]
-    fn one_minus_wake(&self, beta_p: f64, memo: &mut Memo) -> f64 {
-        match self.k.wake {
-            Wake::Standard {
-                one_minus_w_p0,
-                c1,
-                c2_plus_minus_1,
-                c2_minus_minus_1,
-            } => {
-                let c2_minus_1 = if beta_p > 0.0 {
-                    c2_plus_minus_1
-                } else {
-                    c2_minus_minus_1
-                };
-                let e = memo.exp(-c1 * beta_p.abs());
-                one_minus_w_p0 * (1.0 + (1.0 - e) * c2_minus_1)
+    fn inflow(&self, u: f64, beta_p: f64, memo: &mut Memo) -> f64 {
+        let ((a, b), exponent) = match self.k.wake {
+            Wake::Standard { c1, plus, minus } => {
+                let ab = if beta_p > 0.0 { plus } else { minus };
+                (ab, -c1 * beta_p.abs())
             }
-            Wake::Exponential { w_p0, k } => 1.0 - w_p0 * memo.exp(-k * beta_p * beta_p),
-        }
+            Wake::Exponential { k, w_p0 } => ((1.0, w_p0), -k * beta_p * beta_p),
+        };
+        u * a - (u * b) * memo.exp(exponent)
     }
 
     /// Propeller thrust coefficient K_T at advance ratio J (the quadratic of the vessel file).
@@ -275,13 +312,6 @@ impl Ship {
 
     /// [`Self::forces`] with the rudder angle given by its sine and cosine (the integrator
     /// evaluates four stages at no more than three rudder angles, and a held rudder at one).
-    ///
-    /// Written for the hot loop: one `atan` (the drift angle, which the wake and the rudder's
-    /// inflow need as an angle) and one `exp` (the wake) — each by the library at a step's first
-    /// evaluation and by the difference formulas of [`Memo`] at the others — four square roots
-    /// and two divisions (side by side with the first root). The rudder's angle of attack
-    /// α_R = δ − atan2(v_R, u_R) enters only as U_R² sin α_R = U_R (u_R sin δ − v_R cos δ), and
-    /// the thrust as K_T n² (no advance ratio).
     #[inline(always)]
     pub(crate) fn forces_at(
         &self,
@@ -292,13 +322,48 @@ impl Ship {
         n_rps: f64,
         memo: &mut Memo,
     ) -> Forces {
+        let p = self.parts(u, v, r, (sin_delta, cos_delta), n_rps, memo);
+        let k = &self.k;
+        let f_n = k.normal * p.big_u_r * p.attack;
+        Forces {
+            x_hull_n: p.x_h,
+            y_hull_n: p.y_h,
+            n_hull_nm: p.n_h,
+            x_propeller_n: p.x_p,
+            x_rudder_n: k.x_rudder * f_n * sin_delta,
+            y_rudder_n: k.y_rudder * f_n * cos_delta,
+            n_rudder_nm: k.n_rudder_m * f_n * cos_delta,
+        }
+    }
+
+    /// The force evaluation up to the rudder normal force ([`Parts`]).
+    ///
+    /// Written for the hot loop, where one evaluation waits on the one before it, so what
+    /// counts is the longest chain of dependent operations: the drift angle's arctangent,
+    /// the wake's exponential, the slipstream's square root and the rudder inflow's, in that
+    /// order. The arctangent and the exponential are the library's at a step's first
+    /// evaluation and [`Memo`]'s difference formulas (one division, two short series) at the
+    /// others; between them the formulas are arranged so that each waits on the one before for
+    /// as few operations as possible ([`Wake`], and the slipstream coefficients of
+    /// [`Coefficients`]). The rudder's angle of attack α_R = δ − atan2(v_R, u_R) enters only as
+    /// U_R² sin α_R = U_R (u_R sin δ − v_R cos δ), and the thrust as K_T n² (no advance ratio).
+    #[inline(always)]
+    fn parts(
+        &self,
+        u: f64,
+        v: f64,
+        r: f64,
+        (sin_delta, cos_delta): (f64, f64),
+        n_rps: f64,
+        memo: &mut Memo,
+    ) -> Parts {
         let k = &self.k;
         let h = &self.vessel.hull;
         let l = k.lpp_m;
         let speed2 = u * u + v * v;
         let speed = speed2.sqrt();
         if speed < MIN_SPEED_MPS {
-            return Forces::default();
+            return Parts::default();
         }
         // 1/U as U/U², so that the division runs beside the square root instead of after it.
         let inv_speed = speed * (1.0 / speed2);
@@ -307,7 +372,7 @@ impl Ship {
         // β = atan2(−v, u); ahead (u > 0, always so in a simulation that has not diverged) it is
         // atan(−v/u), which the library evaluates faster than the four-quadrant function.
         let beta = if u > 0.0 {
-            memo.atan(-v / u)
+            memo.atan_ratio(-v, u)
         } else {
             (-v).atan2(u)
         };
@@ -335,21 +400,26 @@ impl Ship {
 
         // Propeller: K_T n² = k0 n² + k1 n u_P/D + k2 (u_P/D)².
         let beta_p = beta - k.x_p * rp;
-        let u_p = u * self.one_minus_wake(beta_p, memo); // axial inflow u(1 − w_P)
+        let u_p = self.inflow(u, beta_p, memo);
+        let u_p2 = u_p * u_p;
         let k_t_n2 = if n_rps > 0.0 {
-            (k.k_t0 * n_rps + k.k_t1_over_d * u_p) * n_rps + k.k_t2_over_d2 * u_p * u_p
+            (k.k_t0 * n_rps + k.k_t1_over_d * u_p) * n_rps + k.k_t2_over_d2 * u_p2
         } else {
             0.0
         };
         let x_p = k.thrust * k_t_n2;
 
         // Rudder. u_R written without dividing by J so that it stays finite as J → 0:
-        // u_P·√(1 + 8K_T/(πJ²)) = √(u_P² + 8 K_T n² D²/π).
-        let u_p2 = u_p * u_p;
-        let slip = (u_p2 + k.slip * k_t_n2.max(0.0)).max(0.0).sqrt();
-        let in_slip = u_p + k.kappa * (slip - u_p);
+        // u_P·√(1 + 8K_T/(πJ²)) = √S with S = u_P² + 8 K_T n² D²/π (K_T > 0; u_P² otherwise),
+        // and u_R² expanded in u_P and √S ([`Coefficients`]).
+        let radicand = if k_t_n2 > 0.0 {
+            k.slip_uu * u_p2 + (k.slip_un * n_rps * u_p + k.slip_nn * n_rps * n_rps)
+        } else {
+            u_p2
+        };
+        let slip = radicand.sqrt();
+        let u_r2 = (k.u_r_uu * u_p2 + k.u_r_ss * radicand) + (k.u_r_us * u_p) * slip;
         // u_R² first, so that u_R and U_R = √(u_R² + v_R²) are two independent square roots.
-        let u_r2 = k.epsilon2 * (k.eta * in_slip * in_slip + k.one_minus_eta * u_p2);
         let u_r = u_r2.sqrt();
         let beta_r = beta - k.l_r * rp;
         let gamma = if beta_r < 0.0 {
@@ -360,19 +430,13 @@ impl Ship {
         let v_r = speed * gamma * beta_r;
         // ½ρA f_α U_R² sin(δ − atan2(v_R, u_R)), the sine expanded (u_R ≥ 0; U_R = 0 gives 0).
         let big_u_r = (u_r2 + v_r * v_r).sqrt();
-        let f_n = k.normal * big_u_r * (u_r * sin_delta - v_r * cos_delta);
-        let x_r = k.x_rudder * f_n * sin_delta;
-        let y_r = k.y_rudder * f_n * cos_delta;
-        let n_r = k.n_rudder_m * f_n * cos_delta;
-
-        Forces {
-            x_hull_n: x_h,
-            y_hull_n: y_h,
-            n_hull_nm: n_h,
-            x_propeller_n: x_p,
-            x_rudder_n: x_r,
-            y_rudder_n: y_r,
-            n_rudder_nm: n_r,
+        Parts {
+            x_h,
+            y_h,
+            n_h,
+            x_p,
+            big_u_r,
+            attack: u_r * sin_delta - v_r * cos_delta,
         }
     }
 
@@ -404,15 +468,18 @@ impl Ship {
         n_rps: f64,
         memo: &mut Memo,
     ) -> Accelerations {
-        let f = self.forces_at(u, v, r, rudder_sin_cos, n_rps, memo);
+        let p = self.parts(u, v, r, rudder_sin_cos, n_rps, memo);
         let k = &self.k;
-        let u_dot = (f.x_n() + k.mass_plus_my * v * r + k.xg_mass * r * r) * k.inv_mass_plus_mx;
-        let rhs_y = f.y_n() - k.mass_plus_mx * u * r;
-        let rhs_n = f.n_nm() - k.xg_mass * u * r;
+        let (sin_delta, cos_delta) = rudder_sin_cos;
+        // The rudder's terms last: the rest of each right-hand side is ready before U_R.
+        let rudder = p.big_u_r * p.attack;
+        let rhs_x = p.x_h + p.x_p + k.mass_plus_my * v * r + k.xg_mass * r * r;
+        let rhs_y = p.y_h - k.mass_plus_mx * u * r;
+        let rhs_n = p.n_h - k.xg_mass * u * r;
         Accelerations {
-            u_dot,
-            v_dot: self.inv_m11 * rhs_y + self.inv_m12 * rhs_n,
-            r_dot: self.inv_m21 * rhs_y + self.inv_m22 * rhs_n,
+            u_dot: rhs_x * k.inv_mass_plus_mx + rudder * (k.acc_x * sin_delta),
+            v_dot: (self.inv_m11 * rhs_y + self.inv_m12 * rhs_n) + rudder * (k.acc_v * cos_delta),
+            r_dot: (self.inv_m21 * rhs_y + self.inv_m22 * rhs_n) + rudder * (k.acc_r * cos_delta),
         }
     }
 }
