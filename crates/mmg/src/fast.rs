@@ -110,12 +110,11 @@ impl Memo {
                 let den = d + z1 * n;
                 let w = (n - z1 * d) / den;
                 if den > 0.0 && w.abs() <= MEMO_DIFFERENCE {
+                    // atan w = w + w³ q(w²): a₁ + w is formed beside the series.
                     let w2 = w * w;
                     let w4 = w2 * w2;
-                    let p = (1.0 - w2 * (1.0 / 3.0))
-                        + (1.0 / 5.0 - w2 * (1.0 / 7.0)) * w4
-                        + (w4 * w4) * (1.0 / 9.0);
-                    a1 + w * p
+                    let q = (w2 * (1.0 / 5.0) - 1.0 / 3.0) + (w2 * (1.0 / 9.0) - 1.0 / 7.0) * w4;
+                    (a1 + w) + (w * w2) * q
                 } else {
                     (n / d).atan()
                 }
@@ -129,9 +128,11 @@ impl Memo {
         }
     }
 
-    /// eᵃ (the first call by the library, and recorded).
+    /// s eᵃ (eᵃ by the library at the first call, and recorded). The factor `s` is taken so
+    /// that the later calls form (s eᵃ¹) e^(a − a₁): the product s eᵃ¹ is ready before the
+    /// series, and the result waits on the series for one multiplication.
     #[inline(always)]
-    pub fn exp(&mut self, a: f64) -> f64 {
+    pub fn exp_times(&mut self, a: f64, s: f64) -> f64 {
         match self.exp {
             Some((a1, e1)) if (a - a1).abs() <= MEMO_DIFFERENCE => {
                 let d = a - a1;
@@ -140,13 +141,13 @@ impl Memo {
                 let p = ((1.0 + d) + (0.5 + d * (1.0 / 6.0)) * d2)
                     + ((1.0 / 24.0 + d * (1.0 / 120.0)) + (1.0 / 720.0 + d * (1.0 / 5040.0)) * d2)
                         * d4;
-                e1 * p
+                (s * e1) * p
             }
-            Some(_) => a.exp(),
+            Some(_) => s * a.exp(),
             None => {
                 let e = a.exp();
                 self.exp = Some((a, e));
-                e
+                s * e
             }
         }
     }
@@ -210,12 +211,15 @@ mod tests {
                 }
             }
         }
-        for a1 in [-2.0, -0.7, -0.01, 0.0] {
-            let mut m = Memo::default();
-            assert_eq!(m.exp(a1), f64::exp(a1));
-            for i in -2_000..=2_000 {
-                let a = a1 + 0.03 * f64::from(i) / 2_000.0;
-                worst_exp = worst_exp.max(ulps(m.exp(a), a.exp()));
+        // The factor is the inflow's u B: of either sign, from a model's to a ship's speed.
+        for s in [1.0, -0.3, 0.05, 7.2] {
+            for a1 in [-2.0, -0.7, -0.01, 0.0] {
+                let mut m = Memo::default();
+                assert_eq!(m.exp_times(a1, s), s * f64::exp(a1));
+                for i in -2_000..=2_000 {
+                    let a = a1 + 0.03 * f64::from(i) / 2_000.0;
+                    worst_exp = worst_exp.max(ulps(m.exp_times(a, s), s * a.exp()));
+                }
             }
         }
         assert!(worst_atan <= 4.0, "atan: {worst_atan} ulp");

@@ -155,19 +155,18 @@ struct Coefficients {
     acc_r: f64,
 }
 
-/// One force evaluation before the rudder normal force is split into its components: the hull
-/// forces, the propeller thrust, and the normal force ½ρA f_α U_R (u_R sin δ − v_R cos δ) as
-/// its two state-dependent factors.
+/// One force evaluation before the rudder normal force is formed: the hull forces, the
+/// propeller thrust, and the rudder inflow (u_R, v_R and U_R) from which the normal force is
+/// ½ρA f_α U_R (u_R sin δ − v_R cos δ).
 #[derive(Debug, Clone, Copy, Default)]
 struct Parts {
     x_h: f64,
     y_h: f64,
     n_h: f64,
     x_p: f64,
-    /// U_R.
+    u_r: f64,
+    v_r: f64,
     big_u_r: f64,
-    /// u_R sin δ − v_R cos δ.
-    attack: f64,
 }
 
 impl Ship {
@@ -294,7 +293,7 @@ impl Ship {
             }
             Wake::Exponential { k, w_p0 } => ((1.0, w_p0), -k * beta_p * beta_p),
         };
-        u * a - (u * b) * memo.exp(exponent)
+        u * a - memo.exp_times(exponent, u * b)
     }
 
     /// Propeller thrust coefficient K_T at advance ratio J (the quadratic of the vessel file).
@@ -322,9 +321,9 @@ impl Ship {
         n_rps: f64,
         memo: &mut Memo,
     ) -> Forces {
-        let p = self.parts(u, v, r, (sin_delta, cos_delta), n_rps, memo);
+        let p = self.parts(u, v, r, n_rps, memo);
         let k = &self.k;
-        let f_n = k.normal * p.big_u_r * p.attack;
+        let f_n = k.normal * p.big_u_r * (p.u_r * sin_delta - p.v_r * cos_delta);
         Forces {
             x_hull_n: p.x_h,
             y_hull_n: p.y_h,
@@ -348,15 +347,7 @@ impl Ship {
     /// [`Coefficients`]). The rudder's angle of attack α_R = δ − atan2(v_R, u_R) enters only as
     /// U_R² sin α_R = U_R (u_R sin δ − v_R cos δ), and the thrust as K_T n² (no advance ratio).
     #[inline(always)]
-    fn parts(
-        &self,
-        u: f64,
-        v: f64,
-        r: f64,
-        (sin_delta, cos_delta): (f64, f64),
-        n_rps: f64,
-        memo: &mut Memo,
-    ) -> Parts {
+    fn parts(&self, u: f64, v: f64, r: f64, n_rps: f64, memo: &mut Memo) -> Parts {
         let k = &self.k;
         let h = &self.vessel.hull;
         let l = k.lpp_m;
@@ -418,9 +409,6 @@ impl Ship {
             u_p2
         };
         let slip = radicand.sqrt();
-        let u_r2 = (k.u_r_uu * u_p2 + k.u_r_ss * radicand) + (k.u_r_us * u_p) * slip;
-        // u_R² first, so that u_R and U_R = √(u_R² + v_R²) are two independent square roots.
-        let u_r = u_r2.sqrt();
         let beta_r = beta - k.l_r * rp;
         let gamma = if beta_r < 0.0 {
             k.gamma_minus
@@ -428,15 +416,20 @@ impl Ship {
             k.gamma_plus
         };
         let v_r = speed * gamma * beta_r;
-        // ½ρA f_α U_R² sin(δ − atan2(v_R, u_R)), the sine expanded (u_R ≥ 0; U_R = 0 gives 0).
-        let big_u_r = (u_r2 + v_r * v_r).sqrt();
+        // u_R² and U_R² = u_R² + v_R² side by side, each one addition after √S, so that u_R and
+        // U_R are two independent square roots.
+        let u_r_rest = k.u_r_uu * u_p2 + k.u_r_ss * radicand;
+        let u_r_slip = (k.u_r_us * u_p) * slip;
+        let u_r = (u_r_rest + u_r_slip).sqrt();
+        let big_u_r = ((u_r_rest + v_r * v_r) + u_r_slip).sqrt();
         Parts {
             x_h,
             y_h,
             n_h,
             x_p,
+            u_r,
+            v_r,
             big_u_r,
-            attack: u_r * sin_delta - v_r * cos_delta,
         }
     }
 
@@ -468,18 +461,35 @@ impl Ship {
         n_rps: f64,
         memo: &mut Memo,
     ) -> Accelerations {
-        let p = self.parts(u, v, r, rudder_sin_cos, n_rps, memo);
+        let p = self.parts(u, v, r, n_rps, memo);
         let k = &self.k;
         let (sin_delta, cos_delta) = rudder_sin_cos;
-        // The rudder's terms last: the rest of each right-hand side is ready before U_R.
-        let rudder = p.big_u_r * p.attack;
+        let (ss, sc, cc) = (
+            sin_delta * sin_delta,
+            sin_delta * cos_delta,
+            cos_delta * cos_delta,
+        );
+        // The rudder's terms last, U_R (u_R sin δ − v_R cos δ) times each factor split into its
+        // u_R and v_R parts: the rest of each right-hand side, and u_R and v_R times their
+        // factors, are ready when U_R is.
+        let rudder = |rhs: f64, u_r_factor: f64, v_r_factor: f64| {
+            (rhs - p.big_u_r * (p.v_r * v_r_factor)) + p.big_u_r * (p.u_r * u_r_factor)
+        };
         let rhs_x = p.x_h + p.x_p + k.mass_plus_my * v * r + k.xg_mass * r * r;
         let rhs_y = p.y_h - k.mass_plus_mx * u * r;
         let rhs_n = p.n_h - k.xg_mass * u * r;
         Accelerations {
-            u_dot: rhs_x * k.inv_mass_plus_mx + rudder * (k.acc_x * sin_delta),
-            v_dot: (self.inv_m11 * rhs_y + self.inv_m12 * rhs_n) + rudder * (k.acc_v * cos_delta),
-            r_dot: (self.inv_m21 * rhs_y + self.inv_m22 * rhs_n) + rudder * (k.acc_r * cos_delta),
+            u_dot: rudder(rhs_x * k.inv_mass_plus_mx, k.acc_x * ss, k.acc_x * sc),
+            v_dot: rudder(
+                self.inv_m11 * rhs_y + self.inv_m12 * rhs_n,
+                k.acc_v * sc,
+                k.acc_v * cc,
+            ),
+            r_dot: rudder(
+                self.inv_m21 * rhs_y + self.inv_m22 * rhs_n,
+                k.acc_r * sc,
+                k.acc_r * cc,
+            ),
         }
     }
 }
