@@ -502,6 +502,134 @@ mod tests {
         Ship::new(Vessel::bundled("kvlcc2-l7").expect("bundled")).expect("valid")
     }
 
+    /// Propeller and rudder forces of `ship` at one state, by the formulas as Yasukawa &
+    /// Yoshimura (2015) write them (advance ratio J, K_T(J), u_R through √(1 + 8K_T/(πJ²)),
+    /// α_R = δ − atan2(v_R, u_R)): the reference for the rewritten hot-loop formulas.
+    fn textbook(ship: &Ship, u: f64, v: f64, r: f64, delta: f64, n: f64) -> [f64; 4] {
+        let vs = ship.vessel();
+        let (pr, rd) = (&vs.propeller, &vs.rudder);
+        let (rho, l, dp) = (
+            vs.particulars.water_density_kgpm3,
+            vs.particulars.lpp_m,
+            pr.diameter_m,
+        );
+        let speed = (u * u + v * v).sqrt();
+        let rp = r * l / speed;
+        let beta = (-v).atan2(u);
+        let beta_p = beta - pr.x_p * rp;
+        let one_minus_w = match pr.wake_model {
+            WakeModel::Standard {
+                c1,
+                c2_plus,
+                c2_minus,
+            } => {
+                let c2 = if beta_p > 0.0 { c2_plus } else { c2_minus };
+                (1.0 - pr.w_p0) * (1.0 + (1.0 - (-c1 * beta_p.abs()).exp()) * (c2 - 1.0))
+            }
+            WakeModel::Exponential { k } => 1.0 - pr.w_p0 * (-k * beta_p * beta_p).exp(),
+        };
+        let u_p = u * one_minus_w;
+        let j = u_p / (n * dp);
+        let k_t = pr.k_t[0] + pr.k_t[1] * j + pr.k_t[2] * j * j;
+        let x_p = (1.0 - pr.t_p) * rho * n * n * dp.powi(4) * k_t;
+        let eta = (dp / rd.height_m).min(1.0);
+        let slip = 1.0
+            + rd.kappa * ((1.0 + 8.0 * k_t.max(0.0) / (std::f64::consts::PI * j * j)).sqrt() - 1.0);
+        let u_r = rd.epsilon * u_p * (eta * slip * slip + (1.0 - eta)).sqrt();
+        let beta_r = beta - rd.l_r * rp;
+        let gamma = if beta_r < 0.0 {
+            rd.gamma_minus
+        } else {
+            rd.gamma_plus
+        };
+        let v_r = speed * gamma * beta_r;
+        let alpha = delta - v_r.atan2(u_r);
+        let f_n = 0.5 * rho * rd.area_m2 * (u_r * u_r + v_r * v_r) * rd.f_alpha * alpha.sin();
+        [
+            x_p,
+            -(1.0 - rd.t_r) * f_n * delta.sin(),
+            -(1.0 + rd.a_h) * f_n * delta.cos(),
+            -(rd.x_r + rd.a_h * rd.x_h) * l * f_n * delta.cos(),
+        ]
+    }
+
+    /// The rewritten forces and accelerations against [`textbook`] and against the equations
+    /// of motion solved from the forces, over drift, yaw, rudder and propeller rate, for every
+    /// bundled vessel and one with the exponential wake model.
+    #[test]
+    fn hot_loop_formulas_match_the_textbook() {
+        let mut ships: Vec<Ship> = Vessel::bundled_names()
+            .into_iter()
+            .map(|name| Ship::new(Vessel::bundled(name).expect("bundled")).expect("valid"))
+            .collect();
+        let mut exponential = Vessel::bundled("kvlcc2-l7").expect("bundled");
+        exponential.propeller.wake_model = WakeModel::Exponential { k: 4.0 };
+        ships.push(Ship::new(exponential).expect("valid"));
+        let mut worst = 0.0f64;
+        for ship in &ships {
+            let u0 = ship.vessel().service_speed_mps;
+            let n0 = ship.self_propulsion_rps(u0).expect("self-propulsion");
+            let l = ship.lpp_m();
+            let x_g = ship.vessel().particulars.lcg_m;
+            let m = ship.mass_kg;
+            for u in [0.5 * u0, u0, 1.2 * u0] {
+                for v in [-0.3 * u, -0.05 * u, 0.0, 0.1 * u, 0.25 * u] {
+                    let speed = (u * u + v * v).sqrt();
+                    for r in [-0.5 * speed / l, 0.0, 0.3 * speed / l] {
+                        for delta_deg in [-35.0f64, -5.0, 0.0, 10.0, 35.0] {
+                            for n in [0.8 * n0, n0, 1.3 * n0] {
+                                let delta = delta_deg.to_radians();
+                                let f = ship.forces(u, v, r, delta, n);
+                                let want = textbook(ship, u, v, r, delta, n);
+                                let got =
+                                    [f.x_propeller_n, f.x_rudder_n, f.y_rudder_n, f.n_rudder_nm];
+                                // Rudder terms relative to the largest normal force at this
+                                // inflow, thrust relative to itself.
+                                let vs = ship.vessel();
+                                let scale_f = 0.5
+                                    * vs.particulars.water_density_kgpm3
+                                    * vs.rudder.area_m2
+                                    * vs.rudder.f_alpha
+                                    * (u * u + v * v).max(1e-12)
+                                    * 10.0;
+                                let scale_t = (1.0 - vs.propeller.t_p)
+                                    * vs.particulars.water_density_kgpm3
+                                    * n
+                                    * n
+                                    * vs.propeller.diameter_m.powi(4)
+                                    * vs.propeller.k_t[0].abs();
+                                let scales = [scale_t, scale_f, scale_f, scale_f * l];
+                                for i in 0..4 {
+                                    worst = worst.max((got[i] - want[i]).abs() / scales[i]);
+                                }
+                                // Accelerations against the equations of motion from the forces.
+                                let a = ship.accelerations(u, v, r, delta, n);
+                                let u_dot = (f.x_n()
+                                    + (m + ship.added_mass_y_kg) * v * r
+                                    + x_g * m * r * r)
+                                    / (m + ship.added_mass_x_kg);
+                                let (m11, m12) = (m + ship.added_mass_y_kg, x_g * m);
+                                let m22 = ship.inertia_zg_kgm2
+                                    + x_g * x_g * m
+                                    + ship.added_inertia_z_kgm2;
+                                let b1 = f.y_n() - (m + ship.added_mass_x_kg) * u * r;
+                                let b2 = f.n_nm() - x_g * m * u * r;
+                                let det = m11 * m22 - m12 * m12;
+                                let v_dot = (m22 * b1 - m12 * b2) / det;
+                                let r_dot = (m11 * b2 - m12 * b1) / det;
+                                let acc_scale = (f.x_hull_n.abs() + f.x_propeller_n.abs()) / m;
+                                worst = worst.max((a.u_dot - u_dot).abs() / acc_scale);
+                                worst = worst.max((a.v_dot - v_dot).abs() / acc_scale);
+                                worst = worst.max((a.r_dot - r_dot).abs() * l / acc_scale);
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        assert!(worst < 1e-12, "worst relative difference {worst:e}");
+    }
+
     #[test]
     fn straight_run_has_no_side_force() {
         let s = ship();
