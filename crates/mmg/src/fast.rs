@@ -98,25 +98,29 @@ pub struct Memo {
 }
 
 impl Memo {
-    /// atan z (the first call by the library, and recorded).
+    /// atan(n/d) for d > 0 (the first call by the library, and recorded as z₁ = n/d).
+    ///
+    /// The later calls form w = (z − z₁)/(1 + z z₁) as (n − z₁ d)/(d + z₁ n) — the same
+    /// quotient with both sides multiplied by d — so that they divide once instead of twice
+    /// (n/d, then the difference quotient); d + z₁ n > 0 is 1 + z z₁ > 0.
     #[inline(always)]
-    pub fn atan(&mut self, z: f64) -> f64 {
+    pub fn atan_ratio(&mut self, n: f64, d: f64) -> f64 {
         match self.atan {
             Some((z1, a1)) => {
-                let den = 1.0 + z * z1;
-                let w = (z - z1) / den;
+                let den = d + z1 * n;
+                let w = (n - z1 * d) / den;
                 if den > 0.0 && w.abs() <= MEMO_DIFFERENCE {
+                    // atan w = w + w³ q(w²): a₁ + w is formed beside the series.
                     let w2 = w * w;
                     let w4 = w2 * w2;
-                    let p = (1.0 - w2 * (1.0 / 3.0))
-                        + (1.0 / 5.0 - w2 * (1.0 / 7.0)) * w4
-                        + (w4 * w4) * (1.0 / 9.0);
-                    a1 + w * p
+                    let q = (w2 * (1.0 / 5.0) - 1.0 / 3.0) + (w2 * (1.0 / 9.0) - 1.0 / 7.0) * w4;
+                    (a1 + w) + (w * w2) * q
                 } else {
-                    z.atan()
+                    (n / d).atan()
                 }
             }
             None => {
+                let z = n / d;
                 let a = z.atan();
                 self.atan = Some((z, a));
                 a
@@ -124,9 +128,11 @@ impl Memo {
         }
     }
 
-    /// eᵃ (the first call by the library, and recorded).
+    /// s eᵃ (eᵃ by the library at the first call, and recorded). The factor `s` is taken so
+    /// that the later calls form (s eᵃ¹) e^(a − a₁): the product s eᵃ¹ is ready before the
+    /// series, and the result waits on the series for one multiplication.
     #[inline(always)]
-    pub fn exp(&mut self, a: f64) -> f64 {
+    pub fn exp_times(&mut self, a: f64, s: f64) -> f64 {
         match self.exp {
             Some((a1, e1)) if (a - a1).abs() <= MEMO_DIFFERENCE => {
                 let d = a - a1;
@@ -135,13 +141,13 @@ impl Memo {
                 let p = ((1.0 + d) + (0.5 + d * (1.0 / 6.0)) * d2)
                     + ((1.0 / 24.0 + d * (1.0 / 120.0)) + (1.0 / 720.0 + d * (1.0 / 5040.0)) * d2)
                         * d4;
-                e1 * p
+                (s * e1) * p
             }
-            Some(_) => a.exp(),
+            Some(_) => s * a.exp(),
             None => {
                 let e = a.exp();
                 self.exp = Some((a, e));
-                e
+                s * e
             }
         }
     }
@@ -185,23 +191,35 @@ mod tests {
         // result): where the sum cancels to near zero its relative error grows, its absolute
         // error does not, and an absolute 1e-19 rad of drift angle is what the model sees.
         let (mut worst_atan, mut worst_exp) = (0.0f64, 0.0f64);
-        for z1 in [-0.6, -0.2, -1e-3, 0.0, 1e-4, 0.05, 0.3, 0.7] {
-            let mut m = Memo::default();
-            let a1 = m.atan(z1);
-            assert_eq!(a1, f64::atan(z1));
-            for i in -2_000..=2_000 {
-                let z = z1 + 0.03 * f64::from(i) / 2_000.0;
-                let (got, want) = (m.atan(z), z.atan());
-                let scale = a1.abs().max(want.abs()).max(1e-300);
-                worst_atan = worst_atan.max((got - want).abs() / (scale * f64::EPSILON));
+        // The arctangent's argument is the ratio −v/u of sway and surge speeds: denominators
+        // from a slow model to a fast full-scale ship, the reference the library at the
+        // rounded ratio.
+        for d in [0.05, 1.179, 7.97, 15.5] {
+            for z1 in [-0.6, -0.2, -1e-3, 0.0, 1e-4, 0.05, 0.3, 0.7] {
+                let mut m = Memo::default();
+                let a1 = m.atan_ratio(z1 * d, d);
+                assert_eq!(a1, f64::atan(z1 * d / d));
+                for i in -2_000..=2_000 {
+                    let z = z1 + 0.03 * f64::from(i) / 2_000.0;
+                    // The sway speed a ratio z implies, and the same speed a step later.
+                    for dd in [d, d * (1.0 + 1e-3)] {
+                        let n = z * dd;
+                        let (got, want) = (m.atan_ratio(n, dd), (n / dd).atan());
+                        let scale = a1.abs().max(want.abs()).max(1e-300);
+                        worst_atan = worst_atan.max((got - want).abs() / (scale * f64::EPSILON));
+                    }
+                }
             }
         }
-        for a1 in [-2.0, -0.7, -0.01, 0.0] {
-            let mut m = Memo::default();
-            assert_eq!(m.exp(a1), f64::exp(a1));
-            for i in -2_000..=2_000 {
-                let a = a1 + 0.03 * f64::from(i) / 2_000.0;
-                worst_exp = worst_exp.max(ulps(m.exp(a), a.exp()));
+        // The factor is the inflow's u B: of either sign, from a model's to a ship's speed.
+        for s in [1.0, -0.3, 0.05, 7.2] {
+            for a1 in [-2.0, -0.7, -0.01, 0.0] {
+                let mut m = Memo::default();
+                assert_eq!(m.exp_times(a1, s), s * f64::exp(a1));
+                for i in -2_000..=2_000 {
+                    let a = a1 + 0.03 * f64::from(i) / 2_000.0;
+                    worst_exp = worst_exp.max(ulps(m.exp_times(a, s), s * a.exp()));
+                }
             }
         }
         assert!(worst_atan <= 4.0, "atan: {worst_atan} ulp");
