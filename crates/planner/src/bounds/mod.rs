@@ -119,7 +119,14 @@ pub fn lower_bound(
 /// the transient of a turn the yaw rate builds up from zero, so the track is straighter, not
 /// tighter. A measured path shorter than the bound would expose a violation.
 pub fn full_rudder_turn_radius_m(library: &CellLibrary) -> Result<f64, PlanError> {
-    let vessel = Vessel::load(&library.vessel)?;
+    full_rudder_turn_radius_of(&Vessel::load(&library.vessel)?, library)
+}
+
+/// [`full_rudder_turn_radius_m`] for a vessel in hand (the library's own, not loaded by name).
+pub fn full_rudder_turn_radius_of(
+    vessel: &Vessel,
+    library: &CellLibrary,
+) -> Result<f64, PlanError> {
     let delta_deg = library
         .rudder_min_deg
         .abs()

@@ -28,6 +28,8 @@ pub(super) struct Ctx<'a> {
     pub(super) arrival_order: Vec<usize>,
     pub(super) rules: Rules,
     pub(super) penalty_m: f64,
+    /// The rudder term's weight (`settings.rudder_weight`; 0 in the shortening search).
+    pub(super) rudder_weight: f64,
     pub(super) thr_deg: f64,
     pub(super) r_m: f64,
     pub(super) speed_mps: f64,
@@ -150,6 +152,7 @@ impl<'a> SearchPlanner<'a> {
                 r_m,
             },
             penalty_m: sc.settings.turn_penalty_ratio * r_m,
+            rudder_weight: self.settings.rudder_weight,
             thr_deg: sc.settings.steering_threshold_deg,
             r_m,
             speed_mps: p.speed_mps(),

@@ -63,6 +63,7 @@ mod lattice;
 mod rules;
 mod run;
 mod settings;
+mod shorten;
 
 use context::Ctx;
 use lattice::{FanCell, Key, KeyBuild, Node, Open, Run, ROOT};
@@ -70,7 +71,7 @@ use rules::Rules;
 pub use settings::{SearchOutcome, SearchPhase, SearchSettings, SearchStats};
 pub(crate) use settings::{
     ALTERATION_PLANNING_MARGIN_DEG, DEFAULT_MOVING_WEIGHT, DEFAULT_STATIC_WEIGHT,
-    FOCUSED_BLOCKING_CIRCLES, GOAL_GRAPH_MAX_DISCS,
+    FOCUSED_BLOCKING_CIRCLES, GOAL_GRAPH_MAX_DISCS, SHORTEN_MAX_DISCS,
 };
 
 /// The search planner of one scenario, over a [`Planner`]'s library and vessel.
@@ -117,7 +118,7 @@ impl<'a> SearchPlanner<'a> {
         let p = self.planner;
         let lib = p.library();
         let max_steps = p.scenario().settings.max_steps;
-        let Some(ctx) = self.context() else {
+        let Some(mut ctx) = self.context() else {
             return (
                 p.finish_plan(Vec::new(), Err(FailureReason::NoStraightCell)),
                 SearchStats {
@@ -224,6 +225,22 @@ impl<'a> SearchPlanner<'a> {
                 result = Some((SearchPhase::Refined, again));
             }
         }
+        // Static water: a plan still far longer than the lower bound is searched for once more
+        // on distance alone, and its way taken if shorter.
+        let budget = self
+            .settings
+            .refine_max_expansions
+            .min(total.saturating_sub(expansions));
+        if let Some(again) = self.shorten(&mut ctx, started, result.as_ref(), budget) {
+            expansions += again.expansions;
+            checked += again.checked;
+            let first_length = result
+                .as_ref()
+                .map_or(f64::INFINITY, |(_, r)| r.plan_length_m());
+            if again.best.is_some() && again.plan_length_m() < first_length {
+                result = Some((SearchPhase::Shortened, again));
+            }
+        }
         // `phases` is never empty and its first entry always runs; kept total, not assumed.
         let (phase, result) = result.unwrap_or_else(|| {
             (
@@ -312,7 +329,7 @@ impl<'a> SearchPlanner<'a> {
         } else {
             0.0
         };
-        turn + self.settings.rudder_weight * ctx.r_m * rudder.abs()
+        turn + ctx.rudder_weight * ctx.r_m * rudder.abs()
     }
 }
 

@@ -52,8 +52,18 @@ pub struct SearchSettings {
     /// 1.15 is the path-length target of `docs/validation.md`: a plan within it is not searched
     /// again, so the quick plans of open water pay nothing.
     pub refine_above_ratio: Option<f64>,
-    /// Expansion budget of that second search.
+    /// Expansion budget of that second search (and of the shortening search).
     pub refine_max_expansions: usize,
+    /// In static water, when the plan is still longer than this many times the lower bound of
+    /// [`crate::bounds::lower_bound`] to its end (the shortest way round the obstacles grown
+    /// by the clearance, and the shortest curvature-bounded way at the ship's full-rudder
+    /// turning radius), search once more on distance alone (no turn penalty, no rudder term;
+    /// weight 1, pruned by the plan's length, on at most [`Self::refine_max_expansions`]) and
+    /// take its plan if it is shorter: more steering actions for a way that does not go far
+    /// round. `None`: never. The default 1.5 is the path-length limit of `docs/validation.md`.
+    /// Fields of more than `SHORTEN_MAX_DISCS` (300) obstacles are not bounded (the bound's
+    /// tangent graph grows with the square of their number).
+    pub shorten_above_ratio: Option<f64>,
 }
 
 impl Default for SearchSettings {
@@ -76,6 +86,7 @@ impl Default for SearchSettings {
             visibility_graph: true,
             refine_above_ratio: Some(1.15),
             refine_max_expansions: 5_000,
+            shorten_above_ratio: Some(1.5),
         }
     }
 }
@@ -138,6 +149,15 @@ impl SearchSettings {
                 );
             }
         }
+        if let Some(r) = self.shorten_above_ratio {
+            if !r.is_finite() || r < 1.0 {
+                return bad(
+                    "shorten_above_ratio",
+                    r,
+                    "must be a finite ratio of at least 1 (or absent: no shortening)",
+                );
+            }
+        }
         if self.refine_max_expansions > 10_000_000 {
             return bad(
                 "refine_max_expansions",
@@ -190,7 +210,8 @@ pub enum SearchOutcome {
 pub struct SearchStats {
     /// States expanded.
     pub expansions: usize,
-    /// Cells laid and checked.
+    /// Cells whose safety was tested (laid, or refused by where they end); a child dropped by
+    /// its bucket before any test is not counted.
     pub cells_checked: usize,
     /// How it ended.
     pub outcome: SearchOutcome,
@@ -215,6 +236,9 @@ pub enum SearchPhase {
     /// Static water: the weighted search's plan, searched again with weight 1 and found
     /// cheaper ([`SearchSettings::refine_above_ratio`]).
     Refined,
+    /// Static water: the plan searched again on distance alone and found shorter
+    /// ([`SearchSettings::shorten_above_ratio`]).
+    Shortened,
 }
 
 /// The heuristic weight with moving ships when the settings name none (see
@@ -245,6 +269,11 @@ pub(crate) const GOAL_GRAPH_MAX_DISCS: usize = 80;
 /// Most blocking circles whose two tangents are tried as focused actions at one expansion (the
 /// nearest ones; the extreme tangents of all blocking circles are tried besides).
 pub(crate) const FOCUSED_BLOCKING_CIRCLES: usize = 8;
+
+/// Most obstacles for which a plan is measured against the lower bound
+/// ([`SearchSettings::shorten_above_ratio`]): the bound's tangent graph among 300 circles takes
+/// milliseconds, among thousands seconds.
+pub(crate) const SHORTEN_MAX_DISCS: usize = 300;
 
 /// The default [`SearchSettings::fallback_weight`].
 pub(crate) const DEFAULT_FALLBACK_WEIGHT: f64 = 4.0;

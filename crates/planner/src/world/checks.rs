@@ -113,8 +113,27 @@ impl World {
             Seg::new(pa, pb, t0_s + p[0], t0_s + q[0], allowance)
         };
         // `d` keeps `keep` plus the segment's allowance: surely so when it keeps `keep` plus
-        // the bound on every allowance, else the segment's own is formed and compared.
-        let keeps = |d: f64, keep: f64, sg: &Seg| d >= keep + worst_allow || d >= keep + sg.allow();
+        // the bound on every allowance, else the segment's own is formed (once per segment,
+        // whatever the number of discs and ships near it) and compared.
+        let mut formed: Vec<f64> = Vec::new();
+        let mut keeps = |d: f64, keep: f64, i: usize, sg: &Seg| {
+            if d >= keep + worst_allow {
+                return true;
+            }
+            let allow = match sg.allowance {
+                Allowance::Given(a) => a,
+                Allowance::Turn(_) => {
+                    if formed.is_empty() {
+                        formed.resize(n_seg, f64::NAN);
+                    }
+                    if formed[i].is_nan() {
+                        formed[i] = sg.allow();
+                    }
+                    formed[i]
+                }
+            };
+            d >= keep + allow
+        };
         let clear_of_discs = self.index.all_near(&lo, &hi, buffer_m + worst_allow, |k| {
             let d = &self.discs[k];
             let keep = d.radius_m + self.clearance_m + buffer_m;
@@ -126,7 +145,12 @@ impl World {
             }
             (0..n_seg).all(|i| {
                 let sg = seg(i);
-                keeps(segment_point_distance(&sg.a, &sg.b, &d.center).0, keep, &sg)
+                keeps(
+                    segment_point_distance(&sg.a, &sg.b, &d.center).0,
+                    keep,
+                    i,
+                    &sg,
+                )
             })
         });
         if !clear_of_discs {
@@ -165,7 +189,7 @@ impl World {
                 for i in first..last {
                     let sg = seg(i);
                     let d = closest_approach(&sg.a, &sg.b, sg.ta, sg.tb, &s.start, &s.velocity).0;
-                    if !keeps(d, need, &sg) {
+                    if !keeps(d, need, i, &sg) {
                         return false;
                     }
                 }

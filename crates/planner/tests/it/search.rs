@@ -209,6 +209,18 @@ fn bad_search_and_colregs_settings_name_the_field() {
         "settings.search.fallback_weight",
     );
     check(
+        &|s| s.settings.search.shorten_above_ratio = Some(0.9),
+        "settings.search.shorten_above_ratio",
+    );
+    check(
+        &|s| s.settings.search.shorten_above_ratio = Some(f64::INFINITY),
+        "settings.search.shorten_above_ratio",
+    );
+    check(
+        &|s| s.settings.search.refine_above_ratio = Some(f64::NAN),
+        "settings.search.refine_above_ratio",
+    );
+    check(
         &|s| s.settings.colregs.stand_on_weight = -2.0,
         "settings.colregs.stand_on_weight",
     );
@@ -351,4 +363,51 @@ fn a_bare_value_for_an_optional_field_says_how_to_write_it() {
         .expect_err("bare option")
         .to_string();
     assert!(e.contains("Some(value)") && e.contains("None"), "{e}");
+}
+
+#[test]
+fn a_plan_far_longer_than_the_bound_is_shortened_with_more_turns() {
+    // static-0167 of the committed suite: 30–40 obstacles on a 4.4 km way, where the search's
+    // cost (0.5 R per steering action) takes the way round the cluster, 1.64 × the lower bound
+    // (measured, session 8). The bound is computed here independently of the search
+    // (`bounds::lower_bound` to the plan's end, the full-rudder turning radius). With the
+    // shortening search off the plan is above 1.5 × it; with the default (1.5) it is below,
+    // shorter, steers more often, is audited and says which phase found it.
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/static");
+    let s = Scenario::load(&root.join("static-0167.ron")).expect("scenario");
+    let radius_m = cgtc_planner::bounds::full_rudder_turn_radius_m(&lib()).expect("radius");
+    let ratio = |plan: &cgtc_planner::Plan| {
+        let p = Planner::new(s.clone(), lib(), "t").expect("planner");
+        let world: World = SearchPlanner::new(&p).world().clone();
+        let end = plan
+            .steps
+            .last()
+            .and_then(|st| st.track.last())
+            .expect("end");
+        let own = &s.own_ship;
+        let start = cgtc_cells::Pose::new(own.x_east_m, own.y_north_m, own.heading_deg);
+        let lb = cgtc_planner::bounds::lower_bound(
+            &world,
+            &start,
+            &nalgebra::Point2::new(end[1], end[2]),
+            radius_m,
+        )
+        .expect("bound");
+        plan.summary.distance_m / lb.bound_m
+    };
+    let mut off = s.clone();
+    off.settings.search.shorten_above_ratio = None;
+    let long = search(&off);
+    let short = search(&s);
+    assert_eq!(long.status, Status::Reached, "{}", long.reason);
+    assert_eq!(short.status, Status::Reached, "{}", short.reason);
+    let (r_long, r_short) = (ratio(&long), ratio(&short));
+    assert!(r_long > 1.5 && r_short <= 1.5, "{r_long} -> {r_short}");
+    assert!(short.summary.distance_m < long.summary.distance_m);
+    assert!(short.summary.steering_count > long.summary.steering_count);
+    assert_eq!(
+        short.search.as_ref().map(|x| x.phase),
+        Some(SearchPhase::Shortened)
+    );
+    assert!(short.audit.as_ref().is_some_and(|a| a.passed));
 }
