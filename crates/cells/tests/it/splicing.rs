@@ -228,7 +228,7 @@ fn the_generated_end_alone_is_the_generated_cells_end() {
         -7.77,
         0.0,
         on_cell,
-        3.1415,
+        4.06,
         lib.rudder_max_deg,
     ] {
         for p in [steady, carried] {
