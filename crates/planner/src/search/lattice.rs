@@ -47,6 +47,19 @@ impl PartialOrd for Open {
 
 pub(super) const ROOT: usize = usize::MAX;
 
+/// The nodes from the start's first child to `last`, in sailing order (the start itself, which
+/// no cell reaches, left out).
+pub(super) fn chain_to(nodes: &[Node], last: usize) -> Vec<usize> {
+    let mut chain = Vec::new();
+    let mut cur = last;
+    while cur != ROOT && nodes[cur].parent != ROOT {
+        chain.push(cur);
+        cur = nodes[cur].parent;
+    }
+    chain.reverse();
+    chain
+}
+
 /// What one search run left: its nodes, the best completion (cost, node, tail), its counts.
 pub(super) struct Run {
     pub(super) nodes: Vec<Node>,

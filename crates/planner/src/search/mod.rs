@@ -66,7 +66,7 @@ mod settings;
 mod shorten;
 
 use context::Ctx;
-use lattice::{FanCell, Key, KeyBuild, Node, Open, Run, ROOT};
+use lattice::{chain_to, FanCell, Key, KeyBuild, Node, Open, Run, ROOT};
 use rules::Rules;
 pub use settings::{SearchOutcome, SearchPhase, SearchSettings, SearchStats};
 pub(crate) use settings::{
@@ -297,13 +297,7 @@ impl<'a> SearchPlanner<'a> {
             };
             return (p.finish_plan(Vec::new(), Err(reason)), stats(outcome, None));
         };
-        let mut chain = Vec::new();
-        let mut cur = last;
-        while cur != ROOT && nodes[cur].parent != ROOT {
-            chain.push(cur);
-            cur = nodes[cur].parent;
-        }
-        chain.reverse();
+        let chain = chain_to(&nodes, last);
         let mut steps: Vec<Step> = Vec::new();
         for &n in &chain {
             let node = &nodes[n];

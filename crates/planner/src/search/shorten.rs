@@ -27,15 +27,11 @@ impl Run {
         let Some((_, last, tail)) = self.best.as_ref() else {
             return Vec::new();
         };
-        let mut out = Vec::new();
-        let mut cur = *last;
-        while cur != ROOT && self.nodes[cur].parent != ROOT {
-            out.push(self.nodes[cur].rudder_deg);
-            cur = self.nodes[cur].parent;
-        }
-        out.reverse();
-        out.extend(tail.iter().map(|s| s.rudder_deg));
-        out
+        chain_to(&self.nodes, *last)
+            .into_iter()
+            .map(|n| self.nodes[n].rudder_deg)
+            .chain(tail.iter().map(|s| s.rudder_deg))
+            .collect()
     }
 }
 

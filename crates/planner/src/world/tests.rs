@@ -1,5 +1,15 @@
 use super::*;
 
+/// A seeded stream of uniform numbers in [0, 1) (Knuth's 64-bit LCG, the top 53 bits).
+fn uniform(mut seed: u64) -> impl FnMut() -> f64 {
+    move || {
+        seed = seed
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        (seed >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
 #[test]
 fn closest_approach_of_a_fast_ship_between_two_samples() {
     // Own ship still at the origin for 10 s; a 40 m/s ship passes 1.7 m east of it, at
@@ -48,13 +58,7 @@ fn sagitta_of_a_quarter_circle() {
 fn margins_by_branch_and_bound_are_the_minimum_over_every_segment() {
     // The pruned margins must equal the plain minimum over all segments, to the bit, on
     // wandering tracks among many discs and a few ships.
-    let mut seed: u64 = 77;
-    let mut next = move || {
-        seed = seed
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
-        (seed >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut next = uniform(77);
     for case in 0..5 {
         let mut text = String::from("Scenario(name: \"m\", own_ship: OwnShip(vessel: \"paper-usv\", x_east_m: 0.0, y_north_m: 0.0, heading_deg: 0.0), destination: Destination(x_east_m: 0.0, y_north_m: 50000.0, arrival_tolerance_m: 300.0), obstacles: [");
         for i in 0..300 {
@@ -116,13 +120,7 @@ fn track_checks_agree_with_every_segment_tried() {
     // `segments`, or the given ones), on short wandering tracks laid among discs and ships
     // close enough that both verdicts occur often; and a track whose end `point_is_blocked`
     // is never clear.
-    let mut seed: u64 = 2027;
-    let mut next = move || {
-        seed = seed
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
-        (seed >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut next = uniform(2027);
     let (mut clear, mut blocked, mut ends_blocked) = (0usize, 0usize, 0usize);
     for case in 0..4 {
         let mut text = String::from("Scenario(name: \"c\", own_ship: OwnShip(vessel: \"paper-usv\", x_east_m: -9000.0, y_north_m: -9000.0, heading_deg: 0.0), destination: Destination(x_east_m: 9000.0, y_north_m: 9000.0, arrival_tolerance_m: 300.0), obstacles: [");
