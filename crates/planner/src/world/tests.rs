@@ -60,28 +60,19 @@ fn margins_by_branch_and_bound_are_the_minimum_over_every_segment() {
     // wandering tracks among many discs and a few ships.
     let mut next = uniform(77);
     for case in 0..5 {
-        let mut text = String::from("Scenario(name: \"m\", own_ship: OwnShip(vessel: \"paper-usv\", x_east_m: 0.0, y_north_m: 0.0, heading_deg: 0.0), destination: Destination(x_east_m: 0.0, y_north_m: 50000.0, arrival_tolerance_m: 300.0), obstacles: [");
-        for i in 0..300 {
-            let (x, y, r) = (
-                -20_000.0 + 40_000.0 * next(),
-                5_000.0 + 40_000.0 * next(),
-                50.0 + 400.0 * next(),
-            );
-            text.push_str(&format!(
-                "Obstacle(name: \"o{i}\", x_east_m: {x}, y_north_m: {y}, radius_m: {r}),"
-            ));
-        }
-        text.push_str("], ships: [");
-        for i in 0..3 {
-            let (x, y, c, v) = (
-                -10_000.0 + 20_000.0 * next(),
-                10_000.0 * next(),
-                360.0 * next(),
-                15.0 * next(),
-            );
-            text.push_str(&format!("MovingShip(name: \"s{i}\", x_east_m: {x}, y_north_m: {y}, course_deg: {c}, speed_mps: {v}, domain_radius_m: 500.0),"));
-        }
-        text.push_str("])");
+        let text = random_scenario(
+            &mut next,
+            ((0.0, 0.0), (0.0, 50_000.0)),
+            (
+                300,
+                [(-20_000.0, 40_000.0), (5_000.0, 40_000.0), (50.0, 400.0)],
+            ),
+            (
+                3,
+                [(-10_000.0, 20_000.0), (0.0, 10_000.0), (0.0, 15.0)],
+                500.0,
+            ),
+        );
         let sc = Scenario::from_ron(&text, "test").expect("scenario");
         let w = World::new(&sc, 600.0, 600.0);
         let (mut x, mut y, mut h) = (0.0f64, 0.0f64, 0.0f64);
@@ -123,28 +114,19 @@ fn track_checks_agree_with_every_segment_tried() {
     let mut next = uniform(2027);
     let (mut clear, mut blocked, mut ends_blocked) = (0usize, 0usize, 0usize);
     for case in 0..4 {
-        let mut text = String::from("Scenario(name: \"c\", own_ship: OwnShip(vessel: \"paper-usv\", x_east_m: -9000.0, y_north_m: -9000.0, heading_deg: 0.0), destination: Destination(x_east_m: 9000.0, y_north_m: 9000.0, arrival_tolerance_m: 300.0), obstacles: [");
-        for i in 0..40 {
-            let (x, y, r) = (
-                -4_000.0 + 8_000.0 * next(),
-                -4_000.0 + 8_000.0 * next(),
-                30.0 + 200.0 * next(),
-            );
-            text.push_str(&format!(
-                "Obstacle(name: \"o{i}\", x_east_m: {x}, y_north_m: {y}, radius_m: {r}),"
-            ));
-        }
-        text.push_str("], ships: [");
-        for i in 0..3 {
-            let (x, y, c, v) = (
-                -3_000.0 + 6_000.0 * next(),
-                -3_000.0 + 6_000.0 * next(),
-                360.0 * next(),
-                12.0 * next(),
-            );
-            text.push_str(&format!("MovingShip(name: \"s{i}\", x_east_m: {x}, y_north_m: {y}, course_deg: {c}, speed_mps: {v}, domain_radius_m: 300.0),"));
-        }
-        text.push_str("])");
+        let text = random_scenario(
+            &mut next,
+            ((-9_000.0, -9_000.0), (9_000.0, 9_000.0)),
+            (
+                40,
+                [(-4_000.0, 8_000.0), (-4_000.0, 8_000.0), (30.0, 200.0)],
+            ),
+            (
+                3,
+                [(-3_000.0, 6_000.0), (-3_000.0, 6_000.0), (0.0, 12.0)],
+                300.0,
+            ),
+        );
         let sc = Scenario::from_ron(&text, "test").expect("scenario");
         let w = World::new(&sc, 200.0, 600.0);
         for k in 0..400 {
@@ -198,4 +180,34 @@ fn track_checks_agree_with_every_segment_tried() {
         "{clear} clear, {blocked} blocked"
     );
     assert!(ends_blocked > 100, "{ends_blocked} blocked ends");
+}
+
+/// A scenario's RON text (start heading north, 300 m arrival tolerance) with `discs.0`
+/// obstacles drawn as (x, y, radius) = lo + span × `next()` from `discs.1`, and `ships.0`
+/// ships drawn as (x, y, speed) the same way, a uniform course, and domain `ships.2` (m).
+#[allow(clippy::type_complexity)]
+fn random_scenario(
+    next: &mut impl FnMut() -> f64,
+    ((sx, sy), (dx, dy)): ((f64, f64), (f64, f64)),
+    discs: (usize, [(f64, f64); 3]),
+    ships: (usize, [(f64, f64); 3], f64),
+) -> String {
+    let mut text = format!("Scenario(name: \"random\", own_ship: OwnShip(vessel: \"paper-usv\", x_east_m: {sx:?}, y_north_m: {sy:?}, heading_deg: 0.0), destination: Destination(x_east_m: {dx:?}, y_north_m: {dy:?}, arrival_tolerance_m: 300.0), obstacles: [");
+    let mut draw = |(lo, span): (f64, f64)| lo + span * next();
+    for i in 0..discs.0 {
+        let [rx, ry, rr] = discs.1;
+        let (x, y, r) = (draw(rx), draw(ry), draw(rr));
+        text.push_str(&format!(
+            "Obstacle(name: \"o{i}\", x_east_m: {x}, y_north_m: {y}, radius_m: {r}),"
+        ));
+    }
+    text.push_str("], ships: [");
+    for i in 0..ships.0 {
+        let [rx, ry, rv] = ships.1;
+        let (x, y, c, v) = (draw(rx), draw(ry), draw((0.0, 360.0)), draw(rv));
+        let domain = ships.2;
+        text.push_str(&format!("MovingShip(name: \"s{i}\", x_east_m: {x}, y_north_m: {y}, course_deg: {c}, speed_mps: {v}, domain_radius_m: {domain}),"));
+    }
+    text.push_str("])");
+    text
 }
