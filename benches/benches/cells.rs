@@ -39,8 +39,8 @@ fn build(c: &mut Criterion) {
 
 fn fit_and_generate(c: &mut Criterion) {
     let lib = cgtc_cells::default_library().expect("library");
-    let d: Vec<f64> = lib.cells.iter().map(|c| c.rudder_deg).collect();
-    let t: Vec<f64> = lib.cells.iter().map(|c| c.heading_change_deg).collect();
+    let d: Vec<f64> = lib.cells().iter().map(|c| c.rudder_deg).collect();
+    let t: Vec<f64> = lib.cells().iter().map(|c| c.heading_change_deg).collect();
     c.bench_function("fit/theta_of_delta_degree_selection_1_to_7", |b| {
         b.iter(|| cgtc_fit::select_degree(std::hint::black_box(&d), &t, 7).expect("fit"))
     });

@@ -99,13 +99,8 @@ fn grid_vs_cgtc(c: &mut Criterion) {
 /// A crowded field generated here (seeded): `n` circles of 100–300 m, at least 500 m apart, in a
 /// 20 km × 36 km box across a 41 km route north.
 fn crowded(n: usize) -> Scenario {
-    let mut seed: u64 = 20_261_212;
-    let mut next = move || {
-        seed = seed
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
-        (seed >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut g = cgtc_testkit::Lcg64::new(20_261_212);
+    let mut next = move || g.uniform();
     let mut obstacles: Vec<cgtc_planner::Obstacle> = Vec::new();
     let mut tries = 0;
     while obstacles.len() < n && tries < 1_000_000 {

@@ -282,13 +282,13 @@ fn section(base: &Vessel, id: &Identification, lib: &CellLibrary) -> Result<Stri
         w,
         "hold time T_h (s)",
         format!("{:.2}", id.base_response.hold_time_s),
-        format!("{:.2}", lib.hold_time_s),
+        format!("{:.2}", lib.hold_time_s()),
     );
     row(
         w,
         "starboard cut: +90° at δ (°; paper +31)",
         format!("{:+.2}", id.base_response.rudder_max_deg),
-        format!("{:+.2}", lib.rudder_max_deg),
+        format!("{:+.2}", lib.rudder_max_deg()),
     );
     for (what, f) in [
         (
@@ -359,9 +359,9 @@ fn section(base: &Vessel, id: &Identification, lib: &CellLibrary) -> Result<Stri
         "library R = 600 m: worst end residuals, speed (u−u₀)/u₀, sway v/u₀, yaw r L/U, in absolute value (tolerance 1e-3 each)",
         format!(
             "{sp0:.1e}, {sw0:.1e}, {yw0:.1e} ({} cells)",
-            base_lib.cells.len()
+            base_lib.cells().len()
         ),
-        format!("{sp:.1e}, {sw:.1e}, {yw:.1e} ({} cells)", lib.cells.len()),
+        format!("{sp:.1e}, {sw:.1e}, {yw:.1e} ({} cells)", lib.cells().len()),
     );
     let _ = writeln!(w);
     let _ = writeln!(w, "{END_MARKER}");

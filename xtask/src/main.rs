@@ -31,6 +31,7 @@ use std::process::Command;
 
 use anyhow::{bail, Context, Result};
 use cgtc_cells::{BuildOptions, CellLibrary, BUNDLED};
+use cgtc_testkit::SplitMix64;
 
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -110,24 +111,6 @@ fn regenerate_cells(check: bool) -> Result<()> {
     Ok(())
 }
 
-/// SplitMix64: a tiny, fully specified generator, so the fields do not depend on a crate's
-/// version.
-struct SplitMix(u64);
-
-impl SplitMix {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^= z >> 31;
-        (z >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next()
-    }
-}
-
 /// Seed of the fields; fixed before any was planned.
 const FIELDS_SEED: u64 = 20_261_211;
 /// Grid spacing R of the default library (m).
@@ -139,7 +122,7 @@ const SPACING_M: f64 = 600.0;
 fn generate_fields() -> Result<()> {
     let dir = root().join("crates/experiments/fields");
     std::fs::create_dir_all(&dir)?;
-    let mut rng = SplitMix(FIELDS_SEED);
+    let mut rng = SplitMix64::new(FIELDS_SEED);
     for k in 1..=20 {
         // Destination on a grid node 25–40 spacings away at a bearing of 15°–75°; start heading
         // 45° (a heading both planners can start on).
@@ -150,7 +133,7 @@ fn generate_fields() -> Result<()> {
             (dist * bearing.cos()).round(),
         );
         let (dx, dy) = (gi * SPACING_M, gj * SPACING_M);
-        let n = 4 + (rng.next() * 5.0) as usize; // 4–8 obstacles
+        let n = 4 + (rng.uniform() * 5.0) as usize; // 4–8 obstacles
         let mut obstacles = Vec::new();
         let mut tries = 0;
         while obstacles.len() < n && tries < 1000 {
@@ -268,14 +251,14 @@ impl EncounterSpec {
 /// off the route.
 fn generate_encounters(spec: &EncounterSpec, dir: &std::path::Path) -> Result<()> {
     std::fs::create_dir_all(dir)?;
-    let mut rng = SplitMix(spec.seed);
+    let mut rng = SplitMix64::new(spec.seed);
     let mut written = 0;
     let mut k = 0usize;
     while written < spec.count {
         k += 1;
         let heading = (rng.range(0.0, 360.0) * 10.0).round() / 10.0;
         let u = (heading.to_radians().sin(), heading.to_radians().cos());
-        let draw = rng.next();
+        let draw = rng.uniform();
         let n_ships = 1 + spec.ship_thresholds.iter().filter(|&&t| draw >= t).count();
         let mut ships = Vec::new();
         let mut latest: f64 = 0.0;
@@ -286,7 +269,7 @@ fn generate_encounters(spec: &EncounterSpec, dir: &std::path::Path) -> Result<()
             let kind = if i == 0 {
                 written % KINDS.len()
             } else {
-                (rng.next() * KINDS.len() as f64) as usize % KINDS.len()
+                (rng.uniform() * KINDS.len() as f64) as usize % KINDS.len()
             };
             let tcpa = rng.range(spec.tcpa_s.0, spec.tcpa_s.1);
             latest = latest.max(tcpa);
@@ -340,11 +323,11 @@ fn generate_encounters(spec: &EncounterSpec, dir: &std::path::Path) -> Result<()
             continue;
         }
         let mut obstacles = Vec::new();
-        if rng.next() < spec.obstacle_share {
-            let n = 1 + (rng.next() * 3.0) as usize;
+        if rng.uniform() < spec.obstacle_share {
+            let n = 1 + (rng.uniform() * 3.0) as usize;
             for _ in 0..n {
                 let along = rng.range(0.15, 0.85) * dist;
-                let side = if rng.next() < 0.5 { -1.0 } else { 1.0 };
+                let side = if rng.uniform() < 0.5 { -1.0 } else { 1.0 };
                 let r = rng.range(200.0, 800.0);
                 let across =
                     side * (r + rng.range(spec.obstacle_across_m.0, spec.obstacle_across_m.1));
@@ -415,18 +398,18 @@ fn tenth(v: f64) -> f64 {
 /// from every other (so no field is walled off). No trigonometry: the bytes are the same on every
 /// platform.
 fn static_fields() -> Vec<(String, String)> {
-    let mut rng = SplitMix(STATIC_SEED);
+    let mut rng = SplitMix64::new(STATIC_SEED);
     let mut out = Vec::with_capacity(STATIC_FIELDS);
     let max_node = (10_000.0 / SPACING_M) as i64;
     for k in 1..=STATIC_FIELDS {
-        let heading = if rng.next() < 0.3 {
-            45.0 * (rng.next() * 8.0).floor()
+        let heading = if rng.uniform() < 0.3 {
+            45.0 * (rng.uniform() * 8.0).floor()
         } else {
             tenth(rng.range(0.0, 360.0)) % 360.0
         };
         let (dx, dy) = loop {
-            let i = (rng.next() * (2 * max_node + 1) as f64) as i64 - max_node;
-            let j = (rng.next() * (2 * max_node + 1) as f64) as i64 - max_node;
+            let i = (rng.uniform() * (2 * max_node + 1) as f64) as i64 - max_node;
+            let j = (rng.uniform() * (2 * max_node + 1) as f64) as i64 - max_node;
             let (x, y) = (i as f64 * SPACING_M, j as f64 * SPACING_M);
             if (4000.0..=10_000.0).contains(&(x * x + y * y).sqrt()) {
                 break (x, y);
@@ -434,7 +417,7 @@ fn static_fields() -> Vec<(String, String)> {
         };
         let len = (dx * dx + dy * dy).sqrt();
         let (ux, uy) = (dx / len, dy / len);
-        let n = 3 + (rng.next() * 38.0) as usize; // 3–40
+        let n = 3 + (rng.uniform() * 38.0) as usize; // 3–40
         let mut obstacles: Vec<(f64, f64, f64)> = Vec::new();
         let mut tries = 0;
         while obstacles.len() < n && tries < 5000 {
@@ -481,13 +464,13 @@ fn static_fields() -> Vec<(String, String)> {
 /// start headings.
 fn held_out_static_fields(seed: u64, count: usize, dir: &std::path::Path) -> Result<()> {
     std::fs::create_dir_all(dir)?;
-    let mut rng = SplitMix(seed);
+    let mut rng = SplitMix64::new(seed);
     for k in 0..count {
         let len = rng.range(4000.0, 12_000.0);
         let bearing = rng.range(0.0, 360.0).to_radians();
         let dest = (len * bearing.sin(), len * bearing.cos());
         let heading = rng.range(0.0, 360.0);
-        let wanted = 3 + (rng.next() * 58.0) as usize;
+        let wanted = 3 + (rng.uniform() * 58.0) as usize;
         let mut obstacles: Vec<(f64, f64, f64)> = Vec::new();
         for _ in 0..3 * wanted {
             if obstacles.len() >= wanted {

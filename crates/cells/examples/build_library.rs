@@ -18,15 +18,19 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let path = std::env::temp_dir().join(format!("cgtc-example-r{radius_m}.ron"));
     std::fs::write(&path, library.to_file_text())?;
     let loaded = CellLibrary::load(&path)?;
-    assert_eq!(loaded.content_checksum, library.content_checksum);
+    assert_eq!(loaded.content_checksum(), library.content_checksum());
     println!(
         "{} cells for {} at R = {radius_m} m (hold time {:.2} s), written to {}",
-        loaded.cells.len(),
-        loaded.vessel,
-        loaded.hold_time_s,
+        loaded.cells().len(),
+        loaded.vessel(),
+        loaded.hold_time_s(),
         path.display()
     );
-    for c in loaded.cells.iter().step_by(loaded.cells.len().div_ceil(9)) {
+    for c in loaded
+        .cells()
+        .iter()
+        .step_by(loaded.cells().len().div_ceil(9))
+    {
         println!(
             "  δ0 {:+7.2}°  θ {:+7.2}°  α {:+7.2}°",
             c.rudder_deg, c.heading_change_deg, c.central_angle_deg

@@ -16,6 +16,7 @@ use crate::cell::{Cell, CellSimulator, CellTrack};
 use crate::error::CellError;
 use crate::library::CellLibrary;
 use crate::splice::Carry;
+use crate::track::TrackPoint;
 
 /// A pose in the world frame, with the state the ship is in there relative to steady straight
 /// running ([`Carry`]): steady at a start, a cell's end state at a cell's end. A cell laid at a
@@ -101,9 +102,8 @@ pub struct WorldCell {
     pub duration_s: f64,
     /// Time of the order back to zero, from the start of the cell (s).
     pub release_s: f64,
-    /// Track samples in the world frame: (t from the cell start s, x east m, y north m, heading
-    /// deg, rudder deg).
-    pub track: Vec<[f64; 5]>,
+    /// Track samples in the world frame, their times from the cell's start.
+    pub track: Vec<TrackPoint>,
 }
 
 /// The correction of a cell laid at a pose that carries `carry`: the end's shift in the cell
@@ -142,7 +142,7 @@ fn lay_samples(
     start: &Pose,
     corr: &Correction,
     duration_s: f64,
-) -> Vec<[f64; 5]> {
+) -> Vec<TrackPoint> {
     let fwd = heading_unit(deg_to_rad(start.heading_deg));
     let stbd = Vector2::new(fwd.y, -fwd.x);
     let origin = start.point();
@@ -155,7 +155,7 @@ fn lay_samples(
                 1.0
             };
             let p = origin + fwd * (y + f * corr.d[1]) + stbd * (x + f * corr.d[0]);
-            [t, p.x, p.y, start.heading_deg + h + f * corr.d[2], rudder]
+            TrackPoint::new(t, p.x, p.y, start.heading_deg + h + f * corr.d[2], rudder)
         })
         .collect()
 }
@@ -179,7 +179,7 @@ fn lay(cell_like: &Cell, start: &Pose) -> WorldCell {
 }
 
 /// [`finish`] for a cell of the library (or interpolated) laid whole.
-fn finish_cell(cell: &Cell, start: &Pose, corr: &Correction, track: Vec<[f64; 5]>) -> WorldCell {
+fn finish_cell(cell: &Cell, start: &Pose, corr: &Correction, track: Vec<TrackPoint>) -> WorldCell {
     finish(
         cell.rudder_deg,
         (cell.heading_change_deg, cell.central_angle_deg),
@@ -202,7 +202,7 @@ fn finish(
     release_s: f64,
     start: &Pose,
     corr: &Correction,
-    track: Vec<[f64; 5]>,
+    track: Vec<TrackPoint>,
 ) -> WorldCell {
     let (x, y) = (ex + corr.d[0], ey + corr.d[1]);
     WorldCell {
@@ -269,15 +269,15 @@ impl CellLibrary {
     /// Checks that `rudder_deg` is in the library's range (an error otherwise).
     pub fn check_rudder(&self, rudder_deg: f64) -> Result<(), CellError> {
         if rudder_deg.is_finite()
-            && rudder_deg >= self.rudder_min_deg - 1e-12
-            && rudder_deg <= self.rudder_max_deg + 1e-12
+            && rudder_deg >= self.rudder_min_deg() - 1e-12
+            && rudder_deg <= self.rudder_max_deg() + 1e-12
         {
             Ok(())
         } else {
             Err(CellError::OutOfRange {
                 rudder_deg,
-                min_deg: self.rudder_min_deg,
-                max_deg: self.rudder_max_deg,
+                min_deg: self.rudder_min_deg(),
+                max_deg: self.rudder_max_deg(),
             })
         }
     }
@@ -285,12 +285,12 @@ impl CellLibrary {
     /// The two library cells around `rudder_deg` and the interpolation weight of the second.
     fn neighbours(&self, rudder_deg: f64) -> Result<(&Cell, &Cell, f64), CellError> {
         self.check_rudder(rudder_deg)?;
-        let n = self.cells.len();
+        let n = self.cells().len();
         let i = self
-            .cells
+            .cells()
             .partition_point(|c| c.rudder_deg <= rudder_deg)
             .clamp(1, n - 1);
-        let (a, b) = (&self.cells[i - 1], &self.cells[i]);
+        let (a, b) = (&self.cells()[i - 1], &self.cells()[i]);
         let w = ((rudder_deg - a.rudder_deg) / (b.rudder_deg - a.rudder_deg)).clamp(0.0, 1.0);
         Ok((a, b, w))
     }
@@ -299,7 +299,7 @@ impl CellLibrary {
     pub fn interpolate(&self, rudder_deg: f64) -> Result<Cell, CellError> {
         let (a, b, w) = self.neighbours(rudder_deg)?;
         let alpha = a.central_angle_deg + (b.central_angle_deg - a.central_angle_deg) * w;
-        let r = self.settings.radius_m;
+        let r = self.settings().radius_m;
         let (ta, tb) = (&a.track, &b.track);
         let mut track = CellTrack {
             t_s: mix(&ta.t_s, &tb.t_s, w),
@@ -324,7 +324,7 @@ impl CellLibrary {
             end_x_m: ex,
             end_y_m: ey,
             duration_s: lerp(a.duration_s, b.duration_s),
-            release_s: rudder_deg.abs() / self.rudder_rate_degps + self.hold_time_s,
+            release_s: rudder_deg.abs() / self.rudder_rate_degps() + self.hold_time_s(),
             residuals: crate::cell::Residuals {
                 speed_error_ratio: lerp(
                     a.residuals.speed_error_ratio,
@@ -410,7 +410,7 @@ impl CellLibrary {
     fn interpolated(&self, start: &Pose, rudder_deg: f64) -> Result<Interpolated<'_>, CellError> {
         let (a, b, w) = self.neighbours(rudder_deg)?;
         let alpha = a.central_angle_deg + (b.central_angle_deg - a.central_angle_deg) * w;
-        let r = self.settings.radius_m;
+        let r = self.settings().radius_m;
         Ok(Interpolated {
             a,
             b,
@@ -419,7 +419,7 @@ impl CellLibrary {
             end_xy: (r * deg_to_rad(alpha).sin(), r * deg_to_rad(alpha).cos()),
             corr: Correction::interpolated(a, b, w, start),
             duration_s: a.duration_s + (b.duration_s - a.duration_s) * w,
-            release_s: rudder_deg.abs() / self.rudder_rate_degps + self.hold_time_s,
+            release_s: rudder_deg.abs() / self.rudder_rate_degps() + self.hold_time_s(),
         })
     }
 }
@@ -441,7 +441,7 @@ impl Interpolated<'_> {
         self.a.heading_change_deg + (self.b.heading_change_deg - self.a.heading_change_deg) * self.w
     }
 
-    fn finish(&self, rudder_deg: f64, start: &Pose, track: Vec<[f64; 5]>) -> WorldCell {
+    fn finish(&self, rudder_deg: f64, start: &Pose, track: Vec<TrackPoint>) -> WorldCell {
         finish(
             rudder_deg,
             (self.theta_deg(), self.alpha_deg),
@@ -517,7 +517,7 @@ impl AngleTable {
 impl CellLibrary {
     /// The relation δ → (θ, α) as an [`AngleTable`].
     pub fn angle_table(&self) -> AngleTable {
-        let col = |f: fn(&Cell) -> f64| self.cells.iter().map(f).collect::<Vec<f64>>();
+        let col = |f: fn(&Cell) -> f64| self.cells().iter().map(f).collect::<Vec<f64>>();
         let rudder_deg = col(|c| c.rudder_deg);
         let heading_change_deg = col(|c| c.heading_change_deg);
         let increasing = rudder_deg.windows(2).all(|w| w[1] > w[0])
@@ -526,8 +526,8 @@ impl CellLibrary {
             rudder_deg,
             heading_change_deg,
             central_angle_deg: col(|c| c.central_angle_deg),
-            rudder_min_deg: self.rudder_min_deg,
-            rudder_max_deg: self.rudder_max_deg,
+            rudder_min_deg: self.rudder_min_deg(),
+            rudder_max_deg: self.rudder_max_deg(),
             increasing,
         }
     }
@@ -543,8 +543,8 @@ pub fn exact_cell(
 ) -> Result<WorldCell, CellError> {
     library.check_vessel(ship.vessel())?;
     library.check_rudder(rudder_deg)?;
-    let cs = CellSimulator::new(ship.clone(), &library.settings)?;
-    Ok(lay(&cs.cell(rudder_deg, library.hold_time_s)?, start))
+    let cs = CellSimulator::new(ship.clone(), library.settings())?;
+    Ok(lay(&cs.cell(rudder_deg, library.hold_time_s())?, start))
 }
 
 /// Position error (m) between two world cells at their common samples (same fractions of
@@ -554,7 +554,7 @@ pub fn track_distance_m(a: &WorldCell, b: &WorldCell) -> f64 {
         .track
         .iter()
         .zip(&b.track)
-        .map(|(p, q)| ((p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt())
+        .map(|(p, q)| p.distance_m(q))
         .fold(0.0, f64::max);
     let e = ((a.end.x_east_m - b.end.x_east_m).powi(2)
         + (a.end.y_north_m - b.end.y_north_m).powi(2))

@@ -38,11 +38,14 @@
 mod cell;
 mod error;
 mod generator;
+#[cfg(test)]
+mod hostile_tests;
 pub mod identify;
 mod library;
 mod relations;
 mod settings;
 mod splice;
+mod track;
 mod validate;
 
 pub use cell::{Cell, CellSimulator, CellTrack, Residuals};
@@ -56,6 +59,7 @@ pub use settings::{
     CellSettings, Tolerances, DEFAULT_RUDDER_STEP_DEG, MAX_LIBRARY_CELLS, MAX_LIBRARY_SAMPLES,
 };
 pub use splice::{splice_error, Carry, Sensitivity, SpliceError, Splicing, Tail};
+pub use track::TrackPoint;
 
 /// The libraries committed in `crates/cells/libraries/` and embedded in the crate: name, vessel,
 /// radius (m), file name and text.
@@ -107,7 +111,7 @@ impl BundledLibrary {
 /// let start = cgtc_cells::Pose::new(100.0, -50.0, 30.0);
 /// let cell = lib.generate(&start, 12.5)?;
 /// let r = (cell.end.x_east_m - 100.0).hypot(cell.end.y_north_m + 50.0);
-/// assert!((r - lib.settings.radius_m).abs() < 1e-6 * lib.settings.radius_m);
+/// assert!((r - lib.settings().radius_m).abs() < 1e-6 * lib.settings().radius_m);
 /// assert!(cell.end.heading_deg > 30.0); // a starboard rudder turns to starboard
 /// # Ok::<(), cgtc_cells::CellError>(())
 /// ```

@@ -71,40 +71,163 @@ pub struct GovernorRecord {
 }
 
 /// A library of trajectory cells for one vessel and radius.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-#[non_exhaustive]
+///
+/// Its fields are read through methods of the same name: a library is made only by
+/// [`CellLibrary::build`] or read back by [`CellLibrary::from_file_text`] (which checks its
+/// checksum and structure), so the cells, fits and limits the planners rely on always belong
+/// together and match the checksum.
+///
+/// Deserialising one checks it as [`CellLibrary::from_file_text`] does (format version,
+/// checksum, structure), so no serde format makes an unchecked library either.
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct CellLibrary {
     /// File format version.
-    pub format_version: u32,
+    pub(crate) format_version: u32,
     /// The name of the vessel it was built from (`Vessel::name`).
-    pub vessel: String,
+    pub(crate) vessel: String,
     /// Fingerprint of the vessel description (FNV-1a 64 of its canonical RON).
-    pub vessel_fingerprint: String,
+    pub(crate) vessel_fingerprint: String,
     /// Fingerprint of vessel, settings and format version together.
-    pub fingerprint: String,
+    pub(crate) fingerprint: String,
     /// Generator settings.
-    pub settings: CellSettings,
+    pub(crate) settings: CellSettings,
     /// Service speed u₀ (m/s).
-    pub speed_mps: f64,
+    pub(crate) speed_mps: f64,
     /// Ship length (m).
-    pub lpp_m: f64,
+    pub(crate) lpp_m: f64,
     /// Steering-gear rate (deg/s).
-    pub rudder_rate_degps: f64,
+    pub(crate) rudder_rate_degps: f64,
     /// The calibrated hold time T_h (s): the port-limit cell turns exactly −90°.
-    pub hold_time_s: f64,
+    pub(crate) hold_time_s: f64,
     /// Propeller mode of every cell.
-    pub propeller_mode: GovernorRecord,
+    pub(crate) propeller_mode: GovernorRecord,
     /// Smallest rudder angle (the port limit, deg).
-    pub rudder_min_deg: f64,
+    pub(crate) rudder_min_deg: f64,
     /// Largest rudder angle (where +90° is reached, or the starboard limit, deg).
-    pub rudder_max_deg: f64,
+    pub(crate) rudder_max_deg: f64,
     /// The cells in increasing rudder angle.
-    pub cells: Vec<Cell>,
+    pub(crate) cells: Vec<Cell>,
     /// The relational functions.
-    pub fits: RelationalFunctions,
+    pub(crate) fits: RelationalFunctions,
     /// Checksum (FNV-1a 64) of the RON of every other field.
-    pub content_checksum: String,
+    pub(crate) content_checksum: String,
+}
+
+/// The fields of a library as read, before any check: the derive behind [`CellLibrary`]'s
+/// checking `Deserialize` and [`CellLibrary::from_file_text`]'s typed errors.
+#[derive(Deserialize)]
+#[serde(remote = "CellLibrary", rename = "CellLibrary", deny_unknown_fields)]
+struct Unchecked {
+    format_version: u32,
+    vessel: String,
+    vessel_fingerprint: String,
+    fingerprint: String,
+    settings: CellSettings,
+    speed_mps: f64,
+    lpp_m: f64,
+    rudder_rate_degps: f64,
+    hold_time_s: f64,
+    propeller_mode: GovernorRecord,
+    rudder_min_deg: f64,
+    rudder_max_deg: f64,
+    cells: Vec<Cell>,
+    fits: RelationalFunctions,
+    content_checksum: String,
+}
+
+/// A library read without its checks (the first half of [`CellLibrary::from_file_text`]).
+struct UncheckedLibrary(CellLibrary);
+
+impl<'de> Deserialize<'de> for UncheckedLibrary {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        Unchecked::deserialize(d).map(UncheckedLibrary)
+    }
+}
+
+impl<'de> Deserialize<'de> for CellLibrary {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        Unchecked::deserialize(d)?
+            .checked("deserialised library")
+            .map_err(serde::de::Error::custom)
+    }
+}
+
+/// Read access to the fields (a library is changed only by building it again).
+impl CellLibrary {
+    /// File format version.
+    pub fn format_version(&self) -> u32 {
+        self.format_version
+    }
+
+    /// The name of the vessel it was built from (`Vessel::name`).
+    pub fn vessel(&self) -> &str {
+        &self.vessel
+    }
+
+    /// Fingerprint of the vessel description (FNV-1a 64 of its canonical RON).
+    pub fn vessel_fingerprint(&self) -> &str {
+        &self.vessel_fingerprint
+    }
+
+    /// Fingerprint of vessel, settings and format version together.
+    pub fn fingerprint(&self) -> &str {
+        &self.fingerprint
+    }
+
+    /// Generator settings.
+    pub fn settings(&self) -> &CellSettings {
+        &self.settings
+    }
+
+    /// Service speed u₀ (m/s).
+    pub fn speed_mps(&self) -> f64 {
+        self.speed_mps
+    }
+
+    /// Ship length (m).
+    pub fn lpp_m(&self) -> f64 {
+        self.lpp_m
+    }
+
+    /// Steering-gear rate (deg/s).
+    pub fn rudder_rate_degps(&self) -> f64 {
+        self.rudder_rate_degps
+    }
+
+    /// The calibrated hold time T_h (s): the port-limit cell turns exactly −90°.
+    pub fn hold_time_s(&self) -> f64 {
+        self.hold_time_s
+    }
+
+    /// Propeller mode of every cell.
+    pub fn propeller_mode(&self) -> &GovernorRecord {
+        &self.propeller_mode
+    }
+
+    /// Smallest rudder angle (the port limit, deg).
+    pub fn rudder_min_deg(&self) -> f64 {
+        self.rudder_min_deg
+    }
+
+    /// Largest rudder angle (where +90° is reached, or the starboard limit, deg).
+    pub fn rudder_max_deg(&self) -> f64 {
+        self.rudder_max_deg
+    }
+
+    /// The cells in increasing rudder angle.
+    pub fn cells(&self) -> &[Cell] {
+        &self.cells
+    }
+
+    /// The relational functions.
+    pub fn fits(&self) -> &RelationalFunctions {
+        &self.fits
+    }
+
+    /// Checksum (FNV-1a 64) of the RON of every other field.
+    pub fn content_checksum(&self) -> &str {
+        &self.content_checksum
+    }
 }
 
 /// FNV-1a 64-bit hash, hex. Stable across platforms and Rust versions (unlike `DefaultHasher`).
@@ -590,10 +713,16 @@ impl CellLibrary {
     /// Parses a library file and checks its format version, its checksum and its structure
     /// ([`CellLibrary::validate`]). `origin` names the source in errors.
     pub fn from_file_text(text: &str, origin: &str) -> Result<CellLibrary, CellError> {
-        let lib: CellLibrary = ron::from_str(text).map_err(|source| CellError::Parse {
+        let UncheckedLibrary(lib) = ron::from_str(text).map_err(|source| CellError::Parse {
             origin: origin.to_string(),
             source: Box::new(source),
         })?;
+        lib.checked(origin)
+    }
+
+    /// The format version, the checksum and the structure of a library just read.
+    fn checked(self, origin: &str) -> Result<CellLibrary, CellError> {
+        let lib = self;
         if lib.format_version != FORMAT_VERSION {
             return Err(CellError::Version {
                 origin: origin.to_string(),

@@ -146,8 +146,8 @@ impl Check<'_> {
 
     fn cell(&self, i: usize, c: &Cell, lib: &CellLibrary) -> Result<(), CellError> {
         let f = |what: &str| format!("cells[{i}].{what}");
-        let r_m = lib.settings.radius_m;
-        let rudder_bound = lib.rudder_min_deg.abs().max(lib.rudder_max_deg.abs());
+        let r_m = lib.settings().radius_m;
+        let rudder_bound = lib.rudder_min_deg().abs().max(lib.rudder_max_deg().abs());
         self.finite(f("rudder_deg"), c.rudder_deg)?;
         self.within(
             f("heading_change_deg"),
@@ -174,7 +174,7 @@ impl Check<'_> {
             ));
         }
         // The release order is |δ₀|/rate + T_h (the interpolated cells compute it so).
-        let release = c.rudder_deg.abs() / lib.rudder_rate_degps + lib.hold_time_s;
+        let release = c.rudder_deg.abs() / lib.rudder_rate_degps() + lib.hold_time_s();
         if (c.release_s - release).abs() > LIBRARY_RELATIVE_TOLERANCE * release.max(1.0) {
             return Err(self.num(
                 f("release_s"),
@@ -194,7 +194,7 @@ impl Check<'_> {
             ));
         }
         let res = &c.residuals;
-        let tol = &lib.settings.tolerances;
+        let tol = &lib.settings().tolerances;
         for (what, v, t) in [
             (
                 "residuals.speed_error_ratio",
@@ -222,7 +222,7 @@ impl Check<'_> {
         }
         // Track: every array of the expected length, finite, time from 0 forward to the end.
         let tr = &c.track;
-        let n = lib.settings.track_samples;
+        let n = lib.settings().track_samples;
         for (what, v) in [
             ("track.t_s", &tr.t_s),
             ("track.x_m", &tr.x_m),
@@ -282,10 +282,10 @@ impl Check<'_> {
             (
                 "end_carry.du_mps",
                 c.end_carry.du_mps,
-                tr.u_mps[k] - lib.speed_mps,
+                tr.u_mps[k] - lib.speed_mps(),
             ),
         ] {
-            if (stored - sampled).abs() > 1e-12 * lib.speed_mps.max(1.0) {
+            if (stored - sampled).abs() > 1e-12 * lib.speed_mps().max(1.0) {
                 return Err(self.num(
                     f(what),
                     stored,
@@ -316,19 +316,19 @@ impl CellLibrary {
     /// errors. Called by [`CellLibrary::from_file_text`] after the checksum.
     pub fn validate(&self, origin: &str) -> Result<(), CellError> {
         let c = Check { origin };
-        c.settings(&self.settings)?;
-        c.positive("speed_mps", self.speed_mps)?;
-        c.positive("lpp_m", self.lpp_m)?;
-        c.positive("rudder_rate_degps", self.rudder_rate_degps)?;
-        c.finite("hold_time_s", self.hold_time_s)?;
-        if self.hold_time_s < 0.0 {
+        c.settings(self.settings())?;
+        c.positive("speed_mps", self.speed_mps())?;
+        c.positive("lpp_m", self.lpp_m())?;
+        c.positive("rudder_rate_degps", self.rudder_rate_degps())?;
+        c.finite("hold_time_s", self.hold_time_s())?;
+        if self.hold_time_s() < 0.0 {
             return Err(c.num(
                 "hold_time_s".into(),
-                self.hold_time_s,
+                self.hold_time_s(),
                 "must not be negative",
             ));
         }
-        let g = &self.propeller_mode;
+        let g = &self.propeller_mode();
         for (what, v) in [
             ("propeller_mode.target_speed_mps", g.target_speed_mps),
             ("propeller_mode.base_rps", g.base_rps),
@@ -338,22 +338,22 @@ impl CellLibrary {
         ] {
             c.finite(what, v)?;
         }
-        c.within("rudder_min_deg", self.rudder_min_deg, MAX_CELL_ANGLE_DEG)?;
-        c.within("rudder_max_deg", self.rudder_max_deg, MAX_CELL_ANGLE_DEG)?;
-        if self.rudder_min_deg >= self.rudder_max_deg {
+        c.within("rudder_min_deg", self.rudder_min_deg(), MAX_CELL_ANGLE_DEG)?;
+        c.within("rudder_max_deg", self.rudder_max_deg(), MAX_CELL_ANGLE_DEG)?;
+        if self.rudder_min_deg() >= self.rudder_max_deg() {
             return Err(c.num(
                 "rudder_min_deg".into(),
-                self.rudder_min_deg,
+                self.rudder_min_deg(),
                 format!(
                     "must be below rudder_max_deg = {}",
-                    Compact(self.rudder_max_deg)
+                    Compact(self.rudder_max_deg())
                 ),
             ));
         }
         // Count: bounded by memory, and consistent with the rudder step.
-        let step = self.settings.rudder_step_deg;
-        let implied = implied_cell_count(self.rudder_min_deg, self.rudder_max_deg, step);
-        let max_cells = max_cells_for(self.settings.track_samples);
+        let step = self.settings().rudder_step_deg;
+        let implied = implied_cell_count(self.rudder_min_deg(), self.rudder_max_deg(), step);
+        let max_cells = max_cells_for(self.settings().track_samples);
         if implied > max_cells as f64 {
             return Err(c.num(
                 "settings.rudder_step_deg".into(),
@@ -361,12 +361,12 @@ impl CellLibrary {
                 format!(
                     "implies {} cells over [{}°, {}°], more than the {max_cells} a library may hold (MAX_LIBRARY_CELLS, MAX_LIBRARY_SAMPLES)",
                     Compact(implied),
-                    Compact(self.rudder_min_deg),
-                    Compact(self.rudder_max_deg)
+                    Compact(self.rudder_min_deg()),
+                    Compact(self.rudder_max_deg())
                 ),
             ));
         }
-        let n = self.cells.len();
+        let n = self.cells().len();
         if n < 2 || n as f64 > implied {
             return Err(c.err(
                 "cells".into(),
@@ -379,27 +379,27 @@ impl CellLibrary {
         }
         // Order and ends: the port limit first, the starboard cut last, strictly increasing with
         // gaps of at most the step.
-        if self.cells[0].rudder_deg != self.rudder_min_deg {
+        if self.cells()[0].rudder_deg != self.rudder_min_deg() {
             return Err(c.num(
                 "cells[0].rudder_deg".into(),
-                self.cells[0].rudder_deg,
+                self.cells()[0].rudder_deg,
                 format!(
                     "the first cell must be at rudder_min_deg = {}",
-                    self.rudder_min_deg
+                    self.rudder_min_deg()
                 ),
             ));
         }
-        if self.cells[n - 1].rudder_deg != self.rudder_max_deg {
+        if self.cells()[n - 1].rudder_deg != self.rudder_max_deg() {
             return Err(c.num(
                 format!("cells[{}].rudder_deg", n - 1),
-                self.cells[n - 1].rudder_deg,
+                self.cells()[n - 1].rudder_deg,
                 format!(
                     "the last cell must be at rudder_max_deg = {}",
-                    self.rudder_max_deg
+                    self.rudder_max_deg()
                 ),
             ));
         }
-        for (i, w) in self.cells.windows(2).enumerate() {
+        for (i, w) in self.cells().windows(2).enumerate() {
             let (a, b) = (w[0].rudder_deg, w[1].rudder_deg);
             if !(b > a && b - a <= step * (1.0 + LIBRARY_RELATIVE_TOLERANCE)) {
                 return Err(c.num(
@@ -411,11 +411,11 @@ impl CellLibrary {
                 ));
             }
         }
-        for (i, cell) in self.cells.iter().enumerate() {
+        for (i, cell) in self.cells().iter().enumerate() {
             c.cell(i, cell, self)?;
         }
-        let max_degree = self.settings.max_degree;
-        let fits = &self.fits;
+        let max_degree = self.settings().max_degree;
+        let fits = &self.fits();
         for (name, r) in [
             ("theta_of_delta", &fits.theta_of_delta),
             ("alpha_of_delta", &fits.alpha_of_delta),

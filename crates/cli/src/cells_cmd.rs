@@ -63,7 +63,7 @@ pub fn info_json(lib: &CellLibrary) -> Value {
     let (speed, sway, yaw) = lib.max_residuals();
     let (hmin, hmax) = lib.heading_range_deg();
     let mut fit = serde_json::Map::new();
-    for r in lib.fits.all() {
+    for r in lib.fits().all() {
         fit.insert(
             r.name.clone(),
             json!({
@@ -77,19 +77,19 @@ pub fn info_json(lib: &CellLibrary) -> Value {
         );
     }
     json!({
-        "vessel": lib.vessel,
-        "radius_m": lib.settings.radius_m,
-        "count": lib.cells.len(),
-        "hold_time_s": lib.hold_time_s,
-        "rudder_min_deg": lib.rudder_min_deg,
-        "rudder_max_deg": lib.rudder_max_deg,
+        "vessel": lib.vessel(),
+        "radius_m": lib.settings().radius_m,
+        "count": lib.cells().len(),
+        "hold_time_s": lib.hold_time_s(),
+        "rudder_min_deg": lib.rudder_min_deg(),
+        "rudder_max_deg": lib.rudder_max_deg(),
         "heading_min_deg": hmin,
         "heading_max_deg": hmax,
         "max_end_speed_error_ratio": speed,
         "max_end_sway_ratio": sway,
         "max_end_yaw_rate_nondim": yaw,
         "fit": fit,
-        "fingerprint": lib.fingerprint,
+        "fingerprint": lib.fingerprint(),
     })
 }
 
@@ -123,12 +123,12 @@ pub fn run(cmd: CellsCommand) -> Result<ExitCode> {
             crate::write::write_file(&out, lib.to_file_text())?;
             outln!(
                 "wrote {} cells for {} (R = {} m, T_h = {:.3} s, rudder {:.2}° … {:.2}°) to {}",
-                lib.cells.len(),
-                lib.vessel,
+                lib.cells().len(),
+                lib.vessel(),
                 radius,
-                lib.hold_time_s,
-                lib.rudder_min_deg,
-                lib.rudder_max_deg,
+                lib.hold_time_s(),
+                lib.rudder_min_deg(),
+                lib.rudder_max_deg(),
                 out.display()
             );
         }
@@ -149,20 +149,20 @@ pub fn run(cmd: CellsCommand) -> Result<ExitCode> {
             } else {
                 outln!(
                     "cell library for {} (fingerprint {})",
-                    lib.vessel,
-                    lib.fingerprint
+                    lib.vessel(),
+                    lib.fingerprint()
                 );
-                outln!("  radius R             {:.1} m", lib.settings.radius_m);
+                outln!("  radius R             {:.1} m", lib.settings().radius_m);
                 outln!(
                     "  cells                {} (rudder step ≤ {}°)",
-                    lib.cells.len(),
-                    lib.settings.rudder_step_deg
+                    lib.cells().len(),
+                    lib.settings().rudder_step_deg
                 );
-                outln!("  hold time T_h        {:.3} s", lib.hold_time_s);
+                outln!("  hold time T_h        {:.3} s", lib.hold_time_s());
                 outln!(
                     "  rudder range         {:+.3}° … {:+.3}°",
-                    lib.rudder_min_deg,
-                    lib.rudder_max_deg
+                    lib.rudder_min_deg(),
+                    lib.rudder_max_deg()
                 );
                 outln!(
                     "  heading change range {:+.3}° … {:+.3}°",
@@ -178,7 +178,7 @@ pub fn run(cmd: CellsCommand) -> Result<ExitCode> {
                     doc["max_end_yaw_rate_nondim"].as_f64().unwrap_or(f64::NAN)
                 );
                 outln!("  relational functions (degree, residual std, correlation):");
-                for r in lib.fits.all() {
+                for r in lib.fits().all() {
                     outln!(
                         "    {:16} degree {}  std {:.4}°  r {:.5}",
                         r.name,

@@ -21,7 +21,7 @@ pub fn run(args: DemoArgs) -> Result<ExitCode> {
     let lib = std::sync::Arc::new(cgtc_cells::default_library()?);
     let exp = cgtc_experiments::run_all(&lib)?;
     crate::experiments::write_outputs(&exp, &args.out)?;
-    let radius = lib.settings.radius_m;
+    let radius = lib.settings().radius_m;
     crate::write::create_dir(&args.out)?;
     let mut index = String::from("# cgtc demo\n\nEvery bundled scenario planned with the embedded `paper-usv` library (R = 600 m) and audited by an independent MMG re-simulation.\n\n| scenario | status | cells | distance (m) | steering | min clearance (m) | min ship distance (m) | audit | plot |\n|---|---|---|---|---|---|---|---|---|\n");
     let mut all_reached = true;

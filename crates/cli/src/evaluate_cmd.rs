@@ -10,6 +10,7 @@
 //! not on the destination) and priced with the grid baseline's cost (distance plus the turn
 //! penalty per steering action); `--compare A.jsonl B.jsonl` sets two batches' costs side by side.
 
+use cgtc_planner::TrackPoint;
 use std::io::IsTerminal as _;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -64,23 +65,25 @@ pub const NEAR_BEARING_DEG: f64 = 90.0;
 /// linear in time on a segment, so the squared distance is a quadratic in t minimised exactly.
 fn recheck(plan: &Plan, scenario: &Scenario, own_domain_m: f64) -> Vec<String> {
     let mut bad = Vec::new();
-    let pts: Vec<[f64; 5]> = plan
+    let pts: Vec<TrackPoint> = plan
         .steps
         .iter()
         .flat_map(|s| s.track.iter().copied())
         .collect();
     for w in pts.windows(2) {
         let (a, b) = (&w[0], &w[1]);
-        let (dx, dy) = (b[1] - a[1], b[2] - a[2]);
+        let (dx, dy) = (b.x_east_m - a.x_east_m, b.y_north_m - a.y_north_m);
         for (k, o) in scenario.obstacles.iter().enumerate() {
             let l2 = dx * dx + dy * dy;
             let f = if l2 > 0.0 {
-                (((o.x_east_m - a[1]) * dx + (o.y_north_m - a[2]) * dy) / l2).clamp(0.0, 1.0)
+                (((o.x_east_m - a.x_east_m) * dx + (o.y_north_m - a.y_north_m) * dy) / l2)
+                    .clamp(0.0, 1.0)
             } else {
                 0.0
             };
-            let d = ((a[1] + f * dx - o.x_east_m).powi(2) + (a[2] + f * dy - o.y_north_m).powi(2))
-                .sqrt();
+            let d = ((a.x_east_m + f * dx - o.x_east_m).powi(2)
+                + (a.y_north_m + f * dy - o.y_north_m).powi(2))
+            .sqrt();
             if d < o.radius_m + scenario.settings.clearance_m {
                 bad.push(format!("obstacle {k}: {d:.1} m from its centre"));
             }
@@ -88,10 +91,10 @@ fn recheck(plan: &Plan, scenario: &Scenario, own_domain_m: f64) -> Vec<String> {
         for (j, s) in scenario.ships.iter().enumerate() {
             let c = s.course_deg.to_radians();
             let (vx, vy) = (s.speed_mps * c.sin(), s.speed_mps * c.cos());
-            let dt = b[0] - a[0];
+            let dt = b.t_s - a.t_s;
             let (rx, ry) = (
-                a[1] - (s.x_east_m + vx * a[0]),
-                a[2] - (s.y_north_m + vy * a[0]),
+                a.x_east_m - (s.x_east_m + vx * a.t_s),
+                a.y_north_m - (s.y_north_m + vy * a.t_s),
             );
             let (wx, wy) = if dt > 0.0 {
                 (dx / dt - vx, dy / dt - vy)
@@ -106,7 +109,7 @@ fn recheck(plan: &Plan, scenario: &Scenario, own_domain_m: f64) -> Vec<String> {
             };
             let d = ((rx + wx * tau).powi(2) + (ry + wy * tau).powi(2)).sqrt();
             if d < own_domain_m + s.domain_radius_m {
-                bad.push(format!("ship {j}: {d:.1} m at t = {:.0} s", a[0] + tau));
+                bad.push(format!("ship {j}: {d:.1} m at t = {:.0} s", a.t_s + tau));
             }
         }
     }
@@ -226,7 +229,7 @@ fn static_figures(
     domain_m: f64,
     turn_radius_m: f64,
 ) -> Value {
-    let r_m = library.settings.radius_m;
+    let r_m = library.settings().radius_m;
     let world = World::new(scenario, domain_m, r_m);
     let own = &scenario.own_ship;
     let start = Pose::new(own.x_east_m, own.y_north_m, own.heading_deg);
@@ -238,7 +241,7 @@ fn static_figures(
         .steps
         .last()
         .and_then(|s| s.track.last())
-        .map(|p| nalgebra::Point2::new(p[1], p[2]));
+        .map(|p| nalgebra::Point2::new(p.x_east_m, p.y_north_m));
     let reached = plan.status == Status::Reached;
     let to_end = end
         .filter(|_| reached)
@@ -396,7 +399,7 @@ fn evaluate_one(
     let domain = scenario
         .own_ship
         .domain_radius_m
-        .unwrap_or(library.settings.radius_m);
+        .unwrap_or(library.settings().radius_m);
     let reached = plan.status == Status::Reached;
     let bad = if reached {
         recheck(&plan, &scenario, domain)

@@ -23,7 +23,7 @@ pub fn cell_figures(lib: &CellLibrary) -> Vec<(&'static str, String)> {
 }
 
 fn cell_fan(lib: &CellLibrary) -> String {
-    let r = lib.settings.radius_m;
+    let r = lib.settings().radius_m;
     let mut f = Figure::new(
         640.0,
         560.0,
@@ -33,15 +33,15 @@ fn cell_fan(lib: &CellLibrary) -> String {
     );
     let title = format!(
         "{} cells of {} on the circle R = {} m (every 4th drawn)",
-        lib.cells.len(),
-        lib.vessel,
+        lib.cells().len(),
+        lib.vessel(),
         r
     );
     f.labels(&title, "east (m)", "north (m)");
     f.circle(0.0, 0.0, r, Style::dashed("#888", 1.0));
-    let span = lib.rudder_min_deg.abs().max(lib.rudder_max_deg.abs());
-    let n = lib.cells.len();
-    for (i, c) in lib.cells.iter().enumerate() {
+    let span = lib.rudder_min_deg().abs().max(lib.rudder_max_deg().abs());
+    let n = lib.cells().len();
+    for (i, c) in lib.cells().iter().enumerate() {
         if i % 4 != 0 && i + 1 != n {
             continue;
         }
@@ -61,21 +61,21 @@ fn cell_fan(lib: &CellLibrary) -> String {
     f.dot(0.0, 0.0, 3.0, "#000");
     f.legend(
         &diverging_color(-1.0),
-        &format!("port rudder (to {:.0}°)", lib.rudder_min_deg),
+        &format!("port rudder (to {:.0}°)", lib.rudder_min_deg()),
     );
     f.legend(
         &diverging_color(1.0),
-        &format!("starboard rudder (to {:.1}°)", lib.rudder_max_deg),
+        &format!("starboard rudder (to {:.1}°)", lib.rudder_max_deg()),
     );
     f.to_svg()
 }
 
 fn theta_fit(lib: &CellLibrary) -> String {
-    let rel = &lib.fits.theta_of_delta;
+    let rel = &lib.fits().theta_of_delta;
     let mut f = Figure::new(
         640.0,
         440.0,
-        (lib.rudder_min_deg - 2.0, lib.rudder_max_deg + 2.0),
+        (lib.rudder_min_deg() - 2.0, lib.rudder_max_deg() + 2.0),
         (-100.0, 100.0),
         false,
     );
@@ -86,7 +86,7 @@ fn theta_fit(lib: &CellLibrary) -> String {
         rel.correlation
     );
     f.labels(&title, "rudder δ (deg)", "heading change θ (deg)");
-    for c in &lib.cells {
+    for c in lib.cells() {
         f.dot(c.rudder_deg, c.heading_change_deg, 2.0, "#1f77b4");
     }
     let (lo, hi) = rel.fit.domain;
@@ -103,7 +103,7 @@ fn theta_fit(lib: &CellLibrary) -> String {
 }
 
 fn std_vs_degree(lib: &CellLibrary) -> String {
-    let rels = lib.fits.all();
+    let rels = lib.fits().all();
     let top = rels
         .iter()
         .map(|r| r.std_by_degree_deg.len())

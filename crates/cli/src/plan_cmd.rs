@@ -97,7 +97,7 @@ pub fn run(args: PlanArgs) -> Result<ExitCode> {
             None => cgtc_cells::default_library()?,
         },
     };
-    let radius = library.settings.radius_m;
+    let radius = library.settings().radius_m;
     let library = std::sync::Arc::new(library);
     let mut plan = plan_with(args.planner, scenario.clone(), &library, &origin)?;
     if args.no_timing {

@@ -111,7 +111,7 @@ pub(crate) fn plan_row(p: &Plan, radius: f64) -> Value {
 pub(crate) fn track_points(plan: &Plan) -> Vec<(f64, f64)> {
     plan.steps
         .iter()
-        .flat_map(|s| s.track.iter().map(|p| (p[1], p[2])))
+        .flat_map(|s| s.track.iter().map(|p| (p.x_east_m, p.y_north_m)))
         .collect()
 }
 

@@ -59,7 +59,7 @@ pub fn run(ctx: &Context) -> Result<FitComparison> {
         chosen_degree: paper_sel.chosen_fit().degree(),
         std_by_degree_deg: paper_sel.fits.iter().map(|f| f.residual_std).collect(),
     };
-    let rel = &lib.fits.theta_of_delta;
+    let rel = &lib.fits().theta_of_delta;
     Ok(FitComparison {
         paper,
         ours: DegreeFit {
@@ -73,9 +73,9 @@ pub fn run(ctx: &Context) -> Result<FitComparison> {
             .map(|(d, _)| (*d, lib.interpolate(*d).ok().map(|c| c.heading_change_deg)))
             .collect(),
         ours_theta_at_minus_5_deg: lib.angles(-5.0).map_or(f64::NAN, |a| a.0),
-        rudder_max_deg: lib.rudder_max_deg,
+        rudder_max_deg: lib.rudder_max_deg(),
         cells: lib
-            .cells
+            .cells()
             .iter()
             .map(|c| (c.rudder_deg, c.heading_change_deg))
             .collect(),

@@ -206,11 +206,11 @@ pub fn run(ctx: &Context) -> Result<FreeWater> {
         let s = free_water_scenario(h, radius, relations);
         Ok(Planner::new(s, lib.clone(), origin)?.plan()?)
     };
-    let neutral_rudder_deg = lib.fits.delta_of_theta.eval(0.0);
+    let neutral_rudder_deg = lib.fits().delta_of_theta.eval(0.0);
     // The neutral rudder of eq. 8 with the fitted θ(α), δ(α): δ(α₀) where θ(α₀) = 0.
-    let (a_lo, a_hi) = lib.fits.theta_of_alpha.fit.domain;
+    let (a_lo, a_hi) = lib.fits().theta_of_alpha.fit.domain;
     let alpha0 = cgtc_fit::find_root(
-        |a| lib.fits.theta_of_alpha.eval(a),
+        |a| lib.fits().theta_of_alpha.eval(a),
         a_lo,
         a_hi,
         ALPHA0_TOLERANCE_DEG,
@@ -271,9 +271,9 @@ pub fn run(ctx: &Context) -> Result<FreeWater> {
         shape: CommandShape::of(&headings, &commands),
         table1,
         neutral_rudder_deg,
-        neutral_rudder_eq8_deg: lib.fits.delta_of_alpha.eval(alpha0),
-        theta_of_alpha_residual_std_deg: lib.fits.theta_of_alpha.fit.residual_std,
-        delta_of_alpha_residual_std_deg: lib.fits.delta_of_alpha.fit.residual_std,
+        neutral_rudder_eq8_deg: lib.fits().delta_of_alpha.eval(alpha0),
+        theta_of_alpha_residual_std_deg: lib.fits().theta_of_alpha.fit.residual_std,
+        delta_of_alpha_residual_std_deg: lib.fits().delta_of_alpha.fit.residual_std,
         theta_at_7_deg: lib
             .interpolate(7.0)
             .map_or(f64::NAN, |c| c.heading_change_deg),

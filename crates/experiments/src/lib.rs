@@ -101,6 +101,6 @@ impl Context {
 
     /// The library's cell radius R (m), the unit of the grid and of the paper's distances.
     pub fn radius_m(&self) -> f64 {
-        self.library.settings.radius_m
+        self.library.settings().radius_m
     }
 }

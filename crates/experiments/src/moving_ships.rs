@@ -82,10 +82,13 @@ pub fn run(ctx: &Context) -> Result<MovingShips> {
             .flat_map(|st| st.track.iter())
             .map(|p| {
                 let (x, y) = (
-                    sh.x_east_m + sh.speed_mps * p[0] * c.sin(),
-                    sh.y_north_m + sh.speed_mps * p[0] * c.cos(),
+                    sh.x_east_m + sh.speed_mps * p.t_s * c.sin(),
+                    sh.y_north_m + sh.speed_mps * p.t_s * c.cos(),
                 );
-                (p[0], ((p[1] - x).powi(2) + (p[2] - y).powi(2)).sqrt())
+                (
+                    p.t_s,
+                    ((p.x_east_m - x).powi(2) + (p.y_north_m - y).powi(2)).sqrt(),
+                )
             })
             .collect();
         situations.push(Situation {

@@ -35,8 +35,8 @@ pub fn plot_svg(plan: &Plan, scenario: &Scenario, radius_m: f64, domain_m: f64) 
     let mut ys = vec![o.y_north_m, d.y_north_m];
     for s in &plan.steps {
         for p in &s.track {
-            xs.push(p[1]);
-            ys.push(p[2]);
+            xs.push(p.x_east_m);
+            ys.push(p.y_north_m);
         }
     }
     for ob in &scenario.obstacles {
@@ -99,8 +99,11 @@ pub fn plot_svg(plan: &Plan, scenario: &Scenario, radius_m: f64, domain_m: f64) 
     for s in &plan.steps {
         for w in s.track.windows(2) {
             f.polyline(
-                &[(w[0][1], w[0][2]), (w[1][1], w[1][2])],
-                Style::line(&diverging_color(w[0][4] / span), 2.0),
+                &[
+                    (w[0].x_east_m, w[0].y_north_m),
+                    (w[1].x_east_m, w[1].y_north_m),
+                ],
+                Style::line(&diverging_color(w[0].rudder_deg / span), 2.0),
             );
         }
         f.dot(s.start.x_east_m, s.start.y_north_m, 2.5, "#000");
@@ -134,10 +137,10 @@ pub fn plot_svg(plan: &Plan, scenario: &Scenario, radius_m: f64, domain_m: f64) 
                 .steps
                 .iter()
                 .flat_map(|s| s.track.iter())
-                .find(|p| p[0] >= t)
+                .find(|p| p.t_s >= t)
             {
-                f.dot(p[1], p[2], 2.0, "#1f77b4");
-                f.text(p[1], p[2], &format!("{t:.0} s"), "#1f77b4");
+                f.dot(p.x_east_m, p.y_north_m, 2.0, "#1f77b4");
+                f.text(p.x_east_m, p.y_north_m, &format!("{t:.0} s"), "#1f77b4");
             }
         }
         f.circle(x0, y0, sh.domain_radius_m, Style::dashed("#8c564b", 0.8));

@@ -60,8 +60,8 @@ impl Section5 {
         let moving_ships = moving_ships::run(&ctx)?;
         Ok(Section5 {
             radius_m: ctx.radius_m(),
-            cells: library.cells.len(),
-            hold_time_s: library.hold_time_s,
+            cells: library.cells().len(),
+            hold_time_s: library.hold_time_s(),
             grid_units: ctx.units.units.len(),
             grid_units_missing: ctx.units.missing.clone(),
             fits,

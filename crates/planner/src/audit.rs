@@ -13,6 +13,7 @@
 //! [`AUDIT_STEP_MULTIPLE`], …) are what a user checks a plan, or the audit itself, against, and
 //! read as one unit under `audit::`. [`audit()`] is re-exported at the root.
 
+use cgtc_cells::TrackPoint;
 use cgtc_mmg::frame::{deg_to_rad, rad_to_deg, wrap_180_deg};
 use cgtc_mmg::{
     checking_helm, AdaptiveSettings, AdaptiveStats, Helm, Ship, ShipState, Simulator, Vessel,
@@ -187,16 +188,16 @@ fn measure(
     // Exact per segment of the re-simulated track (closest approach in time for ships,
     // point-to-segment for obstacles), never a sampled minimum.
     let world = World::new(scenario, domain_m, radius_m);
-    let samples: Vec<[f64; 5]> = track
+    let samples: Vec<TrackPoint> = track
         .iter()
         .map(|s| {
-            [
+            TrackPoint::new(
                 s.t_s,
                 s.x_east_m,
                 s.y_north_m,
                 rad_to_deg(s.heading_rad),
                 rad_to_deg(s.rudder_rad),
-            ]
+            )
         })
         .collect();
     let margins = world.margins(&samples);
@@ -246,7 +247,9 @@ fn measure(
     let mut worst: Option<(f64, f64, usize)> = None;
     for (k, step) in plan.steps.iter().enumerate() {
         for w in step.track.windows(2) {
-            sailed += ((w[1][1] - w[0][1]).powi(2) + (w[1][2] - w[0][2]).powi(2)).sqrt();
+            sailed += ((w[1].x_east_m - w[0].x_east_m).powi(2)
+                + (w[1].y_north_m - w[0].y_north_m).powi(2))
+            .sqrt();
         }
         let s = at(step.end_t_s);
         let e = ((s.x_east_m - step.end.x_east_m).powi(2)

@@ -9,6 +9,7 @@
 //! features cross the antimeridian is refused with an error: GeoJSON would need them split there
 //! (§3.1.9), which this writer does not do.
 
+use cgtc_cells::TrackPoint;
 use serde_json::{json, Map, Value};
 
 use crate::error::PlanError;
@@ -103,7 +104,7 @@ pub fn plan_geojson(plan: &Plan, scenario: &Scenario, domain_m: f64) -> Result<V
         lon_range: std::cell::Cell::new((f64::INFINITY, f64::NEG_INFINITY)),
     };
     let mut features = Vec::new();
-    let points: Vec<(usize, &[f64; 5])> = plan
+    let points: Vec<(usize, &TrackPoint)> = plan
         .steps
         .iter()
         .enumerate()
@@ -113,10 +114,13 @@ pub fn plan_geojson(plan: &Plan, scenario: &Scenario, domain_m: f64) -> Result<V
         let mut coords = Vec::with_capacity(points.len());
         let (mut t, mut heading, mut rudder, mut step) = (vec![], vec![], vec![], vec![]);
         for (k, p) in &points {
-            coords.push(w.position(p[1], p[2])?);
-            t.push(round(p[0], 1e3));
-            heading.push(round(w.heading(p[1], p[2], p[3])?, 1e4));
-            rudder.push(round(p[4], 1e4));
+            coords.push(w.position(p.x_east_m, p.y_north_m)?);
+            t.push(round(p.t_s, 1e3));
+            heading.push(round(
+                w.heading(p.x_east_m, p.y_north_m, p.heading_deg)?,
+                1e4,
+            ));
+            rudder.push(round(p.rudder_deg, 1e4));
             step.push(*k);
         }
         features.push(feature(
@@ -169,8 +173,8 @@ pub fn plan_geojson(plan: &Plan, scenario: &Scenario, domain_m: f64) -> Result<V
         let closest = points
             .iter()
             .map(|(_, p)| {
-                let (x, y) = ship_at(sh, p[0]);
-                ((p[1] - x).hypot(p[2] - y), p[0])
+                let (x, y) = ship_at(sh, p.t_s);
+                ((p.x_east_m - x).hypot(p.y_north_m - y), p.t_s)
             })
             .min_by(|a, b| a.0.total_cmp(&b.0));
         let mut times = vec![0.0];

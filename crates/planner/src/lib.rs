@@ -45,6 +45,7 @@ mod world;
 
 pub use attempt::Attempt;
 pub use audit::audit;
+pub use cgtc_cells::TrackPoint;
 pub use colregs::{ColregsSettings, EncounterKind, EncounterReport, Passed, Role, Violation};
 pub use error::PlanError;
 pub use failure::FailureReason;

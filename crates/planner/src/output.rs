@@ -192,7 +192,7 @@ pub fn trajectory_csv(plan: &Plan) -> String {
             let _ = writeln!(
                 csv,
                 "{k},{:.3},{:.3},{:.3},{:.4},{:.4}",
-                p[0], p[1], p[2], p[3], p[4]
+                p.t_s, p.x_east_m, p.y_north_m, p.heading_deg, p.rudder_deg
             );
         }
     }

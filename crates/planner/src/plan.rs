@@ -1,6 +1,7 @@
 //! What a plan is: its steps, the reason for each, its summary and its audit.
 
 use cgtc_cells::Pose;
+use cgtc_cells::TrackPoint;
 use nalgebra::Point2;
 use serde::{Deserialize, Serialize};
 
@@ -160,8 +161,9 @@ pub struct Step {
     pub partial: bool,
     /// Why.
     pub reason: StepReason,
-    /// Track in the world: (t s absolute, x east m, y north m, heading deg, rudder deg).
-    pub track: Vec<[f64; 5]>,
+    /// Track in the world, its times absolute (written as `[t_s, x_east_m, y_north_m,
+    /// heading_deg, rudder_deg]`).
+    pub track: Vec<TrackPoint>,
 }
 
 /// Whether the plan arrived.
@@ -282,13 +284,13 @@ impl Summary {
         for s in steps {
             distance += crate::world::track_length_m(&s.track);
             for p in &s.track {
-                let here = Point2::new(p[1], p[2]);
+                let here = Point2::new(p.x_east_m, p.y_north_m);
                 for (k, ob) in scenario.obstacles.iter().enumerate() {
                     clear[k] = clear[k]
                         .min((here - Point2::new(ob.x_east_m, ob.y_north_m)).norm() - ob.radius_m);
                 }
                 for (d, ship) in dist.iter_mut().zip(&ships) {
-                    *d = d.min((here - ship.position_at(p[0])).norm());
+                    *d = d.min((here - ship.position_at(p.t_s)).norm());
                 }
             }
         }

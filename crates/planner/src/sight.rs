@@ -220,20 +220,8 @@ fn first_clear(
 mod tests {
     use super::*;
 
-    /// A small deterministic generator (no dependency for a unit test).
-    struct Lcg(u64);
-    impl Lcg {
-        fn next(&mut self) -> f64 {
-            self.0 = self
-                .0
-                .wrapping_mul(6_364_136_223_846_793_005)
-                .wrapping_add(1_442_695_040_888_963_407);
-            (self.0 >> 11) as f64 / (1u64 << 53) as f64
-        }
-        fn range(&mut self, lo: f64, hi: f64) -> f64 {
-            lo + (hi - lo) * self.next()
-        }
-    }
+    /// Knuth's 64-bit LCG (`cgtc-testkit`).
+    use cgtc_testkit::Lcg64 as Lcg;
 
     /// The segment's distance to the centre by projection — a second method for `blocks`.
     fn blocks_by_distance(c: &Circle, x: &Point2<f64>, t: &Point2<f64>) -> bool {
@@ -244,7 +232,7 @@ mod tests {
 
     #[test]
     fn blocks_agrees_with_the_segment_distance() {
-        let mut g = Lcg(1);
+        let mut g = Lcg::new(1);
         let mut hits = 0;
         for _ in 0..20_000 {
             let c = Circle {
@@ -271,7 +259,7 @@ mod tests {
 
     #[test]
     fn first_clear_agrees_with_a_fine_scan() {
-        let mut g = Lcg(7);
+        let mut g = Lcg::new(7);
         let (mut found, mut none) = (0, 0);
         for case in 0..3000 {
             let n = 1 + case % 6;

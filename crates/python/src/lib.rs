@@ -14,6 +14,7 @@
 //! Dependencies: `pyo3` (the bindings; `abi3-py39`, one wheel for every CPython ≥ 3.9) and
 //! `numpy` (arrays without copying through Python lists), both from the PyO3 project.
 
+use cgtc_planner::TrackPoint;
 use std::sync::{Arc, OnceLock};
 
 use cgtc_cells::{CellError, CellLibrary, CellSettings};
@@ -209,36 +210,36 @@ impl Library {
 
     #[getter]
     fn vessel(&self) -> String {
-        self.inner.vessel.clone()
+        self.inner.vessel().to_string()
     }
     #[getter]
     fn radius_m(&self) -> f64 {
-        self.inner.settings.radius_m
+        self.inner.settings().radius_m
     }
     #[getter]
     fn speed_mps(&self) -> f64 {
-        self.inner.speed_mps
+        self.inner.speed_mps()
     }
     #[getter]
     fn hold_time_s(&self) -> f64 {
-        self.inner.hold_time_s
+        self.inner.hold_time_s()
     }
     #[getter]
     fn checksum(&self) -> String {
-        self.inner.content_checksum.clone()
+        self.inner.content_checksum().to_string()
     }
     #[getter]
     fn rudder_range_deg(&self) -> (f64, f64) {
-        (self.inner.rudder_min_deg, self.inner.rudder_max_deg)
+        (self.inner.rudder_min_deg(), self.inner.rudder_max_deg())
     }
     #[getter]
     fn cell_count(&self) -> usize {
-        self.inner.cells.len()
+        self.inner.cells().len()
     }
     /// Each cell's (rudder δ0, heading change θ, central angle α), in degrees.
     fn cell_angles_deg(&self) -> Vec<(f64, f64, f64)> {
         self.inner
-            .cells
+            .cells()
             .iter()
             .map(|c| (c.rudder_deg, c.heading_change_deg, c.central_angle_deg))
             .collect()
@@ -247,10 +248,10 @@ impl Library {
     fn __repr__(&self) -> String {
         format!(
             "Library(vessel={:?}, radius_m={}, cells={}, checksum={:?})",
-            self.inner.vessel,
-            self.inner.settings.radius_m,
-            self.inner.cells.len(),
-            self.inner.content_checksum
+            self.inner.vessel(),
+            self.inner.settings().radius_m,
+            self.inner.cells().len(),
+            self.inner.content_checksum()
         )
     }
 }
@@ -356,7 +357,7 @@ impl PlanResult {
     /// The planned track, one numpy array per column: step, t_s, x_east_m, y_north_m,
     /// heading_deg, rudder_deg (and lat_deg, lon_deg with a scenario origin).
     fn track_columns<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let points: Vec<(usize, &[f64; 5])> = self
+        let points: Vec<(usize, &TrackPoint)> = self
             .plan
             .steps
             .iter()
@@ -366,12 +367,17 @@ impl PlanResult {
         let d = PyDict::new(py);
         let step: Vec<i64> = points.iter().map(|(k, _)| *k as i64).collect();
         d.set_item("step", PyArray1::from_vec(py, step))?;
-        for (i, name) in ["t_s", "x_east_m", "y_north_m", "heading_deg", "rudder_deg"]
-            .iter()
-            .enumerate()
-        {
-            let col: Vec<f64> = points.iter().map(|(_, p)| p[i]).collect();
-            d.set_item(*name, PyArray1::from_vec(py, col))?;
+        type Column = (&'static str, fn(&TrackPoint) -> f64);
+        let columns: [Column; 5] = [
+            ("t_s", |p| p.t_s),
+            ("x_east_m", |p| p.x_east_m),
+            ("y_north_m", |p| p.y_north_m),
+            ("heading_deg", |p| p.heading_deg),
+            ("rudder_deg", |p| p.rudder_deg),
+        ];
+        for (name, value) in columns {
+            let col: Vec<f64> = points.iter().map(|(_, p)| value(p)).collect();
+            d.set_item(name, PyArray1::from_vec(py, col))?;
         }
         if let Some(o) = self.scenario.origin {
             let frame = cgtc_planner::GeoFrame::new(o)
@@ -379,7 +385,7 @@ impl PlanResult {
             let (mut lat, mut lon) = (Vec::new(), Vec::new());
             for (_, p) in &points {
                 let q = frame
-                    .to_latlon(p[1], p[2])
+                    .to_latlon(p.x_east_m, p.y_north_m)
                     .map_err(|e| bad("plan", e.to_string(), None))?;
                 lat.push(q.lat_deg);
                 lon.push(q.lon_deg);
@@ -419,7 +425,7 @@ fn plan(
     let domain_m = scenario
         .own_ship
         .domain_radius_m
-        .unwrap_or(library.settings.radius_m);
+        .unwrap_or(library.settings().radius_m);
     let origin = origin.to_string();
     let s = scenario.clone();
     let plan = py

@@ -92,7 +92,10 @@ fn a_truncated_file_is_a_parse_error() {
                 assert!(e.to_string().starts_with("cut.ron: "), "{e}");
                 assert!(e.to_string().ends_with(&source), "{e}");
             }
-            other => panic!("expected a parse error, got {:?}", other.map(|l| l.vessel)),
+            other => panic!(
+                "expected a parse error, got {:?}",
+                other.map(|l| l.vessel().to_string())
+            ),
         }
     }
 }
@@ -145,4 +148,24 @@ fn one_thread_and_two_threads_build_the_same_bytes() {
     let sequential = build_on_threads(1, false);
     assert_eq!(build_on_threads(1, true), sequential);
     assert_eq!(build_on_threads(2, true), sequential);
+}
+
+#[test]
+fn deserialising_checks_the_library_as_loading_does() {
+    // Plain serde is no way around the checks: the bundled text deserialises to the library
+    // `from_file_text` gives, and the same text with one value changed (the checksum now
+    // stale) is refused with the checksum's error, as the loader refuses it.
+    let b = &BUNDLED[0];
+    let loaded = CellLibrary::from_file_text(b.text, "bundled").expect("loads");
+    let read: CellLibrary = ron::from_str(b.text).expect("deserialises");
+    assert_eq!(read, loaded);
+    let edited = b.text.replacen("hold_time_s: 14.", "hold_time_s: 15.", 1);
+    assert_ne!(edited, b.text, "the edit applies");
+    let err = ron::from_str::<CellLibrary>(&edited).expect_err("a stale checksum is refused");
+    let loader = CellLibrary::from_file_text(&edited, "deserialised library").expect_err("refused");
+    assert!(matches!(loader, CellError::Corrupted { .. }), "{loader}");
+    assert!(
+        err.to_string().contains(&loader.to_string()),
+        "{err} / {loader}"
+    );
 }

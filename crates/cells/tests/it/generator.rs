@@ -11,11 +11,11 @@ const INTERPOLATION_FRACTION: f64 = 0.005;
 #[test]
 fn interpolation_is_within_half_a_percent_of_r_over_the_whole_range() {
     let lib = default_lib();
-    let ship = Ship::new(Vessel::bundled(&lib.vessel).expect("vessel")).expect("ship");
+    let ship = Ship::new(Vessel::bundled(lib.vessel()).expect("vessel")).expect("ship");
     let start = Pose::new(1000.0, -500.0, 37.0);
     // Midpoints between library cells are where linear interpolation is worst.
     let mut worst = (0.0, 0.0);
-    for w in lib.cells.windows(2) {
+    for w in lib.cells().windows(2) {
         let d = 0.5 * (w[0].rudder_deg + w[1].rudder_deg);
         let a = lib.generate(&start, d).expect("interpolated");
         let b = exact_cell(&lib, &ship, &start, d).expect("exact");
@@ -31,11 +31,11 @@ fn interpolation_is_within_half_a_percent_of_r_over_the_whole_range() {
     eprintln!(
         "interpolated generator: worst position error {:.3} m ({:.4} % of R) at δ = {:.2}°",
         worst.0,
-        100.0 * worst.0 / lib.settings.radius_m,
+        100.0 * worst.0 / lib.settings().radius_m,
         worst.1
     );
     assert!(
-        worst.0 < INTERPOLATION_FRACTION * lib.settings.radius_m,
+        worst.0 < INTERPOLATION_FRACTION * lib.settings().radius_m,
         "{worst:?}"
     );
 }
@@ -43,7 +43,7 @@ fn interpolation_is_within_half_a_percent_of_r_over_the_whole_range() {
 #[test]
 fn library_cells_are_reproduced_exactly_and_rotate_with_the_pose() {
     let lib = default_lib();
-    let c = &lib.cells[40];
+    let c = &lib.cells()[40];
     let at_origin = lib
         .generate(&Pose::new(0.0, 0.0, 0.0), c.rudder_deg)
         .expect("gen");
@@ -56,14 +56,14 @@ fn library_cells_are_reproduced_exactly_and_rotate_with_the_pose() {
     assert!((east.end.y_north_m - (20.0 - c.end_x_m)).abs() < 1e-9);
     assert!((east.end.heading_deg - (90.0 + c.heading_change_deg)).abs() < 1e-12);
     let r = ((east.end.x_east_m - 10.0).powi(2) + (east.end.y_north_m - 20.0).powi(2)).sqrt();
-    assert!((r - lib.settings.radius_m).abs() < 1e-6);
+    assert!((r - lib.settings().radius_m).abs() < 1e-6);
 }
 
 #[test]
 fn out_of_range_rudder_is_an_error() {
     let lib = default_lib();
     let p = Pose::new(0.0, 0.0, 0.0);
-    for d in [f64::NAN, -35.5, lib.rudder_max_deg + 0.1] {
+    for d in [f64::NAN, -35.5, lib.rudder_max_deg() + 0.1] {
         assert!(lib.generate(&p, d).is_err(), "{d}");
     }
 }
@@ -74,8 +74,8 @@ fn generate_is_the_interpolated_cell_laid_at_the_pose_bit_for_bit() {
     // laying that cell (`interpolate` + `lay_at`), at library rudders and between them.
     let lib = default_lib();
     let poses = [Pose::new(0.0, 0.0, 0.0), Pose::new(-1234.5, 987.25, 237.3)];
-    let mut rudders: Vec<f64> = lib.cells.iter().map(|c| c.rudder_deg).collect();
-    let (lo, hi) = (lib.rudder_min_deg, lib.rudder_max_deg);
+    let mut rudders: Vec<f64> = lib.cells().iter().map(|c| c.rudder_deg).collect();
+    let (lo, hi) = (lib.rudder_min_deg(), lib.rudder_max_deg());
     rudders.extend([lo + 0.01, -7.3, -0.01, 0.37, 12.345, hi - 0.1]);
     for pose in &poses {
         for &d in &rudders {
@@ -92,7 +92,7 @@ fn the_angle_table_is_the_library_relation_and_inverts_it() {
     // of θ(δ) must return δ (to rounding) from θ(δ), over the range and between library rudders.
     let lib = default_lib();
     let table = lib.angle_table();
-    let (lo, hi) = (lib.rudder_min_deg, lib.rudder_max_deg);
+    let (lo, hi) = (lib.rudder_min_deg(), lib.rudder_max_deg());
     for i in 0..=700 {
         let d = lo + (hi - lo) * i as f64 / 700.0;
         let want = lib.angles(d).expect("in range");

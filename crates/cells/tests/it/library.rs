@@ -5,7 +5,7 @@ use crate::default_lib;
 #[test]
 fn port_limit_gives_exactly_minus_90() {
     let lib = default_lib();
-    let first = &lib.cells[0];
+    let first = &lib.cells()[0];
     assert_eq!(first.rudder_deg, -35.0);
     assert!(
         (first.heading_change_deg + 90.0).abs() <= 0.05,
@@ -18,11 +18,11 @@ fn port_limit_gives_exactly_minus_90() {
 fn starboard_reaches_90_between_28_and_34() {
     // The paper: +31°. Our ship model is an estimate (docs/vessels.md).
     let lib = default_lib();
-    let last = lib.cells.last().expect("cells");
+    let last = lib.cells().last().expect("cells");
     assert!(
-        (28.0..=34.0).contains(&lib.rudder_max_deg),
+        (28.0..=34.0).contains(&lib.rudder_max_deg()),
         "{}",
-        lib.rudder_max_deg
+        lib.rudder_max_deg()
     );
     assert!(
         (last.heading_change_deg - 90.0).abs() <= 0.05,
@@ -35,27 +35,27 @@ fn starboard_reaches_90_between_28_and_34() {
 fn heading_change_is_monotonic_in_rudder_and_the_fit_too() {
     let lib = default_lib();
     assert!(lib
-        .cells
+        .cells()
         .windows(2)
         .all(|w| w[1].heading_change_deg > w[0].heading_change_deg));
     assert!(lib
-        .cells
+        .cells()
         .windows(2)
         .all(|w| w[1].rudder_deg - w[0].rudder_deg <= 0.5 + 1e-12));
-    let f = &lib.fits.theta_of_delta;
+    let f = &lib.fits().theta_of_delta;
     assert!(f
         .fit
         .polynomial
-        .is_monotone(lib.rudder_min_deg, lib.rudder_max_deg));
+        .is_monotone(lib.rudder_min_deg(), lib.rudder_max_deg()));
 }
 
 #[test]
 fn correlations_are_high_and_degrees_reported() {
     let lib = default_lib();
-    for r in lib.fits.all() {
+    for r in lib.fits().all() {
         assert!(r.correlation >= 0.99, "{}: r = {}", r.name, r.correlation);
-        assert_eq!(r.std_by_degree_deg.len(), lib.settings.max_degree);
-        assert!(r.degree() >= 1 && r.degree() <= lib.settings.max_degree);
+        assert_eq!(r.std_by_degree_deg.len(), lib.settings().max_degree);
+        assert!(r.degree() >= 1 && r.degree() <= lib.settings().max_degree);
         assert!((r.fit.residual_std - r.std_by_degree_deg[r.degree() - 1]).abs() < 1e-15);
     }
 }
@@ -63,15 +63,15 @@ fn correlations_are_high_and_degrees_reported() {
 #[test]
 fn every_cell_satisfies_rule_1_and_rule_3() {
     let lib = default_lib();
-    let t = lib.settings.tolerances;
-    for c in &lib.cells {
+    let t = lib.settings().tolerances;
+    for c in lib.cells() {
         let r = &c.residuals;
         assert!(r.speed_error_ratio.abs() <= t.speed_error_ratio, "{c:?}");
         assert!(r.sway_ratio.abs() <= t.sway_ratio);
         assert!(r.yaw_rate_nd.abs() <= t.yaw_rate_nd);
         assert!(r.rudder_deg.abs() <= t.rudder_deg);
         let d = (c.end_x_m.powi(2) + c.end_y_m.powi(2)).sqrt();
-        assert!((d - lib.settings.radius_m).abs() < 1e-6, "rule 3: {d}");
+        assert!((d - lib.settings().radius_m).abs() < 1e-6, "rule 3: {d}");
         // Rule 2: the rudder leaves zero once and comes back once.
         let nonzero: Vec<bool> = c.track.rudder_deg.iter().map(|d| d.abs() > 1e-12).collect();
         let changes = nonzero.windows(2).filter(|w| w[0] != w[1]).count();
@@ -124,14 +124,14 @@ fn checking_helm_mode_makes_cells_for_a_course_unstable_hull() {
         .with_checking_helm(10.0);
     s.rudder_step_deg = 5.0;
     let lib = cgtc_cells::CellLibrary::build(&v, &s, Default::default()).expect("builds");
-    assert!((lib.cells[0].heading_change_deg + 90.0).abs() < 0.05);
+    assert!((lib.cells()[0].heading_change_deg + 90.0).abs() < 0.05);
     let (speed, sway, yaw) = lib.max_residuals();
     assert!(
         speed <= 1e-3 && sway <= 1e-3 && yaw <= 1e-3,
         "{speed} {sway} {yaw}"
     );
     // The counter-rudder really acts: some cell's rudder crosses to the other side after release.
-    let c = &lib.cells[0];
+    let c = &lib.cells()[0];
     assert!(
         c.track.rudder_deg.iter().any(|d| *d > 0.1),
         "no counter-rudder in a port cell"
@@ -150,10 +150,10 @@ fn the_calibration_meets_its_tolerance_on_both_sides() {
     // target between the value − tolerance and the value + tolerance.
     let lib = default_lib();
     let v = cgtc_mmg::Vessel::bundled("paper-usv").expect("bundled");
-    let cs = cgtc_cells::CellSimulator::new(cgtc_mmg::Ship::new(v).expect("ship"), &lib.settings)
+    let cs = cgtc_cells::CellSimulator::new(cgtc_mmg::Ship::new(v).expect("ship"), lib.settings())
         .expect("simulator");
     let tol = cgtc_cells::CALIBRATION_TOLERANCE;
-    let (hold, cut) = (lib.hold_time_s, lib.rudder_max_deg);
+    let (hold, cut) = (lib.hold_time_s(), lib.rudder_max_deg());
     let theta = |d: f64, h: f64| cs.heading_change_deg(d, h).expect("simulates");
     assert!(theta(-35.0, hold - tol) > -90.0 && theta(-35.0, hold + tol) < -90.0);
     assert!(theta(cut - tol, hold) < 90.0 && theta(cut + tol, hold) > 90.0);

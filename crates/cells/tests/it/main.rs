@@ -3,7 +3,6 @@
 
 mod files;
 mod generator;
-mod hostile;
 mod identify;
 mod library;
 mod splicing;

@@ -27,15 +27,15 @@ fn push_orders(commands: &mut Vec<RudderCommand>, t0_s: f64, rudder_deg: f64, re
 #[test]
 fn six_spliced_cells_match_one_continuous_simulation() {
     let lib = default_lib();
-    let vessel = Vessel::bundled(&lib.vessel).expect("vessel");
+    let vessel = Vessel::bundled(lib.vessel()).expect("vessel");
     lib.check_vessel(&vessel).expect("same vessel");
-    let cs = CellSimulator::new(Ship::new(vessel).expect("ship"), &lib.settings).expect("sim");
+    let cs = CellSimulator::new(Ship::new(vessel).expect("ship"), lib.settings()).expect("sim");
     // Mixed signs, both ±90° cells.
     let rudders = [
-        lib.rudder_min_deg,
+        lib.rudder_min_deg(),
         12.0,
         -7.3,
-        lib.rudder_max_deg,
+        lib.rudder_max_deg(),
         3.0,
         -20.0,
     ];
@@ -43,7 +43,7 @@ fn six_spliced_cells_match_one_continuous_simulation() {
     let mut commands = Vec::new();
     let mut t0 = 0.0;
     for &d in &rudders {
-        let cell = cs.cell(d, lib.hold_time_s).expect("cell");
+        let cell = cs.cell(d, lib.hold_time_s()).expect("cell");
         push_orders(&mut commands, t0, d, cell.release_s);
         let end = pose.to_world(cell.end_x_m, cell.end_y_m);
         pose = Pose::new(end.x, end.y, pose.heading_deg + cell.heading_change_deg);
@@ -55,7 +55,10 @@ fn six_spliced_cells_match_one_continuous_simulation() {
     };
     let track = cs
         .simulator()
-        .run_schedule(ShipState::straight(0.0, 0.0, 0.0, lib.speed_mps), &schedule)
+        .run_schedule(
+            ShipState::straight(0.0, 0.0, 0.0, lib.speed_mps()),
+            &schedule,
+        )
         .expect("continuous run");
     // Interpolate the continuous run at exactly t0.
     let k = track
@@ -69,9 +72,9 @@ fn six_spliced_cells_match_one_continuous_simulation() {
     let h = rad_to_deg(a.heading_rad + (b.heading_rad - a.heading_rad) * f);
     let dp = ((x - pose.x_east_m).powi(2) + (y - pose.y_north_m).powi(2)).sqrt();
     let dh = (h - pose.heading_deg).abs();
-    eprintln!("splicing: 6 cells, {t0:.1} s: end position differs by {dp:.3} m ({:.4} % of R), heading by {dh:.4}°", 100.0 * dp / lib.settings.radius_m);
+    eprintln!("splicing: 6 cells, {t0:.1} s: end position differs by {dp:.3} m ({:.4} % of R), heading by {dh:.4}°", 100.0 * dp / lib.settings().radius_m);
     assert!(
-        dp < SPLICE_POSITION_FRACTION * lib.settings.radius_m,
+        dp < SPLICE_POSITION_FRACTION * lib.settings().radius_m,
         "position {dp} m"
     );
     assert!(dh < SPLICE_HEADING_DEG, "heading {dh}°");
@@ -87,17 +90,18 @@ const EXACT_SPLICE_HEADING_DEG: f64 = 0.05;
 fn ten_cells_spliced_with_their_sensitivity_match_one_continuous_run() {
     use cgtc_cells::{splice_error, Splicing};
     let lib = default_lib();
-    let vessel = Vessel::bundled(&lib.vessel).expect("vessel");
-    let cs = CellSimulator::new(Ship::new(vessel).expect("ship"), &lib.settings).expect("sim");
+    let vessel = Vessel::bundled(lib.vessel()).expect("vessel");
+    let cs = CellSimulator::new(Ship::new(vessel).expect("ship"), lib.settings()).expect("sim");
     let mixed = [12.0, -7.3, 30.0, -20.0, 3.0, -35.0, 22.0, -1.0, 17.0, -28.0];
     for (name, rudders) in [
         ("ten +22° cells", vec![22.0; 10]),
         ("ten −35° cells", vec![-35.0; 10]),
         ("a mixed sequence of ten", mixed.to_vec()),
     ] {
-        let before = splice_error(&cs, lib.hold_time_s, &rudders, Splicing::EndPose).expect("a");
-        let tail = splice_error(&cs, lib.hold_time_s, &rudders, Splicing::Tail).expect("b");
-        let after = splice_error(&cs, lib.hold_time_s, &rudders, Splicing::Sensitivity).expect("c");
+        let before = splice_error(&cs, lib.hold_time_s(), &rudders, Splicing::EndPose).expect("a");
+        let tail = splice_error(&cs, lib.hold_time_s(), &rudders, Splicing::Tail).expect("b");
+        let after =
+            splice_error(&cs, lib.hold_time_s(), &rudders, Splicing::Sensitivity).expect("c");
         eprintln!(
             "{name}: at the end pose {:.3} m {:+.4}°; with the tail {:.3} m {:+.4}°; with the sensitivity {:.3} m {:+.4}°",
             before.position_m, before.heading_deg, tail.position_m, tail.heading_deg, after.position_m, after.heading_deg
@@ -111,7 +115,7 @@ fn ten_cells_spliced_with_their_sensitivity_match_one_continuous_run() {
     }
     // The measurement on main, reproduced: six +22° cells at their end poses are
     // 3.6 m and 0.28° off, of the sign of the turn (the ship keeps turning after each cell).
-    let six = splice_error(&cs, lib.hold_time_s, &[22.0; 6], Splicing::EndPose).expect("six");
+    let six = splice_error(&cs, lib.hold_time_s(), &[22.0; 6], Splicing::EndPose).expect("six");
     assert!((six.position_m - 3.6).abs() < 0.05, "{six:?}");
     assert!((six.heading_deg + 0.28).abs() < 0.005, "{six:?}");
 }
@@ -120,10 +124,10 @@ fn ten_cells_spliced_with_their_sensitivity_match_one_continuous_run() {
 fn a_single_cell_is_its_own_continuous_run() {
     use cgtc_cells::{splice_error, Splicing};
     let lib = default_lib();
-    let vessel = Vessel::bundled(&lib.vessel).expect("vessel");
-    let cs = CellSimulator::new(Ship::new(vessel).expect("ship"), &lib.settings).expect("sim");
-    for d in [lib.rudder_min_deg, -7.3, 22.0] {
-        let e = splice_error(&cs, lib.hold_time_s, &[d], Splicing::EndPose).expect("one");
+    let vessel = Vessel::bundled(lib.vessel()).expect("vessel");
+    let cs = CellSimulator::new(Ship::new(vessel).expect("ship"), lib.settings()).expect("sim");
+    for d in [lib.rudder_min_deg(), -7.3, 22.0] {
+        let e = splice_error(&cs, lib.hold_time_s(), &[d], Splicing::EndPose).expect("one");
         assert!(
             e.position_m < 1e-3 && e.heading_deg.abs() < 1e-4,
             "{d}: {e:?}"
@@ -138,8 +142,8 @@ fn a_single_cell_is_its_own_continuous_run() {
 #[test]
 fn library_cells_laid_at_carried_poses_match_one_continuous_run() {
     let lib = default_lib();
-    let vessel = Vessel::bundled(&lib.vessel).expect("vessel");
-    let cs = CellSimulator::new(Ship::new(vessel).expect("ship"), &lib.settings).expect("sim");
+    let vessel = Vessel::bundled(lib.vessel()).expect("vessel");
+    let cs = CellSimulator::new(Ship::new(vessel).expect("ship"), lib.settings()).expect("sim");
     let mixed = [12.0, -7.3, 30.0, -20.0, 3.0, -35.0, 22.0, -1.0, 17.0, -28.0];
     for (name, rudders) in [
         ("ten +22° cells", vec![22.0; 10]),
@@ -169,7 +173,10 @@ fn library_cells_laid_at_carried_poses_match_one_continuous_run() {
         };
         let track = cs
             .simulator()
-            .run_schedule_aligned(ShipState::straight(0.0, 0.0, 0.0, lib.speed_mps), &schedule)
+            .run_schedule_aligned(
+                ShipState::straight(0.0, 0.0, 0.0, lib.speed_mps()),
+                &schedule,
+            )
             .expect("continuous run");
         let last = track[track.len() - 1];
         let off = |p: &Pose| {
@@ -203,9 +210,9 @@ fn the_end_alone_is_the_laid_cells_end() {
     let carried = lib.generate(&steady, 22.0).expect("cell").end;
     assert_ne!(carried.carry, cgtc_cells::Carry::STEADY);
     for cell in [
-        &lib.cells[0],
-        &lib.cells[lib.cells.len() / 2],
-        &lib.cells[lib.cells.len() - 1],
+        &lib.cells()[0],
+        &lib.cells()[lib.cells().len() / 2],
+        &lib.cells()[lib.cells().len() - 1],
     ] {
         for p in [steady, carried] {
             assert_eq!(cell.end_at(&p), cell.lay_at(&p).end, "{}°", cell.rudder_deg);
@@ -222,14 +229,14 @@ fn the_generated_end_alone_is_the_generated_cells_end() {
     let steady = Pose::new(-300.0, 75.0, 201.0);
     let carried = lib.generate(&steady, -13.3).expect("cell").end;
     assert_ne!(carried.carry, cgtc_cells::Carry::STEADY);
-    let on_cell = lib.cells[lib.cells.len() / 3].rudder_deg;
+    let on_cell = lib.cells()[lib.cells().len() / 3].rudder_deg;
     for rudder in [
-        lib.rudder_min_deg,
+        lib.rudder_min_deg(),
         -7.77,
         0.0,
         on_cell,
         4.06,
-        lib.rudder_max_deg,
+        lib.rudder_max_deg(),
     ] {
         for p in [steady, carried] {
             let cell = lib.generate(&p, rudder).expect("cell");
@@ -238,5 +245,7 @@ fn the_generated_end_alone_is_the_generated_cells_end() {
             assert_eq!(duration_s.to_bits(), cell.duration_s.to_bits(), "{rudder}°");
         }
     }
-    assert!(lib.generate_end(&steady, lib.rudder_max_deg + 1.0).is_err());
+    assert!(lib
+        .generate_end(&steady, lib.rudder_max_deg() + 1.0)
+        .is_err());
 }

@@ -181,17 +181,42 @@ fn cells_build_with_a_tiny_rudder_step_is_refused_before_building() {
     );
 }
 
-type Edit = fn(&mut cgtc_cells::CellLibrary);
+/// A library file's fields as the file format writes them (`docs/cli.md`, the cells crate's
+/// `CellLibrary`), in its order, written out here so that the test can edit a library the
+/// crate's own type would not let it edit, and reseal it without the crate's code.
+#[derive(serde::Serialize, serde::Deserialize)]
+#[serde(rename = "CellLibrary", deny_unknown_fields)]
+struct LibraryFile {
+    format_version: u32,
+    vessel: String,
+    vessel_fingerprint: String,
+    fingerprint: String,
+    settings: cgtc_cells::CellSettings,
+    speed_mps: f64,
+    lpp_m: f64,
+    rudder_rate_degps: f64,
+    hold_time_s: f64,
+    propeller_mode: cgtc_cells::GovernorRecord,
+    rudder_min_deg: f64,
+    rudder_max_deg: f64,
+    cells: Vec<cgtc_cells::Cell>,
+    fits: cgtc_cells::RelationalFunctions,
+    content_checksum: String,
+}
 
-/// The bundled library edited and re-sealed with a correct checksum.
-fn edited_library(dir: &Path, edit: impl FnOnce(&mut cgtc_cells::CellLibrary)) -> String {
-    let mut lib = cgtc_cells::default_library().expect("bundled");
+type Edit = fn(&mut LibraryFile);
+
+/// The bundled library edited and re-sealed with a correct checksum: FNV-1a 64 of the compact
+/// RON of the library with an empty checksum field, as the loader computes it.
+fn edited_library(dir: &Path, edit: impl FnOnce(&mut LibraryFile)) -> String {
+    let mut lib: LibraryFile =
+        ron::from_str(cgtc_cells::BUNDLED[0].text).expect("the bundled library reads");
     edit(&mut lib);
     lib.content_checksum = String::new();
     let compact = ron::to_string(&lib).expect("ron");
-    lib.content_checksum = fnv1a_hex(compact.as_bytes());
+    lib.content_checksum = cgtc_testkit::fnv1a_hex(compact.as_bytes());
     let p = dir.join("edited.ron");
-    std::fs::write(&p, lib.to_file_text()).expect("write");
+    std::fs::write(&p, ron::to_string(&lib).expect("ron")).expect("write");
     path_str(&p).to_string()
 }
 
@@ -597,15 +622,4 @@ fn every_corpus_input_exits_with_its_documented_code() {
         n += 1;
     }
     assert!(n >= 15, "{n} corpus files");
-}
-
-/// FNV-1a 64 of `bytes` as 16 hexadecimal digits: the library's content checksum, written out
-/// here so that the test reseals an edited library without the crate's own code.
-fn fnv1a_hex(bytes: &[u8]) -> String {
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for b in bytes {
-        h ^= u64::from(*b);
-        h = h.wrapping_mul(0x0000_0100_0000_01b3);
-    }
-    format!("{h:016x}")
 }

@@ -26,21 +26,8 @@ fn seed() -> u64 {
         .unwrap_or(0)
 }
 
-/// SplitMix64: the same cases on every run.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n.max(1) as u64) as usize
-    }
-}
+/// SplitMix64 (`cgtc-testkit`): the same cases on every run.
+type Rng = cgtc_testkit::SplitMix64;
 
 const SPECIALS: [&str; 12] = [
     "NaN", "inf", "-inf", "1e308", "-1e308", "0.0", "-0.0", "1e-308", "1e9", "-1e9", "5e-324",
@@ -108,7 +95,7 @@ fn no_panic(what: &str, f: impl FnOnce()) {
 
 #[test]
 fn mutated_vessel_files_never_panic() {
-    let mut rng = Rng(13 ^ seed());
+    let mut rng = Rng::new(13 ^ seed());
     let base = Vessel::bundled("paper-usv").expect("bundled").to_ron();
     let mut simulated = 0;
     for case in 0..cases() {
@@ -137,7 +124,7 @@ fn mutated_vessel_files_never_panic() {
 
 #[test]
 fn mutated_rudder_schedules_never_panic() {
-    let mut rng = Rng(31 ^ seed());
+    let mut rng = Rng::new(31 ^ seed());
     let base = "RudderSchedule(commands: [(t_s: 0.0, rudder_deg: 20.0), (t_s: 12.5, rudder_deg: -20.0), (t_s: 30.0, rudder_deg: 0.0)], duration_s: 60.0)";
     let ship = Ship::new(Vessel::bundled("paper-usv").expect("bundled")).expect("ship");
     let sim = Simulator::constant_rate(ship).expect("sim");

@@ -119,7 +119,7 @@ pub fn lower_bound(
 /// the transient of a turn the yaw rate builds up from zero, so the track is straighter, not
 /// tighter. A measured path shorter than the bound would expose a violation.
 pub fn full_rudder_turn_radius_m(library: &CellLibrary) -> Result<f64, PlanError> {
-    full_rudder_turn_radius_of(&Vessel::load(&library.vessel)?, library)
+    full_rudder_turn_radius_of(&Vessel::load(library.vessel())?, library)
 }
 
 /// [`full_rudder_turn_radius_m`] for a vessel in hand (the library's own, not loaded by name).
@@ -128,9 +128,9 @@ pub fn full_rudder_turn_radius_of(
     library: &CellLibrary,
 ) -> Result<f64, PlanError> {
     let delta_deg = library
-        .rudder_min_deg
+        .rudder_min_deg()
         .abs()
-        .max(library.rudder_max_deg.abs())
+        .max(library.rudder_max_deg().abs())
         .min(vessel.steering.limit_deg);
     let mut radius_m = f64::INFINITY;
     for governed in [false, true] {

@@ -101,29 +101,17 @@ fn sail(start: Pose, legs: &[(f64, f64)]) -> (Point2<f64>, f64) {
     (Point2::new(x, y), length)
 }
 
-/// A small deterministic generator (no dependency for a unit test).
-struct Lcg(u64);
-impl Lcg {
-    fn next(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next()
-    }
-}
+/// Knuth's 64-bit LCG (`cgtc-testkit`).
+use cgtc_testkit::Lcg64 as Lcg;
 
 #[test]
 fn dubins_is_at_most_any_curvature_bounded_path_and_at_least_the_distance() {
-    let mut g = Lcg(3);
+    let mut g = Lcg::new(3);
     for _ in 0..400 {
         let start = pose(g.range(-1e3, 1e3), g.range(-1e3, 1e3), g.range(0.0, 360.0));
-        let legs: Vec<(f64, f64)> = (0..1 + (g.next() * 4.0) as usize)
+        let legs: Vec<(f64, f64)> = (0..1 + (g.uniform() * 4.0) as usize)
             .map(|_| {
-                let k = if g.next() < 0.3 {
+                let k = if g.uniform() < 0.3 {
                     0.0
                 } else {
                     g.range(-1.0, 1.0) / RHO
@@ -142,7 +130,7 @@ fn dubins_is_at_most_any_curvature_bounded_path_and_at_least_the_distance() {
     // Full-radius CS paths, whose length the bound must equal.
     for _ in 0..200 {
         let start = pose(0.0, 0.0, g.range(0.0, 360.0));
-        let side = if g.next() < 0.5 { -1.0 } else { 1.0 };
+        let side = if g.uniform() < 0.5 { -1.0 } else { 1.0 };
         let turn_m = g.range(0.0, 0.5 * PI * RHO);
         let (end, length) = sail(start, &[(turn_m, side / RHO), (g.range(1.0, 5e3), 0.0)]);
         let lb = dubins_to_point(&start, &end, RHO);
@@ -299,7 +287,7 @@ fn polygon_path(
 
 #[test]
 fn agrees_with_circumscribed_polygons_and_is_at_least_the_distance() {
-    let mut g = Lcg(11);
+    let mut g = Lcg::new(11);
     let (mut compared, mut bent) = (0, 0);
     for case in 0..60 {
         let n = 1 + case % 6;
@@ -346,7 +334,7 @@ fn goal_distances_bound_the_exact_shortest_path_from_anywhere() {
     // The heuristic must never exceed the exact shortest path (admissibility), must be the
     // straight distance where the goal is in sight, and the next waypoint's way (leg +
     // the graph's rest) must be a real way, so at least the exact shortest path.
-    let mut g = Lcg(11);
+    let mut g = Lcg::new(11);
     let mut bent = 0;
     for case in 0..60 {
         let goal = Point2::new(g.range(-500.0, 500.0), g.range(8000.0, 9000.0));

@@ -1,20 +1,21 @@
 //! Judging a track against the duties toward every ship (rules 8 and 13–17).
 
 use super::*;
+use cgtc_cells::TrackPoint;
 
 /// Judges a track (samples `(t s absolute, x m, y m, heading deg, rudder deg)`, starting at
 /// t = 0 on a steady course at `own_speed_mps`) against the duties toward every ship.
 pub fn evaluate(
     world: &World,
-    track: &[[f64; 5]],
+    track: &[TrackPoint],
     own_speed_mps: f64,
     settings: &ColregsSettings,
 ) -> Vec<EncounterReport> {
     let Some(first) = track.first() else {
         return Vec::new();
     };
-    let start = Point2::new(first[1], first[2]);
-    let psi0 = first[3];
+    let start = Point2::new(first.x_east_m, first.y_north_m);
+    let psi0 = first.heading_deg;
     let kinds: Vec<(EncounterKind, f64, f64)> = (0..world.ships().len())
         .map(|j| classify(world, j, &start, psi0, own_speed_mps, settings))
         .collect();
@@ -23,13 +24,13 @@ pub fn evaluate(
         let s = &world.ships()[j];
         let sum = world.domain_sum_m(j);
         // Exact closest approach on the track.
-        let (mut dmin, mut t_cpa, mut seg_cpa) = (f64::INFINITY, first[0], 0usize);
+        let (mut dmin, mut t_cpa, mut seg_cpa) = (f64::INFINITY, first.t_s, 0usize);
         for (i, w) in track.windows(2).enumerate() {
             let (d, t) = closest_approach(
-                &Point2::new(w[0][1], w[0][2]),
-                &Point2::new(w[1][1], w[1][2]),
-                w[0][0],
-                w[1][0],
+                &Point2::new(w[0].x_east_m, w[0].y_north_m),
+                &Point2::new(w[1].x_east_m, w[1].y_north_m),
+                w[0].t_s,
+                w[1].t_s,
                 &s.start,
                 &s.velocity,
             );
@@ -48,8 +49,8 @@ pub fn evaluate(
             });
         }
         // The first action before the closest approach, and its size.
-        let dev = |p: &[f64; 5]| wrap_180_deg(p[3] - psi0);
-        let before: Vec<&[f64; 5]> = track.iter().filter(|p| p[0] <= t_cpa).collect();
+        let dev = |p: &TrackPoint| wrap_180_deg(p.heading_deg - psi0);
+        let before: Vec<&TrackPoint> = track.iter().filter(|p| p.t_s <= t_cpa).collect();
         let first_i = before
             .iter()
             .position(|p| dev(p).abs() >= settings.detect_deg);
@@ -68,20 +69,20 @@ pub fn evaluate(
                 let begin = (0..=i)
                     .rev()
                     .find(|&k| {
-                        before[k][4].abs() >= RUDDER_ORDER_DEG
-                            && (k == 0 || before[k - 1][4].abs() < RUDDER_ORDER_DEG)
+                        before[k].rudder_deg.abs() >= RUDDER_ORDER_DEG
+                            && (k == 0 || before[k - 1].rudder_deg.abs() < RUDDER_ORDER_DEG)
                     })
                     .map_or(before[i], |k| before[k]);
-                let t_begin = begin[0];
-                let here = Point2::new(begin[1], begin[2]);
+                let t_begin = begin.t_s;
+                let here = Point2::new(begin.x_east_m, begin.y_north_m);
                 let q = s.position_at(t_begin) - here;
-                let w = s.velocity - heading_unit(deg_to_rad(begin[3])) * own_speed_mps;
+                let w = s.velocity - heading_unit(deg_to_rad(begin.heading_deg)) * own_speed_mps;
                 let excused = stand_on_excused(
                     world,
                     &kinds,
                     j,
                     &here,
-                    begin[3],
+                    begin.heading_deg,
                     own_speed_mps,
                     t_begin,
                     settings,
@@ -93,17 +94,20 @@ pub fn evaluate(
         // How the ships passed.
         let passed = {
             let seg = &track[seg_cpa.min(track.len() - 1)];
-            let u = heading_unit(deg_to_rad(seg[3]));
+            let u = heading_unit(deg_to_rad(seg.heading_deg));
             let own_at = {
                 // Own position at the closest approach, on its segment.
                 let a = &track[seg_cpa.min(track.len() - 1)];
                 let b = &track[(seg_cpa + 1).min(track.len() - 1)];
-                let f = if b[0] > a[0] {
-                    ((t_cpa - a[0]) / (b[0] - a[0])).clamp(0.0, 1.0)
+                let f = if b.t_s > a.t_s {
+                    ((t_cpa - a.t_s) / (b.t_s - a.t_s)).clamp(0.0, 1.0)
                 } else {
                     0.0
                 };
-                Point2::new(a[1] + (b[1] - a[1]) * f, a[2] + (b[2] - a[2]) * f)
+                Point2::new(
+                    a.x_east_m + (b.x_east_m - a.x_east_m) * f,
+                    a.y_north_m + (b.y_north_m - a.y_north_m) * f,
+                )
             };
             let q = s.position_at(t_cpa) - own_at;
             let stbd = Vector2::new(u.y, -u.x);
@@ -131,14 +135,14 @@ pub fn evaluate(
                 }
                 (Some(_), Some(size)) => {
                     let at_once = first_t.is_some_and(|t| {
-                        t <= first[0] + settings.immediate_action_s
+                        t <= first.t_s + settings.immediate_action_s
                             && in_action_window(
                                 world,
                                 j,
                                 &start,
                                 psi0,
                                 own_speed_mps,
-                                first[0],
+                                first.t_s,
                                 settings,
                             )
                     });
@@ -230,7 +234,7 @@ pub fn in_action_window(
 /// Where the own track first crosses the course line of a ship (`start`, `velocity`): ahead of
 /// it or astern. `None` if it never does.
 pub fn crossing_of_course_line(
-    track: &[[f64; 5]],
+    track: &[TrackPoint],
     start: Point2<f64>,
     velocity: Vector2<f64>,
 ) -> Option<Passed> {
@@ -239,7 +243,7 @@ pub fn crossing_of_course_line(
         return None;
     }
     let v = velocity / speed;
-    let rel = |p: &[f64; 5]| Point2::new(p[1], p[2]) - (start + velocity * p[0]);
+    let rel = |p: &TrackPoint| Point2::new(p.x_east_m, p.y_north_m) - (start + velocity * p.t_s);
     let cross = |r: &Vector2<f64>| v.x * r.y - v.y * r.x;
     for w in track.windows(2) {
         let (r0, r1) = (rel(&w[0]), rel(&w[1]));

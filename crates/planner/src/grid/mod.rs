@@ -19,6 +19,7 @@
 //! against moving ships.
 
 use cgtc_cells::CellLibrary;
+use cgtc_cells::TrackPoint;
 use cgtc_fit::find_root;
 use cgtc_mmg::frame::{deg_to_rad, heading_unit, rad_to_deg};
 use cgtc_mmg::{PropellerMode, RudderCommand, RudderSchedule, Ship, ShipState, Simulator, Vessel};
@@ -59,8 +60,9 @@ pub struct GridUnit {
     pub duration_s: f64,
     /// Track length (m).
     pub length_m: f64,
-    /// Samples: (t s, x east m, y north m, heading change deg, rudder deg).
-    pub track: Vec<[f64; 5]>,
+    /// Samples in the unit's frame (start at the origin heading north, so a sample's heading
+    /// is the heading change).
+    pub track: Vec<TrackPoint>,
 }
 
 /// The unit set of one vessel and spacing.
@@ -106,13 +108,17 @@ impl GridUnits {
         library.check_vessel(vessel)?;
         let ship = Ship::new(vessel.clone())?;
         let gov = ship.speed_governor(vessel.service_speed_mps)?;
-        let sim = Simulator::new(ship, library.settings.step_s, PropellerMode::Governor(gov))?;
-        let r = library.settings.radius_m;
+        let sim = Simulator::new(
+            ship,
+            library.settings().step_s,
+            PropellerMode::Governor(gov),
+        )?;
+        let r = library.settings().radius_m;
         let u0 = vessel.service_speed_mps;
-        let hold = library.hold_time_s;
+        let hold = library.hold_time_s();
         let rate = vessel.steering.rate_degps;
         let limit = vessel.steering.limit_deg;
-        let tol = library.settings.tolerances;
+        let tol = library.settings().tolerances;
         let l = vessel.particulars.lpp_m;
         let long_s = 6.0 * r / u0 + 2.0 * limit / rate + hold;
         // Track of a unit with no lead-in, heading north from the origin.
@@ -236,7 +242,7 @@ impl GridUnits {
                             let t = duration * q as f64 / (UNIT_SAMPLES - 1) as f64;
                             if t <= lead {
                                 let p = e0 * (u0 * t);
-                                track.push([t, p.x, p.y, 0.0, 0.0]);
+                                track.push(TrackPoint::new(t, p.x, p.y, 0.0, 0.0));
                             } else {
                                 let tt = t - lead;
                                 let m = base.partition_point(|s| s.t_s < tt).clamp(1, k_best);
@@ -249,13 +255,13 @@ impl GridUnits {
                                     rad_to_deg(a.heading_rad + (b.heading_rad - a.heading_rad) * f);
                                 let dd =
                                     rad_to_deg(a.rudder_rad + (b.rudder_rad - a.rudder_rad) * f);
-                                track.push([t, p.x, p.y, h, dd]);
+                                track.push(TrackPoint::new(t, p.x, p.y, h, dd));
                             }
                         }
                         if let Some(last) = track.last_mut() {
-                            last[1] = node.x;
-                            last[2] = node.y;
-                            last[3] = target;
+                            last.x_east_m = node.x;
+                            last.y_north_m = node.y;
+                            last.heading_deg = target;
                         }
                         best = Some(GridUnit {
                             class,
@@ -281,7 +287,7 @@ impl GridUnits {
         }
         Ok(GridUnits {
             vessel: vessel.name.clone(),
-            checking_helm_gain_s: library.settings.checking_helm_gain_s,
+            checking_helm_gain_s: library.settings().checking_helm_gain_s,
             spacing_m: r,
             units,
             missing,

@@ -5,6 +5,7 @@
 //! planner it is compared against.
 
 use cgtc_cells::Pose;
+use cgtc_cells::TrackPoint;
 use cgtc_mmg::frame::rad_to_deg;
 use cgtc_mmg::Vessel;
 use nalgebra::{Point2, Vector2};
@@ -28,7 +29,7 @@ fn lay(
     node: (i32, i32),
     heading_index: i32,
     spacing: f64,
-) -> (Vec<[f64; 5]>, (i32, i32), i32) {
+) -> (Vec<TrackPoint>, (i32, i32), i32) {
     let q = heading_index.div_euclid(2);
     let start = origin + Vector2::new(f64::from(node.0) * spacing, f64::from(node.1) * spacing);
     let h0 = 45.0 * f64::from(heading_index);
@@ -36,8 +37,14 @@ fn lay(
         .track
         .iter()
         .map(|p| {
-            let (x, y) = rotate((p[1], p[2]), q);
-            [p[0], start.x + x, start.y + y, h0 + p[3], p[4]]
+            let (x, y) = rotate((p.x_east_m, p.y_north_m), q);
+            TrackPoint::new(
+                p.t_s,
+                start.x + x,
+                start.y + y,
+                h0 + p.heading_deg,
+                p.rudder_deg,
+            )
         })
         .collect();
     let (di, dj) = rotate_i(u.end_node, q);
@@ -213,10 +220,11 @@ impl<'a> GridPlanner<'a> {
                 Step {
                     rudder_deg: u.rudder_deg,
                     heading_change_deg: 45.0 * f64::from(u.turn),
-                    central_angle_deg: rad_to_deg((last[1] - first[1]).atan2(last[2] - first[2]))
-                        - first[3],
-                    start: Pose::new(first[1], first[2], first[3]),
-                    end: Pose::new(last[1], last[2], last[3]),
+                    central_angle_deg: rad_to_deg(
+                        (last.x_east_m - first.x_east_m).atan2(last.y_north_m - first.y_north_m),
+                    ) - first.heading_deg,
+                    start: Pose::new(first.x_east_m, first.y_north_m, first.heading_deg),
+                    end: Pose::new(last.x_east_m, last.y_north_m, last.heading_deg),
                     start_t_s: t0,
                     command_t_s: t0 + u.lead_in_s,
                     end_t_s: t0 + u.duration_s,
@@ -225,10 +233,7 @@ impl<'a> GridPlanner<'a> {
                     reason: StepReason::GridUnit {
                         turn_deg: 45.0 * f64::from(u.turn),
                     },
-                    track: track
-                        .iter()
-                        .map(|p| [t0 + p[0], p[1], p[2], p[3], p[4]])
-                        .collect(),
+                    track: track.iter().map(|p| p.shifted_in_time(t0)).collect(),
                 }
             })
             .collect();

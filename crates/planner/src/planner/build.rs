@@ -45,8 +45,8 @@ impl Planner {
         let library: std::sync::Arc<CellLibrary> = library.into();
         scenario.validate(origin)?;
         library.check_vessel(&vessel)?;
-        let radius_m = library.settings.radius_m;
-        let speed_mps = library.speed_mps;
+        let radius_m = library.settings().radius_m;
+        let speed_mps = library.speed_mps();
         let infeasible = |message: String| PlanError::Infeasible {
             origin: origin.to_string(),
             message,

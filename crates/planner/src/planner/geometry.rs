@@ -1,6 +1,7 @@
 //! Plane geometry of the step rule: bearings, the tangents of a circle, the root of a heading
 //! residual, and the last cell cut at the destination.
 
+use cgtc_cells::TrackPoint;
 use cgtc_cells::{Pose, WorldCell};
 use cgtc_fit::find_root;
 use cgtc_mmg::frame::{bearing_rad, deg_to_rad, heading_unit, rad_to_deg, wrap_180_deg};
@@ -39,13 +40,13 @@ pub(crate) fn tangent_span(
 /// The closest approach of a track's polyline to `target`: (distance, segment index, fraction
 /// along it). `None` for a track of fewer than two samples.
 pub(crate) fn closest_approach_on_track(
-    track: &[[f64; 5]],
+    track: &[TrackPoint],
     target: &Point2<f64>,
 ) -> Option<(f64, usize, f64)> {
     let mut best: Option<(f64, usize, f64)> = None;
     for (i, w) in track.windows(2).enumerate() {
-        let a = Point2::new(w[0][1], w[0][2]);
-        let b = Point2::new(w[1][1], w[1][2]);
+        let a = Point2::new(w[0].x_east_m, w[0].y_north_m);
+        let b = Point2::new(w[1].x_east_m, w[1].y_north_m);
         let (d, f) = segment_point_distance(&a, &b, target);
         if best.is_none_or(|(bd, _, _)| d < bd) {
             best = Some((d, i, f));
@@ -67,14 +68,18 @@ pub(crate) fn cut_at_closest_approach(
         return None;
     }
     let (a, b) = (cell.track[at], cell.track[at + 1]);
-    let mut cut = a;
-    for k in 0..5 {
-        cut[k] = a[k] + (b[k] - a[k]) * frac;
-    }
+    let lerp = |a: f64, b: f64| a + (b - a) * frac;
+    let cut = TrackPoint::new(
+        lerp(a.t_s, b.t_s),
+        lerp(a.x_east_m, b.x_east_m),
+        lerp(a.y_north_m, b.y_north_m),
+        lerp(a.heading_deg, b.heading_deg),
+        lerp(a.rudder_deg, b.rudder_deg),
+    );
     cell.track.truncate(at + 1);
     cell.track.push(cut);
-    cell.duration_s = cut[0];
-    cell.end = Pose::new(cut[1], cut[2], cut[3]);
+    cell.duration_s = cut.t_s;
+    cell.end = Pose::new(cut.x_east_m, cut.y_north_m, cut.heading_deg);
     Some(cell)
 }
 
@@ -149,8 +154,8 @@ mod tests {
     fn the_last_cell_is_cut_at_its_closest_approach() {
         // A straight track north along x = 0 from y = 0 to y = 600 in six 100 m samples of
         // 10 s each; the destination at (30, 250) is passed at y = 250, 30 m abeam.
-        let track: Vec<[f64; 5]> = (0..=6)
-            .map(|k| [10.0 * k as f64, 0.0, 100.0 * k as f64, 0.0, 0.0])
+        let track: Vec<TrackPoint> = (0..=6)
+            .map(|k| TrackPoint::new(10.0 * k as f64, 0.0, 100.0 * k as f64, 0.0, 0.0))
             .collect();
         let (d, seg, frac) =
             closest_approach_on_track(&track, &Point2::new(30.0, 250.0)).expect("approach");

@@ -17,24 +17,24 @@ impl Planner {
         let lib = &self.library;
         let (lo, hi) = lib.heading_range_deg();
         if rel_deg >= hi {
-            (lib.rudder_max_deg, Some(Side::Starboard))
+            (lib.rudder_max_deg(), Some(Side::Starboard))
         } else if rel_deg <= lo {
-            (lib.rudder_min_deg, Some(Side::Port))
+            (lib.rudder_min_deg(), Some(Side::Port))
         } else {
             let d = match self.scenario.settings.relations {
-                Relations::Fitted => lib.fits.delta_of_theta.eval(rel_deg),
+                Relations::Fitted => lib.fits().delta_of_theta.eval(rel_deg),
                 Relations::Cells => match self.angles.rudder_for_heading_change(rel_deg) {
                     Some(d) => d,
                     None => find_root(
                         |d| self.angles.angles(d).map_or(f64::NAN, |(t, _)| t - rel_deg),
-                        lib.rudder_min_deg,
-                        lib.rudder_max_deg,
+                        lib.rudder_min_deg(),
+                        lib.rudder_max_deg(),
                         1e-9,
                     )
-                    .unwrap_or_else(|_| lib.fits.delta_of_theta.eval(rel_deg)),
+                    .unwrap_or_else(|_| lib.fits().delta_of_theta.eval(rel_deg)),
                 },
             };
-            (d.clamp(lib.rudder_min_deg, lib.rudder_max_deg), None)
+            (d.clamp(lib.rudder_min_deg(), lib.rudder_max_deg()), None)
         }
     }
 
@@ -69,7 +69,7 @@ impl Planner {
             let t = axes.to_world(r * deg_to_rad(a).sin(), r * deg_to_rad(a).cos());
             theta - wrap_180_deg(bearing_deg(&t, &dest) - pose.heading_deg)
         };
-        let root = heading_root(g, lib.rudder_min_deg, lib.rudder_max_deg)?;
+        let root = heading_root(g, lib.rudder_min_deg(), lib.rudder_max_deg())?;
         Some((root, self.angles.angles(root).map_or(f64::NAN, |x| x.0)))
     }
 
@@ -77,7 +77,7 @@ impl Planner {
     /// θ(α) the cell arrives with. `None` when no α in the library's range does.
     fn goal_alpha(&self, pose: &Pose) -> Option<f64> {
         let lib = &self.library;
-        let f = &lib.fits.theta_of_alpha;
+        let f = &lib.fits().theta_of_alpha;
         let (a_lo, a_hi) = f.fit.domain;
         let dest = self.destination();
         let r = self.radius_m;
@@ -99,19 +99,19 @@ impl Planner {
             }
         } else if let Some(alpha) = self.goal_alpha(pose) {
             let d = lib
-                .fits
+                .fits()
                 .delta_of_alpha
                 .eval(alpha)
-                .clamp(lib.rudder_min_deg, lib.rudder_max_deg);
-            let theta = lib.fits.theta_of_alpha.eval(alpha);
+                .clamp(lib.rudder_min_deg(), lib.rudder_max_deg());
+            let theta = lib.fits().theta_of_alpha.eval(alpha);
             return (d, StepReason::Goal, pose.heading_deg + theta);
         }
         // The destination needs more than a cell's 90°: the largest cell on its side first.
         let rel = wrap_180_deg(bearing_deg(&pose.point(), &self.destination()) - pose.heading_deg);
         let (d, side) = if rel >= 0.0 {
-            (lib.rudder_max_deg, Side::Starboard)
+            (lib.rudder_max_deg(), Side::Starboard)
         } else {
-            (lib.rudder_min_deg, Side::Port)
+            (lib.rudder_min_deg(), Side::Port)
         };
         let theta = if rel >= 0.0 {
             lib.heading_range_deg().1

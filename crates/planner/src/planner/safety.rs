@@ -1,6 +1,7 @@
 //! The per-cell safety checks of the step rule: a cell clear of the world, an escape from its
 //! end, the nearest safe rudder angle, and the final partial cell.
 
+use cgtc_cells::TrackPoint;
 use cgtc_cells::{Pose, WorldCell};
 
 use super::geometry::{closest_approach_on_track, cut_at_closest_approach};
@@ -12,7 +13,7 @@ impl Planner {
     /// plus the buffer, and out of every ship domain by the buffer: exactly, per segment of its
     /// track (closest approach in time to each ship, segment to circle for each obstacle, with
     /// the chord allowance), through the same [`World`] checks as the search and the audit.
-    pub(crate) fn safe(&self, track: &[[f64; 5]], t0: f64, buffer: f64) -> bool {
+    pub(crate) fn safe(&self, track: &[TrackPoint], t0: f64, buffer: f64) -> bool {
         self.world.track_is_clear(track, t0, buffer)
     }
 
@@ -22,7 +23,7 @@ impl Planner {
     fn has_escape(&self, cell: &WorldCell, t0: f64, buffer: f64) -> bool {
         let lib = &self.library;
         let t1 = t0 + cell.duration_s;
-        [0.0, lib.rudder_max_deg, lib.rudder_min_deg]
+        [0.0, lib.rudder_max_deg(), lib.rudder_min_deg()]
             .iter()
             .any(|d| {
                 lib.generate(&cell.end, *d)
@@ -41,15 +42,15 @@ impl Planner {
         buffer: f64,
     ) -> Option<(WorldCell, StepReason)> {
         let lib = &self.library;
-        let step = lib.settings.rudder_step_deg;
-        let span = lib.rudder_max_deg - lib.rudder_min_deg;
+        let step = lib.settings().rudder_step_deg;
+        let span = lib.rudder_max_deg() - lib.rudder_min_deg();
         let n = (span / step).ceil() as usize + 1;
         let mut candidates = vec![rudder];
         for k in 1..=n {
             for sign in [1.0, -1.0] {
                 let d = rudder + sign * step * k as f64;
-                if d >= lib.rudder_min_deg - 1e-9 && d <= lib.rudder_max_deg + 1e-9 {
-                    candidates.push(d.clamp(lib.rudder_min_deg, lib.rudder_max_deg));
+                if d >= lib.rudder_min_deg() - 1e-9 && d <= lib.rudder_max_deg() + 1e-9 {
+                    candidates.push(d.clamp(lib.rudder_min_deg(), lib.rudder_max_deg()));
                 }
             }
         }
@@ -97,7 +98,7 @@ impl Planner {
         }
         let lib = &self.library;
         let mut best: Option<(f64, WorldCell)> = None;
-        for cell in &lib.cells {
+        for cell in lib.cells() {
             let Ok(w) = lib.generate(pose, cell.rudder_deg) else {
                 continue;
             };

@@ -16,7 +16,7 @@ impl Planner {
         Plan::unaudited(
             &self.scenario,
             &self.vessel.name,
-            self.library.settings.checking_helm_gain_s,
+            self.library.settings().checking_helm_gain_s,
             steps,
             ended,
         )
@@ -41,11 +41,7 @@ impl Planner {
             release_t_s: t0 + cell.release_s,
             partial,
             reason,
-            track: cell
-                .track
-                .iter()
-                .map(|p| [t0 + p[0], p[1], p[2], p[3], p[4]])
-                .collect(),
+            track: cell.track.iter().map(|p| p.shifted_in_time(t0)).collect(),
         }
     }
 

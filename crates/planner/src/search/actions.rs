@@ -2,6 +2,7 @@
 //! (the eq. 8 cell, the straight run, the arrival).
 
 use cgtc_cells::Pose;
+use cgtc_cells::TrackPoint;
 use cgtc_mmg::frame::{bearing_rad, deg_to_rad, heading_unit, rad_to_deg, wrap_180_deg};
 use nalgebra::Vector2;
 
@@ -214,20 +215,20 @@ impl<'a> SearchPlanner<'a> {
             }
             // The run sampled every cell length, so that the rules see where ships pass abeam.
             let pieces = (run / ctx.r_m).ceil().max(1.0) as usize;
-            let rel: Vec<[f64; 5]> = cell
+            let rel: Vec<TrackPoint> = cell
                 .track
                 .iter()
                 .copied()
                 .chain((1..=pieces).map(|i| {
                     let f = i as f64 / pieces as f64;
                     let q = e + u * (run * f);
-                    [
+                    TrackPoint::new(
                         (t_e - t) + (t_d - t_e) * f,
                         q.x,
                         q.y,
                         cell.end.heading_deg,
                         0.0,
-                    ]
+                    )
                 }))
                 .collect();
             let (rc, _) = ctx.rules.cost(
@@ -279,7 +280,7 @@ impl<'a> SearchPlanner<'a> {
         let dest = self.world.destination();
         let tol = ARRIVAL_FRACTION * self.world.arrival_tolerance_m();
         for &k in &ctx.arrival_order {
-            let Some(w) = cut_at_closest_approach(lib.cells[k].lay_at(pose), &dest, tol) else {
+            let Some(w) = cut_at_closest_approach(lib.cells()[k].lay_at(pose), &dest, tol) else {
                 continue;
             };
             let len = track_length_m(&w.track);

@@ -55,9 +55,9 @@ impl<'a> SearchPlanner<'a> {
                 0.0
             } else if d <= lo || d >= hi {
                 if d < 0.0 {
-                    lib.rudder_min_deg
+                    lib.rudder_min_deg()
                 } else {
-                    lib.rudder_max_deg
+                    lib.rudder_max_deg()
                 }
             } else {
                 p.rudder_for_heading(d).0
@@ -102,12 +102,12 @@ impl<'a> SearchPlanner<'a> {
         let Ok(zero) = lib.interpolate(0.0) else {
             return None;
         };
-        let mut arrival_order: Vec<usize> = (0..lib.cells.len()).collect();
+        let mut arrival_order: Vec<usize> = (0..lib.cells().len()).collect();
         arrival_order.sort_by(|&a, &b| {
-            lib.cells[a]
+            lib.cells()[a]
                 .rudder_deg
                 .abs()
-                .total_cmp(&lib.cells[b].rudder_deg.abs())
+                .total_cmp(&lib.cells()[b].rudder_deg.abs())
         });
         // Heuristic: the straight distance less the tolerance, plus one turn penalty where the
         // destination cannot be reached without a steering action: the cells below the
@@ -117,7 +117,7 @@ impl<'a> SearchPlanner<'a> {
         let theta_free = [-thr, thr]
             .iter()
             .filter_map(|d| {
-                lib.angles(d.clamp(lib.rudder_min_deg, lib.rudder_max_deg))
+                lib.angles(d.clamp(lib.rudder_min_deg(), lib.rudder_max_deg()))
                     .ok()
             })
             .map(|(t, _)| t.abs())

@@ -41,6 +41,7 @@
 //! Bounds: an expansion budget and a wall-clock budget; "no plan within the budget" is told apart
 //! from "the open list ran empty" (the lattice holds no safe way).
 
+use cgtc_cells::TrackPoint;
 use std::collections::{BinaryHeap, HashMap, HashSet};
 use std::time::Instant;
 
@@ -370,7 +371,7 @@ pub fn plan_search(planner: &Planner) -> Result<Plan, PlanError> {
             );
         }
     }
-    let track: Vec<[f64; 5]> = plan
+    let track: Vec<TrackPoint> = plan
         .steps
         .iter()
         .flat_map(|s| s.track.iter().copied())

@@ -1,6 +1,7 @@
 //! The COLREGs duties of one plan as edge costs, each cell judged as [`crate::colregs::evaluate`]
 //! judges a whole track.
 
+use cgtc_cells::TrackPoint;
 use cgtc_mmg::frame::{deg_to_rad, heading_unit, wrap_180_deg};
 use nalgebra::{Point2, Vector2};
 
@@ -52,7 +53,7 @@ impl Rules {
         &self,
         world: &World,
         acted: u8,
-        track: &[[f64; 5]],
+        track: &[TrackPoint],
         origin_s: f64,
         h0_deg: f64,
         h1_deg: f64,
@@ -61,19 +62,19 @@ impl Rules {
             return (0.0, acted);
         }
         let st = &self.settings;
-        let t0 = origin_s + track[0][0];
-        let a0 = Point2::new(track[0][1], track[0][2]);
+        let t0 = origin_s + track[0].t_s;
+        let a0 = Point2::new(track[0].x_east_m, track[0].y_north_m);
         // An action as the evaluator detects it: some sample off the start heading by at least
         // `detect_deg`; its size the end heading's deviation, which must clear the substantial
         // threshold by [`ALTERATION_PLANNING_MARGIN_DEG`] for the sailed (re-simulated) track
         // to clear it too.
         let dev = wrap_180_deg(h1_deg - self.psi0_deg);
         // The headings of one piece are continuous (unwrapped): one wrap for its first sample.
-        let base = wrap_180_deg(track[0][3] - self.psi0_deg) - track[0][3];
+        let base = wrap_180_deg(track[0].heading_deg - self.psi0_deg) - track[0].heading_deg;
         let reach = track
             .iter()
             .map(|p| {
-                let d = base + p[3];
+                let d = base + p.heading_deg;
                 if d.abs() > 180.0 {
                     wrap_180_deg(d).abs()
                 } else {
@@ -104,12 +105,15 @@ impl Rules {
                 // order (the rudder ramps up from the cell's start), on that sample's heading.
                 let begin = track
                     .iter()
-                    .find(|p| p[4].abs() >= colregs::RUDDER_ORDER_DEG)
+                    .find(|p| p.rudder_deg.abs() >= colregs::RUDDER_ORDER_DEG)
                     .unwrap_or(&track[0]);
-                let (tb, ab) = (origin_s + begin[0], Point2::new(begin[1], begin[2]));
+                let (tb, ab) = (
+                    origin_s + begin.t_s,
+                    Point2::new(begin.x_east_m, begin.y_north_m),
+                );
                 let q = s.position_at(tb) - ab;
                 let range = q.norm();
-                let own_v = heading_unit(deg_to_rad(begin[3])) * self.speed_mps;
+                let own_v = heading_unit(deg_to_rad(begin.heading_deg)) * self.speed_mps;
                 let tcpa = colregs::cpa(&q, &(s.velocity - own_v)).1;
                 match kind.role() {
                     Role::GiveWay => {
@@ -134,7 +138,7 @@ impl Rules {
                             &self.classes,
                             j,
                             &ab,
-                            begin[3],
+                            begin.heading_deg,
                             self.speed_mps,
                             tb,
                             st,
@@ -185,22 +189,27 @@ impl Rules {
                     // The closest approach in this piece: the first sample pair across which
                     // the range stops closing; the other ship's side there, on the own heading
                     // of the pair's first sample.
-                    let rate = |p: &[f64; 5]| {
-                        let t = origin_s + p[0];
-                        let r = Point2::new(p[1], p[2]) - s.position_at(t);
-                        r.dot(&(heading_unit(deg_to_rad(p[3])) * self.speed_mps - s.velocity))
+                    let rate = |p: &TrackPoint| {
+                        let t = origin_s + p.t_s;
+                        let r = Point2::new(p.x_east_m, p.y_north_m) - s.position_at(t);
+                        r.dot(
+                            &(heading_unit(deg_to_rad(p.heading_deg)) * self.speed_mps
+                                - s.velocity),
+                        )
                     };
                     let at = track
                         .windows(2)
                         .find(|w| rate(&w[0]) <= 0.0 && rate(&w[1]) > 0.0);
                     if let Some(w) = at {
-                        let (pa, pb) =
-                            (Point2::new(w[0][1], w[0][2]), Point2::new(w[1][1], w[1][2]));
-                        let (ta, tb) = (origin_s + w[0][0], origin_s + w[1][0]);
+                        let (pa, pb) = (
+                            Point2::new(w[0].x_east_m, w[0].y_north_m),
+                            Point2::new(w[1].x_east_m, w[1].y_north_m),
+                        );
+                        let (ta, tb) = (origin_s + w[0].t_s, origin_s + w[1].t_s);
                         let (_, tc) = closest_approach(&pa, &pb, ta, tb, &s.start, &s.velocity);
                         let f = if tb > ta { (tc - ta) / (tb - ta) } else { 0.0 };
                         let own = pa + (pb - pa) * f;
-                        let u = heading_unit(deg_to_rad(w[0][3]));
+                        let u = heading_unit(deg_to_rad(w[0].heading_deg));
                         let q = s.position_at(tc) - own;
                         if q.dot(&Vector2::new(u.y, -u.x)) > 0.0 {
                             cost += st.wrong_side_weight * self.r_m;

@@ -2,6 +2,7 @@
 //! straight run, each clear of the world or not.
 
 use super::*;
+use cgtc_cells::TrackPoint;
 
 /// Segments per piece in the ship test of [`World::track_is_clear_with`]: a piece's bounding
 /// circle is tried before its segments (a cell of 60 segments makes 8 pieces).
@@ -53,7 +54,7 @@ impl World {
     /// from absolute time `t0_s`) keeps out of every obstacle by the clearance plus `buffer_m`
     /// and out of every ship's domain sum by `buffer_m`, exactly per segment, with the chord
     /// allowance. A track of one sample is checked as a point.
-    pub fn track_is_clear(&self, track: &[[f64; 5]], t0_s: f64, buffer_m: f64) -> bool {
+    pub fn track_is_clear(&self, track: &[TrackPoint], t0_s: f64, buffer_m: f64) -> bool {
         self.track_is_clear_with(track, None, t0_s, buffer_m)
     }
 
@@ -63,7 +64,7 @@ impl World {
     /// motion keeps chords and heading changes), or computed when `None`.
     pub fn track_is_clear_with(
         &self,
-        track: &[[f64; 5]],
+        track: &[TrackPoint],
         allow: Option<&[f64]>,
         t0_s: f64,
         buffer_m: f64,
@@ -73,14 +74,14 @@ impl World {
             return true;
         };
         let (mut lo, mut hi) = (
-            Point2::new(first[1], first[2]),
-            Point2::new(first[1], first[2]),
+            Point2::new(first.x_east_m, first.y_north_m),
+            Point2::new(first.x_east_m, first.y_north_m),
         );
         for p in track {
-            lo.x = lo.x.min(p[1]);
-            lo.y = lo.y.min(p[2]);
-            hi.x = hi.x.max(p[1]);
-            hi.y = hi.y.max(p[2]);
+            lo.x = lo.x.min(p.x_east_m);
+            lo.y = lo.y.min(p.y_north_m);
+            hi.x = hi.x.max(p.x_east_m);
+            hi.y = hi.y.max(p.y_north_m);
         }
         // A bound on every segment's chord allowance for the coarse tests (the allowance grows
         // with the chord and the heading change, and every operation of it rounds
@@ -92,8 +93,11 @@ impl World {
             None if track.len() > 1 => {
                 let (mut chord2, mut turn) = (0.0f64, 0.0f64);
                 for w in track.windows(2) {
-                    chord2 = chord2.max((w[1][1] - w[0][1]).powi(2) + (w[1][2] - w[0][2]).powi(2));
-                    turn = turn.max((w[1][3] - w[0][3]).abs());
+                    chord2 = chord2.max(
+                        (w[1].x_east_m - w[0].x_east_m).powi(2)
+                            + (w[1].y_north_m - w[0].y_north_m).powi(2),
+                    );
+                    turn = turn.max((w[1].heading_deg - w[0].heading_deg).abs());
                 }
                 chord_allowance_m(chord2.sqrt(), turn)
             }
@@ -104,13 +108,16 @@ impl World {
         let n_seg = track.len().saturating_sub(1).max(1);
         let seg = |i: usize| -> Seg {
             let (p, q) = (&track[i], &track[(i + 1).min(track.len() - 1)]);
-            let (pa, pb) = (Point2::new(p[1], p[2]), Point2::new(q[1], q[2]));
+            let (pa, pb) = (
+                Point2::new(p.x_east_m, p.y_north_m),
+                Point2::new(q.x_east_m, q.y_north_m),
+            );
             let allowance = match allow {
                 _ if track.len() == 1 => Allowance::Given(0.0),
                 Some(a) => Allowance::Given(a[i]),
-                None => Allowance::Turn(q[3] - p[3]),
+                None => Allowance::Turn(q.heading_deg - p.heading_deg),
             };
-            Seg::new(pa, pb, t0_s + p[0], t0_s + q[0], allowance)
+            Seg::new(pa, pb, t0_s + p.t_s, t0_s + q.t_s, allowance)
         };
         // `d` keeps `keep` plus the segment's allowance: surely so when it keeps `keep` plus
         // the bound on every allowance, else the segment's own is formed (once per segment,
@@ -156,7 +163,7 @@ impl World {
         if !clear_of_discs {
             return false;
         }
-        let t_end = t0_s + track.last().map_or(0.0, |p| p[0]);
+        let t_end = t0_s + track.last().map_or(0.0, |p| p.t_s);
         let c = Point2::new(0.5 * (lo.x + hi.x), 0.5 * (lo.y + hi.y));
         let half = 0.5 * (hi - lo).norm();
         let mid_t = 0.5 * (t0_s + t_end);
@@ -173,12 +180,12 @@ impl World {
                 let last = (first + SHIP_CHUNK).min(n_seg);
                 let samples = &track[first..=last.min(track.len() - 1)];
                 let (mut clo, mut chi) = (
-                    Point2::new(samples[0][1], samples[0][2]),
-                    Point2::new(samples[0][1], samples[0][2]),
+                    Point2::new(samples[0].x_east_m, samples[0].y_north_m),
+                    Point2::new(samples[0].x_east_m, samples[0].y_north_m),
                 );
                 for p in samples {
-                    clo = Point2::new(clo.x.min(p[1]), clo.y.min(p[2]));
-                    chi = Point2::new(chi.x.max(p[1]), chi.y.max(p[2]));
+                    clo = Point2::new(clo.x.min(p.x_east_m), clo.y.min(p.y_north_m));
+                    chi = Point2::new(chi.x.max(p.x_east_m), chi.y.max(p.y_north_m));
                 }
                 let (ta, tb) = (seg(first).ta, seg(last - 1).tb);
                 let cc = Point2::new(0.5 * (clo.x + chi.x), 0.5 * (clo.y + chi.y));
@@ -257,8 +264,8 @@ impl World {
         buffer_m: f64,
     ) -> bool {
         let track = [
-            [0.0, a.x, a.y, heading_deg, 0.0],
-            [t_b - t_a, b.x, b.y, heading_deg, 0.0],
+            TrackPoint::new(0.0, a.x, a.y, heading_deg, 0.0),
+            TrackPoint::new(t_b - t_a, b.x, b.y, heading_deg, 0.0),
         ];
         self.track_is_clear(&track, t_a, buffer_m)
     }

@@ -2,25 +2,29 @@
 //! motions, the chord allowance of a sampled arc, and a track's segments.
 
 use super::*;
+use cgtc_cells::TrackPoint;
 
 /// A piece of track between two samples: start, end, their absolute times (s), chord allowance (m).
 pub(super) type Segment = (Point2<f64>, Point2<f64>, f64, f64, f64);
 
 /// The segments of a track laid from `t0_s`, each with its chord allowance; a track of one
 /// sample is one point (no allowance: nothing is interpolated).
-pub(super) fn segments(track: &[[f64; 5]], t0_s: f64) -> Vec<Segment> {
+pub(super) fn segments(track: &[TrackPoint], t0_s: f64) -> Vec<Segment> {
     match track {
         [] => Vec::new(),
         [p] => {
-            let q = Point2::new(p[1], p[2]);
-            vec![(q, q, t0_s + p[0], t0_s + p[0], 0.0)]
+            let q = Point2::new(p.x_east_m, p.y_north_m);
+            vec![(q, q, t0_s + p.t_s, t0_s + p.t_s, 0.0)]
         }
         _ => track
             .windows(2)
             .map(|w| {
-                let (a, b) = (Point2::new(w[0][1], w[0][2]), Point2::new(w[1][1], w[1][2]));
-                let allow = chord_allowance_m((b - a).norm(), w[1][3] - w[0][3]);
-                (a, b, t0_s + w[0][0], t0_s + w[1][0], allow)
+                let (a, b) = (
+                    Point2::new(w[0].x_east_m, w[0].y_north_m),
+                    Point2::new(w[1].x_east_m, w[1].y_north_m),
+                );
+                let allow = chord_allowance_m((b - a).norm(), w[1].heading_deg - w[0].heading_deg);
+                (a, b, t0_s + w[0].t_s, t0_s + w[1].t_s, allow)
             })
             .collect(),
     }

@@ -1,6 +1,7 @@
 //! The exact smallest margins of a track to every obstacle and ship, by branch and bound.
 
 use super::*;
+use cgtc_cells::TrackPoint;
 
 /// The smallest margins of a track against a world: per obstacle (distance to its circle minus
 /// the clearance) and per ship (distance minus the sum of domains), exact per segment, with the
@@ -23,7 +24,7 @@ impl World {
     /// distance, less the ship's travel over the span and the allowance) is not below the best
     /// distance found so far cannot hold a smaller one and is skipped. The result is the
     /// minimum over every segment, the same numbers as measuring each one.
-    pub fn margins(&self, track: &[[f64; 5]]) -> Margins {
+    pub fn margins(&self, track: &[TrackPoint]) -> Margins {
         let segs = segments(track, 0.0);
         let pieces: Vec<Piece> = segs
             .chunks(MARGIN_PIECE)

@@ -16,6 +16,7 @@
 //! A uniform grid rather than an R-tree (`rstar`): the discs of one scenario are of one scale and
 //! a query box is about one bucket, so a grid answers in O(1) with no dependency.
 
+use cgtc_cells::TrackPoint;
 use cgtc_mmg::frame::{deg_to_rad, heading_unit};
 use nalgebra::{Point2, Vector2};
 
@@ -37,10 +38,13 @@ pub use margins::Margins;
 pub const SAMPLE_ALONG_TRACK_ALLOWANCE_M: f64 = 0.05;
 
 /// Length of a track's polyline (m).
-pub(crate) fn track_length_m(track: &[[f64; 5]]) -> f64 {
+pub(crate) fn track_length_m(track: &[TrackPoint]) -> f64 {
     track
         .windows(2)
-        .map(|w| ((w[1][1] - w[0][1]).powi(2) + (w[1][2] - w[0][2]).powi(2)).sqrt())
+        .map(|w| {
+            ((w[1].x_east_m - w[0].x_east_m).powi(2) + (w[1].y_north_m - w[0].y_north_m).powi(2))
+                .sqrt()
+        })
         .sum()
 }
 

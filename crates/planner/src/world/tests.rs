@@ -1,13 +1,9 @@
 use super::*;
 
-/// A seeded stream of uniform numbers in [0, 1) (Knuth's 64-bit LCG, the top 53 bits).
-fn uniform(mut seed: u64) -> impl FnMut() -> f64 {
-    move || {
-        seed = seed
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
-        (seed >> 11) as f64 / (1u64 << 53) as f64
-    }
+/// A seeded stream of uniform numbers in [0, 1) (Knuth's 64-bit LCG, `cgtc-testkit`).
+fn uniform(seed: u64) -> impl FnMut() -> f64 {
+    let mut g = cgtc_testkit::Lcg64::new(seed);
+    move || g.uniform()
 }
 
 #[test]
@@ -81,7 +77,7 @@ fn margins_by_branch_and_bound_are_the_minimum_over_every_segment() {
             h += 8.0 * (next() - 0.5);
             x += 12.0 * deg_to_rad(h).sin();
             y += 12.0 * deg_to_rad(h).cos();
-            track.push([2.0 * k as f64, x, y, h, 0.0]);
+            track.push(TrackPoint::new(2.0 * k as f64, x, y, h, 0.0));
         }
         let m = w.margins(&track);
         let segs = segments(&track, 0.0);
@@ -139,7 +135,7 @@ fn track_checks_agree_with_every_segment_tried() {
             let turn = 6.0 * (next() - 0.5);
             let mut track = Vec::new();
             for i in 0..n {
-                track.push([5.0 * i as f64, x, y, h, 0.0]);
+                track.push(TrackPoint::new(5.0 * i as f64, x, y, h, 0.0));
                 h += turn;
                 x += 10.0 * deg_to_rad(h).sin();
                 y += 10.0 * deg_to_rad(h).cos();
@@ -163,7 +159,11 @@ fn track_checks_agree_with_every_segment_tried() {
                 assert_eq!(got, brute, "case {case}, track {k}, {n} samples, {allow:?}");
                 // A track whose end is blocked is never clear.
                 let last = track[n - 1];
-                if w.point_is_blocked(&Point2::new(last[1], last[2]), t0 + last[0], buffer) {
+                if w.point_is_blocked(
+                    &Point2::new(last.x_east_m, last.y_north_m),
+                    t0 + last.t_s,
+                    buffer,
+                ) {
                     assert!(!brute, "case {case}, track {k}: blocked end, clear track");
                     ends_blocked += 1;
                 }

@@ -34,15 +34,15 @@ fn the_turn_radius_is_half_a_steady_turning_diameter() {
     // The second method: the turning-circle test itself, at the library's largest |δ| to
     // starboard, with the propeller rate held; the bound takes the least of four, so at most
     // this, and a ship that turns at all turns within a few of its lengths.
-    let v = cgtc_mmg::Vessel::load(&l.vessel).expect("vessel");
+    let v = cgtc_mmg::Vessel::load(l.vessel()).expect("vessel");
     let sim =
         cgtc_mmg::Simulator::constant_rate(cgtc_mmg::Ship::new(v).expect("ship")).expect("sim");
-    let t = sim.turning_circle(l.rudder_max_deg).expect("turn");
+    let t = sim.turning_circle(l.rudder_max_deg()).expect("turn");
     assert!(rho <= 0.5 * t.steady_turning_diameter_m + 1e-9, "{rho} m");
     assert!(
-        rho > 0.0 && rho < 5.0 * l.lpp_m,
+        rho > 0.0 && rho < 5.0 * l.lpp_m(),
         "{rho} m for L = {} m",
-        l.lpp_m
+        l.lpp_m()
     );
 }
 
@@ -85,21 +85,6 @@ fn the_clearance_grows_the_discs() {
         "{} vs {want}",
         b.visibility_m
     );
-}
-
-/// SplitMix64, for seeded fields without a dependency.
-struct Mix(u64);
-impl Mix {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next()
-    }
 }
 
 /// True when the segment a–b keeps out of every open disc (the projection, written out).
@@ -171,7 +156,7 @@ fn three_hundred_circles_bound_below_safe_polylines_and_close_to_a_lattice_path(
     // 300 circles in a 20 km square. Safe polylines: the way round the square's corners and the
     // lattice path. The bound is at most each, at least the straight line, and within the
     // lattice's few per cent of its path.
-    let mut g = Mix(5);
+    let mut g = cgtc_testkit::SplitMix64::new(5);
     let circles: Vec<Circle> = (0..300)
         .map(|_| Circle {
             center: Point2::new(g.range(-1e4, 1e4), g.range(0.0, 2e4)),
@@ -217,7 +202,7 @@ fn planned_paths_are_never_shorter_than_the_bound_to_their_end() {
             .steps
             .last()
             .and_then(|st| st.track.last())
-            .map(|p| Point2::new(p[1], p[2]))
+            .map(|p| Point2::new(p.x_east_m, p.y_north_m))
             .expect("a track");
         let world = World::new(&s, 600.0, 600.0);
         let b = lower_bound(&world, &start_pose(&s), &end, rho).expect("bound");

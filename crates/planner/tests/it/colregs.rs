@@ -22,6 +22,7 @@
 use cgtc_planner::colregs::{
     classify, classify_bearings, cpa, crossing_of_course_line, evaluate, relative_bearings,
 };
+use cgtc_planner::TrackPoint;
 use cgtc_planner::{ColregsSettings, EncounterKind, MovingShip, Passed, Role, Violation, World};
 use nalgebra::{Point2, Vector2};
 
@@ -64,8 +65,8 @@ fn world(ships: &[MovingShip]) -> World {
 /// The own track: from the origin heading 000 at [`SPEED`], a sample every [`DT`] up to `end_s`;
 /// at each `(t, heading)` of `turns` the heading becomes `heading` at that sample (the leg up to
 /// it is sailed on the old heading), and that sample carries a ±20° rudder marker.
-fn track(turns: &[(f64, f64)], end_s: f64) -> Vec<[f64; 5]> {
-    let mut out = vec![[0.0; 5]];
+fn track(turns: &[(f64, f64)], end_s: f64) -> Vec<TrackPoint> {
+    let mut out = vec![TrackPoint::new(0.0, 0.0, 0.0, 0.0, 0.0)];
     let (mut x, mut y, mut h) = (0.0_f64, 0.0_f64, 0.0_f64);
     let n = (end_s / DT).round() as usize;
     for k in 1..=n {
@@ -78,7 +79,7 @@ fn track(turns: &[(f64, f64)], end_s: f64) -> Vec<[f64; 5]> {
             rudder = 20.0_f64.copysign(change);
             h = new;
         }
-        out.push([t, x, y, h, rudder]);
+        out.push(TrackPoint::new(t, x, y, h, rudder));
     }
     out
 }
@@ -90,7 +91,7 @@ fn track(turns: &[(f64, f64)], end_s: f64) -> Vec<[f64; 5]> {
 /// every range at an action is the same; the later legs are shifted by the difference of the
 /// chord and the corner, which moves each distance by a few metres (recomputed with the same
 /// closed-form DCPA on the shifted leg).
-fn arc_track(turns: &[(f64, f64)], end_s: f64) -> Vec<[f64; 5]> {
+fn arc_track(turns: &[(f64, f64)], end_s: f64) -> Vec<TrackPoint> {
     let turn_at = |t: f64| {
         turns
             .iter()
@@ -98,7 +99,7 @@ fn arc_track(turns: &[(f64, f64)], end_s: f64) -> Vec<[f64; 5]> {
             .map(|&(_, h)| h)
     };
     let wrap = |d: f64| (d + 540.0).rem_euclid(360.0) - 180.0;
-    let mut out = vec![[0.0; 5]];
+    let mut out = vec![TrackPoint::new(0.0, 0.0, 0.0, 0.0, 0.0)];
     let (mut x, mut y, mut h) = (0.0_f64, 0.0_f64, 0.0_f64);
     let n = (end_s / DT).round() as usize;
     for k in 1..=n {
@@ -116,7 +117,7 @@ fn arc_track(turns: &[(f64, f64)], end_s: f64) -> Vec<[f64; 5]> {
             y += SPEED * DT * h.to_radians().cos();
         }
         let rudder = turn_at(t).map_or(0.0, |new| 20.0_f64.copysign(wrap(new - h)));
-        out.push([t, x, y, h, rudder]);
+        out.push(TrackPoint::new(t, x, y, h, rudder));
     }
     out
 }
@@ -219,7 +220,7 @@ struct Want {
 
 /// Evaluates `track` against `ships` with the default settings and checks the report on ship
 /// `j` against `want`; all mismatches are listed at once.
-fn check(ships: &[MovingShip], track: &[[f64; 5]], j: usize, want: Want) {
+fn check(ships: &[MovingShip], track: &[TrackPoint], j: usize, want: Want) {
     let w = world(ships);
     let reports = evaluate(&w, track, SPEED, &ColregsSettings::default());
     let r = reports
@@ -908,7 +909,7 @@ fn a_helm_order_in_the_first_sample_begins_the_action_at_the_start() {
     // As the at-once case, with the rudder marker already on the sample at t = 0 (the order
     // given at the start, the heading changing by the next sample): the action begins at 0 s.
     let mut t = track(&[(5.0, 90.0)], 600.0);
-    t[0][4] = 20.0;
+    t[0].rudder_deg = 20.0;
     let w = Want {
         kind: EncounterKind::CrossingGiveWay,
         cpa0: (0.0, 80.0),
@@ -1178,7 +1179,7 @@ fn far_port_ship() -> MovingShip {
 /// the far ship: at 530 s p = (−3350, 3350), range 4737.615 > 400 and TCPA 33500/50 = 670 s >
 /// 300 s (not permitted on its own); after the turn w = (1.4645, −3.5355), τ* = 1143.76 s,
 /// DCPA 6937.8/3.8268 = 1813.007 m.
-fn turn_at_530() -> Vec<[f64; 5]> {
+fn turn_at_530() -> Vec<TrackPoint> {
     track(&[(530.0, 45.0)], 2400.0)
 }
 

@@ -10,7 +10,7 @@ const CARRIED_TURN_DEG: f64 = 0.05;
 #[test]
 fn every_initial_heading_reaches_a_destination_8r_away() {
     let l = lib();
-    let r = l.settings.radius_m;
+    let r = l.settings().radius_m;
     // Destination at bearing 37° (the paper's Table 1 geometry), 8 R away.
     let b = 37f64.to_radians();
     let dest = (8.0 * r * b.sin(), 8.0 * r * b.cos());
@@ -36,7 +36,8 @@ fn every_initial_heading_reaches_a_destination_8r_away() {
                 s.heading_change_deg
             );
             assert!(
-                s.rudder_deg >= l.rudder_min_deg - 1e-9 && s.rudder_deg <= l.rudder_max_deg + 1e-9
+                s.rudder_deg >= l.rudder_min_deg() - 1e-9
+                    && s.rudder_deg <= l.rudder_max_deg() + 1e-9
             );
         }
         // Arrival within the tolerance, and a sane number of steps (8 R needs about 8 cells,

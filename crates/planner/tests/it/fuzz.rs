@@ -34,21 +34,8 @@ fn seed() -> u64 {
         .unwrap_or(0x00f0_22ed)
 }
 
-/// SplitMix64: the same cases on every run of a seed.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n.max(1) as u64) as usize
-    }
-}
+/// SplitMix64 (`cgtc-testkit`): the same cases on every run of a seed.
+type Rng = cgtc_testkit::SplitMix64;
 
 const SPECIALS: [&str; 16] = [
     "NaN",
@@ -224,7 +211,10 @@ fn plan_and_check(s: &Scenario, kind: PlannerKind, what: &str) {
     let lib = std::sync::Arc::new(crate::lib());
     match plan_with(kind, s.clone(), lib.clone(), what) {
         Ok(p) if p.status == Status::Reached => {
-            let domain = s.own_ship.domain_radius_m.unwrap_or(lib.settings.radius_m);
+            let domain = s
+                .own_ship
+                .domain_radius_m
+                .unwrap_or(lib.settings().radius_m);
             let bad = closed_form_violations(s, &p, domain);
             assert!(bad.is_empty(), "{what} ({kind:?}): false safe: {bad:?}");
         }
@@ -237,7 +227,7 @@ fn plan_and_check(s: &Scenario, kind: PlannerKind, what: &str) {
 #[test]
 fn mutated_scenarios_are_refused_or_planned_safely() {
     let seeds = seeds();
-    let mut rng = Rng(seed());
+    let mut rng = Rng::new(seed());
     let (mut accepted, mut refused) = (0, 0);
     for case in 0..cases() {
         let base = &seeds[rng.below(seeds.len())];
@@ -310,12 +300,12 @@ const TOKENS: [&str; 24] = [
 fn raw_bytes(rng: &mut Rng) -> Vec<u8> {
     let n = rng.below(400);
     if rng.below(2) == 0 {
-        (0..n).map(|_| (rng.next() & 0xff) as u8).collect()
+        (0..n).map(|_| (rng.next_u64() & 0xff) as u8).collect()
     } else {
         let mut v = Vec::new();
         while v.len() < n {
             if rng.below(4) == 0 {
-                v.push((rng.next() & 0xff) as u8);
+                v.push((rng.next_u64() & 0xff) as u8);
             } else {
                 v.extend_from_slice(TOKENS[rng.below(TOKENS.len())].as_bytes());
             }
@@ -326,7 +316,7 @@ fn raw_bytes(rng: &mut Rng) -> Vec<u8> {
 
 #[test]
 fn raw_bytes_never_panic_any_parser() {
-    let mut rng = Rng(seed() ^ 0x00ba_d0b5);
+    let mut rng = Rng::new(seed() ^ 0x00ba_d0b5);
     for case in 0..cases() * 20 {
         let bytes = raw_bytes(&mut rng);
         let text = String::from_utf8_lossy(&bytes).into_owned();
@@ -395,7 +385,10 @@ fn the_corpus_of_hostile_inputs_gives_the_documented_outcomes() {
                 for kind in [PlannerKind::Search, PlannerKind::Step] {
                     let p = plan_with(kind, s.clone(), lib.clone(), &name).expect("plans");
                     assert_eq!(p.status, Status::Reached, "{name} ({kind:?}): {}", p.reason);
-                    let domain = s.own_ship.domain_radius_m.unwrap_or(lib.settings.radius_m);
+                    let domain = s
+                        .own_ship
+                        .domain_radius_m
+                        .unwrap_or(lib.settings().radius_m);
                     assert_eq!(closed_form_violations(&s, &p, domain), Vec::<String>::new());
                 }
             }

@@ -1,5 +1,6 @@
 //! Scenarios in latitude/longitude and plans as GeoJSON.
 
+use cgtc_planner::TrackPoint;
 use cgtc_planner::{plan_geojson, plan_with, GeoFrame, LatLon, PlanError, PlannerKind, Scenario};
 use serde_json::Value;
 
@@ -269,7 +270,7 @@ fn the_geojson_of_a_geographic_plan_is_valid_and_lies_on_the_plan() {
         .and_then(|f| f.iter().find(|f| f["properties"]["kind"] == "track"))
         .expect("a track");
     let coords = track["geometry"]["coordinates"].as_array().expect("coords");
-    let points: Vec<&[f64; 5]> = plan.steps.iter().flat_map(|s| s.track.iter()).collect();
+    let points: Vec<&TrackPoint> = plan.steps.iter().flat_map(|s| s.track.iter()).collect();
     assert_eq!(coords.len(), points.len());
     assert_eq!(
         track["properties"]["t_s"].as_array().map(Vec::len),
@@ -281,7 +282,10 @@ fn the_geojson_of_a_geographic_plan_is_valid_and_lies_on_the_plan() {
             lat_deg: c[1].as_f64().expect("lat"),
         };
         let (x, y) = frame.to_plane(q).expect("plane");
-        assert!((x - p[1]).hypot(y - p[2]) < 2e-3, "{x} {y} vs {p:?}");
+        assert!(
+            (x - p.x_east_m).hypot(y - p.y_north_m) < 2e-3,
+            "{x} {y} vs {p:?}"
+        );
     }
     // One cell end per step, every obstacle and ship present.
     let kinds: Vec<&str> = doc["features"]

@@ -1,11 +1,12 @@
 //! A ship domain grazed by 1 m, between two samples: the exact check sees it, by geometry.
 
+use cgtc_planner::TrackPoint;
 use cgtc_planner::{MovingShip, World};
 
 /// The own track: straight north from the origin at 6 m/s, sampled only every 100 s.
-fn coarse_track() -> Vec<[f64; 5]> {
+fn coarse_track() -> Vec<TrackPoint> {
     (0..=3)
-        .map(|k| [100.0 * f64::from(k), 0.0, 600.0 * f64::from(k), 0.0, 0.0])
+        .map(|k| TrackPoint::new(100.0 * f64::from(k), 0.0, 600.0 * f64::from(k), 0.0, 0.0))
         .collect()
 }
 

@@ -64,7 +64,7 @@ fn around_one_disc_two_turns_and_a_length_between_the_geometric_bounds() {
     let (d, r) = (6000.0, 1200.0);
     let s = one_obstacle(d, r);
     let clearance = s.settings.clearance_m;
-    let radius = lib().settings.radius_m;
+    let radius = lib().settings().radius_m;
     let plan = plan_scenario(s.clone(), Some(lib()), "one disc").expect("plan");
     assert_eq!(plan.status, Status::Reached, "{}", plan.reason);
     assert!(independent_check(&s, &plan, radius).is_empty());
@@ -99,7 +99,7 @@ fn around_one_disc_two_turns_and_a_length_between_the_geometric_bounds() {
 #[test]
 fn on_the_paper_like_field_fewer_turns_than_the_tangent_rule() {
     let s = bundled_scenario("multi-obstacle").expect("bundled");
-    let radius = lib().settings.radius_m;
+    let radius = lib().settings().radius_m;
     let mut t = s.clone();
     t.settings.heading_rule = HeadingRule::Tangent;
     let la = plan_scenario(s.clone(), Some(lib()), "look-ahead").expect("plan");

@@ -11,7 +11,7 @@ fn an_open_water_route_has_no_commands_for_negligible_rudders() {
     let l = lib();
     // Straight north, 30 R: every cell after the first is a straight open-water cell.
     let plan = plan_scenario(
-        free(0.0, (0.0, 30.0 * l.settings.radius_m)),
+        free(0.0, (0.0, 30.0 * l.settings().radius_m)),
         Some(l),
         "open",
     )

@@ -1,6 +1,7 @@
 //! The search planner: the bundled scenarios, the paper's "no steering without a risk", exact
 //! checks against a fast ship between samples, budgets, bad settings.
 
+use cgtc_planner::TrackPoint;
 use cgtc_planner::{
     plan_search, FailureReason, MovingShip, Obstacle, Planner, Scenario, SearchOutcome,
     SearchPhase, SearchPlanner, Status, World,
@@ -50,7 +51,7 @@ fn a_fast_ship_between_two_samples_is_seen() {
     // 1.7 m from the own ship (the distance of the defect report) between two 2-s samples of
     // a cell. Own speed V: the own ship is at (0, 6000) at t = 6000 / V; the ship moves west
     // along y = 6001.7 and is at x = 0 at that time.
-    let v = lib().speed_mps;
+    let v = lib().speed_mps();
     let t = 6000.0 / v;
     let mut s = free(0.0, (0.0, 12000.0));
     s.own_ship.domain_radius_m = Some(1.0);
@@ -67,7 +68,10 @@ fn a_fast_ship_between_two_samples_is_seen() {
     // 1.7 · 40 / √(40² + V²) < 2 m, and the margin reports it less the 0.05 m along-track
     // allowance of the checks.
     let world = World::new(&s, 1.0, 600.0);
-    let track = [[0.0, 0.0, 0.0, 0.0, 0.0], [2.0 * t, 0.0, 12000.0, 0.0, 0.0]];
+    let track = [
+        TrackPoint::new(0.0, 0.0, 0.0, 0.0, 0.0),
+        TrackPoint::new(2.0 * t, 0.0, 12000.0, 0.0, 0.0),
+    ];
     assert!(!world.track_is_clear(&track, 0.0, 0.0));
     let m = world.margins(&track);
     let want =
@@ -273,7 +277,7 @@ fn a_start_inside_the_planning_margin_is_refused_and_one_just_outside_is_planned
     // first-cell margin (start_margin_m: 1 % of R plus 0.2 % of R three times over, 9.6 m for
     // R = 600 m) the planner refuses the scenario naming the obstacle; 0.5 m beyond it, both
     // planners leave (the way ahead is open water).
-    let r = lib().settings.radius_m;
+    let r = lib().settings().radius_m;
     let margin = cgtc_planner::start_margin_m(r);
     let want = r * (0.01 + 3.0 * 0.002);
     assert!((margin - want).abs() < 1e-9, "{margin} vs {want}");
@@ -389,7 +393,7 @@ fn a_plan_far_longer_than_the_bound_is_shortened_with_more_turns() {
         let lb = cgtc_planner::bounds::lower_bound(
             &world,
             &start,
-            &nalgebra::Point2::new(end[1], end[2]),
+            &nalgebra::Point2::new(end.x_east_m, end.y_north_m),
             radius_m,
         )
         .expect("bound");

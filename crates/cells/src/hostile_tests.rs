@@ -1,5 +1,5 @@
-//! Hostile libraries: the bundled library edited in many ways with its checksum recomputed the
-//! way the loader checks it, so only the structural validation stands between the edit and the
+//! Hostile libraries (unit tests, since only the crate can edit a library): the bundled
+//! library edited in many ways with its checksum recomputed the way the loader checks it, so only the structural validation stands between the edit and the
 //! generator. Every broken invariant must be a typed [`CellError::InvalidLibrary`] naming the
 //! field, and no library the parser accepts may panic, on load or in use.
 //!
@@ -8,18 +8,8 @@
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::OnceLock;
 
-use cgtc_cells::{CellError, CellLibrary, Pose, BUNDLED};
-
-/// FNV-1a 64 of `bytes` as 16 hexadecimal digits: the library's content checksum, written out
-/// here so that the test reseals an edited library without the crate's own code.
-fn fnv1a_hex(bytes: &[u8]) -> String {
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for b in bytes {
-        h ^= u64::from(*b);
-        h = h.wrapping_mul(0x0000_0100_0000_01b3);
-    }
-    format!("{h:016x}")
-}
+use crate::library::fnv1a_hex;
+use crate::{CellError, CellLibrary, Pose, BUNDLED};
 
 /// Cases of the seeded pass in a plain `cargo test`.
 const DEFAULT_CASES: usize = 40;
@@ -117,7 +107,7 @@ fn rudder_min_above_max_is_an_error_not_a_clamp_panic() {
 
 #[test]
 fn each_invariant_is_named() {
-    let last = base().cells.len() - 1;
+    let last = base().cells().len() - 1;
     check(
         "NaN rudder",
         |l| l.cells[3].rudder_deg = f64::NAN,
@@ -276,32 +266,22 @@ fn seed() -> u64 {
         .unwrap_or(0)
 }
 
-/// A small deterministic generator (SplitMix64): the same cases on every run of a seed.
-struct Rng(u64);
+/// A small deterministic generator (SplitMix64, `cgtc-testkit`): the same cases on every run
+/// of a seed.
+type Rng = cgtc_testkit::SplitMix64;
 
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n.max(1) as u64) as usize
-    }
-    fn special(&mut self) -> f64 {
-        [
-            f64::NAN,
-            f64::INFINITY,
-            -f64::INFINITY,
-            1e300,
-            -1e300,
-            0.0,
-            -0.0,
-            1e-300,
-        ][self.below(8)]
-    }
+/// A value no field should hold: NaN, an infinity, a huge, zero or tiny number.
+fn special(rng: &mut Rng) -> f64 {
+    [
+        f64::NAN,
+        f64::INFINITY,
+        -f64::INFINITY,
+        1e300,
+        -1e300,
+        0.0,
+        -0.0,
+        1e-300,
+    ][rng.below(8)]
 }
 
 /// One random edit of a random place; says what it did.
@@ -331,14 +311,14 @@ fn random_edit(rng: &mut Rng, lib: &mut CellLibrary) -> String {
         1 => {
             let a = rng.below(8);
             let k = rng.below(arrays[a].len());
-            let v = rng.special();
+            let v = special(rng);
             if let Some(arr) = arrays.into_iter().nth(a) {
                 arr[k] = v;
             }
             format!("cells[{i}] array {a} sample {k} = {v}")
         }
         2 => {
-            let v = rng.special();
+            let v = special(rng);
             match rng.below(5) {
                 0 => c.rudder_deg = v,
                 1 => c.duration_s = v,
@@ -363,7 +343,7 @@ fn random_edit(rng: &mut Rng, lib: &mut CellLibrary) -> String {
             format!("cells[{i}] duplicated")
         }
         6 => {
-            let v = rng.special();
+            let v = special(rng);
             match rng.below(4) {
                 0 => lib.rudder_min_deg = v,
                 1 => lib.rudder_max_deg = v,
@@ -373,7 +353,7 @@ fn random_edit(rng: &mut Rng, lib: &mut CellLibrary) -> String {
             format!("library scalar = {v}")
         }
         7 => {
-            let v = rng.special();
+            let v = special(rng);
             let r = &mut lib.fits.theta_of_alpha.fit;
             match rng.below(3) {
                 0 => r.domain.1 = v,
@@ -402,7 +382,7 @@ fn seeded_edits_are_refused_with_a_typed_error_and_never_panic() {
         .ok()
         .and_then(|v| v.parse().ok())
         .unwrap_or(DEFAULT_CASES);
-    let mut rng = Rng(0x005e_ed13 ^ seed());
+    let mut rng = Rng::new(0x005e_ed13 ^ seed());
     let mut accepted = 0;
     for case in 0..cases {
         let mut lib = base().clone();
@@ -429,7 +409,7 @@ fn seeded_edits_are_refused_with_a_typed_error_and_never_panic() {
 #[test]
 fn truncated_and_garbled_text_is_a_parse_error_without_a_panic() {
     let text = BUNDLED[0].text;
-    let mut rng = Rng(7);
+    let mut rng = Rng::new(7);
     for _ in 0..8 {
         let mut cut = rng.below(text.len());
         while !text.is_char_boundary(cut) {
