@@ -10,7 +10,6 @@
 //! not on the destination) and priced with the grid baseline's cost (distance plus the turn
 //! penalty per steering action); `--compare A.jsonl B.jsonl` sets two batches' costs side by side.
 
-use cgtc_planner::TrackPoint;
 use std::io::IsTerminal as _;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -20,7 +19,7 @@ use anyhow::{bail, Context, Result};
 use cgtc_cells::{CellLibrary, Pose};
 use cgtc_mmg::frame::{bearing_rad, rad_to_deg, wrap_180_deg};
 use cgtc_planner::bounds::{full_rudder_turn_radius_m, lower_bound};
-use cgtc_planner::{Plan, Role, Scenario, Status, World};
+use cgtc_planner::{Plan, Role, Scenario, Status, TrackPoint, World};
 use clap::Args;
 use rayon::prelude::*;
 use serde_json::{json, Value};
@@ -241,7 +240,7 @@ fn static_figures(
         .steps
         .last()
         .and_then(|s| s.track.last())
-        .map(|p| nalgebra::Point2::new(p.x_east_m, p.y_north_m));
+        .map(|p| p.point());
     let reached = plan.status == Status::Reached;
     let to_end = end
         .filter(|_| reached)

@@ -1,7 +1,6 @@
 //! What a plan is: its steps, the reason for each, its summary and its audit.
 
-use cgtc_cells::Pose;
-use cgtc_cells::TrackPoint;
+use cgtc_cells::{Pose, TrackPoint};
 use nalgebra::Point2;
 use serde::{Deserialize, Serialize};
 
@@ -284,7 +283,7 @@ impl Summary {
         for s in steps {
             distance += crate::world::track_length_m(&s.track);
             for p in &s.track {
-                let here = Point2::new(p.x_east_m, p.y_north_m);
+                let here = p.point();
                 for (k, ob) in scenario.obstacles.iter().enumerate() {
                     clear[k] = clear[k]
                         .min((here - Point2::new(ob.x_east_m, ob.y_north_m)).norm() - ob.radius_m);

@@ -14,13 +14,12 @@
 //! Dependencies: `pyo3` (the bindings; `abi3-py39`, one wheel for every CPython ≥ 3.9) and
 //! `numpy` (arrays without copying through Python lists), both from the PyO3 project.
 
-use cgtc_planner::TrackPoint;
 use std::sync::{Arc, OnceLock};
 
 use cgtc_cells::{CellError, CellLibrary, CellSettings};
 use cgtc_mmg::frame::rad_to_deg;
 use cgtc_mmg::{MmgError, RudderCommand, RudderSchedule, Ship, ShipState, Simulator, Vessel};
-use cgtc_planner::{PlanError, PlannerKind, Scenario};
+use cgtc_planner::{PlanError, PlannerKind, Scenario, TrackPoint};
 use numpy::PyArray1;
 use pyo3::create_exception;
 use pyo3::prelude::*;

@@ -14,7 +14,7 @@ pub fn evaluate(
     let Some(first) = track.first() else {
         return Vec::new();
     };
-    let start = Point2::new(first.x_east_m, first.y_north_m);
+    let start = first.point();
     let psi0 = first.heading_deg;
     let kinds: Vec<(EncounterKind, f64, f64)> = (0..world.ships().len())
         .map(|j| classify(world, j, &start, psi0, own_speed_mps, settings))
@@ -27,8 +27,8 @@ pub fn evaluate(
         let (mut dmin, mut t_cpa, mut seg_cpa) = (f64::INFINITY, first.t_s, 0usize);
         for (i, w) in track.windows(2).enumerate() {
             let (d, t) = closest_approach(
-                &Point2::new(w[0].x_east_m, w[0].y_north_m),
-                &Point2::new(w[1].x_east_m, w[1].y_north_m),
+                &w[0].point(),
+                &w[1].point(),
                 w[0].t_s,
                 w[1].t_s,
                 &s.start,
@@ -74,7 +74,7 @@ pub fn evaluate(
                     })
                     .map_or(before[i], |k| before[k]);
                 let t_begin = begin.t_s;
-                let here = Point2::new(begin.x_east_m, begin.y_north_m);
+                let here = begin.point();
                 let q = s.position_at(t_begin) - here;
                 let w = s.velocity - heading_unit(deg_to_rad(begin.heading_deg)) * own_speed_mps;
                 let excused = stand_on_excused(
@@ -243,7 +243,7 @@ pub fn crossing_of_course_line(
         return None;
     }
     let v = velocity / speed;
-    let rel = |p: &TrackPoint| Point2::new(p.x_east_m, p.y_north_m) - (start + velocity * p.t_s);
+    let rel = |p: &TrackPoint| p.point() - (start + velocity * p.t_s);
     let cross = |r: &Vector2<f64>| v.x * r.y - v.y * r.x;
     for w in track.windows(2) {
         let (r0, r1) = (rel(&w[0]), rel(&w[1]));

@@ -18,8 +18,7 @@
 //! node as heuristic, checking every unit against obstacles and, on the clock of its path,
 //! against moving ships.
 
-use cgtc_cells::CellLibrary;
-use cgtc_cells::TrackPoint;
+use cgtc_cells::{CellLibrary, TrackPoint};
 use cgtc_fit::find_root;
 use cgtc_mmg::frame::{deg_to_rad, heading_unit, rad_to_deg};
 use cgtc_mmg::{PropellerMode, RudderCommand, RudderSchedule, Ship, ShipState, Simulator, Vessel};

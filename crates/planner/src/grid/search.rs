@@ -4,8 +4,7 @@
 //! It depends on the scenario, the vessel, the units and the world only — not on the CGTC
 //! planner it is compared against.
 
-use cgtc_cells::Pose;
-use cgtc_cells::TrackPoint;
+use cgtc_cells::{Pose, TrackPoint};
 use cgtc_mmg::frame::rad_to_deg;
 use cgtc_mmg::Vessel;
 use nalgebra::{Point2, Vector2};

@@ -1,8 +1,7 @@
 //! Plane geometry of the step rule: bearings, the tangents of a circle, the root of a heading
 //! residual, and the last cell cut at the destination.
 
-use cgtc_cells::TrackPoint;
-use cgtc_cells::{Pose, WorldCell};
+use cgtc_cells::{Pose, TrackPoint, WorldCell};
 use cgtc_fit::find_root;
 use cgtc_mmg::frame::{bearing_rad, deg_to_rad, heading_unit, rad_to_deg, wrap_180_deg};
 use nalgebra::{Point2, Vector2};
@@ -45,8 +44,8 @@ pub(crate) fn closest_approach_on_track(
 ) -> Option<(f64, usize, f64)> {
     let mut best: Option<(f64, usize, f64)> = None;
     for (i, w) in track.windows(2).enumerate() {
-        let a = Point2::new(w[0].x_east_m, w[0].y_north_m);
-        let b = Point2::new(w[1].x_east_m, w[1].y_north_m);
+        let a = w[0].point();
+        let b = w[1].point();
         let (d, f) = segment_point_distance(&a, &b, target);
         if best.is_none_or(|(bd, _, _)| d < bd) {
             best = Some((d, i, f));

@@ -1,8 +1,7 @@
 //! The per-cell safety checks of the step rule: a cell clear of the world, an escape from its
 //! end, the nearest safe rudder angle, and the final partial cell.
 
-use cgtc_cells::TrackPoint;
-use cgtc_cells::{Pose, WorldCell};
+use cgtc_cells::{Pose, TrackPoint, WorldCell};
 
 use super::geometry::{closest_approach_on_track, cut_at_closest_approach};
 use super::{Planner, ARRIVAL_FRACTION};

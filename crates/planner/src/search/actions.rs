@@ -1,8 +1,7 @@
 //! The focused actions tried at an expansion, and the analytic completion to the destination
 //! (the eq. 8 cell, the straight run, the arrival).
 
-use cgtc_cells::Pose;
-use cgtc_cells::TrackPoint;
+use cgtc_cells::{Pose, TrackPoint};
 use cgtc_mmg::frame::{bearing_rad, deg_to_rad, heading_unit, rad_to_deg, wrap_180_deg};
 use nalgebra::Vector2;
 

@@ -41,11 +41,10 @@
 //! Bounds: an expansion budget and a wall-clock budget; "no plan within the budget" is told apart
 //! from "the open list ran empty" (the lattice holds no safe way).
 
-use cgtc_cells::TrackPoint;
 use std::collections::{BinaryHeap, HashMap, HashSet};
 use std::time::Instant;
 
-use cgtc_cells::{Cell, Pose, WorldCell};
+use cgtc_cells::{Cell, Pose, TrackPoint, WorldCell};
 use cgtc_mmg::frame::{bearing_rad, rad_to_deg, wrap_180_deg};
 
 use crate::attempt::Attempt;

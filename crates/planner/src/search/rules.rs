@@ -63,7 +63,7 @@ impl Rules {
         }
         let st = &self.settings;
         let t0 = origin_s + track[0].t_s;
-        let a0 = Point2::new(track[0].x_east_m, track[0].y_north_m);
+        let a0 = track[0].point();
         // An action as the evaluator detects it: some sample off the start heading by at least
         // `detect_deg`; its size the end heading's deviation, which must clear the substantial
         // threshold by [`ALTERATION_PLANNING_MARGIN_DEG`] for the sailed (re-simulated) track
@@ -107,10 +107,7 @@ impl Rules {
                     .iter()
                     .find(|p| p.rudder_deg.abs() >= colregs::RUDDER_ORDER_DEG)
                     .unwrap_or(&track[0]);
-                let (tb, ab) = (
-                    origin_s + begin.t_s,
-                    Point2::new(begin.x_east_m, begin.y_north_m),
-                );
+                let (tb, ab) = (origin_s + begin.t_s, begin.point());
                 let q = s.position_at(tb) - ab;
                 let range = q.norm();
                 let own_v = heading_unit(deg_to_rad(begin.heading_deg)) * self.speed_mps;
@@ -191,7 +188,7 @@ impl Rules {
                     // of the pair's first sample.
                     let rate = |p: &TrackPoint| {
                         let t = origin_s + p.t_s;
-                        let r = Point2::new(p.x_east_m, p.y_north_m) - s.position_at(t);
+                        let r = p.point() - s.position_at(t);
                         r.dot(
                             &(heading_unit(deg_to_rad(p.heading_deg)) * self.speed_mps
                                 - s.velocity),
@@ -201,10 +198,7 @@ impl Rules {
                         .windows(2)
                         .find(|w| rate(&w[0]) <= 0.0 && rate(&w[1]) > 0.0);
                     if let Some(w) = at {
-                        let (pa, pb) = (
-                            Point2::new(w[0].x_east_m, w[0].y_north_m),
-                            Point2::new(w[1].x_east_m, w[1].y_north_m),
-                        );
+                        let (pa, pb) = (w[0].point(), w[1].point());
                         let (ta, tb) = (origin_s + w[0].t_s, origin_s + w[1].t_s);
                         let (_, tc) = closest_approach(&pa, &pb, ta, tb, &s.start, &s.velocity);
                         let f = if tb > ta { (tc - ta) / (tb - ta) } else { 0.0 };

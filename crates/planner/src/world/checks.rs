@@ -73,10 +73,7 @@ impl World {
         let Some(first) = track.first() else {
             return true;
         };
-        let (mut lo, mut hi) = (
-            Point2::new(first.x_east_m, first.y_north_m),
-            Point2::new(first.x_east_m, first.y_north_m),
-        );
+        let (mut lo, mut hi) = (first.point(), first.point());
         for p in track {
             lo.x = lo.x.min(p.x_east_m);
             lo.y = lo.y.min(p.y_north_m);
@@ -108,10 +105,7 @@ impl World {
         let n_seg = track.len().saturating_sub(1).max(1);
         let seg = |i: usize| -> Seg {
             let (p, q) = (&track[i], &track[(i + 1).min(track.len() - 1)]);
-            let (pa, pb) = (
-                Point2::new(p.x_east_m, p.y_north_m),
-                Point2::new(q.x_east_m, q.y_north_m),
-            );
+            let (pa, pb) = (p.point(), q.point());
             let allowance = match allow {
                 _ if track.len() == 1 => Allowance::Given(0.0),
                 Some(a) => Allowance::Given(a[i]),
@@ -179,10 +173,7 @@ impl World {
             for first in (0..n_seg).step_by(SHIP_CHUNK) {
                 let last = (first + SHIP_CHUNK).min(n_seg);
                 let samples = &track[first..=last.min(track.len() - 1)];
-                let (mut clo, mut chi) = (
-                    Point2::new(samples[0].x_east_m, samples[0].y_north_m),
-                    Point2::new(samples[0].x_east_m, samples[0].y_north_m),
-                );
+                let (mut clo, mut chi) = (samples[0].point(), samples[0].point());
                 for p in samples {
                     clo = Point2::new(clo.x.min(p.x_east_m), clo.y.min(p.y_north_m));
                     chi = Point2::new(chi.x.max(p.x_east_m), chi.y.max(p.y_north_m));

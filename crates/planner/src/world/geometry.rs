@@ -13,16 +13,13 @@ pub(super) fn segments(track: &[TrackPoint], t0_s: f64) -> Vec<Segment> {
     match track {
         [] => Vec::new(),
         [p] => {
-            let q = Point2::new(p.x_east_m, p.y_north_m);
+            let q = p.point();
             vec![(q, q, t0_s + p.t_s, t0_s + p.t_s, 0.0)]
         }
         _ => track
             .windows(2)
             .map(|w| {
-                let (a, b) = (
-                    Point2::new(w[0].x_east_m, w[0].y_north_m),
-                    Point2::new(w[1].x_east_m, w[1].y_north_m),
-                );
+                let (a, b) = (w[0].point(), w[1].point());
                 let allow = chord_allowance_m((b - a).norm(), w[1].heading_deg - w[0].heading_deg);
                 (a, b, t0_s + w[0].t_s, t0_s + w[1].t_s, allow)
             })

@@ -22,8 +22,9 @@
 use cgtc_planner::colregs::{
     classify, classify_bearings, cpa, crossing_of_course_line, evaluate, relative_bearings,
 };
-use cgtc_planner::TrackPoint;
-use cgtc_planner::{ColregsSettings, EncounterKind, MovingShip, Passed, Role, Violation, World};
+use cgtc_planner::{
+    ColregsSettings, EncounterKind, MovingShip, Passed, Role, TrackPoint, Violation, World,
+};
 use nalgebra::{Point2, Vector2};
 
 use crate::free;

@@ -1,7 +1,8 @@
 //! Scenarios in latitude/longitude and plans as GeoJSON.
 
-use cgtc_planner::TrackPoint;
-use cgtc_planner::{plan_geojson, plan_with, GeoFrame, LatLon, PlanError, PlannerKind, Scenario};
+use cgtc_planner::{
+    plan_geojson, plan_with, GeoFrame, LatLon, PlanError, PlannerKind, Scenario, TrackPoint,
+};
 use serde_json::Value;
 
 fn channel_crossing_text() -> String {

@@ -1,7 +1,6 @@
 //! A ship domain grazed by 1 m, between two samples: the exact check sees it, by geometry.
 
-use cgtc_planner::TrackPoint;
-use cgtc_planner::{MovingShip, World};
+use cgtc_planner::{MovingShip, TrackPoint, World};
 
 /// The own track: straight north from the origin at 6 m/s, sampled only every 100 s.
 fn coarse_track() -> Vec<TrackPoint> {

@@ -390,13 +390,8 @@ fn a_plan_far_longer_than_the_bound_is_shortened_with_more_turns() {
             .expect("end");
         let own = &s.own_ship;
         let start = cgtc_cells::Pose::new(own.x_east_m, own.y_north_m, own.heading_deg);
-        let lb = cgtc_planner::bounds::lower_bound(
-            &world,
-            &start,
-            &nalgebra::Point2::new(end.x_east_m, end.y_north_m),
-            radius_m,
-        )
-        .expect("bound");
+        let lb = cgtc_planner::bounds::lower_bound(&world, &start, &end.point(), radius_m)
+            .expect("bound");
         plan.summary.distance_m / lb.bound_m
     };
     let mut off = s.clone();
