@@ -258,14 +258,6 @@ fn each_invariant_is_named() {
     );
 }
 
-/// `CGTC_FUZZ_SEED` (default 0) varies the sequence for a long pass.
-fn seed() -> u64 {
-    std::env::var("CGTC_FUZZ_SEED")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(0)
-}
-
 /// A small deterministic generator (SplitMix64, `cgtc-testkit`): the same cases on every run
 /// of a seed.
 type Rng = cgtc_testkit::SplitMix64;
@@ -378,11 +370,8 @@ fn random_edit(rng: &mut Rng, lib: &mut CellLibrary) -> String {
 
 #[test]
 fn seeded_edits_are_refused_with_a_typed_error_and_never_panic() {
-    let cases = std::env::var("CGTC_FUZZ_CASES")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(DEFAULT_CASES);
-    let mut rng = Rng::new(0x005e_ed13 ^ seed());
+    let cases = cgtc_testkit::fuzz_cases(DEFAULT_CASES);
+    let mut rng = Rng::new(0x005e_ed13 ^ cgtc_testkit::fuzz_seed(0));
     let mut accepted = 0;
     for case in 0..cases {
         let mut lib = base().clone();

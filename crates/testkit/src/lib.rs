@@ -110,3 +110,18 @@ pub fn fnv1a_hex(bytes: &[u8]) -> String {
     }
     format!("{h:016x}")
 }
+
+/// The seed of a long fuzz pass: `CGTC_FUZZ_SEED` when it holds a number, else `default`.
+pub fn fuzz_seed(default: u64) -> u64 {
+    env_number("CGTC_FUZZ_SEED").unwrap_or(default)
+}
+
+/// The number of cases of a fuzz pass: `CGTC_FUZZ_CASES` when it holds a number, else
+/// `default` (the bounded count of a plain `cargo test`).
+pub fn fuzz_cases(default: usize) -> usize {
+    env_number("CGTC_FUZZ_CASES").unwrap_or(default)
+}
+
+fn env_number<T: std::str::FromStr>(name: &str) -> Option<T> {
+    std::env::var(name).ok().and_then(|v| v.parse().ok())
+}

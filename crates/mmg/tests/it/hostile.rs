@@ -11,21 +11,6 @@ use cgtc_mmg::{RudderSchedule, Ship, ShipState, Simulator, Vessel};
 /// Cases per format in a plain `cargo test`.
 const DEFAULT_CASES: usize = 150;
 
-fn cases() -> usize {
-    std::env::var("CGTC_FUZZ_CASES")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(DEFAULT_CASES)
-}
-
-/// `CGTC_FUZZ_SEED` (default 0) varies the sequence for a long pass.
-fn seed() -> u64 {
-    std::env::var("CGTC_FUZZ_SEED")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(0)
-}
-
 /// SplitMix64 (`cgtc-testkit`): the same cases on every run.
 type Rng = cgtc_testkit::SplitMix64;
 
@@ -95,10 +80,10 @@ fn no_panic(what: &str, f: impl FnOnce()) {
 
 #[test]
 fn mutated_vessel_files_never_panic() {
-    let mut rng = Rng::new(13 ^ seed());
+    let mut rng = Rng::new(13 ^ cgtc_testkit::fuzz_seed(0));
     let base = Vessel::bundled("paper-usv").expect("bundled").to_ron();
     let mut simulated = 0;
-    for case in 0..cases() {
+    for case in 0..cgtc_testkit::fuzz_cases(DEFAULT_CASES) {
         let text = mutate(&mut rng, &base);
         no_panic(&format!("vessel case {case}"), || {
             let Ok(v) = Vessel::from_ron(&text, "mutated.ron") else {
@@ -124,12 +109,12 @@ fn mutated_vessel_files_never_panic() {
 
 #[test]
 fn mutated_rudder_schedules_never_panic() {
-    let mut rng = Rng::new(31 ^ seed());
+    let mut rng = Rng::new(31 ^ cgtc_testkit::fuzz_seed(0));
     let base = "RudderSchedule(commands: [(t_s: 0.0, rudder_deg: 20.0), (t_s: 12.5, rudder_deg: -20.0), (t_s: 30.0, rudder_deg: 0.0)], duration_s: 60.0)";
     let ship = Ship::new(Vessel::bundled("paper-usv").expect("bundled")).expect("ship");
     let sim = Simulator::constant_rate(ship).expect("sim");
     let mut simulated = 0;
-    for case in 0..cases() {
+    for case in 0..cgtc_testkit::fuzz_cases(DEFAULT_CASES) {
         let text = mutate(&mut rng, base);
         no_panic(&format!("schedule case {case}: {text}"), || {
             let Ok(s) = ron::from_str::<RudderSchedule>(&text) else {

@@ -19,20 +19,8 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use cgtc_planner::{plan_with, PlanError, PlannerKind, Scenario, Status};
 
 const DEFAULT_CASES: usize = 60;
-
-fn cases() -> usize {
-    std::env::var("CGTC_FUZZ_CASES")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(DEFAULT_CASES)
-}
-
-fn seed() -> u64 {
-    std::env::var("CGTC_FUZZ_SEED")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(0x00f0_22ed)
-}
+/// The sequence of a plain `cargo test` (`CGTC_FUZZ_SEED` chooses another).
+const DEFAULT_SEED: u64 = 0x00f0_22ed;
 
 /// SplitMix64 (`cgtc-testkit`): the same cases on every run of a seed.
 type Rng = cgtc_testkit::SplitMix64;
@@ -227,9 +215,9 @@ fn plan_and_check(s: &Scenario, kind: PlannerKind, what: &str) {
 #[test]
 fn mutated_scenarios_are_refused_or_planned_safely() {
     let seeds = seeds();
-    let mut rng = Rng::new(seed());
+    let mut rng = Rng::new(cgtc_testkit::fuzz_seed(DEFAULT_SEED));
     let (mut accepted, mut refused) = (0, 0);
-    for case in 0..cases() {
+    for case in 0..cgtc_testkit::fuzz_cases(DEFAULT_CASES) {
         let base = &seeds[rng.below(seeds.len())];
         let mut text = mutate(&mut rng, base);
         if rng.below(3) == 0 {
@@ -243,7 +231,8 @@ fn mutated_scenarios_are_refused_or_planned_safely() {
                     // Keep the bounded pass bounded: long routes and huge fleets are planned in the
                     // long pass only (their cost is the planners' budgets, tested elsewhere).
                     plan_and_check(&s, PlannerKind::Step, &what);
-                    if s.ships.len() <= 3 || cases() > DEFAULT_CASES {
+                    if s.ships.len() <= 3 || cgtc_testkit::fuzz_cases(DEFAULT_CASES) > DEFAULT_CASES
+                    {
                         plan_and_check(&s, PlannerKind::Search, &what);
                     }
                     true
@@ -316,8 +305,8 @@ fn raw_bytes(rng: &mut Rng) -> Vec<u8> {
 
 #[test]
 fn raw_bytes_never_panic_any_parser() {
-    let mut rng = Rng::new(seed() ^ 0x00ba_d0b5);
-    for case in 0..cases() * 20 {
+    let mut rng = Rng::new(cgtc_testkit::fuzz_seed(DEFAULT_SEED) ^ 0x00ba_d0b5);
+    for case in 0..cgtc_testkit::fuzz_cases(DEFAULT_CASES) * 20 {
         let bytes = raw_bytes(&mut rng);
         let text = String::from_utf8_lossy(&bytes).into_owned();
         let r = catch_unwind(AssertUnwindSafe(|| {
