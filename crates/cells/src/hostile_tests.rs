@@ -8,7 +8,6 @@
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::OnceLock;
 
-use crate::library::fnv1a_hex;
 use crate::{CellError, CellLibrary, Pose, BUNDLED};
 
 /// Cases of the seeded pass in a plain `cargo test`.
@@ -20,11 +19,12 @@ fn base() -> &'static CellLibrary {
 }
 
 /// The file text of `lib` with its checksum recomputed as the loader computes it: FNV-1a 64 of
-/// the compact RON of the library with an empty checksum field.
+/// the compact RON of the library with an empty checksum field (the test kit's FNV-1a, not the
+/// crate's, so the seal is written independently of the loader).
 fn sealed(mut lib: CellLibrary) -> String {
     lib.content_checksum = String::new();
     let compact = ron::to_string(&lib).expect("serialises");
-    lib.content_checksum = fnv1a_hex(compact.as_bytes());
+    lib.content_checksum = cgtc_testkit::fnv1a_hex(compact.as_bytes());
     lib.to_file_text()
 }
 

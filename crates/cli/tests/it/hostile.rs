@@ -181,9 +181,10 @@ fn cells_build_with_a_tiny_rudder_step_is_refused_before_building() {
     );
 }
 
-/// A library file's fields as the file format writes them (`docs/cli.md`, the cells crate's
-/// `CellLibrary`), in its order, written out here so that the test can edit a library the
-/// crate's own type would not let it edit, and reseal it without the crate's code.
+/// A library file's fields as the file format writes them (the fields of the cells crate's
+/// `CellLibrary`, in their order: the checksum is over this RON), written out here so that
+/// the test can edit a library file the crate's own type would not let it edit, and reseal it
+/// without the crate's code.
 #[derive(serde::Serialize, serde::Deserialize)]
 #[serde(rename = "CellLibrary", deny_unknown_fields)]
 struct LibraryFile {

@@ -16,7 +16,7 @@ impl Run {
     pub(super) fn end_point(&self) -> Option<Point2<f64>> {
         let (_, last, tail) = self.best.as_ref()?;
         match tail.last().and_then(|s| s.track.last()) {
-            Some(p) => Some(Point2::new(p.x_east_m, p.y_north_m)),
+            Some(p) => Some(p.point()),
             None => self.nodes.get(*last).map(|n| n.pose.point()),
         }
     }

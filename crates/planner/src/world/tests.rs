@@ -159,11 +159,7 @@ fn track_checks_agree_with_every_segment_tried() {
                 assert_eq!(got, brute, "case {case}, track {k}, {n} samples, {allow:?}");
                 // A track whose end is blocked is never clear.
                 let last = track[n - 1];
-                if w.point_is_blocked(
-                    &Point2::new(last.x_east_m, last.y_north_m),
-                    t0 + last.t_s,
-                    buffer,
-                ) {
+                if w.point_is_blocked(&last.point(), t0 + last.t_s, buffer) {
                     assert!(!brute, "case {case}, track {k}: blocked end, clear track");
                     ends_blocked += 1;
                 }

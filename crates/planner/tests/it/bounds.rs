@@ -202,7 +202,7 @@ fn planned_paths_are_never_shorter_than_the_bound_to_their_end() {
             .steps
             .last()
             .and_then(|st| st.track.last())
-            .map(|p| Point2::new(p.x_east_m, p.y_north_m))
+            .map(|p| p.point())
             .expect("a track");
         let world = World::new(&s, 600.0, 600.0);
         let b = lower_bound(&world, &start_pose(&s), &end, rho).expect("bound");
