@@ -17,8 +17,8 @@
 //!   `cgtc_experiments::run_all` (in this process, the embedded default library: what
 //!   `cgtc experiments` writes); with `--check`, fail if the committed copy differs (a test in the
 //!   `cgtc` crate runs the same check through the CLI).
-//! - `identify-paper-ship [--check]`: fit the chosen MMG parameters of `paper-usv` to the
-//!   paper's Fig. 13 points and write `crates/mmg/vessels/paper-usv-identified.ron` and the
+//! - `identify-paper-ship [--check]`: fit the chosen MMG parameters of `paper-usv-empirical` to
+//!   the paper's Fig. 13 points and write `crates/mmg/vessels/paper-usv.ron` and the
 //!   generated section of `docs/vessels.md`; with `--check`, fail if either committed text
 //!   differs (see [`identify`]).
 //! - `ci`: format check, clippy with warnings as errors, the library check, and the tests with

@@ -211,7 +211,11 @@ impl CellSimulator {
     }
 
     /// The cell's helm (the rudder order, the release, and the checking helm if the settings
-    /// ask for it) from `initial` until `stop` or `max_t_s`, on the simulator's step grid.
+    /// ask for it) from `initial` until `stop` or `max_t_s`. Without a checking helm the steps
+    /// end at the rudder's kinks (the order, the release and the ends of the gear's ramps,
+    /// [`cgtc_mmg::Simulator::run_schedule_aligned_until`]), so RK4 keeps its order through
+    /// them and a cell equals one continuous run of its orders to rounding; with one, on the
+    /// simulator's step grid (the helm then depends on the state).
     pub(crate) fn run_from(
         &self,
         initial: ShipState,
@@ -223,6 +227,11 @@ impl CellSimulator {
         let sched = self.schedule(rudder_deg, hold_s, 0.0, max_t_s);
         let release = self.release_s(rudder_deg, hold_s);
         let gain = self.checking_helm_gain_s;
+        if gain.is_none() {
+            return Ok(self
+                .sim
+                .run_schedule_aligned_until(initial, &sched, max_t_s, stop)?);
+        }
         Ok(self.sim.run(
             initial,
             |s| match gain {

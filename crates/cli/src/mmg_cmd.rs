@@ -13,7 +13,7 @@ use clap::Subcommand;
 pub enum MmgCommand {
     /// Turning-circle test at the self-propulsion point.
     Turn {
-        /// Bundled vessel name (kvlcc2-l7, kvlcc2, paper-usv, paper-usv-identified) or a vessel .ron file.
+        /// Bundled vessel name (kvlcc2-l7, kvlcc2, paper-usv, paper-usv-empirical) or a vessel .ron file.
         #[arg(long)]
         vessel: String,
         /// Rudder angle in degrees (positive = starboard).

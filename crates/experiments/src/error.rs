@@ -1,6 +1,7 @@
 //! [`ExperimentError`]: what can stop an experiment (a planner, the ship model, a fit of the
 //! paper's tables) or the writing of its outputs.
 
+use cgtc_cells::CellError;
 use cgtc_fit::FitError;
 use cgtc_mmg::MmgError;
 use cgtc_planner::PlanError;
@@ -16,9 +17,14 @@ pub enum ExperimentError {
     /// The ship model refused something (the bundled vessel).
     #[error(transparent)]
     Mmg(#[from] MmgError),
-    /// The degree selection of the paper's Fig. 13 table failed.
-    #[error("the paper's Fig. 13 table cannot be fitted: {0}")]
+    /// A relational fit failed: the degree selection of the paper's Fig. 13 table, or a cubic
+    /// through it or through our cells at its rudder angles.
+    #[error("a relational function cannot be fitted (the paper's Fig. 13 table or our cells at its rudder angles): {0}")]
     Fit(#[from] FitError),
+    /// The cell library refused a rudder angle or a pose (Table 1's procedure lays cells
+    /// itself).
+    #[error("the cell library refused Table 1's procedure: {0}")]
+    Cells(#[from] CellError),
     /// A scenario the experiments bundle lacks what an experiment needs (a bug in this crate).
     #[error("{scenario}: {message}")]
     Scenario {

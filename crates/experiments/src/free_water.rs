@@ -1,7 +1,9 @@
-//! Table 1 and Fig. 23: free water toward a destination at bearing 37°. Table 1's five rudder
-//! commands from ten initial headings use the fitted relational functions, as the paper does
-//! (its small last commands come from them); Fig. 23 draws the paths with the cells themselves
-//! beside the grid baseline's from the three headings it can start on.
+//! Table 1 and Fig. 23: free water toward a destination at the paper's bearing "37°" (the grid
+//! node (3 R, 4 R), bearing 36.87°; see [`crate::table1`]). Table 1's five rudder commands from
+//! ten initial headings are computed twice: the paper's way ([`crate::table1`], the table
+//! compared with the paper's), and by our planner's step rule with the fitted relational
+//! functions (eq. 8 solved at the cell's end). Fig. 23 draws the paths with the cells
+//! themselves beside the grid baseline's from the three headings it can start on.
 //!
 //! Public, as every experiment's module is: its `run` and result types are named through it
 //! (`free_water::run`, `free_water::Table1Row`).
@@ -15,12 +17,8 @@ use serde_json::{json, Value};
 
 use crate::common::{status_name, track_points};
 use crate::paper::{paper_theta, PAPER_TABLE1};
+use crate::table1::{free_water_bearing_deg, PaperProcedure, FREE_WATER_DESTINATION_R};
 use crate::{Context, Result};
-
-/// Destination distance of the free-water experiments (Table 1, Fig. 23), in R.
-pub const FREE_WATER_DISTANCE_R: f64 = 8.0;
-/// Destination bearing of the free-water experiments (deg), the paper's.
-pub const FREE_WATER_BEARING_DEG: f64 = 37.0;
 /// Arrival tolerance of the free-water destination (m).
 const ARRIVAL_TOLERANCE_M: f64 = 300.0;
 /// The initial headings the grid baseline can start on (deg).
@@ -28,11 +26,9 @@ const GRID_HEADINGS_DEG: [f64; 3] = [0.0, 45.0, 90.0];
 /// Tolerance of the root θ(α₀) = 0 (deg).
 const ALPHA0_TOLERANCE_DEG: f64 = 1e-9;
 
-/// Free water from `heading_deg` toward [`FREE_WATER_BEARING_DEG`] at [`FREE_WATER_DISTANCE_R`]
-/// × `radius_m`, with the heading-to-rudder `relations` given.
+/// Free water from `heading_deg` toward [`FREE_WATER_DESTINATION_R`] × `radius_m`, with the
+/// heading-to-rudder `relations` given.
 pub fn free_water_scenario(heading_deg: f64, radius_m: f64, relations: Relations) -> Scenario {
-    let b = FREE_WATER_BEARING_DEG.to_radians();
-    let d = FREE_WATER_DISTANCE_R * radius_m;
     let mut settings = PlannerSettings::default();
     settings.relations = relations;
     Scenario {
@@ -48,8 +44,8 @@ pub fn free_water_scenario(heading_deg: f64, radius_m: f64, relations: Relations
             domain_radius_m: Some(radius_m),
         },
         destination: Destination {
-            x_east_m: d * b.sin(),
-            y_north_m: d * b.cos(),
+            x_east_m: FREE_WATER_DESTINATION_R.0 * radius_m,
+            y_north_m: FREE_WATER_DESTINATION_R.1 * radius_m,
             arrival_tolerance_m: ARRIVAL_TOLERANCE_M,
         },
         obstacles: Vec::new(),
@@ -163,11 +159,14 @@ impl CommandShape {
 pub struct FreeWater {
     /// The cell radius R (m) of the library planned with.
     pub radius_m: f64,
-    /// The destination's distance (m): [`FREE_WATER_DISTANCE_R`] × R.
+    /// The destination's distance (m): |[`FREE_WATER_DESTINATION_R`]| × R.
     pub distance_m: f64,
-    /// Table 1, one row per initial heading 0°, 10°, …, 90°.
+    /// Table 1 computed the paper's way (the table compared with the paper's).
+    pub procedure: PaperProcedure,
+    /// Table 1 by our planner's step rule with the fitted relations (eq. 8), one row per
+    /// initial heading 0°, 10°, …, 90°.
     pub table1: Vec<Table1Row>,
-    /// How our commands behave.
+    /// How the step rule's commands behave.
     pub shape: CommandShape,
     /// The fitted δ(θ = 0) (deg).
     pub neutral_rudder_deg: f64,
@@ -267,7 +266,8 @@ pub fn run(ctx: &Context) -> Result<FreeWater> {
     }
     Ok(FreeWater {
         radius_m: radius,
-        distance_m: FREE_WATER_DISTANCE_R * radius,
+        distance_m: FREE_WATER_DESTINATION_R.0.hypot(FREE_WATER_DESTINATION_R.1) * radius,
+        procedure: crate::table1::run(lib, radius)?,
         shape: CommandShape::of(&headings, &commands),
         table1,
         neutral_rudder_deg,
@@ -307,7 +307,59 @@ impl FreeWater {
     /// The report's section "Table 1".
     pub fn table1_report(&self) -> String {
         let mut r = String::new();
-        let _ = writeln!(r, "## Table 1: command rudder angles toward a destination at bearing 37°\n\nDestination {FREE_WATER_DISTANCE_R} R = {:.0} m away (the paper does not give the distance); headings become rudder angles through the fitted relational functions, as in the paper. Ours, with the paper's in brackets:\n\n| initial heading | δ1 | δ2 | δ3 | δ4 | δ5 |\n|---|---|---|---|---|---|", self.distance_m);
+        let p = &self.procedure;
+        let bearing = free_water_bearing_deg();
+        let _ = writeln!(r, "## Table 1: command rudder angles toward a destination at bearing 37°\n\nComputed as the paper's numbers show it computed them (`cgtc_experiments::table1`): each cell is asked to turn by the destination's bearing from its start less the heading, and a least-squares cubic δ(θ) through the library's twelve cells at the Fig. 13 rudder angles (the paper's library) turns that into the command; the cell for the command is then laid at the ship's pose, so the ship's own response decides where the next step starts. The destination is the grid node (3 R, 4 R) = ({:.0} m, {:.0} m), bearing atan2(3, 4) = {bearing:.2}° (the paper's \"37°\"), {:.0} m away: with the paper's own cubic through its Fig. 13, the bearing from the start reproduces every printed first command to {:.1e}° (at 37.00° they would be off by 0.03°), so the paper aimed each cell from its start, on that bearing. The paper gives no distance; 5 R is the nearest grid node on the bearing, fixed before comparing. Ours, with the paper's in brackets; *first* marks a first command within 10 % of the paper's (or 0.3°), *second* a second within 0.5°:\n\n| initial heading | δ1 | δ2 | δ3 | δ4 | δ5 | first | second |\n|---|---|---|---|---|---|---|---|", p.destination_m.0, p.destination_m.1, self.distance_m, p.paper_first_check_deg());
+        for row in &p.rows {
+            let cells: Vec<String> = (0..5)
+                .map(|k| {
+                    format!(
+                        "{:.4} ({:.4})",
+                        row.rudder_deg[k] + 0.0,
+                        row.paper_rudder_deg[k]
+                    )
+                })
+                .collect();
+            let _ = writeln!(
+                r,
+                "| {}° | {} | {} | {} |",
+                row.initial_heading_deg,
+                cells.join(" | "),
+                yes(row.first_within()),
+                yes(row.second_within())
+            );
+        }
+        let first = p.rows.iter().filter(|r| r.first_within()).count();
+        let second = p.rows.iter().filter(|r| r.second_within()).count();
+        let worst = |k: usize| {
+            p.rows
+                .iter()
+                .map(|r| (r.rudder_deg[k] - r.paper_rudder_deg[k]).abs())
+                .fold(0.0, f64::max)
+        };
+        // Where 10 % of the paper's command is more than the 0.3° floor.
+        let floor_ratio =
+            crate::table1::FIRST_COMMAND_FLOOR_DEG / crate::table1::FIRST_COMMAND_FRACTION;
+        let worst_first_ratio = p
+            .rows
+            .iter()
+            .filter(|r| r.paper_rudder_deg[0].abs() >= floor_ratio)
+            .map(|r| (r.rudder_deg[0] / r.paper_rudder_deg[0] - 1.0).abs())
+            .fold(0.0, f64::max);
+        let row0 = &p.rows[0];
+        let paper_second_asked = p
+            .paper_delta_of_theta
+            .invert(row0.paper_rudder_deg[1], -90.0, 90.0)
+            .unwrap_or(f64::NAN);
+        let paper_first_turn = crate::paper::paper_theta_linear(row0.paper_rudder_deg[0]);
+        let (ours, paper) = (&p.shape, CommandShape::paper());
+        let between = |c: Option<(f64, f64)>| {
+            c.map_or("— (no sign change)".to_string(), |(a, b)| {
+                format!("{a}° and {b}°")
+            })
+        };
+        let _ = writeln!(r, "\nFirst command within the bar at {first} of 10 initial headings (largest relative difference where the paper\'s command exceeds {floor_ratio:.0}°: {:.1} %; largest absolute difference {:.3}°); second within 0.5° at {second} of 10 (largest difference {:.3}°). The second command corrects what the first cell left: from 0° our first cell turns {:.2}° of the {:.2}° asked (the cubic's error there; its central angle is {:.2}°), and from its end the second cell is asked {:.2}°, the miss plus the destination's bearing change seen from the cell's end. The paper's second command from 0° asks its cubic for {:.2}°, though its Fig. 13 read linearly gives its ship {:.2}° for its first command: its first cell must end farther off the line to the destination than ours, i.e. its cells turn later within the cell (a smaller central angle for the same heading change) — which Fig. 13, holding θ only, cannot tell (the paper's α relation, Fig. 16, is not printed). Shape: δ1 changes sign between initial headings {} (the paper: between {}); |δ2| < |δ1| from every initial heading: {}; the distance to the settled value shrinking at every step until it is inside the settled band, from every heading: {} (the paper's: {}); the fifth commands lie between {:+.3}° and {:+.3}° where the paper's lie between {:+.3}° and {:+.3}°. Those last commands are where the procedure converges: the rudder angle whose cell goes straight, plus the bearing change of a destination 600–900 m ahead. Our ship goes straight at δ = 0 exactly (the MMG model has no propeller side force); the paper's settles on about −0.2°, a starboard bias its Fig. 13 alone does not resolve (its cubic δ(θ) through Fig. 13 gives {:+.3}° at θ = 0).\n", 100.0 * worst_first_ratio, worst(0), worst(1), row0.first_cell_deg.0, row0.asked_deg[0], row0.first_cell_deg.1, row0.asked_deg[1], paper_second_asked, paper_first_turn, between(ours.first_command_sign_change_between_deg), between(paper.first_command_sign_change_between_deg), yes(ours.second_smaller_than_first), yes(ours.shrinks_toward_settled_value), yes(paper.shrinks_toward_settled_value), ours.fifth_command_min_deg, ours.fifth_command_max_deg, paper.fifth_command_min_deg, paper.fifth_command_max_deg, p.paper_delta_of_theta.eval(0.0));
+        let _ = writeln!(r, "### The same by our planner's step rule (eq. 8, fitted relations)\n\nThe planner solves eq. 8 for the cell that ends looking at the destination (its bearing from the cell's *end*), with the library's fitted relations of selected degree, from the same start and toward the same destination. Ours, with the paper's in brackets:\n\n| initial heading | δ1 | δ2 | δ3 | δ4 | δ5 |\n|---|---|---|---|---|---|");
         for row in &self.table1 {
             let cells: Vec<String> = (0..5)
                 .map(|k| match row.rudder_deg.get(k) {
@@ -338,7 +390,7 @@ impl FreeWater {
             .copied()
             .unwrap_or(0.0);
         let paper_d1 = PAPER_TABLE1[0].1[0];
-        let _ = writeln!(r, "\nShape: δ1 changes sign between initial headings {} (the paper: between {}); |δ2| < |δ1| from every initial heading: {}; |δ| itself shrinking at every step from every heading: {} (the paper's own table: {}); the distance to the settled value shrinking at every step until it is inside the settled band, from every heading: {} (the paper's: {}); the fifth commands settle at {settled:+.3}° ± {spread:.3}° where the paper's settle at {:.2}° to {:.2}°. That settled value is our *neutral rudder angle of the fitted relations*: the fixed point where the residuals of the fitted θ(α) and δ(α) (std {:.2}° and {:.2}°) balance the small bearing change as the ship closes the destination. It is a property of the fits, not of the ship, whose cells go straight at δ = 0 exactly; for reference, the fitted δ(θ = 0) is {neutral:.3}° and δ(α₀) with θ(α₀) = 0 is {neutral_eq8:.3}°. With the planner's default `relations: Cells` it inverts the cells themselves, and the largest command after the first, over all ten initial headings, is {later_max:.4}°. From 0° our first command is {:.2}° against the paper's {:.2}°: the first cell must turn about 30° toward the destination, and our ship needs {} rudder than the paper's for that (Fig. 13: at 7° the paper's cells turn {:.0}°, ours {:.0}°).\n", between(ours.first_command_sign_change_between_deg), between(paper.first_command_sign_change_between_deg), yes(ours.second_smaller_than_first), yes(ours.magnitude_shrinking), yes(paper.magnitude_shrinking), yes(ours.shrinks_toward_settled_value), yes(paper.shrinks_toward_settled_value), paper.fifth_command_max_deg, paper.fifth_command_min_deg, self.theta_of_alpha_residual_std_deg, self.delta_of_alpha_residual_std_deg, d1, paper_d1, if d1.abs() > paper_d1.abs() { "more" } else { "less" }, paper_theta(7.0), self.theta_at_7_deg);
+        let _ = writeln!(r, "\nShape of the step rule's commands: δ1 changes sign between initial headings {} (the paper: between {}); |δ2| < |δ1| from every initial heading: {}; |δ| itself shrinking at every step from every heading: {} (the paper's own table: {}); the distance to the settled value shrinking at every step until it is inside the settled band, from every heading: {} (the paper's: {}); the fifth commands settle at {settled:+.3}° ± {spread:.3}° where the paper's settle at {:.2}° to {:.2}°. That settled value is our *neutral rudder angle of the fitted relations*: the fixed point where the residuals of the fitted θ(α) and δ(α) (std {:.2}° and {:.2}°) balance the small bearing change as the ship closes the destination. It is a property of the fits, not of the ship, whose cells go straight at δ = 0 exactly; for reference, the fitted δ(θ = 0) is {neutral:.3}° and δ(α₀) with θ(α₀) = 0 is {neutral_eq8:.3}°. With the planner's default `relations: Cells` it inverts the cells themselves, and the largest command after the first, over all ten initial headings, is {later_max:.4}°. From 0° the step rule's first command is {:.2}° against the paper's {:.2}° (the paper's way, above: {:.2}°): eq. 8 aims the cell from its end, which lies to the left of the line to the destination, so it asks for more turn than the bearing from the start (Fig. 13: at 7° the paper's cells turn {:.1}°, ours {:.1}°).\n", between(ours.first_command_sign_change_between_deg), between(paper.first_command_sign_change_between_deg), yes(ours.second_smaller_than_first), yes(ours.magnitude_shrinking), yes(paper.magnitude_shrinking), yes(ours.shrinks_toward_settled_value), yes(paper.shrinks_toward_settled_value), paper.fifth_command_max_deg, paper.fifth_command_min_deg, self.theta_of_alpha_residual_std_deg, self.delta_of_alpha_residual_std_deg, d1, paper_d1, self.procedure.rows[0].rudder_deg[0], paper_theta(7.0), self.theta_at_7_deg);
         r
     }
 
@@ -398,8 +450,19 @@ impl FreeWater {
         vec![("fig23-paths.svg".into(), f.to_svg())]
     }
 
-    /// `results.json`'s `table1`.
+    /// `results.json`'s `table1`: Table 1 computed the paper's way.
     pub fn table1_json(&self) -> Value {
+        Value::Array(
+            self.procedure
+                .rows
+                .iter()
+                .map(|row| json!({"initial_heading_deg": row.initial_heading_deg, "rudder_deg": row.rudder_deg, "paper_rudder_deg": row.paper_rudder_deg, "asked_heading_change_deg": row.asked_deg, "first_within_10_percent_or_0_3_deg": row.first_within(), "second_within_0_5_deg": row.second_within()}))
+                .collect(),
+        )
+    }
+
+    /// `results.json`'s `table1_step_rule`: Table 1 by the planner's step rule (eq. 8).
+    pub fn table1_step_rule_json(&self) -> Value {
         Value::Array(
             self.table1
                 .iter()
@@ -408,10 +471,10 @@ impl FreeWater {
         )
     }
 
-    /// `results.json`'s `table1_shape`.
-    pub fn shape_json(&self) -> Value {
-        let s = &self.shape;
-        json!({"first_command_sign_change_between_deg": s.first_command_sign_change_between_deg.map(|(a, b)| vec![a, b]), "second_smaller_than_first": s.second_smaller_than_first, "shrinks_toward_settled_value": s.shrinks_toward_settled_value, "settled_rudder_deg": s.settled_rudder_deg, "settled_spread_deg": s.settled_spread_deg})
+    /// `results.json`'s `table1_shape` (the paper's way) and `table1_step_rule_shape`.
+    pub fn shape_json(&self) -> (Value, Value) {
+        let one = |s: &CommandShape| json!({"first_command_sign_change_between_deg": s.first_command_sign_change_between_deg.map(|(a, b)| vec![a, b]), "second_smaller_than_first": s.second_smaller_than_first, "shrinks_toward_settled_value": s.shrinks_toward_settled_value, "settled_rudder_deg": s.settled_rudder_deg, "settled_spread_deg": s.settled_spread_deg});
+        (one(&self.procedure.shape), one(&self.shape))
     }
 }
 

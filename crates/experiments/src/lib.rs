@@ -48,6 +48,7 @@ pub mod one_obstacle;
 pub mod paper;
 pub mod seeded_fields;
 pub mod sensitivity;
+pub mod table1;
 
 mod common;
 mod error;

@@ -51,3 +51,14 @@ pub fn paper_theta(d: f64) -> f64 {
         .find(|p| p.0 == d)
         .map_or(f64::NAN, |p| p.1)
 }
+
+/// The paper's θ (deg) at rudder `d` (deg), read from its Fig. 13 table linearly between the
+/// two neighbouring points (NaN outside the table).
+pub fn paper_theta_linear(d: f64) -> f64 {
+    PAPER_FIG13
+        .windows(2)
+        .find(|w| (w[0].0..=w[1].0).contains(&d))
+        .map_or(f64::NAN, |w| {
+            w[0].1 + (d - w[0].0) * (w[1].1 - w[0].1) / (w[1].0 - w[0].0)
+        })
+}

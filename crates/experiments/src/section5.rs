@@ -94,9 +94,12 @@ impl Section5 {
     /// `results.json`.
     pub fn results(&self) -> Value {
         let fields = &self.seeded_fields;
+        let (shape, step_rule_shape) = self.free_water.shape_json();
         json!({
             "table1": self.free_water.table1_json(),
-            "table1_shape": self.free_water.shape_json(),
+            "table1_shape": shape,
+            "table1_step_rule": self.free_water.table1_step_rule_json(),
+            "table1_step_rule_shape": step_rule_shape,
             "table2": self.multi_obstacle.to_json(),
             "fields": fields.fields_json(),
             "turn_penalty_sensitivity": self.sensitivity.to_json(),

@@ -565,15 +565,29 @@ impl Simulator {
         initial: ShipState,
         schedule: &RudderSchedule,
     ) -> Result<Vec<ShipState>, MmgError> {
-        schedule.validate()?;
         let end = initial.t_s + schedule.duration_s;
+        self.run_schedule_aligned_until(initial, schedule, end, |_| false)
+    }
+
+    /// [`Self::run_schedule_aligned`] until `stop` holds after a step or the time reaches
+    /// `end_t_s` (absolute, s), whichever comes first: how a trajectory cell is sailed until it
+    /// crosses its circle, with the gear's kinks on step boundaries.
+    pub fn run_schedule_aligned_until(
+        &self,
+        initial: ShipState,
+        schedule: &RudderSchedule,
+        end_t_s: f64,
+        mut stop_after: impl FnMut(&ShipState) -> bool,
+    ) -> Result<Vec<ShipState>, MmgError> {
+        schedule.validate()?;
+        let end = end_t_s;
         // A kink closer than this to a step's start or end is not worth a step of its own.
         let min_step = 1e-6 * self.step_s;
         let mut s = self.prepare(initial);
         self.check(&s)?;
+        let span_s = (end - s.t_s).max(0.0);
         let mut track = Vec::with_capacity(
-            ((schedule.duration_s / self.step_s).ceil() as usize + 2 * schedule.commands.len() + 2)
-                .min(1 << 16),
+            ((span_s / self.step_s).ceil() as usize + 2 * schedule.commands.len() + 2).min(1 << 16),
         );
         track.push(s);
         let helm = Helm::Schedule(schedule);
@@ -598,6 +612,9 @@ impl Simulator {
             s = next;
             self.check(&s)?;
             track.push(s);
+            if stop_after(&s) {
+                break;
+            }
         }
         Ok(track)
     }

@@ -203,8 +203,8 @@ const BUNDLED: &[(&str, &str)] = &[
     ("kvlcc2", include_str!("../vessels/kvlcc2.ron")),
     ("paper-usv", include_str!("../vessels/paper-usv.ron")),
     (
-        "paper-usv-identified",
-        include_str!("../vessels/paper-usv-identified.ron"),
+        "paper-usv-empirical",
+        include_str!("../vessels/paper-usv-empirical.ron"),
     ),
 ];
 

@@ -159,7 +159,10 @@ fn deserialising_checks_the_library_as_loading_does() {
     let loaded = CellLibrary::from_file_text(b.text, "bundled").expect("loads");
     let read: CellLibrary = ron::from_str(b.text).expect("deserialises");
     assert_eq!(read, loaded);
-    let edited = b.text.replacen("hold_time_s: 14.", "hold_time_s: 15.", 1);
+    // The hold time's value as the file writes it, nudged by a tenth of a second.
+    let hold = format!("hold_time_s: {:?},", loaded.hold_time_s());
+    let nudged = format!("hold_time_s: {:?},", loaded.hold_time_s() + 0.1);
+    let edited = b.text.replacen(&hold, &nudged, 1);
     assert_ne!(edited, b.text, "the edit applies");
     let err = ron::from_str::<CellLibrary>(&edited).expect_err("a stale checksum is refused");
     let loader = CellLibrary::from_file_text(&edited, "deserialised library").expect_err("refused");

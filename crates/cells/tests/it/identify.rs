@@ -26,8 +26,9 @@ fn rounding_keeps_significant_digits() {
 
 #[test]
 fn the_empirical_ship_misses_fig13_as_the_issue_measured() {
-    // Issue 11, measured on main with the committed library: RMS 13.3°, worst 21.3° at −17°.
-    let v = Vessel::bundled("paper-usv").expect("vessel");
+    // Issue 11, measured on main with the committed library of the time (the empirical estimate,
+    // then called paper-usv): RMS 13.3°, worst 21.3° at −17°.
+    let v = Vessel::bundled("paper-usv-empirical").expect("vessel");
     let r = fig13_response(&v, &paper_settings(&v).expect("settings")).expect("response");
     let (rms, worst) = r.rms_and_worst_deg();
     assert!((rms - 13.3).abs() < 0.05, "rms {rms}");
@@ -43,10 +44,11 @@ fn the_empirical_ship_misses_fig13_as_the_issue_measured() {
 
 #[test]
 fn known_parameters_are_recovered_from_data_made_with_them() {
-    // Data made by a ship whose parameters are known: paper-usv with N'_rrr = −0.04 and a
-    // γ split of +0.06 (inside the stability margin, so the constraint is not active). Fitting those two parameters of paper-usv to that ship's θ(δ) must
-    // find them again, with a residual at the level of the calibration's tolerance.
-    let base = Vessel::bundled("paper-usv").expect("vessel");
+    // Data made by a ship whose parameters are known: paper-usv-empirical with N'_rrr = −0.04
+    // and a γ split of +0.06 (inside the stability margin, so the constraint is not active).
+    // Fitting those two parameters of paper-usv-empirical to that ship's θ(δ) must find them
+    // again, with a residual at the level of the calibration's tolerance.
+    let base = Vessel::bundled("paper-usv-empirical").expect("vessel");
     let params = [
         parameter("hull.n_rrr"),
         parameter("rudder.gamma_minus - rudder.gamma_plus"),
@@ -82,9 +84,10 @@ fn known_parameters_are_recovered_from_data_made_with_them() {
 #[test]
 fn the_committed_identified_vessel_keeps_its_promises() {
     // The bundled identified vessel (written by `cargo xtask identify-paper-ship`): the same
-    // ship as paper-usv but for the identified fields, and cells within the stability margin.
-    let base = Vessel::bundled("paper-usv").expect("vessel");
-    let v = Vessel::bundled("paper-usv-identified").expect("identified vessel");
+    // ship as paper-usv-empirical but for the identified fields, and cells within the stability
+    // margin.
+    let base = Vessel::bundled("paper-usv-empirical").expect("vessel");
+    let v = Vessel::bundled("paper-usv").expect("identified vessel");
     let mut same = v.clone();
     for p in PAPER_SHIP_PARAMETERS {
         (p.set)(&mut same, (p.get)(&base));

@@ -113,9 +113,17 @@ fn ten_cells_spliced_with_their_sensitivity_match_one_continuous_run() {
         );
         assert!(after.position_m < before.position_m, "{name}");
     }
-    // The measurement on main, reproduced: six +22° cells at their end poses are
-    // 3.6 m and 0.28° off, of the sign of the turn (the ship keeps turning after each cell).
-    let six = splice_error(&cs, lib.hold_time_s(), &[22.0; 6], Splicing::EndPose).expect("six");
+    // The measurement on main, reproduced with the ship main had then (the empirical
+    // estimate, now `paper-usv-empirical`, at its own calibrated hold time): six +22° cells at
+    // their end poses are 3.6 m and 0.28° off, of the sign of the turn (the ship keeps turning
+    // after each cell).
+    let empirical = Vessel::bundled("paper-usv-empirical").expect("vessel");
+    let settings = cgtc_cells::identify::paper_settings(&empirical).expect("settings");
+    let hold_s = cgtc_cells::identify::fig13_response(&empirical, &settings)
+        .expect("calibrated")
+        .hold_time_s;
+    let cs = CellSimulator::new(Ship::new(empirical).expect("ship"), &settings).expect("sim");
+    let six = splice_error(&cs, hold_s, &[22.0; 6], Splicing::EndPose).expect("six");
     assert!((six.position_m - 3.6).abs() < 0.05, "{six:?}");
     assert!((six.heading_deg + 0.28).abs() < 0.005, "{six:?}");
 }

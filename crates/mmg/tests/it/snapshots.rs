@@ -49,3 +49,10 @@ fn kvlcc2_indices() {
 fn paper_usv_indices() {
     insta::assert_json_snapshot!(indices("paper-usv"));
 }
+
+#[test]
+fn paper_usv_empirical_indices() {
+    // The empirical estimate (what `paper-usv` was before the identification): its snapshot is
+    // the one `paper_usv_indices` held until then.
+    insta::assert_json_snapshot!(indices("paper-usv-empirical"));
+}

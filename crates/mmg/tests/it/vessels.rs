@@ -1,6 +1,8 @@
-//! The bundled `paper-usv`: its regression coefficients are recomputed here from the particulars
-//! (Kijima et al. 1990; Zhou's added-mass regressions; `shared/reference/mmg-standard-method.md`),
-//! and its behaviour is checked against what the CGTC paper reports.
+//! The bundled `paper-usv-empirical`: its regression coefficients are recomputed here from the
+//! particulars (Kijima et al. 1990; Zhou's added-mass regressions;
+//! `shared/reference/mmg-standard-method.md`). The behaviour of both estimates of the paper's
+//! ship — the empirical one and `paper-usv`, identified from the paper's Fig. 13 — is checked
+//! against what the CGTC paper reports.
 
 use cgtc_mmg::{Ship, Simulator, Vessel};
 
@@ -14,8 +16,8 @@ fn close(what: &str, stored: f64, computed: f64, rel: f64) {
 }
 
 #[test]
-fn paper_usv_regression_values_are_what_the_regressions_give() {
-    let v = Vessel::bundled("paper-usv").expect("bundled");
+fn paper_usv_empirical_regression_values_are_what_the_regressions_give() {
+    let v = Vessel::bundled("paper-usv-empirical").expect("bundled");
     let p = &v.particulars;
     let (l, b, d) = (p.lpp_m, p.breadth_m, p.draft_m);
     let cb = p.displacement_m3 / (l * b * d);
@@ -61,7 +63,16 @@ fn paper_usv_regression_values_are_what_the_regressions_give() {
 
 #[test]
 fn paper_usv_is_course_stable_with_a_margin() {
-    let s = sim("paper-usv");
+    for name in PAPER_SHIPS {
+        course_stable_with_a_margin(name);
+    }
+}
+
+/// The two estimates of the paper's ship.
+const PAPER_SHIPS: [&str; 2] = ["paper-usv", "paper-usv-empirical"];
+
+fn course_stable_with_a_margin(name: &str) {
+    let s = sim(name);
     let v = s.ship().vessel().clone();
     let both = s
         .ship()
@@ -71,8 +82,11 @@ fn paper_usv_is_course_stable_with_a_margin() {
     // Margin: the index is at least half of the destabilising term N'_v (Y'_r − m' − m'_x)
     // (hull ≈ 0.045), i.e. far from marginal; and the slow yaw mode settles in < 15 s so that a
     // 90° cell's yaw rate decays by e⁻⁴ or more in the ≥ 60 s between release and the circle.
-    assert!(lin.stability_index > 0.02, "{lin:?}");
-    assert!(!lin.complex && lin.t1_s > 0.0 && lin.t1_s < 15.0, "{lin:?}");
+    assert!(lin.stability_index > 0.02, "{name}: {lin:?}");
+    assert!(
+        !lin.complex && lin.t1_s > 0.0 && lin.t1_s < 15.0,
+        "{name}: {lin:?}"
+    );
     assert!(
         lin.hull_only_index < 0.0,
         "the bare hull is unstable: the rudder stabilises it"
@@ -81,7 +95,13 @@ fn paper_usv_is_course_stable_with_a_margin() {
 
 #[test]
 fn paper_usv_turns_better_to_starboard_and_kicks() {
-    let s = sim("paper-usv");
+    for name in PAPER_SHIPS {
+        turns_better_to_starboard_and_kicks(name);
+    }
+}
+
+fn turns_better_to_starboard_and_kicks(name: &str) {
+    let s = sim(name);
     let stbd = s.turning_circle(35.0).expect("stbd");
     let port = s.turning_circle(-35.0).expect("port");
     assert!(stbd.steady_turning_diameter_m < port.steady_turning_diameter_m);
@@ -92,7 +112,7 @@ fn paper_usv_turns_better_to_starboard_and_kicks() {
     );
     assert!(
         stbd.stern_kick_m > 0.05 * s.ship().vessel().particulars.breadth_m,
-        "the stern kick is visible: {}",
+        "{name}: the stern kick is visible: {}",
         stbd.stern_kick_m
     );
     assert_eq!(stbd.imo_pass, Some(true));
@@ -104,12 +124,14 @@ fn paper_usv_turns_better_to_starboard_and_kicks() {
 
 #[test]
 fn paper_usv_self_propulsion_is_near_180_rpm() {
-    let ship = Ship::new(Vessel::bundled("paper-usv").expect("bundled")).expect("valid");
-    let n = ship
-        .self_propulsion_rps(ship.vessel().service_speed_mps)
-        .expect("n");
-    assert!((n * 60.0 - 180.0).abs() < 5.0, "{} rpm", n * 60.0);
-    let _ = Simulator::governed(ship).expect("governor");
+    for name in PAPER_SHIPS {
+        let ship = Ship::new(Vessel::bundled(name).expect("bundled")).expect("valid");
+        let n = ship
+            .self_propulsion_rps(ship.vessel().service_speed_mps)
+            .expect("n");
+        assert!((n * 60.0 - 180.0).abs() < 5.0, "{name}: {} rpm", n * 60.0);
+        let _ = Simulator::governed(ship).expect("governor");
+    }
 }
 
 #[test]
