@@ -110,7 +110,25 @@ impl FitComparison {
         };
         let n = self.cells.len();
         let _ = writeln!(r, "\n| | correlation r | chosen degree | residual std by degree 1… (°) |\n|---|---|---|---|\n| paper's table (fitted by cgtc-fit) | {:.4} (paper: 0.9957) | {} (paper: 3) | {} |\n| our library ({n} cells) | {:.4} | {} | {} |\n", paper.correlation, paper.chosen_degree, std_row(&paper.std_by_degree_deg), ours.correlation, ours.chosen_degree, std_row(&ours.std_by_degree_deg));
-        let _ = writeln!(r, "Our ship turns less than the paper's at small and middle rudder angles (θ(δ) is S-shaped around zero: at −5° our cells turn {:.1}° where the paper's turn {:.1}°) and reaches +90° at {:+.2}° instead of +31°. The paper's ship data are not public; ours is a regression estimate calibrated only at the ends of the rudder range and at 180 rpm (docs/vessels.md). Our {n} noise-free points keep improving to degree {} by the same level-off rule that gives the paper's degree {} on its 12 points.\n", self.ours_theta_at_minus_5_deg, paper_theta(-5.0), self.rudder_max_deg, ours.chosen_degree, paper.chosen_degree);
+        let diffs: Vec<(f64, f64)> = PAPER_FIG13
+            .iter()
+            .zip(&self.ours_at_paper_rudders)
+            .filter_map(|((d, p), (_, o))| o.map(|o| (*d, o - p)))
+            .collect();
+        let rms =
+            (diffs.iter().map(|(_, e)| e * e).sum::<f64>() / diffs.len().max(1) as f64).sqrt();
+        let (worst_at, worst) =
+            diffs
+                .iter()
+                .copied()
+                .fold((f64::NAN, 0.0f64), |(wd, w), (d, e)| {
+                    if e.abs() > w.abs() {
+                        (d, e)
+                    } else {
+                        (wd, w)
+                    }
+                });
+        let _ = writeln!(r, "The paper's ship data are not public. Ours (`paper-usv`) has six parameters identified from these twelve points (`cargo xtask identify-paper-ship`, docs/vessels.md): its cells differ from the paper's by {rms:.2}° RMS over the {} points of our range, at most {worst:+.2}° at δ = {worst_at}° (at −5° ours turn {:.1}°, the paper's {:.1}°), and reach +90° at {:+.2}° instead of +31°. Our {n} noise-free points keep improving to degree {} by the same level-off rule that gives the paper's degree {} on its 12 points.\n", diffs.len(), self.ours_theta_at_minus_5_deg, paper_theta(-5.0), self.rudder_max_deg, ours.chosen_degree, paper.chosen_degree);
         r
     }
 

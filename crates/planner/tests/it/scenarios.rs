@@ -82,3 +82,26 @@ fn plans_are_deterministic() {
     assert_eq!(a.steps, b.steps);
     assert_eq!(a.audit, b.audit);
 }
+
+#[test]
+fn the_cells_stitch_within_2_m_on_every_bundled_scenario() {
+    // Issue 11's target for exact splicing: the audit re-simulates the whole plan as one
+    // continuous run of its rudder orders and measures how far the laid cells are from it
+    // (`max_stitch_error_m`). Both circle-grid planners lay each cell at the previous cell's
+    // end with its end state carried, so the gap stays at the audit's integration level.
+    let l = lib();
+    for (name, _) in cgtc_planner::BUNDLED_SCENARIOS {
+        let s = load(name);
+        let planner = cgtc_planner::Planner::new(s.clone(), l.clone(), name).expect("planner");
+        let step = plan_scenario(s, Some(l.clone()), name).expect("step rule");
+        let search = cgtc_planner::plan_search(&planner).expect("search");
+        for (which, plan) in [("step rule", step), ("search", search)] {
+            let a = plan.audit.as_ref().expect("audit");
+            assert!(
+                a.max_stitch_error_m <= 2.0,
+                "{name}, {which}: {} m",
+                a.max_stitch_error_m
+            );
+        }
+    }
+}
