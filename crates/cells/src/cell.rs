@@ -156,17 +156,26 @@ impl CellSimulator {
         t0_s: f64,
         duration_s: f64,
     ) -> RudderSchedule {
-        RudderSchedule {
-            commands: vec![
+        let release_s = self.release_s(rudder_deg, hold_s);
+        let back = RudderCommand {
+            t_s: t0_s + release_s,
+            rudder_deg: 0.0,
+        };
+        // A cell with no rudder and no hold releases at once: one order (a schedule's times
+        // must increase).
+        let commands = if release_s > 0.0 {
+            vec![
                 RudderCommand {
                     t_s: t0_s,
                     rudder_deg,
                 },
-                RudderCommand {
-                    t_s: t0_s + self.release_s(rudder_deg, hold_s),
-                    rudder_deg: 0.0,
-                },
-            ],
+                back,
+            ]
+        } else {
+            vec![back]
+        };
+        RudderSchedule {
+            commands,
             duration_s,
         }
     }

@@ -13,8 +13,10 @@ use crate::relations::RelationalFunctions;
 use crate::settings::{implied_cell_count, max_cells_for, CellSettings, MAX_HEADING_CHANGE_DEG};
 
 /// Version of the file format and of the generator; part of the fingerprint, so a change of
-/// either invalidates committed libraries.
-pub const FORMAT_VERSION: u32 = 2;
+/// either invalidates committed libraries. 3: cells are integrated with steps that end at the
+/// rudder's kinks (the numbers of every cell move by up to a millimetre against version 2's
+/// fixed step grid).
+pub const FORMAT_VERSION: u32 = 3;
 
 /// Tolerance of the hold-time calibration (s) and of the starboard cut (deg of rudder).
 pub const CALIBRATION_TOLERANCE: f64 = 1e-9;

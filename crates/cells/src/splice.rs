@@ -200,7 +200,7 @@ impl Carry {
 
 impl CellSimulator {
     /// The state at `duration_s` of the cell of `rudder_deg` started from straight running
-    /// with the start state changed by (dv, dr, du), on the cell's own helm and step grid.
+    /// with the start state changed by (dv, dr, du), on the cell's own helm and steps.
     fn state_at(
         &self,
         rudder_deg: f64,
@@ -213,7 +213,8 @@ impl CellSimulator {
         s0.v_mps = start[0];
         s0.r_radps = start[1];
         let track = self.run_from(s0, rudder_deg, hold_s, duration_s, |_| false)?;
-        // The step grid runs past the end by less than a step: interpolate back to it.
+        // Aligned steps end exactly at `duration_s`; with a checking helm the fixed step grid runs
+        // past it by less than a step: interpolate back to it (f = 1 in the aligned case).
         let n = track.len();
         let (a, b) = (track[n.saturating_sub(2)], track[n - 1]);
         let f = if b.t_s > a.t_s {

@@ -181,7 +181,7 @@ impl FitComparison {
         let (paper, ours) = (&self.paper, &self.ours);
         json!({
             "paper": {"correlation": paper.correlation, "chosen_degree": paper.chosen_degree, "std_by_degree_deg": paper.std_by_degree_deg},
-            "ours": {"correlation": ours.correlation, "chosen_degree": ours.chosen_degree, "std_by_degree_deg": ours.std_by_degree_deg, "coefficients": self.ours_coefficients, "neutral_rudder_deg": free_water.neutral_rudder_deg, "neutral_rudder_eq8_deg": free_water.neutral_rudder_eq8_deg, "table1_settled_rudder_deg": free_water.shape.settled_rudder_deg},
+            "ours": {"correlation": ours.correlation, "chosen_degree": ours.chosen_degree, "std_by_degree_deg": ours.std_by_degree_deg, "coefficients": self.ours_coefficients, "neutral_rudder_deg": free_water.neutral_rudder_deg, "neutral_rudder_eq8_deg": free_water.neutral_rudder_eq8_deg, "table1_settled_rudder_deg": free_water.procedure.shape.settled_rudder_deg},
             "ours_at_paper_rudders": self.ours_at_paper_rudders.iter().map(|(d, t)| json!([d, t])).collect::<Vec<_>>(),
         })
     }

@@ -17,7 +17,7 @@ use serde_json::{json, Value};
 
 use crate::common::{status_name, track_points};
 use crate::paper::{paper_theta, PAPER_TABLE1};
-use crate::table1::{free_water_bearing_deg, PaperProcedure, FREE_WATER_DESTINATION_R};
+use crate::table1::{free_water_bearing_deg, PaperProcedure, COMMANDS, FREE_WATER_DESTINATION_R};
 use crate::{Context, Result};
 /// Arrival tolerance of the free-water destination (m).
 const ARRIVAL_TOLERANCE_M: f64 = 300.0;
@@ -309,7 +309,12 @@ impl FreeWater {
         let mut r = String::new();
         let p = &self.procedure;
         let bearing = free_water_bearing_deg();
-        let _ = writeln!(r, "## Table 1: command rudder angles toward a destination at bearing 37°\n\nComputed as the paper's numbers show it computed them (`cgtc_experiments::table1`): each cell is asked to turn by the destination's bearing from its start less the heading, and a least-squares cubic δ(θ) through the library's twelve cells at the Fig. 13 rudder angles (the paper's library) turns that into the command; the cell for the command is then laid at the ship's pose, so the ship's own response decides where the next step starts. The destination is the grid node (3 R, 4 R) = ({:.0} m, {:.0} m), bearing atan2(3, 4) = {bearing:.2}° (the paper's \"37°\"), {:.0} m away: with the paper's own cubic through its Fig. 13, the bearing from the start reproduces every printed first command to {:.1e}° (at 37.00° they would be off by 0.03°), so the paper aimed each cell from its start, on that bearing. The paper gives no distance; 5 R is the nearest grid node on the bearing, fixed before comparing. Ours, with the paper's in brackets; *first* marks a first command within 10 % of the paper's (or 0.3°), *second* a second within 0.5°:\n\n| initial heading | δ1 | δ2 | δ3 | δ4 | δ5 | first | second |\n|---|---|---|---|---|---|---|---|", p.destination_m.0, p.destination_m.1, self.distance_m, p.paper_first_check_deg());
+        // How far off the printed first commands the paper's cubic is at the printed 37°.
+        let off_at_37 = PAPER_TABLE1
+            .iter()
+            .map(|(h, d)| (p.paper_delta_of_theta.eval(37.0 - h) - d[0]).abs())
+            .fold(f64::INFINITY, f64::min);
+        let _ = writeln!(r, "## Table 1: command rudder angles toward a destination at bearing 37°\n\nComputed as the paper's numbers show it computed them (`cgtc_experiments::table1`): each cell is asked to turn by the destination's bearing from its start less the heading, and a least-squares cubic δ(θ) through the library's twelve cells at the Fig. 13 rudder angles (the paper's library) turns that into the command; the cell for the command is then laid at the ship's pose, so the ship's own response decides where the next step starts. The destination is the grid node (3 R, 4 R) = ({:.0} m, {:.0} m), bearing atan2(3, 4) = {bearing:.2}° (the paper's \"37°\"), {:.0} m away: with the paper's own cubic through its Fig. 13, the bearing from the start reproduces every printed first command to {:.1e}° (at 37.00° they would be off by {off_at_37:.3}° or more), so the paper aimed each cell from its start, on that bearing. The paper gives no distance; 5 R is the nearest grid node on the bearing, fixed before comparing. Ours, with the paper's in brackets; *first* marks a first command within 10 % of the paper's (or 0.3°), *second* a second within 0.5°:\n\n| initial heading | δ1 | δ2 | δ3 | δ4 | δ5 | first | second |\n|---|---|---|---|---|---|---|---|", p.destination_m.0, p.destination_m.1, self.distance_m, p.paper_first_check_deg());
         for row in &p.rows {
             let cells: Vec<String> = (0..5)
                 .map(|k| {
@@ -347,6 +352,13 @@ impl FreeWater {
             .map(|r| (r.rudder_deg[0] / r.paper_rudder_deg[0] - 1.0).abs())
             .fold(0.0, f64::max);
         let row0 = &p.rows[0];
+        let fifth = |f: fn(f64, f64) -> f64, start: f64| {
+            p.rows
+                .iter()
+                .map(|r| r.distance_to_go_m[COMMANDS - 1])
+                .fold(start, f)
+        };
+        let (fifth_lo, fifth_hi) = (fifth(f64::min, f64::INFINITY), fifth(f64::max, 0.0));
         let paper_second_asked = p
             .paper_delta_of_theta
             .invert(row0.paper_rudder_deg[1], -90.0, 90.0)
@@ -358,7 +370,7 @@ impl FreeWater {
                 format!("{a}° and {b}°")
             })
         };
-        let _ = writeln!(r, "\nFirst command within the bar at {first} of 10 initial headings (largest relative difference where the paper\'s command exceeds {floor_ratio:.0}°: {:.1} %; largest absolute difference {:.3}°); second within 0.5° at {second} of 10 (largest difference {:.3}°). The second command corrects what the first cell left: from 0° our first cell turns {:.2}° of the {:.2}° asked (the cubic's error there; its central angle is {:.2}°), and from its end the second cell is asked {:.2}°, the miss plus the destination's bearing change seen from the cell's end. The paper's second command from 0° asks its cubic for {:.2}°, though its Fig. 13 read linearly gives its ship {:.2}° for its first command: its first cell must end farther off the line to the destination than ours, i.e. its cells turn later within the cell (a smaller central angle for the same heading change) — which Fig. 13, holding θ only, cannot tell (the paper's α relation, Fig. 16, is not printed). Shape: δ1 changes sign between initial headings {} (the paper: between {}); |δ2| < |δ1| from every initial heading: {}; the distance to the settled value shrinking at every step until it is inside the settled band, from every heading: {} (the paper's: {}); the fifth commands lie between {:+.3}° and {:+.3}° where the paper's lie between {:+.3}° and {:+.3}°. Those last commands are where the procedure converges: the rudder angle whose cell goes straight, plus the bearing change of a destination 600–900 m ahead. Our ship goes straight at δ = 0 exactly (the MMG model has no propeller side force); the paper's settles on about −0.2°, a starboard bias its Fig. 13 alone does not resolve (its cubic δ(θ) through Fig. 13 gives {:+.3}° at θ = 0).\n", 100.0 * worst_first_ratio, worst(0), worst(1), row0.first_cell_deg.0, row0.asked_deg[0], row0.first_cell_deg.1, row0.asked_deg[1], paper_second_asked, paper_first_turn, between(ours.first_command_sign_change_between_deg), between(paper.first_command_sign_change_between_deg), yes(ours.second_smaller_than_first), yes(ours.shrinks_toward_settled_value), yes(paper.shrinks_toward_settled_value), ours.fifth_command_min_deg, ours.fifth_command_max_deg, paper.fifth_command_min_deg, paper.fifth_command_max_deg, p.paper_delta_of_theta.eval(0.0));
+        let _ = writeln!(r, "\nFirst command within the bar at {first} of 10 initial headings (largest relative difference where the paper\'s command exceeds {floor_ratio:.0}°: {:.1} %; largest absolute difference {:.3}°); second within 0.5° at {second} of 10 (largest difference {:.3}°). The second command corrects what the first cell left: from 0° our first cell turns {:.2}° of the {:.2}° asked (the cubic's error there; its central angle is {:.2}°), and from its end the second cell is asked {:.2}°, the miss plus the destination's bearing change seen from the cell's end. The paper's second command from 0° asks its cubic for {:.2}°, though its Fig. 13 read linearly gives its ship {:.2}° for its first command: its first cell must end farther off the line to the destination than ours, i.e. its cells turn later within the cell (a smaller central angle for the same heading change) — which Fig. 13, holding θ only, cannot tell (the paper's α relation, Fig. 16, is not printed). Shape: δ1 changes sign between initial headings {} (the paper: between {}); |δ2| < |δ1| from every initial heading: {}; the distance to the settled value shrinking at every step until it is inside the settled band, from every heading: {} (the paper's: {}); the fifth commands lie between {:+.3}° and {:+.3}° where the paper's lie between {:+.3}° and {:+.3}°. Our later commands do not settle: the heading change asked rises again from the third command on (from 0°: {:.2}°, {:.2}°, {:.2}°), because the first turn left the ship to the side of the line to the destination and the bearing of a destination {:.0}–{:.0} m ahead (where the fifth commands are issued) swings faster as it comes near. Our ship goes straight at δ = 0 exactly (the MMG model has no propeller side force), so nothing holds our commands below zero, where the paper's stay (its cubic δ(θ) through Fig. 13 gives {:+.3}° at θ = 0).\n", 100.0 * worst_first_ratio, worst(0), worst(1), row0.first_cell_deg.0, row0.asked_deg[0], row0.first_cell_deg.1, row0.asked_deg[1], paper_second_asked, paper_first_turn, between(ours.first_command_sign_change_between_deg), between(paper.first_command_sign_change_between_deg), yes(ours.second_smaller_than_first), yes(ours.shrinks_toward_settled_value), yes(paper.shrinks_toward_settled_value), ours.fifth_command_min_deg, ours.fifth_command_max_deg, paper.fifth_command_min_deg, paper.fifth_command_max_deg, row0.asked_deg[2], row0.asked_deg[3], row0.asked_deg[4], fifth_lo, fifth_hi, p.paper_delta_of_theta.eval(0.0));
         let _ = writeln!(r, "### The same by our planner's step rule (eq. 8, fitted relations)\n\nThe planner solves eq. 8 for the cell that ends looking at the destination (its bearing from the cell's *end*), with the library's fitted relations of selected degree, from the same start and toward the same destination. Ours, with the paper's in brackets:\n\n| initial heading | δ1 | δ2 | δ3 | δ4 | δ5 |\n|---|---|---|---|---|---|");
         for row in &self.table1 {
             let cells: Vec<String> = (0..5)
@@ -380,7 +392,6 @@ impl FreeWater {
                 format!("{a}° and {b}°")
             })
         };
-        let (settled, spread) = (ours.settled_rudder_deg, ours.settled_spread_deg);
         let (neutral, neutral_eq8) = (self.neutral_rudder_deg, self.neutral_rudder_eq8_deg);
         let later_max = self.later_max_rudder_deg;
         let d1 = self
@@ -390,7 +401,17 @@ impl FreeWater {
             .copied()
             .unwrap_or(0.0);
         let paper_d1 = PAPER_TABLE1[0].1[0];
-        let _ = writeln!(r, "\nShape of the step rule's commands: δ1 changes sign between initial headings {} (the paper: between {}); |δ2| < |δ1| from every initial heading: {}; |δ| itself shrinking at every step from every heading: {} (the paper's own table: {}); the distance to the settled value shrinking at every step until it is inside the settled band, from every heading: {} (the paper's: {}); the fifth commands settle at {settled:+.3}° ± {spread:.3}° where the paper's settle at {:.2}° to {:.2}°. That settled value is our *neutral rudder angle of the fitted relations*: the fixed point where the residuals of the fitted θ(α) and δ(α) (std {:.2}° and {:.2}°) balance the small bearing change as the ship closes the destination. It is a property of the fits, not of the ship, whose cells go straight at δ = 0 exactly; for reference, the fitted δ(θ = 0) is {neutral:.3}° and δ(α₀) with θ(α₀) = 0 is {neutral_eq8:.3}°. With the planner's default `relations: Cells` it inverts the cells themselves, and the largest command after the first, over all ten initial headings, is {later_max:.4}°. From 0° the step rule's first command is {:.2}° against the paper's {:.2}° (the paper's way, above: {:.2}°): eq. 8 aims the cell from its end, which lies to the left of the line to the destination, so it asks for more turn than the bearing from the start (Fig. 13: at 7° the paper's cells turn {:.1}°, ours {:.1}°).\n", between(ours.first_command_sign_change_between_deg), between(paper.first_command_sign_change_between_deg), yes(ours.second_smaller_than_first), yes(ours.magnitude_shrinking), yes(paper.magnitude_shrinking), yes(ours.shrinks_toward_settled_value), yes(paper.shrinks_toward_settled_value), paper.fifth_command_max_deg, paper.fifth_command_min_deg, self.theta_of_alpha_residual_std_deg, self.delta_of_alpha_residual_std_deg, d1, paper_d1, self.procedure.rows[0].rudder_deg[0], paper_theta(7.0), self.theta_at_7_deg);
+        let arrivals = self
+            .table1
+            .iter()
+            .filter(|row| {
+                row.plan
+                    .steps
+                    .get(4)
+                    .is_some_and(|st| st.reason == cgtc_planner::StepReason::Arrival)
+            })
+            .count();
+        let _ = writeln!(r, "\nShape of the step rule's commands: δ1 changes sign between initial headings {} (the paper: between {}); |δ2| < |δ1| from every initial heading: {}. The fifth step is the planner's arrival from {arrivals} of the 10 headings: once the destination is within R plus the arrival tolerance, the planner takes the library cell of smallest |δ| whose track passes the destination within the tolerance (δ = 0 here), so the fifth commands say nothing of a settled value. The fitted relations' own neutral rudder, for reference: δ(θ = 0) = {neutral:.3}° and δ(α₀) = {neutral_eq8:.3}° where θ(α₀) = 0 (residual std of the fitted θ(α) and δ(α): {:.2}° and {:.2}°); our cells go straight at δ = 0 exactly. With the planner's default `relations: Cells` it inverts the cells themselves, and the largest command after the first, over all ten initial headings, is {later_max:.4}°. From 0° the step rule's first command is {:.2}° against the paper's {:.2}° (the paper's way, above: {:.2}°): eq. 8 aims the cell from its end, which lies to the left of the line to the destination, so it asks for more turn than the bearing from the start (Fig. 13: at 7° the paper's cells turn {:.1}°, ours {:.1}°).\n", between(ours.first_command_sign_change_between_deg), between(paper.first_command_sign_change_between_deg), yes(ours.second_smaller_than_first), self.theta_of_alpha_residual_std_deg, self.delta_of_alpha_residual_std_deg, d1, paper_d1, self.procedure.rows[0].rudder_deg[0], paper_theta(7.0), self.theta_at_7_deg);
         r
     }
 

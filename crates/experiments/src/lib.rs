@@ -32,7 +32,8 @@
 //! Dependencies: `cgtc-planner` (the step rule and the grid baseline, the audit), `cgtc-cells`
 //! (the cell library), `cgtc-mmg` (the vessel the grid units are shot for), `cgtc-fit` (the
 //! degree selection and the root finder applied to the paper's own tables), `cgtc-plot` (the SVG
-//! figures), `serde_json` (`results.json`), `thiserror`.
+//! figures), `serde_json` (`results.json`), `thiserror`, `nalgebra` (the points Table 1's
+//! procedure takes bearings between, the type every layer below uses).
 #![deny(missing_docs)]
 
 // One public module per experiment: each has a `run(&Context)` and its own result types, so

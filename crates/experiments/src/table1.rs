@@ -2,8 +2,8 @@
 //!
 //! The paper's first commands are the least-squares cubic δ(θ) through its twelve Fig. 13
 //! points, evaluated at θ = atan2(3, 4) − ψ₀ (36.87° − ψ₀, the paper's "37°"): at every one of
-//! the ten initial headings ψ₀ that cubic gives the printed δ1 to within 2·10⁻⁵° (tested in
-//! this module). Two readings follow from that match, and this module computes Table 1 with
+//! the ten initial headings ψ₀ that cubic gives the printed δ1 to within the table's rounding
+//! (5·10⁻⁵°; the largest difference is 1.6·10⁻⁵°, tested in this module). Two readings follow from that match, and this module computes Table 1 with
 //! both:
 //!
 //! - the heading change asked of a cell is the bearing of the destination *from the cell's
@@ -22,7 +22,8 @@
 
 use cgtc_cells::{CellLibrary, Pose};
 use cgtc_fit::Polynomial;
-use cgtc_mmg::frame::{rad_to_deg, wrap_180_deg};
+use cgtc_mmg::frame::{bearing_rad, rad_to_deg, wrap_180_deg};
+use nalgebra::Point2;
 
 use crate::free_water::CommandShape;
 use crate::paper::{PAPER_FIG13, PAPER_TABLE1};
@@ -45,7 +46,7 @@ pub const SECOND_COMMAND_DEG: f64 = 0.5;
 /// The bearing (deg, clockwise from north) of the free-water destination from the origin.
 pub fn free_water_bearing_deg() -> f64 {
     let (e, n) = FREE_WATER_DESTINATION_R;
-    rad_to_deg(e.atan2(n))
+    rad_to_deg(bearing_rad(&Point2::origin(), &Point2::new(e, n)))
 }
 
 /// The least-squares cubic δ(θ) through (θ, δ) pairs.
@@ -76,6 +77,8 @@ pub struct ProcedureRow {
     pub paper_first_check_deg: f64,
     /// The heading change and the central angle of the first command's cell (deg).
     pub first_cell_deg: (f64, f64),
+    /// Distance from the start of each command's cell to the destination (m).
+    pub distance_to_go_m: Vec<f64>,
 }
 
 impl ProcedureRow {
@@ -137,18 +140,21 @@ pub fn run(lib: &CellLibrary, radius_m: f64) -> Result<PaperProcedure> {
     let mut rows = Vec::with_capacity(PAPER_TABLE1.len());
     for (h, paper_rudder_deg) in PAPER_TABLE1 {
         let mut pose = Pose::new(0.0, 0.0, h);
-        let (mut rudder_deg, mut asked_deg) = (Vec::new(), Vec::new());
+        let (mut rudder_deg, mut asked_deg, mut distance_to_go_m) = (vec![], vec![], vec![]);
+        let target = Point2::new(dest.0, dest.1);
         for _ in 0..COMMANDS {
-            let bearing = rad_to_deg((dest.0 - pose.x_east_m).atan2(dest.1 - pose.y_north_m));
+            let bearing = rad_to_deg(bearing_rad(&pose.point(), &target));
             let asked = wrap_180_deg(bearing - pose.heading_deg);
             let d = delta_of_theta.eval(asked).clamp(lo, hi);
-            pose = lib.generate(&pose, d)?.end;
+            distance_to_go_m.push((target - pose.point()).norm());
+            pose = lib.generate_end(&pose, d)?.0;
             rudder_deg.push(d);
             asked_deg.push(asked);
         }
         rows.push(ProcedureRow {
             initial_heading_deg: h,
             first_cell_deg: lib.angles(rudder_deg[0])?,
+            distance_to_go_m,
             paper_first_check_deg: paper.eval(asked_deg[0]) - paper_rudder_deg[0],
             rudder_deg,
             paper_rudder_deg,
@@ -180,7 +186,8 @@ mod tests {
         assert!((b - 36.869_897_645_844_02).abs() < 1e-12, "{b}");
         for (h, d) in PAPER_TABLE1 {
             let got = f.eval(b - h);
-            assert!((got - d[0]).abs() < 1e-4, "{h}°: {got} vs {}", d[0]);
+            // Within the rounding of the table's four decimals.
+            assert!((got - d[0]).abs() <= 5e-5, "{h}°: {got} vs {}", d[0]);
             // At the printed bearing 37° the match is lost by about 0.03° (10 times the
             // rounding of the table).
             assert!((f.eval(37.0 - h) - d[0]).abs() > 0.02, "{h}°");

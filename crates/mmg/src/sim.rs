@@ -9,7 +9,8 @@
 //! time), evaluated at the RK4 stage times. The rudder therefore never exceeds its rate or limit,
 //! and a schedule's switching times need not fall on step boundaries.
 //!
-//! [`Simulator::run_schedule_aligned`] (the planner's audit) shortens a step so that it ends at
+//! [`Simulator::run_schedule_aligned`] (the planner's audit; with a stop condition,
+//! [`Simulator::run_schedule_aligned_until`], the cells of `cgtc-cells`) shortens a step so that it ends at
 //! each command time and at each end of the gear's ramp: the rudder is then smooth within every
 //! step and RK4 keeps its fourth order, so a longer step keeps its accuracy. The step ends are
 //! computed from the schedule alone, so this too is deterministic.

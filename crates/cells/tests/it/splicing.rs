@@ -257,3 +257,20 @@ fn the_generated_end_alone_is_the_generated_cells_end() {
         .generate_end(&steady, lib.rudder_max_deg() + 1.0)
         .is_err());
 }
+
+#[test]
+fn a_cell_with_no_rudder_and_no_hold_is_straight_running() {
+    // Its two orders would fall at the same instant (δ₀ = 0 at t = 0, back to 0 at t = 0): the
+    // schedule keeps one, and the cell is the straight run to the circle.
+    let lib = default_lib();
+    let vessel = Vessel::bundled(lib.vessel()).expect("vessel");
+    let cs = CellSimulator::new(Ship::new(vessel).expect("ship"), lib.settings()).expect("sim");
+    let c = cs.cell(0.0, 0.0).expect("a straight cell");
+    assert_eq!(c.heading_change_deg, 0.0);
+    assert_eq!(c.central_angle_deg, 0.0);
+    assert!(
+        (c.end_y_m - lib.settings().radius_m).abs() < 1e-9,
+        "{}",
+        c.end_y_m
+    );
+}

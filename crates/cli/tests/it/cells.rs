@@ -83,16 +83,32 @@ fn bad_libraries_and_vessels_exit_2() {
         &cgtc(&["cells", "info", "--library", p]),
         &["x.ron", "truncated"],
     );
-    std::fs::write(
-        &f,
-        text.replacen("hold_time_s: 14.5", "hold_time_s: 15.5", 1)
-            .replacen(
-                "heading_change_deg: -89.99",
-                "heading_change_deg: -89.98",
-                1,
-            ),
-    )
-    .expect("write");
+    // Two values edited in the text (the hold time as the file writes it, and the first cell's
+    // heading change), the checksum left as it was.
+    let hold = cgtc_cells::default_library()
+        .expect("default library")
+        .hold_time_s();
+    let edited = text
+        .replacen(
+            &format!("hold_time_s: {hold:?},"),
+            &format!("hold_time_s: {:?},", hold + 1.0),
+            1,
+        )
+        .replacen(
+            "heading_change_deg: -89.99",
+            "heading_change_deg: -89.98",
+            1,
+        );
+    assert_eq!(
+        edited
+            .lines()
+            .zip(text.lines())
+            .filter(|(a, b)| a != b)
+            .count(),
+        2,
+        "both edits apply"
+    );
+    std::fs::write(&f, edited).expect("write");
     assert_bad_input(&cgtc(&["cells", "info", "--library", p]), &["checksum"]);
     // A course-unstable hull cannot make rule-1 cells.
     assert_bad_input(

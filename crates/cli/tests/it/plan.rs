@@ -243,12 +243,16 @@ fn experiments_results_have_the_contract_keys() {
     assert!(v.get("fit").is_some());
     // Table 1 computed the paper's way: δ1 changes sign between 30° and 40° and |δ2| < |δ1|, as
     // in the paper's table, and every first command is within the bar (10 % of the
-    // paper's or 0.3°). Whether the later commands shrink toward a settled value is reported
-    // (with our ship they do not: the fifth rises as the destination comes near).
+    // paper's or 0.3°). The later commands do not shrink toward a settled value as the paper's
+    // do (the fifth rises as the destination comes near: the report says why).
     let d1 = |k: usize| v["table1"][k]["rudder_deg"][0].as_f64().expect("d1");
     assert!(d1(3) > 0.0 && d1(4) < 0.0);
     assert_eq!(v["table1_shape"]["second_smaller_than_first"], true);
-    assert!(v["table1_shape"]["shrinks_toward_settled_value"].is_boolean());
+    assert_eq!(v["table1_shape"]["shrinks_toward_settled_value"], false);
+    assert_eq!(
+        v["table1_step_rule_shape"]["first_command_sign_change_between_deg"],
+        serde_json::json!([30.0, 40.0])
+    );
     for row in v["table1"].as_array().expect("rows") {
         assert_eq!(row["first_within_10_percent_or_0_3_deg"], true, "{row}");
     }
