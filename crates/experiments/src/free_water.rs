@@ -352,13 +352,14 @@ impl FreeWater {
             .map(|r| (r.rudder_deg[0] / r.paper_rudder_deg[0] - 1.0).abs())
             .fold(0.0, f64::max);
         let row0 = &p.rows[0];
-        let fifth = |f: fn(f64, f64) -> f64, start: f64| {
-            p.rows
-                .iter()
-                .map(|r| r.distance_to_go_m[COMMANDS - 1])
-                .fold(start, f)
-        };
-        let (fifth_lo, fifth_hi) = (fifth(f64::min, f64::INFINITY), fifth(f64::max, 0.0));
+        // Where the fifth commands are issued: the distances to go, smallest and largest.
+        let (fifth_lo, fifth_hi) = p
+            .rows
+            .iter()
+            .map(|r| r.distance_to_go_m[COMMANDS - 1])
+            .fold((f64::INFINITY, 0.0f64), |(lo, hi), d| {
+                (lo.min(d), hi.max(d))
+            });
         let paper_second_asked = p
             .paper_delta_of_theta
             .invert(row0.paper_rudder_deg[1], -90.0, 90.0)

@@ -581,20 +581,19 @@ impl Simulator {
         mut stop_after: impl FnMut(&ShipState) -> bool,
     ) -> Result<Vec<ShipState>, MmgError> {
         schedule.validate()?;
-        let end = end_t_s;
         // A kink closer than this to a step's start or end is not worth a step of its own.
         let min_step = 1e-6 * self.step_s;
         let mut s = self.prepare(initial);
         self.check(&s)?;
-        let span_s = (end - s.t_s).max(0.0);
+        let span_s = (end_t_s - s.t_s).max(0.0);
         let mut track = Vec::with_capacity(
             ((span_s / self.step_s).ceil() as usize + 2 * schedule.commands.len() + 2).min(1 << 16),
         );
         track.push(s);
         let helm = Helm::Schedule(schedule);
-        while s.t_s < end - min_step {
+        while s.t_s < end_t_s - min_step {
             let t = s.t_s;
-            let mut stop = (t + self.step_s).min(end);
+            let mut stop = (t + self.step_s).min(end_t_s);
             if let Some(ts) = schedule.switches_in(t + min_step, stop).next() {
                 stop = ts;
             }
