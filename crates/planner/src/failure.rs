@@ -48,6 +48,15 @@ pub enum FailureReason {
         /// Nodes expanded.
         expansions: usize,
     },
+    /// The search ran out of its expansion budget, and some of its paths had been cut at the
+    /// step limit (`settings.max_steps`): the limit, not the budget, may be what keeps every way
+    /// out.
+    SearchExpansionBudgetAtStepLimit {
+        /// The step limit (cells).
+        max_steps: usize,
+        /// Nodes expanded.
+        expansions: usize,
+    },
     /// The search's open list ran empty, some paths cut at the step limit
     /// (`settings.max_steps`).
     SearchStepLimit {
@@ -135,6 +144,13 @@ impl fmt::Display for FailureReason {
                 f,
                 "budget exceeded: no plan within {expansions} expansions (settings.search.max_expansions)"
             ),
+            R::SearchExpansionBudgetAtStepLimit {
+                max_steps,
+                expansions,
+            } => write!(
+                f,
+                "budget exceeded: no plan within {expansions} expansions (settings.search.max_expansions), with paths cut at the step limit of {max_steps} cells (settings.max_steps): the step limit may be what keeps every way out"
+            ),
             R::SearchStepLimit {
                 max_steps,
                 expansions,
@@ -208,6 +224,10 @@ mod tests {
         check(
             R::SearchExpansionBudget { expansions: 7 },
             "budget exceeded: no plan within 7 expansions (settings.search.max_expansions)",
+        );
+        check(
+            R::SearchExpansionBudgetAtStepLimit { max_steps: 13, expansions: 7 },
+            "budget exceeded: no plan within 7 expansions (settings.search.max_expansions), with paths cut at the step limit of 13 cells (settings.max_steps): the step limit may be what keeps every way out",
         );
         check(
             R::GridStartHeading { heading_deg: 30.5 },

@@ -1,7 +1,7 @@
 //! `cgtc plan --planner search` and `cgtc evaluate`: the encounters in plan.json, byte-identical
 //! plans across two processes, the batch's lines and shards, bad settings.
 
-use crate::{assert_bad_input, cgtc};
+use crate::{assert_bad_input, build_library, cgtc, json_lines};
 
 fn scenario(name: &str) -> String {
     format!("{}/../../scenarios/{name}.ron", env!("CARGO_MANIFEST_DIR"))
@@ -59,10 +59,7 @@ fn evaluate_writes_one_line_per_scenario_and_shards_split_the_set() {
         "{}",
         String::from_utf8_lossy(&all.stderr)
     );
-    let lines: Vec<serde_json::Value> = String::from_utf8_lossy(&all.stdout)
-        .lines()
-        .map(|l| serde_json::from_str(l).expect("json line"))
-        .collect();
+    let lines = json_lines(&all.stdout);
     assert_eq!(lines.len(), 3);
     assert!(lines
         .iter()
@@ -86,6 +83,74 @@ fn evaluate_writes_one_line_per_scenario_and_shards_split_the_set() {
     whole.sort();
     joined.sort();
     assert_eq!(whole, joined);
+}
+
+#[test]
+fn evaluate_plans_every_good_scenario_and_exits_2_when_one_is_bad_input() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let bad = dir.path().join("bad.ron");
+    std::fs::write(&bad, "Scenario(name: \"x\",").expect("write");
+    let good = scenario("situation-1");
+    let out = cgtc(&[
+        "evaluate",
+        "--no-timing",
+        &good,
+        bad.to_str().expect("utf8"),
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(2),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let lines = json_lines(&out.stdout);
+    assert_eq!(lines.len(), 2);
+    assert_eq!(lines[0]["status"], "reached");
+    assert_eq!(lines[1]["status"], "error");
+    assert!(
+        String::from_utf8_lossy(&out.stderr).contains("1 bad input"),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+#[test]
+fn evaluate_plans_with_the_library_a_scenario_names() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let lib = dir.path().join("coarse.ron");
+    build_library("paper-usv", "5", &lib);
+    let base = std::fs::read_to_string(scenario("small-obstacle")).expect("scenario");
+    let with = |library: &str| {
+        base.replacen(
+            "\n)",
+            &format!("\n    settings: PlannerSettings(library: Some({library:?})),\n)"),
+            1,
+        )
+    };
+    let good = dir.path().join("good.ron");
+    std::fs::write(&good, with(lib.to_str().expect("utf8"))).expect("write");
+    let missing = dir.path().join("missing.ron");
+    std::fs::write(&missing, with("/no/such/library.ron")).expect("write");
+    let out = cgtc(&[
+        "evaluate",
+        "--no-timing",
+        good.to_str().expect("utf8"),
+        missing.to_str().expect("utf8"),
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    let lines = json_lines(&out.stdout);
+    assert_eq!(lines[0]["status"], "reached", "{}", lines[0]);
+    assert_eq!(lines[1]["status"], "error");
+    let reason = lines[1]["reason"].as_str().expect("reason");
+    assert!(
+        reason.contains("settings.library") && reason.contains("/no/such/library.ron"),
+        "{reason}"
+    );
+    // The coarse library's plan is not the default library's.
+    let default = cgtc(&["evaluate", "--no-timing", &scenario("small-obstacle")]);
+    let d: serde_json::Value =
+        serde_json::from_str(String::from_utf8_lossy(&default.stdout).trim()).expect("json");
+    assert_ne!(d["distance_m"], lines[0]["distance_m"]);
 }
 
 #[test]

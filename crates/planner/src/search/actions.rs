@@ -161,12 +161,15 @@ impl<'a> SearchPlanner<'a> {
 
     /// The completion from `node`: within reach, the arrival cell; else the eq. 8 cell, the
     /// straight run to the destination (δ = 0 cells) and the arrival. (cost, steps) if safe.
+    /// `step_cut` is set when the completion was given up because it needed more than
+    /// `steps_left` cells (so that a failed search can name the step limit).
     pub(super) fn complete(
         &self,
         ctx: &Ctx<'_>,
         node: &Node,
         goal: &(f64, StepReason, f64),
         steps_left: usize,
+        step_cut: &mut bool,
     ) -> Option<(f64, Vec<Step>, bool)> {
         let p = ctx.planner;
         let lib = p.library();
@@ -244,9 +247,11 @@ impl<'a> SearchPlanner<'a> {
             sailed += len;
             t = t_e;
             pose = cell.end;
-            // δ = 0 cells until the destination is within one cell.
+            // δ = 0 cells until the destination is within one cell, leaving room for the
+            // arrival cell (which counts against the step limit like any other).
             while (dest - pose.point()).norm() > ctx.r_m + tol {
-                if steps.len() >= steps_left {
+                if steps.len() + 1 >= steps_left {
+                    *step_cut = true;
                     return None;
                 }
                 let c = ctx.zero.lay_at(&pose);
@@ -257,6 +262,10 @@ impl<'a> SearchPlanner<'a> {
                 t += c.duration_s;
                 pose = c.end;
             }
+        }
+        if steps.len() >= steps_left {
+            *step_cut = true;
+            return None;
         }
         let (step, len) = self.arrival(ctx, &pose, t, sailed)?;
         cost += len + self.steer_cost(ctx, step.rudder_deg);

@@ -286,6 +286,12 @@ impl<'a> SearchPlanner<'a> {
                     max_time_ms: self.settings.max_time_ms,
                     expansions,
                 },
+                SearchOutcome::BudgetExceeded if depth_limited => {
+                    FailureReason::SearchExpansionBudgetAtStepLimit {
+                        max_steps,
+                        expansions,
+                    }
+                }
                 SearchOutcome::BudgetExceeded => {
                     FailureReason::SearchExpansionBudget { expansions }
                 }

@@ -72,7 +72,13 @@ impl SearchPlanner<'_> {
             // Analytic expansion.
             let goal = p.goal_choice(&node.pose);
             if let Some((cost, steps, _)) = self
-                .complete(ctx, &node, &goal, max_steps - node.depth.min(max_steps))
+                .complete(
+                    ctx,
+                    &node,
+                    &goal,
+                    max_steps - node.depth.min(max_steps),
+                    &mut depth_limited,
+                )
                 .filter(|c| !strict || !c.2)
             {
                 checked += 1;

@@ -411,3 +411,85 @@ fn a_plan_far_longer_than_the_bound_is_shortened_with_more_turns() {
     );
     assert!(short.audit.as_ref().is_some_and(|a| a.passed));
 }
+
+#[test]
+fn both_planners_count_every_cell_the_arrival_included_against_max_steps() {
+    // Free water, the destination 8.1 km straight ahead: each planner's plan with a generous
+    // limit has n cells (its last the partial arrival cell); with the limit at n it is the same
+    // plan, and at n − 1 it fails naming the step limit.
+    let base = free(0.0, (0.0, 8100.0));
+    for planner_kind in ["search", "step"] {
+        let run = |max_steps: usize| {
+            let mut s = base.clone();
+            s.settings.max_steps = max_steps;
+            let planner = Planner::new(s, lib(), "test").expect("planner");
+            if planner_kind == "search" {
+                plan_search(&planner).expect("plan")
+            } else {
+                planner.plan().expect("plan")
+            }
+        };
+        let free_plan = run(200);
+        assert_eq!(free_plan.status, Status::Reached, "{planner_kind}");
+        let n = free_plan.steps.len();
+        assert!(
+            free_plan.steps.last().is_some_and(|s| s.partial),
+            "{planner_kind}: the last cell is the partial arrival"
+        );
+        let at_n = run(n);
+        assert_eq!(
+            at_n.status,
+            Status::Reached,
+            "{planner_kind}: {}",
+            at_n.reason
+        );
+        assert_eq!(at_n.steps.len(), n, "{planner_kind}");
+        let short = run(n - 1);
+        assert_eq!(short.status, Status::Failed, "{planner_kind}");
+        assert!(
+            short
+                .reason
+                .contains(&format!("step limit of {} cells", n - 1)),
+            "{planner_kind}: {}",
+            short.reason
+        );
+    }
+}
+
+#[test]
+fn a_spent_budget_with_paths_cut_at_the_step_limit_names_the_limit() {
+    // A wall of discs across the straight way forces a detour, so the fewest cells a safe way
+    // needs is more than the straight distance's; a limit between the two lets the search
+    // spend its budget on ways the limit then cuts.
+    let mut s = free(0.0, (0.0, 6000.0));
+    for k in -6..=6 {
+        s.obstacles.push(Obstacle {
+            name: format!("w{k}"),
+            x_east_m: 300.0 * f64::from(k),
+            y_north_m: 3000.0,
+            radius_m: 160.0,
+        });
+    }
+    s.settings.max_steps = 10;
+    s.settings.search.max_expansions = 300;
+    let planner = Planner::new(s, lib(), "test").expect("planner");
+    let attempt = SearchPlanner::new(&planner).attempt().0;
+    assert!(!attempt.arrived());
+    let reason = attempt.reason();
+    assert!(reason.contains("settings.max_steps"), "{reason}");
+    let plan = attempt
+        .audit(
+            planner.scenario(),
+            planner.vessel(),
+            planner.domain_m(),
+            planner.radius_m(),
+        )
+        .expect("audit");
+    assert_eq!(
+        plan.failure(),
+        Some(&FailureReason::SearchExpansionBudgetAtStepLimit {
+            max_steps: 10,
+            expansions: 300
+        })
+    );
+}
