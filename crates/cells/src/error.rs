@@ -93,7 +93,7 @@ pub enum CellError {
         computed: String,
     },
     /// A library built for another vessel or other settings.
-    #[error("cell library built for {built_for} (fingerprint {library_fingerprint}), planning with {planning_with} (fingerprint {vessel_fingerprint}): run `cargo xtask regenerate-cells` or `cgtc cells build`")]
+    #[error("cell library built for {built_for} (fingerprint {library_fingerprint}), planning with {planning_with} (fingerprint {vessel_fingerprint}): a library plans only for the very vessel description it was built from; build one from that vessel (`cgtc cells build --vessel <its name or file>`, or `CellLibrary::build`) and plan with it, or, if a committed library is stale, run `cargo xtask regenerate-cells`")]
     Mismatch {
         /// The library's vessel.
         built_for: String,

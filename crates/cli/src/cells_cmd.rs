@@ -79,6 +79,7 @@ pub fn info_json(lib: &CellLibrary) -> Value {
     json!({
         "vessel": lib.vessel(),
         "radius_m": lib.settings().radius_m,
+        "speed_mps": lib.speed_mps(),
         "count": lib.cells().len(),
         "hold_time_s": lib.hold_time_s(),
         "rudder_min_deg": lib.rudder_min_deg(),
@@ -153,6 +154,10 @@ pub fn run(cmd: CellsCommand) -> Result<ExitCode> {
                     lib.fingerprint()
                 );
                 outln!("  radius R             {:.1} m", lib.settings().radius_m);
+                outln!(
+                    "  speed                {:.4} m/s (the steady straight run every cell starts and ends in)",
+                    lib.speed_mps()
+                );
                 outln!(
                     "  cells                {} (rudder step ≤ {}°)",
                     lib.cells().len(),

@@ -31,10 +31,10 @@ pub fn run(args: DemoArgs) -> Result<ExitCode> {
         "scenario",
         "status",
         "cells",
-        "distance",
+        "dist (m)",
         "steering",
-        "clearance",
-        "ship dist",
+        "clear (m)",
+        "ship (m)",
         "audit"
     );
     for (name, _) in cgtc_planner::BUNDLED_SCENARIOS {
@@ -93,7 +93,7 @@ pub fn run(args: DemoArgs) -> Result<ExitCode> {
         "scenario",
         "status",
         "cells",
-        "distance",
+        "dist (m)",
         "steering",
         "expansions"
     );

@@ -10,10 +10,12 @@
 //! not on the destination) and priced with the grid baseline's cost (distance plus the turn
 //! penalty per steering action); `--compare A.jsonl B.jsonl` sets two batches' costs side by side.
 
+use std::collections::HashMap;
 use std::io::IsTerminal as _;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::{Arc, Mutex};
 
 use anyhow::{bail, Context, Result};
 use cgtc_cells::{CellLibrary, Pose};
@@ -155,15 +157,19 @@ pub fn run(args: EvaluateArgs) -> Result<ExitCode> {
             .map(|(_, f)| f)
             .collect();
     }
-    let library = std::sync::Arc::new(cgtc_cells::default_library()?);
+    let library = Arc::new(cgtc_cells::default_library()?);
     let turn_radius_m = full_rudder_turn_radius_m(&library)?;
+    let libraries = Libraries {
+        default: (library, turn_radius_m),
+        named: Mutex::new(HashMap::new()),
+    };
     let done = AtomicUsize::new(0);
     let total = files.len();
     let tty = std::io::stderr().is_terminal();
     let lines: Vec<Value> = files
         .par_iter()
         .map(|f| {
-            let line = evaluate_one(f, args.planner, &library, turn_radius_m, args.no_timing);
+            let line = evaluate_one(f, args.planner, &libraries, args.no_timing);
             let n = done.fetch_add(1, Ordering::Relaxed) + 1;
             if tty && (n % 10 == 0 || n == total) {
                 use std::io::Write as _;
@@ -210,8 +216,12 @@ pub fn run(args: EvaluateArgs) -> Result<ExitCode> {
     if let Some(line) = ratio_summary(&lines, turn_radius_m) {
         crate::write::err_line(&line);
     }
+    // Every line is written first; then the worst outcome decides the code: a false-safe plan
+    // (3) over a scenario that was bad input (2).
     Ok(if false_safe > 0 {
         ExitCode::from(crate::plan_cmd::EXIT_PLAN_FAILED)
+    } else if errors > 0 {
+        ExitCode::from(crate::EXIT_BAD_INPUT)
     } else {
         ExitCode::SUCCESS
     })
@@ -377,18 +387,56 @@ fn compare(pair: &[PathBuf]) -> Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
-fn evaluate_one(
-    path: &Path,
-    kind: PlannerKind,
-    library: &std::sync::Arc<CellLibrary>,
-    turn_radius_m: f64,
-    no_timing: bool,
-) -> Value {
+/// A library and its full-rudder turning radius (m).
+type Measured = (Arc<CellLibrary>, f64);
+
+/// The libraries of one run with their full-rudder turning radii: the embedded default, and
+/// each library a scenario names (`settings.library`), loaded and measured once per path
+/// whatever number of scenarios name it.
+struct Libraries {
+    default: Measured,
+    named: Mutex<HashMap<String, Result<Measured, String>>>,
+}
+
+impl Libraries {
+    /// The library for `named` (the default when `None`) and its turning radius; the error
+    /// text of a library that cannot be read or measured.
+    fn get(&self, named: Option<&str>) -> Result<Measured, String> {
+        let Some(path) = named else {
+            return Ok(self.default.clone());
+        };
+        // A poisoned lock only means another scenario's thread panicked; the map is intact.
+        let mut named = self.named.lock().unwrap_or_else(|e| e.into_inner());
+        named
+            .entry(path.to_string())
+            .or_insert_with(|| {
+                CellLibrary::load(Path::new(path))
+                    .map_err(anyhow::Error::from)
+                    .and_then(|l| {
+                        let r = full_rudder_turn_radius_m(&l)?;
+                        Ok((Arc::new(l), r))
+                    })
+                    .map_err(|e| format!("{e:#}"))
+            })
+            .clone()
+    }
+}
+
+fn evaluate_one(path: &Path, kind: PlannerKind, libraries: &Libraries, no_timing: bool) -> Value {
     let file = path.display().to_string();
     let scenario = match Scenario::load(path) {
         Ok(s) => s,
         Err(e) => return json!({"file": file, "status": "error", "reason": e.to_string()}),
     };
+    // A scenario that names its own library (`settings.library`) is planned with it, as
+    // `cgtc plan` plans it; its lower bound uses that library's turning radius.
+    let (library, turn_radius_m) = match libraries.get(scenario.settings.library.as_deref()) {
+        Ok(l) => l,
+        Err(e) => {
+            return json!({"file": file, "scenario": scenario.name, "status": "error", "reason": format!("settings.library: {e}")})
+        }
+    };
+    let library = &library;
     let plan = match plan_with(kind, scenario.clone(), library, &file) {
         Ok(p) => p,
         Err(e) => {

@@ -14,7 +14,7 @@ pub struct ExperimentsArgs {
     /// Output folder.
     #[arg(long, default_value = "cgtc-experiments")]
     pub out: PathBuf,
-    /// Print results.json to stdout.
+    /// Print results.json to stdout as well (the folder is written all the same).
     #[arg(long)]
     pub json: bool,
 }

@@ -39,7 +39,7 @@ enum Command {
     /// The ship model: standard manoeuvres and free simulation.
     #[command(subcommand)]
     Mmg(mmg_cmd::MmgCommand),
-    /// Trajectory-cell libraries: build, describe.
+    /// Trajectory-cell libraries: build, describe, draw their figures.
     #[command(subcommand)]
     Cells(cells_cmd::CellsCommand),
     /// Plan a scenario: exit 0 reached, 3 failed, 2 bad input.
@@ -48,7 +48,8 @@ enum Command {
     Evaluate(evaluate_cmd::EvaluateArgs),
     /// The paper's experiments (Section 5) reproduced: report.md, results.json, figures.
     Experiments(experiments::ExperimentsArgs),
-    /// The main job: plan every bundled scenario with the embedded library into a folder.
+    /// The main job: the paper's experiments and a plan of every bundled scenario (step rule and
+    /// search), with the embedded library, into a folder.
     Demo(demo::DemoArgs),
 }
 

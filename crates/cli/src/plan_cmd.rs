@@ -27,7 +27,7 @@ pub struct PlanArgs {
     /// Print plan.json to stdout instead of a table.
     #[arg(long)]
     pub json: bool,
-    /// Write 0 as plan_time_us (for byte-identical outputs).
+    /// Write 0 for every time (plan_time_us and timing.*), for byte-identical outputs.
     #[arg(long)]
     pub no_timing: bool,
     /// `search` (the space-time search with COLREGs, the default: it reaches and complies where
@@ -132,23 +132,29 @@ pub fn run(args: PlanArgs) -> Result<ExitCode> {
             plan.reason
         );
         outln!(
-            "  {:>4} {:>9} {:>9} {:>9} {:>10} {:>10}  reason",
+            "  {:>4} {:>9} {:>10} {:>10} {:>9} {:>9} {:>9}  reason",
             "step",
             "t (s)",
+            "x (m)",
+            "y (m)",
+            "heading°",
             "rudder°",
             "Δheading°",
-            "x (m)",
-            "y (m)"
         );
+        // Each row: where and when the command is given, the heading there (clockwise from
+        // north), the command, the cell's heading change, and why. A partial cell (the
+        // arrival, cut where it passes the destination) is marked.
         for (k, s) in plan.steps.iter().enumerate() {
             outln!(
-                "  {k:>4} {:>9.1} {:>9.3} {:>9.2} {:>10.1} {:>10.1}  {}",
+                "  {k:>4} {:>9.1} {:>10.1} {:>10.1} {:>9.2} {:>9.3} {:>9.2}  {}{}",
                 s.start_t_s,
-                s.rudder_deg,
-                s.heading_change_deg,
                 s.start.x_east_m,
                 s.start.y_north_m,
-                s.reason.label()
+                s.start.heading_deg.rem_euclid(360.0),
+                s.rudder_deg,
+                s.heading_change_deg,
+                s.reason.label(),
+                if s.partial { " (partial cell)" } else { "" }
             );
         }
         let sm = &plan.summary;
@@ -167,6 +173,30 @@ pub fn run(args: PlanArgs) -> Result<ExitCode> {
                 a.min_margin_m.map_or("n/a".into(), |m| format!("{m:.1} m")),
                 a.max_stitch_error_m
             );
+            // The audit's exact distances, by name: to each obstacle's circle, and centre to
+            // centre to each ship.
+            let by_name = |names: Vec<&str>, d: &[f64]| {
+                names
+                    .iter()
+                    .zip(d)
+                    .map(|(n, v)| format!("{} {v:.0} m", crate::write::escape_line(n)))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            };
+            if !a.clearance_per_obstacle_m.is_empty() {
+                let names = scenario.obstacles.iter().map(|o| o.name.as_str()).collect();
+                outln!(
+                    "  closest to each obstacle's circle: {}",
+                    by_name(names, &a.clearance_per_obstacle_m)
+                );
+            }
+            if !a.distance_per_ship_m.is_empty() {
+                let names = scenario.ships.iter().map(|s| s.name.as_str()).collect();
+                outln!(
+                    "  closest to each ship: {}",
+                    by_name(names, &a.distance_per_ship_m)
+                );
+            }
         }
         // The verdicts judged on the audit's re-simulated track when there is one (every
         // planner's), in the names plan.json uses.
@@ -177,8 +207,11 @@ pub fn run(args: PlanArgs) -> Result<ExitCode> {
             .map_or(&plan.encounters, |a| &a.encounters);
         for e in encounters {
             outln!(
-                "  ship {}: {}, {}; first action {}; passed {}; {}",
+                "  ship {} ({}): {}, {}; first action {}; passed {}; {}",
                 e.ship,
+                scenario.ships.get(e.ship).map_or(String::new(), |s| {
+                    crate::write::escape_line(&s.name).into_owned()
+                }),
                 name(serde_json::json!(e.kind)),
                 name(serde_json::json!(e.role)),
                 match (e.first_action_t_s, e.first_action_deg) {

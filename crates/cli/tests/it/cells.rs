@@ -14,6 +14,7 @@ fn info_json_has_the_contract_keys() {
     for key in [
         "vessel",
         "radius_m",
+        "speed_mps",
         "count",
         "hold_time_s",
         "rudder_min_deg",

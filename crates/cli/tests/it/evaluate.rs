@@ -5,7 +5,7 @@ use std::path::Path;
 
 use serde_json::Value;
 
-use crate::{assert_bad_input, cgtc};
+use crate::{assert_bad_input, cgtc, json_lines as lines};
 
 /// A static scenario from the origin: heading, destination, obstacles (x, y, r).
 fn field(name: &str, heading_deg: f64, dest: (f64, f64), obstacles: &[(f64, f64, f64)]) -> String {
@@ -23,13 +23,6 @@ fn write(dir: &Path, file: &str, text: &str) -> String {
     let p = dir.join(file);
     std::fs::write(&p, text).expect("write");
     p.to_str().expect("utf8").to_string()
-}
-
-fn lines(stdout: &[u8]) -> Vec<Value> {
-    String::from_utf8_lossy(stdout)
-        .lines()
-        .map(|l| serde_json::from_str(l).expect("json line"))
-        .collect()
 }
 
 fn num(v: &Value, key: &str) -> f64 {

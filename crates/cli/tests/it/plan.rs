@@ -133,19 +133,7 @@ fn bad_scenarios_exit_2() {
     v.rudder.area_m2 = 17.0;
     std::fs::write(&vessel, v.to_ron()).expect("write");
     let lib = dir.path().join("k.ron");
-    let b = cgtc(&[
-        "cells",
-        "build",
-        "--vessel",
-        vessel.to_str().expect("utf8"),
-        "--radius",
-        "600",
-        "--rudder-step",
-        "5",
-        "--out",
-        lib.to_str().expect("utf8"),
-    ]);
-    assert!(b.status.success(), "{}", String::from_utf8_lossy(&b.stderr));
+    crate::build_library(vessel.to_str().expect("utf8"), "5", &lib);
     std::fs::write(&p, &base).expect("write");
     assert_bad_input(
         &cgtc(&["plan", ps, "--library", lib.to_str().expect("utf8")]),
@@ -256,6 +244,51 @@ fn experiments_results_have_the_contract_keys() {
     for row in v["table1"].as_array().expect("rows") {
         assert_eq!(row["first_within_10_percent_or_0_3_deg"], true, "{row}");
     }
+    // The distance sweep's row at 5 R is the table itself, computed a second time: every figure
+    // of the row recomputed here from the table's rows.
+    let sweep = v["table1_distance_sweep"].as_array().expect("sweep");
+    assert_eq!(sweep.len(), 14);
+    let at_5r = sweep
+        .iter()
+        .find(|row| row["distance_r"] == 5.0)
+        .expect("a 5 R row");
+    let rows = v["table1"].as_array().expect("rows");
+    let count = |key: &str| rows.iter().filter(|row| row[key] == true).count() as u64;
+    assert_eq!(
+        at_5r["first_within_count"].as_u64(),
+        Some(count("first_within_10_percent_or_0_3_deg"))
+    );
+    assert_eq!(
+        at_5r["second_within_count"].as_u64(),
+        Some(count("second_within_0_5_deg"))
+    );
+    let missed: Vec<f64> = rows
+        .iter()
+        .filter(|row| row["second_within_0_5_deg"] == false)
+        .map(|row| row["initial_heading_deg"].as_f64().expect("heading"))
+        .collect();
+    assert_eq!(at_5r["second_missed_at_deg"], serde_json::json!(missed));
+    let command = |row: &serde_json::Value, k: usize| row["rudder_deg"][k].as_f64().expect("δ");
+    let paper = |row: &serde_json::Value, k: usize| row["paper_rudder_deg"][k].as_f64().expect("δ");
+    let worst = |k: usize| {
+        rows.iter()
+            .map(|row| (command(row, k) - paper(row, k)).abs())
+            .fold(0.0, f64::max)
+    };
+    assert_eq!(at_5r["worst_first_deg"].as_f64(), Some(worst(0)));
+    assert_eq!(at_5r["worst_second_deg"].as_f64(), Some(worst(1)));
+    let fifth: Vec<f64> = rows.iter().map(|row| command(row, 4)).collect();
+    assert_eq!(
+        at_5r["fifth_range_deg"],
+        serde_json::json!([
+            fifth.iter().copied().fold(f64::INFINITY, f64::min),
+            fifth.iter().copied().fold(f64::NEG_INFINITY, f64::max)
+        ])
+    );
+    assert_eq!(
+        at_5r["fifth_distance_to_go_m"].as_array().map(Vec::len),
+        Some(2)
+    );
     assert_eq!(
         v["table1_step_rule"]
             .as_array()
@@ -317,4 +350,40 @@ fn timing_splits_plan_and_audit_for_every_planner() {
             "{planner}"
         );
     }
+}
+
+#[test]
+fn the_plan_table_names_obstacles_and_ships_and_marks_the_partial_cell() {
+    let out = cgtc(&["plan", &scenario("small-obstacle"), "--no-timing"]);
+    assert_eq!(out.status.code(), Some(0));
+    let text = String::from_utf8_lossy(&out.stdout);
+    let header = text.lines().nth(1).expect("header");
+    for col in [
+        "t (s)",
+        "x (m)",
+        "y (m)",
+        "heading°",
+        "rudder°",
+        "Δheading°",
+        "reason",
+    ] {
+        assert!(header.contains(col), "{col}: {header}");
+    }
+    let last_row = text
+        .lines()
+        .take_while(|l| !l.trim_start().starts_with("distance"))
+        .last()
+        .expect("a row");
+    assert!(last_row.ends_with("arrival (partial cell)"), "{last_row}");
+    assert!(
+        text.contains("closest to each obstacle's circle: rock "),
+        "{text}"
+    );
+    let ships = cgtc(&["plan", &scenario("three-ships"), "--no-timing"]);
+    let text = String::from_utf8_lossy(&ships.stdout);
+    assert!(
+        text.contains("closest to each ship: from starboard "),
+        "{text}"
+    );
+    assert!(text.contains("ship 0 (from starboard): "), "{text}");
 }
