@@ -17,7 +17,10 @@ use serde_json::{json, Value};
 
 use crate::common::{status_name, track_points};
 use crate::paper::{paper_theta, PAPER_TABLE1};
-use crate::table1::{free_water_bearing_deg, PaperProcedure, COMMANDS, FREE_WATER_DESTINATION_R};
+use crate::table1::{
+    free_water_bearing_deg, DistanceRow, PaperProcedure, FREE_WATER_DESTINATION_R,
+    SWEEP_DISTANCES_R,
+};
 use crate::{Context, Result};
 /// Arrival tolerance of the free-water destination (m).
 const ARRIVAL_TOLERANCE_M: f64 = 300.0;
@@ -102,6 +105,13 @@ pub struct CommandShape {
 }
 
 impl CommandShape {
+    /// The largest |fifth command| (deg).
+    pub fn fifth_max_abs_deg(&self) -> f64 {
+        self.fifth_command_min_deg
+            .abs()
+            .max(self.fifth_command_max_deg.abs())
+    }
+
     /// The shape of `commands[k]`, the commands from initial heading `headings_deg[k]`.
     pub fn of(headings_deg: &[f64], commands: &[Vec<f64>]) -> CommandShape {
         let d1: Vec<f64> = commands
@@ -163,6 +173,9 @@ pub struct FreeWater {
     pub distance_m: f64,
     /// Table 1 computed the paper's way (the table compared with the paper's).
     pub procedure: PaperProcedure,
+    /// The paper's way toward destinations at the distances [`SWEEP_DISTANCES_R`] on the same
+    /// bearing (the paper gives no distance).
+    pub distance_sweep: Vec<DistanceRow>,
     /// Table 1 by our planner's step rule with the fitted relations (eq. 8), one row per
     /// initial heading 0°, 10°, …, 90°.
     pub table1: Vec<Table1Row>,
@@ -268,6 +281,7 @@ pub fn run(ctx: &Context) -> Result<FreeWater> {
         radius_m: radius,
         distance_m: FREE_WATER_DESTINATION_R.0.hypot(FREE_WATER_DESTINATION_R.1) * radius,
         procedure: crate::table1::run(lib, radius)?,
+        distance_sweep: crate::table1::distance_sweep(lib, radius, &SWEEP_DISTANCES_R)?,
         shape: CommandShape::of(&headings, &commands),
         table1,
         neutral_rudder_deg,
@@ -334,14 +348,8 @@ impl FreeWater {
                 yes(row.second_within())
             );
         }
-        let first = p.rows.iter().filter(|r| r.first_within()).count();
-        let second = p.rows.iter().filter(|r| r.second_within()).count();
-        let worst = |k: usize| {
-            p.rows
-                .iter()
-                .map(|r| (r.rudder_deg[k] - r.paper_rudder_deg[k]).abs())
-                .fold(0.0, f64::max)
-        };
+        let sum = p.summary();
+        let (first, second) = (sum.first_within_count, sum.second_within_count);
         // Where 10 % of the paper's command is more than the 0.3° floor.
         let floor_ratio =
             crate::table1::FIRST_COMMAND_FLOOR_DEG / crate::table1::FIRST_COMMAND_FRACTION;
@@ -353,25 +361,30 @@ impl FreeWater {
             .fold(0.0, f64::max);
         let row0 = &p.rows[0];
         // Where the fifth commands are issued: the distances to go, smallest and largest.
-        let (fifth_lo, fifth_hi) = p
-            .rows
-            .iter()
-            .map(|r| r.distance_to_go_m[COMMANDS - 1])
-            .fold((f64::INFINITY, 0.0f64), |(lo, hi), d| {
-                (lo.min(d), hi.max(d))
-            });
+        let (fifth_lo, fifth_hi) = sum.fifth_distance_to_go_m;
         let paper_second_asked = p
             .paper_delta_of_theta
             .invert(row0.paper_rudder_deg[1], -90.0, 90.0)
             .unwrap_or(f64::NAN);
         let paper_first_turn = crate::paper::paper_theta_linear(row0.paper_rudder_deg[0]);
+        // Where the paper's first cell from 0° must end for its second command: the central
+        // angle that puts the destination that far off its end heading.
+        let paper_alpha = crate::table1::central_angle_for_asked_deg(
+            row0.initial_heading_deg,
+            paper_first_turn,
+            paper_second_asked,
+            p.destination_m,
+            self.radius_m,
+        )
+        .unwrap_or(f64::NAN);
         let (ours, paper) = (&p.shape, CommandShape::paper());
         let between = |c: Option<(f64, f64)>| {
             c.map_or("— (no sign change)".to_string(), |(a, b)| {
                 format!("{a}° and {b}°")
             })
         };
-        let _ = writeln!(r, "\nFirst command within the bar at {first} of 10 initial headings (largest relative difference where the paper\'s command exceeds {floor_ratio:.0}°: {:.1} %; largest absolute difference {:.3}°); second within 0.5° at {second} of 10 (largest difference {:.3}°). The second command corrects what the first cell left: from 0° our first cell turns {:.2}° of the {:.2}° asked (the cubic's error there; its central angle is {:.2}°), and from its end the second cell is asked {:.2}°, the miss plus the destination's bearing change seen from the cell's end. The paper's second command from 0° asks its cubic for {:.2}°, though its Fig. 13 read linearly gives its ship {:.2}° for its first command: its first cell must end farther off the line to the destination than ours, i.e. its cells turn later within the cell (a smaller central angle for the same heading change) — which Fig. 13, holding θ only, cannot tell (the paper's α relation, Fig. 16, is not printed). Shape: δ1 changes sign between initial headings {} (the paper: between {}); |δ2| < |δ1| from every initial heading: {}; the distance to the settled value shrinking at every step until it is inside the settled band, from every heading: {} (the paper's: {}); the fifth commands lie between {:+.3}° and {:+.3}° where the paper's lie between {:+.3}° and {:+.3}°. Our later commands do not settle: the heading change asked rises again from the third command on (from 0°: {:.2}°, {:.2}°, {:.2}°), because the first turn left the ship to the side of the line to the destination and the bearing of a destination {:.0}–{:.0} m ahead (where the fifth commands are issued) swings faster as it comes near. Our ship goes straight at δ = 0 exactly (the MMG model has no propeller side force), so nothing holds our commands below zero, where the paper's stay (its cubic δ(θ) through Fig. 13 gives {:+.3}° at θ = 0).\n", 100.0 * worst_first_ratio, worst(0), worst(1), row0.first_cell_deg.0, row0.asked_deg[0], row0.first_cell_deg.1, row0.asked_deg[1], paper_second_asked, paper_first_turn, between(ours.first_command_sign_change_between_deg), between(paper.first_command_sign_change_between_deg), yes(ours.second_smaller_than_first), yes(ours.shrinks_toward_settled_value), yes(paper.shrinks_toward_settled_value), ours.fifth_command_min_deg, ours.fifth_command_max_deg, paper.fifth_command_min_deg, paper.fifth_command_max_deg, row0.asked_deg[2], row0.asked_deg[3], row0.asked_deg[4], fifth_lo, fifth_hi, p.paper_delta_of_theta.eval(0.0));
+        let _ = writeln!(r, "\nFirst command within the bar at {first} of 10 initial headings (largest relative difference where the paper\'s command exceeds {floor_ratio:.0}°: {:.1} %; largest absolute difference {:.3}°); second within 0.5° at {second} of 10 (largest difference {:.3}°). The second command corrects what the first cell left: from 0° our first cell turns {:.2}° of the {:.2}° asked (the cubic's error there; its central angle is {:.2}°), and from its end the second cell is asked {:.2}°, the miss plus the destination's bearing change seen from the cell's end. The paper's second command from 0° asks its cubic for {:.2}°, though its Fig. 13 read linearly gives its ship {:.2}° for its first command: for that, its first cell must end at a central angle of {paper_alpha:.2}° (α/θ = {:.3}; ours {:.3}), farther off the line to the destination than ours, i.e. its cells turn later within the cell — which Fig. 13, holding θ only, cannot tell (the paper's α relation, Fig. 16, is not printed). Shape: δ1 changes sign between initial headings {} (the paper: between {}); |δ2| < |δ1| from every initial heading: {}; the distance to the settled value shrinking at every step until it is inside the settled band, from every heading: {} (the paper's: {}); the fifth commands lie between {:+.3}° and {:+.3}° where the paper's lie between {:+.3}° and {:+.3}°. Our later commands do not settle: the heading change asked rises again from the third command on (from 0°: {:.2}°, {:.2}°, {:.2}°), because the first turn left the ship to the side of the line to the destination and the bearing of a destination {:.0}–{:.0} m ahead (where the fifth commands are issued) swings faster as it comes near. Our ship goes straight at δ = 0 exactly (the MMG model has no propeller side force), so nothing holds our commands below zero, where the paper's stay (its cubic δ(θ) through Fig. 13 gives {:+.3}° at θ = 0).\n", 100.0 * worst_first_ratio, sum.worst_first_deg, sum.worst_second_deg, row0.first_cell_deg.0, row0.asked_deg[0], row0.first_cell_deg.1, row0.asked_deg[1], paper_second_asked, paper_first_turn, paper_alpha / paper_first_turn, row0.first_cell_deg.1 / row0.first_cell_deg.0, between(ours.first_command_sign_change_between_deg), between(paper.first_command_sign_change_between_deg), yes(ours.second_smaller_than_first), yes(ours.shrinks_toward_settled_value), yes(paper.shrinks_toward_settled_value), ours.fifth_command_min_deg, ours.fifth_command_max_deg, paper.fifth_command_min_deg, paper.fifth_command_max_deg, row0.asked_deg[2], row0.asked_deg[3], row0.asked_deg[4], fifth_lo, fifth_hi, p.paper_delta_of_theta.eval(0.0));
+        r += &self.distance_report();
         let _ = writeln!(r, "### The same by our planner's step rule (eq. 8, fitted relations)\n\nThe planner solves eq. 8 for the cell that ends looking at the destination (its bearing from the cell's *end*), with the library's fitted relations of selected degree, from the same start and toward the same destination. Ours, with the paper's in brackets:\n\n| initial heading | δ1 | δ2 | δ3 | δ4 | δ5 |\n|---|---|---|---|---|---|");
         for row in &self.table1 {
             let cells: Vec<String> = (0..5)
@@ -413,6 +426,97 @@ impl FreeWater {
             })
             .count();
         let _ = writeln!(r, "\nShape of the step rule's commands: δ1 changes sign between initial headings {} (the paper: between {}); |δ2| < |δ1| from every initial heading: {}. The fifth step is the planner's arrival from {arrivals} of the 10 headings: once the destination is within R plus the arrival tolerance, the planner takes the library cell of smallest |δ| whose track passes the destination within the tolerance (δ = 0 here), so the fifth commands say nothing of a settled value. The fitted relations' own neutral rudder, for reference: δ(θ = 0) = {neutral:.3}° and δ(α₀) = {neutral_eq8:.3}° where θ(α₀) = 0 (residual std of the fitted θ(α) and δ(α): {:.2}° and {:.2}°); our cells go straight at δ = 0 exactly. With the planner's default `relations: Cells` it inverts the cells themselves, and the largest command after the first, over all ten initial headings, is {later_max:.4}°. From 0° the step rule's first command is {:.2}° against the paper's {:.2}° (the paper's way, above: {:.2}°): eq. 8 aims the cell from its end, which lies to the left of the line to the destination, so it asks for more turn than the bearing from the start (Fig. 13: at 7° the paper's cells turn {:.1}°, ours {:.1}°).\n", between(ours.first_command_sign_change_between_deg), between(paper.first_command_sign_change_between_deg), yes(ours.second_smaller_than_first), self.theta_of_alpha_residual_std_deg, self.delta_of_alpha_residual_std_deg, d1, paper_d1, self.procedure.rows[0].rudder_deg[0], paper_theta(7.0), self.theta_at_7_deg);
+        r
+    }
+
+    /// The report's subsection on the destination's distance.
+    fn distance_report(&self) -> String {
+        let mut r = String::new();
+        let paper_fifth = CommandShape::paper().fifth_max_abs_deg();
+        let tol = self.arrival_tolerance_m;
+        let _ = writeln!(r, "### The destination's distance, which the paper does not give\n\nThe same procedure toward destinations on the same bearing at other distances (`cgtc_experiments::table1::distance_sweep`; distances in R; the fifth commands and the distances to go where they are issued, over the ten initial headings; *inside* marks a fifth command issued within the free-water arrival tolerance of {tol:.0} m, where a planner would already have arrived):\n\n| distance (R) | first within the bar | second within 0.5° | second missed at | largest second difference (°) | fifth commands (°) | fifth issued at (m to go) |\n|---|---|---|---|---|---|---|");
+        let inside = |row: &DistanceRow| row.summary.fifth_distance_to_go_m.0 < tol;
+        for row in &self.distance_sweep {
+            let s = &row.summary;
+            let missed: Vec<String> = s
+                .second_missed_at_deg
+                .iter()
+                .map(|h| format!("{h}°"))
+                .collect();
+            let missed = if missed.is_empty() {
+                "—".to_string()
+            } else {
+                missed.join(", ")
+            };
+            let _ = writeln!(
+                r,
+                "| {:.1} | {} / 10 | {} / 10 | {missed} | {:.3} | {:+.3} … {:+.3} | {:.0} … {:.0}{} |",
+                row.distance_r,
+                s.first_within_count,
+                s.second_within_count,
+                s.worst_second_deg,
+                s.fifth_range_deg.0,
+                s.fifth_range_deg.1,
+                s.fifth_distance_to_go_m.0,
+                s.fifth_distance_to_go_m.1,
+                if inside(row) { " (inside)" } else { "" }
+            );
+        }
+        // The distances are in increasing order (`SWEEP_DISTANCES_R`, tested); the crossings
+        // are reported as the interval between two neighbouring rows.
+        let rows = &self.distance_sweep;
+        let all_second = |row: &DistanceRow| row.summary.second_within_count == 10;
+        let small_fifth = |row: &DistanceRow| row.summary.fifth_max_abs_deg() <= paper_fifth;
+        let mut text = String::new();
+        // The farthest row with every second command within the bar, and the row after it.
+        if let Some(k) = rows.iter().rposition(all_second) {
+            let row = &rows[k];
+            text += &format!(
+                "All ten second commands are within 0.5° up to {:.1} R",
+                row.distance_r
+            );
+            if let Some(next) = rows.get(k + 1) {
+                text += &format!(" (not at {:.1} R)", next.distance_r);
+            }
+            text += &format!(", where the fifth commands are {:+.3}° to {:+.3}°, issued {:.0}–{:.0} m from the destination{}.", row.summary.fifth_range_deg.0, row.summary.fifth_range_deg.1, row.summary.fifth_distance_to_go_m.0, row.summary.fifth_distance_to_go_m.1, if inside(row) { ", inside the arrival tolerance" } else { "" });
+        } else {
+            text += "No distance of the sweep brings all ten second commands within 0.5°.";
+        }
+        text += &format!(" The paper's fifth commands are all within {paper_fifth:.3}° of zero.");
+        match rows.iter().position(small_fifth) {
+            Some(k) => {
+                let row = &rows[k];
+                text += &format!(" Ours are that small from {:.1} R on", row.distance_r);
+                if k > 0 {
+                    text += &format!(" (not at {:.1} R)", rows[k - 1].distance_r);
+                }
+                text += &format!(
+                    ", where {} of the ten second commands are within 0.5°.",
+                    row.summary.second_within_count
+                );
+            }
+            None => text += " No distance of the sweep makes all ours that small.",
+        }
+        let both = rows.iter().any(|row| all_second(row) && small_fifth(row));
+        text += if both {
+            " Some distance of the sweep gives both."
+        } else {
+            " No distance of the sweep gives both."
+        };
+        // The trend, stated only where the rows show it: outside the arrival tolerance, the
+        // largest second difference never falls and the largest |fifth| never rises with the
+        // distance.
+        let outside: Vec<&DistanceRow> = rows.iter().filter(|row| !inside(row)).collect();
+        let seconds_grow = outside
+            .windows(2)
+            .all(|w| w[1].summary.worst_second_deg >= w[0].summary.worst_second_deg);
+        let fifths_shrink = outside
+            .windows(2)
+            .all(|w| w[1].summary.fifth_max_abs_deg() <= w[0].summary.fifth_max_abs_deg());
+        if seconds_grow && fifths_shrink && outside.len() > 1 {
+            text += &format!(" Beyond the arrival tolerance ({:.1} R on), the farther the destination, the larger the largest second difference and the smaller the fifth commands, row by row.", outside[0].distance_r);
+        }
+        let _ = writeln!(r, "\n{text}\n");
         r
     }
 
@@ -479,6 +583,19 @@ impl FreeWater {
                 .rows
                 .iter()
                 .map(|row| json!({"initial_heading_deg": row.initial_heading_deg, "rudder_deg": row.rudder_deg, "paper_rudder_deg": row.paper_rudder_deg, "asked_heading_change_deg": row.asked_deg, "first_within_10_percent_or_0_3_deg": row.first_within(), "second_within_0_5_deg": row.second_within()}))
+                .collect(),
+        )
+    }
+
+    /// `results.json`'s `table1_distance_sweep`: the paper's way at other destination distances.
+    pub fn distance_sweep_json(&self) -> Value {
+        Value::Array(
+            self.distance_sweep
+                .iter()
+                .map(|row| {
+                    let s = &row.summary;
+                    json!({"distance_r": row.distance_r, "first_within_count": s.first_within_count, "second_within_count": s.second_within_count, "second_missed_at_deg": s.second_missed_at_deg, "worst_first_deg": s.worst_first_deg, "worst_second_deg": s.worst_second_deg, "fifth_range_deg": [s.fifth_range_deg.0, s.fifth_range_deg.1], "fifth_distance_to_go_m": [s.fifth_distance_to_go_m.0, s.fifth_distance_to_go_m.1]})
+                })
                 .collect(),
         )
     }

@@ -24,6 +24,9 @@ pub fn draw_obstacles(f: &mut Figure, scenario: &Scenario) {
     }
 }
 
+/// Obstacles beyond this many are drawn without their names in `plot.svg`.
+pub const MAX_LABELLED_OBSTACLES: usize = 30;
+
 /// `plot.svg` of a plan: obstacles (with their clearance), the own domain (`domain_m`), the
 /// circle of radius `radius_m` around every step's start, virtual obstacles, the track coloured by
 /// rudder angle, moving ships with time marks beside the own ship's position at the same times,
@@ -67,6 +70,13 @@ pub fn plot_svg(plan: &Plan, scenario: &Scenario, radius_m: f64, domain_m: f64) 
     );
     f.labels(&title, "east (m)", "north (m)");
     draw_obstacles(&mut f, scenario);
+    // Each obstacle's name at its centre, the names the plan's reasons and the audit's
+    // distances refer to (left out in a crowded field, where they would hide the track).
+    if scenario.obstacles.len() <= MAX_LABELLED_OBSTACLES {
+        for ob in &scenario.obstacles {
+            f.text(ob.x_east_m, ob.y_north_m, &ob.name, "#333");
+        }
+    }
     for s in &plan.steps {
         f.circle(
             s.start.x_east_m,

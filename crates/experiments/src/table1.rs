@@ -22,7 +22,7 @@
 
 use cgtc_cells::{CellLibrary, Pose};
 use cgtc_fit::Polynomial;
-use cgtc_mmg::frame::{bearing_rad, rad_to_deg, wrap_180_deg};
+use cgtc_mmg::frame::{bearing_rad, deg_to_rad, heading_unit, rad_to_deg, wrap_180_deg};
 use nalgebra::Point2;
 
 use crate::free_water::CommandShape;
@@ -124,12 +124,20 @@ impl PaperProcedure {
     }
 }
 
-/// Runs the paper's procedure with `lib` (cells of radius `radius_m`).
+/// Runs the paper's procedure with `lib` (cells of radius `radius_m`) toward the destination
+/// [`FREE_WATER_DESTINATION_R`].
 pub fn run(lib: &CellLibrary, radius_m: f64) -> Result<PaperProcedure> {
-    let dest = (
-        FREE_WATER_DESTINATION_R.0 * radius_m,
-        FREE_WATER_DESTINATION_R.1 * radius_m,
-    );
+    run_toward(
+        lib,
+        (
+            FREE_WATER_DESTINATION_R.0 * radius_m,
+            FREE_WATER_DESTINATION_R.1 * radius_m,
+        ),
+    )
+}
+
+/// Runs the paper's procedure with `lib` toward `dest` (x east, y north, m).
+pub fn run_toward(lib: &CellLibrary, dest: (f64, f64)) -> Result<PaperProcedure> {
     let mut ours = Vec::with_capacity(PAPER_FIG13.len());
     for (d, _) in PAPER_FIG13 {
         ours.push((d, lib.angles(d)?.0));
@@ -173,6 +181,143 @@ pub fn run(lib: &CellLibrary, radius_m: f64) -> Result<PaperProcedure> {
     })
 }
 
+/// The destination distances (in R, on the bearing atan2(3, 4)) of [`distance_sweep`]: from
+/// where the fifth command is issued past the destination to beyond the grid node 5 R.
+pub const SWEEP_DISTANCES_R: [f64; 14] = [
+    3.6, 3.8, 4.0, 4.1, 4.2, 4.3, 4.4, 4.5, 4.6, 4.8, 5.0, 5.2, 5.5, 6.0,
+];
+
+/// How one run of the procedure compares with the paper's table, in figures (the report's text
+/// and the distance sweep both read them from here).
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub struct ProcedureSummary {
+    /// Initial headings whose first command is within the bar.
+    pub first_within_count: usize,
+    /// Initial headings whose second command is within 0.5° of the paper's.
+    pub second_within_count: usize,
+    /// The initial headings whose second command misses the bar (deg).
+    pub second_missed_at_deg: Vec<f64>,
+    /// The largest |δ1 − δ1 paper| (deg).
+    pub worst_first_deg: f64,
+    /// The largest |δ2 − δ2 paper| (deg).
+    pub worst_second_deg: f64,
+    /// The smallest and largest fifth command over the ten headings (deg).
+    pub fifth_range_deg: (f64, f64),
+    /// The smallest and largest distance to go where the fifth commands are issued (m).
+    pub fifth_distance_to_go_m: (f64, f64),
+}
+
+impl ProcedureSummary {
+    /// The largest |fifth command| (deg).
+    pub fn fifth_max_abs_deg(&self) -> f64 {
+        self.fifth_range_deg
+            .0
+            .abs()
+            .max(self.fifth_range_deg.1.abs())
+    }
+}
+
+impl PaperProcedure {
+    /// The run's figures against the paper's table.
+    pub fn summary(&self) -> ProcedureSummary {
+        let rows = &self.rows;
+        let range = |f: &dyn Fn(&ProcedureRow) -> f64| {
+            rows.iter()
+                .map(f)
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| {
+                    (lo.min(x), hi.max(x))
+                })
+        };
+        let worst = |k: usize| {
+            rows.iter()
+                .map(|r| (r.rudder_deg[k] - r.paper_rudder_deg[k]).abs())
+                .fold(0.0, f64::max)
+        };
+        ProcedureSummary {
+            first_within_count: rows.iter().filter(|r| r.first_within()).count(),
+            second_within_count: rows.iter().filter(|r| r.second_within()).count(),
+            second_missed_at_deg: rows
+                .iter()
+                .filter(|r| !r.second_within())
+                .map(|r| r.initial_heading_deg)
+                .collect(),
+            worst_first_deg: worst(0),
+            worst_second_deg: worst(1),
+            fifth_range_deg: range(&|r| r.rudder_deg[COMMANDS - 1]),
+            fifth_distance_to_go_m: range(&|r| r.distance_to_go_m[COMMANDS - 1]),
+        }
+    }
+}
+
+/// Table 1 the paper's way toward a destination at one distance (the paper gives none).
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub struct DistanceRow {
+    /// The destination's distance from the start, in R.
+    pub distance_r: f64,
+    /// The run's figures.
+    pub summary: ProcedureSummary,
+}
+
+/// Table 1 the paper's way toward destinations on the bearing atan2(3, 4) at each distance of
+/// `distances_r` (in R): the destination's distance is what the paper leaves open, and the
+/// report shows how the second and fifth commands depend on it.
+pub fn distance_sweep(
+    lib: &CellLibrary,
+    radius_m: f64,
+    distances_r: &[f64],
+) -> Result<Vec<DistanceRow>> {
+    let (e, n) = FREE_WATER_DESTINATION_R;
+    let unit = e.hypot(n);
+    distances_r
+        .iter()
+        .map(|&k| {
+            let scale = k * radius_m / unit;
+            Ok(DistanceRow {
+                distance_r: k,
+                summary: run_toward(lib, (e * scale, n * scale))?.summary(),
+            })
+        })
+        .collect()
+}
+
+/// The central angle (deg) at which a first cell from heading `initial_heading_deg` that turns
+/// `turn_deg` must end, on the circle of radius `radius_m` round the start, for the destination
+/// `dest` (x east, y north, m) to lie `asked_deg` off its end heading: how far off the line the
+/// paper's first cells must end for its second commands. Found by bisection on
+/// [0, `turn_deg`] (the end's bearing from the destination moves one way as α grows); `None`
+/// when no angle in that range gives it.
+pub fn central_angle_for_asked_deg(
+    initial_heading_deg: f64,
+    turn_deg: f64,
+    asked_deg: f64,
+    dest: (f64, f64),
+    radius_m: f64,
+) -> Option<f64> {
+    let target = Point2::new(dest.0, dest.1);
+    let off = |alpha_deg: f64| {
+        let end =
+            Point2::origin() + heading_unit(deg_to_rad(initial_heading_deg + alpha_deg)) * radius_m;
+        let bearing = rad_to_deg(bearing_rad(&end, &target));
+        wrap_180_deg(bearing - initial_heading_deg - turn_deg) - asked_deg
+    };
+    let (mut a, mut b) = (turn_deg.min(0.0), turn_deg.max(0.0));
+    let (fa, fb) = (off(a), off(b));
+    if !(fa.is_finite() && fb.is_finite()) || fa.signum() == fb.signum() {
+        return None;
+    }
+    for _ in 0..100 {
+        let m = 0.5 * (a + b);
+        if off(m).signum() == fa.signum() {
+            a = m;
+        } else {
+            b = m;
+        }
+    }
+    Some(0.5 * (a + b))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -192,6 +337,37 @@ mod tests {
             // rounding of the table).
             assert!((f.eval(37.0 - h) - d[0]).abs() > 0.02, "{h}°");
         }
+    }
+
+    #[test]
+    fn the_sweep_distances_increase() {
+        // The report reads its crossings between neighbouring rows.
+        assert!(SWEEP_DISTANCES_R.windows(2).all(|w| w[0] < w[1]));
+    }
+
+    #[test]
+    fn the_central_angle_is_found_where_the_geometry_was_built() {
+        // A first cell from 0° that ends at α = 20° on the 600 m circle, heading 35°; the
+        // destination placed 2400 m from that end on the bearing 35° + asked.
+        let (r, alpha, turn) = (600.0, 20.0f64, 35.0f64);
+        let end = (r * alpha.to_radians().sin(), r * alpha.to_radians().cos());
+        for asked in [0.0f64, 5.0, -3.0] {
+            let b = (turn + asked).to_radians();
+            let dest = (end.0 + 2400.0 * b.sin(), end.1 + 2400.0 * b.cos());
+            let got = central_angle_for_asked_deg(0.0, turn, asked, dest, r).expect("found");
+            assert!((got - alpha).abs() < 1e-9, "asked {asked}: {got}");
+        }
+        // From another initial heading the same geometry turned with it.
+        let (h, b) = (40.0f64, (40.0f64 + turn + 5.0).to_radians());
+        let e = (
+            r * (h + alpha).to_radians().sin(),
+            r * (h + alpha).to_radians().cos(),
+        );
+        let dest = (e.0 + 2400.0 * b.sin(), e.1 + 2400.0 * b.cos());
+        let got = central_angle_for_asked_deg(h, turn, 5.0, dest, r).expect("found");
+        assert!((got - alpha).abs() < 1e-9, "{got}");
+        // An asked turn no end on [0, θ] can give.
+        assert!(central_angle_for_asked_deg(0.0, turn, 60.0, (1800.0, 2400.0), r).is_none());
     }
 
     #[test]
