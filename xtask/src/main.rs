@@ -589,63 +589,245 @@ fn ci() -> Result<()> {
     cargo(&["test", "--workspace"], &[("INSTA_UPDATE", "no")])
 }
 
+/// The tasks, their flags, and what each does (`cargo xtask help`).
+const USAGE: &str = "tasks:
+  regenerate-cells [--check]          the committed cell libraries (--check: fail if stale)
+  experiments [--check]               docs/experiments (the paper's Section 5)
+  identify-paper-ship [--check]       crates/mmg/vessels/paper-usv.ron and docs/vessels.md's table
+  generate-fields                     scenarios/fields
+  generate-encounters                 scenarios/encounters
+  generate-encounters --held-out [--seed N] [--count N] --dir DIR
+  generate-static-fields [--check]    scenarios/static
+  generate-static-fields --held-out [--seed N] [--count N] --dir DIR
+  ci                                  fmt, clippy, every --check, the workspace tests";
+
+/// A task and its arguments, parsed once and checked before anything runs: a task that writes
+/// files must not run on a mistyped or unknown flag (`--help` included), and the held-out
+/// generators' flags are refused without `--held-out`, which alone sends the output outside the
+/// repository.
+#[derive(Debug, Clone, PartialEq)]
+enum Task {
+    RegenerateCells {
+        check: bool,
+    },
+    Experiments {
+        check: bool,
+    },
+    IdentifyPaperShip {
+        check: bool,
+    },
+    GenerateFields,
+    GenerateEncounters,
+    GenerateStaticFields {
+        check: bool,
+    },
+    /// `generate-encounters --held-out` (`static_fields: false`) or
+    /// `generate-static-fields --held-out` (`true`).
+    HeldOut {
+        static_fields: bool,
+        seed: u64,
+        count: usize,
+        dir: std::path::PathBuf,
+    },
+    Ci,
+}
+
+/// Parses the command line (without the program name).
+fn parse_task(args: &[String]) -> Result<Task> {
+    let Some(task) = args.first() else {
+        bail!("no task given\n{USAGE}");
+    };
+    let (switches, valued): (&[&str], &[&str]) = match task.as_str() {
+        "regenerate-cells" | "experiments" | "identify-paper-ship" => (&["--check"], &[]),
+        "generate-fields" | "ci" => (&[], &[]),
+        "generate-encounters" => (&["--held-out"], &["--seed", "--count", "--dir"]),
+        "generate-static-fields" => (&["--check", "--held-out"], &["--seed", "--count", "--dir"]),
+        _ => bail!("unknown task {task:?}\n{USAGE}"),
+    };
+    let mut on: Vec<&str> = Vec::new();
+    let mut values: Vec<(&str, &str)> = Vec::new();
+    let mut rest = args[1..].iter();
+    while let Some(a) = rest.next() {
+        let a = a.as_str();
+        if switches.contains(&a) {
+            on.push(a);
+        } else if valued.contains(&a) {
+            match rest.next() {
+                Some(v) if !v.starts_with("--") => values.push((a, v.as_str())),
+                _ => bail!("`{task}`: {a} needs a value; nothing was run\n{USAGE}"),
+            }
+        } else {
+            bail!("`{task}` does not take {a:?}; nothing was run\n{USAGE}");
+        }
+    }
+    let has = |f: &str| on.contains(&f);
+    let value = |f: &str| values.iter().rev().find(|(k, _)| *k == f).map(|(_, v)| *v);
+    let held_out = has("--held-out");
+    if !held_out {
+        if let Some((f, _)) = values.first() {
+            bail!("`{task}`: {f} is a flag of `--held-out` (without it the task rewrites the committed suite); nothing was run\n{USAGE}");
+        }
+    }
+    Ok(match task.as_str() {
+        "regenerate-cells" => Task::RegenerateCells {
+            check: has("--check"),
+        },
+        "experiments" => Task::Experiments {
+            check: has("--check"),
+        },
+        "identify-paper-ship" => Task::IdentifyPaperShip {
+            check: has("--check"),
+        },
+        "generate-fields" => Task::GenerateFields,
+        "ci" => Task::Ci,
+        "generate-encounters" | "generate-static-fields" if held_out => {
+            let static_fields = task == "generate-static-fields";
+            if has("--check") {
+                bail!("`{task}`: --check and --held-out together: a held-out set is not committed, there is nothing to check; nothing was run\n{USAGE}");
+            }
+            let Some(dir) = value("--dir") else {
+                bail!("`{task} --held-out` needs --dir DIR (a held-out set is not written into the repository); nothing was run\n{USAGE}");
+            };
+            let (seed, count) = if static_fields { (11, 300) } else { (1, 500) };
+            Task::HeldOut {
+                static_fields,
+                seed: value("--seed")
+                    .map_or(Ok(seed), str::parse)
+                    .context("--seed")?,
+                count: value("--count")
+                    .map_or(Ok(count), str::parse)
+                    .context("--count")?,
+                dir: dir.into(),
+            }
+        }
+        "generate-encounters" => Task::GenerateEncounters,
+        _ => Task::GenerateStaticFields {
+            check: has("--check"),
+        },
+    })
+}
+
 fn main() -> Result<()> {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let flag = |f: &str| args.iter().any(|a| a == f);
-    // The word after a flag (`--seed 7`).
-    let value = |f: &str| {
-        args.iter()
-            .position(|a| a == f)
-            .and_then(|i| args.get(i + 1))
-            .cloned()
-    };
-    match args.first().map(String::as_str) {
-        Some("regenerate-cells") => regenerate_cells(flag("--check")),
-        Some("generate-fields") => generate_fields(),
-        Some("generate-encounters") if flag("--held-out") => {
-            let seed = value("--seed")
-                .map_or(Ok(1), |v| v.parse())
-                .context("--seed")?;
-            let count = value("--count")
-                .map_or(Ok(500), |v| v.parse())
-                .context("--count")?;
-            let Some(dir) = value("--dir") else {
-                bail!("--held-out needs --dir DIR (the held-out set is not written into the repository)");
-            };
-            generate_encounters(
-                &EncounterSpec::held_out(seed, count),
-                std::path::Path::new(&dir),
-            )
-        }
-        Some("generate-encounters") => generate_encounters(
+    if matches!(
+        args.first().map(String::as_str),
+        Some("help" | "--help" | "-h")
+    ) {
+        println!("{USAGE}");
+        return Ok(());
+    }
+    match parse_task(&args)? {
+        Task::RegenerateCells { check } => regenerate_cells(check),
+        Task::Experiments { check } => experiments(check),
+        Task::IdentifyPaperShip { check } => identify::run(&root(), check, write_whole),
+        Task::GenerateFields => generate_fields(),
+        Task::GenerateEncounters => generate_encounters(
             &EncounterSpec::suite(),
             &root().join("scenarios/encounters"),
         ),
-        Some("generate-static-fields") if flag("--held-out") => {
-            let seed = value("--seed")
-                .map_or(Ok(11), |v| v.parse())
-                .context("--seed")?;
-            let count = value("--count")
-                .map_or(Ok(300), |v| v.parse())
-                .context("--count")?;
-            let Some(dir) = value("--dir") else {
-                bail!("--held-out needs --dir DIR (the held-out fields are not written into the repository)");
-            };
-            held_out_static_fields(seed, count, std::path::Path::new(&dir))
-        }
-        Some("generate-static-fields") => generate_static_fields(flag("--check")),
-        Some("experiments") => experiments(flag("--check")),
-        Some("identify-paper-ship") => identify::run(&root(), flag("--check"), write_whole),
-        Some("ci") => ci(),
-        other => {
-            bail!("unknown task {other:?}; tasks: regenerate-cells [--check], experiments [--check], generate-fields, generate-encounters, generate-static-fields [--check], identify-paper-ship [--check], ci")
-        }
+        Task::GenerateStaticFields { check } => generate_static_fields(check),
+        Task::HeldOut {
+            static_fields: false,
+            seed,
+            count,
+            dir,
+        } => generate_encounters(&EncounterSpec::held_out(seed, count), &dir),
+        Task::HeldOut {
+            static_fields: true,
+            seed,
+            count,
+            dir,
+        } => held_out_static_fields(seed, count, &dir),
+        Task::Ci => ci(),
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_flag_a_task_does_not_take_is_refused_before_anything_runs() {
+        let args = |a: &[&str]| a.iter().map(|s| s.to_string()).collect::<Vec<_>>();
+        for bad in [
+            &["generate-encounters", "--help"][..],
+            &["regenerate-cells", "--chek"],
+            &["experiments", "--seed", "3"],
+            &["generate-static-fields", "--held-out", "--dir"],
+            // The held-out flags without --held-out would rewrite the committed suites.
+            &["generate-encounters", "--seed", "23", "--dir", "/tmp/x"],
+            &["generate-static-fields", "--seed", "29", "--dir", "d"],
+            &[
+                "generate-static-fields",
+                "--check",
+                "--held-out",
+                "--dir",
+                "d",
+            ],
+            &["generate-encounters", "--held-out", "--seed", "7"],
+            // A flag is not a value.
+            &["generate-encounters", "--held-out", "--dir", "--check"],
+            &["generate-encounters", "--dir", "--held-out"],
+            &[
+                "generate-encounters",
+                "--held-out",
+                "--dir",
+                "d",
+                "--seed",
+                "x",
+            ],
+            &["no-such-task"],
+            &[],
+        ] {
+            let e = parse_task(&args(bad)).expect_err("refused");
+            let text = format!("{e:#}");
+            assert!(
+                text.contains("tasks:") || text.contains("--seed"),
+                "{bad:?}: {text}"
+            );
+        }
+        assert_eq!(
+            parse_task(&args(&[
+                "generate-encounters",
+                "--held-out",
+                "--seed",
+                "7",
+                "--dir",
+                "d",
+            ]))
+            .expect("parsed"),
+            Task::HeldOut {
+                static_fields: false,
+                seed: 7,
+                count: 500,
+                dir: "d".into(),
+            }
+        );
+        assert_eq!(
+            parse_task(&args(&[
+                "generate-static-fields",
+                "--held-out",
+                "--dir",
+                "d"
+            ]))
+            .expect("parsed"),
+            Task::HeldOut {
+                static_fields: true,
+                seed: 11,
+                count: 300,
+                dir: "d".into(),
+            }
+        );
+        assert_eq!(
+            parse_task(&args(&["regenerate-cells", "--check"])).expect("parsed"),
+            Task::RegenerateCells { check: true }
+        );
+        assert_eq!(
+            parse_task(&args(&["generate-encounters"])).expect("parsed"),
+            Task::GenerateEncounters
+        );
+        assert_eq!(parse_task(&args(&["ci"])).expect("parsed"), Task::Ci);
+    }
 
     #[test]
     fn the_committed_static_fields_are_fresh() {
