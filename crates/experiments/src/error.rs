@@ -25,6 +25,10 @@ pub enum ExperimentError {
     /// itself).
     #[error("the cell library refused Table 1's procedure: {0}")]
     Cells(#[from] CellError),
+    /// Table 1 with a lead-in (`cgtc_experiments::lead_in`) was asked for a lead-in that is
+    /// not a finite non-negative time, or one of its cells never reached its circle.
+    #[error("Table 1 with a lead-in: {0}")]
+    LeadIn(String),
     /// A scenario the experiments bundle lacks what an experiment needs (a bug in this crate).
     #[error("{scenario}: {message}")]
     Scenario {

@@ -16,6 +16,7 @@ use cgtc_plot::{padded_extent, Figure, Style};
 use serde_json::{json, Value};
 
 use crate::common::{status_name, track_points};
+use crate::lead_in::{lead_in_sweep, LeadInRow, LEAD_IN_S};
 use crate::paper::{paper_theta, PAPER_TABLE1};
 use crate::table1::{
     free_water_bearing_deg, DistanceRow, PaperProcedure, FREE_WATER_DESTINATION_R,
@@ -176,6 +177,12 @@ pub struct FreeWater {
     /// The paper's way toward destinations at the distances [`SWEEP_DISTANCES_R`] on the same
     /// bearing (the paper gives no distance).
     pub distance_sweep: Vec<DistanceRow>,
+    /// The paper's way with cells whose rudder order comes after a straight lead-in
+    /// ([`LEAD_IN_S`]): where in the cell the turn happens, which Fig. 13 does not hold.
+    pub lead_in: Vec<LeadInRow>,
+    /// The library's hold time (s) and rule 1's end yaw-rate tolerance |r| L/U, for the
+    /// lead-in table.
+    pub hold_and_yaw_tolerance: (f64, f64),
     /// Table 1 by our planner's step rule with the fitted relations (eq. 8), one row per
     /// initial heading 0°, 10°, …, 90°.
     pub table1: Vec<Table1Row>,
@@ -282,6 +289,16 @@ pub fn run(ctx: &Context) -> Result<FreeWater> {
         distance_m: FREE_WATER_DESTINATION_R.0.hypot(FREE_WATER_DESTINATION_R.1) * radius,
         procedure: crate::table1::run(lib, radius)?,
         distance_sweep: crate::table1::distance_sweep(lib, radius, &SWEEP_DISTANCES_R)?,
+        lead_in: lead_in_sweep(
+            lib,
+            &ctx.vessel,
+            (
+                FREE_WATER_DESTINATION_R.0 * radius,
+                FREE_WATER_DESTINATION_R.1 * radius,
+            ),
+            &LEAD_IN_S,
+        )?,
+        hold_and_yaw_tolerance: (lib.hold_time_s(), lib.settings().tolerances.yaw_rate_nd),
         shape: CommandShape::of(&headings, &commands),
         table1,
         neutral_rudder_deg,
@@ -385,6 +402,7 @@ impl FreeWater {
         };
         let _ = writeln!(r, "\nFirst command within the bar at {first} of 10 initial headings (largest relative difference where the paper\'s command exceeds {floor_ratio:.0}°: {:.1} %; largest absolute difference {:.3}°); second within 0.5° at {second} of 10 (largest difference {:.3}°). The second command corrects what the first cell left: from 0° our first cell turns {:.2}° of the {:.2}° asked (the cubic's error there; its central angle is {:.2}°), and from its end the second cell is asked {:.2}°, the miss plus the destination's bearing change seen from the cell's end. The paper's second command from 0° asks its cubic for {:.2}°, though its Fig. 13 read linearly gives its ship {:.2}° for its first command: for that, its first cell must end at a central angle of {paper_alpha:.2}° (α/θ = {:.3}; ours {:.3}), farther off the line to the destination than ours, i.e. its cells turn later within the cell — which Fig. 13, holding θ only, cannot tell (the paper's α relation, Fig. 16, is not printed). Shape: δ1 changes sign between initial headings {} (the paper: between {}); |δ2| < |δ1| from every initial heading: {}; the distance to the settled value shrinking at every step until it is inside the settled band, from every heading: {} (the paper's: {}); the fifth commands lie between {:+.3}° and {:+.3}° where the paper's lie between {:+.3}° and {:+.3}°. Our later commands do not settle: the heading change asked rises again from the third command on (from 0°: {:.2}°, {:.2}°, {:.2}°), because the first turn left the ship to the side of the line to the destination and the bearing of a destination {:.0}–{:.0} m ahead (where the fifth commands are issued) swings faster as it comes near. Our ship goes straight at δ = 0 exactly (the MMG model has no propeller side force), so nothing holds our commands below zero, where the paper's stay (its cubic δ(θ) through Fig. 13 gives {:+.3}° at θ = 0).\n", 100.0 * worst_first_ratio, sum.worst_first_deg, sum.worst_second_deg, row0.first_cell_deg.0, row0.asked_deg[0], row0.first_cell_deg.1, row0.asked_deg[1], paper_second_asked, paper_first_turn, paper_alpha / paper_first_turn, row0.first_cell_deg.1 / row0.first_cell_deg.0, between(ours.first_command_sign_change_between_deg), between(paper.first_command_sign_change_between_deg), yes(ours.second_smaller_than_first), yes(ours.shrinks_toward_settled_value), yes(paper.shrinks_toward_settled_value), ours.fifth_command_min_deg, ours.fifth_command_max_deg, paper.fifth_command_min_deg, paper.fifth_command_max_deg, row0.asked_deg[2], row0.asked_deg[3], row0.asked_deg[4], fifth_lo, fifth_hi, p.paper_delta_of_theta.eval(0.0));
         r += &self.distance_report();
+        r += &self.lead_in_report();
         let _ = writeln!(r, "### The same by our planner's step rule (eq. 8, fitted relations)\n\nThe planner solves eq. 8 for the cell that ends looking at the destination (its bearing from the cell's *end*), with the library's fitted relations of selected degree, from the same start and toward the same destination. Ours, with the paper's in brackets:\n\n| initial heading | δ1 | δ2 | δ3 | δ4 | δ5 |\n|---|---|---|---|---|---|");
         for row in &self.table1 {
             let cells: Vec<String> = (0..5)
@@ -518,6 +536,17 @@ impl FreeWater {
         }
         let _ = writeln!(r, "\n{text}\n");
         r
+    }
+
+    /// The report's subsection on where in the cell the turn happens.
+    fn lead_in_report(&self) -> String {
+        let (hold, tol) = self.hold_and_yaw_tolerance;
+        crate::lead_in::report(&self.lead_in, &self.procedure, hold, tol)
+    }
+
+    /// `results.json`'s `table1_lead_in`: the paper's way with a lead-in before the rudder order.
+    pub fn lead_in_json(&self) -> Value {
+        crate::lead_in::json(&self.lead_in)
     }
 
     /// The report's section "Fig. 23".

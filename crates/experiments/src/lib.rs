@@ -43,6 +43,7 @@
 pub mod fields;
 pub mod fits;
 pub mod free_water;
+pub mod lead_in;
 pub mod moving_ships;
 pub mod multi_obstacle;
 pub mod one_obstacle;

@@ -99,6 +99,7 @@ impl Section5 {
             "table1": self.free_water.table1_json(),
             "table1_shape": shape,
             "table1_distance_sweep": self.free_water.distance_sweep_json(),
+            "table1_lead_in": self.free_water.lead_in_json(),
             "table1_step_rule": self.free_water.table1_step_rule_json(),
             "table1_step_rule_shape": step_rule_shape,
             "table2": self.multi_obstacle.to_json(),

@@ -136,32 +136,72 @@ pub fn run(lib: &CellLibrary, radius_m: f64) -> Result<PaperProcedure> {
     )
 }
 
+/// How the procedure gets its cells: the heading change of the cell for a rudder angle (from
+/// steady straight running), and the cell for a rudder angle sailed from a pose.
+pub(crate) trait Sail {
+    /// The rudder range the commands are clamped to (deg).
+    fn rudder_range_deg(&self) -> (f64, f64);
+    /// The heading change (deg) of the cell for `rudder_deg` from steady straight running.
+    fn cell_theta_deg(&mut self, rudder_deg: f64) -> Result<f64>;
+    /// The cell for `rudder_deg` sailed from `from`: its end pose, and its heading change and
+    /// central angle (deg).
+    fn sail(&mut self, from: &Pose, rudder_deg: f64) -> Result<(Pose, (f64, f64))>;
+}
+
+/// The library's cells, laid as the planner lays them.
+impl Sail for &CellLibrary {
+    fn rudder_range_deg(&self) -> (f64, f64) {
+        (self.rudder_min_deg(), self.rudder_max_deg())
+    }
+
+    fn cell_theta_deg(&mut self, rudder_deg: f64) -> Result<f64> {
+        Ok(self.angles(rudder_deg)?.0)
+    }
+
+    fn sail(&mut self, from: &Pose, rudder_deg: f64) -> Result<(Pose, (f64, f64))> {
+        Ok((
+            self.generate_end(from, rudder_deg)?.0,
+            self.angles(rudder_deg)?,
+        ))
+    }
+}
+
 /// Runs the paper's procedure with `lib` toward `dest` (x east, y north, m).
 pub fn run_toward(lib: &CellLibrary, dest: (f64, f64)) -> Result<PaperProcedure> {
+    run_with(lib, dest)
+}
+
+/// The paper's procedure with the cells of `cells` toward `dest`.
+pub(crate) fn run_with(mut cells: impl Sail, dest: (f64, f64)) -> Result<PaperProcedure> {
     let mut ours = Vec::with_capacity(PAPER_FIG13.len());
     for (d, _) in PAPER_FIG13 {
-        ours.push((d, lib.angles(d)?.0));
+        ours.push((d, cells.cell_theta_deg(d)?));
     }
     let delta_of_theta = cubic_delta_of_theta(&ours)?;
     let paper = paper_delta_of_theta()?;
-    let (lo, hi) = (lib.rudder_min_deg(), lib.rudder_max_deg());
+    let (lo, hi) = cells.rudder_range_deg();
     let mut rows = Vec::with_capacity(PAPER_TABLE1.len());
     for (h, paper_rudder_deg) in PAPER_TABLE1 {
         let mut pose = Pose::new(0.0, 0.0, h);
         let (mut rudder_deg, mut asked_deg, mut distance_to_go_m) = (vec![], vec![], vec![]);
+        let mut first_cell_deg = (f64::NAN, f64::NAN);
         let target = Point2::new(dest.0, dest.1);
-        for _ in 0..COMMANDS {
+        for k in 0..COMMANDS {
             let bearing = rad_to_deg(bearing_rad(&pose.point(), &target));
             let asked = wrap_180_deg(bearing - pose.heading_deg);
             let d = delta_of_theta.eval(asked).clamp(lo, hi);
             distance_to_go_m.push((target - pose.point()).norm());
-            pose = lib.generate_end(&pose, d)?.0;
+            let (end, angles) = cells.sail(&pose, d)?;
+            if k == 0 {
+                first_cell_deg = angles;
+            }
+            pose = end;
             rudder_deg.push(d);
             asked_deg.push(asked);
         }
         rows.push(ProcedureRow {
             initial_heading_deg: h,
-            first_cell_deg: lib.angles(rudder_deg[0])?,
+            first_cell_deg,
             distance_to_go_m,
             paper_first_check_deg: paper.eval(asked_deg[0]) - paper_rudder_deg[0],
             rudder_deg,
