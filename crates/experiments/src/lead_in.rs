@@ -17,7 +17,7 @@
 //! a lead-in of 0 the commands equal the library-based procedure's to the library's
 //! interpolation (tested).
 
-use cgtc_cells::{CellLibrary, CellSimulator, Pose};
+use cgtc_cells::{CellLibrary, CellSettings, CellSimulator, Pose};
 use cgtc_mmg::frame::{bearing_rad, deg_to_rad, rad_to_deg, wrap_180_deg};
 use std::fmt::Write as _;
 
@@ -161,10 +161,30 @@ impl Sail for LeadInSail<'_> {
 
 /// Table 1 the paper's way toward `dest` with cells of `lib`'s settings (its radius, its hold
 /// time, its rudder range) for `vessel`, whose rudder order comes `lead_in_s` after the cell's
-/// start.
+/// start; with the largest end |r| L/U of the twelve Fig. 13 cells.
 pub fn procedure_with_lead_in(
     lib: &CellLibrary,
     vessel: &Vessel,
+    dest: (f64, f64),
+    lead_in_s: f64,
+) -> Result<(PaperProcedure, f64)> {
+    procedure_for(
+        vessel,
+        lib.settings(),
+        lib.hold_time_s(),
+        (lib.rudder_min_deg(), lib.rudder_max_deg()),
+        dest,
+        lead_in_s,
+    )
+}
+
+/// [`procedure_with_lead_in`] without a library: the cell settings, the hold time (s) and the
+/// rudder range (deg) given (an identification evaluates candidate ships this way).
+pub fn procedure_for(
+    vessel: &Vessel,
+    settings: &CellSettings,
+    hold_s: f64,
+    rudder_range_deg: (f64, f64),
     dest: (f64, f64),
     lead_in_s: f64,
 ) -> Result<(PaperProcedure, f64)> {
@@ -173,13 +193,13 @@ pub fn procedure_with_lead_in(
             "lead_in_s must be finite and non-negative, not {lead_in_s}"
         )));
     }
-    let cs = CellSimulator::new(Ship::new(vessel.clone())?, lib.settings())?;
+    let cs = CellSimulator::new(Ship::new(vessel.clone())?, settings)?;
     let mut sail = LeadInSail {
         cs: &cs,
-        range_deg: (lib.rudder_min_deg(), lib.rudder_max_deg()),
-        hold_s: lib.hold_time_s(),
+        range_deg: rudder_range_deg,
+        hold_s,
         lead_in_s,
-        radius_m: lib.settings().radius_m,
+        radius_m: settings.radius_m,
         speed_mps: vessel.service_speed_mps,
         time_unit_s: vessel.particulars.lpp_m / vessel.service_speed_mps,
         last: None,
