@@ -73,6 +73,15 @@ pub enum CellError {
         #[source]
         source: Box<cgtc_fit::LmError<CellError>>,
     },
+    /// The data an identification fits beyond Fig. 13 ([`crate::identify::ExtraData`]) could
+    /// not be computed for a candidate vessel.
+    #[error("identification: {data}: {message}")]
+    IdentificationData {
+        /// What the data are.
+        data: String,
+        /// Why they could not be computed.
+        message: String,
+    },
     /// A library file that cannot be parsed.
     #[error("{origin}: not a cell library (malformed or truncated RON): {source}")]
     Parse {

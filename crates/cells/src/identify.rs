@@ -41,12 +41,13 @@ pub const PAPER_PROPELLER_RPM: f64 = 180.0;
 /// below the estimate's uncertainty and would only make the file hard to read.
 pub const IDENTIFIED_SIGNIFICANT_DIGITS: i32 = 4;
 
-/// The identified ship's worst Fig. 13 cell must end with a yaw-rate residual |r| L/U of at
-/// most this fraction of the rule-1 tolerance, so that the cells between the points (and the
-/// ±90° ends) keep a margin: beyond it the fit pays [`STABILITY_PENALTY_DEG`] per unit of excess
-/// ratio. Without it the fit trades course stability for turning (the unconstrained optimum's
-/// cells end at up to 12 × the tolerance, and no library could be built from it).
-pub const YAW_RESIDUAL_MARGIN: f64 = 0.8;
+/// The identified ship's worst Fig. 13 cell must end with rule-1 residuals (yaw rate |r| L/U,
+/// sway |v|/u₀, speed |u − u₀|/u₀) of at most this fraction of their tolerances, so that the
+/// cells between the points (and the ±90° ends) keep a margin: beyond it the fit pays
+/// [`STABILITY_PENALTY_DEG`] per unit of excess ratio. Without it the fit trades course
+/// stability for turning (the unconstrained optimum's cells end at up to 12 × the yaw
+/// tolerance, and no library could be built from it).
+pub const RULE1_RESIDUAL_MARGIN: f64 = 0.8;
 /// Weight of the stability constraint (degrees of residual per unit of excess ratio): large
 /// against the Fig. 13 residuals, so the constraint is met to a few per cent.
 pub const STABILITY_PENALTY_DEG: f64 = 100.0;
@@ -72,7 +73,9 @@ pub struct Parameter {
     pub set: fn(&mut Vessel, f64),
 }
 
-/// The identified parameters of the paper's ship (see `docs/vessels.md` for the argument).
+/// The identified parameters of the paper's ship (see `docs/vessels.md` for the argument). The
+/// bounds have at most [`IDENTIFIED_SIGNIFICANT_DIGITS`] significant digits, so that a value
+/// on a bound stays on it when the identified vessel is rounded.
 pub const PAPER_SHIP_PARAMETERS: &[Parameter] = &[
     Parameter {
         field: "steering.rate_degps",
@@ -138,6 +141,86 @@ pub const PAPER_SHIP_PARAMETERS: &[Parameter] = &[
         get: |v| v.rudder.area_m2,
         set: |v, x| v.rudder.area_m2 = x,
     },
+    Parameter {
+        field: "inertia.j_z",
+        symbol: "J'_z",
+        lower: 0.006447,
+        upper: 0.01197,
+        difference_step: 1e-4,
+        bounds_reason: "Zhou's regression 0.00921 ±30 % (the scatter of the added-mass regressions about published ships; KVLCC2 0.011)",
+        get: |v| v.inertia.j_z,
+        set: |v, x| v.inertia.j_z = x,
+    },
+    Parameter {
+        field: "inertia.m_y",
+        symbol: "m'_y",
+        lower: 0.2052,
+        upper: 0.381,
+        difference_step: 1e-3,
+        bounds_reason: "Zhou's regression 0.2931 ±30 % (KVLCC2 0.223)",
+        get: |v| v.inertia.m_y,
+        set: |v, x| v.inertia.m_y = x,
+    },
+    Parameter {
+        field: "hull.y_v",
+        symbol: "Y'_v",
+        lower: -0.7185,
+        upper: -0.3869,
+        difference_step: 2e-3,
+        bounds_reason: "Kijima's −(πk/2 + 1.4 C_b B/L) = −0.553 ±30 % (KVLCC2 measures 0.77 of Kijima's value for its hull); this hull's C_b B/L is outside the regression's range",
+        get: |v| v.hull.y_v,
+        set: |v, x| v.hull.y_v = x,
+    },
+    Parameter {
+        field: "hull.y_r",
+        symbol: "Y'_r",
+        lower: 0.1075,
+        upper: 0.1997,
+        difference_step: 1e-3,
+        bounds_reason: "Inoue's πk/4 = 0.154 ±30 % (KVLCC2 measures 0.81 of it)",
+        get: |v| v.hull.y_r,
+        set: |v, x| v.hull.y_r = x,
+    },
+    Parameter {
+        field: "hull.n_v",
+        symbol: "N'_v",
+        lower: -0.2543,
+        upper: -0.1369,
+        difference_step: 1e-3,
+        bounds_reason: "Kijima's −k = −0.196 ±30 % (KVLCC2 measures 1.05 of it)",
+        get: |v| v.hull.n_v,
+        set: |v, x| v.hull.n_v = x,
+    },
+    Parameter {
+        field: "rudder.a_h",
+        symbol: "a_H",
+        lower: 0.4529,
+        upper: 0.8411,
+        difference_step: 2e-3,
+        bounds_reason: "Kijima's regression 0.647 ±30 % (the hull's share of the rudder force; KVLCC2 0.312 is a much fuller ship)",
+        get: |v| v.rudder.a_h,
+        set: |v, x| v.rudder.a_h = x,
+    },
+    Parameter {
+        field: "rudder.x_h",
+        symbol: "x'_H",
+        lower: -0.5,
+        upper: -0.4,
+        difference_step: 1e-3,
+        bounds_reason: "Kijima's −0.45 ±0.05 (KVLCC2 −0.464): where the hull's share of the rudder force acts",
+        get: |v| v.rudder.x_h,
+        set: |v, x| v.rudder.x_h = x,
+    },
+    Parameter {
+        field: "rudder.l_r",
+        symbol: "l'_R",
+        lower: -1.2,
+        upper: -0.6,
+        difference_step: 2e-3,
+        bounds_reason: "Kijima's −0.9 ±0.3 (KVLCC2 −0.710): the lever of the yaw rate in the rudder's inflow angle",
+        get: |v| v.rudder.l_r,
+        set: |v, x| v.rudder.l_r = x,
+    },
 ];
 
 /// What the cells of one vessel give at the Fig. 13 rudder angles.
@@ -152,6 +235,9 @@ pub struct Fig13Response {
     pub heading_deg: Vec<f64>,
     /// Largest rule-1 yaw-rate residual |r| L/U over those cells.
     pub max_yaw_residual_nd: f64,
+    /// Largest ratio of a rule-1 residual (yaw rate, sway, speed) to its tolerance over those
+    /// cells.
+    pub max_rule1_ratio: f64,
 }
 
 impl Fig13Response {
@@ -169,10 +255,10 @@ impl Fig13Response {
             .collect()
     }
 
-    /// The stability constraint as a residual: zero while the worst yaw residual is within
-    /// [`YAW_RESIDUAL_MARGIN`] of `tolerance_nd`.
-    pub fn stability_penalty_deg(&self, tolerance_nd: f64) -> f64 {
-        let ratio = self.max_yaw_residual_nd / (YAW_RESIDUAL_MARGIN * tolerance_nd);
+    /// The stability constraint as a residual: zero while the worst rule-1 residual is within
+    /// [`RULE1_RESIDUAL_MARGIN`] of its tolerance.
+    pub fn stability_penalty_deg(&self) -> f64 {
+        let ratio = self.max_rule1_ratio / RULE1_RESIDUAL_MARGIN;
         STABILITY_PENALTY_DEG * (ratio - 1.0).max(0.0)
     }
 
@@ -205,16 +291,24 @@ pub fn fig13_response(
     let (hold, rudder_max) = calibrate(&cs, vessel, settings)?;
     let mut heading_deg = Vec::with_capacity(FIG13_RUDDER_DEG.len());
     let mut max_yaw: f64 = 0.0;
+    let mut max_ratio: f64 = 0.0;
+    let tol = &settings.tolerances;
     for d in FIG13_RUDDER_DEG {
         let c = cs.cell_shape(d, hold)?;
         heading_deg.push(c.heading_change_deg);
-        max_yaw = max_yaw.max(c.residuals.yaw_rate_nd.abs());
+        let r = &c.residuals;
+        max_yaw = max_yaw.max(r.yaw_rate_nd.abs());
+        max_ratio = max_ratio
+            .max(r.yaw_rate_nd.abs() / tol.yaw_rate_nd)
+            .max(r.sway_ratio.abs() / tol.sway_ratio)
+            .max(r.speed_error_ratio.abs() / tol.speed_error_ratio);
     }
     Ok(Fig13Response {
         hold_time_s: hold,
         rudder_max_deg: rudder_max,
         heading_deg,
         max_yaw_residual_nd: max_yaw,
+        max_rule1_ratio: max_ratio,
     })
 }
 
@@ -231,16 +325,21 @@ pub fn round_significant(value: f64, digits: i32) -> f64 {
 #[derive(Debug, Clone)]
 #[non_exhaustive]
 pub struct Identification {
+    /// Rows of [`ExtraData`] in the solution's residuals, after the twelve Fig. 13 rows and
+    /// before the stability penalty (0 without extra data).
+    pub extra_rows: usize,
     /// The parameters fitted.
     pub parameters: Vec<Parameter>,
     /// Their values in the base vessel.
     pub base_values: Vec<f64>,
     /// The base vessel's response.
     pub base_response: Fig13Response,
-    /// The solver's result (unrounded optimum; its last residual is the stability penalty).
+    /// The solver's result (unrounded optimum; its residuals are the twelve Fig. 13 rows, the
+    /// extra rows, and last the stability penalty).
     pub solution: LmSolution,
-    /// Standard error of each parameter from the Fig. 13 rows of the Jacobian at the optimum,
-    /// √diag(s² (JᵀJ)⁻¹) with s² = Σr² / (12 − n_free), over the parameters inside their bounds;
+    /// Standard error of each parameter from the data rows (Fig. 13 and the extra rows) of the
+    /// Jacobian at the optimum, √diag(s² (JᵀJ)⁻¹) with s² = Σr² / (rows − n_free), over the
+    /// parameters inside their bounds;
     /// `None` for a parameter on a bound (the bound, not the data, fixes it) or when JᵀJ is
     /// singular.
     pub std_errors: Vec<Option<f64>>,
@@ -255,21 +354,40 @@ pub struct Identification {
     pub response: Fig13Response,
 }
 
+/// The residuals of [`ExtraData`]: computed from a candidate vessel, the library settings and
+/// its Fig. 13 response (which holds the calibrated hold time and starboard cut); an error is a
+/// sentence saying why the data could not be computed for that candidate.
+pub type ExtraResiduals<'a> =
+    dyn Fn(&Vessel, &CellSettings, &Fig13Response) -> Result<Vec<f64>, String> + 'a;
+
+/// Data beyond Fig. 13 that the candidates are fitted to as well, in rows of their own after the
+/// twelve Fig. 13 rows (weighted by whoever computes them, in degrees of heading or their
+/// equivalent).
+#[allow(missing_debug_implementations)] // holds a closure
+pub struct ExtraData<'a> {
+    /// What the rows are, for errors and reports (e.g. "Table 1's first and second commands").
+    pub name: &'a str,
+    /// How many residuals [`ExtraData::residuals`] returns.
+    pub rows: usize,
+    /// The residuals of a candidate.
+    pub residuals: &'a ExtraResiduals<'a>,
+}
+
 /// Fits `parameters` of `base` to the heading changes `target_deg` at the Fig. 13 rudder angles
-/// (the paper's [`FIG13_HEADING_DEG`], or any other data), starting from the base values
-/// (clamped into the bounds), under the stability constraint. The identified vessel is named
-/// `name`.
+/// (the paper's [`FIG13_HEADING_DEG`], or any other data), and to `extra` if given, starting
+/// from the base values (clamped into the bounds), under the stability constraint. The
+/// identified vessel is named `name`.
 pub fn identify(
     base: &Vessel,
     parameters: &[Parameter],
     target_deg: &[f64; 12],
+    extra: Option<&ExtraData<'_>>,
     name: &str,
     description: &str,
 ) -> Result<Identification, CellError> {
     let settings = paper_settings(base)?;
     let base_values: Vec<f64> = parameters.iter().map(|p| (p.get)(base)).collect();
     let base_response = fig13_response(base, &settings)?;
-    let tolerance = settings.tolerances.yaw_rate_nd;
     let with = |x: &[f64]| {
         let mut v = base.clone();
         for (p, value) in parameters.iter().zip(x) {
@@ -287,13 +405,29 @@ pub fn identify(
         upper: parameters.iter().map(|p| p.upper).collect(),
         difference_step: parameters.iter().map(|p| p.difference_step).collect(),
     };
+    let extra_rows = extra.map_or(0, |e| e.rows);
     let solution = levenberg_marquardt(
         |x: &[f64]| {
-            fig13_response(&with(x), &settings).map(|r| {
-                let mut res = r.residuals_against(target_deg);
-                res.push(r.stability_penalty_deg(tolerance));
-                res
-            })
+            let v = with(x);
+            let r = fig13_response(&v, &settings)?;
+            let mut res = r.residuals_against(target_deg);
+            if let Some(e) = extra {
+                let more = (e.residuals)(&v, &settings, &r).map_err(|message| {
+                    CellError::IdentificationData {
+                        data: e.name.to_string(),
+                        message,
+                    }
+                })?;
+                if more.len() != e.rows {
+                    return Err(CellError::IdentificationData {
+                        data: e.name.to_string(),
+                        message: format!("{} residuals, not the {} announced", more.len(), e.rows),
+                    });
+                }
+                res.extend(more);
+            }
+            res.push(r.stability_penalty_deg());
+            Ok(res)
         },
         &problem,
         &LmOptions::default(),
@@ -303,7 +437,7 @@ pub fn identify(
         source: Box::new(e),
     })?;
     let (std_errors, correlation, residual_variance_deg2) =
-        uncertainty(&solution, FIG13_RUDDER_DEG.len());
+        uncertainty(&solution, FIG13_RUDDER_DEG.len() + extra_rows);
     let rounded: Vec<f64> = solution
         .params
         .iter()
@@ -315,6 +449,7 @@ pub fn identify(
     vessel.validate(&format!("identified vessel `{name}`"))?;
     let response = fig13_response(&vessel, &settings)?;
     Ok(Identification {
+        extra_rows,
         parameters: parameters.to_vec(),
         base_values,
         base_response,

@@ -1,10 +1,12 @@
 //! Where in the cell the turn happens: Table 1 the paper's way with cells whose rudder order
 //! comes after a straight lead-in.
 //!
-//! The paper's second commands need its first cells to end farther off the line to the
-//! destination than ours (the report: a central angle of 0.555 of the heading change from 0°,
-//! ours 0.74), i.e. cells that turn later. Fig. 13 holds only the heading change, so it cannot
-//! say where in the cell the turn is. This module measures what a later turn does, with the one
+//! The second commands depend on how far off the line to the destination the first cell ends,
+//! i.e. on where in the cell the turn happens; Fig. 13 holds only the heading change, so it
+//! cannot say. (Session 10's ship, fitted to Fig. 13 alone, ended its first cell from 0° at
+//! α/θ = 0.74 and matched 8 of the 10 second commands; this module showed that a later turn is
+//! what the rest need, and the identification now fits Table 1 too.) It measures what a later
+//! turn does, with the one
 //! change that moves the turn and leaves the ship alone: the rudder order given `lead_in_s`
 //! after the cell's start (before it the ship runs straight and steady), everything else as in
 //! the library (the same ship, the same hold time, the cell cut where it first crosses its
@@ -15,7 +17,8 @@
 //! The cells are simulated from the pose they start at (a cell continues from the end state of
 //! the one before it, which is what carried cells approximate), not taken from the library: at
 //! a lead-in of 0 the commands equal the library-based procedure's to the library's
-//! interpolation (tested).
+//! interpolation (tested). The same simulated procedure without a lead-in is what the
+//! identification fits Table 1 with ([`table1_differences_deg`]).
 
 use cgtc_cells::{CellLibrary, CellSettings, CellSimulator, Pose};
 use cgtc_mmg::frame::{bearing_rad, deg_to_rad, rad_to_deg, wrap_180_deg};
@@ -25,7 +28,7 @@ use cgtc_mmg::{Ship, ShipState, Vessel};
 use serde_json::{json, Value};
 
 use crate::paper::PAPER_FIG13;
-use crate::table1::{run_with, PaperProcedure, ProcedureSummary, Sail};
+use crate::table1::{run_with, PaperProcedure, ProcedureSummary, Sail, FREE_WATER_DESTINATION_R};
 use crate::{ExperimentError, Result};
 
 /// The lead-ins of the report's table (s).
@@ -209,6 +212,36 @@ pub fn procedure_for(
     Ok((p, sail.max_end_yaw_nd))
 }
 
+/// How many of Table 1's commands from each initial heading an identification fits: the
+/// first and the second. The later ones are not fitted: they settle on the model's neutral
+/// rudder, which this MMG model puts at exactly 0 (it has no propeller side force) where the
+/// paper's ship settles below it, and no parameter of the identification moves that.
+pub const FITTED_COMMANDS: usize = 2;
+
+/// Table 1 the paper's way for a candidate ship, its cells simulated (no lead-in): ours less
+/// the paper's, for the first [`FITTED_COMMANDS`] commands from each initial heading, heading by
+/// heading (deg of rudder). The destination is [`FREE_WATER_DESTINATION_R`] in units of the
+/// settings' radius, as in the report.
+pub fn table1_differences_deg(
+    vessel: &Vessel,
+    settings: &CellSettings,
+    hold_s: f64,
+    rudder_range_deg: (f64, f64),
+) -> Result<Vec<f64>> {
+    let r = settings.radius_m;
+    let dest = (
+        FREE_WATER_DESTINATION_R.0 * r,
+        FREE_WATER_DESTINATION_R.1 * r,
+    );
+    let (p, _) = procedure_for(vessel, settings, hold_s, rudder_range_deg, dest, 0.0)?;
+    Ok(p.rows
+        .iter()
+        .flat_map(|row| {
+            (0..FITTED_COMMANDS).map(move |k| row.rudder_deg[k] - row.paper_rudder_deg[k])
+        })
+        .collect())
+}
+
 impl<S: Sail> Sail for &mut S {
     fn rudder_range_deg(&self) -> (f64, f64) {
         (**self).rudder_range_deg()
@@ -266,7 +299,7 @@ pub(crate) fn report(
     tol: f64,
 ) -> String {
     let mut r = String::new();
-    let _ = writeln!(r, "### Where in the cell the turn happens, which Fig. 13 does not hold\n\nThe paper's second commands need first cells that end farther off the line to the destination than ours (above), i.e. cells that turn later. The same procedure with cells whose rudder order comes a *lead-in* after the cell's start, the ship running straight and steady until then: the same ship, hold time ({hold:.2} s), rudder range and circle, the cells simulated from where they start (`cgtc_experiments::lead_in`). The paper's protocol has no lead-in (State A goes straight into the posture adjustment): this measures what a later turn would do, it is not our library. *End yaw rate*: the largest |r| L/U of the twelve Fig. 13 cells where they cross their circle, beside rule 1's tolerance of {tol:.0e}:\n\n| lead-in (s) | lead-in (m) | first within the bar | second within 0.5° | largest second difference (°) | fifth commands (°) | α/θ of the first cell from 0° | Fig. 13 RMS / worst (°) | end yaw rate | within rule 1 |\n|---|---|---|---|---|---|---|---|---|---|");
+    let _ = writeln!(r, "### Where in the cell the turn happens, which Fig. 13 does not hold\n\nThe second commands depend on how far off the line to the destination the first cell ends, i.e. on where in the cell the turn happens, which Fig. 13 does not hold. The same procedure with cells whose rudder order comes a *lead-in* after the cell's start, the ship running straight and steady until then: the same ship, hold time ({hold:.2} s), rudder range and circle, the cells simulated from where they start (`cgtc_experiments::lead_in`). The paper's protocol has no lead-in (State A goes straight into the posture adjustment): this measures what a later turn would do, it is not our library. *End yaw rate*: the largest |r| L/U of the twelve Fig. 13 cells where they cross their circle, beside rule 1's tolerance of {tol:.0e}:\n\n| lead-in (s) | lead-in (m) | first within the bar | second within 0.5° | largest second difference (°) | fifth commands (°) | α/θ of the first cell from 0° | Fig. 13 RMS / worst (°) | end yaw rate | within rule 1 |\n|---|---|---|---|---|---|---|---|---|---|");
     for row in rows {
         let s = &row.summary;
         let _ = writeln!(
@@ -297,25 +330,34 @@ pub(crate) fn report(
         text += &format!("At a lead-in of 0 the commands are those of the table above to {diff:.1e}° (simulated cells against the library's interpolated ones). ");
     }
     let ok = |row: &&LeadInRow| row.max_end_yaw_nd <= tol;
-    match rows
+    let zero_matches = rows
         .iter()
-        .find(|row| row.summary.second_within_count == 10)
-    {
-        Some(row) => {
-            text += &format!("The smallest lead-in of the table with all ten second commands within 0.5° is {:.0} s ({:.0} m sailed straight), where the first cell's α/θ is {:.3} and θ(δ) still fits Fig. 13 (RMS {:.2}°); its cells end turning at |r| L/U up to {:.2e}, {:.1} × rule 1's tolerance{}.", row.lead_in_s, row.lead_in_m, row.first_alpha_over_theta, row.fig13_rms_deg, row.max_end_yaw_nd, row.max_end_yaw_nd / tol, if ok(&row) { "" } else { ", so the library would refuse them" });
+        .any(|row| row.lead_in_s == 0.0 && row.summary.second_within_count == 10);
+    if zero_matches {
+        text += "Without a lead-in (the paper's protocol, our library) all ten second commands are within 0.5° already.";
+        if let Some(row) = rows.iter().find(|row| !ok(row)) {
+            text += &format!(" A later turn lowers the first cell's α/θ and raises the end yaw rate row by row: from a lead-in of {:.0} s the cells cross their circle still turning beyond rule 1's tolerance.", row.lead_in_s);
         }
-        None => text += "No lead-in of the table brings all ten second commands within 0.5°.",
+    } else {
+        match rows
+            .iter()
+            .find(|row| row.summary.second_within_count == 10)
+        {
+            Some(row) => {
+                text += &format!("The smallest lead-in of the table with all ten second commands within 0.5° is {:.0} s ({:.0} m sailed straight), where the first cell's α/θ is {:.3} and θ(δ) still fits Fig. 13 (RMS {:.2}°); its cells end turning at |r| L/U up to {:.2e}, {:.1} × rule 1's tolerance{}.", row.lead_in_s, row.lead_in_m, row.first_alpha_over_theta, row.fig13_rms_deg, row.max_end_yaw_nd, row.max_end_yaw_nd / tol, if ok(&row) { "" } else { ", so the library would refuse them" });
+            }
+            None => text += "No lead-in of the table brings all ten second commands within 0.5°.",
+        }
+        match rows.iter().rfind(ok) {
+            Some(row) if row.lead_in_s == 0.0 => {
+                text += " Of the table's lead-ins only 0 keeps the cells within rule 1.";
+            }
+            Some(row) => {
+                text += &format!(" The longest lead-in within rule 1 is {:.0} s, with {} of 10 second commands within 0.5°.", row.lead_in_s, row.summary.second_within_count);
+            }
+            None => text += " No lead-in of the table keeps the cells within rule 1.",
+        }
     }
-    match rows.iter().rfind(ok) {
-        Some(row) if row.lead_in_s == 0.0 => {
-            text += " Of the table's lead-ins only 0 keeps the cells within rule 1.";
-        }
-        Some(row) => {
-            text += &format!(" The longest lead-in within rule 1 is {:.0} s, with {} of 10 second commands within 0.5°.", row.lead_in_s, row.summary.second_within_count);
-        }
-        None => text += " No lead-in of the table keeps the cells within rule 1.",
-    }
-    text += " So this ship matches the paper's second commands only with cells that turn later than its protocol lets them and that are still turning at their circle; a ship that turned as late and still settled by its circle would need a yaw response that dies out faster once the rudder is back than this ship's (docs/vessels.md estimates the bound).";
     let _ = writeln!(r, "\n{text}\n");
     r
 }
@@ -348,7 +390,7 @@ mod tests {
     fn without_a_lead_in_the_simulated_cells_give_the_librarys_table() {
         // A second method for the same numbers: cells simulated from where they start against
         // the library's interpolated cells laid with their carried end states. They differ by
-        // the library's interpolation between its cells (commands measured 9.1e-4° apart at most).
+        // the library's interpolation between its cells (commands measured 1.2e-3° apart at most).
         let (lib, vessel) = setup();
         let dest = (1800.0, 2400.0);
         let (sim, _) = procedure_with_lead_in(&lib, &vessel, dest, 0.0).expect("simulated");
@@ -361,8 +403,8 @@ mod tests {
                     a.initial_heading_deg
                 );
             }
-            // The first cell's angles: interpolated between library cells (measured 1.8e-3°
-            // for θ and 9.5e-4° for α at most).
+            // The first cell's angles: interpolated between library cells (measured 1.4e-3°
+            // for θ and 4.5e-4° for α at most).
             assert!((a.first_cell_deg.0 - b.first_cell_deg.0).abs() < 5e-3);
             assert!((a.first_cell_deg.1 - b.first_cell_deg.1).abs() < 5e-3);
         }

@@ -23,7 +23,7 @@ pub const UTF8_BOM: char = '\u{feff}';
 /// file gone wrong) from being read into memory.
 pub const MAX_INPUT_FILE_BYTES: u64 = 16 * 1024 * 1024;
 
-/// Largest cell-library file (bytes): 64 MiB. The bundled library (135 cells × 61 samples) is
+/// Largest cell-library file (bytes): 64 MiB. The bundled library (136 cells × 61 samples) is
 /// 1.3 MB; the sample bound of `cgtc-cells` (400 000 track samples) is ~60 MB of RON. Even a
 /// file of nothing but two-byte numbers (`0,`) parses into at most 256 MB of floats.
 pub const MAX_LIBRARY_FILE_BYTES: u64 = 64 * 1024 * 1024;

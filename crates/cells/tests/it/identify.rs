@@ -61,7 +61,7 @@ fn known_parameters_are_recovered_from_data_made_with_them() {
     let settings = paper_settings(&truth).expect("settings");
     let data = fig13_response(&truth, &settings).expect("truth response");
     let target: [f64; 12] = data.heading_deg.clone().try_into().expect("12 points");
-    let id = identify(&base, &params, &target, "recovered", "test").expect("identifies");
+    let id = identify(&base, &params, &target, None, "recovered", "test").expect("identifies");
     for (k, want) in truth_values.iter().enumerate() {
         let got = id.solution.params[k];
         assert!(

@@ -130,7 +130,7 @@ fn bad_scenarios_exit_2() {
     let vessel = dir.path().join("tweaked.ron");
     let mut v = cgtc_mmg::Vessel::bundled("paper-usv").expect("vessel");
     v.name = "tweaked-usv".into();
-    v.rudder.area_m2 = 17.0;
+    v.rudder.area_m2 += 0.5;
     std::fs::write(&vessel, v.to_ron()).expect("write");
     let lib = dir.path().join("k.ron");
     crate::build_library(vessel.to_str().expect("utf8"), "5", &lib);

@@ -371,15 +371,17 @@ fn a_bare_value_for_an_optional_field_says_how_to_write_it() {
 
 #[test]
 fn a_plan_far_longer_than_the_bound_is_shortened_with_more_turns() {
-    // static-0508 of the committed suite, where the search's cost (0.5 R per steering action)
-    // takes the way round the cluster: 1.60 × the lower bound with four steering actions
-    // (measured with the identified paper-usv, `evaluate` on a copy of the suite with
-    // `shorten_above_ratio: None`; static-0167 played this part for the empirical estimate). The bound is computed here independently of the search
+    // static-0990 of the committed suite, where the search's cost (0.5 R per steering action)
+    // takes the way round the cluster: 1.65 × the lower bound with four steering actions
+    // (measured with the identified paper-usv of session 12, `evaluate` on a copy of the suite
+    // with `shorten_above_ratio: None`, the largest ratio there; static-0508 played this part
+    // for session 10's identification, static-0167 for the empirical estimate). The bound is
+    // computed here independently of the search
     // (`bounds::lower_bound` to the plan's end, the full-rudder turning radius). With the
     // shortening search off the plan is above 1.5 × it; with the default (1.5) it is below,
     // shorter, steers more often, is audited and says which phase found it.
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/static");
-    let s = Scenario::load(&root.join("static-0508.ron")).expect("scenario");
+    let s = Scenario::load(&root.join("static-0990.ron")).expect("scenario");
     let radius_m = cgtc_planner::bounds::full_rudder_turn_radius_m(&lib()).expect("radius");
     let ratio = |plan: &cgtc_planner::Plan| {
         let p = Planner::new(s.clone(), lib(), "t").expect("planner");
