@@ -219,8 +219,9 @@ fn section(base: &Vessel, id: &Identification, lib: &CellLibrary) -> Result<Stri
         "| parameter | field | paper-usv-empirical | identified ± standard error | plausible range | on a bound: ∂RMS/∂x at the optimum (RMS of the weighted data rows) |"
     );
     let _ = writeln!(w, "|---|---|---|---|---|---|");
-    // The data's pull on a parameter held by its bound: the first-order change of the Fig. 13
-    // RMS per unit of the parameter, from the data rows of the Jacobian (negative into the
+    // The data's pull on a parameter held by its bound: the first-order change of the RMS of
+    // the weighted data rows (Fig. 13 and Table 1) per unit of the parameter, from the data
+    // rows of the Jacobian (the stability penalty's row left out) (negative into the
     // box's outside means the data would move the parameter beyond the bound).
     let points = FIG13_RUDDER_DEG.len() + id.extra_rows;
     let rms_opt = (s.residuals[..points].iter().map(|r| r * r).sum::<f64>() / points as f64).sqrt();

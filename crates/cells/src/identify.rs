@@ -45,8 +45,8 @@ pub const IDENTIFIED_SIGNIFICANT_DIGITS: i32 = 4;
 /// sway |v|/u₀, speed |u − u₀|/u₀) of at most this fraction of their tolerances, so that the
 /// cells between the points (and the ±90° ends) keep a margin: beyond it the fit pays
 /// [`STABILITY_PENALTY_DEG`] per unit of excess ratio. Without it the fit trades course
-/// stability for turning (the unconstrained optimum's cells end at up to 12 × the yaw
-/// tolerance, and no library could be built from it).
+/// stability for turning (session 10's unconstrained fit of the γ split ended its cells at up
+/// to 12 × the yaw tolerance, and no library could be built from it).
 pub const RULE1_RESIDUAL_MARGIN: f64 = 0.8;
 /// Weight of the stability constraint (degrees of residual per unit of excess ratio): large
 /// against the Fig. 13 residuals, so the constraint is met to a few per cent.
@@ -147,7 +147,7 @@ pub const PAPER_SHIP_PARAMETERS: &[Parameter] = &[
         lower: 0.006447,
         upper: 0.01197,
         difference_step: 1e-4,
-        bounds_reason: "Zhou's regression 0.00921 ±30 % (the scatter of the added-mass regressions about published ships; KVLCC2 0.011)",
+        bounds_reason: "Zhou's regression 0.00921 ±30 % (a judgement of the regression's accuracy on a hull outside its C_b B/L range; on KVLCC2 it gives the measured 0.011 to 2 %)",
         get: |v| v.inertia.j_z,
         set: |v, x| v.inertia.j_z = x,
     },
@@ -157,7 +157,7 @@ pub const PAPER_SHIP_PARAMETERS: &[Parameter] = &[
         lower: 0.2052,
         upper: 0.381,
         difference_step: 1e-3,
-        bounds_reason: "Zhou's regression 0.2931 ±30 % (KVLCC2 0.223)",
+        bounds_reason: "Zhou's regression 0.2931 ±30 % (a judgement of the regression's accuracy on a hull outside its C_b B/L range; on KVLCC2 it gives the measured 0.223 to 1 %)",
         get: |v| v.inertia.m_y,
         set: |v, x| v.inertia.m_y = x,
     },
@@ -197,7 +197,7 @@ pub const PAPER_SHIP_PARAMETERS: &[Parameter] = &[
         lower: 0.4529,
         upper: 0.8411,
         difference_step: 2e-3,
-        bounds_reason: "Kijima's regression 0.647 ±30 % (the hull's share of the rudder force; KVLCC2 0.312 is a much fuller ship)",
+        bounds_reason: "Kijima's regression 0.647 ±30 % (the hull's share of the rudder force; on KVLCC2 the regression gives 0.84 against the measured 0.312, so it is uncertain beyond this band)",
         get: |v| v.rudder.a_h,
         set: |v, x| v.rudder.a_h = x,
     },

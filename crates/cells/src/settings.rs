@@ -52,7 +52,7 @@ impl Default for Tolerances {
 pub const MAX_RADIUS_M: f64 = 5.0e4;
 
 /// Most cells a library may hold: a rudder step of 0.007° over a 70° range. The bundled library
-/// has 135; more cells than this buy no accuracy (the interpolation error is already far below
+/// has 136; more cells than this buy no accuracy (the interpolation error is already far below
 /// a metre at 0.5°) and only cost build time and memory.
 pub const MAX_LIBRARY_CELLS: usize = 10_000;
 /// Most track samples a library may hold in all (cells × `track_samples`): 400 000 samples of 8

@@ -213,9 +213,10 @@ pub fn procedure_for(
 }
 
 /// How many of Table 1's commands from each initial heading an identification fits: the
-/// first and the second. The later ones are not fitted: they settle on the model's neutral
-/// rudder, which this MMG model puts at exactly 0 (it has no propeller side force) where the
-/// paper's ship settles below it, and no parameter of the identification moves that.
+/// first and the second. The later ones are not fitted: the paper's settle a little below zero,
+/// like a ship with a neutral rudder below zero (a propeller side force, which this MMG model
+/// does not have), and ours do not settle at all (the destination's bearing swings as it comes
+/// near); no parameter of the identification gives a neutral rudder.
 pub const FITTED_COMMANDS: usize = 2;
 
 /// Table 1 the paper's way for a candidate ship, its cells simulated (no lead-in): ours less
@@ -332,11 +333,21 @@ pub(crate) fn report(
     let ok = |row: &&LeadInRow| row.max_end_yaw_nd <= tol;
     let zero_matches = rows
         .iter()
-        .any(|row| row.lead_in_s == 0.0 && row.summary.second_within_count == 10);
+        .any(|row| row.lead_in_s == 0.0 && row.summary.second_within_count == 10 && ok(&row));
     if zero_matches {
         text += "Without a lead-in (the paper's protocol, our library) all ten second commands are within 0.5° already.";
+        // Stated only where the rows show it.
+        let monotone = rows.windows(2).all(|w| {
+            w[1].lead_in_s > w[0].lead_in_s
+                && w[1].first_alpha_over_theta < w[0].first_alpha_over_theta
+                && w[1].max_end_yaw_nd > w[0].max_end_yaw_nd
+        });
+        if monotone {
+            text +=
+                " A later turn lowers the first cell's α/θ and raises the end yaw rate row by row.";
+        }
         if let Some(row) = rows.iter().find(|row| !ok(row)) {
-            text += &format!(" A later turn lowers the first cell's α/θ and raises the end yaw rate row by row: from a lead-in of {:.0} s the cells cross their circle still turning beyond rule 1's tolerance.", row.lead_in_s);
+            text += &format!(" From a lead-in of {:.0} s the cells cross their circle still turning beyond rule 1's tolerance.", row.lead_in_s);
         }
     } else {
         match rows
@@ -432,6 +443,36 @@ mod tests {
         assert!((rows[1].lead_in_m - 10.0 * vessel.service_speed_mps).abs() < 1e-12);
         // Without a lead-in the cells are the library's, within rule 1.
         assert!(rows[0].max_end_yaw_nd <= lib.settings().tolerances.yaw_rate_nd);
+    }
+
+    #[test]
+    fn the_identifications_table1_rows_are_the_reports_differences() {
+        // What the identification fits (`table1_differences_deg`, cells simulated, from the
+        // Fig. 13 calibration's hold time and cut) against the report's Table 1 (the library's
+        // cells): the first and second commands less the paper's, heading by heading, agree to
+        // the library's interpolation.
+        let (lib, vessel) = setup();
+        let d = table1_differences_deg(
+            &vessel,
+            lib.settings(),
+            lib.hold_time_s(),
+            (lib.rudder_min_deg(), lib.rudder_max_deg()),
+        )
+        .expect("differences");
+        let table = run_toward(&lib, (1800.0, 2400.0)).expect("library");
+        assert_eq!(d.len(), 10 * FITTED_COMMANDS);
+        for (k, row) in table.rows.iter().enumerate() {
+            for c in 0..FITTED_COMMANDS {
+                let want = row.rudder_deg[c] - row.paper_rudder_deg[c];
+                let got = d[k * FITTED_COMMANDS + c];
+                assert!(
+                    (got - want).abs() < 2e-3,
+                    "{}° δ{}: {got} vs {want}",
+                    row.initial_heading_deg,
+                    c + 1
+                );
+            }
+        }
     }
 
     #[test]
