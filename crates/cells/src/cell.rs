@@ -36,6 +36,25 @@ pub struct Residuals {
     pub rudder_deg: f64,
 }
 
+/// Where the chord from state `a` (inside the circle of radius `radius_m` about `centre`, x east
+/// and y north in m) to state `b` (on or outside it) crosses the circle, the states
+/// interpolated linearly there: how a cell is cut at its circle.
+pub fn crossing_on_chord(
+    a: &ShipState,
+    b: &ShipState,
+    centre: (f64, f64),
+    radius_m: f64,
+) -> ShipState {
+    // |p + f d| = R on the chord p + f d, f in [0, 1].
+    let (px, py) = (a.x_east_m - centre.0, a.y_north_m - centre.1);
+    let (dx, dy) = (b.x_east_m - a.x_east_m, b.y_north_m - a.y_north_m);
+    let qa = dx * dx + dy * dy;
+    let qb = 2.0 * (px * dx + py * dy);
+    let qc = px * px + py * py - radius_m * radius_m;
+    let f = ((-qb + (qb * qb - 4.0 * qa * qc).max(0.0).sqrt()) / (2.0 * qa)).clamp(0.0, 1.0);
+    a.lerp(b, f)
+}
+
 /// A cell's track resampled at uniform fractions of its duration, in the cell frame (start at
 /// the origin heading north; x east, y north).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -207,15 +226,7 @@ impl CellSimulator {
                 hint: "the ship never reaches the circle: the radius is too large for a ship that keeps turning".into(),
             });
         }
-        // Exact crossing on the chord between the last two states: |p + f d| = R.
-        let a = track[n - 2];
-        let (px, py) = (a.x_east_m, a.y_north_m);
-        let (dx, dy) = (last.x_east_m - px, last.y_north_m - py);
-        let qa = dx * dx + dy * dy;
-        let qb = 2.0 * (px * dx + py * dy);
-        let qc = px * px + py * py - r2;
-        let f = ((-qb + (qb * qb - 4.0 * qa * qc).max(0.0).sqrt()) / (2.0 * qa)).clamp(0.0, 1.0);
-        track[n - 1] = a.lerp(&last, f);
+        track[n - 1] = crossing_on_chord(&track[n - 2], &last, (0.0, 0.0), self.radius_m);
         Ok(track)
     }
 

@@ -48,7 +48,7 @@ mod splice;
 mod track;
 mod validate;
 
-pub use cell::{Cell, CellSimulator, CellTrack, Residuals};
+pub use cell::{crossing_on_chord, Cell, CellSimulator, CellTrack, Residuals};
 pub use error::CellError;
 pub use generator::{exact_cell, track_distance_m, AngleTable, Axes, Pose, WorldCell};
 pub use library::{

@@ -20,7 +20,7 @@
 //! interpolation (tested). The same simulated procedure without a lead-in is what the
 //! identification fits Table 1 with ([`table1_differences_deg`]).
 
-use cgtc_cells::{CellLibrary, CellSettings, CellSimulator, Pose};
+use cgtc_cells::{crossing_on_chord, CellLibrary, CellSettings, CellSimulator, Pose};
 use cgtc_mmg::frame::{bearing_rad, deg_to_rad, rad_to_deg, wrap_180_deg};
 use std::fmt::Write as _;
 
@@ -101,14 +101,12 @@ impl LeadInSail<'_> {
                 self.lead_in_s
             )));
         }
-        let (a, b) = (track[n - 2], track[n - 1]);
-        let (px, py) = (a.x_east_m - x0, a.y_north_m - y0);
-        let (dx, dy) = (b.x_east_m - a.x_east_m, b.y_north_m - a.y_north_m);
-        let qa = dx * dx + dy * dy;
-        let qb = 2.0 * (px * dx + py * dy);
-        let qc = px * px + py * py - r2;
-        let f = ((-qb + (qb * qb - 4.0 * qa * qc).max(0.0).sqrt()) / (2.0 * qa)).clamp(0.0, 1.0);
-        Ok(a.lerp(&b, f))
+        Ok(crossing_on_chord(
+            &track[n - 2],
+            &track[n - 1],
+            (x0, y0),
+            self.radius_m,
+        ))
     }
 
     fn steady(&self, pose: &Pose) -> ShipState {
