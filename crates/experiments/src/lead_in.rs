@@ -20,10 +20,10 @@
 //! interpolation (tested). The same simulated procedure without a lead-in is what the
 //! identification fits Table 1 with ([`table1_differences_deg`]).
 
-use cgtc_cells::{crossing_on_chord, CellLibrary, CellSettings, CellSimulator, Pose};
-use cgtc_mmg::frame::{bearing_rad, deg_to_rad, rad_to_deg, wrap_180_deg};
 use std::fmt::Write as _;
 
+use cgtc_cells::{crossing_on_chord, CellLibrary, CellSettings, CellSimulator, Pose};
+use cgtc_mmg::frame::{bearing_rad, deg_to_rad, rad_to_deg, wrap_180_deg};
 use cgtc_mmg::{Ship, ShipState, Vessel};
 use serde_json::{json, Value};
 
@@ -51,9 +51,9 @@ pub struct LeadInRow {
     pub commands_deg: Vec<Vec<f64>>,
     /// The first cell's central angle over its heading change, from initial heading 0°.
     pub first_alpha_over_theta: f64,
-    /// RMS and worst |θ − θ paper| of the twelve Fig. 13 cells (deg).
+    /// RMS of θ − θ paper over the twelve Fig. 13 cells (deg).
     pub fig13_rms_deg: f64,
-    /// The worst of them (deg).
+    /// The largest |θ − θ paper| of them (deg).
     pub fig13_worst_deg: f64,
     /// The largest end yaw rate |r| L/U of the twelve Fig. 13 cells (sailed from steady
     /// straight running): rule 1's measure.
