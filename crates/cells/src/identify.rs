@@ -1,6 +1,9 @@
 //! Identification of the paper's ship from the paper's own numbers: a few MMG parameters of a
 //! base vessel fitted by Levenberg–Marquardt ([`cgtc_fit::levenberg_marquardt`]) so that the
-//! heading changes θ(δ) of its trajectory cells match the twelve points of the paper's Fig. 13.
+//! heading changes θ(δ) of its trajectory cells match the twelve points of the paper's Fig. 13,
+//! and, through [`ExtraData`], any further rows a caller computes from a candidate vessel
+//! (`cargo xtask identify-paper-ship` adds Table 1's first and second commands, which this
+//! crate cannot compute: Table 1 is a procedure of `cgtc-experiments`, a layer above).
 //!
 //! The residual of a parameter vector is exactly what the cell library of that vessel would
 //! hold: the hold time is calibrated as [`crate::CellLibrary::build`] calibrates it (the
