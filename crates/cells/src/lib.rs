@@ -48,7 +48,9 @@ mod splice;
 mod track;
 mod validate;
 
-pub use cell::{crossing_on_chord, Cell, CellSimulator, CellTrack, Residuals};
+pub use cell::{
+    crossing_on_chord, Cell, CellSimulator, CellTrack, Residuals, MAX_CELL_TIME_FACTOR,
+};
 pub use error::CellError;
 pub use generator::{exact_cell, track_distance_m, AngleTable, Axes, Pose, WorldCell};
 pub use library::{

@@ -22,7 +22,9 @@
 
 use std::fmt::Write as _;
 
-use cgtc_cells::{crossing_on_chord, CellLibrary, CellSettings, CellSimulator, Pose};
+use cgtc_cells::{
+    crossing_on_chord, CellLibrary, CellSettings, CellSimulator, Pose, MAX_CELL_TIME_FACTOR,
+};
 use cgtc_mmg::frame::{bearing_rad, deg_to_rad, rad_to_deg, wrap_180_deg};
 use cgtc_mmg::{Ship, ShipState, Vessel};
 use serde_json::{json, Value};
@@ -33,9 +35,6 @@ use crate::{ExperimentError, Result};
 
 /// The lead-ins of the report's table (s).
 pub const LEAD_IN_S: [f64; 6] = [0.0, 5.0, 10.0, 15.0, 20.0, 25.0];
-
-/// A cell may run at most this many times R / U before it must have crossed its circle.
-const MAX_CELL_TIME_FACTOR: f64 = 4.0;
 
 /// Table 1 the paper's way with one lead-in.
 #[derive(Debug, Clone, PartialEq)]
@@ -78,7 +77,8 @@ struct LeadInSail<'a> {
 
 impl LeadInSail<'_> {
     /// The cell for `rudder_deg` from `start` until it crosses its circle (interpolated on the
-    /// last chord, as the library cuts its cells).
+    /// last chord, as the library cuts its cells), within the library's time limit
+    /// ([`MAX_CELL_TIME_FACTOR`] R/u₀ after the release) counted from the rudder order.
     fn cell_end(&self, start: ShipState, rudder_deg: f64) -> Result<ShipState> {
         let t0 = start.t_s;
         let end_t = t0
@@ -239,20 +239,6 @@ pub fn table1_differences_deg(
             (0..FITTED_COMMANDS).map(move |k| row.rudder_deg[k] - row.paper_rudder_deg[k])
         })
         .collect())
-}
-
-impl<S: Sail> Sail for &mut S {
-    fn rudder_range_deg(&self) -> (f64, f64) {
-        (**self).rudder_range_deg()
-    }
-
-    fn cell_theta_deg(&mut self, rudder_deg: f64) -> Result<f64> {
-        (**self).cell_theta_deg(rudder_deg)
-    }
-
-    fn sail(&mut self, from: &Pose, rudder_deg: f64) -> Result<(Pose, (f64, f64))> {
-        (**self).sail(from, rudder_deg)
-    }
 }
 
 /// Table 1 the paper's way toward `dest` at each lead-in of `lead_ins_s`.

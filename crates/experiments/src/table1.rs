@@ -168,11 +168,12 @@ impl Sail for &CellLibrary {
 
 /// Runs the paper's procedure with `lib` toward `dest` (x east, y north, m).
 pub fn run_toward(lib: &CellLibrary, dest: (f64, f64)) -> Result<PaperProcedure> {
-    run_with(lib, dest)
+    let mut cells = lib;
+    run_with(&mut cells, dest)
 }
 
 /// The paper's procedure with the cells of `cells` toward `dest`.
-pub(crate) fn run_with(mut cells: impl Sail, dest: (f64, f64)) -> Result<PaperProcedure> {
+pub(crate) fn run_with(cells: &mut impl Sail, dest: (f64, f64)) -> Result<PaperProcedure> {
     let mut ours = Vec::with_capacity(PAPER_FIG13.len());
     for (d, _) in PAPER_FIG13 {
         ours.push((d, cells.cell_theta_deg(d)?));
