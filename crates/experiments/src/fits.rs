@@ -128,7 +128,9 @@ impl FitComparison {
                         (wd, w)
                     }
                 });
-        let _ = writeln!(r, "The paper's ship data are not public. Ours (`paper-usv`) has fourteen parameters identified from these twelve points and the first and second commands of Table 1 (`cargo xtask identify-paper-ship`, docs/vessels.md): its cells differ from the paper's by {rms:.2}° RMS over the {} points of our range, at most {worst:+.2}° at δ = {worst_at}° (at −5° ours turn {:.1}°, the paper's {:.1}°), and reach +90° at {:+.2}° instead of +31°. Our {n} noise-free points keep improving to degree {} by the same level-off rule that gives the paper's degree {} on its 12 points.\n", diffs.len(), self.ours_theta_at_minus_5_deg, paper_theta(-5.0), self.rudder_max_deg, ours.chosen_degree, paper.chosen_degree);
+        // The identification's parameter count, from its own list (`cgtc_cells::identify`).
+        let identified = cgtc_cells::identify::PAPER_SHIP_PARAMETERS.len();
+        let _ = writeln!(r, "The paper's ship data are not public. Ours (`paper-usv`) has {identified} parameters identified from these twelve points and the first and second commands of Table 1 (`cargo xtask identify-paper-ship`, docs/vessels.md): its cells differ from the paper's by {rms:.2}° RMS over the {} points of our range, at most {worst:+.2}° at δ = {worst_at}° (at −5° ours turn {:.1}°, the paper's {:.1}°), and reach +90° at {:+.2}° instead of +31°. Our {n} noise-free points keep improving to degree {} by the same level-off rule that gives the paper's degree {} on its 12 points.\n", diffs.len(), self.ours_theta_at_minus_5_deg, paper_theta(-5.0), self.rudder_max_deg, ours.chosen_degree, paper.chosen_degree);
         r
     }
 
