@@ -1,6 +1,6 @@
 //! Planning time of each bundled scenario: the whole `plan()` (rules, cells, safety checks, the
 //! audit's MMG re-simulation, any alternatives) and one planning attempt without the audit.
-use cgtc_planner::{Planner, Scenario, ALTERNATIVES};
+use cgtc_planner::{PlanContext, Scenario, ALTERNATIVES};
 use criterion::{criterion_group, criterion_main, Criterion};
 
 fn planning(c: &mut Criterion) {
@@ -12,12 +12,12 @@ fn planning(c: &mut Criterion) {
             .join("../scenarios")
             .join(format!("{name}.ron"));
         let s = Scenario::load(&path).expect("scenario");
-        let planner = Planner::new(s, lib.clone(), name).expect("planner");
+        let planner = PlanContext::new(s, lib.clone(), name).expect("planner");
         g.bench_function(format!("{name}/with_audit"), |b| {
-            b.iter(|| planner.plan().expect("plan"))
+            b.iter(|| planner.step_rule().plan().expect("plan"))
         });
         g.bench_function(format!("{name}/without_audit"), |b| {
-            b.iter(|| planner.attempt(ALTERNATIVES[0]))
+            b.iter(|| planner.step_rule().attempt(ALTERNATIVES[0]))
         });
     }
     g.finish();
@@ -32,10 +32,10 @@ fn audits(c: &mut Criterion) {
     g.sample_size(20);
     for (name, _) in cgtc_planner::BUNDLED_SCENARIOS {
         let s = cgtc_planner::bundled_scenario(name).expect("scenario");
-        let planner = Planner::new(s.clone(), lib.clone(), name).expect("planner");
+        let planner = PlanContext::new(s.clone(), lib.clone(), name).expect("planner");
         let (domain, radius) = (planner.domain_m(), planner.radius_m());
         for (label, plan) in [
-            ("step_rule", planner.plan().expect("plan")),
+            ("step_rule", planner.step_rule().plan().expect("plan")),
             ("search", cgtc_planner::plan_search(&planner).expect("plan")),
         ] {
             g.bench_function(format!("{name}/{label}"), |b| {
@@ -71,23 +71,23 @@ fn grid_vs_cgtc(c: &mut Criterion) {
         let s = Scenario::load(&root.join(format!("{name}.ron"))).expect("scenario");
         let mut t = s.clone();
         t.settings.heading_rule = cgtc_planner::HeadingRule::Tangent;
-        let tangent = Planner::new(t, lib.clone(), name).expect("planner");
-        let planner = Planner::new(s, lib.clone(), name).expect("planner");
+        let tangent = PlanContext::new(t, lib.clone(), name).expect("planner");
+        let planner = PlanContext::new(s, lib.clone(), name).expect("planner");
         let label = name.trim_start_matches("fields/");
         let grid =
             cgtc_planner::GridPlanner::new(planner.scenario(), planner.vessel(), &units, name)
                 .expect("grid planner");
         g.bench_function(format!("{label}/cgtc_with_audit"), |b| {
-            b.iter(|| planner.plan().expect("plan"))
+            b.iter(|| planner.step_rule().plan().expect("plan"))
         });
         g.bench_function(format!("{label}/grid_with_audit"), |b| {
             b.iter(|| grid.plan().expect("plan"))
         });
         g.bench_function(format!("{label}/cgtc_search"), |b| {
-            b.iter(|| planner.attempt(ALTERNATIVES[0]))
+            b.iter(|| planner.step_rule().attempt(ALTERNATIVES[0]))
         });
         g.bench_function(format!("{label}/cgtc_tangent_rule_search"), |b| {
-            b.iter(|| tangent.attempt(ALTERNATIVES[0]))
+            b.iter(|| tangent.step_rule().attempt(ALTERNATIVES[0]))
         });
         g.bench_function(format!("{label}/grid_search"), |b| {
             b.iter(|| grid.attempt())
@@ -140,9 +140,9 @@ fn crowding(c: &mut Criterion) {
         let mut t = s.clone();
         t.settings.heading_rule = cgtc_planner::HeadingRule::Tangent;
         for (rule, s) in [("look_ahead", s), ("tangent_rule", t)] {
-            let planner = Planner::new(s, lib.clone(), "crowded").expect("planner");
+            let planner = PlanContext::new(s, lib.clone(), "crowded").expect("planner");
             g.bench_function(format!("{n}/{rule}_search"), |b| {
-                b.iter(|| planner.attempt(ALTERNATIVES[0]))
+                b.iter(|| planner.step_rule().attempt(ALTERNATIVES[0]))
             });
         }
     }
@@ -171,7 +171,7 @@ fn search(c: &mut Criterion) {
         ("crowded_250", crowded(250)),
     ];
     for (label, s) in problems {
-        let planner = Planner::new(s, lib.clone(), label).expect("planner");
+        let planner = PlanContext::new(s, lib.clone(), label).expect("planner");
         let sp = cgtc_planner::SearchPlanner::new(&planner);
         let (plan, stats) = sp.attempt();
         eprintln!(
@@ -186,7 +186,7 @@ fn search(c: &mut Criterion) {
             // The same search with the straight-line heuristic only (no tangent graph).
             let mut plain = planner.scenario().clone();
             plain.settings.search.visibility_graph = false;
-            let pp = Planner::new(plain, lib.clone(), label).expect("planner");
+            let pp = PlanContext::new(plain, lib.clone(), label).expect("planner");
             let spp = cgtc_planner::SearchPlanner::new(&pp);
             eprintln!(
                 "{label}: straight-line heuristic, {} expansions",
@@ -197,7 +197,7 @@ fn search(c: &mut Criterion) {
             });
         }
         g.bench_function(format!("{label}/step_rule"), |b| {
-            b.iter(|| planner.attempt(ALTERNATIVES[0]))
+            b.iter(|| planner.step_rule().attempt(ALTERNATIVES[0]))
         });
         if planner.scenario().ships.is_empty() {
             let grid =

@@ -21,10 +21,13 @@
 //!   the paper's Fig. 13 points and write `crates/mmg/vessels/paper-usv.ron` and the
 //!   generated section of `docs/vessels.md`; with `--check`, fail if either committed text
 //!   differs (see [`identify`]).
+//! - `layers`: fail if the modules of any crate import each other in a circle (see [`layers`];
+//!   the test `no_module_of_the_workspace_imports_in_a_circle` runs the same check).
 //! - `ci`: format check, clippy with warnings as errors, the library check, and the tests with
 //!   insta in check mode.
 
 mod identify;
+mod layers;
 
 use std::path::PathBuf;
 use std::process::Command;
@@ -583,6 +586,7 @@ fn ci() -> Result<()> {
         ],
         &[],
     )?;
+    layers::run(&root())?;
     regenerate_cells(true)?;
     identify::run(&root(), true, write_whole)?;
     experiments(true)?;
@@ -599,6 +603,7 @@ const USAGE: &str = "tasks:
   generate-encounters --held-out [--seed N] [--count N] --dir DIR
   generate-static-fields [--check]    scenarios/static
   generate-static-fields --held-out [--seed N] [--count N] --dir DIR
+  layers                              fail if any crate's modules import each other in a circle
   ci                                  fmt, clippy, every --check, the workspace tests";
 
 /// A task and its arguments, parsed once and checked before anything runs: a task that writes
@@ -629,6 +634,7 @@ enum Task {
         count: usize,
         dir: std::path::PathBuf,
     },
+    Layers,
     Ci,
 }
 
@@ -639,7 +645,7 @@ fn parse_task(args: &[String]) -> Result<Task> {
     };
     let (switches, valued): (&[&str], &[&str]) = match task.as_str() {
         "regenerate-cells" | "experiments" | "identify-paper-ship" => (&["--check"], &[]),
-        "generate-fields" | "ci" => (&[], &[]),
+        "generate-fields" | "ci" | "layers" => (&[], &[]),
         "generate-encounters" => (&["--held-out"], &["--seed", "--count", "--dir"]),
         "generate-static-fields" => (&["--check", "--held-out"], &["--seed", "--count", "--dir"]),
         _ => bail!("unknown task {task:?}\n{USAGE}"),
@@ -680,6 +686,7 @@ fn parse_task(args: &[String]) -> Result<Task> {
         },
         "generate-fields" => Task::GenerateFields,
         "ci" => Task::Ci,
+        "layers" => Task::Layers,
         "generate-encounters" | "generate-static-fields" if held_out => {
             let static_fields = task == "generate-static-fields";
             if has("--check") {
@@ -738,6 +745,7 @@ fn main() -> Result<()> {
             count,
             dir,
         } => held_out_static_fields(seed, count, &dir),
+        Task::Layers => layers::run(&root()),
         Task::Ci => ci(),
     }
 }

@@ -13,9 +13,9 @@ use cgtc_mmg::frame::rad_to_deg;
 use cgtc_mmg::{checking_helm, Helm, RudderCommand, RudderSchedule, ShipState, Simulator};
 use serde::{Deserialize, Serialize};
 
+use crate::carry::{Carry, Sensitivity};
 use crate::error::CellError;
 use crate::settings::CellSettings;
-use crate::splice::{Carry, Sensitivity};
 
 /// Longest simulated time of one cell, in multiples of R/u₀ (a cell that has not crossed its
 /// circle by then circles forever).
@@ -126,7 +126,7 @@ impl Cell {
     /// For a start carrying `carry`: the end's correction in the cell frame (x m, y m,
     /// heading deg) and the state the cell ends in.
     pub fn carried(&self, carry: &Carry) -> ([f64; 3], Carry) {
-        crate::splice::carry_through(&self.sensitivity, &self.end_carry, carry)
+        crate::carry::carry_through(&self.sensitivity, &self.end_carry, carry)
     }
 }
 

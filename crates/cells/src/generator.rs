@@ -9,81 +9,15 @@
 
 use cgtc_mmg::frame::{deg_to_rad, heading_unit};
 use cgtc_mmg::Ship;
-use nalgebra::{Point2, Vector2};
+use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
+use crate::carry::Carry;
 use crate::cell::{Cell, CellSimulator, CellTrack};
 use crate::error::CellError;
 use crate::library::CellLibrary;
-use crate::splice::Carry;
-use crate::track::TrackPoint;
-
-/// A pose in the world frame, with the state the ship is in there relative to steady straight
-/// running ([`Carry`]): steady at a start, a cell's end state at a cell's end. A cell laid at a
-/// pose starts from that state ([`Cell::lay_at`], [`CellLibrary::generate`]), so cells laid end
-/// to end sail as one continuous run of their rudder orders, to first order in the residuals.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct Pose {
-    /// East (m).
-    pub x_east_m: f64,
-    /// North (m).
-    pub y_north_m: f64,
-    /// Heading, clockwise from north (deg).
-    pub heading_deg: f64,
-    /// The state carried from the cell that ended here (not written: a plan's poses are for
-    /// reading, and a pose read back starts steady).
-    #[serde(skip)]
-    pub carry: Carry,
-}
-
-impl Pose {
-    /// A pose in steady straight running.
-    pub fn new(x_east_m: f64, y_north_m: f64, heading_deg: f64) -> Pose {
-        Pose {
-            x_east_m,
-            y_north_m,
-            heading_deg,
-            carry: Carry::STEADY,
-        }
-    }
-
-    /// The position as a point.
-    pub fn point(&self) -> Point2<f64> {
-        Point2::new(self.x_east_m, self.y_north_m)
-    }
-
-    /// Maps a point of the cell frame (start at the origin heading north) into the world.
-    pub fn to_world(&self, x_m: f64, y_m: f64) -> Point2<f64> {
-        self.axes().to_world(x_m, y_m)
-    }
-
-    /// The cell frame at this pose, its axes formed once: for a caller that maps many points
-    /// from one pose (the same numbers as [`Self::to_world`]).
-    pub fn axes(&self) -> Axes {
-        // The cell frame's north axis becomes the heading; its east axis the starboard side.
-        let fwd = heading_unit(deg_to_rad(self.heading_deg));
-        Axes {
-            origin: self.point(),
-            fwd,
-            stbd: Vector2::new(fwd.y, -fwd.x),
-        }
-    }
-}
-
-/// A pose's cell frame in the world: its origin, forward (heading) and starboard unit vectors.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Axes {
-    origin: Point2<f64>,
-    fwd: Vector2<f64>,
-    stbd: Vector2<f64>,
-}
-
-impl Axes {
-    /// Maps a point of the cell frame into the world, as [`Pose::to_world`].
-    pub fn to_world(&self, x_m: f64, y_m: f64) -> Point2<f64> {
-        self.origin + self.fwd * y_m + self.stbd * x_m
-    }
-}
+use crate::pose::Pose;
+use cgtc_mmg::TrackPoint;
 
 /// A cell laid in the world.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -123,7 +57,7 @@ impl Correction {
     }
 
     fn interpolated(a: &Cell, b: &Cell, w: f64, start: &Pose) -> Correction {
-        let (d, carry) = crate::splice::carry_through(
+        let (d, carry) = crate::carry::carry_through(
             &a.sensitivity.lerp(&b.sensitivity, w),
             &a.end_carry.lerp(&b.end_carry, w),
             &start.carry,

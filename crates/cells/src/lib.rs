@@ -35,6 +35,7 @@
 //! (`CellLibrary::build_with_progress`); the CLI draws the bar.
 #![deny(missing_docs)]
 
+mod carry;
 mod cell;
 mod error;
 mod generator;
@@ -42,26 +43,27 @@ mod generator;
 mod hostile_tests;
 pub mod identify;
 mod library;
+mod pose;
 mod relations;
 mod settings;
 mod splice;
-mod track;
 mod validate;
 
 pub use cell::{
     crossing_on_chord, Cell, CellSimulator, CellTrack, Residuals, MAX_CELL_TIME_FACTOR,
 };
+pub use cgtc_mmg::TrackPoint;
 pub use error::CellError;
-pub use generator::{exact_cell, track_distance_m, AngleTable, Axes, Pose, WorldCell};
+pub use generator::{exact_cell, track_distance_m, AngleTable, WorldCell};
 pub use library::{
     BuildOptions, CellLibrary, GovernorRecord, Progress, CALIBRATION_TOLERANCE, FORMAT_VERSION,
 };
+pub use pose::{Axes, Pose};
 pub use relations::{Relation, RelationalFunctions};
 pub use settings::{
     CellSettings, Tolerances, DEFAULT_RUDDER_STEP_DEG, MAX_LIBRARY_CELLS, MAX_LIBRARY_SAMPLES,
 };
 pub use splice::{splice_error, Carry, Sensitivity, SpliceError, Splicing, Tail};
-pub use track::TrackPoint;
 
 /// The libraries committed in `crates/cells/libraries/` and embedded in the crate: name, vessel,
 /// radius (m), file name and text.

@@ -245,7 +245,13 @@ fn static_figures(
     let dest = world.destination();
     let bearing_deg = rad_to_deg(bearing_rad(&start.point(), &dest));
     let off_deg = wrap_180_deg(own.heading_deg - bearing_deg).abs();
-    let to_dest = lower_bound(&world, &start, &dest, turn_radius_m);
+    let to_dest = lower_bound(
+        &world,
+        &start.point(),
+        start.heading_deg,
+        &dest,
+        turn_radius_m,
+    );
     let end = plan
         .steps
         .last()
@@ -254,7 +260,7 @@ fn static_figures(
     let reached = plan.status == Status::Reached;
     let to_end = end
         .filter(|_| reached)
-        .and_then(|e| lower_bound(&world, &start, &e, turn_radius_m));
+        .and_then(|e| lower_bound(&world, &start.point(), start.heading_deg, &e, turn_radius_m));
     let s = &plan.summary;
     let cost = s.distance_m + scenario.settings.turn_penalty_ratio * r_m * s.steering_count as f64;
     json!({
@@ -422,6 +428,27 @@ impl Libraries {
     }
 }
 
+/// FNV-1a (64 bit) of a plan's rudder orders and track samples, bit for bit: two runs planned the
+/// same when their digests are equal (a cheap check of determinism across builds and machines).
+fn track_digest(plan: &Plan) -> String {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    let mut eat = |v: f64| {
+        for b in v.to_bits().to_le_bytes() {
+            h ^= u64::from(b);
+            h = h.wrapping_mul(0x0100_0000_01b3);
+        }
+    };
+    for s in &plan.steps {
+        eat(s.rudder_deg);
+        for p in &s.track {
+            for v in [p.t_s, p.x_east_m, p.y_north_m, p.heading_deg, p.rudder_deg] {
+                eat(v);
+            }
+        }
+    }
+    format!("{h:016x}")
+}
+
 fn evaluate_one(path: &Path, kind: PlannerKind, libraries: &Libraries, no_timing: bool) -> Value {
     let file = path.display().to_string();
     let scenario = match Scenario::load(path) {
@@ -482,6 +509,7 @@ fn evaluate_one(path: &Path, kind: PlannerKind, libraries: &Libraries, no_timing
         "recheck": bad,
         "expansions": plan.search.as_ref().map(|x| x.expansions),
         "plan_us": if no_timing { 0 } else { plan.plan_time_us },
+        "track_fnv64": track_digest(&plan),
     });
     if scenario.ships.is_empty() {
         if let (Some(obj), Value::Object(more)) = (

@@ -18,6 +18,7 @@ mod demo;
 mod evaluate_cmd;
 mod experiments;
 mod figures;
+mod judge_cmd;
 mod mmg_cmd;
 mod plan_cmd;
 mod write;
@@ -44,6 +45,9 @@ enum Command {
     Cells(cells_cmd::CellsCommand),
     /// Plan a scenario: exit 0 reached, 3 failed, 2 bad input.
     Plan(plan_cmd::PlanArgs),
+    /// Judge a track from any tool by the COLREGs against a scenario's ships: exit 0 compliant,
+    /// 3 not, 2 bad input.
+    Judge(judge_cmd::JudgeArgs),
     /// Plan many scenarios in parallel: one JSON line each, then a summary.
     Evaluate(evaluate_cmd::EvaluateArgs),
     /// The paper's experiments (Section 5) reproduced: report.md, results.json, figures.
@@ -63,6 +67,7 @@ fn main() -> ExitCode {
         Command::Cells(c) => cells_cmd::run(c),
         Command::Plan(a) => plan_cmd::run(a),
         Command::Demo(a) => demo::run(a),
+        Command::Judge(a) => judge_cmd::run(a),
         Command::Evaluate(a) => evaluate_cmd::run(a),
         Command::Experiments(a) => experiments::run(a),
     };

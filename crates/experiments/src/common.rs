@@ -1,7 +1,7 @@
 //! What several experiments share: the three-planner [`Comparison`] of one scenario, steering
 //! counts from a threshold, ratios and medians, and the overlay figure of several plans.
 
-use cgtc_planner::{GridPlanner, HeadingRule, Plan, Planner, Scenario, Status};
+use cgtc_planner::{GridPlanner, HeadingRule, Plan, PlanContext, Scenario, Status};
 use cgtc_plot::{padded_extent, Figure, Style};
 use serde_json::{json, Value};
 
@@ -29,8 +29,8 @@ impl Comparison {
     /// Plans `scenario` with the grid baseline, the circle grid as given, and the circle grid
     /// with [`HeadingRule::Tangent`].
     pub fn run(ctx: &Context, scenario: Scenario) -> Result<Comparison> {
-        let p = Planner::new(scenario.clone(), ctx.library.clone(), &scenario.name)?;
-        let mut look_ahead = p.plan()?;
+        let p = PlanContext::new(scenario.clone(), ctx.library.clone(), &scenario.name)?;
+        let mut look_ahead = p.step_rule().plan()?;
         let mut grid =
             GridPlanner::new(p.scenario(), p.vessel(), &ctx.units, &scenario.name)?.plan()?;
         look_ahead.plan_time_us = 0;
@@ -47,7 +47,9 @@ impl Comparison {
 
 /// The circle grid's plan of a scenario (timing zeroed).
 pub(crate) fn plan_circle(ctx: &Context, s: &Scenario) -> Result<Plan> {
-    let mut p = Planner::new(s.clone(), ctx.library.clone(), &s.name)?.plan()?;
+    let mut p = PlanContext::new(s.clone(), ctx.library.clone(), &s.name)?
+        .step_rule()
+        .plan()?;
     p.plan_time_us = 0;
     Ok(p)
 }

@@ -26,10 +26,10 @@ pub const FIELDS: &[(&str, &str)] = fields!(
 /// name, parsed and validated.
 pub fn scenario(name: &str) -> Result<Scenario> {
     if let Some((_, text)) = FIELDS.iter().find(|(n, _)| *n == name) {
-        return Ok(Scenario::from_ron(
-            text,
-            &format!("bundled scenario {name}"),
-        )?);
+        return Ok(
+            Scenario::from_ron(text, &format!("bundled scenario {name}"))
+                .map_err(cgtc_planner::PlanError::from)?,
+        );
     }
     Ok(cgtc_planner::bundled_scenario(name)?)
 }

@@ -11,7 +11,9 @@
 use std::fmt::Write as _;
 
 use cgtc_planner::Scenario;
-use cgtc_planner::{Destination, GridPlanner, OwnShip, Plan, Planner, PlannerSettings, Relations};
+use cgtc_planner::{
+    Destination, GridPlanner, OwnShip, Plan, PlanContext, PlannerSettings, Relations,
+};
 use cgtc_plot::{padded_extent, Figure, Style};
 use serde_json::{json, Value};
 
@@ -19,7 +21,7 @@ use crate::common::{status_name, track_points};
 use crate::lead_in::{lead_in_sweep, LeadInRow, LEAD_IN_S};
 use crate::paper::{paper_theta, PAPER_TABLE1};
 use crate::table1::{
-    free_water_bearing_deg, DistanceRow, PaperProcedure, FREE_WATER_DESTINATION_R,
+    free_water_bearing_deg, CommandShape, DistanceRow, PaperProcedure, FREE_WATER_DESTINATION_R,
     SWEEP_DISTANCES_R,
 };
 use crate::{Context, Result};
@@ -82,88 +84,6 @@ pub struct Table1Row {
     pub plan: Plan,
 }
 
-/// How a table of command sequences behaves (ours and the paper's are read the same way).
-#[derive(Debug, Clone, PartialEq)]
-#[non_exhaustive]
-pub struct CommandShape {
-    /// The two neighbouring initial headings (deg) between which the first command changes sign.
-    pub first_command_sign_change_between_deg: Option<(f64, f64)>,
-    /// |δ2| < |δ1| from every initial heading.
-    pub second_smaller_than_first: bool,
-    /// |δ| itself does not grow at any step, from every heading.
-    pub magnitude_shrinking: bool,
-    /// The distance to the settled value shrinks at every step until it is inside the settled
-    /// band (the spread of the fifth commands), from every heading.
-    pub shrinks_toward_settled_value: bool,
-    /// The mean fifth command (deg): where the commands settle (NaN if none has five).
-    pub settled_rudder_deg: f64,
-    /// The largest distance of a fifth command from [`CommandShape::settled_rudder_deg`] (deg).
-    pub settled_spread_deg: f64,
-    /// The largest fifth command (deg).
-    pub fifth_command_max_deg: f64,
-    /// The smallest fifth command (deg).
-    pub fifth_command_min_deg: f64,
-}
-
-impl CommandShape {
-    /// The largest |fifth command| (deg).
-    pub fn fifth_max_abs_deg(&self) -> f64 {
-        self.fifth_command_min_deg
-            .abs()
-            .max(self.fifth_command_max_deg.abs())
-    }
-
-    /// The shape of `commands[k]`, the commands from initial heading `headings_deg[k]`.
-    pub fn of(headings_deg: &[f64], commands: &[Vec<f64>]) -> CommandShape {
-        let d1: Vec<f64> = commands
-            .iter()
-            .map(|d| d.first().copied().unwrap_or(0.0))
-            .collect();
-        let first_command_sign_change_between_deg = d1
-            .windows(2)
-            .position(|w| w[0].signum() != w[1].signum())
-            .map(|k| (headings_deg[k], headings_deg[k + 1]));
-        let magnitude_shrinking = commands
-            .iter()
-            .all(|d| d.windows(2).all(|w| w[1].abs() <= w[0].abs()));
-        let second_smaller_than_first = commands
-            .iter()
-            .all(|d| d.len() >= 2 && d[1].abs() < d[0].abs());
-        let last: Vec<f64> = commands.iter().filter_map(|d| d.get(4).copied()).collect();
-        let settled = if last.is_empty() {
-            f64::NAN
-        } else {
-            last.iter().sum::<f64>() / last.len() as f64
-        };
-        let spread = last.iter().map(|d| (d - settled).abs()).fold(0.0, f64::max);
-        // "Shrinks step by step" read as the paper's own table behaves: the distance to the
-        // settled value shrinks at every step (read literally, |δ| does not shrink in the
-        // paper's table either: from 0° it goes 0.159, 0.059, 0.146). Once inside the settled
-        // band (the spread of the fifth commands) a command may wander within it.
-        let shrinks_toward_settled_value = commands.iter().all(|d| {
-            d.windows(2)
-                .all(|w| (w[1] - settled).abs() <= (w[0] - settled).abs().max(spread))
-        });
-        CommandShape {
-            first_command_sign_change_between_deg,
-            second_smaller_than_first,
-            magnitude_shrinking,
-            shrinks_toward_settled_value,
-            settled_rudder_deg: settled,
-            settled_spread_deg: spread,
-            fifth_command_max_deg: last.iter().copied().fold(f64::NEG_INFINITY, f64::max),
-            fifth_command_min_deg: last.iter().copied().fold(f64::INFINITY, f64::min),
-        }
-    }
-
-    /// The shape of the paper's Table 1.
-    pub fn paper() -> CommandShape {
-        let headings: Vec<f64> = PAPER_TABLE1.iter().map(|(h, _)| *h).collect();
-        let commands: Vec<Vec<f64>> = PAPER_TABLE1.iter().map(|(_, d)| d.to_vec()).collect();
-        CommandShape::of(&headings, &commands)
-    }
-}
-
 /// Table 1 and Fig. 23.
 #[derive(Debug, Clone)]
 #[non_exhaustive]
@@ -223,7 +143,9 @@ pub fn run(ctx: &Context) -> Result<FreeWater> {
     let radius = ctx.radius_m();
     let plan = |h: f64, relations: Relations, origin: &str| -> Result<Plan> {
         let s = free_water_scenario(h, radius, relations);
-        Ok(Planner::new(s, lib.clone(), origin)?.plan()?)
+        Ok(PlanContext::new(s, lib.clone(), origin)?
+            .step_rule()
+            .plan()?)
     };
     let neutral_rudder_deg = lib.fits().delta_of_theta.eval(0.0);
     // The neutral rudder of eq. 8 with the fitted θ(α), δ(α): δ(α₀) where θ(α₀) = 0.
@@ -274,7 +196,7 @@ pub fn run(ctx: &Context) -> Result<FreeWater> {
     let mut circle_at_grid_headings = Vec::new();
     for h in GRID_HEADINGS_DEG {
         let s = free_water_scenario(h, radius, Relations::Cells);
-        let p = Planner::new(s, lib.clone(), "fig 23")?;
+        let p = PlanContext::new(s, lib.clone(), "fig 23")?;
         grid_plans.push(HeadingPlan {
             initial_heading_deg: h,
             plan: GridPlanner::new(p.scenario(), p.vessel(), &ctx.units, "fig 23")?.plan()?,

@@ -8,7 +8,7 @@
 
 use std::fmt::Write as _;
 
-use cgtc_planner::{Plan, Planner, Scenario};
+use cgtc_planner::{Plan, PlanContext, Scenario};
 use cgtc_plot::{Figure, Style};
 use serde_json::{json, Value};
 
@@ -60,7 +60,9 @@ pub fn run(ctx: &Context) -> Result<MovingShips> {
     let mut situations = Vec::new();
     for (k, (name, paper_min)) in PAPER_DYNAMIC.iter().enumerate() {
         let s = fields::scenario(name)?;
-        let mut plan = Planner::new(s.clone(), ctx.library.clone(), name)?.plan()?;
+        let mut plan = PlanContext::new(s.clone(), ctx.library.clone(), name)?
+            .step_rule()
+            .plan()?;
         plan.plan_time_us = 0;
         let Some(sh) = s.ships.first() else {
             return Err(ExperimentError::Scenario {

@@ -8,7 +8,7 @@
 
 use std::fmt::Write as _;
 
-use cgtc_planner::{GridPlanner, HeadingRule, Planner, Status, DEFAULT_TURN_PENALTY_RATIO};
+use cgtc_planner::{GridPlanner, HeadingRule, PlanContext, Status, DEFAULT_TURN_PENALTY_RATIO};
 use serde_json::{json, Value};
 
 use crate::common::{median, plan_circle, with_rule};
@@ -63,7 +63,7 @@ pub fn run(ctx: &Context, fields: &SeededFields) -> Result<TurnPenaltySensitivit
         let (mut st_r, mut di_r, mut ts_r) = (Vec::new(), Vec::new(), Vec::new());
         for f in &fields.fields {
             let (name, s) = (f.name.as_str(), &f.comparison.scenario);
-            let p = Planner::new(s.clone(), ctx.library.clone(), name)?;
+            let p = PlanContext::new(s.clone(), ctx.library.clone(), name)?;
             let ga = GridPlanner::new(p.scenario(), p.vessel(), &u, name)?.attempt();
             let (arrived, gp) = (ga.arrived(), ga.summary());
             let c = plan_circle(ctx, &with_rule(s, HeadingRule::LookAhead, Some(ratio_r)))?;
@@ -79,7 +79,7 @@ pub fn run(ctx: &Context, fields: &SeededFields) -> Result<TurnPenaltySensitivit
             }
         }
         let pl_s = fields::scenario(PAPER_LIKE)?;
-        let p = Planner::new(pl_s.clone(), ctx.library.clone(), PAPER_LIKE)?;
+        let p = PlanContext::new(pl_s.clone(), ctx.library.clone(), PAPER_LIKE)?;
         let pl_attempt = GridPlanner::new(p.scenario(), p.vessel(), &u, PAPER_LIKE)?.attempt();
         let pl = pl_attempt.summary();
         let pc = plan_circle(

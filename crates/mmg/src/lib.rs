@@ -35,6 +35,7 @@ mod model;
 mod propulsion;
 mod sim;
 mod stability;
+mod track;
 mod vessel;
 
 pub use adaptive::{AdaptiveSettings, AdaptiveStats};
@@ -49,6 +50,7 @@ pub use sim::{
     MAX_SCHEDULE_COMMANDS, MAX_SIMULATION_STEPS,
 };
 pub use stability::{CourseStability, LinearStability};
+pub use track::TrackPoint;
 pub use vessel::{
     Engine, Hull, Inertia, Particulars, Propeller, Rudder, SteeringGear, Vessel, WakeModel,
 };

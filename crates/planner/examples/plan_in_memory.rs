@@ -7,8 +7,8 @@
 use cgtc_cells::{BuildOptions, CellLibrary, CellSettings};
 use cgtc_mmg::{Ship, Simulator, Vessel};
 use cgtc_planner::{
-    plan_search, Destination, MovingShip, Obstacle, OwnShip, Planner, PlannerSettings, Scenario,
-    Status,
+    plan_search, Destination, MovingShip, Obstacle, OwnShip, PlanContext, PlannerSettings,
+    Scenario, Status,
 };
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -54,7 +54,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         }],
         settings: PlannerSettings::default(),
     };
-    let planner = Planner::with_vessel(scenario, library, vessel, "in memory")?;
+    let planner = PlanContext::with_vessel(scenario, library, vessel, "in memory")?;
     let plan = plan_search(&planner)?;
     println!("{}: {:?} ({})", plan.scenario, plan.status, plan.reason);
     for (k, s) in plan.steps.iter().enumerate() {

@@ -49,7 +49,7 @@ impl Attempt {
     }
 
     /// What the search did (search planner only).
-    pub fn search_stats(&self) -> Option<&crate::search::SearchStats> {
+    pub fn search_stats(&self) -> Option<&crate::stats::SearchStats> {
         self.plan.search.as_ref()
     }
 
@@ -63,7 +63,7 @@ impl Attempt {
     /// as the reason. `domain_m` is the own domain radius and `radius_m` the cell radius R.
     pub fn audit(
         self,
-        scenario: &crate::scenario::Scenario,
+        scenario: &cgtc_world::Scenario,
         vessel: &cgtc_mmg::Vessel,
         domain_m: f64,
         radius_m: f64,

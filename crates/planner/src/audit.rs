@@ -21,8 +21,8 @@ use cgtc_mmg::{
 
 use crate::error::PlanError;
 use crate::plan::{AuditReport, Plan};
-use crate::scenario::Scenario;
-use crate::world::World;
+use cgtc_world::Scenario;
+use cgtc_world::World;
 
 /// Stitching error the audit accepts at a step end, fixed part, as a fraction of the circle
 /// radius (the splicing test of the cell layer measures 0.09 % of R over six cells).
@@ -287,7 +287,7 @@ fn measure(
         distance_per_ship_m: dist,
         final_distance_m: final_distance,
         failures,
-        encounters: crate::colregs::evaluate(
+        encounters: cgtc_colregs::evaluate(
             &world,
             &samples,
             vessel.service_speed_mps,

@@ -2,7 +2,7 @@
 //! ends, the obstacles, the moving ships' tracks and domains, the destination.
 //!
 //! With a scenario origin the coordinates are WGS84 longitude/latitude (through
-//! [`crate::geo`]) and headings are true headings; without one they are the plane's east/north
+//! [`cgtc_world::geo`]) and headings are true headings; without one they are the plane's east/north
 //! metres, and the collection says so in a foreign member `cgtc_frame` (RFC 7946 §6.1), since
 //! GeoJSON itself knows only WGS84. Circles (obstacles, domains, the arrival circle) are
 //! polygons of [`CIRCLE_VERTICES`] vertices, counterclockwise as §3.1.6 asks. A plan whose
@@ -13,10 +13,10 @@ use cgtc_cells::TrackPoint;
 use serde_json::{json, Map, Value};
 
 use crate::error::PlanError;
-use crate::geo::GeoFrame;
 use crate::plan::Plan;
-use crate::scenario::{MovingShip, Scenario};
-use crate::world::Target;
+use cgtc_world::GeoFrame;
+use cgtc_world::Target;
+use cgtc_world::{MovingShip, Scenario};
 
 /// Vertices of a circle drawn as a polygon.
 pub(crate) const CIRCLE_VERTICES: usize = 72;
@@ -37,10 +37,10 @@ fn round(v: f64, scale: f64) -> f64 {
 
 impl Writer<'_> {
     fn err(&self, message: String) -> PlanError {
-        PlanError::Infeasible {
+        PlanError::World(cgtc_world::WorldError::Infeasible {
             origin: self.scenario.name.clone(),
             message: format!("GeoJSON: {message}"),
-        }
+        })
     }
 
     /// A GeoJSON position of a plane point.
@@ -92,9 +92,11 @@ fn ship_at(sh: &MovingShip, t: f64) -> (f64, f64) {
 /// The plan as a GeoJSON FeatureCollection. `domain_m` is the own ship's domain radius.
 pub fn plan_geojson(plan: &Plan, scenario: &Scenario, domain_m: f64) -> Result<Value, PlanError> {
     let frame = match scenario.origin {
-        Some(o) => Some(GeoFrame::new(o).map_err(|e| PlanError::Infeasible {
-            origin: scenario.name.clone(),
-            message: format!("GeoJSON: the origin: {e}"),
+        Some(o) => Some(GeoFrame::new(o).map_err(|e| {
+            PlanError::World(cgtc_world::WorldError::Infeasible {
+                origin: scenario.name.clone(),
+                message: format!("GeoJSON: the origin: {e}"),
+            })
         })?),
         None => None,
     };

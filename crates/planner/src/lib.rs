@@ -1,13 +1,20 @@
 //! # cgtc-planner — CGTC motion planning with static and moving obstacles, audited
 //!
-//! The top library layer (the paper's Sections 4.3–4.5). A [`Scenario`] (RON) says where the
-//! own ship starts, where it goes, which circles to keep out of and which ships move where; the
-//! [`Planner`] chooses each step's heading in closed form, turns it into a rudder angle through
-//! the relational functions of a `cgtc-cells` library and lays the matching cell; [`audit()`]
-//! re-simulates the plan's whole rudder schedule as one continuous MMG run and measures it
-//! against every obstacle and ship. A plan is returned as reached only when its audit passes;
-//! otherwise the planner tries its alternatives (the other tangent side, larger virtual discs)
-//! and, if none passes, returns a failure with the reason. Never a false "safe".
+//! The planning layer (the paper's Sections 4.3–4.5 and beyond). A [`PlanContext`] binds a
+//! scenario (`cgtc-world`'s [`Scenario`]) to a vessel and a cell library (`cgtc-cells`), checked
+//! on construction; the planning methods stand behind one trait, [`Planner`]:
+//!
+//! - [`SearchPlanner`] (`search/`, the default everywhere: [`plan_scenario`], `cgtc plan`, the
+//!   Python `cgtc.plan`): a best-first search over cell-end states in space and time, with the
+//!   collision regulations (`cgtc-colregs`) as costs and safety as a hard constraint;
+//! - [`StepRulePlanner`] (`step_rule/`): the paper's step rule, a heading in closed form at
+//!   every step (what the experiments reproduce);
+//! - [`GridPlanner`] (`grid/`): the grid-based trajectory-unit baseline.
+//!
+//! [`audit()`] re-simulates a plan's whole rudder schedule as one continuous MMG run and measures
+//! it against every obstacle and ship. A plan is returned as reached only when its audit passes;
+//! otherwise the method tries its alternatives and, if none passes, returns a failure with the
+//! reason. Never a false "safe".
 //!
 //! Why it is built this way: the heading rules are the paper's, so a plan can be explained step
 //! by step (each [`Step`] carries its [`StepReason`]); safety is not left to the rules, but
@@ -16,57 +23,56 @@
 //!
 //! The crate's API is what this page lists: the modules are private and their public items
 //! re-exported here, except three toolkits a user reaches into, each a public module whose doc
-//! says why: [`colregs`] (the rules' classifier and evaluator), [`bounds`] (independent lower
-//! bounds of a path's length) and [`audit`](mod@audit) (the re-simulation and its tolerances). A failed
-//! plan says why as a [`FailureReason`] ([`Plan::failure`]); its text is the plan's `reason`.
+//! says why: [`colregs`] (`cgtc-colregs`, the rules' classifier and judge), [`bounds`]
+//! (independent lower bounds of a path's length) and [`audit`](mod@audit) (the re-simulation and
+//! its tolerances). The scenario types are `cgtc-world`'s, re-exported here so that a planner's
+//! user needs one import. A failed plan says why as a [`FailureReason`] ([`Plan::failure`]); its
+//! text is the plan's `reason`.
 //!
-//! Dependencies: `cgtc-mmg`, `cgtc-cells`, `cgtc-fit` (root finding), `nalgebra` (geometry),
-//! `serde` + `ron` (scenarios), `serde_json` (plan.json, written here so that every front end
-//! writes the same bytes), `thiserror`.
+//! Dependencies: `cgtc-mmg`, `cgtc-cells`, `cgtc-fit` (root finding), `cgtc-world` (scenarios,
+//! exact checks, bounds), `cgtc-colregs` (the judge), `nalgebra` (geometry), `serde` + `ron`,
+//! `serde_json` (plan.json, written here so that every front end writes the same bytes).
 #![deny(missing_docs)]
 
 mod attempt;
 pub mod audit;
 pub mod bounds;
-pub mod colregs;
+mod context;
 mod error;
 mod failure;
-mod geo;
-mod geo_scenario;
 mod geojson;
 mod grid;
+mod method;
 mod output;
 mod plan;
-mod planner;
-mod scenario;
 mod search;
-mod sight;
-mod world;
+mod stats;
+mod step_rule;
 
 pub use attempt::Attempt;
 pub use audit::audit;
-pub use cgtc_cells::TrackPoint;
-pub use colregs::{ColregsSettings, EncounterKind, EncounterReport, Passed, Role, Violation};
+pub use cgtc_colregs as colregs;
+pub use cgtc_colregs::{EncounterKind, EncounterReport, Passed, Role, Violation};
+pub use cgtc_world::{
+    Circle, ColregsSettings, Destination, Disc, Ellipsoid, GeoError, GeoFrame, HeadingRule, LatLon,
+    Margins, MovingShip, Obstacle, OwnShip, PlannerSettings, Relations, Scenario, SearchSettings,
+    Target, TrackPoint, World, WorldError, DEFAULT_TURN_PENALTY_RATIO,
+    SAMPLE_ALONG_TRACK_ALLOWANCE_M,
+};
+pub use context::{start_margin_m, PlanContext, TANGENT_MARGIN_RATIO};
 pub use error::PlanError;
 pub use failure::FailureReason;
-pub use geo::{Ellipsoid, GeoError, GeoFrame, LatLon};
 pub use geojson::plan_geojson;
 pub use grid::{GridPlanner, GridUnit, GridUnits};
-pub use output::{plan_json, plan_with, trajectory_csv, PlannerKind};
+pub use method::{Planner, PlannerKind};
+pub use output::{encounters_json, plan_json, plan_with, trajectory_csv};
 pub use plan::{AuditReport, Plan, Side, Status, Step, StepReason, Summary, NEGLIGIBLE_RUDDER_DEG};
-pub use planner::{
-    start_margin_m, LookAheadRule, PlanOptions, Planner, RuleMemory, SidePolicy, StepInput,
-    StepRule, TangentRule, ALTERNATIVES, TANGENT_MARGIN_RATIO,
+pub use search::{plan_search, SearchPlanner};
+pub use stats::{SearchOutcome, SearchPhase, SearchStats};
+pub use step_rule::{
+    LookAheadRule, PlanOptions, RuleMemory, SidePolicy, StepInput, StepRule, StepRulePlanner,
+    TangentRule, ALTERNATIVES,
 };
-pub use scenario::{
-    Destination, HeadingRule, MovingShip, Obstacle, OwnShip, PlannerSettings, Relations, Scenario,
-    DEFAULT_TURN_PENALTY_RATIO,
-};
-pub use search::{
-    plan_search, SearchOutcome, SearchPhase, SearchPlanner, SearchSettings, SearchStats,
-};
-pub use sight::Circle;
-pub use world::{Disc, Margins, Target, World, SAMPLE_ALONG_TRACK_ALLOWANCE_M};
 
 /// The bundled scenarios (`crates/planner/scenarios/`, linked from the top-level `scenarios/`),
 /// embedded so that the CLI, the tests and the benchmarks use one
@@ -104,11 +110,15 @@ pub fn bundled_scenario(name: &str) -> Result<Scenario, PlanError> {
                 .collect::<Vec<_>>()
                 .join(", "),
         })?;
-    Scenario::from_ron(text, &format!("bundled scenario {name}"))
+    Ok(Scenario::from_ron(
+        text,
+        &format!("bundled scenario {name}"),
+    )?)
 }
 
-/// Loads the library a scenario names (or the embedded default) and plans with the step rule
-/// ([`Planner::plan`]): the main entry point. The plan comes back audited; it is
+/// Loads the library a scenario names (or the embedded default) and plans with the default
+/// method, the search ([`plan_with`] with [`PlannerKind::Search`]: what `cgtc plan` and the
+/// Python `cgtc.plan` do, the same plan for the same scenario): the main entry point. The plan comes back audited; it is
 /// [`Status::Reached`] only when the independent re-simulation passed, and otherwise says why
 /// ([`Plan::failure`]).
 ///
@@ -161,5 +171,5 @@ pub fn plan_scenario(
             None => cgtc_cells::default_library()?,
         },
     };
-    Planner::new(scenario, library, origin)?.plan()
+    plan_with(PlannerKind::default(), scenario, library, origin)
 }

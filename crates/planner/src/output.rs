@@ -7,52 +7,16 @@ use std::fmt::Write as _;
 use cgtc_cells::CellLibrary;
 use serde_json::{json, Value};
 
-use crate::colregs::EncounterReport;
+use cgtc_colregs::EncounterReport;
+use cgtc_world::Scenario;
+
+use crate::context::PlanContext;
 use crate::error::PlanError;
-use crate::grid::GridUnits;
+use crate::grid::{GridPlanner, GridUnits};
+use crate::method::{Planner, PlannerKind};
 use crate::plan::{Plan, Status};
-use crate::planner::Planner;
-use crate::scenario::Scenario;
-
-/// Which planner.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-#[non_exhaustive]
-pub enum PlannerKind {
-    /// The paper's step rule on the circle grid (one step at a time).
-    Step,
-    /// The search over the circle grid in space and time, with COLREGs (the default).
-    #[default]
-    Search,
-    /// The grid-based trajectory-unit baseline.
-    Grid,
-}
-
-impl PlannerKind {
-    /// The planner's name as the CLI and plan files write it.
-    pub fn name(self) -> &'static str {
-        match self {
-            PlannerKind::Step => "step",
-            PlannerKind::Search => "search",
-            PlannerKind::Grid => "grid",
-        }
-    }
-}
-
-impl std::str::FromStr for PlannerKind {
-    type Err = String;
-    /// `search`, `step` (alias `cgtc`) or `grid`.
-    fn from_str(s: &str) -> Result<Self, Self::Err> {
-        match s {
-            "search" => Ok(PlannerKind::Search),
-            "step" | "cgtc" => Ok(PlannerKind::Step),
-            "grid" => Ok(PlannerKind::Grid),
-            other => Err(format!(
-                "unknown planner `{}`: one of search, step (alias cgtc), grid",
-                other.escape_debug()
-            )),
-        }
-    }
-}
+use crate::search::SearchPlanner;
+use crate::step_rule::StepRulePlanner;
 
 /// Plans `scenario` with the chosen planner.
 ///
@@ -64,20 +28,25 @@ pub fn plan_with(
     library: impl Into<std::sync::Arc<CellLibrary>>,
     origin: &str,
 ) -> Result<Plan, PlanError> {
-    let planner = Planner::new(scenario, library, origin)?;
+    let ctx = PlanContext::new(scenario, library, origin)?;
     let units = match kind {
-        PlannerKind::Grid => Some(GridUnits::build(planner.vessel(), planner.library())?),
+        PlannerKind::Grid => Some(GridUnits::build(ctx.vessel(), ctx.library())?),
         _ => None,
     };
     // Every planner's audits are measured the same way (the search's fallback to the step
     // rule included), so `timing.audit_us` means one thing for all of them.
-    let (plan, audit_us) = crate::audit::measure_audits(|| match (kind, &units) {
-        (PlannerKind::Grid, Some(units)) => {
-            crate::grid::GridPlanner::new(planner.scenario(), planner.vessel(), units, origin)?
-                .plan()
-        }
-        (PlannerKind::Search, _) => crate::plan_search(&planner),
-        _ => planner.plan(),
+    let (plan, audit_us) = crate::audit::measure_audits(|| {
+        let planner: Box<dyn Planner + '_> = match (kind, &units) {
+            (PlannerKind::Grid, Some(units)) => Box::new(GridPlanner::new(
+                ctx.scenario(),
+                ctx.vessel(),
+                units,
+                origin,
+            )?),
+            (PlannerKind::Search, _) => Box::new(SearchPlanner::new(&ctx)),
+            _ => Box::new(StepRulePlanner::new(&ctx)),
+        };
+        planner.plan()
     });
     let mut plan = plan?;
     plan.audit_time_us = audit_us;
@@ -162,7 +131,8 @@ pub fn plan_json(plan: &Plan, scenario: &Scenario) -> Value {
 }
 
 /// The encounters as plan.json writes them (violations as their rule text).
-fn encounters_json(list: &[EncounterReport]) -> Value {
+/// The COLREGs verdicts as plan.json writes them (`encounters`; `cgtc judge --json` too).
+pub fn encounters_json(list: &[EncounterReport]) -> Value {
     Value::Array(
         list.iter()
             .map(|e| {

@@ -223,7 +223,7 @@ pub struct AuditReport {
     /// The encounters judged again on the re-simulated track (COLREGs; informative, the audit
     /// passes or fails on safety and arrival only).
     #[serde(default)]
-    pub encounters: Vec<crate::colregs::EncounterReport>,
+    pub encounters: Vec<cgtc_colregs::EncounterReport>,
 }
 
 /// A plan: the outcome of a planner's `plan`, always through [`crate::Attempt::audit`], so that
@@ -260,10 +260,10 @@ pub struct Plan {
     pub checking_helm_gain_s: Option<f64>,
     /// The encounters with the moving ships, judged on the planned track (search planner).
     #[serde(default)]
-    pub encounters: Vec<crate::colregs::EncounterReport>,
+    pub encounters: Vec<cgtc_colregs::EncounterReport>,
     /// What the search did (search planner only).
     #[serde(default)]
-    pub search: Option<crate::search::SearchStats>,
+    pub search: Option<crate::stats::SearchStats>,
     /// Why it failed, as a value ([`Plan::failure`]); `reason` is its text. Not in plan.json
     /// (whose `reason` says it): a plan read back has none.
     #[serde(skip)]
@@ -273,15 +273,15 @@ pub struct Plan {
 impl Summary {
     /// Plan-wide figures of a list of steps in `scenario`: distance, time, steering, and the
     /// smallest distances to every obstacle and ship at the steps' track samples.
-    pub fn of(scenario: &crate::scenario::Scenario, steps: &[Step]) -> Summary {
+    pub fn of(scenario: &cgtc_world::Scenario, steps: &[Step]) -> Summary {
         let thr = scenario.settings.steering_threshold_deg;
         let mut distance = 0.0;
         let mut clear = vec![f64::INFINITY; scenario.obstacles.len()];
         let mut dist = vec![f64::INFINITY; scenario.ships.len()];
         // Each ship's straight line, formed once (not per track sample).
-        let ships: Vec<crate::world::Target> = scenario.ships.iter().map(Into::into).collect();
+        let ships: Vec<cgtc_world::Target> = scenario.ships.iter().map(Into::into).collect();
         for s in steps {
-            distance += crate::world::track_length_m(&s.track);
+            distance += cgtc_world::track_length_m(&s.track);
             for p in &s.track {
                 let here = p.point();
                 for (k, ob) in scenario.obstacles.iter().enumerate() {
@@ -340,7 +340,7 @@ impl Plan {
     /// A plan of these steps before any audit (reached with the given reason, or failed): the
     /// summary filled in, no audit, no timing.
     pub(crate) fn unaudited(
-        scenario: &crate::scenario::Scenario,
+        scenario: &cgtc_world::Scenario,
         vessel: &str,
         checking_helm_gain_s: Option<f64>,
         steps: Vec<Step>,

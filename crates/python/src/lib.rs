@@ -19,7 +19,7 @@ use std::sync::{Arc, OnceLock};
 use cgtc_cells::{CellError, CellLibrary, CellSettings};
 use cgtc_mmg::frame::rad_to_deg;
 use cgtc_mmg::{MmgError, RudderCommand, RudderSchedule, Ship, ShipState, Simulator, Vessel};
-use cgtc_planner::{PlanError, PlannerKind, Scenario, TrackPoint};
+use cgtc_planner::{PlanError, PlannerKind, Scenario, TrackPoint, WorldError};
 use numpy::PyArray1;
 use pyo3::create_exception;
 use pyo3::prelude::*;
@@ -79,16 +79,17 @@ fn cell_failure(e: CellError) -> Failure {
     }
 }
 
-fn plan_failure(e: PlanError) -> Failure {
+fn plan_failure(e: impl Into<PlanError>) -> Failure {
+    let e = e.into();
     let message = e.to_string();
     let (kind, field) = match e {
         PlanError::Mmg(m) => return mmg_failure(m),
         PlanError::Cells(c) => return cell_failure(c),
-        PlanError::Parse { .. } | PlanError::Json { .. } | PlanError::UnknownScenario { .. } => {
-            ("parse", None)
-        }
-        PlanError::InvalidField { field, .. } => ("invalid_field", Some(field)),
-        PlanError::Infeasible { .. } => ("infeasible", None),
+        PlanError::World(WorldError::Mmg(m)) => return mmg_failure(m),
+        PlanError::World(WorldError::Parse { .. } | WorldError::Json { .. })
+        | PlanError::UnknownScenario { .. } => ("parse", None),
+        PlanError::World(WorldError::InvalidField { field, .. }) => ("invalid_field", Some(field)),
+        PlanError::World(WorldError::Infeasible { .. }) => ("infeasible", None),
         // A kind added later: reported with its message, as the least specific kind.
         _ => ("infeasible", None),
     };
@@ -99,7 +100,7 @@ fn plan_failure(e: PlanError) -> Failure {
     }
 }
 
-fn plan_err(e: PlanError) -> PyErr {
+fn plan_err(e: impl Into<PlanError>) -> PyErr {
     plan_failure(e).into()
 }
 

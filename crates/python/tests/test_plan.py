@@ -40,6 +40,22 @@ def test_a_bundled_scenario_gives_the_clis_plan_byte_for_byte(cli, repo, tmp_pat
     assert q.json(no_timing=True) == p.json(no_timing=True)
 
 
+def test_the_default_planner_is_the_clis_default(cli, repo, tmp_path):
+    # One default: cgtc.plan without a planner, `cgtc plan` without --planner and the
+    # library's plan_scenario (checked against the CLI in the Rust suite) plan with the search.
+    scenario = repo / "scenarios" / "three-ships.ron"
+    out = tmp_path / "default"
+    r = subprocess.run(
+        [cli, "plan", str(scenario), "--out", str(out), "--no-timing"],
+        capture_output=True,
+        text=True,
+    )
+    assert r.returncode == 0, r.stderr
+    p = cgtc.plan(cgtc.bundled_scenario("three-ships"))
+    assert p.json(no_timing=True) == (out / "plan.json").read_text()
+    assert p.json(no_timing=True) == cgtc.plan(scenario, planner="search").json(no_timing=True)
+
+
 def test_the_track_is_a_structured_array_that_follows_the_steps():
     p = cgtc.plan(cgtc.bundled_scenario("situation-3"))
     assert p.reached, p.reason

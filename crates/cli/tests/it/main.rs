@@ -3,6 +3,7 @@
 mod cells;
 mod evaluate;
 mod hostile;
+mod judge;
 mod mmg;
 mod plan;
 mod search;

@@ -387,3 +387,29 @@ fn the_plan_table_names_obstacles_and_ships_and_marks_the_partial_cell() {
     );
     assert!(text.contains("ship 0 (from starboard): "), "{text}");
 }
+
+/// One default: `plan_scenario` (the library's main entry point) and `cgtc plan` give the same
+/// plan.json for the same scenario, byte for byte (times zeroed); the Python package's
+/// `cgtc.plan` is checked against the CLI in its own suite (`test_cli_parity.py`).
+#[test]
+fn plan_scenario_and_cgtc_plan_give_the_same_plan() {
+    for name in ["three-ships", "multi-obstacle", "situation-3"] {
+        let path = format!("{}/../../scenarios/{name}.ron", env!("CARGO_MANIFEST_DIR"));
+        let out = cgtc(&["plan", &path, "--json", "--no-timing"]);
+        assert_eq!(out.status.code(), Some(0), "{name}");
+        let scenario = cgtc_planner::Scenario::load(std::path::Path::new(&path)).expect("scenario");
+        let mut plan =
+            cgtc_planner::plan_scenario(scenario.clone(), None, &path).expect("plan_scenario");
+        plan.plan_time_us = 0;
+        plan.audit_time_us = 0;
+        let doc = cgtc_planner::plan_json(&plan, &scenario);
+        let text = serde_json::to_string_pretty(&doc).expect("json");
+        assert_eq!(
+            String::from_utf8_lossy(&out.stdout).trim_end(),
+            text.trim_end(),
+            "{name}: plan_scenario and `cgtc plan` differ"
+        );
+        // The search's statistics: the plan is the search's.
+        assert!(doc["search"].is_object(), "{name}: {}", doc["search"]);
+    }
+}

@@ -33,7 +33,7 @@ pub use search::GridPlanner;
 
 /// Penalty per steering action in the A* cost, as a fraction of the grid spacing.
 /// The same value as the circle grid look-ahead's default turn cost, so both weigh a turn alike.
-pub(crate) const STEERING_PENALTY_RATIO: f64 = crate::scenario::DEFAULT_TURN_PENALTY_RATIO;
+pub(crate) const STEERING_PENALTY_RATIO: f64 = cgtc_world::DEFAULT_TURN_PENALTY_RATIO;
 /// Largest number of A* expansions before the search gives up.
 pub(crate) const MAX_EXPANSIONS: usize = 400_000;
 /// Track samples kept per unit (uniform in time).

@@ -15,8 +15,8 @@ use crate::attempt::Attempt;
 use crate::error::PlanError;
 use crate::failure::FailureReason;
 use crate::plan::{Plan, Step, StepReason};
-use crate::scenario::Scenario;
-use crate::world::World;
+use cgtc_world::Scenario;
+use cgtc_world::World;
 
 /// A search state: node east, node north, heading index (0–7, × 45°).
 type State = (i32, i32, i32);
@@ -75,13 +75,13 @@ impl<'a> GridPlanner<'a> {
     ) -> Result<GridPlanner<'a>, PlanError> {
         scenario.validate(origin)?;
         if units.vessel != vessel.name {
-            return Err(PlanError::Infeasible {
+            return Err(PlanError::World(cgtc_world::WorldError::Infeasible {
                 origin: origin.to_string(),
                 message: format!(
                     "the grid units were shot for vessel `{}`, not `{}`: build them for this vessel (GridUnits::build)",
                     units.vessel, vessel.name
                 ),
-            });
+            }));
         }
         let domain_m = scenario.own_ship.domain_radius_m.unwrap_or(units.spacing_m);
         Ok(GridPlanner {
@@ -253,5 +253,19 @@ impl<'a> GridPlanner<'a> {
             steps,
             ended,
         ))
+    }
+}
+
+impl crate::method::Planner for GridPlanner<'_> {
+    fn kind(&self) -> crate::method::PlannerKind {
+        crate::method::PlannerKind::Grid
+    }
+
+    fn plan(&self) -> Result<Plan, PlanError> {
+        GridPlanner::plan(self)
+    }
+
+    fn attempt(&self) -> Attempt {
+        GridPlanner::attempt(self)
     }
 }

@@ -6,10 +6,10 @@ use cgtc_mmg::frame::{bearing_rad, deg_to_rad, heading_unit, rad_to_deg, wrap_18
 use nalgebra::Vector2;
 
 use super::*;
+use crate::context::{cut_at_closest_approach, tangent_span, ARRIVAL_FRACTION};
 use crate::plan::{Side, Step, StepReason};
-use crate::planner::{cut_at_closest_approach, tangent_span, ARRIVAL_FRACTION};
-use crate::sight::{self, Circle};
-use crate::world::track_length_m;
+use cgtc_world::sight::{self, Circle};
+use cgtc_world::track_length_m;
 
 impl<'a> SearchPlanner<'a> {
     /// The rudders of the focused cells tried from `node` (the fan is tried apart), each within

@@ -38,7 +38,7 @@ pub(super) struct Ctx<'a> {
     /// The shortest ways to the destination among the discs grown by the clearance and the
     /// least buffer, when there are few enough discs ([`GOAL_GRAPH_MAX_DISCS`]).
     pub(super) graph: Option<GoalDistances>,
-    pub(super) planner: &'a Planner,
+    pub(super) planner: &'a PlanContext,
 }
 
 impl<'a> SearchPlanner<'a> {

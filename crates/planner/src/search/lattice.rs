@@ -8,7 +8,7 @@ use cgtc_cells::{Cell, Pose};
 
 use super::*;
 use crate::plan::{Step, StepReason};
-use crate::world::chord_allowance_m;
+use cgtc_world::chord_allowance_m;
 
 #[derive(Debug, Clone)]
 pub(super) struct Node {
@@ -80,7 +80,7 @@ impl Run {
             self.nodes[*last].sailed_m
                 + tail
                     .iter()
-                    .map(|s| crate::world::track_length_m(&s.track))
+                    .map(|s| cgtc_world::track_length_m(&s.track))
                     .sum::<f64>()
         })
     }

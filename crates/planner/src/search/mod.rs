@@ -10,7 +10,7 @@
 //! rudder angles once per plan through the library's own cells), plus the paper's candidates as
 //! focused actions: the eq. 8 heading toward the destination, the tangents of the circles that
 //! block the way (of the nearest [`FOCUSED_BLOCKING_CIRCLES`] and the extreme ones), the first
-//! tangent of the shortest way round the grown discs ([`crate::bounds::GoalDistances`]), and
+//! tangent of the shortest way round the grown discs ([`cgtc_world::bounds::GoalDistances`]), and
 //! the headings whose relative motion just clears each risky ship's domain sum (the
 //! velocity-obstacle boundary). Fan cells are prepared once per plan and tried by a bounding
 //! circle before they are laid.
@@ -21,7 +21,7 @@
 //!
 //! Cost: distance sailed + `turn_penalty_ratio` × R per steering action (|δ| at least the
 //! steering threshold; the grid baseline's cost) + `rudder_weight` × R per degree of rudder +
-//! the COLREGs penalties of [`crate::colregs`] (each weighted in R), judged per cell as the
+//! the COLREGs penalties of [`cgtc_colregs`] (each weighted in R), judged per cell as the
 //! evaluator judges a whole track (`rules.rs`). Heuristic: the larger of the straight distance
 //! (plus one turn penalty where a turn is unavoidable) and the tangent graph's lower bound of the
 //! way round the grown discs (at most [`GOAL_GRAPH_MAX_DISCS`]), less the arrival tolerance;
@@ -48,14 +48,14 @@ use cgtc_cells::{Cell, Pose, TrackPoint, WorldCell};
 use cgtc_mmg::frame::{bearing_rad, rad_to_deg, wrap_180_deg};
 
 use crate::attempt::Attempt;
-use crate::bounds::GoalDistances;
-use crate::colregs::{self, ColregsSettings, EncounterKind};
+use crate::context::{PlanContext, PLANNING_BUFFER_RATIO, TANGENT_MARGIN_RATIO};
 use crate::error::PlanError;
 use crate::failure::FailureReason;
 use crate::plan::{Plan, Status, Step, StepReason};
-use crate::planner::{Planner, PLANNING_BUFFER_RATIO, TANGENT_MARGIN_RATIO};
-use crate::sight::Circle;
-use crate::world::{track_length_m, World};
+use cgtc_colregs::{self as colregs, ColregsSettings, EncounterKind};
+use cgtc_world::bounds::GoalDistances;
+use cgtc_world::sight::Circle;
+use cgtc_world::{track_length_m, World};
 
 mod actions;
 mod context;
@@ -65,19 +65,20 @@ mod run;
 mod settings;
 mod shorten;
 
+use crate::stats::{SearchOutcome, SearchPhase, SearchStats};
+use cgtc_world::SearchSettings;
 use context::Ctx;
 use lattice::{chain_to, FanCell, Key, KeyBuild, Node, Open, Run, ROOT};
 use rules::Rules;
-pub use settings::{SearchOutcome, SearchPhase, SearchSettings, SearchStats};
 pub(crate) use settings::{
     ALTERATION_PLANNING_MARGIN_DEG, DEFAULT_MOVING_WEIGHT, DEFAULT_STATIC_WEIGHT,
     FOCUSED_BLOCKING_CIRCLES, GOAL_GRAPH_MAX_DISCS, SHORTEN_MAX_DISCS,
 };
 
-/// The search planner of one scenario, over a [`Planner`]'s library and vessel.
+/// The search planner of one scenario, over a [`PlanContext`]'s library and vessel.
 #[derive(Debug)]
 pub struct SearchPlanner<'a> {
-    planner: &'a Planner,
+    planner: &'a PlanContext,
     world: World,
     settings: SearchSettings,
     colregs: ColregsSettings,
@@ -85,7 +86,7 @@ pub struct SearchPlanner<'a> {
 
 impl<'a> SearchPlanner<'a> {
     /// A search planner for `planner`'s scenario with the scenario's search and COLREGs settings.
-    pub fn new(planner: &'a Planner) -> SearchPlanner<'a> {
+    pub fn new(planner: &'a PlanContext) -> SearchPlanner<'a> {
         let s = planner.scenario();
         let world = World::new(s, planner.domain_m(), planner.radius_m());
         SearchPlanner {
@@ -333,9 +334,30 @@ impl<'a> SearchPlanner<'a> {
     }
 }
 
+impl PlanContext {
+    /// The search over this context ([`SearchPlanner::new`]).
+    pub fn search(&self) -> SearchPlanner<'_> {
+        SearchPlanner::new(self)
+    }
+}
+
+impl crate::method::Planner for SearchPlanner<'_> {
+    fn kind(&self) -> crate::method::PlannerKind {
+        crate::method::PlannerKind::Search
+    }
+
+    fn plan(&self) -> Result<Plan, PlanError> {
+        plan_search(self.planner)
+    }
+
+    fn attempt(&self) -> Attempt {
+        SearchPlanner::attempt(self).0
+    }
+}
+
 /// Plans `planner`'s scenario with the search and audits the plan; the encounters are judged on
 /// the planned track (`plan.encounters`) and again on the audit's re-simulated one.
-pub fn plan_search(planner: &Planner) -> Result<Plan, PlanError> {
+pub fn plan_search(planner: &PlanContext) -> Result<Plan, PlanError> {
     let started = Instant::now();
     let sp = SearchPlanner::new(planner);
     let (attempt, stats) = sp.attempt();
@@ -353,7 +375,7 @@ pub fn plan_search(planner: &Planner) -> Result<Plan, PlanError> {
         // The step rule's choices are among the search's actions, but a budget can run out
         // before the search finds them: its audited plan, when it reaches, is the answer then,
         // and the plan says so.
-        let step = planner.plan()?;
+        let step = crate::step_rule::StepRulePlanner::new(planner).plan()?;
         attempts.extend(step.attempts.iter().map(|a| format!("step rule: {a}")));
         if step.status == Status::Reached {
             let search_reason = std::mem::take(&mut plan.reason);

@@ -1,4 +1,4 @@
-//! The COLREGs duties of one plan as edge costs, each cell judged as [`crate::colregs::evaluate`]
+//! The COLREGs duties of one plan as edge costs, each cell judged as [`cgtc_colregs::evaluate`]
 //! judges a whole track.
 
 use cgtc_cells::TrackPoint;
@@ -6,8 +6,8 @@ use cgtc_mmg::frame::{deg_to_rad, heading_unit, wrap_180_deg};
 use nalgebra::{Point2, Vector2};
 
 use super::*;
-use crate::colregs::{self, ColregsSettings, EncounterKind, Passed, Role};
-use crate::world::{closest_approach, track_length_m, World};
+use cgtc_colregs::{self as colregs, ColregsSettings, EncounterKind, Passed, Role};
+use cgtc_world::{closest_approach, track_length_m, World};
 
 /// The COLREGs duties of one plan, as edge costs.
 pub(super) struct Rules {

@@ -1,5 +1,5 @@
 //! The shortening search of static water: a plan still far longer than the provable lower
-//! bound ([`crate::bounds::lower_bound`]) is searched for once more on distance alone.
+//! bound ([`cgtc_world::bounds::lower_bound`]) is searched for once more on distance alone.
 //!
 //! Why: the search's cost pays `turn_penalty_ratio` × R per steering action, so among dense
 //! obstacles it may take a way round a whole cluster with three turns where a way through it
@@ -9,7 +9,7 @@
 use nalgebra::Point2;
 
 use super::*;
-use crate::bounds::{full_rudder_turn_radius_of, lower_bound};
+use crate::bounds::{full_rudder_turn_radius_of_library, lower_bound};
 
 impl Run {
     /// The plan's last track sample (where it arrives), if it has a plan.
@@ -62,8 +62,14 @@ impl SearchPlanner<'_> {
             return None;
         }
         let p = self.planner;
-        let radius_m = full_rudder_turn_radius_of(p.vessel(), p.library()).ok()?;
-        let bound = lower_bound(world, &ctx.start, &end, radius_m)?;
+        let radius_m = full_rudder_turn_radius_of_library(p.vessel(), p.library()).ok()?;
+        let bound = lower_bound(
+            world,
+            &ctx.start.point(),
+            ctx.start.heading_deg,
+            &end,
+            radius_m,
+        )?;
         if length <= ratio * bound.bound_m {
             return None;
         }

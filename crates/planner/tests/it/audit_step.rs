@@ -1,6 +1,6 @@
 //! The convergence study that fixes the audit's integration step
 //! (`cgtc_planner::audit::AUDIT_STEP_MULTIPLE`): every bundled scenario planned by the step rule
-//! (`Planner::plan`) and by the search (`plan_search`), each plan re-simulated at steps of
+//! (`PlanContext::plan`) and by the search (`plan_search`), each plan re-simulated at steps of
 //! 1, 2, 4, … default steps and at half of each; the difference of the two tracks at the coarse
 //! track's samples estimates the coarse track's error (RK4: the error at h is 16/15 of it). The
 //! table is printed and copied into docs/performance.md:
@@ -15,7 +15,7 @@ use cgtc_planner::audit::{
     audit, audit_with_step, resimulate, resimulate_adaptive, resimulate_fixed, AUDIT_STEP_MULTIPLE,
     AUDIT_TRACK_TOLERANCE_M,
 };
-use cgtc_planner::{plan_search, Plan, Planner, Scenario};
+use cgtc_planner::{plan_search, Plan, PlanContext, Scenario};
 
 use crate::lib;
 
@@ -64,9 +64,9 @@ fn plans() -> Vec<(String, Scenario, Plan, f64, f64)> {
     let mut out = Vec::new();
     for (name, _) in cgtc_planner::BUNDLED_SCENARIOS {
         let s = cgtc_planner::bundled_scenario(name).expect("scenario");
-        let planner = Planner::new(s.clone(), l.clone(), name).expect("planner");
+        let planner = PlanContext::new(s.clone(), l.clone(), name).expect("planner");
         let (domain, radius) = (planner.domain_m(), planner.radius_m());
-        let step = planner.plan().expect("plan");
+        let step = planner.step_rule().plan().expect("plan");
         let search = plan_search(&planner).expect("plan");
         out.push((
             format!("{name} (step rule)"),
@@ -141,8 +141,8 @@ fn audit_step_convergence_study() {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/fields");
     for k in 1..=20 {
         let s = Scenario::load(&root.join(format!("field-{k:02}.ron"))).expect("field");
-        let planner = Planner::new(s.clone(), lib(), "field").expect("planner");
-        let plan = planner.plan().expect("plan");
+        let planner = PlanContext::new(s.clone(), lib(), "field").expect("planner");
+        let plan = planner.step_rule().plan().expect("plan");
         let (d, r) = (planner.domain_m(), planner.radius_m());
         let at = |h: f64| audit_with_step(&s, &vessel, &plan, d, r, h).expect("audit");
         let (a, b) = (at(h0), at(AUDIT_STEP_MULTIPLE * h0));
@@ -211,8 +211,8 @@ fn adaptive_audit_track_matches_the_fixed_step_track() {
     let h0 = Simulator::default_step_s(&Ship::new(vessel.clone()).expect("ship"));
     for name in ["multi-obstacle", "three-ships"] {
         let s = cgtc_planner::bundled_scenario(name).expect("scenario");
-        let planner = Planner::new(s.clone(), lib(), name).expect("planner");
-        let plan = planner.plan().expect("plan");
+        let planner = PlanContext::new(s.clone(), lib(), name).expect("planner");
+        let plan = planner.step_rule().plan().expect("plan");
         let reference = resimulate_fixed(&s, &vessel, &plan, h0).expect("reference");
         let adaptive = resimulate(&s, &vessel, &plan).expect("adaptive");
         let d = distance_to_reference_m(&adaptive, &reference);

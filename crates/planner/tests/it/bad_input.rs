@@ -1,6 +1,6 @@
 //! Bad input is an error naming the problem.
 
-use cgtc_planner::{plan_scenario, MovingShip, Obstacle, PlanError, Planner, Scenario};
+use cgtc_planner::{plan_scenario, MovingShip, Obstacle, PlanContext, PlanError, Scenario};
 
 use crate::{free, lib};
 
@@ -114,7 +114,7 @@ fn unknown_vessel_and_library_for_another_vessel() {
     check(s, &["unknown vessel", "titanic"]);
     let mut s = free(0.0, (0.0, 5000.0));
     s.own_ship.vessel = "kvlcc2".into();
-    let err = Planner::new(s, lib(), "x").expect_err("mismatch");
+    let err = PlanContext::new(s, lib(), "x").expect_err("mismatch");
     assert!(
         matches!(
             err,
@@ -128,7 +128,7 @@ fn unknown_vessel_and_library_for_another_vessel() {
 fn malformed_scenario_files() {
     for text in ["Scenario(", "Scenario(name: 3)", "", "Scenario(name: \"x\", own_ship: OwnShip(vessel: \"paper-usv\", x_east_m: 0.0, y_north_m: 0.0, heading_deg: 0.0), destination: Destination(x_east_m: 0.0, y_north_m: 1.0, arrival_tolerance_m: 10.0), bogus: 1)"] {
         match Scenario::from_ron(text, "m.ron") {
-            Err(e @ PlanError::Parse { .. }) => {
+            Err(e @ cgtc_planner::WorldError::Parse { .. }) => {
                 let message = e.to_string();
                 assert!(message.starts_with("m.ron: malformed scenario RON: "), "{message}");
                 // The parser's error is kept as the source, and the message ends with it.

@@ -53,16 +53,39 @@ fn a_start_inside_a_grown_disc_has_no_bound_and_open_water_is_the_dubins_length(
     s.obstacles = vec![obstacle(120.0, 0.0, 100.0)];
     let world = World::new(&s, 600.0, 600.0);
     let goal = Point2::new(0.0, 5000.0);
-    assert_eq!(lower_bound(&world, &start_pose(&s), &goal, 300.0), None);
+    assert_eq!(
+        lower_bound(
+            &world,
+            &start_pose(&s).point(),
+            start_pose(&s).heading_deg,
+            &goal,
+            300.0
+        ),
+        None
+    );
     // Open water, the goal straight ahead: both bounds are the distance.
     let s = free(0.0, (0.0, 5000.0));
     let world = World::new(&s, 600.0, 600.0);
-    let b = lower_bound(&world, &start_pose(&s), &goal, 300.0).expect("bound");
+    let b = lower_bound(
+        &world,
+        &start_pose(&s).point(),
+        start_pose(&s).heading_deg,
+        &goal,
+        300.0,
+    )
+    .expect("bound");
     assert!((b.visibility_m - 5000.0).abs() < 1e-9 && (b.curvature_m - 5000.0).abs() < 1e-9);
     // The goal straight astern at 3ρ: the curvature bound decides (ρ(π + 2 atan(1/3)) + 3ρ).
     let s = free(180.0, (0.0, 900.0));
     let world = World::new(&s, 600.0, 600.0);
-    let b = lower_bound(&world, &start_pose(&s), &Point2::new(0.0, 900.0), 300.0).expect("bound");
+    let b = lower_bound(
+        &world,
+        &start_pose(&s).point(),
+        start_pose(&s).heading_deg,
+        &Point2::new(0.0, 900.0),
+        300.0,
+    )
+    .expect("bound");
     let want = 300.0 * (std::f64::consts::PI + 2.0 * (1.0f64 / 3.0).atan()) + 900.0;
     assert!(
         (b.curvature_m - want).abs() < 1e-6 && b.bound_m == b.curvature_m,
@@ -77,8 +100,14 @@ fn the_clearance_grows_the_discs() {
     let mut s = free(0.0, (0.0, 10_000.0));
     s.obstacles = vec![obstacle(0.0, 5000.0, 950.0)];
     let world = World::new(&s, 600.0, 600.0);
-    let b =
-        lower_bound(&world, &start_pose(&s), &Point2::new(0.0, 10_000.0), 300.0).expect("bound");
+    let b = lower_bound(
+        &world,
+        &start_pose(&s).point(),
+        start_pose(&s).heading_deg,
+        &Point2::new(0.0, 10_000.0),
+        300.0,
+    )
+    .expect("bound");
     let want = 2.0 * (25e6f64 - 1e6).sqrt() + 1000.0 * (std::f64::consts::PI - 2.0 * 0.2f64.acos());
     assert!(
         (b.visibility_m - want).abs() < 1e-6,
@@ -205,7 +234,14 @@ fn planned_paths_are_never_shorter_than_the_bound_to_their_end() {
             .map(|p| p.point())
             .expect("a track");
         let world = World::new(&s, 600.0, 600.0);
-        let b = lower_bound(&world, &start_pose(&s), &end, rho).expect("bound");
+        let b = lower_bound(
+            &world,
+            &start_pose(&s).point(),
+            start_pose(&s).heading_deg,
+            &end,
+            rho,
+        )
+        .expect("bound");
         let d = plan.summary.distance_m;
         assert!(b.bound_m <= d, "{name}: bound {b:?} above the plan's {d} m");
         // The bound must mean something: within the 1.5 the issue allows.
@@ -233,7 +269,14 @@ fn every_static_field_starts_and_ends_in_open_water_and_has_a_bound() {
         let dist = (goal - start).norm();
         assert!((4000.0..=10_000.0).contains(&dist), "{path:?}: {dist} m");
         let world = World::new(&s, 600.0, 600.0);
-        let b = lower_bound(&world, &start_pose(&s), &goal, 300.0).expect("a bound");
+        let b = lower_bound(
+            &world,
+            &start_pose(&s).point(),
+            start_pose(&s).heading_deg,
+            &goal,
+            300.0,
+        )
+        .expect("a bound");
         assert!(b.visibility_m >= dist - 1e-9, "{path:?}");
         n += 1;
     }

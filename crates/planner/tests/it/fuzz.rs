@@ -348,13 +348,20 @@ fn the_corpus_of_hostile_inputs_gives_the_documented_outcomes() {
             .to_string();
         let parsed = Scenario::from_ron(&text, &name);
         match (expect.split_once(' '), expect.as_str(), parsed) {
-            (Some(("refused", field)), _, Err(PlanError::InvalidField { field: got, .. })) => {
+            (
+                Some(("refused", field)),
+                _,
+                Err(cgtc_planner::WorldError::InvalidField { field: got, .. }),
+            ) => {
                 assert_eq!(got, field, "{name}");
             }
             // Bounds that need the library (R) are checked when the planner is made.
             (Some(("refused", field)), _, Ok(s)) => {
                 match plan_with(PlannerKind::Search, s, lib.clone(), &name) {
-                    Err(PlanError::InvalidField { field: got, .. }) => {
+                    Err(PlanError::World(cgtc_planner::WorldError::InvalidField {
+                        field: got,
+                        ..
+                    })) => {
                         assert_eq!(got, field, "{name}")
                     }
                     other => panic!("{name}: expected refused {field}, got {other:?}"),
@@ -363,12 +370,20 @@ fn the_corpus_of_hostile_inputs_gives_the_documented_outcomes() {
             (_, "infeasible", Ok(s)) => {
                 let r = plan_with(PlannerKind::Search, s, lib.clone(), &name);
                 assert!(
-                    matches!(r, Err(PlanError::Infeasible { .. })),
+                    matches!(
+                        r,
+                        Err(PlanError::World(
+                            cgtc_planner::WorldError::Infeasible { .. }
+                        ))
+                    ),
                     "{name}: {r:?}"
                 );
             }
             (_, "infeasible", Err(e)) => {
-                assert!(matches!(e, PlanError::Infeasible { .. }), "{name}: {e}");
+                assert!(
+                    matches!(e, cgtc_planner::WorldError::Infeasible { .. }),
+                    "{name}: {e}"
+                );
             }
             (_, "reached", Ok(s)) => {
                 for kind in [PlannerKind::Search, PlannerKind::Step] {

@@ -117,9 +117,9 @@ fn geographic_headings_are_true_and_become_the_planes() {
     assert!(s.own_ship.x_east_m.abs() < 1e-6 && s.own_ship.y_north_m.abs() < 1e-6);
 }
 
-fn field_of(e: PlanError) -> String {
-    match e {
-        PlanError::InvalidField { field, .. } => field,
+fn field_of(e: impl Into<PlanError>) -> String {
+    match e.into() {
+        PlanError::World(cgtc_planner::WorldError::InvalidField { field, .. }) => field,
         other => panic!("expected a field error, got {other}"),
     }
 }
@@ -318,7 +318,9 @@ fn a_metric_plan_says_its_geojson_is_not_wgs84_and_the_antimeridian_is_refused()
         lon_deg: 179.999,
     });
     match plan_geojson(&plan, &geo, 600.0) {
-        Err(PlanError::Infeasible { message, .. }) => assert!(message.contains("antimeridian")),
+        Err(PlanError::World(cgtc_planner::WorldError::Infeasible { message, .. })) => {
+            assert!(message.contains("antimeridian"))
+        }
         other => panic!("{other:?}"),
     }
 }

@@ -8,7 +8,9 @@
 
 use std::collections::BTreeMap;
 
-use cgtc_planner::{plan_scenario, plan_search, MovingShip, Obstacle, Planner, Scenario, Status};
+use cgtc_planner::{
+    plan_scenario, plan_search, MovingShip, Obstacle, PlanContext, Scenario, Status,
+};
 use proptest::prelude::*;
 use proptest::strategy::ValueTree;
 use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
@@ -134,7 +136,7 @@ fn run_with(which: Which, label: &str, cases: usize, mut next: impl FnMut() -> S
         let planned_result = match which {
             Which::Step => plan_scenario(s.clone(), Some(l.clone()), label),
             Which::Search => {
-                Planner::new(s.clone(), l.clone(), label).and_then(|p| plan_search(&p))
+                PlanContext::new(s.clone(), l.clone(), label).and_then(|p| plan_search(&p))
             }
         };
         let plan = match planned_result {

@@ -92,7 +92,7 @@ fn the_cells_stitch_within_2_m_on_every_bundled_scenario() {
     let l = lib();
     for (name, _) in cgtc_planner::BUNDLED_SCENARIOS {
         let s = load(name);
-        let planner = cgtc_planner::Planner::new(s.clone(), l.clone(), name).expect("planner");
+        let planner = cgtc_planner::PlanContext::new(s.clone(), l.clone(), name).expect("planner");
         let step = plan_scenario(s, Some(l.clone()), name).expect("step rule");
         let search = cgtc_planner::plan_search(&planner).expect("search");
         for (which, plan) in [("step rule", step), ("search", search)] {

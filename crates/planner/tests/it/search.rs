@@ -3,14 +3,14 @@
 
 use cgtc_planner::TrackPoint;
 use cgtc_planner::{
-    plan_search, FailureReason, MovingShip, Obstacle, Planner, Scenario, SearchOutcome,
+    plan_search, FailureReason, MovingShip, Obstacle, PlanContext, Scenario, SearchOutcome,
     SearchPhase, SearchPlanner, Status, World,
 };
 
 use crate::{free, independent_check, lib};
 
 fn search(s: &Scenario) -> cgtc_planner::Plan {
-    let planner = Planner::new(s.clone(), lib(), "test").expect("planner");
+    let planner = PlanContext::new(s.clone(), lib(), "test").expect("planner");
     plan_search(&planner).expect("plan")
 }
 
@@ -93,7 +93,7 @@ fn a_fast_ship_between_two_samples_is_seen() {
 fn a_tiny_budget_is_told_apart_from_an_empty_lattice() {
     let mut s = cgtc_planner::bundled_scenario("multi-obstacle").expect("bundled");
     s.settings.search.max_expansions = 1;
-    let planner = Planner::new(s.clone(), lib(), "test").expect("planner");
+    let planner = PlanContext::new(s.clone(), lib(), "test").expect("planner");
     let (attempt, stats) = SearchPlanner::new(&planner).attempt();
     assert_eq!(stats.outcome, SearchOutcome::BudgetExceeded);
     assert_eq!(stats.expansions, 1);
@@ -292,16 +292,19 @@ fn a_start_inside_the_planning_margin_is_refused_and_one_just_outside_is_planned
         });
         s
     };
-    let e = Planner::new(with_gap(5.0), lib(), "test").expect_err("inside the margin");
+    let e = PlanContext::new(with_gap(5.0), lib(), "test").expect_err("inside the margin");
     let text = e.to_string();
     assert!(
         text.contains("obstacles[0] `astern`") && text.contains("5.0 m outside"),
         "{text}"
     );
     let s = with_gap(margin + 0.5);
-    let planner = Planner::new(s, lib(), "test").expect("outside the margin");
+    let planner = PlanContext::new(s, lib(), "test").expect("outside the margin");
     assert_eq!(plan_search(&planner).expect("plan").status, Status::Reached);
-    assert_eq!(planner.plan().expect("plan").status, Status::Reached);
+    assert_eq!(
+        planner.step_rule().plan().expect("plan").status,
+        Status::Reached
+    );
 }
 
 #[test]
@@ -311,8 +314,8 @@ fn the_step_rule_stops_at_its_time_budget() {
     let mut s = free(0.0, (0.0, 3_000_000.0));
     s.settings.max_steps = 10_000;
     s.settings.max_plan_time_ms = 1;
-    let planner = Planner::new(s.clone(), lib(), "test").expect("planner");
-    let attempt = planner.attempt(cgtc_planner::ALTERNATIVES[0]);
+    let planner = PlanContext::new(s.clone(), lib(), "test").expect("planner");
+    let attempt = planner.step_rule().attempt(cgtc_planner::ALTERNATIVES[0]);
     assert!(!attempt.arrived());
     let reason = attempt.reason();
     assert!(
@@ -384,7 +387,7 @@ fn a_plan_far_longer_than_the_bound_is_shortened_with_more_turns() {
     let s = Scenario::load(&root.join("static-0990.ron")).expect("scenario");
     let radius_m = cgtc_planner::bounds::full_rudder_turn_radius_m(&lib()).expect("radius");
     let ratio = |plan: &cgtc_planner::Plan| {
-        let p = Planner::new(s.clone(), lib(), "t").expect("planner");
+        let p = PlanContext::new(s.clone(), lib(), "t").expect("planner");
         let world: World = SearchPlanner::new(&p).world().clone();
         let end = plan
             .steps
@@ -393,8 +396,14 @@ fn a_plan_far_longer_than_the_bound_is_shortened_with_more_turns() {
             .expect("end");
         let own = &s.own_ship;
         let start = cgtc_cells::Pose::new(own.x_east_m, own.y_north_m, own.heading_deg);
-        let lb = cgtc_planner::bounds::lower_bound(&world, &start, &end.point(), radius_m)
-            .expect("bound");
+        let lb = cgtc_planner::bounds::lower_bound(
+            &world,
+            &start.point(),
+            start.heading_deg,
+            &end.point(),
+            radius_m,
+        )
+        .expect("bound");
         plan.summary.distance_m / lb.bound_m
     };
     let mut off = s.clone();
@@ -424,11 +433,11 @@ fn both_planners_count_every_cell_the_arrival_included_against_max_steps() {
         let run = |max_steps: usize| {
             let mut s = base.clone();
             s.settings.max_steps = max_steps;
-            let planner = Planner::new(s, lib(), "test").expect("planner");
+            let planner = PlanContext::new(s, lib(), "test").expect("planner");
             if planner_kind == "search" {
                 plan_search(&planner).expect("plan")
             } else {
-                planner.plan().expect("plan")
+                planner.step_rule().plan().expect("plan")
             }
         };
         let free_plan = run(200);
@@ -474,7 +483,7 @@ fn a_spent_budget_with_paths_cut_at_the_step_limit_names_the_limit() {
     }
     s.settings.max_steps = 10;
     s.settings.search.max_expansions = 300;
-    let planner = Planner::new(s, lib(), "test").expect("planner");
+    let planner = PlanContext::new(s, lib(), "test").expect("planner");
     let attempt = SearchPlanner::new(&planner).attempt().0;
     assert!(!attempt.arrived());
     let reason = attempt.reason();

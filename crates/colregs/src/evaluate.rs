@@ -1,0 +1,261 @@
+//! Judging a track against the duties toward every ship (rules 8 and 13–17).
+
+use super::*;
+
+/// Judges a track (samples `(t s absolute, x m, y m, heading deg, rudder deg)`, starting at
+/// t = 0 on a steady course at `own_speed_mps`) against the duties toward every ship.
+pub fn evaluate(
+    world: &World,
+    track: &[TrackPoint],
+    own_speed_mps: f64,
+    settings: &ColregsSettings,
+) -> Vec<EncounterReport> {
+    let Some(first) = track.first() else {
+        return Vec::new();
+    };
+    let start = first.point();
+    let psi0 = first.heading_deg;
+    let kinds: Vec<(EncounterKind, f64, f64)> = (0..world.ships().len())
+        .map(|j| classify(world, j, &start, psi0, own_speed_mps, settings))
+        .collect();
+    let mut out = Vec::new();
+    for (j, &(kind, dcpa0, tcpa0)) in kinds.iter().enumerate() {
+        let s = &world.ships()[j];
+        let sum = world.domain_sum_m(j);
+        // Exact closest approach on the track.
+        let (mut dmin, mut t_cpa, mut seg_cpa) = (f64::INFINITY, first.t_s, 0usize);
+        for (i, w) in track.windows(2).enumerate() {
+            let (d, t) = closest_approach(
+                &w[0].point(),
+                &w[1].point(),
+                w[0].t_s,
+                w[1].t_s,
+                &s.start,
+                &s.velocity,
+            );
+            if d < dmin {
+                (dmin, t_cpa, seg_cpa) = (d, t, i);
+            }
+        }
+        if track.len() == 1 {
+            dmin = (start - s.start).norm();
+        }
+        let mut violations = Vec::new();
+        if dmin < sum {
+            violations.push(Violation::DomainEntered {
+                distance_m: dmin,
+                required_m: sum,
+            });
+        }
+        // The first action before the closest approach, and its size.
+        let dev = |p: &TrackPoint| wrap_180_deg(p.heading_deg - psi0);
+        let before: Vec<&TrackPoint> = track.iter().filter(|p| p.t_s <= t_cpa).collect();
+        let first_i = before
+            .iter()
+            .position(|p| dev(p).abs() >= settings.detect_deg);
+        let (first_t, first_deg, first_range, first_tcpa, excused) = match first_i {
+            Some(i) => {
+                let sign = dev(before[i]).signum();
+                let size = before[i..]
+                    .iter()
+                    .map(|p| dev(p))
+                    .filter(|d| d.signum() == sign)
+                    .fold(0.0f64, |m, d| if d.abs() > m.abs() { d } else { m });
+                // The action began with the helm order: the first sample of the last rudder
+                // rising edge at or before sample i (a rudder of at least RUDDER_ORDER_DEG),
+                // or sample i itself when the rudder never rose.
+                // The track starts steady, so a helm order in its first sample rose there.
+                let begin = (0..=i)
+                    .rev()
+                    .find(|&k| {
+                        before[k].rudder_deg.abs() >= RUDDER_ORDER_DEG
+                            && (k == 0 || before[k - 1].rudder_deg.abs() < RUDDER_ORDER_DEG)
+                    })
+                    .map_or(before[i], |k| before[k]);
+                let t_begin = begin.t_s;
+                let here = begin.point();
+                let q = s.position_at(t_begin) - here;
+                let w = s.velocity - heading_unit(deg_to_rad(begin.heading_deg)) * own_speed_mps;
+                let excused = stand_on_excused(
+                    world,
+                    &kinds,
+                    j,
+                    &here,
+                    begin.heading_deg,
+                    own_speed_mps,
+                    t_begin,
+                    settings,
+                );
+                (Some(t_begin), Some(size), q.norm(), cpa(&q, &w).1, excused)
+            }
+            None => (None, None, f64::INFINITY, f64::INFINITY, false),
+        };
+        // How the ships passed.
+        let passed = {
+            let seg = &track[seg_cpa.min(track.len() - 1)];
+            let u = heading_unit(deg_to_rad(seg.heading_deg));
+            let own_at = {
+                // Own position at the closest approach, on its segment.
+                let a = &track[seg_cpa.min(track.len() - 1)];
+                let b = &track[(seg_cpa + 1).min(track.len() - 1)];
+                let f = if b.t_s > a.t_s {
+                    ((t_cpa - a.t_s) / (b.t_s - a.t_s)).clamp(0.0, 1.0)
+                } else {
+                    0.0
+                };
+                Point2::new(
+                    a.x_east_m + (b.x_east_m - a.x_east_m) * f,
+                    a.y_north_m + (b.y_north_m - a.y_north_m) * f,
+                )
+            };
+            let q = s.position_at(t_cpa) - own_at;
+            let stbd = Vector2::new(u.y, -u.x);
+            let side = if q.dot(&stbd) > 0.0 {
+                Passed::Starboard
+            } else {
+                Passed::Port
+            };
+            match kind {
+                EncounterKind::CrossingGiveWay | EncounterKind::CrossingStandOn => {
+                    crossing_of_course_line(track, s.start, s.velocity).unwrap_or(side)
+                }
+                _ => side,
+            }
+        };
+        let action_distance = settings.action_distance_ratio * sum;
+        let permitted = settings.action_permitted_ratio * sum;
+        let extremis = settings.in_extremis_ratio * sum;
+        match kind.role() {
+            Role::GiveWay => match (first_t, first_deg) {
+                (None, _) | (_, None) => {
+                    if dmin < settings.action_distance_ratio * sum {
+                        violations.push(Violation::NoAction);
+                    }
+                }
+                (Some(_), Some(size)) => {
+                    let at_once = first_t.is_some_and(|t| {
+                        t <= first.t_s + settings.immediate_action_s
+                            && in_action_window(
+                                world,
+                                j,
+                                &start,
+                                psi0,
+                                own_speed_mps,
+                                first.t_s,
+                                settings,
+                            )
+                    });
+                    if first_range < action_distance
+                        && first_tcpa < settings.action_tcpa_s
+                        && !at_once
+                    {
+                        violations.push(Violation::LateAction {
+                            range_m: first_range,
+                            action_distance_m: action_distance,
+                        });
+                    }
+                    if size.abs() < settings.min_alteration_deg - ALTERATION_TOLERANCE_DEG {
+                        violations.push(Violation::NotSubstantial {
+                            alteration_deg: size,
+                        });
+                    }
+                    if kind.starboard_required() && size < 0.0 {
+                        violations.push(Violation::PortTurn {
+                            alteration_deg: size,
+                        });
+                    }
+                }
+            },
+            Role::StandOn => {
+                if let (Some(_), Some(size)) = (first_t, first_deg) {
+                    // A duty to another ship at that time excuses the alteration.
+                    if first_range > permitted && first_tcpa > settings.permitted_tcpa_s && !excused
+                    {
+                        violations.push(Violation::StandOnActedEarly {
+                            range_m: first_range,
+                            permitted_m: permitted,
+                        });
+                    }
+                    if kind == EncounterKind::CrossingStandOn
+                        && size < 0.0
+                        && first_range > extremis
+                        && !excused
+                    {
+                        violations.push(Violation::PortTurnForPortShip);
+                    }
+                }
+            }
+            Role::None => {}
+        }
+        match (kind, passed) {
+            (EncounterKind::CrossingGiveWay, Passed::Ahead) => {
+                violations.push(Violation::CrossedAhead)
+            }
+            (EncounterKind::HeadOn, Passed::Starboard) => {
+                violations.push(Violation::StarboardToStarboard)
+            }
+            _ => {}
+        }
+        out.push(EncounterReport {
+            ship: j,
+            kind,
+            role: kind.role(),
+            initial_dcpa_m: dcpa0,
+            initial_tcpa_s: tcpa0,
+            first_action_t_s: first_t,
+            first_action_deg: first_deg,
+            min_distance_m: dmin,
+            passed: Some(passed),
+            compliant: violations.is_empty(),
+            violations,
+        });
+    }
+    out
+}
+
+/// True when ship `j` is inside the give-way ship's action window — range below the action
+/// distance and time to the closest approach below the action TCPA — seen from the own ship at
+/// `p` on `heading_deg` at `t_s`: an action begun there is late unless the encounter began there
+/// and the action comes at once ([`ColregsSettings::immediate_action_s`]).
+pub fn in_action_window(
+    world: &World,
+    j: usize,
+    p: &Point2<f64>,
+    heading_deg: f64,
+    own_speed_mps: f64,
+    t_s: f64,
+    settings: &ColregsSettings,
+) -> bool {
+    let (range, tcpa) = range_and_tcpa(world, j, p, heading_deg, own_speed_mps, t_s);
+    range < settings.action_distance_ratio * world.domain_sum_m(j) && tcpa < settings.action_tcpa_s
+}
+
+/// Where the own track first crosses the course line of a ship (`start`, `velocity`): ahead of
+/// it or astern. `None` if it never does.
+pub fn crossing_of_course_line(
+    track: &[TrackPoint],
+    start: Point2<f64>,
+    velocity: Vector2<f64>,
+) -> Option<Passed> {
+    let speed = velocity.norm();
+    if speed <= 0.0 {
+        return None;
+    }
+    let v = velocity / speed;
+    let rel = |p: &TrackPoint| p.point() - (start + velocity * p.t_s);
+    let cross = |r: &Vector2<f64>| v.x * r.y - v.y * r.x;
+    for w in track.windows(2) {
+        let (r0, r1) = (rel(&w[0]), rel(&w[1]));
+        let (c0, c1) = (cross(&r0), cross(&r1));
+        if c0 == 0.0 || c0.signum() != c1.signum() {
+            let f = if c0 == c1 { 0.0 } else { c0 / (c0 - c1) };
+            let along = (r0 + (r1 - r0) * f).dot(&v);
+            return Some(if along > 0.0 {
+                Passed::Ahead
+            } else {
+                Passed::Astern
+            });
+        }
+    }
+    None
+}

@@ -1,0 +1,192 @@
+//! What the rule evaluator reports: encounter kinds, roles, passing sides, violations, and one
+//! report per ship.
+
+use super::*;
+
+/// The kind of an encounter.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+#[non_exhaustive]
+pub enum EncounterKind {
+    /// No risk of collision on the courses at t = 0.
+    NoRisk,
+    /// Reciprocal courses (rule 14).
+    HeadOn,
+    /// The other ship on the own starboard side (rule 15): the own ship gives way.
+    CrossingGiveWay,
+    /// The other ship on the own port side (rule 15, 17): the own ship stands on.
+    CrossingStandOn,
+    /// The own ship overtakes (rule 13): it gives way.
+    Overtaking,
+    /// The own ship is being overtaken (rule 13, 17): it stands on.
+    Overtaken,
+    /// A risk that none of the sectors fits: the own ship keeps out of the way on either side.
+    Ambiguous,
+}
+
+/// The own ship's duty.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Role {
+    /// No duty.
+    None,
+    /// Keep out of the way.
+    GiveWay,
+    /// Keep course and speed.
+    StandOn,
+}
+
+impl EncounterKind {
+    /// The own ship's role in this kind.
+    pub fn role(self) -> Role {
+        match self {
+            EncounterKind::NoRisk => Role::None,
+            EncounterKind::HeadOn
+            | EncounterKind::CrossingGiveWay
+            | EncounterKind::Overtaking
+            | EncounterKind::Ambiguous => Role::GiveWay,
+            EncounterKind::CrossingStandOn | EncounterKind::Overtaken => Role::StandOn,
+        }
+    }
+    /// True when the first action must be to starboard.
+    pub fn starboard_required(self) -> bool {
+        matches!(self, EncounterKind::HeadOn | EncounterKind::CrossingGiveWay)
+    }
+}
+
+/// How the own ship passed the other.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+#[non_exhaustive]
+pub enum Passed {
+    /// The other ship passed on the own port side.
+    Port,
+    /// The other ship passed on the own starboard side.
+    Starboard,
+    /// The own ship crossed the other's course line ahead of it.
+    Ahead,
+    /// The own ship crossed the other's course line astern of it.
+    Astern,
+}
+
+/// A rule the track broke.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", tag = "rule")]
+#[non_exhaustive]
+pub enum Violation {
+    /// The distance fell below the domain sum (rule 8(d), and safety).
+    DomainEntered {
+        /// Smallest distance (m).
+        distance_m: f64,
+        /// Domain sum (m).
+        required_m: f64,
+    },
+    /// A give-way ship that never acted.
+    NoAction,
+    /// The first action began inside the action distance and the action TCPA (rules 8, 16).
+    LateAction {
+        /// Range when it began (m).
+        range_m: f64,
+        /// The action distance (m).
+        action_distance_m: f64,
+    },
+    /// The first alteration was smaller than readily apparent (rule 8(b)).
+    NotSubstantial {
+        /// Its size (deg).
+        alteration_deg: f64,
+    },
+    /// A first alteration to port where starboard is required (rules 14, 15).
+    PortTurn {
+        /// Its size (deg, negative).
+        alteration_deg: f64,
+    },
+    /// A crossing give-way ship crossed ahead of the other (rule 15).
+    CrossedAhead,
+    /// Head-on ships passed starboard to starboard (rule 14).
+    StarboardToStarboard,
+    /// The stand-on ship altered before action was permitted (rule 17(a)).
+    StandOnActedEarly {
+        /// Range when it altered (m).
+        range_m: f64,
+        /// The action-permitted distance (m).
+        permitted_m: f64,
+    },
+    /// The stand-on ship altered to port for a ship on its port side (rule 17(c)).
+    PortTurnForPortShip,
+}
+
+impl fmt::Display for Violation {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Violation::DomainEntered {
+                distance_m,
+                required_m,
+            } => write!(
+                f,
+                "rule 8(d): came within {distance_m:.0} m, the domains need {required_m:.0} m"
+            ),
+            Violation::NoAction => write!(f, "rule 16: the give-way ship took no action"),
+            Violation::LateAction {
+                range_m,
+                action_distance_m,
+            } => write!(
+                f,
+                "rules 8/16: first action at {range_m:.0} m, inside the action distance {action_distance_m:.0} m and the action TCPA"
+            ),
+            Violation::NotSubstantial { alteration_deg } => write!(
+                f,
+                "rule 8(b): first alteration {alteration_deg:+.1}° is not readily apparent"
+            ),
+            Violation::PortTurn { alteration_deg } => write!(
+                f,
+                "rules 14/15: first alteration {alteration_deg:+.1}° to port, starboard required"
+            ),
+            Violation::CrossedAhead => write!(f, "rule 15: crossed ahead of the give-way target"),
+            Violation::StarboardToStarboard => {
+                write!(f, "rule 14: passed starboard to starboard")
+            }
+            Violation::StandOnActedEarly {
+                range_m,
+                permitted_m,
+            } => write!(
+                f,
+                "rule 17(a): the stand-on ship altered at {range_m:.0} m, before action is permitted ({permitted_m:.0} m or the permitted TCPA)"
+            ),
+            Violation::PortTurnForPortShip => write!(
+                f,
+                "rule 17(c): altered to port for a ship on the own port side"
+            ),
+        }
+    }
+}
+
+/// One encounter as judged on a track.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[non_exhaustive]
+pub struct EncounterReport {
+    /// Index into the scenario's ships.
+    pub ship: usize,
+    /// Kind at t = 0.
+    #[serde(rename = "type")]
+    pub kind: EncounterKind,
+    /// The own ship's role.
+    pub role: Role,
+    /// Closest approach on the courses at t = 0 (m) and its time (s).
+    pub initial_dcpa_m: f64,
+    /// Time of that closest approach (s).
+    pub initial_tcpa_s: f64,
+    /// When the own ship's first action began (s); `None` if it did not act before the
+    /// closest approach.
+    pub first_action_t_s: Option<f64>,
+    /// Its size: the largest heading deviation from the start heading on the same side before
+    /// the closest approach (deg, + starboard).
+    pub first_action_deg: Option<f64>,
+    /// Smallest distance between the ships on the track (m).
+    pub min_distance_m: f64,
+    /// How the ships passed.
+    pub passed: Option<Passed>,
+    /// No violation.
+    pub compliant: bool,
+    /// The rules broken.
+    pub violations: Vec<Violation>,
+}

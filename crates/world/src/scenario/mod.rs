@@ -1,0 +1,387 @@
+//! The scenario format (RON): own ship, destination, static obstacles, moving ships, settings.
+//! Documented in `docs/scenario-format.md`; loading validates everything and names the field.
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::WorldError;
+use crate::settings::{PlannerSettings, MAX_SHIP_SPEED_LIMIT_MPS};
+
+mod geo;
+
+/// A planning problem.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scenario {
+    /// Short name.
+    pub name: String,
+    /// What the scenario shows.
+    #[serde(default)]
+    pub description: String,
+    /// The geographic origin of the east-north plane (WGS84). With one, positions may be given
+    /// in latitude/longitude (they are converted when the scenario is read, so a `Scenario` is
+    /// always metric) and outputs such as GeoJSON are written in WGS84. See [`crate::GeoFrame`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub origin: Option<crate::geo::LatLon>,
+    /// The own ship.
+    pub own_ship: OwnShip,
+    /// Where to go.
+    pub destination: Destination,
+    /// Static obstacles (circles to keep out of).
+    #[serde(default)]
+    pub obstacles: Vec<Obstacle>,
+    /// Other ships on constant course and speed.
+    #[serde(default)]
+    pub ships: Vec<MovingShip>,
+    /// Planner settings.
+    #[serde(default)]
+    pub settings: PlannerSettings,
+}
+
+/// The own ship at the start.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OwnShip {
+    /// Bundled vessel name or vessel file.
+    pub vessel: String,
+    /// Start east (m).
+    pub x_east_m: f64,
+    /// Start north (m).
+    pub y_north_m: f64,
+    /// Start heading, clockwise from north (deg).
+    pub heading_deg: f64,
+    /// Speed (m/s); must be the cell library's speed. Omitted: the library's speed.
+    #[serde(default)]
+    pub speed_mps: Option<f64>,
+    /// Ship-domain radius (m); the circle grid radius of the library by default.
+    #[serde(default)]
+    pub domain_radius_m: Option<f64>,
+}
+
+/// The destination.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Destination {
+    /// East (m).
+    pub x_east_m: f64,
+    /// North (m).
+    pub y_north_m: f64,
+    /// The plan has arrived when the track passes within this distance (m).
+    pub arrival_tolerance_m: f64,
+}
+
+/// A static obstacle: a circle the track must keep out of (by the clearance).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Obstacle {
+    /// Name for reports.
+    #[serde(default)]
+    pub name: String,
+    /// Centre east (m).
+    pub x_east_m: f64,
+    /// Centre north (m).
+    pub y_north_m: f64,
+    /// Radius (m).
+    pub radius_m: f64,
+}
+
+/// Another ship on a constant course and speed.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MovingShip {
+    /// Name for reports.
+    #[serde(default)]
+    pub name: String,
+    /// Position east at t = 0 (m).
+    pub x_east_m: f64,
+    /// Position north at t = 0 (m).
+    pub y_north_m: f64,
+    /// Course, clockwise from north (deg).
+    pub course_deg: f64,
+    /// Speed (m/s).
+    pub speed_mps: f64,
+    /// Ship-domain radius (m).
+    pub domain_radius_m: f64,
+}
+
+/// Largest coordinate magnitude accepted (m): 10 000 km, a quarter of the Earth's circumference.
+/// A flat-water local planner has no business beyond it, and the bound keeps grid indices and
+/// time sums far from overflow.
+pub const MAX_COORDINATE_M: f64 = 1.0e7;
+
+struct Check<'a> {
+    origin: &'a str,
+}
+
+impl Check<'_> {
+    fn err(&self, field: String, value: f64, requirement: &str) -> WorldError {
+        WorldError::InvalidField {
+            origin: self.origin.to_string(),
+            field,
+            value,
+            requirement: requirement.to_string(),
+        }
+    }
+    fn finite(&self, field: String, v: f64) -> Result<(), WorldError> {
+        if v.is_finite() {
+            Ok(())
+        } else {
+            Err(self.err(field, v, "must be a finite number"))
+        }
+    }
+    fn coordinate(&self, field: String, v: f64) -> Result<(), WorldError> {
+        self.finite(field.clone(), v)?;
+        if v.abs() <= MAX_COORDINATE_M {
+            Ok(())
+        } else {
+            Err(self.err(field, v, "must be within ±10 000 km (1e7 m) of the origin"))
+        }
+    }
+    fn positive(&self, field: String, v: f64) -> Result<(), WorldError> {
+        self.finite(field.clone(), v)?;
+        if v > 0.0 {
+            Ok(())
+        } else {
+            Err(self.err(field, v, "must be positive"))
+        }
+    }
+    fn non_negative(&self, field: String, v: f64) -> Result<(), WorldError> {
+        self.finite(field.clone(), v)?;
+        if v >= 0.0 {
+            Ok(())
+        } else {
+            Err(self.err(field, v, "must not be negative"))
+        }
+    }
+}
+
+impl Scenario {
+    /// Parses and validates a scenario; `origin` names it in errors.
+    pub fn from_ron(text: &str, origin: &str) -> Result<Scenario, WorldError> {
+        let s: geo::RawScenario = ron::from_str(text).map_err(|e| {
+            // RON's words for a bare value where an option is declared do not say what to write.
+            let hint = if e.to_string().contains("Expected option") {
+                " (this field is optional: write Some(value), e.g. Some(600.0), or None)"
+            } else {
+                ""
+            };
+            WorldError::Parse {
+                origin: origin.to_string(),
+                source: Box::new(e),
+                hint,
+            }
+        })?;
+        s.finish(origin)
+    }
+
+    /// Parses and validates a scenario written as JSON (the same fields as the RON format; what
+    /// the Python package passes); `origin` names it in errors.
+    pub fn from_json(text: &str, origin: &str) -> Result<Scenario, WorldError> {
+        let s: geo::RawScenario = serde_json::from_str(text).map_err(|e| WorldError::Json {
+            origin: origin.to_string(),
+            source: std::sync::Arc::new(e),
+        })?;
+        s.finish(origin)
+    }
+
+    /// The scenario as JSON (the same fields as the RON format, positions in metres).
+    pub fn to_json(&self) -> String {
+        serde_json::to_string(self).unwrap_or_default()
+    }
+
+    /// Reads a scenario file.
+    pub fn load(path: &std::path::Path) -> Result<Scenario, WorldError> {
+        let origin = path.display().to_string();
+        let text = cgtc_mmg::read_text_file(path, cgtc_mmg::MAX_INPUT_FILE_BYTES)
+            .map_err(cgtc_mmg::MmgError::from)?;
+        Self::from_ron(&text, &origin)
+    }
+
+    /// The scenario as pretty RON.
+    pub fn to_ron(&self) -> String {
+        let config = ron::ser::PrettyConfig::new().struct_names(true);
+        ron::ser::to_string_pretty(self, config).unwrap_or_default()
+    }
+
+    /// Field-by-field checks, then the geometric consistency checks that need no cell library.
+    pub fn validate(&self, origin: &str) -> Result<(), WorldError> {
+        // Bounds on what a scenario may hold (docs/scenario-format.md says what each protects):
+        // angles beyond ten turns are typing mistakes whose normalisation loses all precision
+        // (45·2³¹° reads as 315°, 1e14° has no fractional degrees left); the counts bound
+        // memory and the per-cell safety checks.
+        const MAX_ANGLE_DEG: f64 = 3600.0;
+        const MAX_OBSTACLES: usize = 10_000;
+        const MAX_SHIPS: usize = 1_000;
+        let c = Check { origin };
+        let angle = |field: &str, v: f64| -> Result<(), WorldError> {
+            c.finite(field.to_string(), v)?;
+            if v.abs() <= MAX_ANGLE_DEG {
+                Ok(())
+            } else {
+                Err(c.err(field.to_string(), v, "must be within ±3600° (ten turns)"))
+            }
+        };
+        for (field, n, max) in [
+            ("obstacles", self.obstacles.len(), MAX_OBSTACLES),
+            ("ships", self.ships.len(), MAX_SHIPS),
+        ] {
+            if n > max {
+                return Err(c.err(
+                    field.to_string(),
+                    n as f64,
+                    &format!("too many: at most {max}"),
+                ));
+            }
+        }
+        angle("own_ship.heading_deg", self.own_ship.heading_deg)?;
+        for (i, sh) in self.ships.iter().enumerate() {
+            angle(&format!("ships[{i}].course_deg"), sh.course_deg)?;
+        }
+        let o = &self.own_ship;
+        c.coordinate("own_ship.x_east_m".into(), o.x_east_m)?;
+        c.coordinate("own_ship.y_north_m".into(), o.y_north_m)?;
+        c.finite("own_ship.heading_deg".into(), o.heading_deg)?;
+        if let Some(v) = o.speed_mps {
+            c.positive("own_ship.speed_mps".into(), v)?;
+        }
+        if let Some(r) = o.domain_radius_m {
+            c.positive("own_ship.domain_radius_m".into(), r)?;
+        }
+        let d = &self.destination;
+        c.coordinate("destination.x_east_m".into(), d.x_east_m)?;
+        c.coordinate("destination.y_north_m".into(), d.y_north_m)?;
+        c.positive(
+            "destination.arrival_tolerance_m".into(),
+            d.arrival_tolerance_m,
+        )?;
+        for (i, ob) in self.obstacles.iter().enumerate() {
+            c.coordinate(format!("obstacles[{i}].x_east_m"), ob.x_east_m)?;
+            c.coordinate(format!("obstacles[{i}].y_north_m"), ob.y_north_m)?;
+            c.positive(format!("obstacles[{i}].radius_m"), ob.radius_m)?;
+            c.coordinate(format!("obstacles[{i}].radius_m"), ob.radius_m)?;
+        }
+        for (i, sh) in self.ships.iter().enumerate() {
+            c.coordinate(format!("ships[{i}].x_east_m"), sh.x_east_m)?;
+            c.coordinate(format!("ships[{i}].y_north_m"), sh.y_north_m)?;
+            c.finite(format!("ships[{i}].course_deg"), sh.course_deg)?;
+            c.non_negative(format!("ships[{i}].speed_mps"), sh.speed_mps)?;
+            if sh.speed_mps > self.settings.max_ship_speed_mps {
+                return Err(c.err(
+                    format!("ships[{i}].speed_mps"),
+                    sh.speed_mps,
+                    &format!(
+                        "must be at most settings.max_ship_speed_mps ({} m/s; a value in knots or km/h by mistake?); raise that setting for a faster craft",
+                        self.settings.max_ship_speed_mps
+                    ),
+                ));
+            }
+            c.positive(format!("ships[{i}].domain_radius_m"), sh.domain_radius_m)?;
+            c.coordinate(format!("ships[{i}].domain_radius_m"), sh.domain_radius_m)?;
+        }
+        let st = &self.settings;
+        c.non_negative("settings.clearance_m".into(), st.clearance_m)?;
+        c.non_negative(
+            "settings.steering_threshold_deg".into(),
+            st.steering_threshold_deg,
+        )?;
+        c.non_negative("settings.turn_penalty_ratio".into(), st.turn_penalty_ratio)?;
+        if st.turn_penalty_ratio > 1000.0 {
+            return Err(c.err(
+                "settings.turn_penalty_ratio".into(),
+                st.turn_penalty_ratio,
+                "must be at most 1000 (a turn worth more than 1000 cell radii of distance)",
+            ));
+        }
+        if !(st.max_ship_speed_mps > 0.0 && st.max_ship_speed_mps <= MAX_SHIP_SPEED_LIMIT_MPS) {
+            return Err(c.err(
+                "settings.max_ship_speed_mps".into(),
+                st.max_ship_speed_mps,
+                &format!("must be above 0 and at most {MAX_SHIP_SPEED_LIMIT_MPS} m/s"),
+            ));
+        }
+        if st.max_plan_time_ms == 0 || st.max_plan_time_ms > 3_600_000 {
+            return Err(c.err(
+                "settings.max_plan_time_ms".into(),
+                st.max_plan_time_ms as f64,
+                "must be between 1 and 3600000 (one hour)",
+            ));
+        }
+        if st.max_steps == 0 || st.max_steps > 100_000 {
+            return Err(c.err(
+                "settings.max_steps".into(),
+                st.max_steps as f64,
+                "must be between 1 and 100000",
+            ));
+        }
+        for check in [st.search.check(), st.colregs.check()] {
+            if let Err((field, value, requirement)) = check {
+                return Err(c.err(field, value, &requirement));
+            }
+        }
+        let infeasible = |message: String| WorldError::Infeasible {
+            origin: origin.to_string(),
+            message,
+        };
+        let label = |name: &str, i: usize, what: &str| {
+            if name.is_empty() {
+                format!("{what}[{i}]")
+            } else {
+                format!("{what}[{i}] `{name}`")
+            }
+        };
+        let to_go = (d.x_east_m - o.x_east_m).hypot(d.y_north_m - o.y_north_m);
+        if to_go <= d.arrival_tolerance_m {
+            return Err(infeasible(format!(
+                "the start is already within the arrival tolerance of the destination ({to_go:.1} m ≤ {} m): nothing to plan",
+                d.arrival_tolerance_m
+            )));
+        }
+        for (i, ob) in self.obstacles.iter().enumerate() {
+            let keep = ob.radius_m + st.clearance_m;
+            let ds =
+                ((o.x_east_m - ob.x_east_m).powi(2) + (o.y_north_m - ob.y_north_m).powi(2)).sqrt();
+            if ds < keep {
+                return Err(infeasible(format!(
+                    "the start ({}, {}) is inside {} (centre ({}, {}), radius {} m + clearance {} m): distance {ds:.1} m",
+                    o.x_east_m, o.y_north_m, label(&ob.name, i, "obstacles"), ob.x_east_m, ob.y_north_m, ob.radius_m, st.clearance_m
+                )));
+            }
+            let dd =
+                ((d.x_east_m - ob.x_east_m).powi(2) + (d.y_north_m - ob.y_north_m).powi(2)).sqrt();
+            if dd < keep {
+                return Err(infeasible(format!(
+                    "the destination ({}, {}) is inside {} (radius {} m + clearance {} m): distance {dd:.1} m",
+                    d.x_east_m, d.y_north_m, label(&ob.name, i, "obstacles"), ob.radius_m, st.clearance_m
+                )));
+            }
+        }
+        let grown: Vec<crate::sight::Circle> = self
+            .obstacles
+            .iter()
+            .map(|ob| crate::sight::Circle {
+                center: nalgebra::Point2::new(ob.x_east_m, ob.y_north_m),
+                radius_m: ob.radius_m + st.clearance_m,
+            })
+            .collect();
+        if let Some(group) = crate::walls::walling_group(
+            &nalgebra::Point2::new(o.x_east_m, o.y_north_m),
+            &nalgebra::Point2::new(d.x_east_m, d.y_north_m),
+            d.arrival_tolerance_m,
+            &grown,
+        ) {
+            let names: Vec<String> = group
+                .iter()
+                .take(6)
+                .map(|&i| label(&self.obstacles[i].name, i, "obstacles"))
+                .collect();
+            let more = group.len().saturating_sub(names.len());
+            return Err(infeasible(format!(
+                "the destination cannot be reached: {} overlapping obstacles ({}{}), grown by the clearance {} m, wall it off from the start",
+                group.len(),
+                names.join(", "),
+                if more > 0 { format!(" and {more} more") } else { String::new() },
+                st.clearance_m
+            )));
+        }
+        Ok(())
+    }
+}
