@@ -571,8 +571,96 @@ pub fn cycles(root: &Path) -> Result<Vec<Cycle>> {
     Ok(out)
 }
 
-/// `cargo xtask layers`: prints every cycle; fails if there is one.
+/// The crates that must never depend on others, directly or through a third (normal
+/// dependencies, as `cargo tree -e normal` shows them): one crate per idea, so that a user who
+/// takes the world or the judge does not compile a cell library or a planner.
+pub const FORBIDDEN: &[(&str, &[&str])] = &[
+    (
+        "cgtc-mmg",
+        &["cgtc-cells", "cgtc-world", "cgtc-colregs", "cgtc-planner"],
+    ),
+    (
+        "cgtc-cells",
+        &["cgtc-world", "cgtc-colregs", "cgtc-planner"],
+    ),
+    (
+        "cgtc-world",
+        &["cgtc-cells", "cgtc-colregs", "cgtc-planner"],
+    ),
+    ("cgtc-colregs", &["cgtc-cells", "cgtc-planner"]),
+    ("cgtc-planner", &["cgtc-experiments"]),
+];
+
+/// Each workspace crate's `cgtc-*` normal dependencies, from its `Cargo.toml`'s
+/// `[dependencies]` table.
+fn crate_dependencies(root: &Path) -> Result<BTreeMap<String, BTreeSet<String>>> {
+    let mut out = BTreeMap::new();
+    let mut dirs: Vec<PathBuf> = std::fs::read_dir(root.join("crates"))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.join("Cargo.toml").is_file())
+        .collect();
+    dirs.sort();
+    for d in dirs {
+        let text = std::fs::read_to_string(d.join("Cargo.toml"))?;
+        let mut name = None;
+        let mut deps = BTreeSet::new();
+        let mut section = String::new();
+        for line in text.lines().map(str::trim) {
+            if line.starts_with('[') {
+                section = line.to_string();
+            } else if section == "[package]" && line.starts_with("name") {
+                name = line.split('"').nth(1).map(str::to_string);
+            } else if section == "[dependencies]" && line.starts_with("cgtc-") {
+                if let Some(dep) = line.split(['.', ' ', '=']).next() {
+                    deps.insert(dep.to_string());
+                }
+            }
+        }
+        if let Some(n) = name {
+            out.insert(n, deps);
+        }
+    }
+    Ok(out)
+}
+
+/// Every forbidden dependency, direct or transitive: `(crate, forbidden, path)`.
+pub fn forbidden_dependencies(root: &Path) -> Result<Vec<(String, String, Vec<String>)>> {
+    let deps = crate_dependencies(root)?;
+    let mut found = Vec::new();
+    for (krate, banned) in FORBIDDEN {
+        // Breadth first from the crate, keeping the path.
+        let mut prev: BTreeMap<String, String> = BTreeMap::new();
+        let mut queue = std::collections::VecDeque::from([krate.to_string()]);
+        let mut seen = BTreeSet::from([krate.to_string()]);
+        while let Some(c) = queue.pop_front() {
+            for d in deps.get(&c).into_iter().flatten() {
+                if seen.insert(d.clone()) {
+                    prev.insert(d.clone(), c.clone());
+                    queue.push_back(d.clone());
+                }
+            }
+        }
+        for b in banned.iter() {
+            if seen.contains(*b) {
+                let mut path = vec![b.to_string()];
+                while let Some(p) = prev.get(path.last().map(String::as_str).unwrap_or("")) {
+                    path.push(p.clone());
+                }
+                path.reverse();
+                found.push((krate.to_string(), b.to_string(), path));
+            }
+        }
+    }
+    Ok(found)
+}
+
+/// `cargo xtask layers`: prints every cycle and every forbidden crate dependency; fails if
+/// there is one.
 pub fn run(root: &Path) -> Result<()> {
+    let banned = forbidden_dependencies(root)?;
+    for (k, b, path) in &banned {
+        eprintln!("{k} must not depend on {b}, but does: {}", path.join(" → "));
+    }
     let found = cycles(root)?;
     for c in &found {
         eprintln!(
@@ -589,9 +677,11 @@ pub fn run(root: &Path) -> Result<()> {
             eprintln!("    (the tangle holds {})", c.tangle.join(", "));
         }
     }
-    if found.is_empty() {
-        eprintln!("layers: no module imports another in a circle, in any crate");
+    if found.is_empty() && banned.is_empty() {
+        eprintln!("layers: no module imports another in a circle, in any crate; no crate depends on one it must not");
         Ok(())
+    } else if found.is_empty() {
+        anyhow::bail!("{} forbidden crate dependencies", banned.len())
     } else {
         anyhow::bail!(
             "{} module cycle(s): move the shared part down into a module both can import",
@@ -715,6 +805,18 @@ mod tests {
         assert_eq!(c.len(), 1);
         assert_eq!(c[0].modules, ["a", "b", "c"]);
         assert_eq!(c[0].witnesses.len(), 3);
+    }
+
+    /// The workspace's crates keep to their layers (`FORBIDDEN`).
+    #[test]
+    fn no_crate_of_the_workspace_depends_on_one_it_must_not() {
+        let found = forbidden_dependencies(&crate::root()).expect("the manifests can be read");
+        assert!(found.is_empty(), "{found:?}");
+        // The check sees what it must: the planner does depend on the world and the cells.
+        let deps = crate_dependencies(&crate::root()).expect("manifests");
+        assert!(deps["cgtc-planner"].contains("cgtc-world"));
+        assert!(deps["cgtc-planner"].contains("cgtc-cells"));
+        assert!(deps["cgtc-colregs"].contains("cgtc-world"));
     }
 
     /// The workspace itself: no crate's modules import each other in a circle.

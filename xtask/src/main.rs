@@ -21,7 +21,8 @@
 //!   the paper's Fig. 13 points and write `crates/mmg/vessels/paper-usv.ron` and the
 //!   generated section of `docs/vessels.md`; with `--check`, fail if either committed text
 //!   differs (see [`identify`]).
-//! - `layers`: fail if the modules of any crate import each other in a circle (see [`layers`];
+//! - `layers`: fail if the modules of any crate import each other in a circle, or a crate depends
+//!   on one it must stay below (see [`layers`];
 //!   the test `no_module_of_the_workspace_imports_in_a_circle` runs the same check).
 //! - `ci`: format check, clippy with warnings as errors, the library check, and the tests with
 //!   insta in check mode.

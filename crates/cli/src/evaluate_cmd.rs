@@ -198,6 +198,9 @@ pub fn run(args: EvaluateArgs) -> Result<ExitCode> {
     let with_duty = count(&|l| l["status"] == "reached" && l["has_duty"] == true);
     let compliant =
         count(&|l| l["status"] == "reached" && l["has_duty"] == true && l["compliant"] == true);
+    let passage_ok = count(&|l| {
+        l["status"] == "reached" && l["has_duty"] == true && l["passage_compliant"] == true
+    });
     let mut times: Vec<u128> = lines
         .iter()
         .filter_map(|l| l["plan_us"].as_u64().map(u128::from))
@@ -213,6 +216,29 @@ pub fn run(args: EvaluateArgs) -> Result<ExitCode> {
         percentile(&times, 0.99),
         times.last().copied().unwrap_or(0),
     ));
+    if with_duty > 0 {
+        let mut by_duty: std::collections::BTreeMap<String, usize> = Default::default();
+        for l in lines.iter().filter(|l| l["status"] == "reached") {
+            let mut seen = std::collections::BTreeSet::new();
+            for f in l["passage_failed"].as_array().into_iter().flatten() {
+                if let Some(d) = f.as_str().and_then(|f| f.split(' ').nth(1)) {
+                    seen.insert(d.to_string());
+                }
+            }
+            for d in seen {
+                *by_duty.entry(d).or_default() += 1;
+            }
+        }
+        crate::write::err_line(&format!(
+            "whole passage (cgtc_colregs::judge_passage, planned track): compliant {passage_ok}/{with_duty} ({:.1} %); plans failing each duty: {}",
+            pct(passage_ok, with_duty),
+            by_duty
+                .iter()
+                .map(|(d, n)| format!("{d} {n}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ));
+    }
     if let Some(line) = ratio_summary(&lines, turn_radius_m) {
         crate::write::err_line(&line);
     }
@@ -484,6 +510,23 @@ fn evaluate_one(path: &Path, kind: PlannerKind, libraries: &Libraries, no_timing
     // nothing judged).
     let enc = plan.audit.as_ref().map_or(&[][..], |a| &a.encounters[..]);
     let has_duty = enc.iter().any(|e| e.role != Role::None);
+    // The whole passage, judged on the planned track (the audit keeps its own track to itself).
+    let passage = if reached {
+        let track: Vec<TrackPoint> = plan
+            .steps
+            .iter()
+            .flat_map(|s| s.track.iter().copied())
+            .collect();
+        let world = World::new(&scenario, domain, library.settings().radius_m);
+        cgtc_planner::colregs::judge_passage(
+            &world,
+            &track,
+            library.speed_mps(),
+            &scenario.settings.colregs,
+        )
+    } else {
+        Vec::new()
+    };
     let s = &plan.summary;
     let min = |v: &[f64]| v.iter().copied().fold(f64::INFINITY, f64::min);
     let fin = |v: f64| if v.is_finite() { json!(v) } else { Value::Null };
@@ -499,6 +542,8 @@ fn evaluate_one(path: &Path, kind: PlannerKind, libraries: &Libraries, no_timing
         "audit_min_margin_m": plan.audit.as_ref().and_then(|a| a.min_margin_m),
         "has_duty": has_duty,
         "compliant": enc.iter().all(|e| e.compliant),
+        "passage_compliant": passage.iter().all(|p| p.compliant),
+        "passage_failed": passage.iter().flat_map(|p| p.duties.iter().filter(|d| !d.held).map(move |d| format!("ships[{}] {:?} ({}): {}", p.ship, d.duty, d.rule, d.note))).collect::<Vec<_>>(),
         "encounters": enc.iter().map(|e| json!({
             "ship": e.ship, "type": e.kind, "role": e.role,
             "first_action_t_s": e.first_action_t_s, "first_action_deg": e.first_action_deg,

@@ -7,7 +7,11 @@
 //! ignored — so `trajectory.csv` of `cgtc plan --out` is read as it is. Times are absolute (s
 //! from the scenario's t = 0) and must increase.
 //!
-//! Exit 0 when every encounter is compliant, 3 when one is not, 2 on bad input.
+//! Two judges of `cgtc-colregs` read the track: the first action and the passing side of each
+//! encounter (`evaluate`, plan.json's `encounters`) and the whole passage, duty by duty
+//! (`judge_passage`: never on a collision course once near, the new course held until past and
+//! clear, …). Exit 0 when both find every encounter compliant, 3 when one does not, 2 on bad
+//! input.
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -164,7 +168,9 @@ pub fn run(args: JudgeArgs) -> Result<ExitCode> {
         }
     };
     let reports = judge(&scenario, &track, domain_m, speed_mps);
-    let compliant = reports.iter().all(|e| e.compliant);
+    let world = World::new(&scenario, domain_m, domain_m);
+    let passage = colregs::judge_passage(&world, &track, speed_mps, &scenario.settings.colregs);
+    let compliant = reports.iter().all(|e| e.compliant) && passage.iter().all(|p| p.compliant);
     if args.json {
         let doc = serde_json::json!({
             "scenario": scenario.name,
@@ -173,6 +179,7 @@ pub fn run(args: JudgeArgs) -> Result<ExitCode> {
             "own_speed_mps": speed_mps,
             "compliant": compliant,
             "encounters": cgtc_planner::encounters_json(&reports),
+            "passage": serde_json::to_value(&passage)?,
         });
         outln!("{}", serde_json::to_string_pretty(&doc)?);
     } else {
@@ -208,6 +215,17 @@ pub fn run(args: JudgeArgs) -> Result<ExitCode> {
                         .join("; ")
                 }
             );
+        }
+        for p in &passage {
+            for d in p.duties.iter().filter(|d| !d.held) {
+                outln!(
+                    "  ships[{}] passage, {:?} (rule {}): {}",
+                    p.ship,
+                    d.duty,
+                    d.rule,
+                    d.note
+                );
+            }
         }
         outln!(
             "{}",

@@ -4,7 +4,7 @@
 //!
 //! `cargo run -p cgtc-colregs --example judge_csv`
 
-use cgtc_colregs::{evaluate, TrackPoint};
+use cgtc_colregs::{evaluate, judge_passage, TrackPoint};
 use cgtc_world::{Scenario, World};
 
 /// A crossing: the other ship comes from the own starboard side; the track (every 60 s) turns
@@ -73,6 +73,27 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                     .join("; ")
             }
         );
+    }
+    // The whole passage, duty by duty, until the coaster is past and clear.
+    for p in judge_passage(&world, &track, 6.0, &scenario.settings.colregs) {
+        println!(
+            "{} passage: {}",
+            scenario.ships[p.ship].name,
+            if p.compliant {
+                "every duty held"
+            } else {
+                "a duty broken"
+            }
+        );
+        for d in &p.duties {
+            println!(
+                "  {:?} (rule {}): {} — {}",
+                d.duty,
+                d.rule,
+                if d.held { "held" } else { "BROKEN" },
+                d.note
+            );
+        }
     }
     Ok(())
 }

@@ -47,7 +47,11 @@ pub fn cpa(p: &Vector2<f64>, w: &Vector2<f64>) -> (f64, f64) {
 
 /// Rule 17(a)(ii): whether the own ship (at `here` on `heading_deg` at `own_speed_mps`, at
 /// `t_s`) may act as the stand-on ship of ship `j`: within the action-permitted distance
-/// (`action_permitted_ratio` × the domain sum) or the permitted TCPA.
+/// (`action_permitted_ratio` × the domain sum) or the permitted TCPA; or, where the give-way
+/// ships are not taken to act (`passage.give_way_ships_act` false, the default), once it is
+/// apparent that ship `j` is not taking the action it must — the closest approach projected
+/// within `passage.early_tcpa_s` from the present velocities still meets the domains (see
+/// [`crate::judge_passage`]).
 pub fn stand_on_action_permitted(
     world: &World,
     j: usize,
@@ -58,8 +62,24 @@ pub fn stand_on_action_permitted(
     settings: &ColregsSettings,
 ) -> bool {
     let (range, tcpa) = range_and_tcpa(world, j, here, heading_deg, own_speed_mps, t_s);
-    range <= settings.action_permitted_ratio * world.domain_sum_m(j)
-        || tcpa <= settings.permitted_tcpa_s
+    let sum = world.domain_sum_m(j);
+    if range <= settings.action_permitted_ratio * sum || tcpa <= settings.permitted_tcpa_s {
+        return true;
+    }
+    let p = &settings.passage;
+    if p.give_way_ships_act {
+        return false;
+    }
+    let s = &world.ships()[j];
+    let q = s.position_at(t_s) - here;
+    let w = s.velocity - heading_unit(deg_to_rad(heading_deg)) * own_speed_mps;
+    let (dcpa, tc) = cpa(&q, &w);
+    let projected = if tc <= p.early_tcpa_s {
+        dcpa
+    } else {
+        (q + w * p.early_tcpa_s).norm()
+    };
+    projected < sum
 }
 
 /// Whether an alteration begun at `t_s` (at `here`, on `heading_deg`) is excused toward the

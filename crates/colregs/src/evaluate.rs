@@ -53,7 +53,7 @@ pub fn evaluate(
         let first_i = before
             .iter()
             .position(|p| dev(p).abs() >= settings.detect_deg);
-        let (first_t, first_deg, first_range, first_tcpa, excused) = match first_i {
+        let (first_t, first_deg, first_range, first_tcpa, excused, may_act) = match first_i {
             Some(i) => {
                 let sign = dev(before[i]).signum();
                 let size = before[i..]
@@ -86,42 +86,28 @@ pub fn evaluate(
                     t_begin,
                     settings,
                 );
-                (Some(t_begin), Some(size), q.norm(), cpa(&q, &w).1, excused)
+                let may_act = stand_on_action_permitted(
+                    world,
+                    j,
+                    &here,
+                    begin.heading_deg,
+                    own_speed_mps,
+                    t_begin,
+                    settings,
+                );
+                (
+                    Some(t_begin),
+                    Some(size),
+                    q.norm(),
+                    cpa(&q, &w).1,
+                    excused,
+                    may_act,
+                )
             }
-            None => (None, None, f64::INFINITY, f64::INFINITY, false),
+            None => (None, None, f64::INFINITY, f64::INFINITY, false, false),
         };
         // How the ships passed.
-        let passed = {
-            let seg = &track[seg_cpa.min(track.len() - 1)];
-            let u = heading_unit(deg_to_rad(seg.heading_deg));
-            let own_at = {
-                // Own position at the closest approach, on its segment.
-                let a = &track[seg_cpa.min(track.len() - 1)];
-                let b = &track[(seg_cpa + 1).min(track.len() - 1)];
-                let f = if b.t_s > a.t_s {
-                    ((t_cpa - a.t_s) / (b.t_s - a.t_s)).clamp(0.0, 1.0)
-                } else {
-                    0.0
-                };
-                Point2::new(
-                    a.x_east_m + (b.x_east_m - a.x_east_m) * f,
-                    a.y_north_m + (b.y_north_m - a.y_north_m) * f,
-                )
-            };
-            let q = s.position_at(t_cpa) - own_at;
-            let stbd = Vector2::new(u.y, -u.x);
-            let side = if q.dot(&stbd) > 0.0 {
-                Passed::Starboard
-            } else {
-                Passed::Port
-            };
-            match kind {
-                EncounterKind::CrossingGiveWay | EncounterKind::CrossingStandOn => {
-                    crossing_of_course_line(track, s.start, s.velocity).unwrap_or(side)
-                }
-                _ => side,
-            }
-        };
+        let passed = passing_side(track, s.start, s.velocity, seg_cpa, t_cpa, kind);
         let action_distance = settings.action_distance_ratio * sum;
         let permitted = settings.action_permitted_ratio * sum;
         let extremis = settings.in_extremis_ratio * sum;
@@ -169,8 +155,7 @@ pub fn evaluate(
             Role::StandOn => {
                 if let (Some(_), Some(size)) = (first_t, first_deg) {
                     // A duty to another ship at that time excuses the alteration.
-                    if first_range > permitted && first_tcpa > settings.permitted_tcpa_s && !excused
-                    {
+                    if !may_act && !excused {
                         violations.push(Violation::StandOnActedEarly {
                             range_m: first_range,
                             permitted_m: permitted,
@@ -211,6 +196,45 @@ pub fn evaluate(
         });
     }
     out
+}
+
+/// How the own track passed a ship (`start`, `velocity`) whose closest approach on the track is at
+/// `t_cpa` on segment `seg_cpa`: on which side of the own ship the other was then, or, in a
+/// crossing, where the own track crossed the other's course line (ahead or astern of it).
+pub fn passing_side(
+    track: &[TrackPoint],
+    start: Point2<f64>,
+    velocity: Vector2<f64>,
+    seg_cpa: usize,
+    t_cpa: f64,
+    kind: EncounterKind,
+) -> Passed {
+    let a = &track[seg_cpa.min(track.len() - 1)];
+    let b = &track[(seg_cpa + 1).min(track.len() - 1)];
+    let u = heading_unit(deg_to_rad(a.heading_deg));
+    // Own position at the closest approach, on its segment.
+    let f = if b.t_s > a.t_s {
+        ((t_cpa - a.t_s) / (b.t_s - a.t_s)).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let own_at = Point2::new(
+        a.x_east_m + (b.x_east_m - a.x_east_m) * f,
+        a.y_north_m + (b.y_north_m - a.y_north_m) * f,
+    );
+    let q = start + velocity * t_cpa - own_at;
+    let stbd = Vector2::new(u.y, -u.x);
+    let side = if q.dot(&stbd) > 0.0 {
+        Passed::Starboard
+    } else {
+        Passed::Port
+    };
+    match kind {
+        EncounterKind::CrossingGiveWay | EncounterKind::CrossingStandOn => {
+            crossing_of_course_line(track, start, velocity).unwrap_or(side)
+        }
+        _ => side,
+    }
 }
 
 /// True when ship `j` is inside the give-way ship's action window — range below the action

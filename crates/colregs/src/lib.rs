@@ -78,11 +78,12 @@ use nalgebra::{Point2, Vector2};
 use serde::{Deserialize, Serialize};
 
 pub use cgtc_mmg::TrackPoint;
-pub use cgtc_world::ColregsSettings;
 use cgtc_world::{closest_approach, World};
+pub use cgtc_world::{ColregsSettings, PassageSettings};
 
 mod classify;
 mod evaluate;
+mod passage;
 mod report;
 
 use classify::range_and_tcpa;
@@ -91,7 +92,8 @@ pub use classify::{
     classify, classify_bearings, cpa, relative_bearings, stand_on_action_permitted,
     stand_on_excused,
 };
-pub use evaluate::{crossing_of_course_line, evaluate, in_action_window};
+pub use evaluate::{crossing_of_course_line, evaluate, in_action_window, passing_side};
+pub use passage::{judge_passage, projected_approach_m, Duty, DutyCheck, PassageReport};
 pub use report::{EncounterKind, EncounterReport, Passed, Role, Violation};
 
 /// A rudder angle at least this is a helm order (deg); below it the helm is amidships.

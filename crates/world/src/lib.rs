@@ -72,7 +72,7 @@ pub use geo::{Ellipsoid, GeoError, GeoFrame, LatLon};
 pub use geometry::{chord_allowance_m, closest_approach, segment_point_distance};
 pub use scenario::{Destination, MovingShip, Obstacle, OwnShip, Scenario, MAX_COORDINATE_M};
 pub use settings::{
-    ColregsSettings, HeadingRule, PlannerSettings, Relations, SearchSettings,
+    ColregsSettings, HeadingRule, PassageSettings, PlannerSettings, Relations, SearchSettings,
     DEFAULT_MAX_SHIP_SPEED_MPS, DEFAULT_TURN_PENALTY_RATIO, MAX_SHIP_SPEED_LIMIT_MPS,
 };
 pub use sight::Circle;

@@ -233,9 +233,10 @@ impl<'a> SearchPlanner<'a> {
                     )
                 }))
                 .collect();
-            let (rc, _) = ctx.rules.cost(
+            let (rc, _, _) = ctx.rules.cost(
                 &self.world,
                 node.acted,
+                node.held_deg,
                 &rel,
                 t,
                 pose.heading_deg,

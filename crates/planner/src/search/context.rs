@@ -146,6 +146,7 @@ impl<'a> SearchPlanner<'a> {
                 classes,
                 inside_at_start,
                 start: start.point(),
+                destination: self.world.destination(),
                 psi0_deg: start.heading_deg,
                 speed_mps: p.speed_mps(),
                 settings: self.colregs.clone(),

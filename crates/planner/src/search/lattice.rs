@@ -20,6 +20,9 @@ pub(super) struct Node {
     pub(super) rudder_deg: f64,
     pub(super) reason: StepReason,
     pub(super) acted: u8,
+    /// The course a give-way action set and the passage holds until its ships are past and
+    /// clear (deg); NaN before any.
+    pub(super) held_deg: f64,
     /// Cells from the start.
     pub(super) depth: usize,
 }

@@ -18,6 +18,9 @@ pub(super) struct Rules {
     /// Per ship: the plan begins inside its action window ([`colregs::in_action_window`]).
     pub(super) inside_at_start: Vec<bool>,
     pub(super) start: Point2<f64>,
+    /// Where the plan goes: a ship is past and clear only once heading there opens the range
+    /// too.
+    pub(super) destination: Point2<f64>,
     pub(super) psi0_deg: f64,
     pub(super) speed_mps: f64,
     pub(super) settings: ColregsSettings,
@@ -49,18 +52,26 @@ impl Rules {
     /// size, its range and TCPA when begun, a stand-on duty excused by another ship's), the
     /// first crossing of a give-way ship's course line, the side a head-on ship is on at the
     /// closest approach.
+    #[allow(clippy::too_many_arguments)]
     pub(super) fn cost(
         &self,
         world: &World,
         acted: u8,
+        held_deg: f64,
         track: &[TrackPoint],
         origin_s: f64,
         h0_deg: f64,
         h1_deg: f64,
-    ) -> (f64, u8) {
+    ) -> (f64, u8, f64) {
         if !self.active() || track.is_empty() {
-            return (0.0, acted);
+            return (0.0, acted, held_deg);
         }
+        // The held course's largest departure on this piece (its samples and its end).
+        let course = if held_deg.is_nan() { h0_deg } else { held_deg };
+        let departure = track
+            .iter()
+            .map(|p| wrap_180_deg(p.heading_deg - course).abs())
+            .fold(wrap_180_deg(h1_deg - course).abs(), f64::max);
         let st = &self.settings;
         let t0 = origin_s + track[0].t_s;
         let a0 = track[0].point();
@@ -89,6 +100,7 @@ impl Rules {
         let surely_acts = reach >= st.detect_deg + ALTERATION_PLANNING_MARGIN_DEG;
         let mut cost = 0.0;
         let mut bits = acted;
+        let pass = &st.passage;
         for (j, kind) in self.kinds.iter().enumerate() {
             if kind.role() == Role::None {
                 continue;
@@ -96,11 +108,34 @@ impl Rules {
             let s = &world.ships()[j];
             let past = self.past(world, j, &a0, h0_deg, t0);
             let bit = 1u8 << j.min(7);
+            // The whole passage (`cgtc_colregs::judge_passage`) until the ship is past and
+            // clear: no collision course once near, and a give-way ship's new course held.
+            let sum = world.domain_sum_m(j);
+            let margin = pass.planning_margin_ratio * sum;
+            // Past and clear as the passage judge reads it (after the closest approach, the range
+            // opening and at least the domain sum), known before the rest of the track is: the
+            // range opens on the present heading and would open on the way to the destination,
+            // so no later turn for the destination brings the ship nearer again.
+            let clear = past && (s.position_at(t0) - a0).norm() >= sum && {
+                let to_dest = self.destination - a0;
+                let d = to_dest.norm();
+                d <= 1.0 || {
+                    let q = s.position_at(t0) - a0;
+                    q.dot(&(s.velocity - to_dest / d * self.speed_mps)) >= 0.0
+                }
+            };
+            if pass.weight > 0.0 && !clear {
+                if colregs::projected_approach_m(track, origin_s, s, pass.soon_s) < sum + margin {
+                    cost += pass.weight * self.r_m;
+                }
+                if kind.role() == Role::GiveWay && bits & bit != 0 && departure > pass.hold_deg {
+                    cost += pass.weight * self.r_m;
+                }
+            }
             if !past && maybe_acts && bits & bit == 0 {
                 if surely_acts {
                     bits |= bit;
                 }
-                let sum = world.domain_sum_m(j);
                 // Where the evaluator dates the action: the piece's first sample with a helm
                 // order (the rudder ramps up from the cell's start), on that sample's heading.
                 let begin = track
@@ -128,6 +163,22 @@ impl Rules {
                         if kind.starboard_required() && dev < 0.0 {
                             cost += st.port_turn_weight * self.r_m;
                         }
+                        if pass.weight > 0.0 {
+                            // Early by the passage's reading too: TCPA at least early_tcpa_s.
+                            if tcpa < pass.early_tcpa_s && !at_once {
+                                cost += pass.weight * self.r_m;
+                            }
+                            // Enough by itself: from the piece's end on its end heading, the
+                            // projected closest approach keeps the domain sum.
+                            if let Some(end) = track.last() {
+                                let te = origin_s + end.t_s;
+                                let qe = s.position_at(te) - end.point();
+                                let ve = heading_unit(deg_to_rad(h1_deg)) * self.speed_mps;
+                                if colregs::cpa(&qe, &(s.velocity - ve)).0 < sum + margin {
+                                    cost += pass.weight * self.r_m;
+                                }
+                            }
+                        }
                     }
                     Role::StandOn => {
                         let excused = colregs::stand_on_excused(
@@ -140,8 +191,22 @@ impl Rules {
                             tb,
                             st,
                         );
-                        if range > st.action_permitted_ratio * sum
-                            && tcpa > st.permitted_tcpa_s
+                        let permitted = colregs::stand_on_action_permitted(
+                            world,
+                            j,
+                            &ab,
+                            begin.heading_deg,
+                            self.speed_mps,
+                            tb,
+                            st,
+                        );
+                        if !permitted && !excused {
+                            cost += st.stand_on_weight * self.r_m;
+                        }
+                        if pass.weight > 0.0
+                            && *kind == EncounterKind::Overtaken
+                            && dev < 0.0
+                            && range > st.in_extremis_ratio * sum
                             && !excused
                         {
                             cost += st.stand_on_weight * self.r_m;
@@ -213,7 +278,12 @@ impl Rules {
                 _ => {}
             }
         }
-        (cost, bits)
+        // A give-way action set on this piece sets the course to hold.
+        let new_give_way =
+            self.kinds.iter().enumerate().any(|(j, k)| {
+                k.role() == Role::GiveWay && (bits & !acted) & (1u8 << j.min(7)) != 0
+            });
+        (cost, bits, if new_give_way { h1_deg } else { held_deg })
     }
 
     /// True when ship `j` is past the own ship (at `p`, heading `h_deg`) at `t` and opening.

@@ -35,6 +35,7 @@ impl SearchPlanner<'_> {
             rudder_deg: 0.0,
             reason: StepReason::Goal,
             acted: 0,
+            held_deg: f64::NAN,
             depth: 0,
         }];
         let mut closed: HashSet<Key, KeyBuild> = HashSet::default();
@@ -186,18 +187,20 @@ impl SearchPlanner<'_> {
                 tries.push((rudder, Some(cell), end, len, dur, reason));
             }
             for (rudder, cell, end, len, duration_s, reason) in tries {
-                let (rule_cost, acted) = if let Some(cell) = cell.filter(|_| ctx.rules.active()) {
-                    ctx.rules.cost(
-                        &self.world,
-                        node.acted,
-                        &cell.track,
-                        node.t_s,
-                        node.pose.heading_deg,
-                        end.heading_deg,
-                    )
-                } else {
-                    (0.0, node.acted)
-                };
+                let (rule_cost, acted, held_deg) =
+                    if let Some(cell) = cell.filter(|_| ctx.rules.active()) {
+                        ctx.rules.cost(
+                            &self.world,
+                            node.acted,
+                            node.held_deg,
+                            &cell.track,
+                            node.t_s,
+                            node.pose.heading_deg,
+                            end.heading_deg,
+                        )
+                    } else {
+                        (0.0, node.acted, node.held_deg)
+                    };
                 if strict && rule_cost > 0.0 {
                     continue;
                 }
@@ -211,6 +214,7 @@ impl SearchPlanner<'_> {
                     rudder_deg: rudder,
                     reason,
                     acted,
+                    held_deg,
                     depth: node.depth + 1,
                 };
                 let ck = key(&child);

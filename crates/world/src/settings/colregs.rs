@@ -51,6 +51,100 @@ pub struct ColregsSettings {
     /// Cost of a stand-on ship's alteration before action is permitted, or of a port turn for
     /// a ship on its port side (R, each).
     pub stand_on_weight: f64,
+    /// The judge of the whole passage (`cgtc_colregs::judge_passage`).
+    pub passage: PassageSettings,
+}
+
+/// The settings of the judge of the whole passage (`settings.colregs.passage`): what "early",
+/// "readily apparent", "held" and "a collision course" mean in numbers. The defaults are TUM's
+/// formalisation of the rules for its CommonOcean traffic-rule monitor (Krasowski et al., rule
+/// set F_0) where it gives a number, and the seamanship reading of the COLREGs text otherwise;
+/// each field says which.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+#[non_exhaustive]
+pub struct PassageSettings {
+    /// A collision course "once near" (rules 7, 8(d); TUM's R_G1 reading): from both ships'
+    /// present velocities, the closest approach comes below the domain sum within this time
+    /// (s). 300 s, TUM's look-ahead.
+    pub soon_s: f64,
+    /// The give-way ship's action is early (rules 8(a), 16) when it begins while the time to
+    /// the closest approach on the present courses is still at least this (s). 420 s, TUM's
+    /// situation horizon.
+    pub early_tcpa_s: f64,
+    /// A readily apparent alteration (rule 8(b)) changes the heading by at least this (deg) ...
+    pub apparent_deg: f64,
+    /// ... within this time of its beginning (s). 20° in 120 s: a course change another ship
+    /// sees by eye or radar without doubt.
+    pub apparent_within_s: f64,
+    /// A course is held (rules 8(d), 16, 17(a)(i)) while the heading stays within this of it
+    /// (deg). 10°: below it, a yaw another ship does not read as a new course.
+    pub hold_deg: f64,
+    /// The heading is steady again — an alteration has ended — once it turns more slowly than
+    /// this (deg/s) with the helm amidships. 0.1 °/s: a hundredth of a 10°/s turning rate.
+    pub steady_rate_deg_s: f64,
+    /// Whether the give-way ships are taken to act (true: the stand-on ship keeps its course
+    /// until in extremis) or not (false, the default: they keep their course and speed, as the
+    /// scenario says they do, so the stand-on ship may act once action is permitted, rule
+    /// 17(a)(ii)).
+    pub give_way_ships_act: bool,
+    /// The search's cost of breaking a duty of the passage (in cell radii R; 0 plans without
+    /// them, as before issue 25).
+    pub weight: f64,
+    /// How far clear of the domain sum the search plans the projections of "no collision
+    /// course" and "enough by itself", as a fraction of the domain sum: the sailed
+    /// (re-simulated) track leaves the planned one by up to a few metres, and a projection
+    /// turns with the heading. 2 %: 30 m on a 1500 m domain sum.
+    pub planning_margin_ratio: f64,
+}
+
+impl Default for PassageSettings {
+    fn default() -> Self {
+        PassageSettings {
+            soon_s: 300.0,
+            early_tcpa_s: 420.0,
+            apparent_deg: 20.0,
+            apparent_within_s: 120.0,
+            hold_deg: 10.0,
+            steady_rate_deg_s: 0.1,
+            give_way_ships_act: false,
+            weight: 30.0,
+            planning_margin_ratio: 0.02,
+        }
+    }
+}
+
+impl PassageSettings {
+    /// Range checks; `Err((field, value, requirement))`.
+    pub fn check(&self) -> Result<(), (String, f64, String)> {
+        let bad =
+            |f: &str, v: f64, r: &str| Err((format!("settings.colregs.passage.{f}"), v, r.into()));
+        for (f, v, max) in [
+            ("soon_s", self.soon_s, 3600.0),
+            ("early_tcpa_s", self.early_tcpa_s, 3600.0),
+            ("apparent_deg", self.apparent_deg, 90.0),
+            ("apparent_within_s", self.apparent_within_s, 1800.0),
+            ("hold_deg", self.hold_deg, 90.0),
+            ("steady_rate_deg_s", self.steady_rate_deg_s, 10.0),
+        ] {
+            if !(v.is_finite() && v > 0.0 && v <= max) {
+                return bad(f, v, &format!("must be above 0 and at most {max}"));
+            }
+        }
+        if !(self.weight.is_finite() && (0.0..=1000.0).contains(&self.weight)) {
+            return bad("weight", self.weight, "must be from 0 to 1000 (cell radii)");
+        }
+        if !(self.planning_margin_ratio.is_finite()
+            && (0.0..=1.0).contains(&self.planning_margin_ratio))
+        {
+            return bad(
+                "planning_margin_ratio",
+                self.planning_margin_ratio,
+                "must be from 0 to 1",
+            );
+        }
+        Ok(())
+    }
 }
 
 impl Default for ColregsSettings {
@@ -70,6 +164,7 @@ impl Default for ColregsSettings {
             wrong_side_weight: 50.0,
             late_or_small_weight: 20.0,
             stand_on_weight: 30.0,
+            passage: PassageSettings::default(),
         }
     }
 }
@@ -150,6 +245,6 @@ impl ColregsSettings {
                 return bad(f, v, "a weight must be at most 1000 (cell radii)");
             }
         }
-        Ok(())
+        self.passage.check()
     }
 }

@@ -6,7 +6,7 @@ use serde::{Deserialize, Serialize};
 mod colregs;
 mod search;
 
-pub use colregs::ColregsSettings;
+pub use colregs::{ColregsSettings, PassageSettings};
 pub use search::SearchSettings;
 
 /// The default [`PlannerSettings::max_ship_speed_mps`] (m/s): 40 m/s (78 kn), above the fastest
