@@ -5,7 +5,8 @@
 //! `heading_deg` are needed, `rudder_deg` is read when present (0 otherwise: the first action
 //! then begins where the heading leaves the start heading), any other column (`step`, …) is
 //! ignored — so `trajectory.csv` of `cgtc plan --out` is read as it is. Times are absolute (s
-//! from the scenario's t = 0) and must increase.
+//! from the scenario's t = 0) and must not go back (a repeated instant, where two steps of a plan
+//! join, is read as one).
 //!
 //! Two judges of `cgtc-colregs` read the track: the first action and the passing side of each
 //! encounter (`evaluate`, plan.json's `encounters`) and the whole passage, duty by duty
@@ -113,9 +114,10 @@ pub fn parse_track(text: &str, origin: &str) -> Result<Vec<TrackPoint>> {
             rudder.map(value).transpose()?.unwrap_or(0.0),
         );
         if let Some(last) = track.last() {
-            if p.t_s <= last.t_s {
+            // A repeated instant (where two steps of a plan join) is allowed; going back is not.
+            if p.t_s < last.t_s {
                 bail!(
-                    "{origin}: line {}: t_s = {} does not increase (the sample before is at {} s)",
+                    "{origin}: line {}: t_s = {} goes back in time (the sample before is at {} s)",
                     i + 1,
                     p.t_s,
                     last.t_s
@@ -156,7 +158,8 @@ pub fn run(args: JudgeArgs) -> Result<ExitCode> {
         Some(v) if v.is_finite() && v > 0.0 => v,
         Some(v) => bail!("--speed-mps {v}: must be a positive speed"),
         None => {
-            let (a, b) = (&track[0], &track[1]);
+            let a = &track[0];
+            let b = track.iter().find(|p| p.t_s > a.t_s).unwrap_or(a);
             let v = a.distance_m(b) / (b.t_s - a.t_s);
             if !(v.is_finite() && v > 0.0) {
                 bail!(

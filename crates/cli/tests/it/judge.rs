@@ -112,6 +112,30 @@ fn a_starboard_alteration_passing_port_to_port_is_judged_compliant() {
 }
 
 #[test]
+fn the_trajectory_csv_of_cgtc_plan_is_judged_as_it_is() {
+    // `cgtc plan --out` writes each step's samples, the joining sample twice: the judge reads
+    // it as it is and gives a verdict (0 or 3), never a refusal (2).
+    let dir = tempfile::tempdir().expect("tempdir");
+    let scenario = format!(
+        "{}/../../scenarios/three-ships.ron",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let out = cgtc(&[
+        "plan",
+        &scenario,
+        "--out",
+        dir.path().to_str().expect("utf8"),
+    ]);
+    assert_eq!(out.status.code(), Some(0));
+    let track = dir.path().join("trajectory.csv");
+    let j = cgtc(&["judge", &scenario, track.to_str().expect("utf8"), "--json"]);
+    let doc: serde_json::Value = serde_json::from_slice(&j.stdout).expect("json");
+    assert!(matches!(j.status.code(), Some(0 | 3)), "{doc}");
+    assert_eq!(doc["encounters"].as_array().map(Vec::len), Some(3));
+    assert_eq!(doc["passage"].as_array().map(Vec::len), Some(3));
+}
+
+#[test]
 fn a_track_the_judge_cannot_read_is_bad_input() {
     let dir = tempfile::tempdir().expect("tempdir");
     let s = dir.path().join("s.ron");
@@ -130,7 +154,7 @@ fn a_track_the_judge_cannot_read_is_bad_input() {
         (
             "back.csv",
             "t_s,x_east_m,y_north_m,heading_deg\n0,0,0,0\n5,0,30,0\n4,0,36,0\n",
-            "does not increase",
+            "goes back in time",
         ),
         (
             "short.csv",

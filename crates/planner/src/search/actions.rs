@@ -233,7 +233,7 @@ impl<'a> SearchPlanner<'a> {
                     )
                 }))
                 .collect();
-            let (rc, _, _) = ctx.rules.cost(
+            let rule = ctx.rules.cost(
                 &self.world,
                 node.acted,
                 node.held_deg,
@@ -242,8 +242,8 @@ impl<'a> SearchPlanner<'a> {
                 pose.heading_deg,
                 cell.end.heading_deg,
             );
-            broke = rc > 0.0;
-            cost += len + self.steer_cost(ctx, rudder) + rc;
+            broke = rule.cost - rule.passage > 0.0;
+            cost += len + self.steer_cost(ctx, rudder) + rule.cost;
             steps.push(p.step_from(&cell, t, reason, false));
             sailed += len;
             t = t_e;

@@ -69,7 +69,7 @@ use crate::stats::{SearchOutcome, SearchPhase, SearchStats};
 use cgtc_world::SearchSettings;
 use context::Ctx;
 use lattice::{chain_to, FanCell, Key, KeyBuild, Node, Open, Run, ROOT};
-use rules::Rules;
+use rules::{RuleCost, Rules};
 pub(crate) use settings::{
     ALTERATION_PLANNING_MARGIN_DEG, DEFAULT_MOVING_WEIGHT, DEFAULT_STATIC_WEIGHT,
     FOCUSED_BLOCKING_CIRCLES, GOAL_GRAPH_MAX_DISCS, SHORTEN_MAX_DISCS,

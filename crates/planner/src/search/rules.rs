@@ -9,6 +9,21 @@ use super::*;
 use cgtc_colregs::{self as colregs, ColregsSettings, EncounterKind, Passed, Role};
 use cgtc_world::{closest_approach, track_length_m, World};
 
+/// What laying one piece costs by the rules, and the state it leaves.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct RuleCost {
+    /// Every rule's cost (R-weighted, m-equivalent), the passage's included.
+    pub(super) cost: f64,
+    /// The whole passage's share of it (`settings.colregs.passage.weight`): always a cost, never
+    /// a reason for the compliant-first phase to refuse the piece — that phase holds to the
+    /// first-action duties, and the passage's duties rank its plans.
+    pub(super) passage: f64,
+    /// The acted-bits after the piece.
+    pub(super) acted: u8,
+    /// The held course after the piece (deg; NaN before any give-way action).
+    pub(super) held_deg: f64,
+}
+
 /// The COLREGs duties of one plan, as edge costs.
 pub(super) struct Rules {
     pub(super) enabled: bool,
@@ -62,9 +77,14 @@ impl Rules {
         origin_s: f64,
         h0_deg: f64,
         h1_deg: f64,
-    ) -> (f64, u8, f64) {
+    ) -> RuleCost {
         if !self.active() || track.is_empty() {
-            return (0.0, acted, held_deg);
+            return RuleCost {
+                cost: 0.0,
+                passage: 0.0,
+                acted,
+                held_deg,
+            };
         }
         // The held course's largest departure on this piece (its samples and its end).
         let course = if held_deg.is_nan() { h0_deg } else { held_deg };
@@ -99,6 +119,7 @@ impl Rules {
         let maybe_acts = reach >= st.detect_deg - ALTERATION_PLANNING_MARGIN_DEG;
         let surely_acts = reach >= st.detect_deg + ALTERATION_PLANNING_MARGIN_DEG;
         let mut cost = 0.0;
+        let mut passage = 0.0;
         let mut bits = acted;
         let pass = &st.passage;
         for (j, kind) in self.kinds.iter().enumerate() {
@@ -126,10 +147,10 @@ impl Rules {
             };
             if pass.weight > 0.0 && !clear {
                 if colregs::projected_approach_m(track, origin_s, s, pass.soon_s) < sum + margin {
-                    cost += pass.weight * self.r_m;
+                    passage += pass.weight * self.r_m;
                 }
                 if kind.role() == Role::GiveWay && bits & bit != 0 && departure > pass.hold_deg {
-                    cost += pass.weight * self.r_m;
+                    passage += pass.weight * self.r_m;
                 }
             }
             if !past && maybe_acts && bits & bit == 0 {
@@ -166,7 +187,7 @@ impl Rules {
                         if pass.weight > 0.0 {
                             // Early by the passage's reading too: TCPA at least early_tcpa_s.
                             if tcpa < pass.early_tcpa_s && !at_once {
-                                cost += pass.weight * self.r_m;
+                                passage += pass.weight * self.r_m;
                             }
                             // Enough by itself: from the piece's end on its end heading, the
                             // projected closest approach keeps the domain sum.
@@ -175,7 +196,7 @@ impl Rules {
                                 let qe = s.position_at(te) - end.point();
                                 let ve = heading_unit(deg_to_rad(h1_deg)) * self.speed_mps;
                                 if colregs::cpa(&qe, &(s.velocity - ve)).0 < sum + margin {
-                                    cost += pass.weight * self.r_m;
+                                    passage += pass.weight * self.r_m;
                                 }
                             }
                         }
@@ -283,7 +304,12 @@ impl Rules {
             self.kinds.iter().enumerate().any(|(j, k)| {
                 k.role() == Role::GiveWay && (bits & !acted) & (1u8 << j.min(7)) != 0
             });
-        (cost, bits, if new_give_way { h1_deg } else { held_deg })
+        RuleCost {
+            cost: cost + passage,
+            passage,
+            acted: bits,
+            held_deg: if new_give_way { h1_deg } else { held_deg },
+        }
     }
 
     /// True when ship `j` is past the own ship (at `p`, heading `h_deg`) at `t` and opening.

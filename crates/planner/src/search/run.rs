@@ -187,23 +187,30 @@ impl SearchPlanner<'_> {
                 tries.push((rudder, Some(cell), end, len, dur, reason));
             }
             for (rudder, cell, end, len, duration_s, reason) in tries {
-                let (rule_cost, acted, held_deg) =
-                    if let Some(cell) = cell.filter(|_| ctx.rules.active()) {
-                        ctx.rules.cost(
-                            &self.world,
-                            node.acted,
-                            node.held_deg,
-                            &cell.track,
-                            node.t_s,
-                            node.pose.heading_deg,
-                            end.heading_deg,
-                        )
-                    } else {
-                        (0.0, node.acted, node.held_deg)
-                    };
-                if strict && rule_cost > 0.0 {
+                let rc = if let Some(cell) = cell.filter(|_| ctx.rules.active()) {
+                    ctx.rules.cost(
+                        &self.world,
+                        node.acted,
+                        node.held_deg,
+                        &cell.track,
+                        node.t_s,
+                        node.pose.heading_deg,
+                        end.heading_deg,
+                    )
+                } else {
+                    RuleCost {
+                        cost: 0.0,
+                        passage: 0.0,
+                        acted: node.acted,
+                        held_deg: node.held_deg,
+                    }
+                };
+                // The compliant-first phase refuses a piece that breaks a first-action duty;
+                // the passage's costs rank its plans (`RuleCost::passage`).
+                if strict && rc.cost - rc.passage > 0.0 {
                     continue;
                 }
+                let (rule_cost, acted, held_deg) = (rc.cost, rc.acted, rc.held_deg);
                 let g = node.g + len + self.steer_cost(ctx, rudder) + rule_cost;
                 let child = Node {
                     pose: end,

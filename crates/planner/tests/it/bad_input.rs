@@ -1,11 +1,11 @@
 //! Bad input is an error naming the problem.
 
-use cgtc_planner::{plan_scenario, MovingShip, Obstacle, PlanContext, PlanError, Scenario};
+use cgtc_planner::{MovingShip, Obstacle, PlanContext, PlanError, Scenario};
 
 use crate::{free, lib};
 
 fn check(s: Scenario, needles: &[&str]) {
-    let err = plan_scenario(s, Some(lib()), "bad.ron").expect_err("refused");
+    let err = crate::plan_step(s, Some(lib()), "bad.ron").expect_err("refused");
     let text = err.to_string();
     for n in needles {
         assert!(text.contains(n), "`{n}` missing from: {text}");
@@ -53,7 +53,7 @@ fn a_destination_walled_off_by_overlapping_obstacles() {
     );
     // With one left out the gap is 2 · 1500 · sin 36° − 2 · 500 = 763 m: planned, not refused.
     s.obstacles.remove(4);
-    assert!(plan_scenario(s, Some(lib()), "gap.ron").is_ok());
+    assert!(crate::plan_step(s, Some(lib()), "gap.ron").is_ok());
 }
 
 #[test]
@@ -202,6 +202,6 @@ fn angles_beyond_ten_turns_and_too_many_obstacles_are_refused() {
         .collect();
     check(s, &["obstacles", "10001", "at most 10000"]);
     // Within the bounds: accepted (a heading of −720° is −720°, two turns).
-    let plan = plan_scenario(free(-720.0, (0.0, 5000.0)), Some(lib()), "ok").expect("plan");
+    let plan = crate::plan_step(free(-720.0, (0.0, 5000.0)), Some(lib()), "ok").expect("plan");
     assert!(!plan.steps.is_empty());
 }

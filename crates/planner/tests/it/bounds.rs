@@ -5,7 +5,7 @@
 use cgtc_cells::Pose;
 use cgtc_planner::bounds::{full_rudder_turn_radius_m, lower_bound, shortest_path_among_circles};
 use cgtc_planner::Circle;
-use cgtc_planner::{plan_scenario, Obstacle, Scenario, Status, World};
+use cgtc_planner::{Obstacle, Scenario, Status, World};
 use nalgebra::Point2;
 
 use crate::{free, lib};
@@ -225,7 +225,7 @@ fn planned_paths_are_never_shorter_than_the_bound_to_their_end() {
     let rho = full_rudder_turn_radius_m(&l).expect("turn radius");
     for name in ["small-obstacle", "large-obstacle", "multi-obstacle"] {
         let s = cgtc_planner::bundled_scenario(name).expect("bundled");
-        let plan = plan_scenario(s.clone(), Some(l.clone()), name).expect("plan");
+        let plan = crate::plan_step(s.clone(), Some(l.clone()), name).expect("plan");
         assert_eq!(plan.status, Status::Reached, "{name}");
         let end = plan
             .steps

@@ -1,6 +1,6 @@
 //! Free water: every initial heading reaches a destination 8 R away.
 
-use cgtc_planner::{plan_scenario, Status, StepReason};
+use cgtc_planner::{Status, StepReason};
 
 use crate::{free, lib};
 
@@ -16,7 +16,7 @@ fn every_initial_heading_reaches_a_destination_8r_away() {
     let dest = (8.0 * r * b.sin(), 8.0 * r * b.cos());
     for k in 0..36 {
         let h = 10.0 * k as f64;
-        let plan = plan_scenario(free(h, dest), Some(l.clone()), "free").expect("plan");
+        let plan = crate::plan_step(free(h, dest), Some(l.clone()), "free").expect("plan");
         let audit = plan.audit.as_ref().expect("audited");
         assert_eq!(
             plan.status,
@@ -80,7 +80,7 @@ fn a_checking_helm_library_plans_for_a_course_unstable_hull() {
     let mut sc = free(60.0, (300.0, 700.0));
     sc.own_ship.vessel = "kvlcc2-l7".into();
     sc.destination.arrival_tolerance_m = 30.0;
-    let plan = plan_scenario(sc.clone(), Some(l), "kvlcc2").expect("plan");
+    let plan = crate::plan_step(sc.clone(), Some(l), "kvlcc2").expect("plan");
     assert_eq!(
         plan.status,
         Status::Reached,

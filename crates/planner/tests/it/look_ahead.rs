@@ -4,7 +4,7 @@
 use std::f64::consts::PI;
 
 use cgtc_planner::{
-    audit, bundled_scenario, plan_scenario, HeadingRule, Obstacle, Scenario, Status, StepReason,
+    audit, bundled_scenario, HeadingRule, Obstacle, Scenario, Status, StepReason,
     TANGENT_MARGIN_RATIO,
 };
 
@@ -31,7 +31,7 @@ fn a_hold_is_the_straight_zero_rudder_cell() {
     ] {
         let mut s = bundled_scenario("multi-obstacle").expect("bundled");
         s.settings.relations = relations;
-        let plan = plan_scenario(s, Some(lib()), "multi-obstacle").expect("plan");
+        let plan = crate::plan_step(s, Some(lib()), "multi-obstacle").expect("plan");
         assert_eq!(plan.status, Status::Reached, "{}", plan.reason);
         let holds: Vec<_> = plan
             .steps
@@ -65,7 +65,7 @@ fn around_one_disc_two_turns_and_a_length_between_the_geometric_bounds() {
     let s = one_obstacle(d, r);
     let clearance = s.settings.clearance_m;
     let radius = lib().settings().radius_m;
-    let plan = plan_scenario(s.clone(), Some(lib()), "one disc").expect("plan");
+    let plan = crate::plan_step(s.clone(), Some(lib()), "one disc").expect("plan");
     assert_eq!(plan.status, Status::Reached, "{}", plan.reason);
     assert!(independent_check(&s, &plan, radius).is_empty());
     assert_eq!(plan.summary.steering_count, 2, "{:#?}", plan.summary);
@@ -102,8 +102,8 @@ fn on_the_paper_like_field_fewer_turns_than_the_tangent_rule() {
     let radius = lib().settings().radius_m;
     let mut t = s.clone();
     t.settings.heading_rule = HeadingRule::Tangent;
-    let la = plan_scenario(s.clone(), Some(lib()), "look-ahead").expect("plan");
-    let tr = plan_scenario(t, Some(lib()), "tangent").expect("plan");
+    let la = crate::plan_step(s.clone(), Some(lib()), "look-ahead").expect("plan");
+    let tr = crate::plan_step(t, Some(lib()), "tangent").expect("plan");
     assert_eq!(la.status, Status::Reached);
     assert_eq!(tr.status, Status::Reached);
     let domain = s.own_ship.domain_radius_m.unwrap_or(radius);

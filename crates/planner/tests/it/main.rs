@@ -5,7 +5,6 @@
 mod audit_step;
 mod bad_input;
 mod bounds;
-mod colregs;
 mod free_water;
 mod fuzz;
 mod geo;
@@ -16,7 +15,21 @@ mod scenarios;
 mod schedule;
 mod search;
 
-use cgtc_planner::{Destination, OwnShip, PlannerSettings, Scenario};
+use cgtc_planner::{Destination, OwnShip, Plan, PlanError, PlannerSettings, Scenario};
+
+/// Plans with the paper's step rule, as `plan_scenario` did before the search became the
+/// default everywhere (issue 24): the tests of the step rule's behaviour call this.
+pub fn plan_step(
+    scenario: Scenario,
+    library: Option<cgtc_cells::CellLibrary>,
+    origin: &str,
+) -> Result<Plan, PlanError> {
+    let library = match library {
+        Some(l) => l,
+        None => cgtc_cells::default_library()?,
+    };
+    cgtc_planner::plan_with(cgtc_planner::PlannerKind::Step, scenario, library, origin)
+}
 
 /// A scenario in free water from the origin.
 pub fn free(heading_deg: f64, dest: (f64, f64)) -> Scenario {

@@ -8,9 +8,7 @@
 
 use std::collections::BTreeMap;
 
-use cgtc_planner::{
-    plan_scenario, plan_search, MovingShip, Obstacle, PlanContext, Scenario, Status,
-};
+use cgtc_planner::{plan_search, MovingShip, Obstacle, PlanContext, Scenario, Status};
 use proptest::prelude::*;
 use proptest::strategy::ValueTree;
 use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
@@ -134,7 +132,7 @@ fn run_with(which: Which, label: &str, cases: usize, mut next: impl FnMut() -> S
         let s = next();
         let max_steps = s.settings.max_steps;
         let planned_result = match which {
-            Which::Step => plan_scenario(s.clone(), Some(l.clone()), label),
+            Which::Step => crate::plan_step(s.clone(), Some(l.clone()), label),
             Which::Search => {
                 PlanContext::new(s.clone(), l.clone(), label).and_then(|p| plan_search(&p))
             }

@@ -1,7 +1,7 @@
 //! The bundled scenarios: reached, audited, checked independently; the paper's three moving-ship
 //! situations; reviewed snapshots of the plan summaries.
 
-use cgtc_planner::{plan_scenario, Scenario, Status};
+use cgtc_planner::{Scenario, Status};
 
 use crate::{independent_check, lib};
 
@@ -20,7 +20,7 @@ fn bundled_scenarios_are_reached_and_audited() {
     let l = lib();
     for (name, _) in cgtc_planner::BUNDLED_SCENARIOS {
         let s = load(name);
-        let plan = plan_scenario(s.clone(), Some(l.clone()), name).expect("plan");
+        let plan = crate::plan_step(s.clone(), Some(l.clone()), name).expect("plan");
         assert_eq!(plan.status, Status::Reached, "{name}: {}", plan.reason);
         let a = plan.audit.as_ref().expect("audit");
         assert!(a.passed, "{name}: {:?}", a.failures);
@@ -52,7 +52,7 @@ fn paper_situations_keep_1500_m_and_only_situation_3_steers() {
         ("situation-2", false),
         ("situation-3", true),
     ] {
-        let plan = plan_scenario(load(name), Some(l.clone()), name).expect("plan");
+        let plan = crate::plan_step(load(name), Some(l.clone()), name).expect("plan");
         assert_eq!(plan.status, Status::Reached, "{name}");
         let a = plan.audit.as_ref().expect("audit");
         let real = a.distance_per_ship_m[0];
@@ -77,8 +77,8 @@ fn paper_situations_keep_1500_m_and_only_situation_3_steers() {
 #[test]
 fn plans_are_deterministic() {
     let l = lib();
-    let a = plan_scenario(load("two-ships"), Some(l.clone()), "a").expect("plan");
-    let b = plan_scenario(load("two-ships"), Some(l), "b").expect("plan");
+    let a = crate::plan_step(load("two-ships"), Some(l.clone()), "a").expect("plan");
+    let b = crate::plan_step(load("two-ships"), Some(l), "b").expect("plan");
     assert_eq!(a.steps, b.steps);
     assert_eq!(a.audit, b.audit);
 }
@@ -93,7 +93,7 @@ fn the_cells_stitch_within_2_m_on_every_bundled_scenario() {
     for (name, _) in cgtc_planner::BUNDLED_SCENARIOS {
         let s = load(name);
         let planner = cgtc_planner::PlanContext::new(s.clone(), l.clone(), name).expect("planner");
-        let step = plan_scenario(s, Some(l.clone()), name).expect("step rule");
+        let step = crate::plan_step(s, Some(l.clone()), name).expect("step rule");
         let search = cgtc_planner::plan_search(&planner).expect("search");
         for (which, plan) in [("step rule", step), ("search", search)] {
             let a = plan.audit.as_ref().expect("audit");

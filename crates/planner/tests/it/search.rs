@@ -146,9 +146,9 @@ fn when_the_search_runs_out_of_budget_the_step_rules_audited_plan_is_returned() 
 
 #[test]
 fn the_three_ship_encounter_is_planned_compliant_first() {
-    // Each ship's duty can be kept here (the plan the compliant-first phase finds breaks no
-    // rule on the search's own bookkeeping); the evaluator, on the audit's re-simulated
-    // track, must agree.
+    // Each ship's first-action duty can be kept here (the plan the compliant-first phase finds
+    // breaks no such rule on the search's own bookkeeping; the passage's costs rank its plans
+    // but refuse none); the evaluator, on the audit's re-simulated track, must agree.
     let s = cgtc_planner::bundled_scenario("three-ships").expect("bundled");
     let plan = search(&s);
     assert_eq!(plan.status, Status::Reached, "{}", plan.reason);

@@ -1,0 +1,168 @@
+//! The give-way ship's duties of the passage: early, to starboard, readily apparent, enough by
+//! itself, the new course held until the other ship is past and clear.
+
+use cgtc_mmg::frame::wrap_180_deg;
+use cgtc_world::{ColregsSettings, World};
+
+use super::duty::{first_action, Duty, DutyCheck, PassageReport};
+use super::motion::{heading_at, position_at, RelSegment};
+use crate::classify::{cpa, range_and_tcpa};
+use crate::report::EncounterKind;
+use crate::{TrackPoint, ALTERATION_TOLERANCE_DEG, RUDDER_ORDER_DEG};
+
+#[allow(clippy::too_many_arguments)]
+pub(super) fn give_way(
+    world: &World,
+    track: &[TrackPoint],
+    own_speed_mps: f64,
+    settings: &ColregsSettings,
+    j: usize,
+    kind: EncounterKind,
+    segs: &[RelSegment],
+    until_s: f64,
+    t_cpa: f64,
+    report: &mut PassageReport,
+) {
+    let p = &settings.passage;
+    let sum = world.domain_sum_m(j);
+    let psi0 = track[0].heading_deg;
+    let Some(action) = first_action(track, psi0, t_cpa, settings.detect_deg) else {
+        report.duties.push(DutyCheck {
+            duty: Duty::EarlyAction,
+            rule: "8(a), 16",
+            t_s: None,
+            measured_value: None,
+            required_value: Some(p.early_tcpa_s),
+            held: false,
+            note: "the give-way ship took no action before the closest approach".into(),
+        });
+        return;
+    };
+    let begin = &track[action.begin];
+    let (_, tcpa_begin) = range_and_tcpa(
+        world,
+        j,
+        &begin.point(),
+        begin.heading_deg,
+        own_speed_mps,
+        begin.t_s,
+    );
+    let (_, tcpa_start) = range_and_tcpa(
+        world,
+        j,
+        &track[0].point(),
+        psi0,
+        own_speed_mps,
+        track[0].t_s,
+    );
+    let at_once =
+        tcpa_start < p.early_tcpa_s && begin.t_s <= track[0].t_s + settings.immediate_action_s;
+    report.duties.push(DutyCheck {
+        duty: Duty::EarlyAction,
+        rule: "8(a), 16",
+        t_s: Some(begin.t_s),
+        measured_value: Some(tcpa_begin),
+        required_value: Some(p.early_tcpa_s),
+        held: tcpa_begin >= p.early_tcpa_s || at_once,
+        note: if at_once && tcpa_begin < p.early_tcpa_s {
+            format!(
+                "begun at once ({:.0} s) in an encounter met inside {:.0} s",
+                begin.t_s, p.early_tcpa_s
+            )
+        } else {
+            format!(
+                "begun at {:.0} s, {tcpa_begin:.0} s before the closest approach",
+                begin.t_s
+            )
+        },
+    });
+    if kind.starboard_required() {
+        report.duties.push(DutyCheck {
+            duty: Duty::StarboardAction,
+            rule: "14, 15",
+            t_s: Some(begin.t_s),
+            measured_value: Some(action.size_deg),
+            required_value: Some(0.0),
+            held: action.size_deg > 0.0,
+            note: format!("first alteration {:+.1}°", action.size_deg),
+        });
+    }
+    // Readily apparent: the heading change on the action's side within the window.
+    let window_end = begin.t_s + p.apparent_within_s;
+    let dev = |h: f64| wrap_180_deg(h - psi0) * action.size_deg.signum();
+    let apparent = track
+        .iter()
+        .filter(|q| q.t_s >= begin.t_s && q.t_s <= window_end)
+        .map(|q| dev(q.heading_deg))
+        .chain([dev(heading_at(track, window_end))])
+        .fold(0.0f64, f64::max);
+    report.duties.push(DutyCheck {
+        duty: Duty::ReadilyApparent,
+        rule: "8(b)",
+        t_s: Some(begin.t_s),
+        measured_value: Some(apparent),
+        required_value: Some(p.apparent_deg),
+        held: apparent >= p.apparent_deg - ALTERATION_TOLERANCE_DEG,
+        note: format!("{apparent:.1}° within {:.0} s", p.apparent_within_s),
+    });
+    // The alteration ends where the heading is steady again with the helm amidships.
+    let end = (action.at..track.len() - 1)
+        .find(|&k| {
+            let rate = wrap_180_deg(track[k + 1].heading_deg - track[k].heading_deg).abs()
+                / (track[k + 1].t_s - track[k].t_s);
+            rate <= p.steady_rate_deg_s && track[k].rudder_deg.abs() < RUDDER_ORDER_DEG
+        })
+        .unwrap_or(track.len() - 1);
+    let t_end = track[end].t_s;
+    if t_end < until_s {
+        let s = &segs[end.min(segs.len() - 1)];
+        let r = s.at(t_end - s.t0_s);
+        let (dcpa, tcpa) = cpa(&r, &s.w);
+        report.duties.push(DutyCheck {
+            duty: Duty::EnoughByItself,
+            rule: "8(d)",
+            t_s: Some(t_end),
+            measured_value: Some(dcpa),
+            required_value: Some(sum),
+            held: dcpa >= sum,
+            note: format!("steady on {:.1}° at {t_end:.0} s: projected closest approach {dcpa:.0} m in {tcpa:.0} s", track[end].heading_deg),
+        });
+    }
+    // Held until past and clear; a departure toward the ship named as such.
+    let h_end = track[end].heading_deg;
+    let departure = track
+        .iter()
+        .skip(end)
+        .take_while(|q| q.t_s <= until_s)
+        .map(|q| (q, wrap_180_deg(q.heading_deg - h_end)))
+        .fold(None::<(&TrackPoint, f64)>, |m, (q, d)| match m {
+            Some((_, md)) if md.abs() >= d.abs() => m,
+            _ => Some((q, d)),
+        });
+    if let Some((q, d)) = departure {
+        let ship = &world.ships()[j];
+        let rel = ship.position_at(q.t_s) - position_at(track, q.t_s);
+        let u = cgtc_mmg::frame::heading_unit(cgtc_mmg::frame::deg_to_rad(h_end));
+        // The other ship to starboard of the new course when the cross product is negative.
+        let ship_to_starboard = u.x * rel.y - u.y * rel.x < 0.0;
+        let toward = (d > 0.0) == ship_to_starboard;
+        let held = d.abs() <= p.hold_deg;
+        report.duties.push(DutyCheck {
+            duty: Duty::CourseHeld,
+            rule: "8(d), 16",
+            t_s: Some(q.t_s),
+            measured_value: Some(d.abs()),
+            required_value: Some(p.hold_deg),
+            held,
+            note: if held {
+                format!("{h_end:.1}° held within {:.1}° until past and clear", d.abs())
+            } else {
+                format!(
+                    "left the new course {h_end:.1}° by {d:+.1}° at {:.0} s, {} the ship, before it was past and clear",
+                    q.t_s,
+                    if toward { "toward" } else { "away from" }
+                )
+            },
+        });
+    }
+}
