@@ -99,7 +99,33 @@ pub fn stand_on_excused(
     t_s: f64,
     settings: &ColregsSettings,
 ) -> bool {
-    kinds.iter().enumerate().any(|(k, (other, _, tcpa0))| {
+    stand_on_excused_by(
+        world,
+        kinds,
+        j,
+        here,
+        heading_deg,
+        own_speed_mps,
+        t_s,
+        settings,
+    )
+    .is_some()
+}
+
+/// [`stand_on_excused`] naming the ship: the first other ship whose duty calls for the
+/// alteration (rule 2(b)), if any.
+#[allow(clippy::too_many_arguments)]
+pub fn stand_on_excused_by(
+    world: &World,
+    kinds: &[(EncounterKind, f64, f64)],
+    j: usize,
+    here: &Point2<f64>,
+    heading_deg: f64,
+    own_speed_mps: f64,
+    t_s: f64,
+    settings: &ColregsSettings,
+) -> Option<usize> {
+    kinds.iter().enumerate().position(|(k, (other, _, tcpa0))| {
         k != j
             && *tcpa0 >= t_s
             && match other.role() {

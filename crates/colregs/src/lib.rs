@@ -90,7 +90,7 @@ use classify::range_and_tcpa;
 
 pub use classify::{
     classify, classify_bearings, cpa, relative_bearings, stand_on_action_permitted,
-    stand_on_excused,
+    stand_on_excused, stand_on_excused_by,
 };
 pub use evaluate::{crossing_of_course_line, evaluate, in_action_window, passing_side};
 pub use passage::{judge_passage, projected_approach_m, Duty, DutyCheck, PassageReport};

@@ -5,8 +5,8 @@
 use cgtc_world::{ColregsSettings, PassageSettings, World};
 
 use super::duty::{first_action, Duty, DutyCheck, PassageReport};
-use crate::classify::{range_and_tcpa, stand_on_action_permitted};
-use crate::report::{EncounterKind, Role};
+use crate::classify::{range_and_tcpa, stand_on_action_permitted, stand_on_excused_by};
+use crate::report::EncounterKind;
 use crate::TrackPoint;
 
 #[allow(clippy::too_many_arguments)]
@@ -58,7 +58,18 @@ pub(super) fn stand_on(
             settings,
         );
     let conflict = (!permitted)
-        .then(|| excused_by(world, kinds, j, begin, own_speed_mps, settings))
+        .then(|| {
+            stand_on_excused_by(
+                world,
+                kinds,
+                j,
+                &begin.point(),
+                begin.heading_deg,
+                own_speed_mps,
+                begin.t_s,
+                settings,
+            )
+        })
         .flatten();
     report.conflict_with = conflict;
     report.duties.push(DutyCheck {
@@ -85,34 +96,4 @@ pub(super) fn stand_on(
             note: format!("permitted action {:+.1}°", action.size_deg),
         });
     }
-}
-
-/// The other ship whose duty called for a departure begun at `at` (see
-/// [`crate::stand_on_excused`]), if any: a ship the own ship gives way to, or one it stands on
-/// for and may already act for, whose closest approach is still ahead.
-fn excused_by(
-    world: &World,
-    kinds: &[(EncounterKind, f64, f64)],
-    j: usize,
-    at: &TrackPoint,
-    own_speed_mps: f64,
-    settings: &ColregsSettings,
-) -> Option<usize> {
-    kinds.iter().enumerate().position(|(k, (other, _, tcpa0))| {
-        k != j
-            && *tcpa0 >= at.t_s
-            && match other.role() {
-                Role::GiveWay => true,
-                Role::StandOn => stand_on_action_permitted(
-                    world,
-                    k,
-                    &at.point(),
-                    at.heading_deg,
-                    own_speed_mps,
-                    at.t_s,
-                    settings,
-                ),
-                Role::None => false,
-            }
-    })
 }
