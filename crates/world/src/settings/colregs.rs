@@ -108,7 +108,7 @@ impl Default for PassageSettings {
             hold_deg: 10.0,
             steady_rate_deg_s: 0.1,
             give_way_ships_act: false,
-            weight: 5.0,
+            weight: 15.0,
             planning_margin_ratio: 0.02,
         }
     }
