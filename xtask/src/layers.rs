@@ -625,7 +625,11 @@ fn crate_dependencies(root: &Path) -> Result<BTreeMap<String, BTreeSet<String>>>
 
 /// Every forbidden dependency, direct or transitive: `(crate, forbidden, path)`.
 pub fn forbidden_dependencies(root: &Path) -> Result<Vec<(String, String, Vec<String>)>> {
-    let deps = crate_dependencies(root)?;
+    Ok(forbidden_in(&crate_dependencies(root)?))
+}
+
+/// [`forbidden_dependencies`] over a given dependency map.
+fn forbidden_in(deps: &BTreeMap<String, BTreeSet<String>>) -> Vec<(String, String, Vec<String>)> {
     let mut found = Vec::new();
     for (krate, banned) in FORBIDDEN {
         // Breadth first from the crate, keeping the path.
@@ -651,7 +655,7 @@ pub fn forbidden_dependencies(root: &Path) -> Result<Vec<(String, String, Vec<St
             }
         }
     }
-    Ok(found)
+    found
 }
 
 /// `cargo xtask layers`: prints every cycle and every forbidden crate dependency; fails if
@@ -817,6 +821,32 @@ mod tests {
         assert!(deps["cgtc-planner"].contains("cgtc-world"));
         assert!(deps["cgtc-planner"].contains("cgtc-cells"));
         assert!(deps["cgtc-colregs"].contains("cgtc-world"));
+    }
+
+    #[test]
+    fn a_transitive_forbidden_dependency_is_found_with_its_path() {
+        // cgtc-colregs → cgtc-world → cgtc-cells: the judge would compile a cell library.
+        let deps: BTreeMap<String, BTreeSet<String>> = [
+            ("cgtc-colregs", &["cgtc-world", "cgtc-mmg"][..]),
+            ("cgtc-world", &["cgtc-cells"]),
+            ("cgtc-cells", &["cgtc-mmg"]),
+        ]
+        .iter()
+        .map(|(k, v)| (k.to_string(), v.iter().map(|s| s.to_string()).collect()))
+        .collect();
+        let found = forbidden_in(&deps);
+        let path = |p: &[&str]| p.iter().map(|s| s.to_string()).collect::<Vec<_>>();
+        assert!(found.contains(&(
+            "cgtc-colregs".into(),
+            "cgtc-cells".into(),
+            path(&["cgtc-colregs", "cgtc-world", "cgtc-cells"])
+        )));
+        assert!(found.contains(&(
+            "cgtc-world".into(),
+            "cgtc-cells".into(),
+            path(&["cgtc-world", "cgtc-cells"])
+        )));
+        assert_eq!(found.len(), 2, "{found:?}");
     }
 
     /// The workspace itself: no crate's modules import each other in a circle.

@@ -135,15 +135,20 @@ pub fn parse_track(text: &str, origin: &str) -> Result<Vec<TrackPoint>> {
     Ok(track)
 }
 
-/// The verdicts of `track` against `scenario`'s ships.
+/// The verdicts of `track` against `scenario`'s ships by both judges: the first action and the
+/// passing side, and the whole passage.
 pub fn judge(
     scenario: &Scenario,
     track: &[TrackPoint],
     domain_m: f64,
     speed_mps: f64,
-) -> Vec<colregs::EncounterReport> {
+) -> (Vec<colregs::EncounterReport>, Vec<colregs::PassageReport>) {
     let world = World::new(scenario, domain_m, domain_m);
-    colregs::evaluate(&world, track, speed_mps, &scenario.settings.colregs)
+    let settings = &scenario.settings.colregs;
+    (
+        colregs::evaluate(&world, track, speed_mps, settings),
+        colregs::judge_passage(&world, track, speed_mps, settings),
+    )
 }
 
 pub fn run(args: JudgeArgs) -> Result<ExitCode> {
@@ -170,9 +175,7 @@ pub fn run(args: JudgeArgs) -> Result<ExitCode> {
             v
         }
     };
-    let reports = judge(&scenario, &track, domain_m, speed_mps);
-    let world = World::new(&scenario, domain_m, domain_m);
-    let passage = colregs::judge_passage(&world, &track, speed_mps, &scenario.settings.colregs);
+    let (reports, passage) = judge(&scenario, &track, domain_m, speed_mps);
     let compliant = reports.iter().all(|e| e.compliant) && passage.iter().all(|p| p.compliant);
     if args.json {
         let doc = serde_json::json!({

@@ -205,7 +205,7 @@ fn no_collision_course(segs: &[RelSegment], until_s: f64, sum_m: f64, soon_s: f6
             worst = (d, s.t0_s + tau, to);
         }
         if first_bad.is_none() {
-            if let Some(at) = part.first_below(soon_s, sum_m) {
+            if let Some(at) = part.first_below(soon_s, sum_m, d) {
                 first_bad = Some((d, s.t0_s + at, to));
             }
         }

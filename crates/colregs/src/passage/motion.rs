@@ -100,8 +100,9 @@ impl RelSegment {
     /// comes below `sum_m`, if any: on the first piece of [`Self::projected_min`] the
     /// projection's distance falls, so the moment is where |r(τ + `soon_s`)| = `sum_m` (the
     /// entering root of a quadratic); on the middle piece it is constant, so its first moment.
-    pub(crate) fn first_below(&self, soon_s: f64, sum_m: f64) -> Option<f64> {
-        if self.projected_min(soon_s).0 >= sum_m {
+    /// `least_m` is [`Self::projected_min`]'s distance, which the caller has in hand.
+    pub(crate) fn first_below(&self, soon_s: f64, sum_m: f64, least_m: f64) -> Option<f64> {
+        if least_m >= sum_m {
             return None;
         }
         let tc = self.tcpa_from_start_s();
@@ -259,21 +260,15 @@ mod tests {
 
     #[test]
     fn the_first_moment_on_a_collision_course() {
+        let first = |s: RelSegment| s.first_below(300.0, 1500.0, s.projected_min(300.0).0);
         // Straight at a head-on ship 6720 m ahead, closing at 11 m/s: the projection of 300 s
         // reaches 1500 m once the range is 1500 + 11 · 300 = 4800 m, after 1920 / 11 s.
-        let s = seg((0.0, 6720.0), (0.0, -11.0), 240.0);
-        let t = s.first_below(300.0, 1500.0).expect("on a collision course");
+        let t = first(seg((0.0, 6720.0), (0.0, -11.0), 240.0)).expect("on a collision course");
         assert!((t - 1920.0 / 11.0).abs() < 1e-9, "{t}");
         // A miss of 2000 m: never below 1500 m.
-        assert_eq!(
-            seg((2000.0, 6720.0), (0.0, -11.0), 900.0).first_below(300.0, 1500.0),
-            None
-        );
+        assert_eq!(first(seg((2000.0, 6720.0), (0.0, -11.0), 900.0)), None);
         // Already inside the projection at the start: at once.
-        assert_eq!(
-            seg((0.0, 3000.0), (0.0, -11.0), 60.0).first_below(300.0, 1500.0),
-            Some(0.0)
-        );
+        assert_eq!(first(seg((0.0, 3000.0), (0.0, -11.0), 60.0)), Some(0.0));
     }
 
     #[test]

@@ -86,12 +86,15 @@ impl Rules {
                 held_deg,
             };
         }
-        // The held course's largest departure on this piece (its samples and its end).
+        // The held course's largest departure on this piece (its samples and its end), formed
+        // only where a give-way ship's held course is checked.
         let course = if held_deg.is_nan() { h0_deg } else { held_deg };
-        let departure = track
-            .iter()
-            .map(|p| wrap_180_deg(p.heading_deg - course).abs())
-            .fold(wrap_180_deg(h1_deg - course).abs(), f64::max);
+        let departure = || {
+            track
+                .iter()
+                .map(|p| wrap_180_deg(p.heading_deg - course).abs())
+                .fold(wrap_180_deg(h1_deg - course).abs(), f64::max)
+        };
         let st = &self.settings;
         let t0 = origin_s + track[0].t_s;
         let a0 = track[0].point();
@@ -149,7 +152,7 @@ impl Rules {
                 if colregs::projected_approach_m(track, origin_s, s, pass.soon_s) < sum + margin {
                     passage += pass.weight * self.r_m;
                 }
-                if kind.role() == Role::GiveWay && bits & bit != 0 && departure > pass.hold_deg {
+                if kind.role() == Role::GiveWay && bits & bit != 0 && departure() > pass.hold_deg {
                     passage += pass.weight * self.r_m;
                 }
             }
