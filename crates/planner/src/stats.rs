@@ -51,4 +51,7 @@ pub enum SearchPhase {
     /// Static water: the plan searched again on distance alone and found shorter
     /// ([`cgtc_world::SearchSettings::shorten_above_ratio`]).
     Shortened,
+    /// The seaman's manoeuvre ([`cgtc_world::SearchSettings::manoeuvre`]): one alteration held
+    /// until past and clear, passed by both judges before the lattice was searched.
+    Manoeuvre,
 }

@@ -8,9 +8,10 @@
 //! The duties and their numbers (the settings are [`PassageSettings`]; the readings are the
 //! COLREGs text's, the numbers TUM's formalisation for its CommonOcean monitor where it has one):
 //!
-//! - every risky ship — *no collision course once near* (rules 7, 8(d); TUM R_G1): until the
-//!   ship is past and clear, the closest approach projected from both ships' present velocities
-//!   never comes below the domain sum within `soon_s`;
+//! - every risky ship — *no collision course once near* (rules 7, 8(d); TUM R_G1): over the
+//!   whole track (until the ship is past and clear, and after it, where a turn back would make a
+//!   new risk; TUM's rule holds globally), the closest approach projected from both ships'
+//!   present velocities never comes below the domain sum within `soon_s`;
 //! - give-way (head-on, crossing, overtaking, ambiguous) — *early* (8(a), 16): the first action
 //!   begins while the time to the closest approach on the present courses is at least
 //!   `early_tcpa_s` (or at once where the encounter began inside it); *to starboard* (14, 15, for
@@ -19,20 +20,27 @@
 //!   projected closest approach is at least the domain sum; *held* (8(d), 16): the new course
 //!   kept within `hold_deg` until past and clear, a turn toward the ship named as such; *passing
 //!   side*: head-on port to port (14), crossing astern (15);
-//! - stand-on (crossing stand-on, overtaken) — *held* (17(a)(i)): the course kept within
-//!   `hold_deg` until past and clear, unless action is permitted (17(a)(ii), and only where the
+//! - stand-on (crossing stand-on, overtaken) — *held* (17(a)(i)): while the situation stands
+//!   — from the first moment the projection within `early_tcpa_s` meets the domains (when the
+//!   give-way ship's action is due; TUM's situation horizon, and the first stage's end in the
+//!   seaman's four stages of an encounter: before it, either ship may manoeuvre freely) until
+//!   past and clear — the course kept within `hold_deg` of the heading then, unless action is permitted (17(a)(ii), and only where the
 //!   give-way ships are not taken to act, `give_way_ships_act`: once the projection within
 //!   `early_tcpa_s` still meets the domains — the give-way ship has not acted when it had to,
 //!   and the stand-on ship has `early_tcpa_s − soon_s` before the collision course of `soon_s`
 //!   holds against it — or within the action-permitted distance or TCPA) or the ships are in
 //!   extremis (17(b)); an action so permitted is to starboard (17(c): never to port for a ship
-//!   on the own port side);
+//!   on the own port side; a port turn away from an overtaking ship on the own starboard side
+//!   is not forbidden, and passes);
 //! - several ships — a stand-on departure that another ship's give-way duty (or permitted
 //!   stand-on action) called for is reported as *duties in conflict*, naming the duty the own
 //!   ship held to (rule 2(b)); it does not pass silently.
 //!
-//! "Past and clear": at or after the closest approach on the track, the range opening and at
-//! least the domain sum. Everything is exact between track samples (the own ship moves linearly
+//! "Past and clear": the first moment the range is at least the domain sum and opening (so the
+//! constant-velocity projection from there never comes nearer) — the reading of the seaman's
+//! "past and clear", and not "after the track's closest approach": a track that returns toward
+//! its destination after passing may come nearer again without the ship being any less past
+//! (the collision-course duty, which holds over the whole track, sees whether it is safe). Everything is exact between track samples (the own ship moves linearly
 //! from sample to sample; see `motion`).
 
 use cgtc_world::{ColregsSettings, World};
@@ -117,9 +125,18 @@ fn judge_one(
     let ship = &world.ships()[j];
     let sum = world.domain_sum_m(j);
     let segs = RelSegment::all(track, ship);
-    // The closest approach on the track, and past and clear after it.
+    // Past and clear: the first moment the range is at least the domain sum and opening, so
+    // that the projection from there on both ships' velocities never comes nearer.
+    let clear = segs
+        .iter()
+        .find_map(|s| s.clear_after(0.0, sum).map(|tau| s.t0_s + tau));
+    report.clear_t_s = clear;
+    let end_s = track[track.len() - 1].t_s;
+    let until = clear.unwrap_or(end_s);
+    // The closest approach of the passage (up to past and clear): where the passing side is
+    // read and before which the give-way ship's first action must come.
     let (mut dmin, mut t_cpa, mut seg_cpa) = (f64::INFINITY, track[0].t_s, 0);
-    for i in 0..segs.len() {
+    for i in (0..segs.len()).take_while(|&i| track[i].t_s <= until) {
         let (d, t) = cgtc_world::closest_approach(
             &track[i].point(),
             &track[i + 1].point(),
@@ -132,17 +149,11 @@ fn judge_one(
             (dmin, t_cpa, seg_cpa) = (d, t, i);
         }
     }
-    let clear = segs.iter().find_map(|s| {
-        (s.t0_s + s.dt_s >= t_cpa)
-            .then(|| s.clear_after(t_cpa - s.t0_s, sum).map(|tau| s.t0_s + tau))
-            .flatten()
-    });
-    report.clear_t_s = clear;
-    let until = clear.unwrap_or(track[track.len() - 1].t_s);
+    // No collision course over the whole track: a turn back after the ship is clear that
+    // puts the ships on one again is a new risk, and TUM's R_G1 (G, globally) counts it too.
     report
         .duties
-        .push(no_collision_course(&segs, until, sum, p.soon_s));
-    let psi0 = track[0].heading_deg;
+        .push(no_collision_course(&segs, end_s, sum, p.soon_s));
     match kind.role() {
         Role::GiveWay => give_way(
             world,
@@ -163,8 +174,8 @@ fn judge_one(
             settings,
             kinds,
             j,
+            &segs,
             until,
-            psi0,
             &mut report,
         ),
         Role::None => {}

@@ -2,9 +2,11 @@
 //! permitted action to starboard, and the duties in conflict where another ship's duty called
 //! for the departure (rule 2(b)).
 
+use cgtc_mmg::frame::{deg_to_rad, heading_unit};
 use cgtc_world::{ColregsSettings, PassageSettings, World};
 
 use super::duty::{first_action, Duty, DutyCheck, PassageReport};
+use super::motion::RelSegment;
 use crate::classify::{range_and_tcpa, stand_on_action_permitted, stand_on_excused_by};
 use crate::report::EncounterKind;
 use crate::TrackPoint;
@@ -17,13 +19,25 @@ pub(super) fn stand_on(
     settings: &ColregsSettings,
     kinds: &[(EncounterKind, f64, f64)],
     j: usize,
+    segs: &[RelSegment],
     until_s: f64,
-    psi0: f64,
     report: &mut PassageReport,
 ) {
     let p: &PassageSettings = &settings.passage;
     let sum = world.domain_sum_m(j);
-    let Some(action) = first_action(track, psi0, until_s, p.hold_deg) else {
+    // The situation stands from the first moment the projection within `early_tcpa_s` meets
+    // the domains (the give-way ship's action is due; TUM's situation horizon): before it
+    // either ship may manoeuvre freely, and the stand-on duty holds from then on.
+    let stands = segs
+        .iter()
+        .take_while(|s| s.t0_s <= until_s)
+        .find_map(|s| {
+            let least = s.projected_min(p.early_tcpa_s).0;
+            s.first_below(p.early_tcpa_s, sum, least)
+                .map(|tau| s.t0_s + tau)
+        })
+        .filter(|t| *t < until_s);
+    let Some(t_stands) = stands else {
         report.duties.push(DutyCheck {
             duty: Duty::CourseHeld,
             rule: "17(a)(i)",
@@ -31,11 +45,27 @@ pub(super) fn stand_on(
             measured_value: None,
             required_value: Some(p.hold_deg),
             held: true,
-            note: "course held until past and clear".into(),
+            note: "the situation never stood before the ship was past and clear".into(),
         });
         return;
     };
-    let begin = &track[action.begin];
+    let k0 = track.partition_point(|q| q.t_s < t_stands).min(track.len() - 1);
+    let psi = track[k0].heading_deg;
+    let Some(action) = first_action(&track[k0..], psi, until_s, p.hold_deg) else {
+        report.duties.push(DutyCheck {
+            duty: Duty::CourseHeld,
+            rule: "17(a)(i)",
+            t_s: Some(t_stands),
+            measured_value: None,
+            required_value: Some(p.hold_deg),
+            held: true,
+            note: format!(
+                "{psi:.1}° held from {t_stands:.0} s, when the situation stood, until past and clear"
+            ),
+        });
+        return;
+    };
+    let begin = &track[k0 + action.begin];
     let (range, _) = range_and_tcpa(
         world,
         j,
@@ -86,14 +116,28 @@ pub(super) fn stand_on(
         },
     });
     if permitted && !extremis {
+        // 17(c) forbids a turn to port for a ship on the own port side; the crossing give-way
+        // ship always is, an overtaking ship may come up on either side: a port turn away
+        // from one on the own starboard side is not forbidden.
+        let rel = world.ships()[j].position_at(begin.t_s) - begin.point();
+        let u = heading_unit(deg_to_rad(begin.heading_deg));
+        let on_starboard = u.x * rel.y - u.y * rel.x < 0.0;
+        let port_allowed = kinds[j].0 == EncounterKind::Overtaken && on_starboard;
         report.duties.push(DutyCheck {
             duty: Duty::StandOnStarboard,
             rule: "17(a)(ii), 17(c)",
             t_s: Some(begin.t_s),
             measured_value: Some(action.size_deg),
             required_value: Some(0.0),
-            held: action.size_deg > 0.0,
-            note: format!("permitted action {:+.1}°", action.size_deg),
+            held: action.size_deg > 0.0 || port_allowed,
+            note: if port_allowed && action.size_deg < 0.0 {
+                format!(
+                    "permitted action {:+.1}°, away from the overtaking ship on the own starboard side",
+                    action.size_deg
+                )
+            } else {
+                format!("permitted action {:+.1}°", action.size_deg)
+            },
         });
     }
 }

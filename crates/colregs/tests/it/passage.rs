@@ -166,19 +166,42 @@ fn a_stand_on_ship_that_holds_on_into_a_collision_course_is_judged_by_r_g1() {
 }
 
 #[test]
-fn a_stand_on_ship_that_alters_before_action_is_permitted_breaks_17a() {
+fn a_stand_on_ship_may_alter_before_the_situation_stands() {
     // 40° to starboard at t = 60 s: the coaster is then (−6640, 6640) m off, 9390.3 m; the
-    // give-way ship has 1106.7 s left to act (the projection within 420 s keeps 9390 − 420 ·
-    // 8.49 = 5826 m): not permitted.
+    // projection within 420 s keeps 9390 − 420 · 8.49 = 5826 m, so the situation does not
+    // stand yet (the first of the four stages: either ship free to manoeuvre). On 040° from
+    // about t = 100 s (own ship near (80, 584) m, the coaster at (−6400, 7000) m) the relative
+    // velocity (6, 0) − 6 (sin 40°, cos 40°) = (2.143, −4.596) m/s passes |r × w| / |w| ≈
+    // 3160 m off: the projection never meets the 1500 m, and the situation never stands.
     let r = judge(
         CROSSING_FROM_PORT,
         &sail(&[(60.0, 0.0), (40.0, 40.0), (2300.0, 0.0)]),
     );
     let held = duty(&r, Duty::CourseHeld);
+    assert!(held.held, "{r:#?}");
+    assert!(held.note.contains("never stood"), "{}", held.note);
+    assert!(r.compliant, "{r:#?}");
+}
+
+#[test]
+fn where_give_way_ships_are_taken_to_act_an_alteration_while_the_situation_stands_breaks_17a() {
+    // Straight on, the 420 s projection meets the 1500 m once the range is 1500 + 420 · 6√2 =
+    // 5063.8 m: √2 (7000 − 6t) = 5063.8, t = 569.9 s. At t = 600 s the coaster is
+    // (−3400, 3400) m off, 4808 m (above 2 × 1500 m) with 566.7 s to the closest approach
+    // (above 300 s): with `give_way_ships_act` the stand-on ship may not act yet.
+    let s = Scenario::from_ron(CROSSING_FROM_PORT, "test").expect("scenario");
+    let world = World::new(&s, 600.0, 600.0);
+    let mut settings = ColregsSettings::default();
+    settings.passage.give_way_ships_act = true;
+    let track = sail(&[(600.0, 0.0), (40.0, 40.0), (1760.0, 0.0)]);
+    let r = judge_passage(&world, &track, SPEED_MPS, &settings).remove(0);
+    let held = duty(&r, Duty::CourseHeld);
     assert!(!held.held, "{r:#?}");
     assert_eq!(held.rule, "17(a)(i)");
-    close(held.t_s, 60.0, 1e-9);
-    assert!(held.note.contains("9390 m off"), "{}", held.note);
+    close(held.t_s, 600.0, 1e-9);
+    assert!(held.note.contains("4808 m off"), "{}", held.note);
+    // By default the give-way ship that has not acted permits it (the test below).
+    assert!(judge(CROSSING_FROM_PORT, &track).compliant);
 }
 
 #[test]

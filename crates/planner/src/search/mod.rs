@@ -60,6 +60,7 @@ use cgtc_world::{track_length_m, World};
 mod actions;
 mod context;
 mod lattice;
+mod manoeuvre;
 mod rules;
 mod run;
 mod settings;
@@ -132,6 +133,20 @@ impl<'a> SearchPlanner<'a> {
             );
         };
         let weight = ctx.weight;
+        if let Some((cost, steps)) = self.manoeuvre(&ctx) {
+            let plan = p.finish_plan(
+                steps,
+                Ok(format!("arrived (search: the seaman's manoeuvre, cost {cost:.0})")),
+            );
+            let stats = SearchStats {
+                expansions: 0,
+                cells_checked: 0,
+                outcome: SearchOutcome::Found,
+                cost: Some(cost),
+                phase: SearchPhase::Manoeuvre,
+            };
+            return (plan, stats);
+        }
         // The phases, each a fresh search on what is left of the expansion budget: compliant
         // first (when some ship carries a duty), then the rules as weighted costs, then the
         // same with the fallback weight, which finds some safe plan where the first weight

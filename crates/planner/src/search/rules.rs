@@ -227,9 +227,14 @@ impl Rules {
                         if !permitted && !excused {
                             cost += st.stand_on_weight * self.r_m;
                         }
+                        // The passage judge's 17(c): no port turn for an overtaking ship on
+                        // the own port side (one on the starboard side may be turned from).
+                        let u = heading_unit(deg_to_rad(begin.heading_deg));
+                        let on_port = u.x * q.y - u.y * q.x > 0.0;
                         if pass.weight > 0.0
                             && *kind == EncounterKind::Overtaken
                             && dev < 0.0
+                            && on_port
                             && range > st.in_extremis_ratio * sum
                             && !excused
                         {

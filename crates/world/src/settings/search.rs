@@ -64,6 +64,12 @@ pub struct SearchSettings {
     /// Fields of more than `SHORTEN_MAX_DISCS` (300) obstacles are not bounded (the bound's
     /// tangent graph grows with the square of their number).
     pub shorten_above_ratio: Option<f64>,
+    /// When some ship carries a COLREGs duty, try the seaman's manoeuvre first (stand on for a
+    /// few cells or none, one alteration of a fan heading change of at least the passage's
+    /// `apparent_deg`, held until every risky ship is past and clear, then back toward the
+    /// destination) and take the cheapest candidate that both judges of `cgtc-colregs` pass on
+    /// the whole track; false: the lattice search alone.
+    pub manoeuvre: bool,
 }
 
 impl Default for SearchSettings {
@@ -87,6 +93,7 @@ impl Default for SearchSettings {
             refine_above_ratio: Some(1.15),
             refine_max_expansions: 5_000,
             shorten_above_ratio: Some(1.5),
+            manoeuvre: true,
         }
     }
 }

@@ -1,0 +1,256 @@
+//! The seaman's manoeuvre, tried before the lattice is searched when some ship carries a duty:
+//! stand on for a few cells or none, then one alteration of a fan heading change, held straight
+//! until every ship that poses a risk is past and clear, then back toward the destination on the
+//! search's own completion (the eq. 8 cell and the straight run). Each candidate is judged whole
+//! by both of [`cgtc_colregs`]'s judges — the first action ([`colregs::evaluate`]) and the whole
+//! passage ([`colregs::judge_passage`]) — against the domains grown by the passage's planning
+//! margin, and by the constant-velocity projection over the whole track (no collision course
+//! within `soon_s`, also after the ship is past and clear, as TUM's R_G1 reads it). The
+//! cheapest candidate that every judge passes is the plan; where none does, the lattice search
+//! runs as before.
+//!
+//! Why a pattern and not only costs: the duties are about the whole passage (an early and large
+//! alteration, held until past and clear), which the lattice's per-cell costs see only in part;
+//! the pattern is what the rules describe and what a seaman does, and it is checked, not assumed.
+
+use super::*;
+use cgtc_cells::Pose;
+use colregs::Role;
+
+/// Cells sailed straight on before the alteration, at most (the candidates of a stand-on ship
+/// wait for its action to be permitted; a give-way ship's stop once it would be late).
+const MAX_WAIT_CELLS: usize = 12;
+
+/// Straight cells after the ships are past and clear before the return, at most (a return that
+/// would bring a ship back onto a collision course waits).
+const MAX_EXTRA_HOLD_CELLS: usize = 4;
+
+/// One candidate's state while it is laid.
+#[derive(Clone)]
+struct Laid {
+    pose: Pose,
+    t_s: f64,
+    sailed_m: f64,
+    cost: f64,
+    steps: Vec<Step>,
+}
+
+impl SearchPlanner<'_> {
+    /// The cheapest seaman's manoeuvre every judge passes: (cost, steps); `None` when the rules
+    /// are off, no ship carries a duty, or no candidate passes.
+    pub(super) fn manoeuvre(&self, ctx: &Ctx<'_>) -> Option<(f64, Vec<Step>)> {
+        if !ctx.rules.active() || !self.settings.manoeuvre {
+            return None;
+        }
+        let p = ctx.planner;
+        let sc = p.scenario();
+        let max_steps = sc.settings.max_steps;
+        let pass = &self.colregs.passage;
+        let risky: Vec<usize> = (0..self.world.ships().len())
+            .filter(|&j| ctx.rules.kinds[j].role() != Role::None)
+            .collect();
+        // The judges' world: the own domain grown by the planning margin of the largest sum,
+        // so that the sailed (re-simulated) track passes where the planned one does.
+        let margin_m = pass.planning_margin_ratio
+            * risky
+                .iter()
+                .map(|&j| self.world.domain_sum_m(j))
+                .fold(0.0, f64::max);
+        let judge_world = World::new(sc, p.domain_m() + margin_m, p.radius_m());
+        let min_turn = pass.apparent_deg + ALTERATION_PLANNING_MARGIN_DEG;
+        let turns: Vec<&FanCell> = ctx
+            .fan
+            .iter()
+            .filter(|f| f.cell.heading_change_deg.abs() >= min_turn)
+            .collect();
+        let mut best: Option<(f64, Vec<Step>)> = None;
+        let mut prefix = Laid {
+            pose: ctx.start,
+            t_s: 0.0,
+            sailed_m: 0.0,
+            cost: 0.0,
+            steps: Vec::new(),
+        };
+        for wait in 0..=MAX_WAIT_CELLS.min(max_steps) {
+            if wait > 0 {
+                if !self.lay(ctx, &mut prefix, &ctx.zero, 0.0, StepReason::Goal) {
+                    break;
+                }
+                // Standing on into a collision course: no later alteration mends it.
+                let track: Vec<TrackPoint> = track_of(&prefix.steps);
+                if risky.iter().any(|&j| {
+                    colregs::projected_approach_m(&track, 0.0, &judge_world.ships()[j], pass.soon_s)
+                        < judge_world.domain_sum_m(j)
+                }) {
+                    break;
+                }
+            }
+            // A cheaper plan in hand than anything this wait can give: stop.
+            if best.as_ref().is_some_and(|b| b.0 <= prefix.cost) {
+                break;
+            }
+            for fc in &turns {
+                let mut c = prefix.clone();
+                let reason = StepReason::SearchFan {
+                    heading_change_deg: fc.cell.heading_change_deg,
+                };
+                if !self.lay(ctx, &mut c, &fc.cell, fc.rudder_deg, reason) {
+                    continue;
+                }
+                // Held straight until every risky ship is past and clear.
+                let hold_s = risky
+                    .iter()
+                    .map(|&j| clear_in_s(&judge_world, j, &c.pose, c.t_s, ctx.speed_mps))
+                    .fold(0.0, f64::max);
+                if !hold_s.is_finite() {
+                    continue;
+                }
+                let until = c.t_s + hold_s;
+                let mut ok = true;
+                while c.t_s < until {
+                    if c.steps.len() + 2 >= max_steps
+                        || !self.lay(ctx, &mut c, &ctx.zero, 0.0, StepReason::Goal)
+                    {
+                        ok = false;
+                        break;
+                    }
+                }
+                if !ok {
+                    continue;
+                }
+                for _ in 0..=MAX_EXTRA_HOLD_CELLS {
+                    if let Some(done) = self.finish(ctx, &c, max_steps) {
+                        if best.as_ref().is_some_and(|b| b.0 <= done.0) {
+                            break;
+                        }
+                        if self.passes(ctx, &judge_world, &risky, &done.1) {
+                            best = Some(done);
+                            break;
+                        }
+                    }
+                    if c.steps.len() + 2 >= max_steps
+                        || !self.lay(ctx, &mut c, &ctx.zero, 0.0, StepReason::Goal)
+                    {
+                        break;
+                    }
+                }
+            }
+        }
+        best
+    }
+
+    /// Lays `cell` (rudder `rudder_deg`) at the candidate's pose if its track is clear of every
+    /// obstacle and ship with the search's buffer; false when it is not.
+    fn lay(
+        &self,
+        ctx: &Ctx<'_>,
+        c: &mut Laid,
+        cell: &cgtc_cells::Cell,
+        rudder_deg: f64,
+        reason: StepReason,
+    ) -> bool {
+        let w = cell.lay_at(&c.pose);
+        let len = track_length_m(&w.track);
+        if !self
+            .world
+            .track_is_clear(&w.track, c.t_s, self.buffer(ctx, c.sailed_m + len))
+        {
+            return false;
+        }
+        c.steps.push(ctx.planner.step_from(&w, c.t_s, reason, false));
+        c.cost += len + self.steer_cost(ctx, rudder_deg);
+        c.sailed_m += len;
+        c.t_s += w.duration_s;
+        c.pose = w.end;
+        true
+    }
+
+    /// The candidate completed toward the destination by the search's completion: (cost,
+    /// steps).
+    fn finish(&self, ctx: &Ctx<'_>, c: &Laid, max_steps: usize) -> Option<(f64, Vec<Step>)> {
+        let node = Node {
+            pose: c.pose,
+            t_s: c.t_s,
+            g: c.cost,
+            sailed_m: c.sailed_m,
+            parent: ROOT,
+            rudder_deg: 0.0,
+            reason: StepReason::Goal,
+            acted: ctx.rules.duty_bits(),
+            held_deg: f64::NAN,
+            depth: c.steps.len(),
+        };
+        let goal = ctx.planner.goal_choice(&c.pose);
+        let mut cut = false;
+        let (_, tail, _) = self.complete(
+            ctx,
+            &node,
+            &goal,
+            max_steps - c.steps.len().min(max_steps),
+            &mut cut,
+        )?;
+        let cost = c.cost
+            + tail
+                .iter()
+                .map(|s| track_length_m(&s.track) + self.steer_cost(ctx, s.rudder_deg))
+                .sum::<f64>();
+        let mut steps = c.steps.clone();
+        steps.extend(tail);
+        Some((cost, steps))
+    }
+
+    /// True when every judge passes the candidate's whole track.
+    fn passes(&self, ctx: &Ctx<'_>, judge_world: &World, risky: &[usize], steps: &[Step]) -> bool {
+        let track = track_of(steps);
+        let st = &self.colregs;
+        if risky.iter().any(|&j| {
+            colregs::projected_approach_m(&track, 0.0, &judge_world.ships()[j], st.passage.soon_s)
+                < judge_world.domain_sum_m(j)
+        }) {
+            return false;
+        }
+        // Against the grown domains (the margins of distance) and the true ones (a stand-on
+        // ship's permission to act comes later with smaller domains: no margin there).
+        [judge_world, &self.world].iter().all(|w| {
+            colregs::evaluate(w, &track, ctx.speed_mps, st)
+                .iter()
+                .all(|e| e.compliant)
+                && colregs::judge_passage(w, &track, ctx.speed_mps, st)
+                    .iter()
+                    .all(|r| r.compliant)
+        })
+    }
+}
+
+/// The track of `steps`, one sample per instant (a step's first sample is the one before's
+/// last).
+fn track_of(steps: &[Step]) -> Vec<TrackPoint> {
+    let mut track: Vec<TrackPoint> = Vec::new();
+    for p in steps.iter().flat_map(|s| s.track.iter()) {
+        if track.last().is_none_or(|l| p.t_s > l.t_s) {
+            track.push(*p);
+        }
+    }
+    track
+}
+
+/// The time (s from `t_s`) until ship `j` is past and clear of the own ship sailing straight on
+/// from `pose` at `speed_mps`: at or after the closest approach, the range opening and at least
+/// the domain sum; infinite where it never is (no relative motion inside the sum).
+fn clear_in_s(world: &World, j: usize, pose: &Pose, t_s: f64, speed_mps: f64) -> f64 {
+    let s = &world.ships()[j];
+    let sum = world.domain_sum_m(j);
+    let r0 = s.position_at(t_s) - pose.point();
+    let v = cgtc_mmg::frame::heading_unit(cgtc_mmg::frame::deg_to_rad(pose.heading_deg)) * speed_mps;
+    let w = s.velocity - v;
+    let w2 = w.norm_squared();
+    if w2 == 0.0 {
+        return if r0.norm() >= sum { 0.0 } else { f64::INFINITY };
+    }
+    let tc = (-r0.dot(&w) / w2).max(0.0);
+    if (r0 + w * tc).norm() >= sum {
+        return tc;
+    }
+    let miss2 = (r0 + w * (-r0.dot(&w) / w2)).norm_squared();
+    -r0.dot(&w) / w2 + ((sum * sum - miss2).max(0.0) / w2).sqrt()
+}
