@@ -149,7 +149,18 @@ impl SearchPlanner<'_> {
         rudder_deg: f64,
         reason: StepReason,
     ) -> bool {
-        let w = cell.lay_at(&c.pose);
+        self.lay_cell(ctx, c, cell.lay_at(&c.pose), rudder_deg, reason)
+    }
+
+    /// [`Self::lay`] for a cell already laid at the candidate's pose.
+    fn lay_cell(
+        &self,
+        ctx: &Ctx<'_>,
+        c: &mut Laid,
+        w: WorldCell,
+        rudder_deg: f64,
+        reason: StepReason,
+    ) -> bool {
         let len = track_length_m(&w.track);
         if !self
             .world
@@ -168,6 +179,19 @@ impl SearchPlanner<'_> {
     /// The candidate completed toward the destination by the search's completion: (cost,
     /// steps).
     fn finish(&self, ctx: &Ctx<'_>, c: &Laid, max_steps: usize) -> Option<(f64, Vec<Step>)> {
+        // A destination more than a cell's turn off the bow: the largest cells toward it first
+        // (at most two: a half turn).
+        let mut c = c.clone();
+        for _ in 0..2 {
+            let (rudder, reason, _) = ctx.planner.goal_choice(&c.pose);
+            if reason == StepReason::Goal || c.steps.len() + 2 >= max_steps {
+                break;
+            }
+            let w = ctx.planner.library().generate(&c.pose, rudder).ok()?;
+            if !self.lay_cell(ctx, &mut c, w, rudder, reason) {
+                return None;
+            }
+        }
         let node = Node {
             pose: c.pose,
             t_s: c.t_s,
