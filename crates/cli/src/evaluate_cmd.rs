@@ -219,19 +219,22 @@ pub fn run(args: EvaluateArgs) -> Result<ExitCode> {
     if with_duty > 0 {
         let mut by_duty: std::collections::BTreeMap<String, usize> = Default::default();
         for l in lines.iter().filter(|l| l["status"] == "reached") {
-            let mut seen = std::collections::BTreeSet::new();
-            for f in l["passage_failed"].as_array().into_iter().flatten() {
-                if let Some(d) = f.as_str().and_then(|f| f.split(' ').nth(1)) {
-                    seen.insert(d.to_string());
+            for d in l["passage_failed_duties"].as_array().into_iter().flatten() {
+                if let Some(d) = d.as_str() {
+                    *by_duty.entry(d.to_string()).or_default() += 1;
                 }
             }
-            for d in seen {
-                *by_duty.entry(d).or_default() += 1;
-            }
         }
+        let at_start = count(&|l| {
+            l["status"] == "reached"
+                && l["has_duty"] == true
+                && l["passage_compliant"] == false
+                && l["collision_course_at_start"] == true
+        });
         crate::write::err_line(&format!(
-            "whole passage (cgtc_colregs::judge_passage, planned track): compliant {passage_ok}/{with_duty} ({:.1} %); plans failing each duty: {}",
+            "whole passage (cgtc_colregs::judge_passage, planned track): compliant {passage_ok}/{with_duty} ({:.1} %); {at_start} of the others on a collision course at the start, which no plan can mend ({:.1} % of the rest compliant); plans failing each duty: {}",
             pct(passage_ok, with_duty),
+            pct(passage_ok, with_duty - at_start),
             by_duty
                 .iter()
                 .map(|(d, n)| format!("{d} {n}"))
@@ -544,6 +547,13 @@ fn evaluate_one(path: &Path, kind: PlannerKind, libraries: &Libraries, no_timing
         "compliant": enc.iter().all(|e| e.compliant),
         "passage_compliant": passage.iter().all(|p| p.compliant),
         "passage_failed": passage.iter().flat_map(|p| p.duties.iter().filter(|d| !d.held).map(move |d| format!("ships[{}] {:?} ({}): {}", p.ship, d.duty, d.rule, d.note))).collect::<Vec<_>>(),
+        "passage_failed_duties": passage.iter().flat_map(|p| p.duties.iter().filter(|d| !d.held).map(|d| format!("{:?}", d.duty))).collect::<std::collections::BTreeSet<_>>(),
+        // Some ship is on a collision course at the first instant: no plan can keep that duty.
+        "collision_course_at_start": passage.iter().any(|p| p.duties.iter().any(|d| {
+            d.duty == cgtc_planner::colregs::Duty::NoCollisionCourse
+                && !d.held
+                && d.t_s.is_some_and(|t| t <= plan.steps.first().map_or(0.0, |s| s.start_t_s))
+        })),
         "encounters": enc.iter().map(|e| json!({
             "ship": e.ship, "type": e.kind, "role": e.role,
             "first_action_t_s": e.first_action_t_s, "first_action_deg": e.first_action_deg,
