@@ -40,7 +40,9 @@ fn search_plan_json_has_encounters_and_is_the_same_in_two_processes() {
     ] {
         assert!(e.get(key).is_some(), "missing {key}");
     }
-    assert!(v["search"]["expansions"].as_u64().is_some_and(|n| n > 0));
+    // Planned by the seaman's manoeuvre (no lattice expansion), which plan.json names.
+    assert_eq!(v["search"]["phase"], "manoeuvre", "{}", v["search"]);
+    assert_eq!(v["search"]["expansions"].as_u64(), Some(0));
 }
 
 #[test]

@@ -49,7 +49,9 @@ pub(super) fn stand_on(
         });
         return;
     };
-    let k0 = track.partition_point(|q| q.t_s < t_stands).min(track.len() - 1);
+    let k0 = track
+        .partition_point(|q| q.t_s < t_stands)
+        .min(track.len() - 1);
     let psi = track[k0].heading_deg;
     let Some(action) = first_action(&track[k0..], psi, until_s, p.hold_deg) else {
         report.duties.push(DutyCheck {

@@ -89,7 +89,16 @@ impl SearchPlanner<'_> {
             if best.as_ref().is_some_and(|b| b.0 <= prefix.cost) {
                 break;
             }
-            for fc in &turns {
+            // A give-way ship of a head-on or crossing encounter, not yet past and clear, takes
+            // the first action to starboard (rules 14, 15): a port turn fails both judges.
+            let starboard_only = risky.iter().any(|&j| {
+                ctx.rules.kinds[j].starboard_required()
+                    && clear_in_s(&self.world, j, &prefix.pose, prefix.t_s, ctx.speed_mps) > 0.0
+            });
+            for fc in turns
+                .iter()
+                .filter(|f| !starboard_only || f.cell.heading_change_deg > 0.0)
+            {
                 let mut c = prefix.clone();
                 let reason = StepReason::SearchFan {
                     heading_change_deg: fc.cell.heading_change_deg,
@@ -168,7 +177,8 @@ impl SearchPlanner<'_> {
         {
             return false;
         }
-        c.steps.push(ctx.planner.step_from(&w, c.t_s, reason, false));
+        c.steps
+            .push(ctx.planner.step_from(&w, c.t_s, reason, false));
         c.cost += len + self.steer_cost(ctx, rudder_deg);
         c.sailed_m += len;
         c.t_s += w.duration_s;
@@ -265,7 +275,8 @@ fn clear_in_s(world: &World, j: usize, pose: &Pose, t_s: f64, speed_mps: f64) ->
     let s = &world.ships()[j];
     let sum = world.domain_sum_m(j);
     let r0 = s.position_at(t_s) - pose.point();
-    let v = cgtc_mmg::frame::heading_unit(cgtc_mmg::frame::deg_to_rad(pose.heading_deg)) * speed_mps;
+    let v =
+        cgtc_mmg::frame::heading_unit(cgtc_mmg::frame::deg_to_rad(pose.heading_deg)) * speed_mps;
     let w = s.velocity - v;
     let w2 = w.norm_squared();
     if w2 == 0.0 {

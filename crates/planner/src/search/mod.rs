@@ -136,7 +136,9 @@ impl<'a> SearchPlanner<'a> {
         if let Some((cost, steps)) = self.manoeuvre(&ctx) {
             let plan = p.finish_plan(
                 steps,
-                Ok(format!("arrived (search: the seaman's manoeuvre, cost {cost:.0})")),
+                Ok(format!(
+                    "arrived (search: the seaman's manoeuvre, cost {cost:.0})"
+                )),
             );
             let stats = SearchStats {
                 expansions: 0,

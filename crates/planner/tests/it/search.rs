@@ -149,7 +149,9 @@ fn the_three_ship_encounter_is_planned_compliant_first() {
     // Each ship's first-action duty can be kept here (the plan the compliant-first phase finds
     // breaks no such rule on the search's own bookkeeping; the passage's costs rank its plans
     // but refuse none); the evaluator, on the audit's re-simulated track, must agree.
-    let s = cgtc_planner::bundled_scenario("three-ships").expect("bundled");
+    // The lattice alone: the seaman's manoeuvre off.
+    let mut s = cgtc_planner::bundled_scenario("three-ships").expect("bundled");
+    s.settings.search.manoeuvre = false;
     let plan = search(&s);
     assert_eq!(plan.status, Status::Reached, "{}", plan.reason);
     assert_eq!(
@@ -502,5 +504,50 @@ fn a_spent_budget_with_paths_cut_at_the_step_limit_names_the_limit() {
             max_steps: 10,
             expansions: 300
         })
+    );
+}
+
+#[test]
+fn the_three_ship_encounter_is_planned_by_the_seamans_manoeuvre() {
+    // Give way to the ship from starboard and the one ahead, stand on for the one from port:
+    // one early starboard alteration of at least 20° (the passage's readily apparent), held
+    // until every ship is past and clear, passes both judges on the planned track, and the
+    // first-action judge again on the audit's re-simulated track.
+    let s = cgtc_planner::bundled_scenario("three-ships").expect("bundled");
+    let plan = search(&s);
+    assert_eq!(plan.status, Status::Reached, "{}", plan.reason);
+    assert_eq!(
+        plan.search.as_ref().map(|x| x.phase),
+        Some(SearchPhase::Manoeuvre)
+    );
+    let first_turn = plan
+        .steps
+        .iter()
+        .find(|st| st.rudder_deg.abs() > 0.0)
+        .expect("a turn");
+    assert!(first_turn.heading_change_deg >= 20.0, "{first_turn:?}");
+    let a = plan.audit.as_ref().expect("audit");
+    assert!(a.passed, "{:?}", a.failures);
+    assert!(
+        a.encounters.iter().all(|e| e.compliant),
+        "{:?}",
+        a.encounters
+    );
+    let track: Vec<TrackPoint> = plan
+        .steps
+        .iter()
+        .flat_map(|st| st.track.iter().copied())
+        .collect();
+    let world = World::new(&s, 600.0, 600.0);
+    let speed = PlanContext::new(s.clone(), lib(), "test")
+        .expect("planner")
+        .speed_mps();
+    let passage = cgtc_planner::colregs::judge_passage(&world, &track, speed, &s.settings.colregs);
+    assert!(passage.iter().all(|r| r.compliant), "{passage:#?}");
+    // Planned the same twice, to the byte.
+    let again = search(&s);
+    assert_eq!(
+        serde_json::to_string(&again.steps).expect("json"),
+        serde_json::to_string(&plan.steps).expect("json")
     );
 }
