@@ -63,10 +63,10 @@ impl SearchPlanner<'_> {
             .iter()
             .filter(|f| f.cell.heading_change_deg.abs() >= min_turn)
             .collect();
-        // The cheapest candidate both judges pass and the monitor's reading finds quiet
-        // ([`monitor_quiet`]), and the cheapest both judges pass.
-        let mut best: Option<(f64, Vec<Step>)> = None;
-        let mut loose: Option<(f64, Vec<Step>)> = None;
+        // Every (wait, turn) laid as far as its alteration, with a lower bound of its cost: what
+        // it has cost so far, the hold until past and clear, and the straight way from the
+        // hold's end to the arrival disc. Tried in the bound's order (ties: the order made).
+        let mut starts: Vec<(f64, Laid, f64)> = Vec::new();
         let mut prefix = Laid {
             pose: ctx.start,
             t_s: 0.0,
@@ -74,6 +74,8 @@ impl SearchPlanner<'_> {
             cost: 0.0,
             steps: Vec::new(),
         };
+        let dest = self.world.destination();
+        let tol = self.world.arrival_tolerance_m();
         for wait in 0..=MAX_WAIT_CELLS.min(max_steps) {
             if wait > 0 {
                 if !self.lay(ctx, &mut prefix, &ctx.zero, 0.0, StepReason::Goal) {
@@ -87,10 +89,6 @@ impl SearchPlanner<'_> {
                 }) {
                     break;
                 }
-            }
-            // A cheaper plan in hand than anything this wait can give: stop.
-            if best.as_ref().is_some_and(|b| b.0 <= prefix.cost) {
-                break;
             }
             // A give-way ship of a head-on or crossing encounter, not yet past and clear, takes
             // the first action to starboard (rules 14, 15): a port turn fails both judges.
@@ -117,40 +115,60 @@ impl SearchPlanner<'_> {
                 if !hold_s.is_finite() {
                     continue;
                 }
-                let until = c.t_s + hold_s;
-                let mut ok = true;
-                while c.t_s < until {
-                    if c.steps.len() + 2 >= max_steps
-                        || !self.lay(ctx, &mut c, &ctx.zero, 0.0, StepReason::Goal)
-                    {
-                        ok = false;
+                let u = cgtc_mmg::frame::heading_unit(cgtc_mmg::frame::deg_to_rad(
+                    c.pose.heading_deg,
+                ));
+                let held_end = c.pose.point() + u * (hold_s * ctx.speed_mps);
+                let bound =
+                    c.cost + hold_s * ctx.speed_mps + ((dest - held_end).norm() - tol).max(0.0);
+                starts.push((bound, c, hold_s));
+            }
+        }
+        starts.sort_by(|a, b| a.0.total_cmp(&b.0));
+        // The cheapest candidate both judges pass and the monitor's reading finds quiet
+        // ([`monitor_quiet`]), and the cheapest both judges pass.
+        let mut best: Option<(f64, Vec<Step>)> = None;
+        let mut loose: Option<(f64, Vec<Step>)> = None;
+        for (bound, mut c, hold_s) in starts {
+            if best.as_ref().is_some_and(|b| b.0 <= bound) {
+                break;
+            }
+            let until = c.t_s + hold_s;
+            let mut ok = true;
+            while c.t_s < until {
+                if c.steps.len() + 2 >= max_steps
+                    || !self.lay(ctx, &mut c, &ctx.zero, 0.0, StepReason::Goal)
+                {
+                    ok = false;
+                    break;
+                }
+            }
+            if !ok {
+                continue;
+            }
+            for _ in 0..=MAX_EXTRA_HOLD_CELLS {
+                if let Some(done) = self.finish(ctx, &c, max_steps) {
+                    if best.as_ref().is_some_and(|b| b.0 <= done.0) {
                         break;
                     }
-                }
-                if !ok {
-                    continue;
-                }
-                for _ in 0..=MAX_EXTRA_HOLD_CELLS {
-                    if let Some(done) = self.finish(ctx, &c, max_steps) {
-                        if best.as_ref().is_some_and(|b| b.0 <= done.0) {
+                    let track = straight_runs_merged(&track_of(&done.1));
+                    let quiet = monitor_quiet(&judge_world, &track, pass.hold_deg);
+                    // A candidate the monitor would flag, no cheaper than the one in hand that
+                    // both judges pass, is not judged.
+                    let worth = quiet || loose.as_ref().is_none_or(|b| done.0 < b.0);
+                    if worth && self.passes(ctx, &judge_world, &risky, &track) {
+                        if quiet {
+                            best = Some(done);
                             break;
                         }
-                        if self.passes(ctx, &judge_world, &risky, &done.1) {
-                            if monitor_quiet(&judge_world, &track_of(&done.1), pass.hold_deg) {
-                                best = Some(done);
-                                break;
-                            }
-                            // Both judges pass it; a longer hold may quiet the monitor too.
-                            if loose.as_ref().is_none_or(|b| done.0 < b.0) {
-                                loose = Some(done);
-                            }
-                        }
+                        // Both judges pass it; a longer hold may quiet the monitor too.
+                        loose = Some(done);
                     }
-                    if c.steps.len() + 2 >= max_steps
-                        || !self.lay(ctx, &mut c, &ctx.zero, 0.0, StepReason::Goal)
-                    {
-                        break;
-                    }
+                }
+                if c.steps.len() + 2 >= max_steps
+                    || !self.lay(ctx, &mut c, &ctx.zero, 0.0, StepReason::Goal)
+                {
+                    break;
                 }
             }
         }
@@ -243,11 +261,16 @@ impl SearchPlanner<'_> {
     }
 
     /// True when every judge passes the candidate's whole track.
-    fn passes(&self, ctx: &Ctx<'_>, judge_world: &World, risky: &[usize], steps: &[Step]) -> bool {
-        let track = track_of(steps);
+    fn passes(
+        &self,
+        ctx: &Ctx<'_>,
+        judge_world: &World,
+        risky: &[usize],
+        track: &[TrackPoint],
+    ) -> bool {
         let st = &self.colregs;
         if risky.iter().any(|&j| {
-            colregs::projected_approach_m(&track, 0.0, &judge_world.ships()[j], st.passage.soon_s)
+            colregs::projected_approach_m(track, 0.0, &judge_world.ships()[j], st.passage.soon_s)
                 < judge_world.domain_sum_m(j)
         }) {
             return false;
@@ -255,10 +278,10 @@ impl SearchPlanner<'_> {
         // Against the grown domains (the margins of distance) and the true ones (a stand-on
         // ship's permission to act comes later with smaller domains: no margin there).
         [judge_world, &self.world].iter().all(|w| {
-            colregs::evaluate(w, &track, ctx.speed_mps, st)
+            colregs::evaluate(w, track, ctx.speed_mps, st)
                 .iter()
                 .all(|e| e.compliant)
-                && colregs::judge_passage(w, &track, ctx.speed_mps, st)
+                && colregs::judge_passage(w, track, ctx.speed_mps, st)
                     .iter()
                     .all(|r| r.compliant)
         })
@@ -275,6 +298,37 @@ fn track_of(steps: &[Step]) -> Vec<TrackPoint> {
         }
     }
     track
+}
+
+/// `track` without the samples inside its straight runs: a sample whose neighbours share its
+/// heading, with the helm amidships and the same velocity (m/s, to 1e-9) on both sides, lies
+/// on the line between them at its time, so the judges — exact between samples, the own ship
+/// moving linearly from one to the next — read the same track from fewer samples. A sample is
+/// kept at least every `MONITOR_STEP_S`, where [`monitor_quiet`] reads the track (TUM's
+/// monitor samples it every 10 s).
+fn straight_runs_merged(track: &[TrackPoint]) -> Vec<TrackPoint> {
+    const EPS: f64 = 1e-9;
+    const MONITOR_STEP_S: f64 = 5.0;
+    let mut out: Vec<TrackPoint> = Vec::with_capacity(track.len());
+    for (i, p) in track.iter().enumerate() {
+        if i == 0 || i + 1 == track.len() {
+            out.push(*p);
+            continue;
+        }
+        let (a, b) = (&track[i - 1], &track[i + 1]);
+        let v_in = (p.point() - a.point()) / (p.t_s - a.t_s);
+        let v_out = (b.point() - p.point()) / (b.t_s - p.t_s);
+        let straight = p.rudder_deg == 0.0
+            && a.rudder_deg == 0.0
+            && (p.heading_deg - a.heading_deg).abs() < EPS
+            && (b.heading_deg - p.heading_deg).abs() < EPS
+            && (v_in - v_out).norm() < EPS;
+        let due = out.last().is_some_and(|l| p.t_s - l.t_s >= MONITOR_STEP_S);
+        if !straight || due {
+            out.push(*p);
+        }
+    }
+    out
 }
 
 /// The time (s from `t_s`) until ship `j` is past and clear of the own ship sailing straight on
@@ -315,38 +369,47 @@ fn clear_in_s(world: &World, j: usize, pose: &Pose, t_s: f64, speed_mps: f64) ->
 fn monitor_quiet(world: &World, track: &[TrackPoint], hold_deg: f64) -> bool {
     const SOON_S: f64 = 300.0;
     const SITUATION_S: f64 = 420.0;
-    for (j, ship) in world.ships().iter().enumerate() {
-        let sum = world.domain_sum_m(j);
-        let mut began: Option<f64> = None;
-        for (i, p) in track.iter().enumerate() {
-            let q = track.get(i + 1).unwrap_or(p);
-            let prev = if i > 0 { &track[i - 1] } else { p };
-            let (a, b) = if q.t_s > p.t_s { (p, q) } else { (prev, p) };
-            let sog = if b.t_s > a.t_s {
-                (b.point() - a.point()).norm() / (b.t_s - a.t_s)
-            } else {
-                0.0
-            };
-            let v_own = cgtc_mmg::frame::heading_unit(cgtc_mmg::frame::deg_to_rad(p.heading_deg))
-                * sog;
+    let ships = world.ships();
+    // Per ship: the heading at which a situation began and still holds.
+    let mut began: Vec<Option<f64>> = vec![None; ships.len()];
+    for (i, p) in track.iter().enumerate() {
+        let q = track.get(i + 1).unwrap_or(p);
+        let prev = if i > 0 { &track[i - 1] } else { p };
+        let (a, b) = if q.t_s > p.t_s { (p, q) } else { (prev, p) };
+        let sog = if b.t_s > a.t_s {
+            (b.point() - a.point()).norm() / (b.t_s - a.t_s)
+        } else {
+            0.0
+        };
+        let mut v_own: Option<nalgebra::Vector2<f64>> = None;
+        for (j, ship) in ships.iter().enumerate() {
             let los = ship.position_at(p.t_s) - p.point();
             let d = los.norm();
+            // No relative speed can cover the range within the horizon: nothing possible.
+            if d > (ship.speed_mps + sog) * SITUATION_S {
+                began[j] = None;
+                continue;
+            }
+            let sum = world.domain_sum_m(j);
+            let v = *v_own.get_or_insert_with(|| {
+                cgtc_mmg::frame::heading_unit(cgtc_mmg::frame::deg_to_rad(p.heading_deg)) * sog
+            });
             let in_cone = d <= sum || {
-                let v = v_own.norm();
-                v > 0.0 && v_own.dot(&los) / (v * d) > (1.0 - (sum / d).powi(2)).max(0.0).sqrt()
+                let n = v.norm();
+                n > 0.0 && v.dot(&los) / (n * d) > (1.0 - (sum / d).powi(2)).max(0.0).sqrt()
             };
-            let rel = (ship.velocity - v_own).norm();
+            let rel = (ship.velocity - v).norm();
             let possible = |horizon_s: f64| in_cone && rel * horizon_s >= d;
             if possible(SOON_S) {
                 return false;
             }
-            match (possible(SITUATION_S), began) {
+            match (possible(SITUATION_S), began[j]) {
                 (true, None) if i > 0 => return false,
-                (true, None) => began = Some(p.heading_deg),
+                (true, None) => began[j] = Some(p.heading_deg),
                 (true, Some(h0)) if wrap_180_deg(p.heading_deg - h0).abs() > hold_deg => {
                     return false
                 }
-                (false, Some(_)) => began = None,
+                (false, Some(_)) => began[j] = None,
                 _ => {}
             }
         }
