@@ -25,6 +25,12 @@ const MAX_WAIT_CELLS: usize = 12;
 /// would bring a ship back onto a collision course waits).
 const MAX_EXTRA_HOLD_CELLS: usize = 4;
 
+/// Where no direct return passes and no candidate has passed yet, the lattice searched from the
+/// hold's end: at most this many times per plan (for the candidates of the lowest bounds), each
+/// with this expansion budget.
+const MAX_TAIL_SEARCHES: usize = 3;
+const TAIL_EXPANSIONS: usize = 400;
+
 /// One candidate's state while it is laid.
 #[derive(Clone)]
 struct Laid {
@@ -129,6 +135,7 @@ impl SearchPlanner<'_> {
         // ([`monitor_quiet`]), and the cheapest both judges pass.
         let mut best: Option<(f64, Vec<Step>)> = None;
         let mut loose: Option<(f64, Vec<Step>)> = None;
+        let mut tails = 0usize;
         for (bound, mut c, hold_s) in starts {
             if best.as_ref().is_some_and(|b| b.0 <= bound) {
                 break;
@@ -146,6 +153,8 @@ impl SearchPlanner<'_> {
             if !ok {
                 continue;
             }
+            let held = c.clone();
+            let mut taken = false;
             for _ in 0..=MAX_EXTRA_HOLD_CELLS {
                 if let Some(done) = self.finish(ctx, &c, max_steps) {
                     if best.as_ref().is_some_and(|b| b.0 <= done.0) {
@@ -157,6 +166,7 @@ impl SearchPlanner<'_> {
                     // both judges pass, is not judged.
                     let worth = quiet || loose.as_ref().is_none_or(|b| done.0 < b.0);
                     if worth && self.passes(ctx, &judge_world, &risky, &track) {
+                        taken = true;
                         if quiet {
                             best = Some(done);
                             break;
@@ -169,6 +179,25 @@ impl SearchPlanner<'_> {
                     || !self.lay(ctx, &mut c, &ctx.zero, 0.0, StepReason::Goal)
                 {
                     break;
+                }
+            }
+            // No direct return passes, and no candidate has yet: the lattice from the hold's end
+            // (obstacles, another ship in the way home), judged as every candidate is.
+            if !taken && tails < MAX_TAIL_SEARCHES && best.is_none() && loose.is_none() {
+                tails += 1;
+                if let Some(done) = self.tail_search(ctx, &held) {
+                    if best.as_ref().is_none_or(|b| done.0 < b.0) {
+                        let track = straight_runs_merged(&track_of(&done.1));
+                        let quiet = monitor_quiet(&judge_world, &track, pass.hold_deg);
+                        let worth = quiet || loose.as_ref().is_none_or(|b| done.0 < b.0);
+                        if worth && self.passes(ctx, &judge_world, &risky, &track) {
+                            if quiet {
+                                best = Some(done);
+                            } else {
+                                loose = Some(done);
+                            }
+                        }
+                    }
                 }
             }
         }
@@ -257,6 +286,48 @@ impl SearchPlanner<'_> {
                 .sum::<f64>();
         let mut steps = c.steps.clone();
         steps.extend(tail);
+        Some((cost, steps))
+    }
+
+    /// The candidate completed by the lattice searched from its last state (the rules' costs
+    /// with every ship acted for; at most [`TAIL_EXPANSIONS`]): (cost, steps).
+    fn tail_search(&self, ctx: &Ctx<'_>, c: &Laid) -> Option<(f64, Vec<Step>)> {
+        let p = ctx.planner;
+        let root = Node {
+            pose: c.pose,
+            t_s: c.t_s,
+            g: 0.0,
+            sailed_m: c.sailed_m,
+            parent: ROOT,
+            rudder_deg: 0.0,
+            reason: StepReason::Goal,
+            acted: ctx.rules.duty_bits(),
+            held_deg: f64::NAN,
+            depth: c.steps.len(),
+        };
+        let r = self.run(
+            ctx,
+            Instant::now(),
+            false,
+            ctx.weight,
+            TAIL_EXPANSIONS,
+            None,
+            Some(&root),
+        );
+        let (_, last, tail) = r.best?;
+        let mut steps = c.steps.clone();
+        for &n in &chain_to(&r.nodes, last) {
+            let node = &r.nodes[n];
+            let parent = &r.nodes[node.parent];
+            let cell = p.library().generate(&parent.pose, node.rudder_deg).ok()?;
+            steps.push(p.step_from(&cell, parent.t_s, node.reason.clone(), false));
+        }
+        steps.extend(tail);
+        let cost = c.cost
+            + steps[c.steps.len()..]
+                .iter()
+                .map(|s| track_length_m(&s.track) + self.steer_cost(ctx, s.rudder_deg))
+                .sum::<f64>();
         Some((cost, steps))
     }
 

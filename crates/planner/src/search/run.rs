@@ -8,8 +8,8 @@ use super::*;
 const CHORD_ROUNDING: f64 = 1e-9;
 
 impl SearchPlanner<'_> {
-    /// One search from the start with heuristic weight `weight` and at most `budget`
-    /// expansions; `strict` prunes every edge and completion that breaks a rule. `started` is
+    /// One search from the start (or from `root`, a state a plan has reached, its costs counted
+    /// from there) with heuristic weight `weight` and at most `budget` expansions; `strict` prunes every edge and completion that breaks a rule. `started` is
     /// when the plan began (the wall-clock budget counts from it). `bound`: the cost of a plan
     /// already in hand; a state whose admissible estimate g + h reaches it is not opened.
     pub(super) fn run(
@@ -20,24 +20,32 @@ impl SearchPlanner<'_> {
         weight: f64,
         budget: usize,
         bound: Option<f64>,
+        root: Option<&Node>,
     ) -> Run {
         let p = self.planner;
-        let (start, tol, r_m) = (ctx.start, ctx.tol_m, ctx.r_m);
+        let (start, tol, r_m) = (root.map_or(ctx.start, |n| n.pose), ctx.tol_m, ctx.r_m);
         let max_steps = p.scenario().settings.max_steps;
         let h = |pose: &Pose| ctx.heuristic(pose);
         let key = |n: &Node| ctx.key(n);
-        let mut nodes: Vec<Node> = vec![Node {
-            pose: start,
-            t_s: 0.0,
-            g: 0.0,
-            sailed_m: 0.0,
-            parent: ROOT,
-            rudder_deg: 0.0,
-            reason: StepReason::Goal,
-            acted: 0,
-            held_deg: f64::NAN,
-            depth: 0,
-        }];
+        let mut nodes: Vec<Node> = vec![root.map_or(
+            Node {
+                pose: start,
+                t_s: 0.0,
+                g: 0.0,
+                sailed_m: 0.0,
+                parent: ROOT,
+                rudder_deg: 0.0,
+                reason: StepReason::Goal,
+                acted: 0,
+                held_deg: f64::NAN,
+                depth: 0,
+            },
+            |n| Node {
+                g: 0.0,
+                parent: ROOT,
+                ..n.clone()
+            },
+        )];
         let mut closed: HashSet<Key, KeyBuild> = HashSet::default();
         let mut best_g: HashMap<Key, f64, KeyBuild> = HashMap::default();
         let mut open = BinaryHeap::new();

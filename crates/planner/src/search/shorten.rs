@@ -76,7 +76,7 @@ impl SearchPlanner<'_> {
         let (penalty_m, rudder_weight) = (ctx.penalty_m, ctx.rudder_weight);
         ctx.penalty_m = 0.0;
         ctx.rudder_weight = 0.0;
-        let mut again = self.run(ctx, started, false, 1.0, budget, Some(length));
+        let mut again = self.run(ctx, started, false, 1.0, budget, Some(length), None);
         ctx.penalty_m = penalty_m;
         ctx.rudder_weight = rudder_weight;
         let cost = again.plan_length_m()
