@@ -61,6 +61,7 @@ mod actions;
 mod context;
 mod lattice;
 mod manoeuvre;
+mod method;
 mod rules;
 mod run;
 mod settings;
@@ -133,21 +134,8 @@ impl<'a> SearchPlanner<'a> {
             );
         };
         let weight = ctx.weight;
-        if let Some((cost, steps)) = self.manoeuvre(&ctx) {
-            let plan = p.finish_plan(
-                steps,
-                Ok(format!(
-                    "arrived (search: the seaman's manoeuvre, cost {cost:.0})"
-                )),
-            );
-            let stats = SearchStats {
-                expansions: 0,
-                cells_checked: 0,
-                outcome: SearchOutcome::Found,
-                cost: Some(cost),
-                phase: SearchPhase::Manoeuvre,
-            };
-            return (plan, stats);
+        if let Some(found) = self.manoeuvre_plan(&ctx) {
+            return found;
         }
         // The phases, each a fresh search on what is left of the expansion budget: compliant
         // first (when some ship carries a duty), then the rules as weighted costs, then the
@@ -348,27 +336,6 @@ impl<'a> SearchPlanner<'a> {
             0.0
         };
         turn + ctx.rudder_weight * ctx.r_m * rudder.abs()
-    }
-}
-
-impl PlanContext {
-    /// The search over this context ([`SearchPlanner::new`]).
-    pub fn search(&self) -> SearchPlanner<'_> {
-        SearchPlanner::new(self)
-    }
-}
-
-impl crate::method::Planner for SearchPlanner<'_> {
-    fn kind(&self) -> crate::method::PlannerKind {
-        crate::method::PlannerKind::Search
-    }
-
-    fn plan(&self) -> Result<Plan, PlanError> {
-        plan_search(self.planner)
-    }
-
-    fn attempt(&self) -> Attempt {
-        SearchPlanner::attempt(self).0
     }
 }
 

@@ -9,9 +9,11 @@ const CHORD_ROUNDING: f64 = 1e-9;
 
 impl SearchPlanner<'_> {
     /// One search from the start (or from `root`, a state a plan has reached, its costs counted
-    /// from there) with heuristic weight `weight` and at most `budget` expansions; `strict` prunes every edge and completion that breaks a rule. `started` is
-    /// when the plan began (the wall-clock budget counts from it). `bound`: the cost of a plan
+    /// from there) with heuristic weight `weight` and at most `budget` expansions; `strict`
+    /// prunes every edge and completion that breaks a rule. `started` is when the plan began
+    /// (the wall-clock budget counts from it). `bound`: the cost of a plan
     /// already in hand; a state whose admissible estimate g + h reaches it is not opened.
+    #[allow(clippy::too_many_arguments)]
     pub(super) fn run(
         &self,
         ctx: &Ctx<'_>,

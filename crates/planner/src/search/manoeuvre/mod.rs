@@ -14,8 +14,13 @@
 //! the pattern is what the rules describe and what a seaman does, and it is checked, not assumed.
 
 use super::*;
-use cgtc_cells::Pose;
 use colregs::Role;
+
+mod monitor;
+mod tracks;
+
+use monitor::monitor_quiet;
+use tracks::{clear_in_s, straight_runs_merged, track_of};
 
 /// Cells sailed straight on before the alteration, at most (the candidates of a stand-on ship
 /// wait for its action to be permitted; a give-way ship's stop once it would be late).
@@ -42,9 +47,28 @@ struct Laid {
 }
 
 impl SearchPlanner<'_> {
+    /// The plan of [`Self::manoeuvre`], unaudited, with what the search did (no expansion).
+    pub(super) fn manoeuvre_plan(&self, ctx: &Ctx<'_>) -> Option<(Plan, SearchStats)> {
+        let (cost, steps) = self.manoeuvre(ctx)?;
+        let plan = ctx.planner.finish_plan(
+            steps,
+            Ok(format!(
+                "arrived (search: the seaman's manoeuvre, cost {cost:.0})"
+            )),
+        );
+        let stats = SearchStats {
+            expansions: 0,
+            cells_checked: 0,
+            outcome: SearchOutcome::Found,
+            cost: Some(cost),
+            phase: SearchPhase::Manoeuvre,
+        };
+        Some((plan, stats))
+    }
+
     /// The cheapest seaman's manoeuvre every judge passes: (cost, steps); `None` when the rules
     /// are off, no ship carries a duty, or no candidate passes.
-    pub(super) fn manoeuvre(&self, ctx: &Ctx<'_>) -> Option<(f64, Vec<Step>)> {
+    fn manoeuvre(&self, ctx: &Ctx<'_>) -> Option<(f64, Vec<Step>)> {
         if !ctx.rules.active() || !self.settings.manoeuvre {
             return None;
         }
@@ -121,9 +145,8 @@ impl SearchPlanner<'_> {
                 if !hold_s.is_finite() {
                     continue;
                 }
-                let u = cgtc_mmg::frame::heading_unit(cgtc_mmg::frame::deg_to_rad(
-                    c.pose.heading_deg,
-                ));
+                let u =
+                    cgtc_mmg::frame::heading_unit(cgtc_mmg::frame::deg_to_rad(c.pose.heading_deg));
                 let held_end = c.pose.point() + u * (hold_s * ctx.speed_mps);
                 let bound =
                     c.cost + hold_s * ctx.speed_mps + ((dest - held_end).norm() - tol).max(0.0);
@@ -357,133 +380,4 @@ impl SearchPlanner<'_> {
                     .all(|r| r.compliant)
         })
     }
-}
-
-/// The track of `steps`, one sample per instant (a step's first sample is the one before's
-/// last).
-fn track_of(steps: &[Step]) -> Vec<TrackPoint> {
-    let mut track: Vec<TrackPoint> = Vec::new();
-    for p in steps.iter().flat_map(|s| s.track.iter()) {
-        if track.last().is_none_or(|l| p.t_s > l.t_s) {
-            track.push(*p);
-        }
-    }
-    track
-}
-
-/// `track` without the samples inside its straight runs: a sample whose neighbours share its
-/// heading, with the helm amidships and the same velocity (m/s, to 1e-9) on both sides, lies
-/// on the line between them at its time, so the judges — exact between samples, the own ship
-/// moving linearly from one to the next — read the same track from fewer samples. A sample is
-/// kept at least every `MONITOR_STEP_S`, where [`monitor_quiet`] reads the track (TUM's
-/// monitor samples it every 10 s).
-fn straight_runs_merged(track: &[TrackPoint]) -> Vec<TrackPoint> {
-    const EPS: f64 = 1e-9;
-    const MONITOR_STEP_S: f64 = 5.0;
-    let mut out: Vec<TrackPoint> = Vec::with_capacity(track.len());
-    for (i, p) in track.iter().enumerate() {
-        if i == 0 || i + 1 == track.len() {
-            out.push(*p);
-            continue;
-        }
-        let (a, b) = (&track[i - 1], &track[i + 1]);
-        let v_in = (p.point() - a.point()) / (p.t_s - a.t_s);
-        let v_out = (b.point() - p.point()) / (b.t_s - p.t_s);
-        let straight = p.rudder_deg == 0.0
-            && a.rudder_deg == 0.0
-            && (p.heading_deg - a.heading_deg).abs() < EPS
-            && (b.heading_deg - p.heading_deg).abs() < EPS
-            && (v_in - v_out).norm() < EPS;
-        let due = out.last().is_some_and(|l| p.t_s - l.t_s >= MONITOR_STEP_S);
-        if !straight || due {
-            out.push(*p);
-        }
-    }
-    out
-}
-
-/// The time (s from `t_s`) until ship `j` is past and clear of the own ship sailing straight on
-/// from `pose` at `speed_mps`: at or after the closest approach, the range opening and at least
-/// the domain sum; infinite where it never is (no relative motion inside the sum).
-fn clear_in_s(world: &World, j: usize, pose: &Pose, t_s: f64, speed_mps: f64) -> f64 {
-    let s = &world.ships()[j];
-    let sum = world.domain_sum_m(j);
-    let r0 = s.position_at(t_s) - pose.point();
-    let v =
-        cgtc_mmg::frame::heading_unit(cgtc_mmg::frame::deg_to_rad(pose.heading_deg)) * speed_mps;
-    let w = s.velocity - v;
-    let w2 = w.norm_squared();
-    if w2 == 0.0 {
-        return if r0.norm() >= sum { 0.0 } else { f64::INFINITY };
-    }
-    let tc = (-r0.dot(&w) / w2).max(0.0);
-    if (r0 + w * tc).norm() >= sum {
-        return tc;
-    }
-    let miss2 = (r0 + w * (-r0.dot(&w) / w2)).norm_squared();
-    -r0.dot(&w) / w2 + ((sum * sum - miss2).max(0.0) / w2).sqrt()
-}
-
-/// True when TUM's CommonOcean monitor (`commonocean-rules` 1.0.3) would see no situation arise
-/// along `track`, as its predicates compute it: for every ship, `collision_possible_soon`
-/// (R_G1) never holds, `collision_possible` (the situations of R_G3–R_G6) never begins after
-/// the start, and while it holds from the start the heading stays within `hold_deg` of the
-/// first (R_G6's `no_turning`). The monitor builds its velocity obstacle toward the other
-/// ship's present position and discards the shift by the other's velocity
-/// (`VO.translate_rotate` returns a new polygon that `collision_possible` does not keep), so a
-/// collision is "possible" there when the own velocity itself points into the cone of the
-/// domain sum around the other ship's present position and the relative speed would cover the
-/// range within the horizon (300 s soon, 420 s for the situations). Checked at every track
-/// sample against `world`'s domain sums (grown by the planning margin there). A preference of
-/// the manoeuvre, not a judge: a plan that points its bow at a near ship reads as standing
-/// into danger to that ship too.
-fn monitor_quiet(world: &World, track: &[TrackPoint], hold_deg: f64) -> bool {
-    const SOON_S: f64 = 300.0;
-    const SITUATION_S: f64 = 420.0;
-    let ships = world.ships();
-    // Per ship: the heading at which a situation began and still holds.
-    let mut began: Vec<Option<f64>> = vec![None; ships.len()];
-    for (i, p) in track.iter().enumerate() {
-        let q = track.get(i + 1).unwrap_or(p);
-        let prev = if i > 0 { &track[i - 1] } else { p };
-        let (a, b) = if q.t_s > p.t_s { (p, q) } else { (prev, p) };
-        let sog = if b.t_s > a.t_s {
-            (b.point() - a.point()).norm() / (b.t_s - a.t_s)
-        } else {
-            0.0
-        };
-        let mut v_own: Option<nalgebra::Vector2<f64>> = None;
-        for (j, ship) in ships.iter().enumerate() {
-            let los = ship.position_at(p.t_s) - p.point();
-            let d = los.norm();
-            // No relative speed can cover the range within the horizon: nothing possible.
-            if d > (ship.speed_mps + sog) * SITUATION_S {
-                began[j] = None;
-                continue;
-            }
-            let sum = world.domain_sum_m(j);
-            let v = *v_own.get_or_insert_with(|| {
-                cgtc_mmg::frame::heading_unit(cgtc_mmg::frame::deg_to_rad(p.heading_deg)) * sog
-            });
-            let in_cone = d <= sum || {
-                let n = v.norm();
-                n > 0.0 && v.dot(&los) / (n * d) > (1.0 - (sum / d).powi(2)).max(0.0).sqrt()
-            };
-            let rel = (ship.velocity - v).norm();
-            let possible = |horizon_s: f64| in_cone && rel * horizon_s >= d;
-            if possible(SOON_S) {
-                return false;
-            }
-            match (possible(SITUATION_S), began[j]) {
-                (true, None) if i > 0 => return false,
-                (true, None) => began[j] = Some(p.heading_deg),
-                (true, Some(h0)) if wrap_180_deg(p.heading_deg - h0).abs() > hold_deg => {
-                    return false
-                }
-                (false, Some(_)) => began[j] = None,
-                _ => {}
-            }
-        }
-    }
-    true
 }
