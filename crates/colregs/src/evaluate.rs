@@ -1,6 +1,7 @@
 //! Judging a track against the duties toward every ship (rules 8 and 13–17).
 
 use super::*;
+use crate::action::first_action;
 
 /// Judges a track (samples `(t s absolute, x m, y m, heading deg, rudder deg)`, starting at
 /// t = 0 on a steady course at `own_speed_mps`) against the duties toward every ship.
@@ -47,31 +48,13 @@ pub fn evaluate(
                 required_m: sum,
             });
         }
-        // The first action before the closest approach, and its size.
-        let dev = |p: &TrackPoint| wrap_180_deg(p.heading_deg - psi0);
-        let before: Vec<&TrackPoint> = track.iter().filter(|p| p.t_s <= t_cpa).collect();
-        let first_i = before
-            .iter()
-            .position(|p| dev(p).abs() >= settings.detect_deg);
-        let (first_t, first_deg, first_range, first_tcpa, excused, may_act) = match first_i {
-            Some(i) => {
-                let sign = dev(before[i]).signum();
-                let size = before[i..]
-                    .iter()
-                    .map(|p| dev(p))
-                    .filter(|d| d.signum() == sign)
-                    .fold(0.0f64, |m, d| if d.abs() > m.abs() { d } else { m });
-                // The action began with the helm order: the first sample of the last rudder
-                // rising edge at or before sample i (a rudder of at least RUDDER_ORDER_DEG),
-                // or sample i itself when the rudder never rose.
-                // The track starts steady, so a helm order in its first sample rose there.
-                let begin = (0..=i)
-                    .rev()
-                    .find(|&k| {
-                        before[k].rudder_deg.abs() >= RUDDER_ORDER_DEG
-                            && (k == 0 || before[k - 1].rudder_deg.abs() < RUDDER_ORDER_DEG)
-                    })
-                    .map_or(before[i], |k| before[k]);
+        // The first action before the closest approach, its size, and the helm order that
+        // began it (the track starts steady, so a helm order in its first sample rose there).
+        let action = first_action(track, psi0, t_cpa, settings.detect_deg);
+        let (first_t, first_deg, first_range, first_tcpa, excused, may_act) = match action {
+            Some(action) => {
+                let size = action.size_deg;
+                let begin = &track[action.begin];
                 let t_begin = begin.t_s;
                 let here = begin.point();
                 let q = s.position_at(t_begin) - here;

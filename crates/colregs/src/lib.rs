@@ -81,6 +81,7 @@ pub use cgtc_mmg::TrackPoint;
 use cgtc_world::{closest_approach, World};
 pub use cgtc_world::{ColregsSettings, PassageSettings};
 
+mod action;
 mod classify;
 mod evaluate;
 mod passage;

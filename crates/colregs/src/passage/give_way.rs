@@ -4,8 +4,9 @@
 use cgtc_mmg::frame::wrap_180_deg;
 use cgtc_world::{ColregsSettings, World};
 
-use super::duty::{first_action, Duty, DutyCheck, PassageReport};
+use super::duty::{Duty, DutyCheck, PassageReport};
 use super::motion::{heading_at, position_at, RelSegment};
+use crate::action::first_action;
 use crate::classify::{cpa, range_and_tcpa};
 use crate::report::EncounterKind;
 use crate::{TrackPoint, ALTERATION_TOLERANCE_DEG, RUDDER_ORDER_DEG};

@@ -5,8 +5,9 @@
 use cgtc_mmg::frame::{deg_to_rad, heading_unit};
 use cgtc_world::{ColregsSettings, PassageSettings, World};
 
-use super::duty::{first_action, Duty, DutyCheck, PassageReport};
+use super::duty::{Duty, DutyCheck, PassageReport};
 use super::motion::RelSegment;
+use crate::action::first_action;
 use crate::classify::{range_and_tcpa, stand_on_action_permitted, stand_on_excused_by};
 use crate::report::EncounterKind;
 use crate::TrackPoint;

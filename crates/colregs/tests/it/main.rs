@@ -6,29 +6,12 @@
 mod evaluate;
 mod passage;
 
-use cgtc_world::{Destination, OwnShip, PlannerSettings, Scenario};
+use cgtc_world::Scenario;
 
 /// A scenario in free water from the origin (the ships are added by each test).
 pub fn free(heading_deg: f64, dest: (f64, f64)) -> Scenario {
     Scenario {
         name: "test".into(),
-        description: String::new(),
-        origin: None,
-        own_ship: OwnShip {
-            vessel: "paper-usv".into(),
-            x_east_m: 0.0,
-            y_north_m: 0.0,
-            heading_deg,
-            speed_mps: None,
-            domain_radius_m: None,
-        },
-        destination: Destination {
-            x_east_m: dest.0,
-            y_north_m: dest.1,
-            arrival_tolerance_m: 300.0,
-        },
-        obstacles: vec![],
-        ships: vec![],
-        settings: PlannerSettings::default(),
+        ..Scenario::free_water("paper-usv", heading_deg, dest)
     }
 }

@@ -15,7 +15,7 @@ mod scenarios;
 mod schedule;
 mod search;
 
-use cgtc_planner::{Destination, OwnShip, Plan, PlanError, PlannerSettings, Scenario};
+use cgtc_planner::{Plan, PlanError, Scenario};
 
 /// Plans with the paper's step rule, as `plan_scenario` did before the search became the
 /// default everywhere (issue 24): the tests of the step rule's behaviour call this.
@@ -35,24 +35,7 @@ pub fn plan_step(
 pub fn free(heading_deg: f64, dest: (f64, f64)) -> Scenario {
     Scenario {
         name: "test".into(),
-        description: String::new(),
-        origin: None,
-        own_ship: OwnShip {
-            vessel: "paper-usv".into(),
-            x_east_m: 0.0,
-            y_north_m: 0.0,
-            heading_deg,
-            speed_mps: None,
-            domain_radius_m: None,
-        },
-        destination: Destination {
-            x_east_m: dest.0,
-            y_north_m: dest.1,
-            arrival_tolerance_m: 300.0,
-        },
-        obstacles: vec![],
-        ships: vec![],
-        settings: PlannerSettings::default(),
+        ..Scenario::free_water("paper-usv", heading_deg, dest)
     }
 }
 

@@ -155,6 +155,41 @@ impl Check<'_> {
 }
 
 impl Scenario {
+    /// A scenario in free water: the own ship (bundled vessel or vessel file `vessel`, its
+    /// service speed and default domain) at the origin heading `heading_deg`, the destination
+    /// at `destination_m` (x east, y north) with a 300 m arrival tolerance, no obstacles, no
+    /// ships, default settings. Add obstacles and ships to the fields; validate with
+    /// [`Scenario::validate`] before planning.
+    ///
+    /// ```
+    /// let s = cgtc_world::Scenario::free_water("paper-usv", 90.0, (8000.0, 0.0));
+    /// s.validate("example").expect("a valid scenario");
+    /// assert_eq!(s.destination.x_east_m, 8000.0);
+    /// ```
+    pub fn free_water(vessel: &str, heading_deg: f64, destination_m: (f64, f64)) -> Scenario {
+        Scenario {
+            name: "free water".into(),
+            description: String::new(),
+            origin: None,
+            own_ship: OwnShip {
+                vessel: vessel.into(),
+                x_east_m: 0.0,
+                y_north_m: 0.0,
+                heading_deg,
+                speed_mps: None,
+                domain_radius_m: None,
+            },
+            destination: Destination {
+                x_east_m: destination_m.0,
+                y_north_m: destination_m.1,
+                arrival_tolerance_m: 300.0,
+            },
+            obstacles: Vec::new(),
+            ships: Vec::new(),
+            settings: PlannerSettings::default(),
+        }
+    }
+
     /// Parses and validates a scenario; `origin` names it in errors.
     pub fn from_ron(text: &str, origin: &str) -> Result<Scenario, WorldError> {
         let s: geo::RawScenario = ron::from_str(text).map_err(|e| {

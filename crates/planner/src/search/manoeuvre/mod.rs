@@ -30,11 +30,34 @@ const MAX_WAIT_CELLS: usize = 12;
 /// would bring a ship back onto a collision course waits).
 const MAX_EXTRA_HOLD_CELLS: usize = 4;
 
+/// The extra hold, at most, of a candidate whose return both judges pass but TUM's monitor's
+/// reading does not ([`monitor::monitor_quiet`]).
+const MAX_EXTRA_QUIET_CELLS: usize = 12;
+
 /// Where no direct return passes and no candidate has passed yet, the lattice searched from the
 /// hold's end: at most this many times per plan (for the candidates of the lowest bounds), each
 /// with this expansion budget.
 const MAX_TAIL_SEARCHES: usize = 3;
 const TAIL_EXPANSIONS: usize = 400;
+
+/// What a candidate is judged against: the grown world, the ships that pose a risk, the
+/// passage's `hold_deg`.
+struct Judge<'a> {
+    world: &'a World,
+    risky: &'a [usize],
+    hold_deg: f64,
+}
+
+/// A judged candidate.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Verdict {
+    /// Both judges pass it and the monitor's reading is quiet.
+    Quiet,
+    /// Both judges pass it; the monitor's reading is not quiet.
+    Loud,
+    /// Some judge fails it, or it is no cheaper than what is in hand.
+    Failed,
+}
 
 /// One candidate's state while it is laid.
 #[derive(Clone)]
@@ -159,6 +182,11 @@ impl SearchPlanner<'_> {
         let mut best: Option<(f64, Vec<Step>)> = None;
         let mut loose: Option<(f64, Vec<Step>)> = None;
         let mut tails = 0usize;
+        let judge = Judge {
+            world: &judge_world,
+            risky: &risky,
+            hold_deg: pass.hold_deg,
+        };
         for (bound, mut c, hold_s) in starts {
             if best.as_ref().is_some_and(|b| b.0 <= bound) {
                 break;
@@ -178,24 +206,30 @@ impl SearchPlanner<'_> {
             }
             let held = c.clone();
             let mut taken = false;
-            for _ in 0..=MAX_EXTRA_HOLD_CELLS {
+            for extra in 0..=MAX_EXTRA_QUIET_CELLS {
+                // Past the usual extra hold only while the judges pass a return the monitor
+                // would flag: a longer hold may bring the ships out of its reach.
+                if extra > MAX_EXTRA_HOLD_CELLS && !taken {
+                    break;
+                }
                 if let Some(done) = self.finish(ctx, &c, max_steps) {
                     if best.as_ref().is_some_and(|b| b.0 <= done.0) {
                         break;
                     }
-                    let track = straight_runs_merged(&track_of(&done.1));
-                    let quiet = monitor_quiet(&judge_world, &track, pass.hold_deg);
-                    // A candidate the monitor would flag, no cheaper than the one in hand that
-                    // both judges pass, is not judged.
-                    let worth = quiet || loose.as_ref().is_none_or(|b| done.0 < b.0);
-                    if worth && self.passes(ctx, &judge_world, &risky, &track) {
-                        taken = true;
-                        if quiet {
-                            best = Some(done);
-                            break;
+                    match self.consider(ctx, &judge, done, &mut best, &mut loose) {
+                        Verdict::Quiet => break,
+                        Verdict::Loud => {
+                            taken = true;
+                            // A return in two legs may keep the bow off the ships.
+                            let quiet = self.dogleg(ctx, &c, max_steps).is_some_and(|d| {
+                                self.consider(ctx, &judge, d, &mut best, &mut loose)
+                                    == Verdict::Quiet
+                            });
+                            if quiet {
+                                break;
+                            }
                         }
-                        // Both judges pass it; a longer hold may quiet the monitor too.
-                        loose = Some(done);
+                        Verdict::Failed => {}
                     }
                 }
                 if c.steps.len() + 2 >= max_steps
@@ -209,22 +243,73 @@ impl SearchPlanner<'_> {
             if !taken && tails < MAX_TAIL_SEARCHES && best.is_none() && loose.is_none() {
                 tails += 1;
                 if let Some(done) = self.tail_search(ctx, &held) {
-                    if best.as_ref().is_none_or(|b| done.0 < b.0) {
-                        let track = straight_runs_merged(&track_of(&done.1));
-                        let quiet = monitor_quiet(&judge_world, &track, pass.hold_deg);
-                        let worth = quiet || loose.as_ref().is_none_or(|b| done.0 < b.0);
-                        if worth && self.passes(ctx, &judge_world, &risky, &track) {
-                            if quiet {
-                                best = Some(done);
-                            } else {
-                                loose = Some(done);
-                            }
-                        }
-                    }
+                    self.consider(ctx, &judge, done, &mut best, &mut loose);
                 }
             }
         }
         best.or(loose)
+    }
+
+    /// Judges a completed candidate and keeps it where it is the cheapest of its kind: quiet
+    /// (both judges and the monitor's reading), loud (both judges only), or failed.
+    fn consider(
+        &self,
+        ctx: &Ctx<'_>,
+        judge: &Judge<'_>,
+        done: (f64, Vec<Step>),
+        best: &mut Option<(f64, Vec<Step>)>,
+        loose: &mut Option<(f64, Vec<Step>)>,
+    ) -> Verdict {
+        if best.as_ref().is_some_and(|b| b.0 <= done.0) {
+            return Verdict::Failed;
+        }
+        let track = straight_runs_merged(&track_of(&done.1));
+        let quiet = monitor_quiet(judge.world, &track, judge.hold_deg);
+        // A candidate the monitor would flag, no cheaper than the one in hand that both judges
+        // pass, is not judged.
+        if !quiet && loose.as_ref().is_some_and(|b| b.0 <= done.0) {
+            return Verdict::Failed;
+        }
+        if !self.passes(ctx, judge.world, judge.risky, &track) {
+            return Verdict::Failed;
+        }
+        if quiet {
+            *best = Some(done);
+            Verdict::Quiet
+        } else {
+            *loose = Some(done);
+            Verdict::Loud
+        }
+    }
+
+    /// The candidate's return in two legs: a fan cell of about half the turn toward the
+    /// destination, two cells straight on, then the completion.
+    fn dogleg(&self, ctx: &Ctx<'_>, c: &Laid, max_steps: usize) -> Option<(f64, Vec<Step>)> {
+        let to_dest = rad_to_deg(bearing_rad(&c.pose.point(), &self.world.destination()));
+        let half = 0.5 * wrap_180_deg(to_dest - c.pose.heading_deg);
+        let fc = ctx
+            .fan
+            .iter()
+            .filter(|f| f.cell.heading_change_deg * half > 0.0)
+            .min_by(|a, b| {
+                (a.cell.heading_change_deg - half)
+                    .abs()
+                    .total_cmp(&(b.cell.heading_change_deg - half).abs())
+            })?;
+        let mut d = c.clone();
+        let reason = StepReason::SearchFan {
+            heading_change_deg: fc.cell.heading_change_deg,
+        };
+        if d.steps.len() + 4 >= max_steps || !self.lay(ctx, &mut d, &fc.cell, fc.rudder_deg, reason)
+        {
+            return None;
+        }
+        for _ in 0..2 {
+            if !self.lay(ctx, &mut d, &ctx.zero, 0.0, StepReason::Goal) {
+                return None;
+            }
+        }
+        self.finish(ctx, &d, max_steps)
     }
 
     /// Lays `cell` (rudder `rudder_deg`) at the candidate's pose if its track is clear of every
