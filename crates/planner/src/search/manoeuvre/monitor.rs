@@ -14,15 +14,45 @@ use cgtc_world::World;
 /// collision is "possible" there when the own velocity itself points into the cone of the
 /// domain sum around the other ship's present position and the relative speed would cover the
 /// range within the horizon (300 s soon, 420 s for the situations). Checked at every track
-/// sample against `world`'s domain sums (grown by the planning margin there). A preference of
-/// the manoeuvre, not a judge: a plan that points its bow at a near ship reads as standing
-/// into danger to that ship too.
+/// sample against `world`'s domain sums (grown by the planning margin there).
+///
+/// R_G6's stand-on situation (`keep`) holds also while the other ship is overtaking the own
+/// ship as the monitor reads it from the other's side: the other dead astern within 45°
+/// (`in_behind_sector`, twice the 67.5° parameter), heading within 67.5° of the own heading,
+/// faster, and its own velocity pointing into the cone of the domain sum around the own ship's
+/// present position with the range covered within 420 s. While that holds the heading stays
+/// within `hold_deg` of the heading at the sample before it began (`no_turning`, which counts
+/// the change into the first step). It may begin at any time: the overtaking ship's approach
+/// is not the own ship's doing.
+///
+/// A preference of the manoeuvre, not a judge: a plan that points its bow at a near ship reads
+/// as standing into danger to that ship too.
 pub(super) fn monitor_quiet(world: &World, track: &[TrackPoint], hold_deg: f64) -> bool {
+    monitor_reading(world, track, hold_deg).is_none()
+}
+
+/// Why TUM's monitor would not stay quiet along a track (see [`monitor_quiet`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) enum Loud {
+    /// `collision_possible_soon` (R_G1) holds toward `ship` at `t_s`.
+    Soon { ship: usize, t_s: f64 },
+    /// A situation with `ship` (R_G3–R_G6) begins after the start, at `t_s`.
+    Began { ship: usize, t_s: f64 },
+    /// The heading leaves the held course while a stand-on situation with `ship` holds.
+    Turned { ship: usize, t_s: f64 },
+}
+
+/// The first reason TUM's monitor would flag `track`, as [`monitor_quiet`] reads it; `None`
+/// when it stays quiet.
+pub(super) fn monitor_reading(world: &World, track: &[TrackPoint], hold_deg: f64) -> Option<Loud> {
     const SOON_S: f64 = 300.0;
     const SITUATION_S: f64 = 420.0;
     let ships = world.ships();
     // Per ship: the heading at which a situation began and still holds.
     let mut began: Vec<Option<f64>> = vec![None; ships.len()];
+    // Per ship: the heading before the other ship's overtaking (R_G6's second `keep`) began.
+    let mut overtaken: Vec<Option<f64>> = vec![None; ships.len()];
+    let astern_cos = (135.0f64).to_radians().cos();
     for (i, p) in track.iter().enumerate() {
         let q = track.get(i + 1).unwrap_or(p);
         let prev = if i > 0 { &track[i - 1] } else { p };
@@ -39,33 +69,76 @@ pub(super) fn monitor_quiet(world: &World, track: &[TrackPoint], hold_deg: f64) 
             // No relative speed can cover the range within the horizon: nothing possible.
             if d > (ship.speed_mps + sog) * SITUATION_S {
                 began[j] = None;
+                overtaken[j] = None;
                 continue;
             }
             let sum = world.domain_sum_m(j);
             let v = *v_own.get_or_insert_with(|| {
                 cgtc_mmg::frame::heading_unit(cgtc_mmg::frame::deg_to_rad(p.heading_deg)) * sog
             });
-            let in_cone = d <= sum || {
-                let n = v.norm();
-                n > 0.0 && v.dot(&los) / (n * d) > (1.0 - (sum / d).powi(2)).max(0.0).sqrt()
+            let half_angle_cos = (1.0 - (sum / d).powi(2)).max(0.0).sqrt();
+            let into_cone = |u: &nalgebra::Vector2<f64>, toward: &nalgebra::Vector2<f64>| {
+                let n = u.norm();
+                d <= sum || (n > 0.0 && u.dot(toward) / (n * d) > half_angle_cos)
             };
+            let in_cone = into_cone(&v, &los);
             let rel = (ship.velocity - v).norm();
+            // R_G6's second reading: the other ship overtaking, from its side.
+            let own_unit =
+                cgtc_mmg::frame::heading_unit(cgtc_mmg::frame::deg_to_rad(p.heading_deg));
+            let overtaking = d > 0.0
+                && own_unit.dot(&los) / d <= astern_cos
+                && wrap_180_deg(ship.course_deg - p.heading_deg).abs() < 67.5
+                && ship.speed_mps > sog
+                && into_cone(&ship.velocity, &(-los))
+                && rel * SITUATION_S >= d;
+            match (overtaking, overtaken[j]) {
+                (true, None) => {
+                    let h0 = prev.heading_deg;
+                    if wrap_180_deg(p.heading_deg - h0).abs() >= hold_deg {
+                        return Some(Loud::Turned {
+                            ship: j,
+                            t_s: p.t_s,
+                        });
+                    }
+                    overtaken[j] = Some(h0);
+                }
+                (true, Some(h0)) if wrap_180_deg(p.heading_deg - h0).abs() >= hold_deg => {
+                    return Some(Loud::Turned {
+                        ship: j,
+                        t_s: p.t_s,
+                    })
+                }
+                (false, _) => overtaken[j] = None,
+                _ => {}
+            }
             let possible = |horizon_s: f64| in_cone && rel * horizon_s >= d;
             if possible(SOON_S) {
-                return false;
+                return Some(Loud::Soon {
+                    ship: j,
+                    t_s: p.t_s,
+                });
             }
             match (possible(SITUATION_S), began[j]) {
-                (true, None) if i > 0 => return false,
+                (true, None) if i > 0 => {
+                    return Some(Loud::Began {
+                        ship: j,
+                        t_s: p.t_s,
+                    })
+                }
                 (true, None) => began[j] = Some(p.heading_deg),
                 (true, Some(h0)) if wrap_180_deg(p.heading_deg - h0).abs() > hold_deg => {
-                    return false
+                    return Some(Loud::Turned {
+                        ship: j,
+                        t_s: p.t_s,
+                    })
                 }
                 (false, Some(_)) => began[j] = None,
                 _ => {}
             }
         }
     }
-    true
+    None
 }
 
 #[cfg(test)]
@@ -130,5 +203,56 @@ mod tests {
         );
         assert!(monitor_quiet(&ahead, &north(1075.0), 10.0));
         assert!(!monitor_quiet(&ahead, &north(1085.0), 10.0));
+    }
+
+    /// The own ship north at 6 m/s from the origin; from `turn_at_s` on it turns to starboard at
+    /// 1°/s up to 20°. Integrated at 1 s, sampled every 5 s for `until_s`.
+    fn north_then_turn(turn_at_s: f64, until_s: f64) -> Vec<TrackPoint> {
+        let (mut x, mut y, mut h) = (0.0f64, 0.0f64, 0.0f64);
+        let mut out = Vec::new();
+        for t in 0..=until_s as usize {
+            let t = t as f64;
+            if t % 5.0 == 0.0 {
+                out.push(TrackPoint::new(t, x, y, h, 0.0));
+            }
+            if t >= turn_at_s {
+                h = (h + 1.0).min(20.0);
+            }
+            x += 6.0 * h.to_radians().sin();
+            y += 6.0 * h.to_radians().cos();
+        }
+        out
+    }
+
+    #[test]
+    fn a_turn_while_a_faster_ship_overtakes_from_astern_is_what_r_g6_flags() {
+        // A ship 2000 m dead astern, north at 9 m/s, domain 100 m (sum 700 m). From its side
+        // its velocity points straight at the own ship, and 420 s of the relative 3 m/s cover
+        // the range once it is 1260 m: at (2000 − 1260) / 3 = 246.7 s R_G6's `keep` begins. The
+        // own bow never points at it (it is astern), and the range stays above 700 m until
+        // (2000 − 700) / 3 = 433 s, so straight on the monitor is quiet.
+        let w = world(
+            r#"(name: "overtaker", x_east_m: 0.0, y_north_m: -2000.0, course_deg: 0.0,
+               speed_mps: 9.0, domain_radius_m: 100.0)"#,
+        );
+        assert_eq!(monitor_reading(&w, &north(400.0), 10.0), None);
+        // Turning at 300 s: at 310 s the heading is 10° off the 0° held since 246.7 s. There
+        // the own ship is about (5, 1860) m, the overtaker at (0, 790) m: 1070 m dead astern
+        // (relative bearing 170°), 10° apart in heading, its velocity 0.3° off the line to the
+        // own ship (the cone's half angle asin(700 / 1070) = 41°), the relative speed
+        // |(−1.04, 3.09)| = 3.26 m/s covering 1369 m ≥ 1070 m within 420 s.
+        match monitor_reading(&w, &north_then_turn(300.0, 400.0), 10.0) {
+            Some(Loud::Turned { ship: 0, t_s }) => assert_eq!(t_s, 310.0),
+            other => panic!("expected the turn flagged at 310 s, got {other:?}"),
+        }
+        // The same turn with a slower ship astern (5 m/s): no overtaking, nothing to keep.
+        let slower = world(
+            r#"(name: "follower", x_east_m: 0.0, y_north_m: -2000.0, course_deg: 0.0,
+               speed_mps: 5.0, domain_radius_m: 100.0)"#,
+        );
+        assert_eq!(
+            monitor_reading(&slower, &north_then_turn(300.0, 400.0), 10.0),
+            None
+        );
     }
 }
