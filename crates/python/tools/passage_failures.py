@@ -53,7 +53,14 @@ def main() -> None:
         tum_failed = t is not None and not t["passed"]
         if l.get("passage_compliant", True) and not tum_failed:
             continue
-        why = reason(l) if not l.get("passage_compliant", True) else "cgtc's judges pass it"
+        if not l.get("passage_compliant", True):
+            why = reason(l)
+        elif "manoeuvre" in l.get("reason", ""):
+            why = ("TUM's monitor only: no candidate of the manoeuvre keeps the monitor's reading "
+                   "quiet (a bow on a near ship's present position, a situation arising after the "
+                   "start); cgtc's judge, on the true motion, passes it")
+        else:
+            why = "TUM's monitor only; planned by the lattice (no candidate of the manoeuvre passed)"
         counts[why] = counts.get(why, 0) + 1
         ours = "; ".join(re.sub(r"\s+", " ", f) for f in l.get("passage_failed", [])) or "—"
         theirs = "—"
