@@ -577,7 +577,13 @@ pub fn cycles(root: &Path) -> Result<Vec<Cycle>> {
 pub const FORBIDDEN: &[(&str, &[&str])] = &[
     (
         "cgtc-mmg",
-        &["cgtc-cells", "cgtc-world", "cgtc-colregs", "cgtc-planner"],
+        &[
+            "cgtc-cells",
+            "cgtc-world",
+            "cgtc-colregs",
+            "cgtc-planner",
+            "cgtc-sim",
+        ],
     ),
     (
         "cgtc-cells",
@@ -585,10 +591,11 @@ pub const FORBIDDEN: &[(&str, &[&str])] = &[
     ),
     (
         "cgtc-world",
-        &["cgtc-cells", "cgtc-colregs", "cgtc-planner"],
+        &["cgtc-cells", "cgtc-colregs", "cgtc-planner", "cgtc-sim"],
     ),
-    ("cgtc-colregs", &["cgtc-cells", "cgtc-planner"]),
-    ("cgtc-planner", &["cgtc-experiments"]),
+    ("cgtc-colregs", &["cgtc-cells", "cgtc-planner", "cgtc-sim"]),
+    ("cgtc-planner", &["cgtc-experiments", "cgtc-sim"]),
+    ("cgtc-sim", &["cgtc-experiments"]),
 ];
 
 /// Each workspace crate's `cgtc-*` normal dependencies, from its `Cargo.toml`'s

@@ -21,6 +21,7 @@ mod figures;
 mod judge_cmd;
 mod mmg_cmd;
 mod plan_cmd;
+mod simulate_cmd;
 mod write;
 
 use std::process::ExitCode;
@@ -50,6 +51,9 @@ enum Command {
     Judge(judge_cmd::JudgeArgs),
     /// Plan many scenarios in parallel: one JSON line each, then a summary.
     Evaluate(evaluate_cmd::EvaluateArgs),
+    /// The closed loop: sail the plan through the ship model while other ships alter, replan:
+    /// exit 0 reached with no domain entered, 3 otherwise, 2 bad input.
+    Simulate(simulate_cmd::SimulateArgs),
     /// The paper's experiments (Section 5) reproduced: report.md, results.json, figures.
     Experiments(experiments::ExperimentsArgs),
     /// The main job: the paper's experiments and a plan of every bundled scenario (step rule and
@@ -69,6 +73,7 @@ fn main() -> ExitCode {
         Command::Demo(a) => demo::run(a),
         Command::Judge(a) => judge_cmd::run(a),
         Command::Evaluate(a) => evaluate_cmd::run(a),
+        Command::Simulate(a) => simulate_cmd::run(a),
         Command::Experiments(a) => experiments::run(a),
     };
     match result {

@@ -51,6 +51,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             course_deg: 270.0,
             speed_mps: 5.0,
             domain_radius_m: 900.0,
+            behaviour: Default::default(),
         }],
         settings: PlannerSettings::default(),
     };

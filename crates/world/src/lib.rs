@@ -70,10 +70,13 @@ pub use cgtc_mmg::TrackPoint;
 pub use error::WorldError;
 pub use geo::{Ellipsoid, GeoError, GeoFrame, LatLon};
 pub use geometry::{chord_allowance_m, closest_approach, segment_point_distance};
-pub use scenario::{Destination, MovingShip, Obstacle, OwnShip, Scenario, MAX_COORDINATE_M};
+pub use scenario::{
+    Behaviour, CourseChange, Destination, MovingShip, Obstacle, OwnShip, Scenario, MAX_COORDINATE_M,
+};
 pub use settings::{
     ColregsSettings, HeadingRule, PassageSettings, PlannerSettings, Relations, SearchSettings,
-    DEFAULT_MAX_SHIP_SPEED_MPS, DEFAULT_TURN_PENALTY_RATIO, MAX_SHIP_SPEED_LIMIT_MPS,
+    SensingSettings, SimulationSettings, DEFAULT_MAX_SHIP_SPEED_MPS, DEFAULT_TURN_PENALTY_RATIO,
+    MAX_SHIP_SPEED_LIMIT_MPS,
 };
 pub use sight::Circle;
 pub use walls::{walling_group, WALL_CHECK_MAX_DISCS};

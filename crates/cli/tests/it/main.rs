@@ -7,6 +7,7 @@ mod judge;
 mod mmg;
 mod plan;
 mod search;
+mod simulate;
 
 use std::process::{Command, Output};
 

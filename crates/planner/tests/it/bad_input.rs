@@ -66,6 +66,7 @@ fn overlapping_start_domain() {
         course_deg: 0.0,
         speed_mps: 3.0,
         domain_radius_m: 900.0,
+        behaviour: Default::default(),
     });
     check(s, &["overlaps", "ships[0]"]);
 }
@@ -98,6 +99,7 @@ fn nan_zero_and_negative_values_name_the_field() {
         course_deg: 0.0,
         speed_mps: f64::INFINITY,
         domain_radius_m: 900.0,
+        behaviour: Default::default(),
     });
     check(s, &["ships[0].speed_mps"]);
     for bad in [f64::NAN, -0.5, 1e6] {
@@ -194,6 +196,7 @@ fn angles_beyond_ten_turns_and_too_many_obstacles_are_refused() {
         course_deg: -1e9,
         speed_mps: 3.0,
         domain_radius_m: 100.0,
+        behaviour: Default::default(),
     });
     check(s, &["ships[0].course_deg", "-1e9"]);
     let mut s = free(0.0, (0.0, 5000.0));

@@ -433,6 +433,7 @@ fn the_closed_form_check_sees_what_it_must() {
         course_deg: 270.0,
         speed_mps: 40.0,
         domain_radius_m: 1.0,
+        behaviour: Default::default(),
     });
     assert!(!closed_form_violations(&fast, &p, 1.0).is_empty());
 }

@@ -18,6 +18,7 @@ fn world_with_ship_at(x_east_m: f64) -> World {
         course_deg: 90.0,
         speed_mps: 0.0,
         domain_radius_m: 900.0,
+        behaviour: Default::default(),
     });
     World::new(&s, 600.0, 600.0)
 }

@@ -90,6 +90,7 @@ fn build_encounter(h: f64, ships: &[ShipDraw]) -> Scenario {
             course_deg: *course,
             speed_mps: *speed,
             domain_radius_m: *domain,
+            behaviour: Default::default(),
         });
     }
     s

@@ -62,6 +62,7 @@ fn a_fast_ship_between_two_samples_is_seen() {
         course_deg: 270.0,
         speed_mps: 40.0,
         domain_radius_m: 1.0,
+        behaviour: Default::default(),
     });
     // The straight track is not clear. By hand: at time t the two are 1.7 m apart across the
     // relative velocity (−40, −V); the closest approach of the relative line is then
@@ -348,6 +349,7 @@ fn a_ship_faster_than_the_bound_is_refused_unless_the_bound_is_raised() {
         course_deg: 270.0,
         speed_mps: 100.0,
         domain_radius_m: 100.0,
+        behaviour: Default::default(),
     });
     let e = s.validate("test").expect_err("too fast").to_string();
     assert!(

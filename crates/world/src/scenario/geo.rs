@@ -80,6 +80,8 @@ struct RawShip {
     course_deg: f64,
     speed_mps: f64,
     domain_radius_m: f64,
+    #[serde(default)]
+    behaviour: super::Behaviour,
 }
 
 /// A scenario as the file gives it (the fields of [`Scenario`], positions either way).
@@ -263,6 +265,20 @@ impl RawScenario {
                 course_deg: r.heading(&format!("{at}.course_deg"), p, sh.course_deg)?,
                 speed_mps: sh.speed_mps,
                 domain_radius_m: sh.domain_radius_m,
+                behaviour: match sh.behaviour {
+                    super::Behaviour::Course { mut changes } => {
+                        // Courses are true bearings in a geographic scenario, as the ship's is.
+                        for (k, ch) in changes.iter_mut().enumerate() {
+                            ch.course_deg = r.heading(
+                                &format!("{at}.behaviour.changes[{k}].course_deg"),
+                                p,
+                                ch.course_deg,
+                            )?;
+                        }
+                        super::Behaviour::Course { changes }
+                    }
+                    b => b,
+                },
             });
         }
         let s = Scenario {

@@ -101,6 +101,47 @@ pub struct MovingShip {
     pub speed_mps: f64,
     /// Ship-domain radius (m).
     pub domain_radius_m: f64,
+    /// How the ship behaves in the closed loop (`cgtc-sim`); default [`Behaviour::Straight`].
+    /// The planners predict every ship on its present course and speed whatever its
+    /// behaviour: a behaviour is what the ship does, not what the own ship knows.
+    #[serde(default, skip_serializing_if = "Behaviour::is_straight")]
+    pub behaviour: Behaviour,
+}
+
+/// What another ship does in the closed loop.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+#[non_exhaustive]
+pub enum Behaviour {
+    /// Course and speed kept (what the planners predict).
+    #[default]
+    Straight,
+    /// Scripted alterations: at each change's time the ship begins to turn onto its course
+    /// (the shorter way, at `settings.simulation.other_turn_rate_dps`) and to change to its
+    /// speed (at `other_acceleration_mps2`); unannounced to the own ship.
+    Course {
+        /// The alterations, their times increasing.
+        changes: Vec<CourseChange>,
+    },
+}
+
+impl Behaviour {
+    /// True for [`Behaviour::Straight`].
+    pub fn is_straight(&self) -> bool {
+        matches!(self, Behaviour::Straight)
+    }
+}
+
+/// One scripted alteration of [`Behaviour::Course`].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CourseChange {
+    /// When the alteration begins (s from the scenario's start).
+    pub t_s: f64,
+    /// The new course, clockwise from north (deg).
+    pub course_deg: f64,
+    /// The new speed (m/s).
+    pub speed_mps: f64,
 }
 
 /// Largest coordinate magnitude accepted (m): 10 000 km, a quarter of the Earth's circumference.
@@ -311,6 +352,27 @@ impl Scenario {
             }
             c.positive(format!("ships[{i}].domain_radius_m"), sh.domain_radius_m)?;
             c.coordinate(format!("ships[{i}].domain_radius_m"), sh.domain_radius_m)?;
+            if let Behaviour::Course { changes } = &sh.behaviour {
+                let mut last = f64::NEG_INFINITY;
+                for (k, ch) in changes.iter().enumerate() {
+                    let f = |name: &str| format!("ships[{i}].behaviour.changes[{k}].{name}");
+                    c.non_negative(f("t_s"), ch.t_s)?;
+                    c.coordinate(f("t_s"), ch.t_s)?;
+                    if ch.t_s <= last {
+                        return Err(c.err(f("t_s"), ch.t_s, "times must increase"));
+                    }
+                    last = ch.t_s;
+                    angle(&f("course_deg"), ch.course_deg)?;
+                    c.non_negative(f("speed_mps"), ch.speed_mps)?;
+                    if ch.speed_mps > self.settings.max_ship_speed_mps {
+                        return Err(c.err(
+                            f("speed_mps"),
+                            ch.speed_mps,
+                            "must be at most settings.max_ship_speed_mps",
+                        ));
+                    }
+                }
+            }
         }
         let st = &self.settings;
         c.non_negative("settings.clearance_m".into(), st.clearance_m)?;
@@ -347,7 +409,7 @@ impl Scenario {
                 "must be between 1 and 100000",
             ));
         }
-        for check in [st.search.check(), st.colregs.check()] {
+        for check in [st.search.check(), st.colregs.check(), st.simulation.check()] {
             if let Err((field, value, requirement)) = check {
                 return Err(c.err(field, value, &requirement));
             }

@@ -1,13 +1,16 @@
 //! The planner settings of a scenario (`settings:`), with their defaults: the planners' own,
-//! the search's (`search`) and the collision regulations' (`colregs`).
+//! the search's (`search`), the collision regulations' (`colregs`) and the closed loop's
+//! (`simulation`).
 
 use serde::{Deserialize, Serialize};
 
 mod colregs;
 mod search;
+mod simulation;
 
 pub use colregs::{ColregsSettings, PassageSettings};
 pub use search::SearchSettings;
+pub use simulation::{SensingSettings, SimulationSettings};
 
 /// The default [`PlannerSettings::max_ship_speed_mps`] (m/s): 40 m/s (78 kn), above the fastest
 /// craft in service at sea (fast patrol boats and racing catamarans stay below it); 500 m/s
@@ -53,6 +56,8 @@ pub struct PlannerSettings {
     pub search: SearchSettings,
     /// The collision regulations' settings (search planner and the encounter evaluation).
     pub colregs: ColregsSettings,
+    /// The closed loop's settings (`cgtc-sim`, `cgtc simulate`); the planners ignore them.
+    pub simulation: SimulationSettings,
 }
 
 /// The default cost of a steering action, as a fraction of R: the grid baseline's A* penalty and
@@ -102,6 +107,7 @@ impl Default for PlannerSettings {
             turn_penalty_ratio: DEFAULT_TURN_PENALTY_RATIO,
             search: SearchSettings::default(),
             colregs: ColregsSettings::default(),
+            simulation: SimulationSettings::default(),
         }
     }
 }

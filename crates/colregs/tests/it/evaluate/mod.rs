@@ -58,6 +58,7 @@ fn ship(x_east_m: f64, y_north_m: f64, course_deg: f64, speed_mps: f64) -> Movin
         course_deg,
         speed_mps,
         domain_radius_m: TARGET_DOMAIN_M,
+        behaviour: Default::default(),
     }
 }
 

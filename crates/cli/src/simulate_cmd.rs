@@ -1,0 +1,96 @@
+//! `cgtc simulate SCENARIO`: the closed loop (`cgtc-sim`): the plan sailed through the MMG
+//! model while the other ships keep or alter their courses, replanned when the world is not
+//! as predicted.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use anyhow::Result;
+use cgtc_cells::CellLibrary;
+use cgtc_planner::Scenario;
+use clap::Args;
+use serde_json::json;
+
+use crate::plan_cmd::EXIT_PLAN_FAILED;
+
+#[derive(Debug, Args)]
+pub struct SimulateArgs {
+    /// The scenario file (RON; ships may carry a `behaviour`, the loop's settings are
+    /// `settings.simulation`, docs/closed-loop.md).
+    pub scenario: PathBuf,
+    /// A cell library file (default: the scenario's, else the embedded default).
+    #[arg(long)]
+    pub library: Option<PathBuf>,
+    /// Write tracks.csv, events.jsonl and summary.json into this folder.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Print summary.json to stdout instead of a line.
+    #[arg(long)]
+    pub json: bool,
+    /// The seed of the sensing errors (`settings.simulation.sensing`).
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Write 0 for every planning time, for byte-identical outputs.
+    #[arg(long)]
+    pub no_timing: bool,
+}
+
+pub fn run(args: SimulateArgs) -> Result<ExitCode> {
+    let scenario = Scenario::load(&args.scenario)?;
+    let library = match &args.library {
+        Some(p) => Some(CellLibrary::load(p)?),
+        None => None,
+    };
+    let origin = args.scenario.display().to_string();
+    let run = cgtc_sim::simulate(&scenario, library, args.seed, !args.no_timing, &origin)?;
+    let colregs = judge(&scenario, &run);
+    let summary = cgtc_sim::summary_json(&run, colregs);
+    let text = serde_json::to_string_pretty(&summary)?;
+    if let Some(dir) = &args.out {
+        crate::write::create_dir(dir)?;
+        crate::write::write_file(&dir.join("tracks.csv"), cgtc_sim::tracks_csv(&run))?;
+        crate::write::write_file(&dir.join("events.jsonl"), cgtc_sim::events_jsonl(&run))?;
+        crate::write::write_file(&dir.join("summary.json"), &text)?;
+    }
+    if args.json {
+        outln!("{text}");
+    } else {
+        outln!(
+            "{}: {} ({}); replans {}, domain violations {:?}, least distance per ship {:?} m",
+            run.scenario,
+            if run.reached {
+                "reached"
+            } else {
+                "not reached"
+            },
+            run.reason,
+            summary["replans"],
+            run.domain_violations,
+            run.min_distance_per_ship_m
+                .iter()
+                .map(|d| d.round())
+                .collect::<Vec<_>>()
+        );
+    }
+    Ok(if run.reached && run.domain_violations.is_empty() {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(EXIT_PLAN_FAILED)
+    })
+}
+
+/// The project's judges on the executed track, where they apply (every ship straight).
+fn judge(scenario: &Scenario, run: &cgtc_sim::Run) -> Option<serde_json::Value> {
+    let (enc, passage) = cgtc_sim::judge_executed(scenario, run)?;
+    Some(json!({
+        "compliant": enc.iter().all(|e| e.compliant),
+        "passage_compliant": passage.iter().all(|p| p.compliant),
+        "encounters": enc.iter().map(|e| json!({
+            "ship": e.ship, "type": e.kind, "role": e.role, "compliant": e.compliant,
+            "violations": e.violations.iter().map(|v| v.to_string()).collect::<Vec<_>>(),
+        })).collect::<Vec<_>>(),
+        "passage_failed": passage.iter().flat_map(|p| p.duties.iter().filter(|d| !d.held)
+            .map(move |d| format!("ships[{}] {:?} ({}): {}", p.ship, d.duty, d.rule, d.note)))
+            .collect::<Vec<_>>(),
+    }))
+}

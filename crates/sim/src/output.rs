@@ -1,0 +1,106 @@
+//! What a run writes: `tracks.csv` (every ship at every step), `events.jsonl` (one event a
+//! line) and `summary.json`.
+
+use serde_json::{json, Value};
+
+use crate::run::{Event, Run};
+
+/// `ship,t_s,x_east_m,y_north_m,heading_deg,rudder_deg`: `own`, then each other ship by name
+/// (its index where it has none), every loop step.
+pub fn tracks_csv(run: &Run) -> String {
+    let mut out = String::from("ship,t_s,x_east_m,y_north_m,heading_deg,rudder_deg\n");
+    let mut rows = |name: &str, track: &[cgtc_mmg::TrackPoint]| {
+        for p in track {
+            out.push_str(&format!(
+                "{},{:.3},{:.3},{:.3},{:.4},{:.4}\n",
+                name, p.t_s, p.x_east_m, p.y_north_m, p.heading_deg, p.rudder_deg
+            ));
+        }
+    };
+    rows("own", &run.own);
+    for (j, track) in run.ships.iter().enumerate() {
+        let name = match run.ship_names.get(j) {
+            Some(n) if !n.is_empty() => csv_field(n),
+            _ => format!("ships[{j}]"),
+        };
+        rows(&name, track);
+    }
+    out
+}
+
+/// A CSV field: quoted where it holds a comma, a quote or a line break.
+fn csv_field(s: &str) -> String {
+    if s.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_string()
+    }
+}
+
+/// One JSON object per line, per event.
+pub fn events_jsonl(run: &Run) -> String {
+    run.events
+        .iter()
+        .map(|e| serde_json::to_string(e).unwrap_or_default() + "\n")
+        .collect()
+}
+
+/// The quantile `q` of the sorted `xs` (nearest rank).
+fn quantile(xs: &[u128], q: f64) -> u128 {
+    if xs.is_empty() {
+        return 0;
+    }
+    let k = ((q * xs.len() as f64).ceil() as usize).clamp(1, xs.len());
+    xs[k - 1]
+}
+
+/// `summary.json`: the outcome, the least distances, the replans and their times, and the
+/// COLREGs verdicts of the executed track where the judges apply (`colregs`, `null` when some
+/// ship manoeuvres).
+pub fn summary_json(run: &Run, colregs: Option<Value>) -> Value {
+    let mut times = run.plan_times_us.clone();
+    times.sort_unstable();
+    let replans = run
+        .events
+        .iter()
+        .filter(|e| matches!(e, Event::Replan { .. }))
+        .count();
+    let failed = run
+        .events
+        .iter()
+        .filter(|e| matches!(e, Event::ReplanFailedKept { .. }))
+        .count();
+    let emergencies = run
+        .events
+        .iter()
+        .filter(|e| matches!(e, Event::Emergency { .. }))
+        .count();
+    let reactions: Vec<f64> = run
+        .events
+        .iter()
+        .filter_map(|e| match e {
+            Event::Replan { reaction_s, .. } => *reaction_s,
+            _ => None,
+        })
+        .collect();
+    json!({
+        "scenario": run.scenario,
+        "reached": run.reached,
+        "reason": run.reason,
+        "end_t_s": run.end_t_s,
+        "min_distance_per_ship_m": run.min_distance_per_ship_m,
+        "domain_sum_per_ship_m": run.domain_sum_per_ship_m,
+        "domain_violations": run.domain_violations,
+        "replans": replans,
+        "replans_failed_kept": failed,
+        "emergencies": emergencies,
+        "reaction_s_max": reactions.iter().copied().fold(None, |m: Option<f64>, r| Some(m.map_or(r, |m| m.max(r)))),
+        "plans": times.len(),
+        "plan_time_us": {
+            "median": quantile(&times, 0.5),
+            "p99": quantile(&times, 0.99),
+            "max": times.last().copied().unwrap_or(0),
+        },
+        "colregs": colregs,
+    })
+}
