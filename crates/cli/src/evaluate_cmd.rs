@@ -51,6 +51,19 @@ pub struct EvaluateArgs {
     /// share of fields both reached where cost(A) ≤ cost(B), and the largest cost(A)/cost(B).
     #[arg(long, num_args = 2, value_names = ["A", "B"], conflicts_with_all = ["scenarios", "dir", "shard"])]
     pub compare: Option<Vec<PathBuf>>,
+    /// Run the closed loop (`cgtc simulate`) instead of planning once: one JSON line per run
+    /// (docs/closed-loop.md).
+    #[arg(long)]
+    pub simulate: bool,
+    /// With --simulate: give every ship one unannounced alteration (20–90°, seeded by this).
+    #[arg(long, requires = "simulate")]
+    pub surprise: Option<u64>,
+    /// With --simulate: runs per scenario, sensing seeds 0..N (default 1).
+    #[arg(long, requires = "simulate", default_value_t = 1)]
+    pub seeds: u64,
+    /// With --simulate: plan once and never replan (for comparison).
+    #[arg(long, requires = "simulate")]
+    pub once: bool,
 }
 
 /// The closeness target for fields whose start heading is within
@@ -156,6 +169,16 @@ pub fn run(args: EvaluateArgs) -> Result<ExitCode> {
             .filter(|(i, _)| i % n == k - 1)
             .map(|(_, f)| f)
             .collect();
+    }
+    if args.simulate {
+        return crate::evaluate_sim::run(crate::evaluate_sim::Batch {
+            files,
+            seeds: args.seeds.max(1),
+            surprise: args.surprise,
+            once: args.once,
+            no_timing: args.no_timing,
+            jsonl: args.jsonl.clone(),
+        });
     }
     let library = Arc::new(cgtc_cells::default_library()?);
     let turn_radius_m = full_rudder_turn_radius_m(&library)?;

@@ -16,6 +16,7 @@ macro_rules! outln {
 mod cells_cmd;
 mod demo;
 mod evaluate_cmd;
+mod evaluate_sim;
 mod experiments;
 mod figures;
 mod judge_cmd;

@@ -30,10 +30,12 @@
 pub mod output;
 pub mod run;
 pub mod sense;
+pub mod surprise;
 pub mod traffic;
 
 pub use output::{events_jsonl, summary_json, tracks_csv};
 pub use run::{judge_executed, simulate, Event, Run, Trigger};
+pub use surprise::with_surprises;
 
 use cgtc_cells::CellError;
 use cgtc_mmg::MmgError;

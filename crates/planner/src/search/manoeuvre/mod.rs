@@ -34,6 +34,12 @@ const MAX_EXTRA_HOLD_CELLS: usize = 4;
 /// reading does not ([`monitor::monitor_quiet`]).
 const MAX_EXTRA_QUIET_CELLS: usize = 12;
 
+/// The longest manoeuvre tried: its cost's lower bound at most this many times the straight way
+/// to the arrival disc, plus [`MAX_DETOUR_CELLS`] cell radii. Beyond it (a hold alongside a ship
+/// of about the own speed, which takes an hour to be past and clear) the lattice plans.
+const MAX_DETOUR_RATIO: f64 = 3.0;
+const MAX_DETOUR_CELLS: f64 = 4.0;
+
 /// Where no direct return passes and no candidate has passed yet, the lattice searched from the
 /// hold's end: at most this many times per plan (for the candidates of the lowest bounds), each
 /// with this expansion budget.
@@ -129,6 +135,8 @@ impl SearchPlanner<'_> {
         };
         let dest = self.world.destination();
         let tol = self.world.arrival_tolerance_m();
+        let max_bound = MAX_DETOUR_RATIO * ((dest - ctx.start.point()).norm() - tol).max(0.0)
+            + MAX_DETOUR_CELLS * p.radius_m();
         for wait in 0..=MAX_WAIT_CELLS.min(max_steps) {
             if wait > 0 {
                 if !self.lay(ctx, &mut prefix, &ctx.zero, 0.0, StepReason::Goal) {
@@ -173,7 +181,9 @@ impl SearchPlanner<'_> {
                 let held_end = c.pose.point() + u * (hold_s * ctx.speed_mps);
                 let bound =
                     c.cost + hold_s * ctx.speed_mps + ((dest - held_end).norm() - tol).max(0.0);
-                starts.push((bound, c, hold_s));
+                if bound <= max_bound {
+                    starts.push((bound, c, hold_s));
+                }
             }
         }
         starts.sort_by(|a, b| a.0.total_cmp(&b.0));

@@ -1,0 +1,115 @@
+//! `cgtc evaluate --simulate`: the closed loop over many scenarios, one JSON line per run.
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use anyhow::Result;
+use cgtc_planner::Scenario;
+use rayon::prelude::*;
+use serde_json::{json, Value};
+
+/// What to run: each file `seeds` times (sensing seeds 0..seeds), with every ship given one
+/// seeded unannounced alteration when `surprise` is set, planned once (no replan) when `once`.
+pub struct Batch {
+    pub files: Vec<PathBuf>,
+    pub seeds: u64,
+    pub surprise: Option<u64>,
+    pub once: bool,
+    pub no_timing: bool,
+    pub jsonl: Option<PathBuf>,
+}
+
+fn one(file: &Path, seed: u64, b: &Batch) -> Value {
+    let name = file.display().to_string();
+    let fail = |e: String| json!({"file": name, "seed": seed, "status": "bad_input", "error": e});
+    let mut scenario = match Scenario::load(file) {
+        Ok(s) => s,
+        Err(e) => return fail(e.to_string()),
+    };
+    if let Some(k) = b.surprise {
+        let speed = match cgtc_mmg::Vessel::load(&scenario.own_ship.vessel) {
+            Ok(v) => scenario.own_ship.speed_mps.unwrap_or(v.service_speed_mps),
+            Err(e) => return fail(e.to_string()),
+        };
+        scenario = cgtc_sim::with_surprises(&scenario, speed, k);
+    }
+    if b.once {
+        scenario.settings.simulation.replan_period_s = 3600.0;
+        scenario.settings.simulation.max_time_s = Some(
+            scenario
+                .settings
+                .simulation
+                .max_time_s
+                .unwrap_or(20_000.0)
+                .min(3599.0),
+        );
+    }
+    match cgtc_sim::simulate(&scenario, None, seed, !b.no_timing, &name) {
+        Err(e) => fail(e.to_string()),
+        Ok(run) => {
+            let s = cgtc_sim::summary_json(&run, None);
+            json!({
+                "file": name, "seed": seed, "status": if run.reached { "reached" } else { "not_reached" },
+                "reason": run.reason, "end_t_s": run.end_t_s,
+                "min_distance_per_ship_m": run.min_distance_per_ship_m,
+                "domain_sum_per_ship_m": run.domain_sum_per_ship_m,
+                "domain_violations": run.domain_violations,
+                "replans": s["replans"], "replans_failed_kept": s["replans_failed_kept"],
+                "emergencies": s["emergencies"], "reaction_s_max": s["reaction_s_max"],
+                "plan_time_us": s["plan_time_us"],
+                "alterations": scenario.ships.iter().map(|sh| match &sh.behaviour {
+                    cgtc_world::Behaviour::Course { changes } => json!(changes),
+                    _ => Value::Null,
+                }).collect::<Vec<_>>(),
+            })
+        }
+    }
+}
+
+pub fn run(b: Batch) -> Result<ExitCode> {
+    let jobs: Vec<(PathBuf, u64)> = b
+        .files
+        .iter()
+        .flat_map(|f| (0..b.seeds).map(move |k| (f.clone(), k)))
+        .collect();
+    let lines: Vec<Value> = jobs.par_iter().map(|(f, k)| one(f, *k, &b)).collect();
+    let text: String = lines.iter().map(|l| format!("{l}\n")).collect();
+    match &b.jsonl {
+        Some(p) => crate::write::write_file(p, &text)?,
+        None => {
+            for l in &lines {
+                outln!("{l}");
+            }
+        }
+    }
+    let n = lines.len();
+    let count = |f: &dyn Fn(&Value) -> bool| lines.iter().filter(|l| f(l)).count();
+    let bad = count(&|l| l["status"] == "bad_input");
+    let reached = count(&|l| l["status"] == "reached");
+    let violated = count(&|l| {
+        l["domain_violations"]
+            .as_array()
+            .is_some_and(|a| !a.is_empty())
+    });
+    let replans: u64 = lines.iter().filter_map(|l| l["replans"].as_u64()).sum();
+    let emergencies: u64 = lines.iter().filter_map(|l| l["emergencies"].as_u64()).sum();
+    let ships: usize = lines
+        .iter()
+        .filter_map(|l| l["min_distance_per_ship_m"].as_array().map(|a| a.len()))
+        .sum();
+    let ship_violations: usize = lines
+        .iter()
+        .filter_map(|l| l["domain_violations"].as_array().map(|a| a.len()))
+        .sum();
+    crate::write::err_line(&format!(
+        "{n} closed-loop runs: {reached} reached ({:.1} %), {bad} bad input; runs with a domain entered {violated} ({ship_violations} of {ships} ships); replans {replans}, emergencies {emergencies}",
+        100.0 * reached as f64 / n.max(1) as f64
+    ));
+    Ok(if bad > 0 {
+        ExitCode::from(crate::EXIT_BAD_INPUT)
+    } else if reached < n || violated > 0 {
+        ExitCode::from(crate::plan_cmd::EXIT_PLAN_FAILED)
+    } else {
+        ExitCode::SUCCESS
+    })
+}
