@@ -57,8 +57,17 @@ fn one(file: &Path, seed: u64, b: &Batch) -> Value {
                 "replans": s["replans"], "replans_failed_kept": s["replans_failed_kept"],
                 "emergencies": s["emergencies"], "reaction_s_max": s["reaction_s_max"],
                 "plan_time_us": s["plan_time_us"],
-                "alterations": scenario.ships.iter().map(|sh| match &sh.behaviour {
-                    cgtc_world::Behaviour::Course { changes } => json!(changes),
+                "min_distance_t_s": run.min_distance_t_s,
+                "alterations": scenario.ships.iter().enumerate().map(|(j, sh)| match &sh.behaviour {
+                    cgtc_world::Behaviour::Course { changes } => {
+                        // The range when the first alteration began, from the executed tracks.
+                        let t0 = changes.first().map_or(0.0, |c| c.t_s);
+                        let k = run.own.partition_point(|p| p.t_s < t0).min(run.own.len().saturating_sub(1));
+                        let range = run.ships.get(j).and_then(|tr| tr.get(k)).map(|q| {
+                            (q.x_east_m - run.own[k].x_east_m).hypot(q.y_north_m - run.own[k].y_north_m)
+                        });
+                        json!({"changes": changes, "range_at_first_m": range})
+                    }
                     _ => Value::Null,
                 }).collect::<Vec<_>>(),
             })

@@ -17,6 +17,11 @@ use crate::sense::{Observation, Sensor};
 use crate::traffic::Traffic;
 use crate::SimError;
 
+/// Below this yaw rate (rad/s, 0.006°/s) and sway speed (m/s), rudder amidships, the own ship is
+/// in steady straight running: a new plan may start at once.
+const STEADY_YAW_RADPS: f64 = 1e-4;
+const STEADY_SWAY_MPS: f64 = 0.01;
+
 /// Why the loop planned again.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -95,6 +100,8 @@ pub struct Run {
     /// The least distance to each ship over the run (m; exact between the loop's steps for
     /// the straight-line motion of both in a step).
     pub min_distance_per_ship_m: Vec<f64>,
+    /// When each least distance came (s).
+    pub min_distance_t_s: Vec<f64>,
     /// The domain sums (m).
     pub domain_sum_per_ship_m: Vec<f64>,
     /// The ships whose domain sum the run came within.
@@ -248,6 +255,7 @@ pub fn simulate(
             .now()
             .map(|s| (s.position - own_point(&own)).norm())
             .collect(),
+        min_distance_t_s: vec![0.0; scenario.ships.len()],
         domain_sum_per_ship_m: sums.clone(),
         domain_violations: Vec::new(),
         events: Vec::new(),
@@ -289,7 +297,7 @@ pub fn simulate(
         // The least distances, exact for the straight motion of both within the step.
         for (j, s) in traffic.now().enumerate() {
             let vb = (s.position - prev[j]) / step;
-            let (d, _) = closest_approach(
+            let (d, t_d) = closest_approach(
                 &own_point(&before),
                 &own_point(&own),
                 t,
@@ -297,7 +305,10 @@ pub fn simulate(
                 &(prev[j] - vb * t),
                 &vb,
             );
-            run.min_distance_per_ship_m[j] = run.min_distance_per_ship_m[j].min(d);
+            if d < run.min_distance_per_ship_m[j] {
+                run.min_distance_per_ship_m[j] = d;
+                run.min_distance_t_s[j] = t_d;
+            }
             run.ships[j].push(TrackPoint::new(
                 t_next,
                 s.position.x,
@@ -338,14 +349,30 @@ pub fn simulate(
             None
         };
         let Some(trigger) = trigger else { continue };
-        // The new plan starts where the cell being sailed ends (now if none is under way).
-        let start_t = in_force
+        // The new plan starts where the cell being sailed ends (now if none is under way), or
+        // now if the ship is in steady straight running with no order before that end.
+        let cell_end = in_force
             .cell_ends
             .iter()
             .copied()
             .find(|&e| e > t + 1e-9)
-            .filter(|_| !emergency)
-            .unwrap_or(t);
+            .filter(|_| !emergency);
+        let steady = own.r_radps.abs() < STEADY_YAW_RADPS
+            && own.rudder_rad.abs() < 1e-9
+            && own.v_mps.abs() < STEADY_SWAY_MPS;
+        let start_t = match cell_end {
+            Some(e)
+                if !(steady
+                    && in_force
+                        .commands
+                        .iter()
+                        .all(|c| c.t_s <= t || c.t_s >= e || c.rudder_deg == 0.0)
+                    && schedule.command_rad(t) == 0.0) =>
+            {
+                e
+            }
+            _ => t,
+        };
         let mut at_start = own;
         if start_t > t {
             let ahead = RudderSchedule {

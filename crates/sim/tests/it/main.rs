@@ -154,3 +154,35 @@ fn behaviours_read_from_ron_and_json_alike() {
     let back: Scenario = serde_json::from_str(&json).expect("back");
     assert_eq!(back, s);
 }
+
+#[test]
+fn seeded_surprises_on_the_encounter_suite_never_error_and_repeat_byte_for_byte() {
+    // A bounded few in every run; CGTC_SIM_RUNS=n for a longer pass (n runs over the suite's
+    // files and seeds). Every run must come back (no error, no panic); the loop's verdicts are
+    // measured in docs/closed-loop.md, not asserted here.
+    let runs: usize = std::env::var("CGTC_SIM_RUNS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(6);
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenarios/encounters");
+    let mut files: Vec<_> = std::fs::read_dir(dir)
+        .expect("suite")
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|e| e == "ron"))
+        .collect();
+    files.sort();
+    let speed = cgtc_mmg::Vessel::bundled("paper-usv")
+        .expect("vessel")
+        .service_speed_mps;
+    for k in 0..runs {
+        let f = &files[(k * 37) % files.len()];
+        let s = Scenario::load(f).expect("scenario");
+        let s = cgtc_sim::with_surprises(&s, speed, k as u64);
+        let a = simulate(&s, None, k as u64, false, "suite").expect("a run");
+        if k == 0 {
+            let b = simulate(&s, None, k as u64, false, "suite").expect("a run");
+            assert_eq!(tracks_csv(&a), tracks_csv(&b));
+        }
+        assert!(a.end_t_s > 0.0);
+    }
+}
