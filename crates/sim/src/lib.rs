@@ -27,14 +27,17 @@
 //! `serde_json` for the outputs, `thiserror` for the error type. No random-number crate: the
 //! sensor's SplitMix64 is a few lines and gives the same bytes everywhere.
 
+pub mod events;
+mod in_force;
 pub mod output;
 pub mod run;
 pub mod sense;
 pub mod surprise;
 pub mod traffic;
 
+pub use events::{Event, Trigger};
 pub use output::{events_jsonl, summary_json, tracks_csv};
-pub use run::{judge_executed, simulate, Event, Run, Trigger};
+pub use run::{judge_executed, simulate, Run};
 pub use surprise::with_surprises;
 
 use cgtc_cells::CellError;

@@ -3,7 +3,8 @@
 
 use serde_json::{json, Value};
 
-use crate::run::{Event, Run};
+use crate::events::Event;
+use crate::run::Run;
 
 /// `ship,t_s,x_east_m,y_north_m,heading_deg,rudder_deg`: `own`, then each other ship by name
 /// (its index where it has none), every loop step.

@@ -13,7 +13,9 @@ use cgtc_world::{closest_approach, World};
 use nalgebra::Point2;
 use serde::Serialize;
 
-use crate::sense::{Observation, Sensor};
+use crate::events::{Event, Trigger};
+use crate::in_force::{first_difference, in_force_of, splice};
+use crate::sense::Sensor;
 use crate::traffic::Traffic;
 use crate::SimError;
 
@@ -21,64 +23,6 @@ use crate::SimError;
 /// in steady straight running: a new plan may start at once.
 const STEADY_YAW_RADPS: f64 = 1e-4;
 const STEADY_SWAY_MPS: f64 = 0.01;
-
-/// Why the loop planned again.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Trigger {
-    /// A ship's sensed position lies more than `prediction_error_m` from the prediction the
-    /// plan in force was made with.
-    PredictionOff,
-    /// The own ship lies more than `off_plan_m` from its plan's track.
-    OffPlan,
-    /// The plan in force, on the latest prediction, comes within a domain sum.
-    PlanUnsafe,
-    /// The plan in force has ended before the destination.
-    PlanEnded,
-    /// An emergency manoeuvre is under way: every period, a plan is sought again.
-    Emergency,
-}
-
-/// What happened in the loop.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-#[serde(tag = "event", rename_all = "snake_case")]
-pub enum Event {
-    /// A new plan took over.
-    Replan {
-        /// When the trigger was seen (s).
-        t_s: f64,
-        /// What triggered it.
-        trigger: Trigger,
-        /// Where the new plan starts (s): the end of the cell being sailed.
-        start_t_s: f64,
-        /// From the trigger to the first rudder order that differs from the old plan's (s);
-        /// `None` when the new plan's orders are the old ones.
-        reaction_s: Option<f64>,
-        /// Planning time (µs, wall clock; 0 with timing off).
-        plan_us: u128,
-    },
-    /// A replan found no plan; the plan in force is kept (it is still safe on the prediction).
-    ReplanFailedKept {
-        /// When (s).
-        t_s: f64,
-        /// What triggered it.
-        trigger: Trigger,
-        /// Why no plan.
-        reason: String,
-        /// Planning time (µs).
-        plan_us: u128,
-    },
-    /// A replan found no plan and the plan in force is not safe on the prediction: the rudder
-    /// hard over to starboard until a plan is found.
-    Emergency {
-        /// When (s).
-        t_s: f64,
-        /// Why no plan.
-        reason: String,
-        /// Planning time (µs).
-        plan_us: u128,
-    },
-}
 
 /// The outcome of one closed-loop run.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -114,57 +58,6 @@ pub struct Run {
     pub own_domain_m: f64,
     /// The own ship's speed (m/s).
     pub own_speed_mps: f64,
-}
-
-/// The plan in force, in absolute time.
-struct InForce {
-    /// Rudder orders.
-    commands: Vec<RudderCommand>,
-    /// The planned track (absolute times), for the off-plan check and the safety look-ahead.
-    track: Vec<TrackPoint>,
-    /// The ends of its cells (absolute s).
-    cell_ends: Vec<f64>,
-    /// The prediction it was made with: per ship, the position at t = 0 and the velocity.
-    assumed: Vec<(Point2<f64>, nalgebra::Vector2<f64>)>,
-}
-
-impl InForce {
-    fn end_t_s(&self) -> f64 {
-        self.cell_ends.last().copied().unwrap_or(0.0)
-    }
-
-    /// The planned position at `t_s` (linear between samples), `None` after the plan's end.
-    fn planned_at(&self, t_s: f64) -> Option<Point2<f64>> {
-        let i = self.track.partition_point(|p| p.t_s <= t_s);
-        if i == 0 || i >= self.track.len() {
-            return None;
-        }
-        let (a, b) = (&self.track[i - 1], &self.track[i]);
-        let f = if b.t_s > a.t_s {
-            (t_s - a.t_s) / (b.t_s - a.t_s)
-        } else {
-            0.0
-        };
-        Some(a.point() + (b.point() - a.point()) * f)
-    }
-
-    /// The least margin (distance − domain sum) of the planned track from `t_s` on against the
-    /// observed ships predicted at constant velocity; +∞ with no ships or no track left.
-    fn margin_from(&self, t_s: f64, obs: &[Observation], sums: &[f64]) -> f64 {
-        let mut m = f64::INFINITY;
-        for w in self.track.windows(2) {
-            if w[1].t_s <= t_s || w[1].t_s <= w[0].t_s {
-                continue;
-            }
-            for (o, sum) in obs.iter().zip(sums) {
-                let (b0, vb) = o.as_line();
-                let (d, _) =
-                    closest_approach(&w[0].point(), &w[1].point(), w[0].t_s, w[1].t_s, &b0, &vb);
-                m = m.min(d - sum);
-            }
-        }
-        m
-    }
 }
 
 /// The closed loop of `scenario` with `library` (the scenario's own library or the embedded
@@ -478,77 +371,6 @@ fn sample(s: &ShipState) -> TrackPoint {
         wrap_360_deg(rad_to_deg(s.heading_rad)),
         rad_to_deg(s.rudder_rad),
     )
-}
-
-/// A plan made for a start at absolute `t0_s`, in absolute time.
-fn in_force_of(plan: &cgtc_planner::Plan, t0_s: f64, obs: &[Observation]) -> InForce {
-    let schedule = plan.rudder_schedule();
-    let mut track: Vec<TrackPoint> = Vec::new();
-    for s in &plan.steps {
-        for p in &s.track {
-            let q = TrackPoint::new(p.t_s + t0_s, p.x_east_m, p.y_north_m, p.heading_deg, 0.0);
-            if track.last().is_none_or(|l| q.t_s > l.t_s) {
-                track.push(q);
-            }
-        }
-    }
-    InForce {
-        commands: schedule
-            .commands
-            .iter()
-            .map(|c| RudderCommand {
-                t_s: c.t_s + t0_s,
-                rudder_deg: c.rudder_deg,
-            })
-            .collect(),
-        track,
-        cell_ends: plan.steps.iter().map(|s| s.end_t_s + t0_s).collect(),
-        assumed: obs.iter().map(|o| o.as_line()).collect(),
-    }
-}
-
-/// The old plan up to `at_s`, the new one from there.
-fn splice(mut old: InForce, new: InForce, at_s: f64) -> InForce {
-    old.commands.retain(|c| c.t_s < at_s);
-    // The rudder is back at zero at a cell's end; a new plan's silence means zero as well.
-    if old.commands.last().is_some_and(|c| c.rudder_deg != 0.0)
-        && new.commands.first().is_none_or(|c| c.t_s > at_s)
-    {
-        old.commands.push(RudderCommand {
-            t_s: at_s,
-            rudder_deg: 0.0,
-        });
-    }
-    old.commands.extend(new.commands);
-    old.track.retain(|p| p.t_s < at_s);
-    old.track.extend(new.track);
-    old.cell_ends.retain(|&e| e <= at_s);
-    old.cell_ends.extend(new.cell_ends);
-    InForce {
-        commands: old.commands,
-        track: old.track,
-        cell_ends: old.cell_ends,
-        assumed: new.assumed,
-    }
-}
-
-/// The first time from `from_s` at which the two order lists command different rudders.
-fn first_difference(a: &[RudderCommand], b: &[RudderCommand], from_s: f64) -> Option<f64> {
-    let at = |cs: &[RudderCommand], t: f64| {
-        let i = cs.partition_point(|c| c.t_s <= t);
-        i.checked_sub(1).map_or(0.0, |k| cs[k].rudder_deg)
-    };
-    let mut times: Vec<f64> = a
-        .iter()
-        .chain(b)
-        .map(|c| c.t_s)
-        .filter(|&t| t >= from_s)
-        .collect();
-    times.push(from_s);
-    times.sort_by(f64::total_cmp);
-    times
-        .into_iter()
-        .find(|&t| (at(a, t) - at(b, t)).abs() > 1e-9)
 }
 
 /// The executed track judged by the project's COLREGs judges, where every ship kept course

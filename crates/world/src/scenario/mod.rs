@@ -6,7 +6,12 @@ use serde::{Deserialize, Serialize};
 use crate::error::WorldError;
 use crate::settings::{PlannerSettings, MAX_SHIP_SPEED_LIMIT_MPS};
 
+mod behaviour;
+mod check;
 mod geo;
+
+pub use behaviour::{Behaviour, CourseChange};
+use check::Check;
 
 /// A planning problem.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -108,92 +113,10 @@ pub struct MovingShip {
     pub behaviour: Behaviour,
 }
 
-/// What another ship does in the closed loop.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
-#[serde(deny_unknown_fields)]
-#[non_exhaustive]
-pub enum Behaviour {
-    /// Course and speed kept (what the planners predict).
-    #[default]
-    Straight,
-    /// Scripted alterations: at each change's time the ship begins to turn onto its course
-    /// (the shorter way, at `settings.simulation.other_turn_rate_dps`) and to change to its
-    /// speed (at `other_acceleration_mps2`); unannounced to the own ship.
-    Course {
-        /// The alterations, their times increasing.
-        changes: Vec<CourseChange>,
-    },
-}
-
-impl Behaviour {
-    /// True for [`Behaviour::Straight`].
-    pub fn is_straight(&self) -> bool {
-        matches!(self, Behaviour::Straight)
-    }
-}
-
-/// One scripted alteration of [`Behaviour::Course`].
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct CourseChange {
-    /// When the alteration begins (s from the scenario's start).
-    pub t_s: f64,
-    /// The new course, clockwise from north (deg).
-    pub course_deg: f64,
-    /// The new speed (m/s).
-    pub speed_mps: f64,
-}
-
 /// Largest coordinate magnitude accepted (m): 10 000 km, a quarter of the Earth's circumference.
 /// A flat-water local planner has no business beyond it, and the bound keeps grid indices and
 /// time sums far from overflow.
 pub const MAX_COORDINATE_M: f64 = 1.0e7;
-
-struct Check<'a> {
-    origin: &'a str,
-}
-
-impl Check<'_> {
-    fn err(&self, field: String, value: f64, requirement: &str) -> WorldError {
-        WorldError::InvalidField {
-            origin: self.origin.to_string(),
-            field,
-            value,
-            requirement: requirement.to_string(),
-        }
-    }
-    fn finite(&self, field: String, v: f64) -> Result<(), WorldError> {
-        if v.is_finite() {
-            Ok(())
-        } else {
-            Err(self.err(field, v, "must be a finite number"))
-        }
-    }
-    fn coordinate(&self, field: String, v: f64) -> Result<(), WorldError> {
-        self.finite(field.clone(), v)?;
-        if v.abs() <= MAX_COORDINATE_M {
-            Ok(())
-        } else {
-            Err(self.err(field, v, "must be within ±10 000 km (1e7 m) of the origin"))
-        }
-    }
-    fn positive(&self, field: String, v: f64) -> Result<(), WorldError> {
-        self.finite(field.clone(), v)?;
-        if v > 0.0 {
-            Ok(())
-        } else {
-            Err(self.err(field, v, "must be positive"))
-        }
-    }
-    fn non_negative(&self, field: String, v: f64) -> Result<(), WorldError> {
-        self.finite(field.clone(), v)?;
-        if v >= 0.0 {
-            Ok(())
-        } else {
-            Err(self.err(field, v, "must not be negative"))
-        }
-    }
-}
 
 impl Scenario {
     /// A scenario in free water: the own ship (bundled vessel or vessel file `vessel`, its
@@ -352,27 +275,8 @@ impl Scenario {
             }
             c.positive(format!("ships[{i}].domain_radius_m"), sh.domain_radius_m)?;
             c.coordinate(format!("ships[{i}].domain_radius_m"), sh.domain_radius_m)?;
-            if let Behaviour::Course { changes } = &sh.behaviour {
-                let mut last = f64::NEG_INFINITY;
-                for (k, ch) in changes.iter().enumerate() {
-                    let f = |name: &str| format!("ships[{i}].behaviour.changes[{k}].{name}");
-                    c.non_negative(f("t_s"), ch.t_s)?;
-                    c.coordinate(f("t_s"), ch.t_s)?;
-                    if ch.t_s <= last {
-                        return Err(c.err(f("t_s"), ch.t_s, "times must increase"));
-                    }
-                    last = ch.t_s;
-                    angle(&f("course_deg"), ch.course_deg)?;
-                    c.non_negative(f("speed_mps"), ch.speed_mps)?;
-                    if ch.speed_mps > self.settings.max_ship_speed_mps {
-                        return Err(c.err(
-                            f("speed_mps"),
-                            ch.speed_mps,
-                            "must be at most settings.max_ship_speed_mps",
-                        ));
-                    }
-                }
-            }
+            sh.behaviour
+                .check(&c, i, self.settings.max_ship_speed_mps)?;
         }
         let st = &self.settings;
         c.non_negative("settings.clearance_m".into(), st.clearance_m)?;

@@ -16,11 +16,12 @@
 use super::*;
 use colregs::Role;
 
+mod judge;
 mod monitor;
 mod tracks;
 
-use monitor::monitor_quiet;
-use tracks::{clear_in_s, straight_runs_merged, track_of};
+use judge::{Judge, Verdict};
+use tracks::{clear_in_s, track_of};
 
 /// Cells sailed straight on before the alteration, at most (the candidates of a stand-on ship
 /// wait for its action to be permitted; a give-way ship's stop once it would be late).
@@ -45,25 +46,6 @@ const MAX_DETOUR_CELLS: f64 = 4.0;
 /// with this expansion budget.
 const MAX_TAIL_SEARCHES: usize = 3;
 const TAIL_EXPANSIONS: usize = 400;
-
-/// What a candidate is judged against: the grown world, the ships that pose a risk, the
-/// passage's `hold_deg`.
-struct Judge<'a> {
-    world: &'a World,
-    risky: &'a [usize],
-    hold_deg: f64,
-}
-
-/// A judged candidate.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Verdict {
-    /// Both judges pass it and the monitor's reading is quiet.
-    Quiet,
-    /// Both judges pass it; the monitor's reading is not quiet.
-    Loud,
-    /// Some judge fails it, or it is no cheaper than what is in hand.
-    Failed,
-}
 
 /// One candidate's state while it is laid.
 #[derive(Clone)]
@@ -258,68 +240,6 @@ impl SearchPlanner<'_> {
             }
         }
         best.or(loose)
-    }
-
-    /// Judges a completed candidate and keeps it where it is the cheapest of its kind: quiet
-    /// (both judges and the monitor's reading), loud (both judges only), or failed.
-    fn consider(
-        &self,
-        ctx: &Ctx<'_>,
-        judge: &Judge<'_>,
-        done: (f64, Vec<Step>),
-        best: &mut Option<(f64, Vec<Step>)>,
-        loose: &mut Option<(f64, Vec<Step>)>,
-    ) -> Verdict {
-        if best.as_ref().is_some_and(|b| b.0 <= done.0) {
-            return Verdict::Failed;
-        }
-        let track = straight_runs_merged(&track_of(&done.1));
-        let quiet = monitor_quiet(judge.world, &track, judge.hold_deg);
-        // A candidate the monitor would flag, no cheaper than the one in hand that both judges
-        // pass, is not judged.
-        if !quiet && loose.as_ref().is_some_and(|b| b.0 <= done.0) {
-            return Verdict::Failed;
-        }
-        if !self.passes(ctx, judge.world, judge.risky, &track) {
-            return Verdict::Failed;
-        }
-        if quiet {
-            *best = Some(done);
-            Verdict::Quiet
-        } else {
-            *loose = Some(done);
-            Verdict::Loud
-        }
-    }
-
-    /// The candidate's return in two legs: a fan cell of about half the turn toward the
-    /// destination, two cells straight on, then the completion.
-    fn dogleg(&self, ctx: &Ctx<'_>, c: &Laid, max_steps: usize) -> Option<(f64, Vec<Step>)> {
-        let to_dest = rad_to_deg(bearing_rad(&c.pose.point(), &self.world.destination()));
-        let half = 0.5 * wrap_180_deg(to_dest - c.pose.heading_deg);
-        let fc = ctx
-            .fan
-            .iter()
-            .filter(|f| f.cell.heading_change_deg * half > 0.0)
-            .min_by(|a, b| {
-                (a.cell.heading_change_deg - half)
-                    .abs()
-                    .total_cmp(&(b.cell.heading_change_deg - half).abs())
-            })?;
-        let mut d = c.clone();
-        let reason = StepReason::SearchFan {
-            heading_change_deg: fc.cell.heading_change_deg,
-        };
-        if d.steps.len() + 4 >= max_steps || !self.lay(ctx, &mut d, &fc.cell, fc.rudder_deg, reason)
-        {
-            return None;
-        }
-        for _ in 0..2 {
-            if !self.lay(ctx, &mut d, &ctx.zero, 0.0, StepReason::Goal) {
-                return None;
-            }
-        }
-        self.finish(ctx, &d, max_steps)
     }
 
     /// Lays `cell` (rudder `rudder_deg`) at the candidate's pose if its track is clear of every

@@ -1,0 +1,94 @@
+//! A completed candidate judged (quiet, loud or failed) and kept where it is the cheapest of its
+//! kind, and the return in two legs tried where a direct return is loud.
+
+use super::monitor::monitor_quiet;
+use super::tracks::{straight_runs_merged, track_of};
+use super::*;
+
+/// What a candidate is judged against: the grown world, the ships that pose a risk, the
+/// passage's `hold_deg`.
+pub(super) struct Judge<'a> {
+    pub(super) world: &'a World,
+    pub(super) risky: &'a [usize],
+    pub(super) hold_deg: f64,
+}
+
+/// A judged candidate.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Verdict {
+    /// Both judges pass it and the monitor's reading is quiet.
+    Quiet,
+    /// Both judges pass it; the monitor's reading is not quiet.
+    Loud,
+    /// Some judge fails it, or it is no cheaper than what is in hand.
+    Failed,
+}
+
+impl SearchPlanner<'_> {
+    /// Judges a completed candidate and keeps it where it is the cheapest of its kind: quiet
+    /// (both judges and the monitor's reading), loud (both judges only), or failed.
+    pub(super) fn consider(
+        &self,
+        ctx: &Ctx<'_>,
+        judge: &Judge<'_>,
+        done: (f64, Vec<Step>),
+        best: &mut Option<(f64, Vec<Step>)>,
+        loose: &mut Option<(f64, Vec<Step>)>,
+    ) -> Verdict {
+        if best.as_ref().is_some_and(|b| b.0 <= done.0) {
+            return Verdict::Failed;
+        }
+        let track = straight_runs_merged(&track_of(&done.1));
+        let quiet = monitor_quiet(judge.world, &track, judge.hold_deg);
+        // A candidate the monitor would flag, no cheaper than the one in hand that both judges
+        // pass, is not judged.
+        if !quiet && loose.as_ref().is_some_and(|b| b.0 <= done.0) {
+            return Verdict::Failed;
+        }
+        if !self.passes(ctx, judge.world, judge.risky, &track) {
+            return Verdict::Failed;
+        }
+        if quiet {
+            *best = Some(done);
+            Verdict::Quiet
+        } else {
+            *loose = Some(done);
+            Verdict::Loud
+        }
+    }
+
+    /// The candidate's return in two legs: a fan cell of about half the turn toward the
+    /// destination, two cells straight on, then the completion.
+    pub(super) fn dogleg(
+        &self,
+        ctx: &Ctx<'_>,
+        c: &Laid,
+        max_steps: usize,
+    ) -> Option<(f64, Vec<Step>)> {
+        let to_dest = rad_to_deg(bearing_rad(&c.pose.point(), &self.world.destination()));
+        let half = 0.5 * wrap_180_deg(to_dest - c.pose.heading_deg);
+        let fc = ctx
+            .fan
+            .iter()
+            .filter(|f| f.cell.heading_change_deg * half > 0.0)
+            .min_by(|a, b| {
+                (a.cell.heading_change_deg - half)
+                    .abs()
+                    .total_cmp(&(b.cell.heading_change_deg - half).abs())
+            })?;
+        let mut d = c.clone();
+        let reason = StepReason::SearchFan {
+            heading_change_deg: fc.cell.heading_change_deg,
+        };
+        if d.steps.len() + 4 >= max_steps || !self.lay(ctx, &mut d, &fc.cell, fc.rudder_deg, reason)
+        {
+            return None;
+        }
+        for _ in 0..2 {
+            if !self.lay(ctx, &mut d, &ctx.zero, 0.0, StepReason::Goal) {
+                return None;
+            }
+        }
+        self.finish(ctx, &d, max_steps)
+    }
+}
