@@ -63,6 +63,18 @@ pub enum SimError {
         /// When (s).
         t_s: f64,
     },
+    /// The run would record more samples than the loop holds in memory.
+    #[error("the run would record {samples} track samples ({steps} steps × {tracks} ships), more than {max}: shorten settings.simulation.max_time_s or lengthen step_s")]
+    TooLong {
+        /// Samples the run would record.
+        samples: u64,
+        /// Loop steps.
+        steps: u64,
+        /// Tracks (the own ship and every other).
+        tracks: u64,
+        /// The most the loop records.
+        max: u64,
+    },
     /// The library steers with the checking helm, which the loop does not follow yet.
     #[error("the cell library is built with the checking helm, which the closed loop does not follow yet")]
     CheckingHelm,

@@ -19,6 +19,9 @@ use crate::sense::Sensor;
 use crate::traffic::Traffic;
 use crate::SimError;
 
+/// The most track samples a run records (every ship at every step): 2·10⁷, about 0.8 GB.
+const MAX_SAMPLES: u64 = 20_000_000;
+
 /// Below this yaw rate (rad/s, 0.006°/s) and sway speed (m/s), rudder amidships, the own ship is
 /// in steady straight running: a new plan may start at once.
 const STEADY_YAW_RADPS: f64 = 1e-4;
@@ -97,6 +100,16 @@ pub fn simulate(
         .max_time_s
         .unwrap_or(3.0 * (dest - start).norm() / speed_mps + 1800.0);
     let limit_deg = vessel.steering.limit_deg;
+    let nsteps = (max_time_s / settings.step_s).ceil() as usize;
+    let tracks = scenario.ships.len() as u64 + 1;
+    if (nsteps as u64).saturating_mul(tracks) > MAX_SAMPLES {
+        return Err(SimError::TooLong {
+            samples: (nsteps as u64).saturating_mul(tracks),
+            steps: nsteps as u64,
+            tracks,
+            max: MAX_SAMPLES,
+        });
+    }
 
     // The own ship's model, its RK4 step a whole fraction of the loop's step.
     let base = Simulator::governed(Ship::new(vessel.clone())?)?;
@@ -169,7 +182,6 @@ pub fn simulate(
     let mut t = 0.0f64;
     let mut next_check = settings.replan_period_s;
     let step = settings.step_s;
-    let nsteps = (max_time_s / step).ceil() as usize;
     for k in 1..=nsteps {
         let t_next = k as f64 * step;
         // Advance the own ship under the orders in force, the other ships on their behaviours.

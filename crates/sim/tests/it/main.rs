@@ -186,3 +186,27 @@ fn seeded_surprises_on_the_encounter_suite_never_error_and_repeat_byte_for_byte(
         assert!(a.end_t_s > 0.0);
     }
 }
+
+#[test]
+fn a_run_too_long_to_record_is_refused_before_it_starts() {
+    // 5000 km north at paper-usv's service speed: the default limit, 3 × the straight run +
+    // 30 min, is about 2.5e6 steps of 1 s; with ten ships, 11 tracks: about 2.8e7 samples,
+    // over the 2e7 the loop records.
+    let mut s = Scenario::free_water("paper-usv", 0.0, (0.0, 5.0e6));
+    s.settings.max_steps = 10_000;
+    for k in 0..10 {
+        s.ships.push(cgtc_world::MovingShip {
+            name: format!("far {k}"),
+            x_east_m: 1.0e6 + 1.0e4 * k as f64,
+            y_north_m: 0.0,
+            course_deg: 90.0,
+            speed_mps: 5.0,
+            domain_radius_m: 500.0,
+            behaviour: Behaviour::Straight,
+        });
+    }
+    let e = simulate(&s, None, 0, false, "long")
+        .expect_err("refused")
+        .to_string();
+    assert!(e.contains("max_time_s"), "{e}");
+}
