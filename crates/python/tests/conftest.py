@@ -15,9 +15,13 @@ def repo() -> pathlib.Path:
 
 @pytest.fixture(scope="session")
 def cli() -> str:
-    """The CLI binary: $CGTC_BIN, else the workspace's target/{debug,release}/cgtc."""
+    """The CLI binary: $CGTC_BIN, else target/{debug,release}/cgtc of $CARGO_TARGET_DIR or of
+    the workspace."""
+    target = pathlib.Path(os.environ.get("CARGO_TARGET_DIR") or REPO / "target")
+    if not target.is_absolute():
+        target = REPO / target
     candidates = [os.environ.get("CGTC_BIN")] + [
-        str(REPO / "target" / p / "cgtc") for p in ("debug", "release")
+        str(target / p / "cgtc") for p in ("debug", "release")
     ]
     for c in candidates:
         if c and os.access(c, os.X_OK):
