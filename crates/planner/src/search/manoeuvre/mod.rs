@@ -57,6 +57,25 @@ struct Laid {
     steps: Vec<Step>,
 }
 
+impl Laid {
+    /// The lattice's node at the candidate's last state, every duty taken as acted on, its cost
+    /// so far `g`.
+    fn node(&self, ctx: &Ctx<'_>, g: f64) -> Node {
+        Node {
+            pose: self.pose,
+            t_s: self.t_s,
+            g,
+            sailed_m: self.sailed_m,
+            parent: ROOT,
+            rudder_deg: 0.0,
+            reason: StepReason::Goal,
+            acted: ctx.rules.duty_bits(),
+            held_deg: f64::NAN,
+            depth: self.steps.len(),
+        }
+    }
+}
+
 impl SearchPlanner<'_> {
     /// The plan of [`Self::manoeuvre`], unaudited, with what the search did (no expansion).
     pub(super) fn manoeuvre_plan(&self, ctx: &Ctx<'_>) -> Option<(Plan, SearchStats)> {
@@ -296,18 +315,7 @@ impl SearchPlanner<'_> {
                 return None;
             }
         }
-        let node = Node {
-            pose: c.pose,
-            t_s: c.t_s,
-            g: c.cost,
-            sailed_m: c.sailed_m,
-            parent: ROOT,
-            rudder_deg: 0.0,
-            reason: StepReason::Goal,
-            acted: ctx.rules.duty_bits(),
-            held_deg: f64::NAN,
-            depth: c.steps.len(),
-        };
+        let node = c.node(ctx, c.cost);
         let goal = ctx.planner.goal_choice(&c.pose);
         let mut cut = false;
         let (_, tail, _) = self.complete(
@@ -331,18 +339,7 @@ impl SearchPlanner<'_> {
     /// with every ship acted for; at most [`TAIL_EXPANSIONS`]): (cost, steps).
     fn tail_search(&self, ctx: &Ctx<'_>, c: &Laid) -> Option<(f64, Vec<Step>)> {
         let p = ctx.planner;
-        let root = Node {
-            pose: c.pose,
-            t_s: c.t_s,
-            g: 0.0,
-            sailed_m: c.sailed_m,
-            parent: ROOT,
-            rudder_deg: 0.0,
-            reason: StepReason::Goal,
-            acted: ctx.rules.duty_bits(),
-            held_deg: f64::NAN,
-            depth: c.steps.len(),
-        };
+        let root = c.node(ctx, 0.0);
         let r = self.run(
             ctx,
             Instant::now(),
