@@ -58,6 +58,9 @@ pub struct EvaluateArgs {
     /// With --simulate: give every ship one unannounced alteration (20–90°, seeded by this).
     #[arg(long, requires = "simulate")]
     pub surprise: Option<u64>,
+    /// With --simulate: every ship rule-following (`behaviour: Colregs`).
+    #[arg(long, requires = "simulate", conflicts_with = "surprise")]
+    pub colregs: bool,
     /// With --simulate: runs per scenario, sensing seeds 0..N (default 1).
     #[arg(long, requires = "simulate", default_value_t = 1)]
     pub seeds: u64,
@@ -175,6 +178,7 @@ pub fn run(args: EvaluateArgs) -> Result<ExitCode> {
             files,
             seeds: args.seeds.max(1),
             surprise: args.surprise,
+            colregs: args.colregs,
             once: args.once,
             no_timing: args.no_timing,
             jsonl: args.jsonl.clone(),

@@ -14,6 +14,7 @@ pub struct Batch {
     pub files: Vec<PathBuf>,
     pub seeds: u64,
     pub surprise: Option<u64>,
+    pub colregs: bool,
     pub once: bool,
     pub no_timing: bool,
     pub jsonl: Option<PathBuf>,
@@ -26,6 +27,11 @@ fn one(file: &Path, seed: u64, b: &Batch) -> Value {
         Ok(s) => s,
         Err(e) => return fail(e.to_string()),
     };
+    if b.colregs {
+        for sh in &mut scenario.ships {
+            sh.behaviour = cgtc_world::Behaviour::Colregs;
+        }
+    }
     if let Some(k) = b.surprise {
         let speed = match cgtc_mmg::Vessel::load(&scenario.own_ship.vessel) {
             Ok(v) => scenario.own_ship.speed_mps.unwrap_or(v.service_speed_mps),

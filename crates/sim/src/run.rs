@@ -122,7 +122,7 @@ pub fn simulate(
         speed_mps,
     ));
 
-    let mut traffic = Traffic::new(&scenario.ships, &settings);
+    let mut traffic = Traffic::new(&scenario.ships, &settings, domain_m);
     let mut sensor = Sensor::new(&settings.sensing, seed, &traffic);
     let mut events = Vec::new();
     let mut plan_times_us = Vec::new();
@@ -198,7 +198,8 @@ pub fn simulate(
             return Err(SimError::Diverged { t_s: t_next });
         }
         let prev: Vec<Point2<f64>> = traffic.now().map(|s| s.position).collect();
-        traffic.advance(t, step);
+        let own_v = (own_point(&own) - own_point(&before)) / step;
+        traffic.advance(t, step, &own_point(&before), &own_v);
         // The least distances, exact for the straight motion of both within the step.
         for (j, s) in traffic.now().enumerate() {
             let vb = (s.position - prev[j]) / step;

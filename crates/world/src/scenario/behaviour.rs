@@ -20,6 +20,12 @@ pub enum Behaviour {
         /// The alterations, their times increasing.
         changes: Vec<CourseChange>,
     },
+    /// A rule-following ship toward the own ship: where it is the give-way ship (the own ship
+    /// crossing from its starboard, head-on, or being overtaken by it) and the two are on a
+    /// collision course, it alters 30° to starboard once the time to the closest approach is
+    /// 10 minutes, holds until the own ship is past and clear, then resumes its course;
+    /// otherwise it stands on (`cgtc-sim`'s `traffic` says the model and its values).
+    Colregs,
 }
 
 impl Behaviour {
