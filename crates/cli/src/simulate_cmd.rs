@@ -9,7 +9,6 @@ use anyhow::Result;
 use cgtc_cells::CellLibrary;
 use cgtc_planner::Scenario;
 use clap::Args;
-use serde_json::json;
 
 use crate::plan_cmd::EXIT_PLAN_FAILED;
 
@@ -43,7 +42,7 @@ pub fn run(args: SimulateArgs) -> Result<ExitCode> {
     };
     let origin = args.scenario.display().to_string();
     let run = cgtc_sim::simulate(&scenario, library, args.seed, !args.no_timing, &origin)?;
-    let colregs = judge(&scenario, &run);
+    let colregs = cgtc_sim::colregs_json(&scenario, &run);
     let summary = cgtc_sim::summary_json(&run, colregs);
     let text = serde_json::to_string_pretty(&summary)?;
     if let Some(dir) = &args.out {
@@ -77,20 +76,4 @@ pub fn run(args: SimulateArgs) -> Result<ExitCode> {
     } else {
         ExitCode::from(EXIT_PLAN_FAILED)
     })
-}
-
-/// The project's judges on the executed track, where they apply (every ship straight).
-fn judge(scenario: &Scenario, run: &cgtc_sim::Run) -> Option<serde_json::Value> {
-    let (enc, passage) = cgtc_sim::judge_executed(scenario, run)?;
-    Some(json!({
-        "compliant": enc.iter().all(|e| e.compliant),
-        "passage_compliant": passage.iter().all(|p| p.compliant),
-        "encounters": enc.iter().map(|e| json!({
-            "ship": e.ship, "type": e.kind, "role": e.role, "compliant": e.compliant,
-            "violations": e.violations.iter().map(|v| v.to_string()).collect::<Vec<_>>(),
-        })).collect::<Vec<_>>(),
-        "passage_failed": passage.iter().flat_map(|p| p.duties.iter().filter(|d| !d.held)
-            .map(move |d| format!("ships[{}] {:?} ({}): {}", p.ship, d.duty, d.rule, d.note)))
-            .collect::<Vec<_>>(),
-    }))
 }

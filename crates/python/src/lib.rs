@@ -537,6 +537,40 @@ fn bundled_vessels() -> Vec<String> {
         .collect()
 }
 
+/// The closed loop (`cgtc-sim`): summary.json, events.jsonl and tracks.csv, as `cgtc simulate
+/// --no-timing` writes them when `timing` is false.
+#[pyfunction]
+#[pyo3(signature = (scenario_json, seed=0, library=None, origin="<dict>", timing=true))]
+fn closed_loop(
+    py: Python<'_>,
+    scenario_json: &str,
+    seed: u64,
+    library: Option<&Library>,
+    origin: &str,
+    timing: bool,
+) -> PyResult<(String, String, String)> {
+    let scenario = Scenario::from_json(scenario_json, origin).map_err(plan_err)?;
+    let library = library.map(|l| (*l.inner).clone());
+    let origin = origin.to_string();
+    let s = scenario.clone();
+    let run = py
+        .detach(move || cgtc_sim::simulate(&s, library, seed, timing, &origin))
+        .map_err(|e| match e {
+            cgtc_sim::SimError::Plan(p) => plan_err(p),
+            cgtc_sim::SimError::Mmg(m) => mmg_err(m),
+            cgtc_sim::SimError::Cells(c) => cell_err(c),
+            other => bad("infeasible", other.to_string(), None),
+        })?;
+    let colregs = cgtc_sim::colregs_json(&scenario, &run);
+    let summary = serde_json::to_string_pretty(&cgtc_sim::summary_json(&run, colregs))
+        .map_err(|e| bad("io", e.to_string(), None))?;
+    Ok((
+        summary,
+        cgtc_sim::events_jsonl(&run),
+        cgtc_sim::tracks_csv(&run),
+    ))
+}
+
 #[pymodule]
 fn _cgtc(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("NativeError", m.py().get_type::<NativeError>())?;
@@ -550,6 +584,7 @@ fn _cgtc(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(scenario_resolve, m)?)?;
     m.add_function(wrap_pyfunction!(scenario_to_ron, m)?)?;
     m.add_function(wrap_pyfunction!(plan, m)?)?;
+    m.add_function(wrap_pyfunction!(closed_loop, m)?)?;
     m.add_function(wrap_pyfunction!(turning, m)?)?;
     m.add_function(wrap_pyfunction!(zigzag, m)?)?;
     m.add_function(wrap_pyfunction!(simulate, m)?)?;

@@ -36,7 +36,7 @@ pub mod surprise;
 pub mod traffic;
 
 pub use events::{Event, Trigger};
-pub use output::{events_jsonl, summary_json, tracks_csv};
+pub use output::{colregs_json, events_jsonl, summary_json, tracks_csv};
 pub use run::{judge_executed, simulate, Run};
 pub use surprise::with_surprises;
 

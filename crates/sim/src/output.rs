@@ -105,3 +105,20 @@ pub fn summary_json(run: &Run, colregs: Option<Value>) -> Value {
         "colregs": colregs,
     })
 }
+
+/// `summary.json`'s `colregs`: the project's judges on the executed track where they apply (every
+/// ship kept its course; `None` otherwise): compliance by both, each encounter, each failed duty.
+pub fn colregs_json(scenario: &cgtc_world::Scenario, run: &Run) -> Option<Value> {
+    let (enc, passage) = crate::run::judge_executed(scenario, run)?;
+    Some(json!({
+        "compliant": enc.iter().all(|e| e.compliant),
+        "passage_compliant": passage.iter().all(|p| p.compliant),
+        "encounters": enc.iter().map(|e| json!({
+            "ship": e.ship, "type": e.kind, "role": e.role, "compliant": e.compliant,
+            "violations": e.violations.iter().map(|v| v.to_string()).collect::<Vec<_>>(),
+        })).collect::<Vec<_>>(),
+        "passage_failed": passage.iter().flat_map(|p| p.duties.iter().filter(|d| !d.held)
+            .map(move |d| format!("ships[{}] {:?} ({}): {}", p.ship, d.duty, d.rule, d.note)))
+            .collect::<Vec<_>>(),
+    }))
+}

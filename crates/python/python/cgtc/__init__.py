@@ -50,6 +50,7 @@ __all__ = [
     "validate_scenario",
     "plan",
     "plan_many",
+    "closed_loop",
     "turning",
     "zigzag",
     "simulate",
@@ -407,6 +408,39 @@ def plan_many(
         return [plan(s, planner, library) for s in items]
     with ThreadPoolExecutor(max_workers=n) as pool:
         return list(pool.map(lambda s: plan(s, planner, library), items))
+
+
+@_translated
+def closed_loop(
+    scenario: ScenarioLike,
+    seed: int = 0,
+    library: Optional[Library] = None,
+    timing: bool = True,
+) -> Dict[str, Any]:
+    """The closed loop (``cgtc simulate``, docs/closed-loop.md): the plan sailed through the ship
+    model while the other ships keep or alter course (their ``behaviour``), sensed with the
+    errors of ``settings.simulation.sensing`` seeded by ``seed``, replanned when the world is
+    not as predicted. Returns a dict: ``summary`` (summary.json's content), ``events`` (a list
+    of dicts, events.jsonl's lines) and ``tracks_csv`` (tracks.csv's text). ``timing=False``
+    writes 0 for the planning times, for byte-identical results. (Named so because
+    :func:`simulate` is the ship model's free run.) The GIL is released while it runs.
+    """
+    native_lib = library._native if library is not None else None
+    if isinstance(scenario, dict):
+        text, origin = _to_json(scenario), str(scenario.get("name", "<dict>"))
+    elif isinstance(scenario, (str, os.PathLike)):
+        origin = os.fspath(scenario)
+        text = _cgtc.scenario_load(origin)
+    else:
+        raise ParseError(
+            "parse", f"a scenario is a dict or a path, not {type(scenario).__name__}"
+        )
+    summary, events, tracks = _cgtc.closed_loop(text, seed, native_lib, origin, timing)
+    return {
+        "summary": json.loads(summary),
+        "events": [json.loads(line) for line in events.splitlines() if line],
+        "tracks_csv": tracks,
+    }
 
 
 # ---------------------------------------------------------------------------------------------

@@ -64,6 +64,13 @@ def plan(
     library: Optional[Library] = None,
     origin: str = "<dict>",
 ) -> PlanResult: ...
+def closed_loop(
+    scenario_json: str,
+    seed: int = 0,
+    library: Optional[Library] = None,
+    origin: str = "<dict>",
+    timing: bool = True,
+) -> Tuple[str, str, str]: ...
 def turning(vessel: str, rudder_deg: float) -> Tuple[str, Dict[str, np.ndarray]]: ...
 def zigzag(vessel: str, angle_deg: float) -> Tuple[str, Dict[str, np.ndarray]]: ...
 def simulate(

@@ -1,0 +1,41 @@
+"""The closed loop from Python: the CLI's files, byte for byte."""
+
+import json
+import subprocess
+
+import cgtc
+
+
+def test_the_closed_loop_gives_the_clis_files(cli, repo, tmp_path):
+    for name in ["closed-loop/surprise-turn", "three-ships"]:
+        scenario = repo / "scenarios" / f"{name}.ron"
+        out = tmp_path / name.replace("/", "-")
+        r = subprocess.run(
+            [cli, "simulate", str(scenario), "--out", str(out), "--no-timing"],
+            capture_output=True,
+            text=True,
+        )
+        assert r.returncode == 0, r.stderr
+        run = cgtc.closed_loop(scenario, timing=False)
+        assert run["summary"] == json.loads((out / "summary.json").read_text())
+        assert run["tracks_csv"] == (out / "tracks.csv").read_text()
+        lines = (out / "events.jsonl").read_text().splitlines()
+        assert run["events"] == [json.loads(line) for line in lines]
+    # The surprise: replanned on the prediction, and clear of the domain; three-ships: the
+    # first plan sailed, judged by both of cgtc's judges.
+    s = cgtc.closed_loop(repo / "scenarios" / "closed-loop" / "surprise-turn.ron", timing=False)
+    assert s["summary"]["reached"] and s["summary"]["domain_violations"] == []
+    assert s["events"][0]["trigger"] == "prediction_off"
+    t = cgtc.closed_loop(cgtc.bundled_scenario("three-ships"), timing=False)
+    assert t["events"] == [] and t["summary"]["colregs"]["compliant"]
+
+
+def test_bad_behaviours_raise_naming_the_field(repo):
+    s = cgtc.load_scenario(repo / "scenarios" / "closed-loop" / "surprise-turn.ron")
+    s["ships"][0]["behaviour"] = {"Course": {"changes": [{"t_s": -1.0, "course_deg": 0.0, "speed_mps": 5.0}]}}
+    try:
+        cgtc.closed_loop(s)
+    except cgtc.InvalidFieldError as e:
+        assert e.field == "ships[0].behaviour.changes[0].t_s"
+    else:
+        raise AssertionError("accepted")
