@@ -40,15 +40,7 @@ fn one(file: &Path, seed: u64, b: &Batch) -> Value {
         scenario = cgtc_sim::with_surprises(&scenario, speed, k);
     }
     if b.once {
-        scenario.settings.simulation.replan_period_s = 3600.0;
-        scenario.settings.simulation.max_time_s = Some(
-            scenario
-                .settings
-                .simulation
-                .max_time_s
-                .unwrap_or(20_000.0)
-                .min(3599.0),
-        );
+        scenario.settings.simulation.replan = false;
     }
     match cgtc_sim::simulate(&scenario, None, seed, !b.no_timing, &name) {
         Err(e) => fail(e.to_string()),

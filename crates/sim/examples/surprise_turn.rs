@@ -27,7 +27,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     });
     let closed = cgtc_sim::simulate(&s, None, 0, true, "example")?;
     let mut once = s.clone();
-    once.settings.simulation.replan_period_s = 3600.0;
+    once.settings.simulation.replan = false;
     let open = cgtc_sim::simulate(&once, None, 0, true, "example, planned once")?;
     for (name, run) in [("closed loop", &closed), ("planned once", &open)] {
         println!(

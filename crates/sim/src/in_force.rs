@@ -1,7 +1,7 @@
 //! The plan in force, in absolute time: its rudder orders, its planned track, its cells' ends
 //! and the prediction it was made with; how a new plan takes over from it.
 
-use cgtc_mmg::{RudderCommand, TrackPoint};
+use cgtc_mmg::{RudderCommand, RudderSchedule, TrackPoint};
 use cgtc_world::closest_approach;
 use nalgebra::Point2;
 
@@ -9,8 +9,9 @@ use crate::sense::Observation;
 
 /// The plan in force, in absolute time.
 pub(crate) struct InForce {
-    /// Rudder orders.
-    pub(crate) commands: Vec<RudderCommand>,
+    /// Rudder orders (the schedule the own ship's model follows; its `duration_s`, the plan's
+    /// end, is not read by a step).
+    pub(crate) orders: RudderSchedule,
     /// The planned track (absolute times), for the off-plan check and the safety look-ahead.
     pub(crate) track: Vec<TrackPoint>,
     /// The ends of its cells (absolute s).
@@ -71,14 +72,17 @@ pub(crate) fn in_force_of(plan: &cgtc_planner::Plan, t0_s: f64, obs: &[Observati
         }
     }
     InForce {
-        commands: schedule
-            .commands
-            .iter()
-            .map(|c| RudderCommand {
-                t_s: c.t_s + t0_s,
-                rudder_deg: c.rudder_deg,
-            })
-            .collect(),
+        orders: RudderSchedule {
+            commands: schedule
+                .commands
+                .iter()
+                .map(|c| RudderCommand {
+                    t_s: c.t_s + t0_s,
+                    rudder_deg: c.rudder_deg,
+                })
+                .collect(),
+            duration_s: schedule.duration_s + t0_s,
+        },
         track,
         cell_ends: plan.steps.iter().map(|s| s.end_t_s + t0_s).collect(),
         assumed: obs.iter().map(|o| o.as_line()).collect(),
@@ -87,27 +91,25 @@ pub(crate) fn in_force_of(plan: &cgtc_planner::Plan, t0_s: f64, obs: &[Observati
 
 /// The old plan up to `at_s`, the new one from there.
 pub(crate) fn splice(mut old: InForce, new: InForce, at_s: f64) -> InForce {
-    old.commands.retain(|c| c.t_s < at_s);
+    let orders = &mut old.orders.commands;
+    orders.retain(|c| c.t_s < at_s);
     // The rudder is back at zero at a cell's end; a new plan's silence means zero as well.
-    if old.commands.last().is_some_and(|c| c.rudder_deg != 0.0)
-        && new.commands.first().is_none_or(|c| c.t_s > at_s)
+    if orders.last().is_some_and(|c| c.rudder_deg != 0.0)
+        && new.orders.commands.first().is_none_or(|c| c.t_s > at_s)
     {
-        old.commands.push(RudderCommand {
+        orders.push(RudderCommand {
             t_s: at_s,
             rudder_deg: 0.0,
         });
     }
-    old.commands.extend(new.commands);
+    orders.extend(new.orders.commands);
+    old.orders.duration_s = new.orders.duration_s;
     old.track.retain(|p| p.t_s < at_s);
     old.track.extend(new.track);
     old.cell_ends.retain(|&e| e <= at_s);
     old.cell_ends.extend(new.cell_ends);
-    InForce {
-        commands: old.commands,
-        track: old.track,
-        cell_ends: old.cell_ends,
-        assumed: new.assumed,
-    }
+    old.assumed = new.assumed;
+    old
 }
 
 /// The first time from `from_s` at which the two order lists command different rudders.

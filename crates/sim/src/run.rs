@@ -7,7 +7,7 @@ use std::time::Instant;
 
 use cgtc_cells::CellLibrary;
 use cgtc_mmg::frame::{deg_to_rad, rad_to_deg, wrap_360_deg};
-use cgtc_mmg::{Helm, RudderCommand, RudderSchedule, Ship, ShipState, Simulator, TrackPoint};
+use cgtc_mmg::{Helm, RudderCommand, Ship, ShipState, Simulator, TrackPoint};
 use cgtc_planner::{plan_with, PlanContext, PlannerKind, Scenario, Status};
 use cgtc_world::{closest_approach, World};
 use nalgebra::Point2;
@@ -185,13 +185,9 @@ pub fn simulate(
     for k in 1..=nsteps {
         let t_next = k as f64 * step;
         // Advance the own ship under the orders in force, the other ships on their behaviours.
-        let schedule = RudderSchedule {
-            commands: in_force.commands.clone(),
-            duration_s: t_next.max(1e-9),
-        };
         let before = own;
         for _ in 0..substeps {
-            own = sim.step(&own, Helm::Schedule(&schedule));
+            own = sim.step(&own, Helm::Schedule(&in_force.orders));
         }
         own.t_s = t_next;
         if !(own.x_east_m.is_finite() && own.y_north_m.is_finite() && own.u_mps > 0.0) {
@@ -231,7 +227,7 @@ pub fn simulate(
             break;
         }
         sensor.observe(t, &traffic);
-        if t + 1e-9 < next_check {
+        if !settings.replan || t + 1e-9 < next_check {
             continue;
         }
         next_check += settings.replan_period_s;
@@ -270,10 +266,11 @@ pub fn simulate(
             Some(e)
                 if !(steady
                     && in_force
+                        .orders
                         .commands
                         .iter()
                         .all(|c| c.t_s <= t || c.t_s >= e || c.rudder_deg == 0.0)
-                    && schedule.command_rad(t) == 0.0) =>
+                    && in_force.orders.command_rad(t) == 0.0) =>
             {
                 e
             }
@@ -281,15 +278,11 @@ pub fn simulate(
         };
         let mut at_start = own;
         if start_t > t {
-            let ahead = RudderSchedule {
-                commands: in_force.commands.clone(),
-                duration_s: start_t,
-            };
             let n = ((start_t - t) / sim.step_s()).ceil() as usize;
             let h = (start_t - t) / n as f64;
             let fine = sim.with_step(h)?;
             for _ in 0..n {
-                at_start = fine.step(&at_start, Helm::Schedule(&ahead));
+                at_start = fine.step(&at_start, Helm::Schedule(&in_force.orders));
             }
         }
         let mut next = scenario.clone();
@@ -311,8 +304,9 @@ pub fn simulate(
         match outcome {
             Ok(p) if p.status == Status::Reached => {
                 let new = in_force_of(&p, start_t, obs);
-                let reaction_s = first_difference(&in_force.commands, &new.commands, start_t)
-                    .map(|tc| (tc - t).max(0.0));
+                let reaction_s =
+                    first_difference(&in_force.orders.commands, &new.orders.commands, start_t)
+                        .map(|tc| (tc - t).max(0.0));
                 in_force = splice(in_force, new, start_t);
                 emergency = false;
                 events.push(Event::Replan {
@@ -344,8 +338,8 @@ pub fn simulate(
                         });
                     }
                     emergency = true;
-                    in_force.commands.retain(|c| c.t_s < t);
-                    in_force.commands.push(RudderCommand {
+                    in_force.orders.commands.retain(|c| c.t_s < t);
+                    in_force.orders.commands.push(RudderCommand {
                         t_s: t,
                         rudder_deg: limit_deg,
                     });

@@ -46,10 +46,10 @@ fn a_run_into_a_domain_exits_3_and_bad_input_exits_2() {
     let dir = tempfile::tempdir().expect("tempdir");
     let text =
         std::fs::read_to_string(path("scenarios/closed-loop/surprise-turn.ron")).expect("read");
-    // No period before the arrival: planned once.
+    // Planned once: no replan.
     let once = text.replacen(
         "ships: [",
-        "settings: (simulation: (replan_period_s: 3600.0)),\n    ships: [",
+        "settings: (simulation: (replan: false)),\n    ships: [",
         1,
     );
     let p = dir.path().join("once.ron");

@@ -136,6 +136,17 @@ def _structured(columns: Dict[str, np.ndarray]) -> np.ndarray:
     return out
 
 
+def _scenario_text(scenario: "ScenarioLike") -> Tuple[str, str]:
+    """A scenario dict or RON file path as the native module's JSON text, and its origin (the
+    name errors give)."""
+    if isinstance(scenario, dict):
+        return _to_json(scenario), str(scenario.get("name", "<dict>"))
+    if isinstance(scenario, (str, os.PathLike)):
+        origin = os.fspath(scenario)
+        return _cgtc.scenario_load(origin), origin
+    raise ParseError("parse", f"a scenario is a dict or a path, not {type(scenario).__name__}")
+
+
 def _to_json(scenario: Scenario) -> str:
     if not isinstance(scenario, dict):
         raise ParseError("parse", f"a scenario is a dict, not {type(scenario).__name__}")
@@ -382,15 +393,7 @@ def plan(
     ``settings.library`` file or the embedded default. The GIL is released while planning.
     """
     native_lib = library._native if library is not None else None
-    if isinstance(scenario, dict):
-        text, origin = _to_json(scenario), str(scenario.get("name", "<dict>"))
-    elif isinstance(scenario, (str, os.PathLike)):
-        origin = os.fspath(scenario)
-        text = _cgtc.scenario_load(origin)
-    else:
-        raise ParseError(
-            "parse", f"a scenario is a dict or a path, not {type(scenario).__name__}"
-        )
+    text, origin = _scenario_text(scenario)
     return Plan(_cgtc.plan(text, planner, native_lib, origin))
 
 
@@ -426,15 +429,7 @@ def closed_loop(
     :func:`simulate` is the ship model's free run.) The GIL is released while it runs.
     """
     native_lib = library._native if library is not None else None
-    if isinstance(scenario, dict):
-        text, origin = _to_json(scenario), str(scenario.get("name", "<dict>"))
-    elif isinstance(scenario, (str, os.PathLike)):
-        origin = os.fspath(scenario)
-        text = _cgtc.scenario_load(origin)
-    else:
-        raise ParseError(
-            "parse", f"a scenario is a dict or a path, not {type(scenario).__name__}"
-        )
+    text, origin = _scenario_text(scenario)
     summary, events, tracks = _cgtc.closed_loop(text, seed, native_lib, origin, timing)
     return {
         "summary": json.loads(summary),

@@ -66,9 +66,9 @@ fn a_ship_turning_onto_a_collision_course_is_avoided_by_replanning_and_not_by_a_
         }
         other => panic!("expected a replan on the prediction, got {other:?}"),
     }
-    // Planned once (no period comes before the arrival): the own ship holds on into it.
+    // Planned once (no replan): the own ship holds on into it.
     let mut once = s.clone();
-    once.settings.simulation.replan_period_s = 3600.0;
+    once.settings.simulation.replan = false;
     let open = simulate(&once, None, 0, false, "surprise once").expect("run");
     assert!(open.events.is_empty());
     assert!(

@@ -12,6 +12,9 @@ pub struct SimulationSettings {
     /// The loop's time step (s): every ship is advanced, sensed and recorded at this step;
     /// at most 1 s. Default 1 s.
     pub step_s: f64,
+    /// Replan at all; `false`: the first plan is sailed to its end whatever happens (to compare
+    /// with a plan made once). Default true.
+    pub replan: bool,
     /// How often the loop looks for a reason to replan (s). Default 10 s.
     pub replan_period_s: f64,
     /// A replan is made when some ship's sensed position lies further than this from where the
@@ -36,6 +39,7 @@ impl Default for SimulationSettings {
     fn default() -> Self {
         SimulationSettings {
             step_s: 1.0,
+            replan: true,
             replan_period_s: 10.0,
             prediction_error_m: 50.0,
             off_plan_m: 50.0,

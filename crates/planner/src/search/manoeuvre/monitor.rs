@@ -62,7 +62,8 @@ pub(super) fn monitor_reading(world: &World, track: &[TrackPoint], hold_deg: f64
         } else {
             0.0
         };
-        let mut v_own: Option<nalgebra::Vector2<f64>> = None;
+        // The own heading's unit vector, formed only once some ship is within reach.
+        let mut unit_own: Option<nalgebra::Vector2<f64>> = None;
         for (j, ship) in ships.iter().enumerate() {
             let los = ship.position_at(p.t_s) - p.point();
             let d = los.norm();
@@ -73,9 +74,10 @@ pub(super) fn monitor_reading(world: &World, track: &[TrackPoint], hold_deg: f64
                 continue;
             }
             let sum = world.domain_sum_m(j);
-            let v = *v_own.get_or_insert_with(|| {
-                cgtc_mmg::frame::heading_unit(cgtc_mmg::frame::deg_to_rad(p.heading_deg)) * sog
+            let own_unit = *unit_own.get_or_insert_with(|| {
+                cgtc_mmg::frame::heading_unit(cgtc_mmg::frame::deg_to_rad(p.heading_deg))
             });
+            let v = own_unit * sog;
             let half_angle_cos = (1.0 - (sum / d).powi(2)).max(0.0).sqrt();
             let into_cone = |u: &nalgebra::Vector2<f64>, toward: &nalgebra::Vector2<f64>| {
                 let n = u.norm();
@@ -84,8 +86,6 @@ pub(super) fn monitor_reading(world: &World, track: &[TrackPoint], hold_deg: f64
             let in_cone = into_cone(&v, &los);
             let rel = (ship.velocity - v).norm();
             // R_G6's second reading: the other ship overtaking, from its side.
-            let own_unit =
-                cgtc_mmg::frame::heading_unit(cgtc_mmg::frame::deg_to_rad(p.heading_deg));
             let overtaking = d > 0.0
                 && own_unit.dot(&los) / d <= astern_cos
                 && wrap_180_deg(ship.course_deg - p.heading_deg).abs() < 67.5
