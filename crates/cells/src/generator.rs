@@ -80,6 +80,7 @@ fn lay_samples(
     let fwd = heading_unit(deg_to_rad(start.heading_deg));
     let stbd = Vector2::new(fwd.y, -fwd.x);
     let origin = start.point();
+    let still = start.is_still();
     samples
         .map(|[t, x, y, h, rudder]| {
             // [t, x, y, heading change, rudder] in the cell frame.
@@ -88,7 +89,10 @@ fn lay_samples(
             } else {
                 1.0
             };
-            let p = origin + fwd * (y + f * corr.d[1]) + stbd * (x + f * corr.d[0]);
+            let mut p = origin + fwd * (y + f * corr.d[1]) + stbd * (x + f * corr.d[0]);
+            if !still {
+                p += start.drift_m(t);
+            }
             TrackPoint::new(t, p.x, p.y, start.heading_deg + h + f * corr.d[2], rudder)
         })
         .collect()
@@ -149,7 +153,7 @@ fn finish(
             cgtc_mmg::frame::rad_to_deg(x.atan2(y))
         },
         start: *start,
-        end: end_pose(theta_deg, (ex, ey), start, corr),
+        end: end_pose(theta_deg, (ex, ey), duration_s, start, corr),
         duration_s,
         release_s,
         track,
@@ -157,13 +161,24 @@ fn finish(
 }
 
 /// The end pose of [`finish`]'s cell alone (what the ends-only callers need: no central angle).
-fn end_pose(theta_deg: f64, (ex, ey): (f64, f64), start: &Pose, corr: &Correction) -> Pose {
-    let end = start.to_world(ex + corr.d[0], ey + corr.d[1]);
+/// In a current ([`Pose::current_mps`]) the end drifts by the current times the duration.
+fn end_pose(
+    theta_deg: f64,
+    (ex, ey): (f64, f64),
+    duration_s: f64,
+    start: &Pose,
+    corr: &Correction,
+) -> Pose {
+    let mut end = start.to_world(ex + corr.d[0], ey + corr.d[1]);
+    if !start.is_still() {
+        end += start.drift_m(duration_s);
+    }
     Pose {
         x_east_m: end.x,
         y_north_m: end.y,
         heading_deg: start.heading_deg + (theta_deg + corr.d[2]),
         carry: corr.carry,
+        current_mps: start.current_mps,
     }
 }
 
@@ -182,6 +197,7 @@ impl Cell {
         end_pose(
             self.heading_change_deg,
             (self.end_x_m, self.end_y_m),
+            self.duration_s,
             start,
             &corr,
         )
@@ -334,7 +350,7 @@ impl CellLibrary {
     pub fn generate_end(&self, start: &Pose, rudder_deg: f64) -> Result<(Pose, f64), CellError> {
         let g = self.interpolated(start, rudder_deg)?;
         Ok((
-            end_pose(g.theta_deg(), g.end_xy, start, &g.corr),
+            end_pose(g.theta_deg(), g.end_xy, g.duration_s, start, &g.corr),
             g.duration_s,
         ))
     }

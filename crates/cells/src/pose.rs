@@ -24,6 +24,14 @@ pub struct Pose {
     /// reading, and a pose read back starts steady).
     #[serde(skip)]
     pub carry: Carry,
+    /// The water's velocity over ground the ship sails in (m/s, east and north; zero in still
+    /// water): a cell laid at this pose is its track through the water plus the current times
+    /// the time since the cell's start, and its end pose carries the same current on. Exact
+    /// for a uniform steady current (the water's frame is inertial and the hull's forces
+    /// depend only on the velocity through the water). Not written: set by the planner from
+    /// its scenario.
+    #[serde(skip)]
+    pub current_mps: [f64; 2],
 }
 
 impl Pose {
@@ -34,7 +42,27 @@ impl Pose {
             y_north_m,
             heading_deg,
             carry: Carry::STEADY,
+            current_mps: [0.0; 2],
         }
+    }
+
+    /// This pose in a current of `current_mps` (east, north; m/s).
+    pub fn in_current(self, current_mps: [f64; 2]) -> Pose {
+        Pose {
+            current_mps,
+            ..self
+        }
+    }
+
+    /// Where the water carries a point of this pose's cell after `t_s` seconds (m, east and
+    /// north): the current times the time, zero in still water.
+    pub fn drift_m(&self, t_s: f64) -> Vector2<f64> {
+        Vector2::new(self.current_mps[0] * t_s, self.current_mps[1] * t_s)
+    }
+
+    /// In still water (no current).
+    pub fn is_still(&self) -> bool {
+        self.current_mps == [0.0; 2]
     }
 
     /// The position as a point.

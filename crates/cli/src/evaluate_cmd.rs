@@ -67,6 +67,18 @@ pub struct EvaluateArgs {
     /// With --simulate: plan once and never replan (for comparison).
     #[arg(long, requires = "simulate")]
     pub once: bool,
+    /// With --simulate: a uniform current of this speed (m/s), setting toward a direction
+    /// drawn per scenario and seed, known to the planner unless --current-unknown.
+    #[arg(long, requires = "simulate", value_name = "MPS")]
+    pub current: Option<f64>,
+    /// With --current: the planner is not told the current; the loop estimates it from the own
+    /// ship's fixes.
+    #[arg(long, requires = "current")]
+    pub current_unknown: bool,
+    /// With --simulate: the own ship's position fixes with Gaussian errors of this standard
+    /// deviation per coordinate (m).
+    #[arg(long, requires = "simulate", value_name = "M")]
+    pub own_noise: Option<f64>,
 }
 
 /// The closeness target for fields whose start heading is within
@@ -180,6 +192,9 @@ pub fn run(args: EvaluateArgs) -> Result<ExitCode> {
             surprise: args.surprise,
             colregs: args.colregs,
             once: args.once,
+            current: args.current,
+            current_unknown: args.current_unknown,
+            own_noise_m: args.own_noise,
             no_timing: args.no_timing,
             jsonl: args.jsonl.clone(),
         });

@@ -16,6 +16,9 @@ pub struct Batch {
     pub surprise: Option<u64>,
     pub colregs: bool,
     pub once: bool,
+    pub current: Option<f64>,
+    pub current_unknown: bool,
+    pub own_noise_m: Option<f64>,
     pub no_timing: bool,
     pub jsonl: Option<PathBuf>,
 }
@@ -42,6 +45,21 @@ fn one(file: &Path, seed: u64, b: &Batch) -> Value {
     if b.once {
         scenario.settings.simulation.replan = false;
     }
+    let mut toward_deg = None;
+    if b.current.is_some() || b.own_noise_m.is_some() {
+        let sigma = b
+            .own_noise_m
+            .unwrap_or(scenario.settings.simulation.sensing.own_position_sigma_m);
+        let (s, d) = cgtc_sim::with_current(
+            &scenario,
+            b.current.unwrap_or(0.0),
+            !b.current_unknown,
+            sigma,
+            seed,
+        );
+        scenario = s;
+        toward_deg = b.current.map(|_| d);
+    }
     match cgtc_sim::simulate(&scenario, None, seed, !b.no_timing, &name) {
         Err(e) => fail(e.to_string()),
         Ok(run) => {
@@ -56,6 +74,13 @@ fn one(file: &Path, seed: u64, b: &Batch) -> Value {
                 "emergencies": s["emergencies"], "reaction_s_max": s["reaction_s_max"],
                 "plan_time_us": s["plan_time_us"],
                 "min_distance_t_s": run.min_distance_t_s,
+                "clearance_m": run.clearance_m,
+                "min_clearance_m": run.min_clearance_per_obstacle_m.iter().copied().fold(None, |m: Option<f64>, d| Some(m.map_or(d, |m| m.min(d)))),
+                "clearance_violations": run.clearance_violations,
+                "max_off_plan_m": run.max_off_plan_m,
+                "current_mps": run.current_mps,
+                "current_toward_deg": toward_deg,
+                "current_estimate_mps": run.current_estimate_mps,
                 "alterations": scenario.ships.iter().enumerate().map(|(j, sh)| match &sh.behaviour {
                     cgtc_world::Behaviour::Course { changes } => {
                         // The range when the first alteration began, from the executed tracks.
@@ -98,6 +123,15 @@ pub fn run(b: Batch) -> Result<ExitCode> {
             .as_array()
             .is_some_and(|a| !a.is_empty())
     });
+    let too_close = count(&|l| {
+        l["clearance_violations"]
+            .as_array()
+            .is_some_and(|a| !a.is_empty())
+    });
+    let off_plan = lines
+        .iter()
+        .filter_map(|l| l["max_off_plan_m"].as_f64())
+        .fold(0.0f64, f64::max);
     let replans: u64 = lines.iter().filter_map(|l| l["replans"].as_u64()).sum();
     let emergencies: u64 = lines.iter().filter_map(|l| l["emergencies"].as_u64()).sum();
     let ships: usize = lines
@@ -109,12 +143,12 @@ pub fn run(b: Batch) -> Result<ExitCode> {
         .filter_map(|l| l["domain_violations"].as_array().map(|a| a.len()))
         .sum();
     crate::write::err_line(&format!(
-        "{n} closed-loop runs: {reached} reached ({:.1} %), {bad} bad input; runs with a domain entered {violated} ({ship_violations} of {ships} ships); replans {replans}, emergencies {emergencies}",
+        "{n} closed-loop runs: {reached} reached ({:.1} %), {bad} bad input; runs with a domain entered {violated} ({ship_violations} of {ships} ships), with an obstacle's clearance not kept {too_close}; replans {replans}, emergencies {emergencies}; the own ship at most {off_plan:.1} m from its plan in force",
         100.0 * reached as f64 / n.max(1) as f64
     ));
     Ok(if bad > 0 {
         ExitCode::from(crate::EXIT_BAD_INPUT)
-    } else if reached < n || violated > 0 {
+    } else if reached < n || violated > 0 || too_close > 0 {
         ExitCode::from(crate::plan_cmd::EXIT_PLAN_FAILED)
     } else {
         ExitCode::SUCCESS

@@ -55,7 +55,7 @@ pub fn run(args: SimulateArgs) -> Result<ExitCode> {
         outln!("{text}");
     } else {
         outln!(
-            "{}: {} ({}); replans {}, domain violations {:?}, least distance per ship {:?} m",
+            "{}: {} ({}); replans {}, domain violations {:?}, least distance per ship {:?} m, clearance not kept at obstacles {:?}",
             run.scenario,
             if run.reached {
                 "reached"
@@ -68,12 +68,15 @@ pub fn run(args: SimulateArgs) -> Result<ExitCode> {
             run.min_distance_per_ship_m
                 .iter()
                 .map(|d| d.round())
-                .collect::<Vec<_>>()
+                .collect::<Vec<_>>(),
+            run.clearance_violations
         );
     }
-    Ok(if run.reached && run.domain_violations.is_empty() {
-        ExitCode::SUCCESS
-    } else {
-        ExitCode::from(EXIT_PLAN_FAILED)
-    })
+    Ok(
+        if run.reached && run.domain_violations.is_empty() && run.clearance_violations.is_empty() {
+            ExitCode::SUCCESS
+        } else {
+            ExitCode::from(EXIT_PLAN_FAILED)
+        },
+    )
 }

@@ -81,7 +81,8 @@ pub fn audit_integration() -> AdaptiveSettings {
 /// Re-simulates `plan` as one continuous MMG run (the speed governor at the service speed, from
 /// the scenario's start) with the adaptive Dormand–Prince integrator ([`audit_integration`]),
 /// every step ending at the plan's command times, the gear's ramp ends and each planned step's
-/// end: every state, the first at t = 0. A plan made in the checking-helm mode (a feedback
+/// end: every state, the first at t = 0, over ground in the current the plan was made in
+/// (`over_ground`). A plan made in the checking-helm mode (a feedback
 /// helm, sampled per step) is integrated with fixed RK4 steps of [`audit_step_s`].
 pub fn resimulate(
     scenario: &Scenario,
@@ -106,7 +107,24 @@ pub fn resimulate_adaptive(
     let start = start_state(scenario, vessel);
     let schedule = plan.rudder_schedule();
     let stops: Vec<f64> = plan.steps.iter().map(|s| s.end_t_s).collect();
-    Ok(sim.run_schedule_adaptive(start, &schedule, &stops, &audit_integration())?)
+    let (track, stats) =
+        sim.run_schedule_adaptive(start, &schedule, &stops, &audit_integration())?;
+    Ok((over_ground(scenario, track), stats))
+}
+
+/// A re-simulated track (through the water, from the scenario's start at t = 0) over ground:
+/// each state moved by the current the plan was made in times its time (exact for a uniform
+/// steady current: the water's frame is inertial and the hull's forces depend only on the
+/// velocity through the water). Unchanged in still water.
+fn over_ground(scenario: &Scenario, mut track: Vec<ShipState>) -> Vec<ShipState> {
+    let [ce, cn] = scenario.settings.current.planned_mps();
+    if ce != 0.0 || cn != 0.0 {
+        for s in &mut track {
+            s.x_east_m += ce * s.t_s;
+            s.y_north_m += cn * s.t_s;
+        }
+    }
+    track
 }
 
 /// Re-simulates `plan` with fixed RK4 steps of `step_s` that end at the rudder's kinks
@@ -141,7 +159,7 @@ pub fn resimulate_fixed(
             )?
         }
     };
-    Ok(track)
+    Ok(over_ground(scenario, track))
 }
 
 /// Re-simulates `plan` ([`resimulate`]) and measures it. `domain_m` is the own ship's domain

@@ -17,6 +17,9 @@ pub enum Trigger {
     PlanEnded,
     /// An emergency manoeuvre is under way: every period, a plan is sought again.
     Emergency,
+    /// The current is unknown and its estimate differs from the one the plan in force was
+    /// made with by more than `current_error_mps`.
+    CurrentOff,
 }
 
 /// What happened in the loop.

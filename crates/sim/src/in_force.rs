@@ -18,6 +18,8 @@ pub(crate) struct InForce {
     pub(crate) cell_ends: Vec<f64>,
     /// The prediction it was made with: per ship, the position at t = 0 and the velocity.
     pub(crate) assumed: Vec<(Point2<f64>, nalgebra::Vector2<f64>)>,
+    /// The current it was made in (m/s, east and north).
+    pub(crate) current_mps: [f64; 2],
 }
 
 impl InForce {
@@ -86,6 +88,7 @@ pub(crate) fn in_force_of(plan: &cgtc_planner::Plan, t0_s: f64, obs: &[Observati
         track,
         cell_ends: plan.steps.iter().map(|s| s.end_t_s + t0_s).collect(),
         assumed: obs.iter().map(|o| o.as_line()).collect(),
+        current_mps: [0.0; 2],
     }
 }
 
@@ -109,6 +112,7 @@ pub(crate) fn splice(mut old: InForce, new: InForce, at_s: f64) -> InForce {
     old.cell_ends.retain(|&e| e <= at_s);
     old.cell_ends.extend(new.cell_ends);
     old.assumed = new.assumed;
+    old.current_mps = new.current_mps;
     old
 }
 

@@ -29,16 +29,19 @@
 
 pub mod events;
 mod in_force;
+pub mod nav;
 pub mod output;
 pub mod run;
 pub mod sense;
 pub mod surprise;
 pub mod traffic;
+pub mod variation;
 
 pub use events::{Event, Trigger};
 pub use output::{colregs_json, events_jsonl, summary_json, tracks_csv};
 pub use run::{judge_executed, simulate, Run};
 pub use surprise::with_surprises;
+pub use variation::with_current;
 
 use cgtc_cells::CellError;
 use cgtc_mmg::MmgError;

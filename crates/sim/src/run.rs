@@ -10,11 +10,12 @@ use cgtc_mmg::frame::{deg_to_rad, rad_to_deg, wrap_360_deg};
 use cgtc_mmg::{Helm, RudderCommand, Ship, ShipState, Simulator, TrackPoint};
 use cgtc_planner::{plan_with, PlanContext, PlannerKind, Scenario, Status};
 use cgtc_world::{closest_approach, World};
-use nalgebra::Point2;
+use nalgebra::{Point2, Vector2};
 use serde::Serialize;
 
 use crate::events::{Event, Trigger};
 use crate::in_force::{first_difference, in_force_of, splice};
+use crate::nav::Navigator;
 use crate::sense::Sensor;
 use crate::traffic::Traffic;
 use crate::SimError;
@@ -53,6 +54,21 @@ pub struct Run {
     pub domain_sum_per_ship_m: Vec<f64>,
     /// The ships whose domain sum the run came within.
     pub domain_violations: Vec<usize>,
+    /// The least distance of the own ship's track from each static obstacle's circle (m,
+    /// exact between the loop's steps).
+    pub min_clearance_per_obstacle_m: Vec<f64>,
+    /// The scenario's clearance (m).
+    pub clearance_m: f64,
+    /// The obstacles whose clearance the run did not keep.
+    pub clearance_violations: Vec<usize>,
+    /// The largest distance of the own ship from the plan in force at the same time over the
+    /// run (m, at the loop's steps; the plan's track linear between its samples).
+    pub max_off_plan_m: f64,
+    /// The current the own ship sailed in (m/s, east and north).
+    pub current_mps: [f64; 2],
+    /// The last estimate of the current the loop planned with (m/s, east and north): the
+    /// current itself where known.
+    pub current_estimate_mps: [f64; 2],
     /// The events, in time order.
     pub events: Vec<Event>,
     /// Every planning time (µs), the first plan's included.
@@ -122,6 +138,29 @@ pub fn simulate(
         speed_mps,
     ));
 
+    // The current on the own hull: the model sails through the water, the water moves.
+    let current = scenario.settings.current;
+    let c_mps = Vector2::new(current.east_mps, current.north_mps);
+    let still = current.is_still();
+    // Where the water has carried the own ship since the start (m): the dead reckoning
+    // through the water is the position less this.
+    let mut carried = Vector2::zeros();
+    let mut nav = Navigator::new(
+        settings.sensing.own_position_sigma_m,
+        settings.sensing.current_window_s,
+        current
+            .known
+            .then_some([current.east_mps, current.north_mps]),
+        seed,
+        start,
+    );
+    let obstacles: Vec<(Point2<f64>, f64)> = scenario
+        .obstacles
+        .iter()
+        .map(|o| (Point2::new(o.x_east_m, o.y_north_m), o.radius_m))
+        .collect();
+    let clearance_m = scenario.settings.clearance_m;
+
     let mut traffic = Traffic::new(&scenario.ships, &settings, domain_m);
     let mut sensor = Sensor::new(&settings.sensing, seed, &traffic);
     let mut events = Vec::new();
@@ -164,6 +203,15 @@ pub fn simulate(
         min_distance_t_s: vec![0.0; scenario.ships.len()],
         domain_sum_per_ship_m: sums.clone(),
         domain_violations: Vec::new(),
+        min_clearance_per_obstacle_m: obstacles
+            .iter()
+            .map(|(c, r)| (start - c).norm() - r)
+            .collect(),
+        clearance_m,
+        clearance_violations: Vec::new(),
+        max_off_plan_m: 0.0,
+        current_mps: [current.east_mps, current.north_mps],
+        current_estimate_mps: nav.current_mps(),
         events: Vec::new(),
         plan_times_us: Vec::new(),
         own_domain_m: domain_m,
@@ -178,6 +226,7 @@ pub fn simulate(
         return Ok(run);
     }
     let mut in_force = in_force_of(&first, 0.0, sensor.latest());
+    in_force.current_mps = scenario.settings.current.planned_mps();
     let mut emergency = false;
     let mut t = 0.0f64;
     let mut next_check = settings.replan_period_s;
@@ -190,6 +239,11 @@ pub fn simulate(
             own = sim.step(&own, Helm::Schedule(&in_force.orders));
         }
         own.t_s = t_next;
+        if !still {
+            own.x_east_m += c_mps.x * step;
+            own.y_north_m += c_mps.y * step;
+            carried += c_mps * step;
+        }
         if !(own.x_east_m.is_finite() && own.y_north_m.is_finite() && own.u_mps > 0.0) {
             return Err(SimError::Diverged { t_s: t_next });
         }
@@ -219,8 +273,16 @@ pub fn simulate(
                 0.0,
             ));
         }
+        for (k, (c, r)) in obstacles.iter().enumerate() {
+            let d = segment_distance(&own_point(&before), &own_point(&own), c) - r;
+            run.min_clearance_per_obstacle_m[k] = run.min_clearance_per_obstacle_m[k].min(d);
+        }
+        if let Some(p) = in_force.planned_at(t_next) {
+            run.max_off_plan_m = run.max_off_plan_m.max((p - own_point(&own)).norm());
+        }
         run.own.push(sample(&own));
         t = t_next;
+        nav.fix(t, own_point(&own), own_point(&own) - carried);
         if (own_point(&own) - dest).norm() <= tolerance_m {
             run.reached = true;
             run.reason = format!("arrived at {t:.0} s");
@@ -232,15 +294,22 @@ pub fn simulate(
         }
         next_check += settings.replan_period_s;
         let obs = sensor.latest();
+        let here = nav.position();
+        let estimate = nav.current_mps();
         let trigger = if emergency {
             Some(Trigger::Emergency)
         } else if t >= in_force.end_t_s() {
             Some(Trigger::PlanEnded)
         } else if in_force
             .planned_at(t)
-            .is_some_and(|p| (p - own_point(&own)).norm() > settings.off_plan_m)
+            .is_some_and(|p| (p - here).norm() > settings.off_plan_m)
         {
             Some(Trigger::OffPlan)
+        } else if !current.known
+            && (estimate[0] - in_force.current_mps[0]).hypot(estimate[1] - in_force.current_mps[1])
+                > settings.current_error_mps
+        {
+            Some(Trigger::CurrentOff)
         } else if obs.iter().zip(&in_force.assumed).any(|(o, (p0, v))| {
             (o.seen.position - (p0 + v * o.t_s)).norm() > settings.prediction_error_m
         }) {
@@ -276,6 +345,8 @@ pub fn simulate(
             }
             _ => t,
         };
+        // The state at the start through the water; the position as the own ship knows it,
+        // carried on by the current it plans with.
         let mut at_start = own;
         if start_t > t {
             let n = ((start_t - t) / sim.step_s()).ceil() as usize;
@@ -285,9 +356,25 @@ pub fn simulate(
                 at_start = fine.step(&at_start, Helm::Schedule(&in_force.orders));
             }
         }
+        let planned_current = if current.known {
+            scenario.settings.current
+        } else {
+            cgtc_world::Current::known(estimate[0], estimate[1])
+        };
+        let [pe, pn] = planned_current.planned_mps();
+        let start_at = if nav.exact() {
+            let mut p = own_point(&at_start);
+            if !still {
+                p += c_mps * (start_t - t);
+            }
+            p
+        } else {
+            here + (own_point(&at_start) - own_point(&own)) + Vector2::new(pe, pn) * (start_t - t)
+        };
         let mut next = scenario.clone();
-        next.own_ship.x_east_m = at_start.x_east_m;
-        next.own_ship.y_north_m = at_start.y_north_m;
+        next.settings.current = planned_current;
+        next.own_ship.x_east_m = start_at.x;
+        next.own_ship.y_north_m = start_at.y;
         next.own_ship.heading_deg = wrap_360_deg(rad_to_deg(at_start.heading_rad));
         for (s, o) in next.ships.iter_mut().zip(obs) {
             let p = o.predict(start_t);
@@ -303,7 +390,9 @@ pub fn simulate(
         plan_times_us.push(us);
         match outcome {
             Ok(p) if p.status == Status::Reached => {
-                let new = in_force_of(&p, start_t, obs);
+                let mut new = in_force_of(&p, start_t, obs);
+                new.current_mps = [pe, pn];
+                run.current_estimate_mps = [pe, pn];
                 let reaction_s =
                     first_difference(&in_force.orders.commands, &new.orders.commands, start_t)
                         .map(|tc| (tc - t).max(0.0));
@@ -361,9 +450,28 @@ pub fn simulate(
         .filter(|(_, (d, s))| d < s)
         .map(|(j, _)| j)
         .collect();
+    run.clearance_violations = run
+        .min_clearance_per_obstacle_m
+        .iter()
+        .enumerate()
+        .filter(|(_, &d)| d < clearance_m)
+        .map(|(k, _)| k)
+        .collect();
     run.events = events;
     run.plan_times_us = plan_times_us;
     Ok(run)
+}
+
+/// The distance from `c` to the segment `a`–`b` (m).
+fn segment_distance(a: &Point2<f64>, b: &Point2<f64>, c: &Point2<f64>) -> f64 {
+    let ab = b - a;
+    let l2 = ab.norm_squared();
+    let f = if l2 > 0.0 {
+        ((c - a).dot(&ab) / l2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    (a + ab * f - c).norm()
 }
 
 fn own_point(s: &ShipState) -> Point2<f64> {

@@ -114,7 +114,7 @@ impl Rng {
     }
 
     /// Standard normal (Box–Muller, the cosine branch).
-    fn gaussian(&mut self) -> f64 {
+    pub(crate) fn gaussian(&mut self) -> f64 {
         let (u1, u2) = (self.uniform(), self.uniform());
         (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
     }

@@ -74,9 +74,9 @@ pub use scenario::{
     Behaviour, CourseChange, Destination, MovingShip, Obstacle, OwnShip, Scenario, MAX_COORDINATE_M,
 };
 pub use settings::{
-    ColregsSettings, HeadingRule, PassageSettings, PlannerSettings, Relations, SearchSettings,
-    SensingSettings, SimulationSettings, DEFAULT_MAX_SHIP_SPEED_MPS, DEFAULT_TURN_PENALTY_RATIO,
-    MAX_SHIP_SPEED_LIMIT_MPS,
+    ColregsSettings, Current, HeadingRule, PassageSettings, PlannerSettings, Relations,
+    SearchSettings, SensingSettings, SimulationSettings, DEFAULT_MAX_SHIP_SPEED_MPS,
+    DEFAULT_TURN_PENALTY_RATIO, MAX_CURRENT_MPS, MAX_SHIP_SPEED_LIMIT_MPS,
 };
 pub use sight::Circle;
 pub use walls::{walling_group, WALL_CHECK_MAX_DISCS};

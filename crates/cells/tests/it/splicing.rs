@@ -274,3 +274,57 @@ fn a_cell_with_no_rudder_and_no_hold_is_straight_running() {
         c.end_y_m
     );
 }
+
+/// In a uniform steady current the water's frame is inertial and the hull's forces depend only
+/// on the velocity through it, so a cell sailed in a current is the still-water cell moved by
+/// the current times the time (Galilean invariance): every sample, the end pose and the state
+/// carried on. Six cells chained: the last end is the still-water chain's moved by the current
+/// times the whole duration; headings and carried states unchanged.
+#[test]
+fn a_cell_in_a_current_is_the_still_water_cell_moved_by_the_current_times_the_time() {
+    let lib = default_lib();
+    let c = [0.7, -0.4];
+    let mut still = Pose::new(50.0, 20.0, 75.0);
+    let mut moving = still.in_current(c);
+    let mut t_total = 0.0;
+    for rudder in [
+        lib.rudder_min_deg(),
+        12.0,
+        -7.3,
+        0.0,
+        3.0,
+        lib.rudder_max_deg(),
+    ] {
+        let a = lib.generate(&still, rudder).expect("cell");
+        let b = lib.generate(&moving, rudder).expect("cell");
+        assert_eq!(a.track.len(), b.track.len());
+        for (p, q) in a.track.iter().zip(&b.track) {
+            assert_eq!(p.t_s, q.t_s);
+            // Moved by the current over the cells before and this one's time so far.
+            let t = t_total + p.t_s;
+            assert!(
+                (q.x_east_m - p.x_east_m - c[0] * t).abs() < 1e-9,
+                "{rudder}°: {p:?} {q:?}"
+            );
+            assert!(
+                (q.y_north_m - p.y_north_m - c[1] * t).abs() < 1e-9,
+                "{rudder}°"
+            );
+            assert_eq!(p.heading_deg, q.heading_deg);
+        }
+        let (e, d) = lib.generate_end(&moving, rudder).expect("end");
+        assert_eq!(
+            (e, d),
+            (b.end, b.duration_s),
+            "the end alone is the laid cell's"
+        );
+        assert_eq!(b.end.current_mps, c, "the current is carried on");
+        assert_eq!(a.end.carry, b.end.carry);
+        t_total += a.duration_s;
+        still = a.end;
+        moving = b.end;
+    }
+    assert!((moving.x_east_m - still.x_east_m - c[0] * t_total).abs() < 1e-6);
+    assert!((moving.y_north_m - still.y_north_m - c[1] * t_total).abs() < 1e-6);
+    assert_eq!(moving.heading_deg, still.heading_deg);
+}

@@ -65,6 +65,18 @@ impl PlanContext {
                 }));
             }
         }
+        let current = scenario.settings.current;
+        if current.speed_mps() >= 0.5 * speed_mps {
+            return Err(PlanError::World(cgtc_world::WorldError::InvalidField {
+                origin: origin.to_string(),
+                field: "settings.current".into(),
+                value: current.speed_mps(),
+                requirement: format!(
+                    "is the current's speed (m/s): must be below half the own ship's speed through the water, {:.3} m/s, for the ship to make way against it and to steer across it",
+                    0.5 * speed_mps
+                ),
+            }));
+        }
         // Every cell ends on its circle of radius R, so no plan has fewer cells than
         // (distance − tolerance) / R: a route longer than max_steps allows is refused here,
         // not searched until a budget runs out.
@@ -128,6 +140,7 @@ impl PlanContext {
             domain_m,
             radius_m,
             speed_mps,
+            origin: origin.to_string(),
         })
     }
 }

@@ -78,7 +78,8 @@ pub(crate) fn cut_at_closest_approach(
     cell.track.truncate(at + 1);
     cell.track.push(cut);
     cell.duration_s = cut.t_s;
-    cell.end = Pose::new(cut.x_east_m, cut.y_north_m, cut.heading_deg);
+    cell.end =
+        Pose::new(cut.x_east_m, cut.y_north_m, cut.heading_deg).in_current(cell.end.current_mps);
     Some(cell)
 }
 

@@ -3,7 +3,7 @@
 
 use cgtc_cells::Pose;
 use cgtc_fit::find_root;
-use cgtc_mmg::frame::{deg_to_rad, wrap_180_deg};
+use cgtc_mmg::frame::{deg_to_rad, rad_to_deg, wrap_180_deg};
 
 use super::geometry::{bearing_deg, heading_root};
 use super::PlanContext;
@@ -11,6 +11,22 @@ use crate::plan::{Side, StepReason};
 use cgtc_world::Relations;
 
 impl PlanContext {
+    /// The heading (deg) that makes good the course over ground `course_deg` in the plan's
+    /// current: with the water's velocity c split along the course (c_a) and to its starboard
+    /// side (c_x), the ship steers sin(ψ − χ) = −c_x / U off the course χ, the drift angle,
+    /// and makes good U cos(ψ − χ) + c_a > 0 along it (the current is below half the ship's
+    /// speed, [`PlanContext::new`]). In still water the course itself, bit for bit.
+    pub(crate) fn heading_making_good(&self, course_deg: f64) -> f64 {
+        let [ce, cn] = self.current_mps();
+        if ce == 0.0 && cn == 0.0 {
+            return course_deg;
+        }
+        let chi = deg_to_rad(course_deg);
+        // The starboard normal of a course clockwise from north: (cos χ, −sin χ).
+        let c_x = ce * chi.cos() - cn * chi.sin();
+        course_deg - rad_to_deg((c_x / self.speed_mps).clamp(-1.0, 1.0).asin())
+    }
+
     /// Rudder angle for a relative heading change, through δ(θ); beyond the library's range the
     /// largest cell on that side.
     pub(crate) fn rudder_for_heading(&self, rel_deg: f64) -> (f64, Option<Side>) {
@@ -60,6 +76,20 @@ impl PlanContext {
     fn goal_rudder_exact(&self, pose: &Pose) -> Option<(f64, f64)> {
         let lib = &self.library;
         let dest = self.destination();
+        if !pose.is_still() {
+            // In a current the cell's end over ground (drifted by the current over the cell's
+            // duration) should look at the destination with the heading that makes good the
+            // course there.
+            let g = |d: f64| match lib.generate_end(pose, d) {
+                Ok((end, _)) => {
+                    let want = self.heading_making_good(bearing_deg(&end.point(), &dest));
+                    wrap_180_deg(end.heading_deg - want)
+                }
+                Err(_) => f64::NAN,
+            };
+            let root = heading_root(g, lib.rudder_min_deg(), lib.rudder_max_deg())?;
+            return Some((root, self.angles.angles(root).map_or(f64::NAN, |x| x.0)));
+        }
         let r = self.radius_m;
         let axes = pose.axes();
         let g = |d: f64| {

@@ -68,6 +68,8 @@ pub struct PlanContext {
     pub(crate) angles: AngleTable,
     /// The scenario's world: the exact per-segment safety checks.
     pub(crate) world: World,
+    /// Where the scenario came from (for error messages).
+    pub(crate) origin: String,
 }
 
 impl PlanContext {
@@ -118,4 +120,36 @@ impl PlanContext {
     pub fn vessel(&self) -> &Vessel {
         &self.vessel
     }
+
+    /// The current the plan lays its cells in (m/s, east and north): the scenario's where
+    /// known, still water otherwise ([`cgtc_world::Current::planned_mps`]).
+    pub fn current_mps(&self) -> [f64; 2] {
+        self.scenario.settings.current.planned_mps()
+    }
+
+    /// Refuses a known current that is not still water, for the planners that plan in still
+    /// water only ([`still_water_only`]).
+    pub(crate) fn still_water_only(&self, planner: &str) -> Result<(), crate::error::PlanError> {
+        still_water_only(&self.scenario, planner, &self.origin)
+    }
+}
+
+/// Refuses a known current that is not still water: for the planners that plan in still
+/// water only (the paper's step rule, the grid baseline), named `planner`.
+pub(crate) fn still_water_only(
+    scenario: &Scenario,
+    planner: &str,
+    origin: &str,
+) -> Result<(), crate::error::PlanError> {
+    if scenario.settings.current.planned_mps() == [0.0; 2] {
+        return Ok(());
+    }
+    Err(crate::error::PlanError::World(cgtc_world::WorldError::InvalidField {
+        origin: origin.to_string(),
+        field: "settings.current".into(),
+        value: scenario.settings.current.speed_mps(),
+        requirement: format!(
+            "the {planner} plans in still water: plan a known current with the search planner, or set settings.current.known: false"
+        ),
+    }))
 }

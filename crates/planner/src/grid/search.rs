@@ -108,6 +108,7 @@ impl<'a> GridPlanner<'a> {
     /// Plans with the grid baseline and audits the result (`audit_time_us` is the audit's
     /// share of `plan_time_us`).
     pub fn plan(&self) -> Result<Plan, PlanError> {
+        crate::context::still_water_only(self.scenario, "grid baseline", "the scenario")?;
         let (plan, audit_us) = crate::audit::measure_audits(|| self.plan_unmeasured());
         plan.map(|mut p| {
             p.audit_time_us = audit_us;

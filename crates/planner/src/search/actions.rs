@@ -79,6 +79,7 @@ impl<'a> SearchPlanner<'a> {
             focused.push(self.heading_action(ctx, node, heading, k, side));
         }
         // Headings whose relative motion just clears each ship's domain sum.
+        let current = Vector2::from(ctx.planner.current_mps());
         for (j, s) in self.world.ships().iter().enumerate() {
             let q = s.position_at(node.t_s) - here;
             let dist = q.norm();
@@ -94,7 +95,9 @@ impl<'a> SearchPlanner<'a> {
                 // Relative velocity along −q turned by ±γ, then solve |v_t − k ŵ| = V, k > 0.
                 let (c, sn) = ((sign * gamma).cos(), (sign * gamma).sin());
                 let wh = Vector2::new(base.x * c - base.y * sn, base.x * sn + base.y * c);
-                let vt = s.velocity;
+                // Through the water: the ship's velocity less the current (the own ship's
+                // ground velocity is its velocity through the water plus the current).
+                let vt = s.velocity - current;
                 let b = vt.dot(&wh);
                 let disc = b * b - vt.norm_squared() + ctx.speed_mps * ctx.speed_mps;
                 if disc < 0.0 {
@@ -142,6 +145,9 @@ impl<'a> SearchPlanner<'a> {
         side: Side,
     ) -> (f64, StepReason) {
         let p = ctx.planner;
+        // The tangent is a course over ground: the heading that makes it good (the course
+        // itself in still water).
+        let heading_deg = p.heading_making_good(heading_deg);
         let rel = wrap_180_deg(heading_deg - node.pose.heading_deg);
         let (mut rudder, _) = p.rudder_for_heading_at(&node.pose, rel);
         if let Ok(c) = p.library().generate(&node.pose, rudder) {
@@ -150,7 +156,7 @@ impl<'a> SearchPlanner<'a> {
             if (circle.center - end).norm() > circle.radius_m {
                 let direct = rad_to_deg(bearing_rad(&end, &self.world.destination()));
                 let (l, r) = tangent_span(&end, &circle.center, circle.radius_m, direct);
-                let h2 = direct + if side == Side::Port { l } else { r };
+                let h2 = p.heading_making_good(direct + if side == Side::Port { l } else { r });
                 rudder = p
                     .rudder_for_heading_at(&node.pose, wrap_180_deg(h2 - node.pose.heading_deg))
                     .0;
@@ -194,16 +200,25 @@ impl<'a> SearchPlanner<'a> {
             {
                 return None;
             }
-            // The straight run from the cell's end to the destination, checked as one piece.
+            // The straight run from the cell's end to the destination, checked as one piece:
+            // along the ship's velocity over ground (its heading's in still water).
             let e = cell.end.point();
-            let u = heading_unit(deg_to_rad(cell.end.heading_deg));
+            let (u, ground_mps) = {
+                let u = heading_unit(deg_to_rad(cell.end.heading_deg));
+                if cell.end.is_still() {
+                    (u, ctx.speed_mps)
+                } else {
+                    let v = u * ctx.speed_mps + Vector2::from(cell.end.current_mps);
+                    (v / v.norm(), v.norm())
+                }
+            };
             let run = (dest - e).dot(&u);
             let miss = (e + u * run - dest).norm();
             if run < 0.0 || miss > 0.5 * tol {
                 return None;
             }
             let t_e = t + cell.duration_s;
-            let t_d = t_e + run / ctx.speed_mps;
+            let t_d = t_e + run / ground_mps;
             let end_buffer = self.buffer(ctx, sailed + len + run);
             if !self.world.run_is_clear(
                 &e,

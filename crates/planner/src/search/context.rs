@@ -70,7 +70,7 @@ impl<'a> SearchPlanner<'a> {
             }
         }
         let o = &sc.own_ship;
-        let start = Pose::new(o.x_east_m, o.y_north_m, o.heading_deg);
+        let start = Pose::new(o.x_east_m, o.y_north_m, o.heading_deg).in_current(p.current_mps());
         let classes: Vec<(EncounterKind, f64, f64)> = (0..self.world.ships().len())
             .map(|j| {
                 colregs::classify(

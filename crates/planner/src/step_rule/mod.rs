@@ -111,6 +111,7 @@ impl<'a> StepRulePlanner<'a> {
     /// Plans with the alternatives in turn; returns the first plan whose audit passes, or the
     /// first attempt's failure. `plan_time_us` is the whole time, `audit_time_us` its audits.
     pub fn plan(&self) -> Result<Plan, PlanError> {
+        self.ctx.still_water_only("paper's step rule")?;
         let (plan, audit_us) = crate::audit::measure_audits(|| self.plan_unmeasured());
         plan.map(|mut p| {
             p.audit_time_us = audit_us;

@@ -1,6 +1,8 @@
 //! The closed loop against what can be worked out without it: the plan sailed where nothing
 //! changes, a surprise that a plan made once cannot survive, determinism, bad input.
 
+mod current;
+
 use cgtc_planner::{bundled_scenario, Scenario, Status};
 use cgtc_sim::{simulate, tracks_csv, Event, Trigger};
 use cgtc_world::{Behaviour, CourseChange};

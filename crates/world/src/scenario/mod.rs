@@ -313,7 +313,12 @@ impl Scenario {
                 "must be between 1 and 100000",
             ));
         }
-        for check in [st.search.check(), st.colregs.check(), st.simulation.check()] {
+        for check in [
+            st.search.check(),
+            st.colregs.check(),
+            st.simulation.check(),
+            st.current.check(),
+        ] {
             if let Err((field, value, requirement)) = check {
                 return Err(c.err(field, value, &requirement));
             }

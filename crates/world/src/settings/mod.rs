@@ -1,14 +1,16 @@
 //! The planner settings of a scenario (`settings:`), with their defaults: the planners' own,
 //! the search's (`search`), the collision regulations' (`colregs`) and the closed loop's
-//! (`simulation`).
+//! (`simulation`) and the water's current (`current`).
 
 use serde::{Deserialize, Serialize};
 
 mod colregs;
+mod current;
 mod search;
 mod simulation;
 
 pub use colregs::{ColregsSettings, PassageSettings};
+pub use current::{Current, MAX_CURRENT_MPS};
 pub use search::SearchSettings;
 pub use simulation::{SensingSettings, SimulationSettings};
 
@@ -58,6 +60,11 @@ pub struct PlannerSettings {
     pub colregs: ColregsSettings,
     /// The closed loop's settings (`cgtc-sim`, `cgtc simulate`); the planners ignore them.
     pub simulation: SimulationSettings,
+    /// The water's current (default still water; not written when so). Known to the planner,
+    /// the search lays its cells over ground; the paper's step rule and the grid baseline plan
+    /// in still water and refuse a known current that is not still.
+    #[serde(skip_serializing_if = "Current::is_default")]
+    pub current: Current,
 }
 
 /// The default cost of a steering action, as a fraction of R: the grid baseline's A* penalty and
@@ -108,6 +115,7 @@ impl Default for PlannerSettings {
             search: SearchSettings::default(),
             colregs: ColregsSettings::default(),
             simulation: SimulationSettings::default(),
+            current: Current::default(),
         }
     }
 }

@@ -26,8 +26,12 @@ pub struct SimulationSettings {
     /// The longest run (s); `None`: three times the straight run to the destination at the
     /// service speed, plus 30 minutes.
     pub max_time_s: Option<f64>,
-    /// How the own ship senses the other ships.
+    /// How the own ship senses the other ships and itself.
     pub sensing: SensingSettings,
+    /// Where the current is unknown, a replan is made when its estimate differs from the one
+    /// the plan in force was made with by more than this (m/s). Default 0.05 m/s (two standard
+    /// errors of the estimate with 10 m fixes over the default window).
+    pub current_error_mps: f64,
     /// The turn rate of another ship's scripted alteration (deg/s). Default 1°/s (a 60 m
     /// ship's hard-over turn at 6 m/s, about 0.9°/s for `paper-usv`, rounded up).
     pub other_turn_rate_dps: f64,
@@ -45,6 +49,7 @@ impl Default for SimulationSettings {
             off_plan_m: 50.0,
             max_time_s: None,
             sensing: SensingSettings::default(),
+            current_error_mps: 0.05,
             other_turn_rate_dps: 1.0,
             other_acceleration_mps2: 0.05,
         }
@@ -65,6 +70,12 @@ pub struct SensingSettings {
     pub course_sigma_deg: f64,
     /// The standard deviation of the speed's error (m/s). Default 0.
     pub speed_sigma_mps: f64,
+    /// The standard deviation of each coordinate of the own ship's position fix, taken every
+    /// loop step (m). Default 0 (exact).
+    pub own_position_sigma_m: f64,
+    /// The window over which the own ship's fixes are fitted for its position and, where the
+    /// current is unknown, the current (s). Default 120 s.
+    pub current_window_s: f64,
 }
 
 impl Default for SensingSettings {
@@ -74,6 +85,8 @@ impl Default for SensingSettings {
             position_sigma_m: 0.0,
             course_sigma_deg: 0.0,
             speed_sigma_mps: 0.0,
+            own_position_sigma_m: 0.0,
+            current_window_s: 120.0,
         }
     }
 }
@@ -148,6 +161,20 @@ impl SimulationSettings {
         )?;
         let s = &self.sensing;
         within(
+            "sensing.current_window_s",
+            s.current_window_s,
+            0.0,
+            3600.0,
+            "must be above 0 and at most 3600 s",
+        )?;
+        within(
+            "current_error_mps",
+            self.current_error_mps,
+            0.0,
+            10.0,
+            "must be above 0 and at most 10 m/s",
+        )?;
+        within(
             "sensing.period_s",
             s.period_s,
             0.0,
@@ -158,6 +185,7 @@ impl SimulationSettings {
             ("sensing.position_sigma_m", s.position_sigma_m),
             ("sensing.course_sigma_deg", s.course_sigma_deg),
             ("sensing.speed_sigma_mps", s.speed_sigma_mps),
+            ("sensing.own_position_sigma_m", s.own_position_sigma_m),
         ] {
             if !(v.is_finite() && (0.0..=1.0e4).contains(&v)) {
                 return Err((
