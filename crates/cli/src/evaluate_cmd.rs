@@ -61,6 +61,10 @@ pub struct EvaluateArgs {
     /// With --simulate: every ship rule-following (`behaviour: Colregs`).
     #[arg(long, requires = "simulate", conflicts_with = "surprise")]
     pub colregs: bool,
+    /// With --simulate: every ship plans for itself (`behaviour: Planner`), bound beyond the own
+    /// ship's track on its course.
+    #[arg(long, requires = "simulate", conflicts_with_all = ["surprise", "colregs"])]
+    pub planners: bool,
     /// With --simulate: runs per scenario, sensing seeds 0..N (default 1).
     #[arg(long, requires = "simulate", default_value_t = 1)]
     pub seeds: u64,
@@ -191,6 +195,7 @@ pub fn run(args: EvaluateArgs) -> Result<ExitCode> {
             seeds: args.seeds.max(1),
             surprise: args.surprise,
             colregs: args.colregs,
+            planners: args.planners,
             once: args.once,
             current: args.current,
             current_unknown: args.current_unknown,

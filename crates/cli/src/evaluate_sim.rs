@@ -15,6 +15,7 @@ pub struct Batch {
     pub seeds: u64,
     pub surprise: Option<u64>,
     pub colregs: bool,
+    pub planners: bool,
     pub once: bool,
     pub current: Option<f64>,
     pub current_unknown: bool,
@@ -34,6 +35,13 @@ fn one(file: &Path, seed: u64, b: &Batch) -> Value {
         for sh in &mut scenario.ships {
             sh.behaviour = cgtc_world::Behaviour::Colregs;
         }
+    }
+    if b.planners {
+        let speed = match cgtc_mmg::Vessel::load(&scenario.own_ship.vessel) {
+            Ok(v) => scenario.own_ship.speed_mps.unwrap_or(v.service_speed_mps),
+            Err(e) => return fail(e.to_string()),
+        };
+        scenario = cgtc_sim::with_planners(&scenario, speed);
     }
     if let Some(k) = b.surprise {
         let speed = match cgtc_mmg::Vessel::load(&scenario.own_ship.vessel) {
@@ -81,6 +89,7 @@ fn one(file: &Path, seed: u64, b: &Batch) -> Value {
                 "current_mps": run.current_mps,
                 "current_toward_deg": toward_deg,
                 "current_estimate_mps": run.current_estimate_mps,
+                "planners": s["planners"],
                 "alterations": scenario.ships.iter().enumerate().map(|(j, sh)| match &sh.behaviour {
                     cgtc_world::Behaviour::Course { changes } => {
                         // The range when the first alteration began, from the executed tracks.
@@ -132,6 +141,23 @@ pub fn run(b: Batch) -> Result<ExitCode> {
         .iter()
         .filter_map(|l| l["max_off_plan_m"].as_f64())
         .fold(0.0f64, f64::max);
+    let planner_ships: Vec<&Value> = lines
+        .iter()
+        .filter_map(|l| l["planners"].as_array())
+        .flatten()
+        .collect();
+    let planners_reached = planner_ships
+        .iter()
+        .filter(|p| p["reached"] == true)
+        .count();
+    let planners_entered = planner_ships
+        .iter()
+        .filter(|p| {
+            p["domain_violations"]
+                .as_array()
+                .is_some_and(|a| !a.is_empty())
+        })
+        .count();
     let replans: u64 = lines.iter().filter_map(|l| l["replans"].as_u64()).sum();
     let emergencies: u64 = lines.iter().filter_map(|l| l["emergencies"].as_u64()).sum();
     let ships: usize = lines
@@ -146,9 +172,23 @@ pub fn run(b: Batch) -> Result<ExitCode> {
         "{n} closed-loop runs: {reached} reached ({:.1} %), {bad} bad input; runs with a domain entered {violated} ({ship_violations} of {ships} ships), with an obstacle's clearance not kept {too_close}; replans {replans}, emergencies {emergencies}; the own ship at most {off_plan:.1} m from its plan in force",
         100.0 * reached as f64 / n.max(1) as f64
     ));
+    if !planner_ships.is_empty() {
+        crate::write::err_line(&format!(
+            "planning ships: {} of {} reached ({:.1} %), {} came within a domain sum of another",
+            planners_reached,
+            planner_ships.len(),
+            100.0 * planners_reached as f64 / planner_ships.len() as f64,
+            planners_entered
+        ));
+    }
     Ok(if bad > 0 {
         ExitCode::from(crate::EXIT_BAD_INPUT)
-    } else if reached < n || violated > 0 || too_close > 0 {
+    } else if reached < n
+        || violated > 0
+        || too_close > 0
+        || planners_reached < planner_ships.len()
+        || planners_entered > 0
+    {
         ExitCode::from(crate::plan_cmd::EXIT_PLAN_FAILED)
     } else {
         ExitCode::SUCCESS

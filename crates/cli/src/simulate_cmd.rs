@@ -20,7 +20,8 @@ pub struct SimulateArgs {
     /// A cell library file (default: the scenario's, else the embedded default).
     #[arg(long)]
     pub library: Option<PathBuf>,
-    /// Write tracks.csv, events.jsonl and summary.json into this folder.
+    /// Write tracks.csv, events.jsonl, summary.json, plot.svg and plan.geojson (the executed
+    /// tracks) into this folder.
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Print summary.json to stdout instead of a line.
@@ -32,10 +33,21 @@ pub struct SimulateArgs {
     /// Write 0 for every planning time, for byte-identical outputs.
     #[arg(long)]
     pub no_timing: bool,
+    /// Every ship plans for itself (`behaviour: Planner`), bound beyond the own ship's track on
+    /// its course (`cgtc_sim::with_planners`).
+    #[arg(long)]
+    pub planners: bool,
 }
 
 pub fn run(args: SimulateArgs) -> Result<ExitCode> {
-    let scenario = Scenario::load(&args.scenario)?;
+    let mut scenario = Scenario::load(&args.scenario)?;
+    if args.planners {
+        let speed = match scenario.own_ship.speed_mps {
+            Some(v) => v,
+            None => cgtc_mmg::Vessel::load(&scenario.own_ship.vessel)?.service_speed_mps,
+        };
+        scenario = cgtc_sim::with_planners(&scenario, speed);
+    }
     let library = match &args.library {
         Some(p) => Some(CellLibrary::load(p)?),
         None => None,
@@ -50,6 +62,9 @@ pub fn run(args: SimulateArgs) -> Result<ExitCode> {
         crate::write::write_file(&dir.join("tracks.csv"), cgtc_sim::tracks_csv(&run))?;
         crate::write::write_file(&dir.join("events.jsonl"), cgtc_sim::events_jsonl(&run))?;
         crate::write::write_file(&dir.join("summary.json"), &text)?;
+        crate::write::write_file(&dir.join("plot.svg"), cgtc_sim::run_svg(&scenario, &run))?;
+        let geojson = cgtc_sim::run_geojson(&scenario, &run)?;
+        crate::write::write_file(&dir.join("plan.geojson"), serde_json::to_string(&geojson)?)?;
     }
     if args.json {
         outln!("{text}");

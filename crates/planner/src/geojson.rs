@@ -19,23 +19,46 @@ use cgtc_world::Target;
 use cgtc_world::{MovingShip, Scenario};
 
 /// Vertices of a circle drawn as a polygon.
-pub(crate) const CIRCLE_VERTICES: usize = 72;
+pub const CIRCLE_VERTICES: usize = 72;
 
 /// Longitude/latitude rounding (deg): 1e-8° is ≈ 1 mm.
 const DEG_DECIMALS: f64 = 1e8;
 
-struct Writer<'a> {
+/// Writes a scenario's plane positions, headings and circles as GeoJSON, in WGS84 where the
+/// scenario has an origin, and collects them into a FeatureCollection: what [`plan_geojson`]
+/// and the closed loop's executed tracks (`cgtc-sim`) share.
+#[derive(Debug)]
+pub struct GeoWriter<'a> {
     frame: Option<GeoFrame>,
     scenario: &'a Scenario,
     /// Smallest and largest longitude written (deg), for the antimeridian check.
     lon_range: std::cell::Cell<(f64, f64)>,
 }
 
-fn round(v: f64, scale: f64) -> f64 {
+/// Rounds `v` to `1 / scale`.
+pub fn round(v: f64, scale: f64) -> f64 {
     (v * scale).round() / scale
 }
 
-impl Writer<'_> {
+impl<'a> GeoWriter<'a> {
+    /// A writer for `scenario`'s plane (its origin, if any, checked).
+    pub fn new(scenario: &'a Scenario) -> Result<GeoWriter<'a>, PlanError> {
+        let frame = match scenario.origin {
+            Some(o) => Some(GeoFrame::new(o).map_err(|e| {
+                PlanError::World(cgtc_world::WorldError::Infeasible {
+                    origin: scenario.name.clone(),
+                    message: format!("GeoJSON: the origin: {e}"),
+                })
+            })?),
+            None => None,
+        };
+        Ok(GeoWriter {
+            frame,
+            scenario,
+            lon_range: std::cell::Cell::new((f64::INFINITY, f64::NEG_INFINITY)),
+        })
+    }
+
     fn err(&self, message: String) -> PlanError {
         PlanError::World(cgtc_world::WorldError::Infeasible {
             origin: self.scenario.name.clone(),
@@ -44,7 +67,7 @@ impl Writer<'_> {
     }
 
     /// A GeoJSON position of a plane point.
-    fn position(&self, x: f64, y: f64) -> Result<Value, PlanError> {
+    pub fn position(&self, x: f64, y: f64) -> Result<Value, PlanError> {
         match &self.frame {
             None => Ok(json!([round(x, 1e3), round(y, 1e3)])),
             Some(f) => {
@@ -60,7 +83,7 @@ impl Writer<'_> {
     }
 
     /// A heading as the map should show it: true with an origin, the plane's without.
-    fn heading(&self, x: f64, y: f64, grid_deg: f64) -> Result<f64, PlanError> {
+    pub fn heading(&self, x: f64, y: f64, grid_deg: f64) -> Result<f64, PlanError> {
         match &self.frame {
             None => Ok(grid_deg),
             Some(f) => f
@@ -69,7 +92,8 @@ impl Writer<'_> {
         }
     }
 
-    fn circle(&self, x: f64, y: f64, r: f64) -> Result<Value, PlanError> {
+    /// A circle as a polygon of [`CIRCLE_VERTICES`] vertices, counterclockwise.
+    pub fn circle(&self, x: f64, y: f64, r: f64) -> Result<Value, PlanError> {
         let mut ring = Vec::with_capacity(CIRCLE_VERTICES + 1);
         for k in 0..=CIRCLE_VERTICES {
             // Mathematical angle from east, increasing: counterclockwise on the map.
@@ -78,9 +102,63 @@ impl Writer<'_> {
         }
         Ok(json!({"type": "Polygon", "coordinates": [ring]}))
     }
+
+    /// A LineString of plane points.
+    pub fn line(&self, points: impl IntoIterator<Item = (f64, f64)>) -> Result<Value, PlanError> {
+        let coords = points
+            .into_iter()
+            .map(|(x, y)| self.position(x, y))
+            .collect::<Result<Vec<_>, _>>()?;
+        Ok(json!({"type": "LineString", "coordinates": coords}))
+    }
+
+    /// The scenario's fixed features: every obstacle, the destination and its arrival circle.
+    pub fn scenario_features(&self) -> Result<Vec<Value>, PlanError> {
+        let scenario = self.scenario;
+        let mut features = Vec::new();
+        let clearance = scenario.settings.clearance_m;
+        for (i, ob) in scenario.obstacles.iter().enumerate() {
+            features.push(feature(
+                self.circle(ob.x_east_m, ob.y_north_m, ob.radius_m)?,
+                json!({"kind": "obstacle", "index": i, "name": ob.name, "radius_m": ob.radius_m, "clearance_m": clearance}),
+            ));
+        }
+        let d = &scenario.destination;
+        features.push(feature(
+            json!({"type": "Point", "coordinates": self.position(d.x_east_m, d.y_north_m)?}),
+            json!({"kind": "destination", "arrival_tolerance_m": d.arrival_tolerance_m}),
+        ));
+        features.push(feature(
+            self.circle(d.x_east_m, d.y_north_m, d.arrival_tolerance_m)?,
+            json!({"kind": "arrival_circle", "radius_m": d.arrival_tolerance_m}),
+        ));
+        Ok(features)
+    }
+
+    /// The FeatureCollection of `features`, refused where they cross the antimeridian; in the
+    /// plane's metres a foreign member says so.
+    pub fn collection(&self, features: Vec<Value>) -> Result<Value, PlanError> {
+        let (lo, hi) = self.lon_range.get();
+        if hi - lo > 180.0 {
+            return Err(self.err(format!(
+                "the plan crosses the antimeridian (longitudes {lo:.3}° to {hi:.3}°), which GeoJSON would need split (RFC 7946 §3.1.9); not supported"
+            )));
+        }
+        let mut doc = Map::new();
+        doc.insert("type".into(), json!("FeatureCollection"));
+        if self.frame.is_none() {
+            doc.insert(
+                "cgtc_frame".into(),
+                json!("local east-north plane, metres (the scenario has no origin, so not WGS84)"),
+            );
+        }
+        doc.insert("features".into(), Value::Array(features));
+        Ok(Value::Object(doc))
+    }
 }
 
-fn feature(geometry: Value, properties: Value) -> Value {
+/// A GeoJSON Feature.
+pub fn feature(geometry: Value, properties: Value) -> Value {
     json!({"type": "Feature", "geometry": geometry, "properties": properties})
 }
 
@@ -91,20 +169,7 @@ fn ship_at(sh: &MovingShip, t: f64) -> (f64, f64) {
 
 /// The plan as a GeoJSON FeatureCollection. `domain_m` is the own ship's domain radius.
 pub fn plan_geojson(plan: &Plan, scenario: &Scenario, domain_m: f64) -> Result<Value, PlanError> {
-    let frame = match scenario.origin {
-        Some(o) => Some(GeoFrame::new(o).map_err(|e| {
-            PlanError::World(cgtc_world::WorldError::Infeasible {
-                origin: scenario.name.clone(),
-                message: format!("GeoJSON: the origin: {e}"),
-            })
-        })?),
-        None => None,
-    };
-    let w = Writer {
-        frame,
-        scenario,
-        lon_range: std::cell::Cell::new((f64::INFINITY, f64::NEG_INFINITY)),
-    };
+    let w = GeoWriter::new(scenario)?;
     let mut features = Vec::new();
     let points: Vec<(usize, &TrackPoint)> = plan
         .steps
@@ -206,20 +271,5 @@ pub fn plan_geojson(plan: &Plan, scenario: &Scenario, domain_m: f64) -> Result<V
         w.circle(d.x_east_m, d.y_north_m, d.arrival_tolerance_m)?,
         json!({"kind": "arrival_circle", "radius_m": d.arrival_tolerance_m}),
     ));
-    let (lo, hi) = w.lon_range.get();
-    if hi - lo > 180.0 {
-        return Err(w.err(format!(
-            "the plan crosses the antimeridian (longitudes {lo:.3}° to {hi:.3}°), which GeoJSON would need split (RFC 7946 §3.1.9); not supported"
-        )));
-    }
-    let mut doc = Map::new();
-    doc.insert("type".into(), json!("FeatureCollection"));
-    if w.frame.is_none() {
-        doc.insert(
-            "cgtc_frame".into(),
-            json!("local east-north plane, metres (the scenario has no origin, so not WGS84)"),
-        );
-    }
-    doc.insert("features".into(), Value::Array(features));
-    Ok(Value::Object(doc))
+    w.collection(features)
 }

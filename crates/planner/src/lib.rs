@@ -40,7 +40,7 @@ pub mod bounds;
 mod context;
 mod error;
 mod failure;
-mod geojson;
+pub mod geojson;
 mod grid;
 mod method;
 mod output;

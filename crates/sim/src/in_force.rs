@@ -23,6 +23,20 @@ pub(crate) struct InForce {
 }
 
 impl InForce {
+    /// No plan (a placeholder while one is replaced).
+    pub(crate) fn empty() -> InForce {
+        InForce {
+            orders: RudderSchedule {
+                commands: Vec::new(),
+                duration_s: 0.0,
+            },
+            track: Vec::new(),
+            cell_ends: Vec::new(),
+            assumed: Vec::new(),
+            current_mps: [0.0; 2],
+        }
+    }
+
     pub(crate) fn end_t_s(&self) -> f64 {
         self.cell_ends.last().copied().unwrap_or(0.0)
     }
@@ -50,7 +64,7 @@ impl InForce {
             if w[1].t_s <= t_s || w[1].t_s <= w[0].t_s {
                 continue;
             }
-            for (o, sum) in obs.iter().zip(sums) {
+            for (o, sum) in obs.iter().zip(sums).filter(|(o, _)| o.seen.present) {
                 let (b0, vb) = o.as_line();
                 let (d, _) =
                     closest_approach(&w[0].point(), &w[1].point(), w[0].t_s, w[1].t_s, &b0, &vb);

@@ -18,30 +18,38 @@
 //! so a period with no trigger plans nothing: with exact sensing and ships that keep their
 //! course the run is the first plan sailed, the audit's re-simulation in effect.
 //!
-//! Not yet here (issue 26): rule-following (`Colregs`) and planning (`Planner`) ships, the
-//! current, the own ship's off-plan replans from a state that is not steady (a new plan
-//! always starts at a cell's end), the executed track's plot and GeoJSON, batches and the
-//! Python interface. The other ships' alterations are kinematic, not an MMG model of theirs.
+//! A ship may plan for itself ([`cgtc_world::Behaviour::Planner`], [`agents`]): it sails by its
+//! own model and plans and replans as the own ship does. The current (`settings.current`) sets
+//! every hull the loop sails; where it is unknown the loop estimates it from the own ship's fixes
+//! ([`nav`]). The executed run is drawn ([`run_svg`]) and written as GeoJSON ([`run_geojson`]).
 //!
-//! Dependencies: the planner layers below (`cgtc-planner` and what it builds on), `serde` and
-//! `serde_json` for the outputs, `thiserror` for the error type. No random-number crate: the
+//! Not yet here (issue 26): a model of the rule-following ships that the loop anticipates; an MMG
+//! model of the kinematic ships; a current that varies in space or time; a new plan from a
+//! state that is not steady (a new plan always starts at a cell's end or in steady running).
+//!
+//! Dependencies: the planner layers below (`cgtc-planner` and what it builds on), `cgtc-plot`
+//! for the executed run's figure, `serde` and `serde_json` for the outputs, `thiserror` for the error type. No random-number crate: the
 //! sensor's SplitMix64 is a few lines and gives the same bytes everywhere.
 
+pub mod agents;
+pub mod chart;
 pub mod events;
 mod in_force;
 pub mod nav;
 pub mod output;
+mod pilot;
 pub mod run;
 pub mod sense;
 pub mod surprise;
 pub mod traffic;
 pub mod variation;
 
+pub use chart::{run_geojson, run_svg};
 pub use events::{Event, Trigger};
 pub use output::{colregs_json, events_jsonl, summary_json, tracks_csv};
-pub use run::{judge_executed, simulate, Run};
+pub use run::{judge_executed, simulate, simulate_recording, PlannerShip, Run};
 pub use surprise::with_surprises;
-pub use variation::with_current;
+pub use variation::{with_current, with_planners};
 
 use cgtc_cells::CellError;
 use cgtc_mmg::MmgError;

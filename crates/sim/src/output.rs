@@ -38,12 +38,24 @@ fn csv_field(s: &str) -> String {
     }
 }
 
-/// One JSON object per line, per event.
+/// One JSON object per line, per event: the own ship's, then each planning ship's with its
+/// name under `ship`.
 pub fn events_jsonl(run: &Run) -> String {
-    run.events
+    let mut out: String = run
+        .events
         .iter()
         .map(|e| serde_json::to_string(e).unwrap_or_default() + "\n")
-        .collect()
+        .collect();
+    for p in &run.planners {
+        for e in &p.events {
+            let mut v = serde_json::to_value(e).unwrap_or(Value::Null);
+            if let Value::Object(m) = &mut v {
+                m.insert("ship".into(), json!(p.name));
+            }
+            out.push_str(&(v.to_string() + "\n"));
+        }
+    }
+    out
 }
 
 /// The quantile `q` of the sorted `xs` (nearest rank).
@@ -108,6 +120,19 @@ pub fn summary_json(run: &Run, colregs: Option<Value>) -> Value {
             "p99": quantile(&times, 0.99),
             "max": times.last().copied().unwrap_or(0),
         },
+        "planners": run.planners.iter().map(|p| {
+            let mut times = p.plan_times_us.clone();
+            times.sort_unstable();
+            json!({
+                "ship": p.ship, "name": p.name, "reached": p.reached, "end_t_s": p.end_t_s,
+                "min_distance_m": p.min_distance_m, "domain_sum_m": p.domain_sum_m,
+                "domain_violations": p.domain_violations,
+                "replans": p.events.iter().filter(|e| matches!(e, Event::Replan { .. })).count(),
+                "emergencies": p.events.iter().filter(|e| matches!(e, Event::Emergency { .. })).count(),
+                "plan_time_us": {"median": quantile(&times, 0.5), "p99": quantile(&times, 0.99),
+                                 "max": times.last().copied().unwrap_or(0)},
+            })
+        }).collect::<Vec<_>>(),
         "colregs": colregs,
     })
 }

@@ -1,32 +1,30 @@
 //! The loop: the own ship sails the rudder orders of the plan in force through the MMG model,
-//! the other ships move on their behaviours, the sensor observes them, and at every
-//! `replan_period_s` the loop asks whether to plan again.
+//! the other ships move on their behaviours (a planning ship by its own model and plans), the
+//! sensors observe them, and at every `replan_period_s` each planning ship asks whether to plan
+//! again ([`crate::pilot`]).
 
 use std::sync::Arc;
 use std::time::Instant;
 
 use cgtc_cells::CellLibrary;
 use cgtc_mmg::frame::{deg_to_rad, rad_to_deg, wrap_360_deg};
-use cgtc_mmg::{Helm, RudderCommand, Ship, ShipState, Simulator, TrackPoint};
+use cgtc_mmg::{Ship, ShipState, Simulator, TrackPoint, Vessel};
 use cgtc_planner::{plan_with, PlanContext, PlannerKind, Scenario, Status};
 use cgtc_world::{closest_approach, World};
 use nalgebra::{Point2, Vector2};
 use serde::Serialize;
 
-use crate::events::{Event, Trigger};
-use crate::in_force::{first_difference, in_force_of, splice};
+use crate::agents::{pilot_of, ship_label};
+use crate::events::Event;
+use crate::in_force::in_force_of;
 use crate::nav::Navigator;
+use crate::pilot::Pilot;
 use crate::sense::Sensor;
-use crate::traffic::Traffic;
+use crate::traffic::{ShipNow, Traffic};
 use crate::SimError;
 
 /// The most track samples a run records (every ship at every step): 2·10⁷, about 0.8 GB.
 const MAX_SAMPLES: u64 = 20_000_000;
-
-/// Below this yaw rate (rad/s, 0.006°/s) and sway speed (m/s), rudder amidships, the own ship is
-/// in steady straight running: a new plan may start at once.
-const STEADY_YAW_RADPS: f64 = 1e-4;
-const STEADY_SWAY_MPS: f64 = 0.01;
 
 /// The outcome of one closed-loop run.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -77,6 +75,32 @@ pub struct Run {
     pub own_domain_m: f64,
     /// The own ship's speed (m/s).
     pub own_speed_mps: f64,
+    /// Every planning ship ([`cgtc_world::Behaviour::Planner`]), in the order of the ships.
+    pub planners: Vec<PlannerShip>,
+}
+
+/// How a planning ship fared.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PlannerShip {
+    /// Its index among the scenario's ships.
+    pub ship: usize,
+    /// Its name (`ships[j]` where it has none).
+    pub name: String,
+    /// Arrived within its destination's tolerance.
+    pub reached: bool,
+    /// When it arrived, or the run ended (s).
+    pub end_t_s: f64,
+    /// The least distance to the own ship and to every other ship, in the order own, ships[0],
+    /// ships[1], … (m; `None` for itself and for a pair never in the scene together).
+    pub min_distance_m: Vec<Option<f64>>,
+    /// The domain sums with them (m).
+    pub domain_sum_m: Vec<f64>,
+    /// Whom it came within the domain sum of (`own` or a ship's name).
+    pub domain_violations: Vec<String>,
+    /// Its events.
+    pub events: Vec<Event>,
+    /// Its planning times (µs; 0 with timing off), the first plan's included.
+    pub plan_times_us: Vec<u128>,
 }
 
 /// The closed loop of `scenario` with `library` (the scenario's own library or the embedded
@@ -89,6 +113,55 @@ pub fn simulate(
     timing: bool,
     origin: &str,
 ) -> Result<Run, SimError> {
+    simulate_inner(scenario, library, seed, timing, origin, None)
+}
+
+/// [`simulate`], also returning every scenario the loop handed the own ship's planner when it
+/// replanned (the own ship where the new plan starts, the ships where the prediction puts them
+/// then), in order: what a benchmark of one replan plans.
+pub fn simulate_recording(
+    scenario: &Scenario,
+    library: Option<CellLibrary>,
+    seed: u64,
+    origin: &str,
+) -> Result<(Run, Vec<Scenario>), SimError> {
+    let mut replans = Vec::new();
+    let run = simulate_inner(scenario, library, seed, false, origin, Some(&mut replans))?;
+    Ok((run, replans))
+}
+
+/// A ship as another sees it from its state over the last step: where it is, its course and
+/// speed over ground (its heading and `speed_mps` before it has moved).
+fn seen_of(
+    before: &Point2<f64>,
+    s: &ShipState,
+    step_s: f64,
+    speed_mps: f64,
+    present: bool,
+) -> ShipNow {
+    let now = Point2::new(s.x_east_m, s.y_north_m);
+    let d = now - before;
+    let (course_deg, speed) = if d.norm_squared() > 0.0 {
+        (wrap_360_deg(rad_to_deg(d.x.atan2(d.y))), d.norm() / step_s)
+    } else {
+        (wrap_360_deg(rad_to_deg(s.heading_rad)), speed_mps)
+    };
+    ShipNow {
+        position: now,
+        course_deg,
+        speed_mps: speed,
+        present,
+    }
+}
+
+fn simulate_inner(
+    scenario: &Scenario,
+    library: Option<CellLibrary>,
+    seed: u64,
+    timing: bool,
+    origin: &str,
+    mut record: Option<&mut Vec<Scenario>>,
+) -> Result<Run, SimError> {
     let library: Arc<CellLibrary> = Arc::new(match library {
         Some(l) => l,
         None => match &scenario.settings.library {
@@ -97,8 +170,9 @@ pub fn simulate(
         },
     });
     let ctx = PlanContext::new(scenario.clone(), library.clone(), origin)?;
+    crate::agents::check_planners(scenario)?;
     let settings = scenario.settings.simulation.clone();
-    let vessel = ctx.vessel().clone();
+    let vessel: Vessel = ctx.vessel().clone();
     let speed_mps = ctx.speed_mps();
     let domain_m = ctx.domain_m();
     let sums: Vec<f64> = scenario
@@ -112,10 +186,24 @@ pub fn simulate(
     );
     let tolerance_m = scenario.destination.arrival_tolerance_m;
     let start = Point2::new(scenario.own_ship.x_east_m, scenario.own_ship.y_north_m);
-    let max_time_s = settings
-        .max_time_s
-        .unwrap_or(3.0 * (dest - start).norm() / speed_mps + 1800.0);
-    let limit_deg = vessel.steering.limit_deg;
+    // The longest run: three times the straight run at the service speed plus 30 minutes,
+    // for the own ship and every planning ship.
+    let longest = |from: Point2<f64>, to: &cgtc_world::Destination, v: f64| {
+        3.0 * (Point2::new(to.x_east_m, to.y_north_m) - from).norm() / v + 1800.0
+    };
+    let mut max_time_s = longest(start, &scenario.destination, speed_mps);
+    for sh in &scenario.ships {
+        if let cgtc_world::Behaviour::Planner { destination } = &sh.behaviour {
+            if sh.speed_mps > 0.0 {
+                max_time_s = max_time_s.max(longest(
+                    Point2::new(sh.x_east_m, sh.y_north_m),
+                    destination,
+                    sh.speed_mps,
+                ));
+            }
+        }
+    }
+    let max_time_s = settings.max_time_s.unwrap_or(max_time_s);
     let nsteps = (max_time_s / settings.step_s).ceil() as usize;
     let tracks = scenario.ships.len() as u64 + 1;
     if (nsteps as u64).saturating_mul(tracks) > MAX_SAMPLES {
@@ -127,39 +215,54 @@ pub fn simulate(
         });
     }
 
-    // The own ship's model, its RK4 step a whole fraction of the loop's step.
-    let base = Simulator::governed(Ship::new(vessel.clone())?)?;
-    let substeps = (settings.step_s / base.step_s()).ceil().max(1.0) as usize;
-    let sim = base.with_step(settings.step_s / substeps as f64)?;
-    let mut own = sim.prepare(ShipState::straight(
-        start.x,
-        start.y,
-        deg_to_rad(scenario.own_ship.heading_deg),
-        speed_mps,
-    ));
-
-    // The current on the own hull: the model sails through the water, the water moves.
+    // The current on every hull the loop sails: the models sail through the water, the water
+    // moves.
     let current = scenario.settings.current;
     let c_mps = Vector2::new(current.east_mps, current.north_mps);
     let still = current.is_still();
-    // Where the water has carried the own ship since the start (m): the dead reckoning
-    // through the water is the position less this.
-    let mut carried = Vector2::zeros();
-    let mut nav = Navigator::new(
-        settings.sensing.own_position_sigma_m,
-        settings.sensing.current_window_s,
-        current
-            .known
-            .then_some([current.east_mps, current.north_mps]),
-        seed,
-        start,
-    );
     let obstacles: Vec<(Point2<f64>, f64)> = scenario
         .obstacles
         .iter()
         .map(|o| (Point2::new(o.x_east_m, o.y_north_m), o.radius_m))
         .collect();
     let clearance_m = scenario.settings.clearance_m;
+
+    // The own ship's model, its RK4 step a whole fraction of the loop's step.
+    let base = Simulator::governed(Ship::new(vessel.clone())?)?;
+    let substeps = (settings.step_s / base.step_s()).ceil().max(1.0) as usize;
+    let sim = base.with_step(settings.step_s / substeps as f64)?;
+    let own_state = sim.prepare(ShipState::straight(
+        start.x,
+        start.y,
+        deg_to_rad(scenario.own_ship.heading_deg),
+        speed_mps,
+    ));
+    let mut own = Pilot {
+        sim,
+        substeps,
+        state: own_state,
+        carried: Vector2::zeros(),
+        nav: Navigator::new(
+            settings.sensing.own_position_sigma_m,
+            settings.sensing.current_window_s,
+            current
+                .known
+                .then_some([current.east_mps, current.north_mps]),
+            seed,
+            start,
+        ),
+        in_force: crate::in_force::InForce::empty(),
+        emergency: false,
+        next_check: settings.replan_period_s,
+        library: library.clone(),
+        vessel: None,
+        template: scenario.clone(),
+        sums: sums.clone(),
+        domain_m,
+        limit_deg: vessel.steering.limit_deg,
+        floors: Vec::new(),
+        arrived: false,
+    };
 
     let mut traffic = Traffic::new(&scenario.ships, &settings, domain_m);
     let mut sensor = Sensor::new(&settings.sensing, seed, &traffic);
@@ -182,7 +285,7 @@ pub fn simulate(
         reached: false,
         reason: String::new(),
         end_t_s: 0.0,
-        own: vec![sample(&own)],
+        own: vec![sample(&own.state)],
         ships: traffic
             .now()
             .map(|s| {
@@ -198,7 +301,7 @@ pub fn simulate(
         ship_names: names,
         min_distance_per_ship_m: traffic
             .now()
-            .map(|s| (s.position - own_point(&own)).norm())
+            .map(|s| (s.position - own.point()).norm())
             .collect(),
         min_distance_t_s: vec![0.0; scenario.ships.len()],
         domain_sum_per_ship_m: sums.clone(),
@@ -211,11 +314,12 @@ pub fn simulate(
         clearance_violations: Vec::new(),
         max_off_plan_m: 0.0,
         current_mps: [current.east_mps, current.north_mps],
-        current_estimate_mps: nav.current_mps(),
+        current_estimate_mps: own.nav.current_mps(),
         events: Vec::new(),
         plan_times_us: Vec::new(),
         own_domain_m: domain_m,
         own_speed_mps: speed_mps,
+        planners: Vec::new(),
     };
     if first.checking_helm_gain_s.is_some() {
         return Err(SimError::CheckingHelm);
@@ -225,222 +329,277 @@ pub fn simulate(
         run.plan_times_us = plan_times_us;
         return Ok(run);
     }
-    let mut in_force = in_force_of(&first, 0.0, sensor.latest());
-    in_force.current_mps = scenario.settings.current.planned_mps();
-    let mut emergency = false;
+    own.in_force = in_force_of(&first, 0.0, sensor.latest());
+    own.in_force.current_mps = scenario.settings.current.planned_mps();
+
+    // The planning ships, each with its first plan (a ship with none sails straight and tries
+    // again every period).
+    let mut agents: Vec<(usize, Pilot, Sensor)> = Vec::new();
+    let own_seen = |p: &Pilot, before: &Point2<f64>, step: f64| {
+        seen_of(before, &p.state, step, speed_mps, !p.arrived)
+    };
+    for j in 0..scenario.ships.len() {
+        let agent_seed = seed ^ (j as u64 + 1).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+        let Some(mut pilot) = pilot_of(
+            scenario,
+            j,
+            (&vessel, &library, domain_m),
+            settings.step_s,
+            agent_seed,
+        )?
+        else {
+            continue;
+        };
+        let view: Vec<ShipNow> = std::iter::once(own_seen(&own, &start, settings.step_s))
+            .chain(
+                traffic
+                    .now()
+                    .enumerate()
+                    .filter(|(k, _)| *k != j)
+                    .map(|(_, s)| s.clone()),
+            )
+            .collect();
+        let agent_sensor = Sensor::of(&settings.sensing, agent_seed, view.iter());
+        let t1 = Instant::now();
+        let plan = pilot.plan(pilot.template.clone(), origin);
+        let us = if timing { t1.elapsed().as_micros() } else { 0 };
+        let mut outcome = PlannerShip {
+            ship: j,
+            name: ship_label(scenario, j),
+            reached: false,
+            end_t_s: 0.0,
+            min_distance_m: (0..=scenario.ships.len()).map(|_| None).collect(),
+            domain_sum_m: std::iter::once(domain_m)
+                .chain(scenario.ships.iter().map(|s| s.domain_radius_m))
+                .map(|d| d + scenario.ships[j].domain_radius_m)
+                .collect(),
+            domain_violations: Vec::new(),
+            events: Vec::new(),
+            plan_times_us: vec![us],
+        };
+        match plan {
+            Ok(p) if p.status == Status::Reached => {
+                pilot.in_force = in_force_of(&p, 0.0, agent_sensor.latest());
+                pilot.in_force.current_mps = scenario.settings.current.planned_mps();
+            }
+            other => outcome.events.push(Event::ReplanFailedKept {
+                t_s: 0.0,
+                trigger: crate::Trigger::PlanEnded,
+                reason: match other {
+                    Ok(p) => format!("no first plan: {}", p.reason),
+                    Err(e) => format!("no first plan: {e}"),
+                },
+                plan_us: us,
+            }),
+        }
+        run.planners.push(outcome);
+        agents.push((j, pilot, agent_sensor));
+    }
+    // Every vessel's position at the step's start: the own ship, then the ships.
     let mut t = 0.0f64;
-    let mut next_check = settings.replan_period_s;
     let step = settings.step_s;
     for k in 1..=nsteps {
         let t_next = k as f64 * step;
-        // Advance the own ship under the orders in force, the other ships on their behaviours.
-        let before = own;
-        for _ in 0..substeps {
-            own = sim.step(&own, Helm::Schedule(&in_force.orders));
-        }
-        own.t_s = t_next;
-        if !still {
-            own.x_east_m += c_mps.x * step;
-            own.y_north_m += c_mps.y * step;
-            carried += c_mps * step;
-        }
-        if !(own.x_east_m.is_finite() && own.y_north_m.is_finite() && own.u_mps > 0.0) {
-            return Err(SimError::Diverged { t_s: t_next });
+        // Advance the own ship and every planning ship under their orders, the other ships on
+        // their behaviours.
+        let before = own.state;
+        // Who is in the scene this step: the own ship and every ship but a planning ship that
+        // has arrived.
+        let own_moving = !own.arrived;
+        let present: Vec<bool> = (0..scenario.ships.len())
+            .map(|j| !agents.iter().any(|(a, p, _)| *a == j && p.arrived))
+            .collect();
+        if !own.arrived {
+            own.advance(t_next, step, &c_mps, still)?;
         }
         let prev: Vec<Point2<f64>> = traffic.now().map(|s| s.position).collect();
-        let own_v = (own_point(&own) - own_point(&before)) / step;
-        traffic.advance(t, step, &own_point(&before), &own_v);
-        // The least distances, exact for the straight motion of both within the step.
+        let mut agents_before = Vec::with_capacity(agents.len());
+        for (_, a, _) in agents.iter_mut() {
+            agents_before.push(a.point());
+            if !a.arrived {
+                a.advance(t_next, step, &c_mps, still)?;
+            }
+        }
+        let own_v = (own.point() - point_of(&before)) / step;
+        traffic.advance(t, step, &point_of(&before), &own_v);
+        for ((j, a, _), b) in agents.iter().zip(&agents_before) {
+            let sh = &scenario.ships[*j];
+            traffic.set(*j, seen_of(b, &a.state, step, sh.speed_mps, !a.arrived));
+        }
+        // The own ship's least distances, exact for the straight motion of both within the step.
         for (j, s) in traffic.now().enumerate() {
+            if !present[j] {
+                continue;
+            }
             let vb = (s.position - prev[j]) / step;
-            let (d, t_d) = closest_approach(
-                &own_point(&before),
-                &own_point(&own),
-                t,
-                t_next,
-                &(prev[j] - vb * t),
-                &vb,
-            );
-            if d < run.min_distance_per_ship_m[j] {
-                run.min_distance_per_ship_m[j] = d;
-                run.min_distance_t_s[j] = t_d;
+            if own_moving {
+                let (d, t_d) = closest_approach(
+                    &point_of(&before),
+                    &own.point(),
+                    t,
+                    t_next,
+                    &(prev[j] - vb * t),
+                    &vb,
+                );
+                if d < run.min_distance_per_ship_m[j] {
+                    run.min_distance_per_ship_m[j] = d;
+                    run.min_distance_t_s[j] = t_d;
+                }
             }
             run.ships[j].push(TrackPoint::new(
                 t_next,
                 s.position.x,
                 s.position.y,
-                s.course_deg,
-                0.0,
+                match agents.iter().find(|(a, _, _)| *a == j) {
+                    Some((_, p, _)) => wrap_360_deg(rad_to_deg(p.state.heading_rad)),
+                    None => s.course_deg,
+                },
+                match agents.iter().find(|(a, _, _)| *a == j) {
+                    Some((_, p, _)) => rad_to_deg(p.state.rudder_rad),
+                    None => 0.0,
+                },
             ));
         }
-        for (k, (c, r)) in obstacles.iter().enumerate() {
-            let d = segment_distance(&own_point(&before), &own_point(&own), c) - r;
-            run.min_clearance_per_obstacle_m[k] = run.min_clearance_per_obstacle_m[k].min(d);
+        // The planning ships' least distances to the own ship and to every other ship.
+        for (i, (j, _, _)) in agents.iter().enumerate() {
+            if !present[*j] {
+                continue;
+            }
+            let me = (agents_before[i], traffic.ship(*j).position);
+            let mut others: Vec<(usize, Point2<f64>, Point2<f64>, bool)> =
+                vec![(0, point_of(&before), own.point(), own_moving)];
+            for (k, s) in traffic.now().enumerate() {
+                if k != *j {
+                    others.push((k + 1, prev[k], s.position, present[k]));
+                }
+            }
+            let outcome = &mut run.planners[i];
+            for (slot, b0, b1, in_scene) in others {
+                if !in_scene {
+                    continue;
+                }
+                let vb = (b1 - b0) / step;
+                let (d, _) = closest_approach(&me.0, &me.1, t, t_next, &(b0 - vb * t), &vb);
+                let m = outcome.min_distance_m[slot].map_or(d, |m: f64| m.min(d));
+                outcome.min_distance_m[slot] = Some(m);
+            }
         }
-        if let Some(p) = in_force.planned_at(t_next) {
-            run.max_off_plan_m = run.max_off_plan_m.max((p - own_point(&own)).norm());
+        if !own.arrived {
+            for (k, (c, r)) in obstacles.iter().enumerate() {
+                let d = segment_distance(&point_of(&before), &own.point(), c) - r;
+                run.min_clearance_per_obstacle_m[k] = run.min_clearance_per_obstacle_m[k].min(d);
+            }
+            if let Some(p) = own.in_force.planned_at(t_next) {
+                run.max_off_plan_m = run.max_off_plan_m.max((p - own.point()).norm());
+            }
+            run.own.push(sample(&own.state));
         }
-        run.own.push(sample(&own));
         t = t_next;
-        nav.fix(t, own_point(&own), own_point(&own) - carried);
-        if (own_point(&own) - dest).norm() <= tolerance_m {
-            run.reached = true;
-            run.reason = format!("arrived at {t:.0} s");
+        if !own.arrived {
+            own.fix(t);
+            if (own.point() - dest).norm() <= tolerance_m {
+                run.reached = true;
+                run.reason = format!("arrived at {t:.0} s");
+                run.end_t_s = t;
+                own.arrived = true;
+            }
+        }
+        for (i, (_, a, _)) in agents.iter_mut().enumerate() {
+            if a.arrived {
+                continue;
+            }
+            a.fix(t);
+            let d = &a.template.destination;
+            if (a.point() - Point2::new(d.x_east_m, d.y_north_m)).norm() <= d.arrival_tolerance_m {
+                a.arrived = true;
+                run.planners[i].reached = true;
+                run.planners[i].end_t_s = t;
+            }
+        }
+        if own.arrived && agents.iter().all(|(_, a, _)| a.arrived) {
             break;
         }
-        sensor.observe(t, &traffic);
-        if !settings.replan || t + 1e-9 < next_check {
-            continue;
-        }
-        next_check += settings.replan_period_s;
-        let obs = sensor.latest();
-        let here = nav.position();
-        let estimate = nav.current_mps();
-        let trigger = if emergency {
-            Some(Trigger::Emergency)
-        } else if t >= in_force.end_t_s() {
-            Some(Trigger::PlanEnded)
-        } else if in_force
-            .planned_at(t)
-            .is_some_and(|p| (p - here).norm() > settings.off_plan_m)
-        {
-            Some(Trigger::OffPlan)
-        } else if !current.known
-            && (estimate[0] - in_force.current_mps[0]).hypot(estimate[1] - in_force.current_mps[1])
-                > settings.current_error_mps
-        {
-            Some(Trigger::CurrentOff)
-        } else if obs.iter().zip(&in_force.assumed).any(|(o, (p0, v))| {
-            (o.seen.position - (p0 + v * o.t_s)).norm() > settings.prediction_error_m
-        }) {
-            Some(Trigger::PredictionOff)
-        } else if in_force.margin_from(t, obs, &sums) < 0.0 {
-            Some(Trigger::PlanUnsafe)
-        } else {
-            None
-        };
-        let Some(trigger) = trigger else { continue };
-        // The new plan starts where the cell being sailed ends (now if none is under way), or
-        // now if the ship is in steady straight running with no order before that end.
-        let cell_end = in_force
-            .cell_ends
-            .iter()
-            .copied()
-            .find(|&e| e > t + 1e-9)
-            .filter(|_| !emergency);
-        let steady = own.r_radps.abs() < STEADY_YAW_RADPS
-            && own.rudder_rad.abs() < 1e-9
-            && own.v_mps.abs() < STEADY_SWAY_MPS;
-        let start_t = match cell_end {
-            Some(e)
-                if !(steady
-                    && in_force
-                        .orders
-                        .commands
-                        .iter()
-                        .all(|c| c.t_s <= t || c.t_s >= e || c.rudder_deg == 0.0)
-                    && in_force.orders.command_rad(t) == 0.0) =>
-            {
-                e
-            }
-            _ => t,
-        };
-        // The state at the start through the water; the position as the own ship knows it,
-        // carried on by the current it plans with.
-        let mut at_start = own;
-        if start_t > t {
-            let n = ((start_t - t) / sim.step_s()).ceil() as usize;
-            let h = (start_t - t) / n as f64;
-            let fine = sim.with_step(h)?;
-            for _ in 0..n {
-                at_start = fine.step(&at_start, Helm::Schedule(&in_force.orders));
-            }
-        }
-        let planned_current = if current.known {
-            scenario.settings.current
-        } else {
-            cgtc_world::Current::known(estimate[0], estimate[1])
-        };
-        let [pe, pn] = planned_current.planned_mps();
-        let start_at = if nav.exact() {
-            let mut p = own_point(&at_start);
-            if !still {
-                p += c_mps * (start_t - t);
-            }
-            p
-        } else {
-            here + (own_point(&at_start) - own_point(&own)) + Vector2::new(pe, pn) * (start_t - t)
-        };
-        let mut next = scenario.clone();
-        next.settings.current = planned_current;
-        next.own_ship.x_east_m = start_at.x;
-        next.own_ship.y_north_m = start_at.y;
-        next.own_ship.heading_deg = wrap_360_deg(rad_to_deg(at_start.heading_rad));
-        for (s, o) in next.ships.iter_mut().zip(obs) {
-            let p = o.predict(start_t);
-            s.x_east_m = p.x;
-            s.y_north_m = p.y;
-            s.course_deg = o.seen.course_deg;
-            s.speed_mps = o.seen.speed_mps;
-            s.behaviour = Default::default();
-        }
-        let t1 = Instant::now();
-        let outcome = plan_with(PlannerKind::Search, next, library.clone(), origin);
-        let us = if timing { t1.elapsed().as_micros() } else { 0 };
-        plan_times_us.push(us);
-        match outcome {
-            Ok(p) if p.status == Status::Reached => {
-                let mut new = in_force_of(&p, start_t, obs);
-                new.current_mps = [pe, pn];
-                run.current_estimate_mps = [pe, pn];
-                let reaction_s =
-                    first_difference(&in_force.orders.commands, &new.orders.commands, start_t)
-                        .map(|tc| (tc - t).max(0.0));
-                in_force = splice(in_force, new, start_t);
-                emergency = false;
-                events.push(Event::Replan {
-                    t_s: t,
-                    trigger,
-                    start_t_s: start_t,
-                    reaction_s,
-                    plan_us: us,
-                });
-            }
-            other => {
-                let reason = match other {
-                    Ok(p) => p.reason,
-                    Err(e) => e.to_string(),
-                };
-                if !emergency && in_force.margin_from(t, obs, &sums) >= 0.0 {
-                    events.push(Event::ReplanFailedKept {
-                        t_s: t,
-                        trigger,
-                        reason,
-                        plan_us: us,
-                    });
-                } else {
-                    if !emergency {
-                        events.push(Event::Emergency {
-                            t_s: t,
-                            reason,
-                            plan_us: us,
-                        });
+        // Sensing and, every period, the replans: the own ship's, then each planning ship's.
+        if !own.arrived {
+            sensor.observe(t, &traffic);
+            if settings.replan && t + 1e-9 >= own.next_check {
+                own.next_check += settings.replan_period_s;
+                let obs = sensor.latest().to_vec();
+                let look = own.look(
+                    t,
+                    &obs,
+                    &settings,
+                    &current,
+                    timing,
+                    origin,
+                    record.is_some(),
+                )?;
+                if let (Some(r), Some(s)) = (record.as_deref_mut(), look.asked) {
+                    r.push(s);
+                }
+                if let Some(us) = look.plan_us {
+                    plan_times_us.push(us);
+                }
+                if let Some(e) = look.event {
+                    if matches!(e, Event::Replan { .. }) {
+                        run.current_estimate_mps = own.in_force.current_mps;
                     }
-                    emergency = true;
-                    in_force.orders.commands.retain(|c| c.t_s < t);
-                    in_force.orders.commands.push(RudderCommand {
-                        t_s: t,
-                        rudder_deg: limit_deg,
-                    });
-                    in_force.cell_ends = vec![t];
-                    in_force.track.retain(|p| p.t_s <= t);
+                    events.push(e);
+                }
+            }
+        }
+        let own_now = own_seen(&own, &point_of(&before), step);
+        for (i, (j, a, s)) in agents.iter_mut().enumerate() {
+            if a.arrived {
+                continue;
+            }
+            let view: Vec<ShipNow> = std::iter::once(own_now.clone())
+                .chain(
+                    traffic
+                        .now()
+                        .enumerate()
+                        .filter(|(k, _)| k != j)
+                        .map(|(_, s)| s.clone()),
+                )
+                .collect();
+            s.observe_ships(t, view.iter());
+            if settings.replan && t + 1e-9 >= a.next_check {
+                a.next_check += settings.replan_period_s;
+                let obs = s.latest().to_vec();
+                let look = a.look(t, &obs, &settings, &current, timing, origin, false)?;
+                if let Some(us) = look.plan_us {
+                    run.planners[i].plan_times_us.push(us);
+                }
+                if let Some(e) = look.event {
+                    run.planners[i].events.push(e);
                 }
             }
         }
     }
-    run.end_t_s = t;
     if !run.reached {
+        run.end_t_s = t;
         run.reason = format!("not arrived within {max_time_s:.0} s");
+    }
+    for (i, (j, _, _)) in agents.iter().enumerate() {
+        let o = &mut run.planners[i];
+        if !o.reached {
+            o.end_t_s = t;
+        }
+        let label = |slot: usize| {
+            if slot == 0 {
+                "own".to_string()
+            } else {
+                ship_label(scenario, slot - 1)
+            }
+        };
+        o.domain_violations = o
+            .min_distance_m
+            .iter()
+            .zip(&o.domain_sum_m)
+            .enumerate()
+            .filter(|(slot, (d, s))| *slot != j + 1 && d.is_some_and(|d| d < **s))
+            .map(|(slot, _)| label(slot))
+            .collect();
     }
     run.domain_violations = run
         .min_distance_per_ship_m
@@ -474,7 +633,7 @@ fn segment_distance(a: &Point2<f64>, b: &Point2<f64>, c: &Point2<f64>) -> f64 {
     (a + ab * f - c).norm()
 }
 
-fn own_point(s: &ShipState) -> Point2<f64> {
+fn point_of(s: &ShipState) -> Point2<f64> {
     Point2::new(s.x_east_m, s.y_north_m)
 }
 

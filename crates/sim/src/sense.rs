@@ -46,24 +46,42 @@ impl Sensor {
     /// A sensor of these settings, its errors seeded by `seed`, with a first (exact-timed)
     /// observation of `traffic` at t = 0.
     pub fn new(settings: &SensingSettings, seed: u64, traffic: &Traffic) -> Sensor {
+        Sensor::of(settings, seed, traffic.now())
+    }
+
+    /// [`Sensor::new`] over any ships.
+    pub fn of<'a>(
+        settings: &SensingSettings,
+        seed: u64,
+        ships: impl Iterator<Item = &'a ShipNow>,
+    ) -> Sensor {
         let mut s = Sensor {
             settings: settings.clone(),
             rng: Rng::new(seed),
             next_t_s: 0.0,
             last: Vec::new(),
         };
-        s.observe(0.0, traffic);
+        s.observe_ships(0.0, ships);
         s
     }
 
     /// Observes `traffic` if an observation is due at `t_s`; true when one was made.
     pub fn observe(&mut self, t_s: f64, traffic: &Traffic) -> bool {
+        self.observe_ships(t_s, traffic.now())
+    }
+
+    /// [`Sensor::observe`] over any ships. A ship no longer in the scene is observed as it was
+    /// last (marked absent), so the list keeps its order.
+    pub fn observe_ships<'a>(
+        &mut self,
+        t_s: f64,
+        ships: impl Iterator<Item = &'a ShipNow>,
+    ) -> bool {
         if t_s + 1e-9 < self.next_t_s {
             return false;
         }
         let st = self.settings.clone();
-        self.last = traffic
-            .now()
+        self.last = ships
             .map(|s| {
                 let mut seen = s.clone();
                 if st.position_sigma_m > 0.0 {

@@ -36,6 +36,8 @@ pub struct ShipNow {
     pub course_deg: f64,
     /// Speed (m/s).
     pub speed_mps: f64,
+    /// In the scene: false once a planning ship ([`Behaviour::Planner`]) has arrived and left.
+    pub present: bool,
 }
 
 impl ShipNow {
@@ -79,6 +81,7 @@ impl Traffic {
                         position: Point2::new(s.x_east_m, s.y_north_m),
                         course_deg: wrap_360_deg(s.course_deg),
                         speed_mps: s.speed_mps,
+                        present: true,
                     },
                     behaviour: s.behaviour.clone(),
                     next: 0,
@@ -103,6 +106,11 @@ impl Traffic {
         &self.ships[j].now
     }
 
+    /// Sets ship `j`'s state: a planning ship's, which the loop sails by its own model.
+    pub(crate) fn set(&mut self, j: usize, now: ShipNow) {
+        self.ships[j].now = now;
+    }
+
     /// Advances every ship from `t_s` by `dt_s`, the own ship at `own` moving at `own_v`.
     pub fn advance(&mut self, t_s: f64, dt_s: f64, own: &Point2<f64>, own_v: &Vector2<f64>) {
         for m in &mut self.ships {
@@ -115,6 +123,8 @@ impl Traffic {
                     }
                 }
                 Behaviour::Colregs => rule_following(m, own, own_v),
+                // Sailed by its own model in the loop.
+                Behaviour::Planner { .. } => continue,
                 _ => {}
             }
             let v0 = m.now.velocity();

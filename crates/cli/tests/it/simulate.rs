@@ -39,6 +39,16 @@ fn a_closed_loop_run_writes_its_files_and_exits_0_when_it_arrives_clear() {
     // A ship alters: the judges, which take ships on straight lines, do not apply.
     assert!(summary["colregs"].is_null());
     assert_eq!(summary["plan_time_us"]["max"], 0);
+    assert_eq!(summary["clearance_violations"], serde_json::json!([]));
+    // The executed tracks drawn and as GeoJSON.
+    let svg = std::fs::read_to_string(dir.path().join("plot.svg")).expect("plot");
+    assert!(svg.contains("(closed loop)"));
+    let geo: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.path().join("plan.geojson")).expect("geojson"),
+    )
+    .expect("json");
+    assert_eq!(geo["type"], "FeatureCollection");
+    assert_eq!(geo["features"][0]["properties"]["kind"], "executed_track");
 }
 
 #[test]

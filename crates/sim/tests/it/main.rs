@@ -2,6 +2,7 @@
 //! changes, a surprise that a plan made once cannot survive, determinism, bad input.
 
 mod current;
+mod planners;
 
 use cgtc_planner::{bundled_scenario, Scenario, Status};
 use cgtc_sim::{simulate, tracks_csv, Event, Trigger};
@@ -158,35 +159,83 @@ fn behaviours_read_from_ron_and_json_alike() {
 }
 
 #[test]
-fn seeded_surprises_on_the_encounter_suite_never_error_and_repeat_byte_for_byte() {
-    // A bounded few in every run; CGTC_SIM_RUNS=n for a longer pass (n runs over the suite's
-    // files and seeds). Every run must come back (no error, no panic); the loop's verdicts are
-    // measured in docs/closed-loop.md, not asserted here.
+fn seeded_runs_over_behaviours_noise_and_current_never_error_and_repeat_byte_for_byte() {
+    // A bounded few in every run; CGTC_SIM_RUNS=n for a longer pass (the 2000: n runs
+    // over the encounter suite's files and the static fields, every combination of behaviour,
+    // sensing noise, own-fix noise and current in turn, seeds 0..n). Every run must come back
+    // (no error, no panic); every 50th is run twice and must give the same bytes. The loop's
+    // verdicts are measured in docs/closed-loop.md and printed here (`--nocapture`), not
+    // asserted.
     let runs: usize = std::env::var("CGTC_SIM_RUNS")
         .ok()
         .and_then(|v| v.parse().ok())
         .unwrap_or(6);
-    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenarios/encounters");
-    let mut files: Vec<_> = std::fs::read_dir(dir)
-        .expect("suite")
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|e| e == "ron"))
-        .collect();
-    files.sort();
+    let ron_files = |dir: &str| {
+        let mut files: Vec<_> = std::fs::read_dir(dir)
+            .expect("suite")
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|p| p.extension().is_some_and(|e| e == "ron"))
+            .collect();
+        files.sort();
+        files
+    };
+    let encounters = ron_files(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../scenarios/encounters"
+    ));
+    let fields = ron_files(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../scenarios/static"
+    ));
     let speed = cgtc_mmg::Vessel::bundled("paper-usv")
         .expect("vessel")
         .service_speed_mps;
+    let (mut reached, mut entered, mut too_close, mut replans) = (0, 0, 0, 0);
     for k in 0..runs {
-        let f = &files[(k * 37) % files.len()];
-        let s = Scenario::load(f).expect("scenario");
-        let s = cgtc_sim::with_surprises(&s, speed, k as u64);
-        let a = simulate(&s, None, k as u64, false, "suite").expect("a run");
-        if k == 0 {
-            let b = simulate(&s, None, k as u64, false, "suite").expect("a run");
-            assert_eq!(tracks_csv(&a), tracks_csv(&b));
+        // Behaviour 0 straight, 1 a surprise, 2 rule-following; noise of the other ships'
+        // observations 0, 10 m and 1°, 30 m and 3°; own fixes 0, 5, 10 m; current none, 0.5
+        // known, 0.5 unknown, 1.0 known. Odd runs on a static field, even on an encounter.
+        let seed = k as u64;
+        let f = if k % 2 == 0 {
+            &encounters[(k * 37) % encounters.len()]
+        } else {
+            &fields[(k * 41) % fields.len()]
+        };
+        let mut s = Scenario::load(f).expect("scenario");
+        match k % 3 {
+            1 => s = cgtc_sim::with_surprises(&s, speed, seed),
+            2 => s
+                .ships
+                .iter_mut()
+                .for_each(|sh| sh.behaviour = Behaviour::Colregs),
+            _ => {}
+        }
+        let sensing = &mut s.settings.simulation.sensing;
+        (sensing.position_sigma_m, sensing.course_sigma_deg) =
+            [(0.0, 0.0), (10.0, 1.0), (30.0, 3.0)][(k / 3) % 3];
+        let own_sigma = [0.0, 5.0, 10.0][(k / 9) % 3];
+        let (c, known) = [(0.0, true), (0.5, true), (0.5, false), (1.0, true)][(k / 27) % 4];
+        let (s, _) = cgtc_sim::with_current(&s, c, known, own_sigma, seed);
+        let a = simulate(&s, None, seed, false, "pass")
+            .unwrap_or_else(|e| panic!("run {k} ({}): {e}", f.display()));
+        if k % 50 == 0 {
+            let b = simulate(&s, None, seed, false, "pass").expect("a run");
+            assert_eq!(tracks_csv(&a), tracks_csv(&b), "run {k}");
+            assert_eq!(
+                cgtc_sim::events_jsonl(&a),
+                cgtc_sim::events_jsonl(&b),
+                "run {k}"
+            );
         }
         assert!(a.end_t_s > 0.0);
+        reached += usize::from(a.reached);
+        entered += usize::from(!a.domain_violations.is_empty());
+        too_close += usize::from(!a.clearance_violations.is_empty());
+        replans += a.events.len();
     }
+    eprintln!(
+        "{runs} runs: {reached} reached, {entered} with a domain entered, {too_close} with a clearance not kept, {replans} events"
+    );
 }
 
 #[test]
@@ -211,4 +260,56 @@ fn a_run_too_long_to_record_is_refused_before_it_starts() {
         .expect_err("refused")
         .to_string();
     assert!(e.contains("max_time_s"), "{e}");
+}
+
+#[test]
+fn the_executed_run_is_drawn_and_written_as_geojson_point_for_point() {
+    let s = surprise();
+    let run = simulate(&s, None, 0, false, "surprise").expect("run");
+    let g = cgtc_sim::run_geojson(&s, &run).expect("geojson");
+    let features = g["features"].as_array().expect("features");
+    let own = features
+        .iter()
+        .find(|f| f["properties"]["kind"] == "executed_track")
+        .expect("own track");
+    let coords = own["geometry"]["coordinates"].as_array().expect("coords");
+    // Every loop sample, in order, in the plane's metres (no origin), to the millimetre.
+    assert_eq!(coords.len(), run.own.len());
+    assert_eq!(
+        own["properties"]["t_s"].as_array().map(Vec::len),
+        Some(run.own.len())
+    );
+    for (c, p) in coords.iter().zip(&run.own).step_by(97) {
+        assert!((c[0].as_f64().expect("x") - p.x_east_m).abs() <= 5e-4);
+        assert!((c[1].as_f64().expect("y") - p.y_north_m).abs() <= 5e-4);
+    }
+    // The other ship's domain at the instant of the least distance: its centre that far
+    // (less the domain sum's own part, measured to the own ship's position then).
+    let ship = &run.ships[0];
+    let t = run.min_distance_t_s[0];
+    let k = ship.partition_point(|p| p.t_s <= t + 1e-9) - 1;
+    let dom = features
+        .iter()
+        .find(|f| f["properties"]["kind"] == "ship_domain")
+        .expect("domain");
+    let ring = dom["geometry"]["coordinates"][0].as_array().expect("ring");
+    let (mut cx, mut cy) = (0.0, 0.0);
+    for v in &ring[..ring.len() - 1] {
+        cx += v[0].as_f64().expect("x");
+        cy += v[1].as_f64().expect("y");
+    }
+    let n = (ring.len() - 1) as f64;
+    assert!((cx / n - ship[k].x_east_m).abs() < 0.01 && (cy / n - ship[k].y_north_m).abs() < 0.01);
+    // One event point per event.
+    let events = features
+        .iter()
+        .filter(|f| f["properties"]["kind"] == "event")
+        .count();
+    assert_eq!(events, run.events.len());
+    let svg = cgtc_sim::run_svg(&s, &run);
+    assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
+    assert!(
+        svg.contains("surprise-turn (closed loop): reached, 2 replans"),
+        "title"
+    );
 }

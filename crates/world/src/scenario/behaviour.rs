@@ -26,6 +26,16 @@ pub enum Behaviour {
     /// 10 minutes, holds until the own ship is past and clear, then resumes its course;
     /// otherwise it stands on (`cgtc-sim`'s `traffic` says the model and its values).
     Colregs,
+    /// The ship runs cgtc itself: it sails by the MMG model (the own ship's vessel at this
+    /// ship's speed, its cells built for that speed), plans for `destination` with the search
+    /// planner as the own ship does, sees the own ship and every other ship, and replans as
+    /// the own ship does (`cgtc-sim`'s `agents` says the model). Its `course_deg` is its start
+    /// heading; once arrived it leaves the scene. In a geographic scenario the destination is in
+    /// the plane's metres from the origin.
+    Planner {
+        /// Where the ship is bound.
+        destination: super::Destination,
+    },
 }
 
 impl Behaviour {
@@ -37,6 +47,13 @@ impl Behaviour {
     /// Checks ship `i`'s behaviour: times finite, not negative and increasing, courses finite
     /// within ten turns, speeds not negative and at most `max_speed_mps`.
     pub(super) fn check(&self, c: &Check, i: usize, max_speed_mps: f64) -> Result<(), WorldError> {
+        if let Behaviour::Planner { destination: d } = self {
+            let f = |name: &str| format!("ships[{i}].behaviour.destination.{name}");
+            c.coordinate(f("x_east_m"), d.x_east_m)?;
+            c.coordinate(f("y_north_m"), d.y_north_m)?;
+            c.positive(f("arrival_tolerance_m"), d.arrival_tolerance_m)?;
+            return Ok(());
+        }
         let Behaviour::Course { changes } = self else {
             return Ok(());
         };

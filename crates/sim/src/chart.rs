@@ -1,0 +1,233 @@
+//! The executed run drawn: `plot.svg` (the tracks as sailed) and `plan.geojson` (the same as
+//! GeoJSON, in WGS84 where the scenario has an origin), for `cgtc simulate --out`.
+//!
+//! The plot: obstacles with their clearance rings, the destination and its arrival circle, the
+//! own ship's executed track coloured by its rudder (blue to port, red to starboard: the plans'
+//! colours), every other ship's executed track, and for each ship the instant of its least
+//! distance: both ships' positions joined by a line, the ship's domain there; the events (a
+//! replan's start as a dot, an emergency as a red ring) on the own track.
+
+use cgtc_mmg::TrackPoint;
+use cgtc_planner::geojson::{feature, round, GeoWriter};
+use cgtc_planner::{PlanError, Scenario};
+use cgtc_plot::{diverging_color, padded_extent, Figure, Style};
+use serde_json::{json, Value};
+
+use crate::events::Event;
+use crate::run::Run;
+
+/// The rudder angle at which the track's colour saturates (deg), as in the plans' plots.
+const RUDDER_SPAN_DEG: f64 = 35.0;
+
+/// The track sample at time `t_s` (the last at or before it).
+fn at(track: &[TrackPoint], t_s: f64) -> Option<&TrackPoint> {
+    let i = track.partition_point(|p| p.t_s <= t_s + 1e-9);
+    track.get(i.checked_sub(1)?)
+}
+
+fn ship_name(run: &Run, j: usize) -> String {
+    match run.ship_names.get(j) {
+        Some(n) if !n.is_empty() => n.clone(),
+        _ => format!("ships[{j}]"),
+    }
+}
+
+/// `plot.svg` of an executed run of `scenario`. Deterministic text.
+pub fn run_svg(scenario: &Scenario, run: &Run) -> String {
+    let d = &scenario.destination;
+    let mut xs = vec![d.x_east_m];
+    let mut ys = vec![d.y_north_m];
+    for p in run.own.iter().chain(run.ships.iter().flatten()) {
+        xs.push(p.x_east_m);
+        ys.push(p.y_north_m);
+    }
+    for ob in &scenario.obstacles {
+        xs.extend([ob.x_east_m - ob.radius_m, ob.x_east_m + ob.radius_m]);
+        ys.extend([ob.y_north_m - ob.radius_m, ob.y_north_m + ob.radius_m]);
+    }
+    let (x_range, y_range) = padded_extent(&xs, &ys, 0.6 * run.own_domain_m.max(100.0));
+    let mut f = Figure::new(900.0, 760.0, x_range, y_range, true);
+    let replans = run
+        .events
+        .iter()
+        .filter(|e| matches!(e, Event::Replan { .. }))
+        .count();
+    let title = format!(
+        "{} (closed loop): {}, {} replans, {} domains entered",
+        run.scenario,
+        if run.reached {
+            "reached"
+        } else {
+            "not reached"
+        },
+        replans,
+        run.domain_violations.len()
+    );
+    f.labels(&title, "east (m)", "north (m)");
+    for ob in &scenario.obstacles {
+        f.circle(
+            ob.x_east_m,
+            ob.y_north_m,
+            ob.radius_m,
+            Style::filled("#555", "#999", 0.5),
+        );
+        if run.clearance_m > 0.0 {
+            f.circle(
+                ob.x_east_m,
+                ob.y_north_m,
+                ob.radius_m + run.clearance_m,
+                Style::dashed("#999", 0.8),
+            );
+        }
+    }
+    f.circle(
+        d.x_east_m,
+        d.y_north_m,
+        d.arrival_tolerance_m,
+        Style::dashed("#2ca02c", 1.0),
+    );
+    for (j, track) in run.ships.iter().enumerate() {
+        let pts: Vec<(f64, f64)> = track.iter().map(|p| (p.x_east_m, p.y_north_m)).collect();
+        f.polyline(&pts, Style::line("#8c564b", 1.0));
+        // The instant of the least distance: both ships there, joined, and the ship's domain.
+        let t = run.min_distance_t_s.get(j).copied().unwrap_or(0.0);
+        if let (Some(o), Some(s)) = (at(&run.own, t), at(track, t)) {
+            f.polyline(
+                &[(o.x_east_m, o.y_north_m), (s.x_east_m, s.y_north_m)],
+                Style::dashed("#444", 0.8),
+            );
+            let sum = run.domain_sum_per_ship_m.get(j).copied().unwrap_or(0.0);
+            f.circle(
+                s.x_east_m,
+                s.y_north_m,
+                (sum - run.own_domain_m).max(1.0),
+                Style::dashed("#8c564b", 0.8),
+            );
+            f.dot(s.x_east_m, s.y_north_m, 2.5, "#8c564b");
+            f.dot(o.x_east_m, o.y_north_m, 2.5, "#000");
+            f.text(
+                s.x_east_m,
+                s.y_north_m,
+                &format!(
+                    "{} at {:.0} s: {:.0} m",
+                    ship_name(run, j),
+                    t,
+                    run.min_distance_per_ship_m.get(j).copied().unwrap_or(0.0)
+                ),
+                "#333",
+            );
+        }
+    }
+    // The own track in runs of one colour (one polyline each, not one per step).
+    let mut k = 0;
+    while k + 1 < run.own.len() {
+        let color = diverging_color(run.own[k].rudder_deg / RUDDER_SPAN_DEG);
+        let mut pts = vec![(run.own[k].x_east_m, run.own[k].y_north_m)];
+        while k + 1 < run.own.len() {
+            k += 1;
+            pts.push((run.own[k].x_east_m, run.own[k].y_north_m));
+            if diverging_color(run.own[k].rudder_deg / RUDDER_SPAN_DEG) != color {
+                break;
+            }
+        }
+        f.polyline(&pts, Style::line(&color, 2.0));
+    }
+    for e in &run.events {
+        match e {
+            Event::Replan { start_t_s, .. } => {
+                if let Some(p) = at(&run.own, *start_t_s) {
+                    f.dot(p.x_east_m, p.y_north_m, 2.0, "#ff7f0e");
+                }
+            }
+            Event::Emergency { t_s, .. } => {
+                if let Some(p) = at(&run.own, *t_s) {
+                    f.circle(
+                        p.x_east_m,
+                        p.y_north_m,
+                        0.3 * run.own_domain_m.max(100.0),
+                        Style::line("#d62728", 1.5),
+                    );
+                }
+            }
+            Event::ReplanFailedKept { .. } => {}
+        }
+    }
+    f.legend(&diverging_color(-1.0), "own ship as sailed, port rudder")
+        .legend(
+            &diverging_color(1.0),
+            "own ship as sailed, starboard rudder",
+        )
+        .legend(
+            "#8c564b",
+            "other ships as sailed; domain at the least distance",
+        )
+        .legend("#ff7f0e", "a new plan takes over")
+        .legend("#d62728", "emergency manoeuvre");
+    f.to_svg()
+}
+
+/// `plan.geojson` of an executed run: the own ship's track (per-coordinate `t_s`,
+/// `heading_deg`, `rudder_deg`), every ship's track, each ship's domain at the least distance,
+/// the events as points on the own track, the obstacles and the destination.
+pub fn run_geojson(scenario: &Scenario, run: &Run) -> Result<Value, PlanError> {
+    let w = GeoWriter::new(scenario)?;
+    let mut features = Vec::new();
+    let track_feature = |track: &[TrackPoint], props: Value| -> Result<Value, PlanError> {
+        let mut t = Vec::with_capacity(track.len());
+        let mut heading = Vec::with_capacity(track.len());
+        let mut rudder = Vec::with_capacity(track.len());
+        for p in track {
+            t.push(round(p.t_s, 1e3));
+            heading.push(round(
+                w.heading(p.x_east_m, p.y_north_m, p.heading_deg)?,
+                1e4,
+            ));
+            rudder.push(round(p.rudder_deg, 1e4));
+        }
+        let mut props = props;
+        props["t_s"] = json!(t);
+        props["heading_deg"] = json!(heading);
+        props["rudder_deg"] = json!(rudder);
+        Ok(feature(
+            w.line(track.iter().map(|p| (p.x_east_m, p.y_north_m)))?,
+            props,
+        ))
+    };
+    features.push(track_feature(
+        &run.own,
+        json!({"kind": "executed_track", "ship": "own", "scenario": run.scenario,
+               "reached": run.reached, "reason": run.reason}),
+    )?);
+    for (j, track) in run.ships.iter().enumerate() {
+        features.push(track_feature(
+            track,
+            json!({"kind": "ship_executed_track", "ship": j, "name": ship_name(run, j)}),
+        )?);
+        let t = run.min_distance_t_s.get(j).copied().unwrap_or(0.0);
+        if let Some(s) = at(track, t) {
+            let sum = run.domain_sum_per_ship_m.get(j).copied().unwrap_or(0.0);
+            features.push(feature(
+                w.circle(s.x_east_m, s.y_north_m, (sum - run.own_domain_m).max(1.0))?,
+                json!({"kind": "ship_domain", "ship": j, "name": ship_name(run, j),
+                       "t_s": round(t, 1e3), "at": "least_distance",
+                       "distance_m": round(run.min_distance_per_ship_m.get(j).copied().unwrap_or(0.0), 1e3)}),
+            ));
+        }
+    }
+    for e in &run.events {
+        let (t, kind) = match e {
+            Event::Replan { start_t_s, .. } => (*start_t_s, "replan"),
+            Event::ReplanFailedKept { t_s, .. } => (*t_s, "replan_failed_kept"),
+            Event::Emergency { t_s, .. } => (*t_s, "emergency"),
+        };
+        if let Some(p) = at(&run.own, t) {
+            features.push(feature(
+                json!({"type": "Point", "coordinates": w.position(p.x_east_m, p.y_north_m)?}),
+                json!({"kind": "event", "event": kind, "t_s": round(t, 1e3),
+                       "detail": serde_json::to_value(e).unwrap_or(Value::Null)}),
+            ));
+        }
+    }
+    features.extend(w.scenario_features()?);
+    w.collection(features)
+}
