@@ -67,7 +67,7 @@ use cgtc_planner::GridUnits;
 pub use common::Comparison;
 pub use error::ExperimentError;
 pub use output::{write_outputs, Outputs};
-pub use plot_plan::{draw_obstacles, plot_svg};
+pub use plot_plan::{draw_obstacles, plot_svg, rudder_color};
 pub use section5::{run_all, Section5};
 
 /// This crate's results.

@@ -2,7 +2,7 @@
 //! moving-ship figures of the experiments (Figs. 26, 28, 30) use.
 
 use cgtc_planner::{Plan, Scenario};
-use cgtc_plot::{diverging_color, padded_extent, Figure, Style};
+use cgtc_plot::{padded_extent, Figure, Style};
 
 /// The scenario's obstacle circles, filled, each with its clearance ring dashed.
 pub fn draw_obstacles(f: &mut Figure, scenario: &Scenario) {
@@ -22,6 +22,22 @@ pub fn draw_obstacles(f: &mut Figure, scenario: &Scenario) {
             );
         }
     }
+}
+
+/// The rudder angle at which the track's colour is full (deg).
+const RUDDER_SPAN_DEG: f64 = 35.0;
+
+/// Below this rudder angle (deg) the track is drawn as amidships (grey).
+const RUDDER_AMIDSHIPS_DEG: f64 = 0.5;
+
+/// The track's colour for a rudder angle: grey amidships; to port blue, to starboard red, at
+/// least 40 % of the full colour from 0.5° on (a 1° cell is as visible as its side), full at 35°.
+pub fn rudder_color(rudder_deg: f64) -> String {
+    cgtc_plot::signed_color(
+        rudder_deg / RUDDER_SPAN_DEG,
+        RUDDER_AMIDSHIPS_DEG / RUDDER_SPAN_DEG,
+        0.4,
+    )
 }
 
 /// Obstacles beyond this many are drawn without their names in `plot.svg`.
@@ -74,7 +90,7 @@ pub fn plot_svg(plan: &Plan, scenario: &Scenario, radius_m: f64, domain_m: f64) 
     // distances refer to (left out in a crowded field, where they would hide the track).
     if scenario.obstacles.len() <= MAX_LABELLED_OBSTACLES {
         for ob in &scenario.obstacles {
-            f.text(ob.x_east_m, ob.y_north_m, &ob.name, "#333");
+            f.label(ob.x_east_m, ob.y_north_m, &ob.name, "#333");
         }
     }
     for s in &plan.steps {
@@ -105,7 +121,6 @@ pub fn plot_svg(plan: &Plan, scenario: &Scenario, radius_m: f64, domain_m: f64) 
             );
         }
     }
-    let span = 35.0;
     for s in &plan.steps {
         for w in s.track.windows(2) {
             f.polyline(
@@ -113,35 +128,29 @@ pub fn plot_svg(plan: &Plan, scenario: &Scenario, radius_m: f64, domain_m: f64) 
                     (w[0].x_east_m, w[0].y_north_m),
                     (w[1].x_east_m, w[1].y_north_m),
                 ],
-                Style::line(&diverging_color(w[0].rudder_deg / span), 2.0),
+                Style::line(&rudder_color(w[0].rudder_deg), 2.0),
             );
         }
         f.dot(s.start.x_east_m, s.start.y_north_m, 2.5, "#000");
     }
-    // Ships: course line, domain at t = 0 and at the own ship's closest approach, time marks.
+    // Ships: course line, domain at t = 0, and at each time mark both ships joined by a thin
+    // line (where each is at the same instant), the time written once beside the own ship;
+    // each ship's name at its start. Labels that would overlap one placed before are left out.
     let marks = 6;
     for (j, sh) in scenario.ships.iter().enumerate() {
         let (x0, y0) = ship_pos(sh, 0.0);
         let (x1, y1) = ship_pos(sh, end_t);
         f.polyline(&[(x0, y0), (x1, y1)], Style::line("#8c564b", 1.0));
+        let name = if sh.name.is_empty() {
+            format!("ship {j}")
+        } else {
+            sh.name.clone()
+        };
+        f.label(x0, y0, &name, "#8c564b");
         for m in 0..=marks {
             let t = end_t * m as f64 / marks as f64;
             let (x, y) = ship_pos(sh, t);
             f.dot(x, y, 2.0, "#8c564b");
-            f.text(
-                x,
-                y,
-                &format!(
-                    "{}: {:.0} s",
-                    if sh.name.is_empty() {
-                        format!("ship {j}")
-                    } else {
-                        sh.name.clone()
-                    },
-                    t
-                ),
-                "#8c564b",
-            );
             // The own ship at the same time.
             if let Some(p) = plan
                 .steps
@@ -149,8 +158,15 @@ pub fn plot_svg(plan: &Plan, scenario: &Scenario, radius_m: f64, domain_m: f64) 
                 .flat_map(|s| s.track.iter())
                 .find(|p| p.t_s >= t)
             {
+                f.polyline(
+                    &[(p.x_east_m, p.y_north_m), (x, y)],
+                    Style::dashed("#bbb", 0.6),
+                );
                 f.dot(p.x_east_m, p.y_north_m, 2.0, "#1f77b4");
-                f.text(p.x_east_m, p.y_north_m, &format!("{t:.0} s"), "#1f77b4");
+                if j == 0 {
+                    f.label(p.x_east_m, p.y_north_m, &format!("{t:.0} s"), "#1f77b4");
+                }
+                f.label(x, y, &format!("{t:.0} s"), "#8c564b");
             }
         }
         f.circle(x0, y0, sh.domain_radius_m, Style::dashed("#8c564b", 0.8));
@@ -167,10 +183,11 @@ pub fn plot_svg(plan: &Plan, scenario: &Scenario, radius_m: f64, domain_m: f64) 
         d.arrival_tolerance_m,
         Style::line("#2ca02c", 1.5),
     );
-    f.text(d.x_east_m, d.y_north_m, "destination", "#2ca02c");
-    f.legend(&diverging_color(-1.0), "track, port rudder");
-    f.legend(&diverging_color(1.0), "track, starboard rudder");
+    f.label(d.x_east_m, d.y_north_m, "destination", "#2ca02c");
+    f.legend(&rudder_color(-RUDDER_SPAN_DEG), "track, port rudder");
+    f.legend(&rudder_color(RUDDER_SPAN_DEG), "track, starboard rudder");
+    f.legend(&rudder_color(0.0), "track, rudder amidships");
     f.legend("#999", "obstacle (dashed: clearance)");
-    f.legend("#8c564b", "moving ship, time marks");
+    f.legend("#8c564b", "moving ship, time marks (grey: same instant)");
     f.to_svg()
 }

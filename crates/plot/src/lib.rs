@@ -69,6 +69,22 @@ pub struct Figure {
     x_label: String,
     y_label: String,
     legend: Vec<(String, String)>,
+    /// The boxes of the labels placed by [`Figure::label`] (pixels: left, top, right, bottom).
+    label_boxes: Vec<[f64; 4]>,
+}
+
+/// The font size of every text (px).
+pub const FONT_PX: f64 = 11.0;
+
+/// The width a text is taken to need (px): 0.6 em a character, above the average advance of a
+/// sans-serif face (Helvetica's and DejaVu Sans's lower case average about 0.5–0.55 em), so a
+/// box is never narrower than the text drawn.
+pub fn text_width_px(text: &str) -> f64 {
+    0.6 * FONT_PX * text.chars().count() as f64
+}
+
+fn overlaps(a: &[f64; 4], b: &[f64; 4]) -> bool {
+    a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3]
 }
 
 fn nice_step(span: f64, target_ticks: f64) -> f64 {
@@ -137,6 +153,7 @@ impl Figure {
             x_label: String::new(),
             y_label: String::new(),
             legend: Vec::new(),
+            label_boxes: Vec::new(),
         };
         f.fix_ranges();
         f
@@ -252,6 +269,46 @@ impl Figure {
         self
     }
 
+    /// A label beside the point (`x`, `y`) that overlaps no label placed before: tried to the
+    /// upper right, lower right, upper left and lower left of the point, inside the plot area;
+    /// left out (false) where every place is taken. Written with `class="label"`.
+    pub fn label(&mut self, x: f64, y: f64, text: &str, color: &str) -> bool {
+        let (px, py) = (self.px(x), self.py(y));
+        let (w, h) = (text_width_px(text), FONT_PX);
+        let (l, r) = (self.margin, self.width - self.margin);
+        let (t, b) = (self.margin, self.height - self.margin);
+        for (dx, dy) in [
+            (4.0, -4.0),
+            (4.0, 4.0 + h),
+            (-4.0 - w, -4.0),
+            (-4.0 - w, 4.0 + h),
+        ] {
+            // (dx, dy): the text's baseline start from the point; its box above the baseline.
+            let bx = [px + dx, py + dy - h, px + dx + w, py + dy + 2.0];
+            if bx[0] < l || bx[2] > r || bx[1] < t || bx[3] > b {
+                continue;
+            }
+            if self.label_boxes.iter().any(|o| overlaps(o, &bx)) {
+                continue;
+            }
+            self.label_boxes.push(bx);
+            let _ = writeln!(
+                self.body,
+                "<text class=\"label\" x=\"{:.2}\" y=\"{:.2}\" font-size=\"{FONT_PX}\" fill=\"{color}\" font-family=\"sans-serif\">{}</text>",
+                px + dx,
+                py + dy,
+                esc(text)
+            );
+            return true;
+        }
+        false
+    }
+
+    /// The boxes of the labels placed so far (pixels: left, top, right, bottom).
+    pub fn label_boxes(&self) -> &[[f64; 4]] {
+        &self.label_boxes
+    }
+
     /// An entry of the legend.
     pub fn legend(&mut self, color: &str, label: &str) -> &mut Self {
         self.legend.push((color.to_string(), label.to_string()));
@@ -321,6 +378,16 @@ pub fn padded_extent(xs: &[f64], ys: &[f64], pad: f64) -> ((f64, f64), (f64, f64
         (lo - pad, hi + pad)
     };
     (range(xs), range(ys))
+}
+
+/// [`diverging_color`] of a signed value with a dead band and a floor: grey where
+/// |`v`| < `zero_below`, else the colour of the sign at no less than `at_least` of the full
+/// colour (so a small value is still seen as its sign), full at |`v`| = 1.
+pub fn signed_color(v: f64, zero_below: f64, at_least: f64) -> String {
+    if v.abs() < zero_below {
+        return diverging_color(0.0);
+    }
+    diverging_color(v.abs().clamp(at_least, 1.0) * v.signum())
 }
 
 /// A colour from blue (−1) through grey (0) to red (+1), for values such as rudder angles.

@@ -10,7 +10,7 @@
 use cgtc_mmg::TrackPoint;
 use cgtc_planner::geojson::{feature, round, GeoWriter};
 use cgtc_planner::{PlanError, Scenario};
-use cgtc_plot::{diverging_color, padded_extent, Figure, Style};
+use cgtc_plot::{padded_extent, signed_color, Figure, Style};
 use serde_json::{json, Value};
 
 use crate::events::Event;
@@ -18,6 +18,12 @@ use crate::run::Run;
 
 /// The rudder angle at which the track's colour saturates (deg), as in the plans' plots.
 const RUDDER_SPAN_DEG: f64 = 35.0;
+
+/// The track's colour for a rudder angle, as the plans' plots draw it: grey below 0.5°, else
+/// the side's colour at no less than 40 %.
+fn rudder_color(rudder_deg: f64) -> String {
+    signed_color(rudder_deg / RUDDER_SPAN_DEG, 0.5 / RUDDER_SPAN_DEG, 0.4)
+}
 
 /// The track sample at time `t_s` (the last at or before it).
 fn at(track: &[TrackPoint], t_s: f64) -> Option<&TrackPoint> {
@@ -105,7 +111,7 @@ pub fn run_svg(scenario: &Scenario, run: &Run) -> String {
             );
             f.dot(s.x_east_m, s.y_north_m, 2.5, "#8c564b");
             f.dot(o.x_east_m, o.y_north_m, 2.5, "#000");
-            f.text(
+            f.label(
                 s.x_east_m,
                 s.y_north_m,
                 &format!(
@@ -121,12 +127,12 @@ pub fn run_svg(scenario: &Scenario, run: &Run) -> String {
     // The own track in runs of one colour (one polyline each, not one per step).
     let mut k = 0;
     while k + 1 < run.own.len() {
-        let color = diverging_color(run.own[k].rudder_deg / RUDDER_SPAN_DEG);
+        let color = rudder_color(run.own[k].rudder_deg);
         let mut pts = vec![(run.own[k].x_east_m, run.own[k].y_north_m)];
         while k + 1 < run.own.len() {
             k += 1;
             pts.push((run.own[k].x_east_m, run.own[k].y_north_m));
-            if diverging_color(run.own[k].rudder_deg / RUDDER_SPAN_DEG) != color {
+            if rudder_color(run.own[k].rudder_deg) != color {
                 break;
             }
         }
@@ -152,17 +158,21 @@ pub fn run_svg(scenario: &Scenario, run: &Run) -> String {
             Event::ReplanFailedKept { .. } => {}
         }
     }
-    f.legend(&diverging_color(-1.0), "own ship as sailed, port rudder")
-        .legend(
-            &diverging_color(1.0),
-            "own ship as sailed, starboard rudder",
-        )
-        .legend(
-            "#8c564b",
-            "other ships as sailed; domain at the least distance",
-        )
-        .legend("#ff7f0e", "a new plan takes over")
-        .legend("#d62728", "emergency manoeuvre");
+    f.legend(
+        &rudder_color(-RUDDER_SPAN_DEG),
+        "own ship as sailed, port rudder",
+    )
+    .legend(
+        &rudder_color(RUDDER_SPAN_DEG),
+        "own ship as sailed, starboard rudder",
+    )
+    .legend(&rudder_color(0.0), "own ship as sailed, rudder amidships")
+    .legend(
+        "#8c564b",
+        "other ships as sailed; domain at the least distance",
+    )
+    .legend("#ff7f0e", "a new plan takes over")
+    .legend("#d62728", "emergency manoeuvre");
     f.to_svg()
 }
 

@@ -3,3 +3,4 @@
 //! `the_committed_experiments_report_is_fresh`; here, the outputs' layout and writing.
 
 mod output;
+mod plot;

@@ -190,7 +190,7 @@ fn seeded_runs_over_behaviours_noise_and_current_never_error_and_repeat_byte_for
     let speed = cgtc_mmg::Vessel::bundled("paper-usv")
         .expect("vessel")
         .service_speed_mps;
-    let (mut reached, mut entered, mut too_close, mut replans) = (0, 0, 0, 0);
+    let (mut reached, mut entered, mut too_close, mut replans, mut no_start) = (0, 0, 0, 0, 0);
     for k in 0..runs {
         // Behaviour 0 straight, 1 a surprise, 2 rule-following; noise of the other ships'
         // observations 0, 10 m and 1°, 30 m and 3°; own fixes 0, 5, 10 m; current none, 0.5
@@ -227,14 +227,23 @@ fn seeded_runs_over_behaviours_noise_and_current_never_error_and_repeat_byte_for
                 "run {k}"
             );
         }
-        assert!(a.end_t_s > 0.0);
+        // A run either sails or ends at once with no plan at the start (a field the surprise,
+        // the current or the noise leaves no way through from the start), and says so.
+        if a.end_t_s == 0.0 {
+            assert!(
+                a.reason.starts_with("no plan at the start"),
+                "run {k}: {}",
+                a.reason
+            );
+            no_start += 1;
+        }
         reached += usize::from(a.reached);
         entered += usize::from(!a.domain_violations.is_empty());
         too_close += usize::from(!a.clearance_violations.is_empty());
         replans += a.events.len();
     }
     eprintln!(
-        "{runs} runs: {reached} reached, {entered} with a domain entered, {too_close} with a clearance not kept, {replans} events"
+        "{runs} runs: {reached} reached, {no_start} with no plan at the start, {entered} with a domain entered, {too_close} with a clearance not kept, {replans} events"
     );
 }
 
