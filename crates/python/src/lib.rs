@@ -548,7 +548,7 @@ fn closed_loop(
     library: Option<&Library>,
     origin: &str,
     timing: bool,
-) -> PyResult<(String, String, String)> {
+) -> PyResult<(String, String, String, String, String)> {
     let scenario = Scenario::from_json(scenario_json, origin).map_err(plan_err)?;
     let library = library.map(|l| (*l.inner).clone());
     let origin = origin.to_string();
@@ -564,10 +564,13 @@ fn closed_loop(
     let colregs = cgtc_sim::colregs_json(&scenario, &run);
     let summary = serde_json::to_string_pretty(&cgtc_sim::summary_json(&run, colregs))
         .map_err(|e| bad("io", e.to_string(), None))?;
+    let geojson = cgtc_sim::run_geojson(&scenario, &run).map_err(plan_err)?;
     Ok((
         summary,
         cgtc_sim::events_jsonl(&run),
         cgtc_sim::tracks_csv(&run),
+        cgtc_sim::run_svg(&scenario, &run),
+        geojson.to_string(),
     ))
 }
 

@@ -424,17 +424,20 @@ def closed_loop(
     model while the other ships keep or alter course (their ``behaviour``), sensed with the
     errors of ``settings.simulation.sensing`` seeded by ``seed``, replanned when the world is
     not as predicted. Returns a dict: ``summary`` (summary.json's content), ``events`` (a list
-    of dicts, events.jsonl's lines) and ``tracks_csv`` (tracks.csv's text). ``timing=False``
+    of dicts, events.jsonl's lines), ``tracks_csv`` (tracks.csv's text), ``plot_svg``
+    (plot.svg's text) and ``geojson`` (plan.geojson's content: the executed tracks). ``timing=False``
     writes 0 for the planning times, for byte-identical results. (Named so because
     :func:`simulate` is the ship model's free run.) The GIL is released while it runs.
     """
     native_lib = library._native if library is not None else None
     text, origin = _scenario_text(scenario)
-    summary, events, tracks = _cgtc.closed_loop(text, seed, native_lib, origin, timing)
+    summary, events, tracks, svg, geojson = _cgtc.closed_loop(text, seed, native_lib, origin, timing)
     return {
         "summary": json.loads(summary),
         "events": [json.loads(line) for line in events.splitlines() if line],
         "tracks_csv": tracks,
+        "plot_svg": svg,
+        "geojson": json.loads(geojson),
     }
 
 
