@@ -114,25 +114,37 @@ impl<'a> GeoWriter<'a> {
 
     /// The scenario's fixed features: every obstacle, the destination and its arrival circle.
     pub fn scenario_features(&self) -> Result<Vec<Value>, PlanError> {
-        let scenario = self.scenario;
+        let mut features = self.obstacle_features()?;
+        features.extend(self.destination_features()?);
+        Ok(features)
+    }
+
+    /// Every obstacle as a polygon, with its name, radius and the clearance.
+    pub fn obstacle_features(&self) -> Result<Vec<Value>, PlanError> {
+        let clearance = self.scenario.settings.clearance_m;
         let mut features = Vec::new();
-        let clearance = scenario.settings.clearance_m;
-        for (i, ob) in scenario.obstacles.iter().enumerate() {
+        for (i, ob) in self.scenario.obstacles.iter().enumerate() {
             features.push(feature(
                 self.circle(ob.x_east_m, ob.y_north_m, ob.radius_m)?,
                 json!({"kind": "obstacle", "index": i, "name": ob.name, "radius_m": ob.radius_m, "clearance_m": clearance}),
             ));
         }
-        let d = &scenario.destination;
-        features.push(feature(
-            json!({"type": "Point", "coordinates": self.position(d.x_east_m, d.y_north_m)?}),
-            json!({"kind": "destination", "arrival_tolerance_m": d.arrival_tolerance_m}),
-        ));
-        features.push(feature(
-            self.circle(d.x_east_m, d.y_north_m, d.arrival_tolerance_m)?,
-            json!({"kind": "arrival_circle", "radius_m": d.arrival_tolerance_m}),
-        ));
         Ok(features)
+    }
+
+    /// The destination as a point and its arrival circle.
+    pub fn destination_features(&self) -> Result<Vec<Value>, PlanError> {
+        let d = &self.scenario.destination;
+        Ok(vec![
+            feature(
+                json!({"type": "Point", "coordinates": self.position(d.x_east_m, d.y_north_m)?}),
+                json!({"kind": "destination", "arrival_tolerance_m": d.arrival_tolerance_m}),
+            ),
+            feature(
+                self.circle(d.x_east_m, d.y_north_m, d.arrival_tolerance_m)?,
+                json!({"kind": "arrival_circle", "radius_m": d.arrival_tolerance_m}),
+            ),
+        ])
     }
 
     /// The FeatureCollection of `features`, refused where they cross the antimeridian; in the
@@ -220,13 +232,7 @@ pub fn plan_geojson(plan: &Plan, scenario: &Scenario, domain_m: f64) -> Result<V
             }),
         ));
     }
-    let clearance = scenario.settings.clearance_m;
-    for (i, ob) in scenario.obstacles.iter().enumerate() {
-        features.push(feature(
-            w.circle(ob.x_east_m, ob.y_north_m, ob.radius_m)?,
-            json!({"kind": "obstacle", "index": i, "name": ob.name, "radius_m": ob.radius_m, "clearance_m": clearance}),
-        ));
-    }
+    features.extend(w.obstacle_features()?);
     let end_t = plan.summary.time_s.max(0.0);
     for (j, sh) in scenario.ships.iter().enumerate() {
         let (x0, y0) = ship_at(sh, 0.0);
@@ -262,14 +268,6 @@ pub fn plan_geojson(plan: &Plan, scenario: &Scenario, domain_m: f64) -> Result<V
         w.circle(o.x_east_m, o.y_north_m, domain_m)?,
         json!({"kind": "own_domain", "t_s": 0.0, "radius_m": domain_m}),
     ));
-    let d = &scenario.destination;
-    features.push(feature(
-        json!({"type": "Point", "coordinates": w.position(d.x_east_m, d.y_north_m)?}),
-        json!({"kind": "destination", "arrival_tolerance_m": d.arrival_tolerance_m}),
-    ));
-    features.push(feature(
-        w.circle(d.x_east_m, d.y_north_m, d.arrival_tolerance_m)?,
-        json!({"kind": "arrival_circle", "radius_m": d.arrival_tolerance_m}),
-    ));
+    features.extend(w.destination_features()?);
     w.collection(features)
 }

@@ -622,7 +622,7 @@ fn simulate_inner(
 }
 
 /// The distance from `c` to the segment `a`–`b` (m).
-fn segment_distance(a: &Point2<f64>, b: &Point2<f64>, c: &Point2<f64>) -> f64 {
+pub(crate) fn segment_distance(a: &Point2<f64>, b: &Point2<f64>, c: &Point2<f64>) -> f64 {
     let ab = b - a;
     let l2 = ab.norm_squared();
     let f = if l2 > 0.0 {

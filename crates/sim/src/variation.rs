@@ -7,6 +7,7 @@ use cgtc_mmg::frame::{deg_to_rad, heading_unit, wrap_180_deg};
 use cgtc_world::{Behaviour, Current, MovingShip, Scenario};
 use nalgebra::{Point2, Vector2};
 
+use crate::run::segment_distance;
 use crate::sense::Rng;
 
 /// `scenario` in a uniform current of `speed_mps` setting toward a direction uniform in
@@ -57,8 +58,8 @@ pub fn with_planners(scenario: &Scenario, own_speed_mps: f64) -> Scenario {
         let nearest_along = (0..=400)
             .map(|k| 100.0 * k as f64)
             .min_by(|x, y| {
-                let dx = segment_distance(&(p + u * *x), &a, &b);
-                let dy = segment_distance(&(p + u * *y), &a, &b);
+                let dx = segment_distance(&a, &b, &(p + u * *x));
+                let dy = segment_distance(&a, &b, &(p + u * *y));
                 dx.total_cmp(&dy)
             })
             .unwrap_or(0.0);
@@ -73,17 +74,6 @@ pub fn with_planners(scenario: &Scenario, own_speed_mps: f64) -> Scenario {
         };
     }
     s
-}
-
-fn segment_distance(c: &Point2<f64>, a: &Point2<f64>, b: &Point2<f64>) -> f64 {
-    let ab = b - a;
-    let l2 = ab.norm_squared();
-    let f = if l2 > 0.0 {
-        ((c - a).dot(&ab) / l2).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    (a + ab * f - c).norm()
 }
 
 /// The crowded sea's route: the own ship from the origin heading north to 24 km north.
