@@ -10,7 +10,7 @@ use cgtc_cells::CellLibrary;
 use cgtc_mmg::frame::{deg_to_rad, rad_to_deg, wrap_360_deg};
 use cgtc_mmg::{Ship, ShipState, Simulator, TrackPoint, Vessel};
 use cgtc_planner::{plan_with, PlanContext, PlannerKind, Scenario, Status};
-use cgtc_world::{closest_approach, World};
+use cgtc_world::{closest_approach, segment_point_distance, World};
 use nalgebra::{Point2, Vector2};
 use serde::Serialize;
 
@@ -486,7 +486,7 @@ fn simulate_inner(
         }
         if !own.arrived {
             for (k, (c, r)) in obstacles.iter().enumerate() {
-                let d = segment_distance(&point_of(&before), &own.point(), c) - r;
+                let d = segment_point_distance(&point_of(&before), &own.point(), c).0 - r;
                 run.min_clearance_per_obstacle_m[k] = run.min_clearance_per_obstacle_m[k].min(d);
             }
             if let Some(p) = own.in_force.planned_at(t_next) {
@@ -619,18 +619,6 @@ fn simulate_inner(
     run.events = events;
     run.plan_times_us = plan_times_us;
     Ok(run)
-}
-
-/// The distance from `c` to the segment `a`–`b` (m).
-pub(crate) fn segment_distance(a: &Point2<f64>, b: &Point2<f64>, c: &Point2<f64>) -> f64 {
-    let ab = b - a;
-    let l2 = ab.norm_squared();
-    let f = if l2 > 0.0 {
-        ((c - a).dot(&ab) / l2).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    (a + ab * f - c).norm()
 }
 
 fn point_of(s: &ShipState) -> Point2<f64> {

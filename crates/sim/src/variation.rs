@@ -4,10 +4,9 @@
 //! own ship's route (the benchmarks' table over 1–20 ships).
 
 use cgtc_mmg::frame::{deg_to_rad, heading_unit, wrap_180_deg};
-use cgtc_world::{Behaviour, Current, MovingShip, Scenario};
+use cgtc_world::{segment_point_distance, Behaviour, Current, MovingShip, Scenario};
 use nalgebra::{Point2, Vector2};
 
-use crate::run::segment_distance;
 use crate::sense::Rng;
 
 /// `scenario` in a uniform current of `speed_mps` setting toward a direction uniform in
@@ -58,8 +57,8 @@ pub fn with_planners(scenario: &Scenario, own_speed_mps: f64) -> Scenario {
         let nearest_along = (0..=400)
             .map(|k| 100.0 * k as f64)
             .min_by(|x, y| {
-                let dx = segment_distance(&a, &b, &(p + u * *x));
-                let dy = segment_distance(&a, &b, &(p + u * *y));
+                let dx = segment_point_distance(&a, &b, &(p + u * *x)).0;
+                let dy = segment_point_distance(&a, &b, &(p + u * *y)).0;
                 dx.total_cmp(&dy)
             })
             .unwrap_or(0.0);
