@@ -54,23 +54,35 @@ fn the_three_ships_plot_has_no_two_labels_overlapping_and_names_every_ship() {
     }
     assert!(ls.iter().any(|(_, _, t)| t == "destination"));
     assert!(ls.iter().filter(|(_, _, t)| t.ends_with(" s")).count() >= 6);
-    // The track's rudder colours are those the legend promises: the legend's port and
-    // starboard colours are drawn on the track.
-    let port = cgtc_experiments::rudder_color(-35.0);
-    let stbd = cgtc_experiments::rudder_color(35.0);
-    let turns: Vec<f64> = plan.steps.iter().map(|st| st.rudder_deg).collect();
-    assert!(
-        turns.iter().any(|d| *d <= -0.5 || *d >= 0.5),
-        "the plan turns"
-    );
-    let drawn = |c: &str| svg.contains(&format!("stroke=\"{c}\""));
-    let any_color = |pred: &dyn Fn(f64) -> bool| {
-        plan.steps
-            .iter()
-            .flat_map(|st| st.track.iter())
-            .filter(|p| pred(p.rudder_deg))
-            .any(|p| drawn(&cgtc_experiments::rudder_color(p.rudder_deg)))
-    };
-    assert!(any_color(&|d| d >= 0.5) || any_color(&|d| d <= -0.5));
-    assert!(svg.contains(&port) && svg.contains(&stbd), "legend colours");
+    // The track's rudder colours are those the legend promises: every sample sailed with the
+    // rudder at 0.5° or more is drawn in its side's colour (not the amidships grey), and the
+    // plan has such samples.
+    let grey = cgtc_experiments::rudder_color(0.0);
+    let turning: Vec<f64> = plan
+        .steps
+        .iter()
+        .flat_map(|st| st.track.iter())
+        .map(|p| p.rudder_deg)
+        .filter(|d| d.abs() >= 0.5)
+        .collect();
+    assert!(!turning.is_empty(), "the plan turns");
+    for d in turning {
+        let c = cgtc_experiments::rudder_color(d);
+        assert_ne!(c, grey, "{d}°");
+        // The side's hue: blue above red to port (the legend's port colour), red above blue
+        // to starboard.
+        let hex = |c: &str| -> Option<(u8, u8)> {
+            let h = c.strip_prefix('#')?;
+            Some((
+                u8::from_str_radix(h.get(0..2)?, 16).ok()?,
+                u8::from_str_radix(h.get(4..6)?, 16).ok()?,
+            ))
+        };
+        let (r, b) = hex(&c).expect("a #rrggbb colour");
+        assert!(if d < 0.0 { b > r } else { r > b }, "{d}°: {c}");
+        assert!(
+            svg.contains(&format!("stroke=\"{c}\"")),
+            "{d}° not drawn in {c}"
+        );
+    }
 }
