@@ -446,18 +446,21 @@ fn simulate_inner(
                     run.min_distance_t_s[j] = t_d;
                 }
             }
+            // A planning ship's heading and rudder from its model; a kinematic ship heads on
+            // its course, rudder amidships.
+            let (heading_deg, rudder_deg) = match agents.iter().find(|(a, _, _)| *a == j) {
+                Some((_, p, _)) => (
+                    wrap_360_deg(rad_to_deg(p.state.heading_rad)),
+                    rad_to_deg(p.state.rudder_rad),
+                ),
+                None => (s.course_deg, 0.0),
+            };
             run.ships[j].push(TrackPoint::new(
                 t_next,
                 s.position.x,
                 s.position.y,
-                match agents.iter().find(|(a, _, _)| *a == j) {
-                    Some((_, p, _)) => wrap_360_deg(rad_to_deg(p.state.heading_rad)),
-                    None => s.course_deg,
-                },
-                match agents.iter().find(|(a, _, _)| *a == j) {
-                    Some((_, p, _)) => rad_to_deg(p.state.rudder_rad),
-                    None => 0.0,
-                },
+                heading_deg,
+                rudder_deg,
             ));
         }
         // The planning ships' least distances to the own ship and to every other ship.
