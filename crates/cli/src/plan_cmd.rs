@@ -18,7 +18,8 @@ pub struct PlanArgs {
     /// A cell library file (default: the scenario's, else the embedded default).
     #[arg(long)]
     pub library: Option<PathBuf>,
-    /// Write plan.json, trajectory.csv, plot.svg and plan.geojson into this folder.
+    /// Write plan.json, trajectory.csv, plot.svg, plan.geojson and replay.html (the plan played
+    /// back in time, one self-contained page) into this folder.
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Write the plan as GeoJSON to this file (WGS84 when the scenario has an origin).
@@ -112,6 +113,11 @@ pub fn run(args: PlanArgs) -> Result<ExitCode> {
         write(dir, "plan.json", &text)?;
         write(dir, "trajectory.csv", &trajectory_csv(&plan))?;
         write(dir, "plot.svg", &plot_svg(&plan, &scenario, radius, domain))?;
+        write(
+            dir,
+            "replay.html",
+            &cgtc_planner::replay::plan_replay_html(&plan, &scenario, domain),
+        )?;
     }
     if args.out.is_some() || args.geojson.is_some() {
         let geo = serde_json::to_string(&cgtc_planner::plan_geojson(&plan, &scenario, domain)?)?;

@@ -20,8 +20,8 @@ pub struct SimulateArgs {
     /// A cell library file (default: the scenario's, else the embedded default).
     #[arg(long)]
     pub library: Option<PathBuf>,
-    /// Write tracks.csv, events.jsonl, summary.json, plot.svg and plan.geojson (the executed
-    /// tracks) into this folder.
+    /// Write tracks.csv, events.jsonl, summary.json, plot.svg, plan.geojson (the executed
+    /// tracks) and replay.html (the run played back in time) into this folder.
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Print summary.json to stdout instead of a line.
@@ -63,6 +63,10 @@ pub fn run(args: SimulateArgs) -> Result<ExitCode> {
         crate::write::write_file(&dir.join("events.jsonl"), cgtc_sim::events_jsonl(&run))?;
         crate::write::write_file(&dir.join("summary.json"), &text)?;
         crate::write::write_file(&dir.join("plot.svg"), cgtc_sim::run_svg(&scenario, &run))?;
+        crate::write::write_file(
+            &dir.join("replay.html"),
+            cgtc_sim::run_replay_html(&scenario, &run),
+        )?;
         let geojson = cgtc_sim::run_geojson(&scenario, &run)?;
         crate::write::write_file(&dir.join("plan.geojson"), serde_json::to_string(&geojson)?)?;
     }

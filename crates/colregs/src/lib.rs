@@ -95,7 +95,7 @@ pub use classify::{
 };
 pub use evaluate::{crossing_of_course_line, evaluate, in_action_window, passing_side};
 pub use passage::{judge_passage, projected_approach_m, Duty, DutyCheck, PassageReport};
-pub use report::{EncounterKind, EncounterReport, Passed, Role, Violation};
+pub use report::{EncounterKind, EncounterReport, Moment, Passed, Role, Violation};
 
 /// A rudder angle at least this is a helm order (deg); below it the helm is amidships.
 pub const RUDDER_ORDER_DEG: f64 = 0.5;

@@ -190,3 +190,98 @@ pub struct EncounterReport {
     /// The rules broken.
     pub violations: Vec<Violation>,
 }
+
+impl EncounterKind {
+    /// The kind in a seaman's words, with the own ship's duty.
+    pub fn describe(self) -> &'static str {
+        match self {
+            EncounterKind::NoRisk => "no risk of collision",
+            EncounterKind::HeadOn => "head-on (rule 14: both alter to starboard)",
+            EncounterKind::CrossingGiveWay => "crossing from starboard (rule 15: give way)",
+            EncounterKind::CrossingStandOn => "crossing from port (rule 17: stand on)",
+            EncounterKind::Overtaking => "overtaking (rule 13: keep out of the way)",
+            EncounterKind::Overtaken => "being overtaken (rule 17: stand on)",
+            EncounterKind::Ambiguous => "risk in no sector (keep out of the way)",
+        }
+    }
+}
+
+impl Passed {
+    /// How the ships passed, in words.
+    pub fn describe(self) -> &'static str {
+        match self {
+            Passed::Port => "passed on the own port side",
+            Passed::Starboard => "passed on the own starboard side",
+            Passed::Ahead => "crossed ahead of the other ship",
+            Passed::Astern => "passed astern of the other ship",
+        }
+    }
+}
+
+/// One moment of an encounter's story ([`EncounterReport::timeline`]).
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub struct Moment {
+    /// When (s).
+    pub t_s: f64,
+    /// `"colregs"` (the encounter seen), `"action"` (the own ship's first action), `"cpa"` (the
+    /// closest approach on the track) or `"colregs-violation"` (a rule broken).
+    pub kind: &'static str,
+    /// What happened, in words.
+    pub text: String,
+}
+
+impl EncounterReport {
+    /// The encounter's story in time order, for a replay: the encounter as classified at t = 0,
+    /// the own ship's first action, the closest approach on the track (at `cpa_t_s`, which the
+    /// caller finds on its tracks: the report holds the distance, not its time) and how the ships
+    /// passed, then each rule broken (at the closest approach, when the judgement is made).
+    pub fn timeline(&self, name: &str, cpa_t_s: f64) -> Vec<Moment> {
+        let mut out = vec![Moment {
+            t_s: 0.0,
+            kind: "colregs",
+            text: format!(
+                "{name}: {}; on the courses at t = 0, closest {:.0} m at {:.0} s",
+                self.kind.describe(),
+                self.initial_dcpa_m,
+                self.initial_tcpa_s
+            ),
+        }];
+        if let (Some(t), Some(deg)) = (self.first_action_t_s, self.first_action_deg) {
+            out.push(Moment {
+                t_s: t,
+                kind: "action",
+                text: format!(
+                    "{name}: the own ship's first action, {:.0}° to {}",
+                    deg.abs(),
+                    if deg >= 0.0 { "starboard" } else { "port" }
+                ),
+            });
+        }
+        let passed = self
+            .passed
+            .map_or(String::new(), |p| format!(", {}", p.describe()));
+        out.push(Moment {
+            t_s: cpa_t_s,
+            kind: "cpa",
+            text: format!(
+                "{name}: closest approach {:.0} m{passed}; {}",
+                self.min_distance_m,
+                if self.compliant {
+                    "no rule broken"
+                } else {
+                    "rules broken:"
+                }
+            ),
+        });
+        for v in &self.violations {
+            out.push(Moment {
+                t_s: cpa_t_s,
+                kind: "colregs-violation",
+                text: format!("{name}: {v}"),
+            });
+        }
+        out.sort_by(|a, b| a.t_s.total_cmp(&b.t_s));
+        out
+    }
+}

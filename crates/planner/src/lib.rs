@@ -22,7 +22,7 @@
 //! re-simulation that uses only the ship model and the scenario.
 //!
 //! The crate's API is what this page lists: the modules are private and their public items
-//! re-exported here, except three toolkits a user reaches into, each a public module whose doc
+//! re-exported here, except the output formats a front end writes ([`geojson`], [`replay`]) and three toolkits a user reaches into, each a public module whose doc
 //! says why: [`colregs`] (`cgtc-colregs`, the rules' classifier and judge), [`bounds`]
 //! (independent lower bounds of a path's length) and [`audit`](mod@audit) (the re-simulation and
 //! its tolerances). The scenario types are `cgtc-world`'s, re-exported here so that a planner's
@@ -31,7 +31,8 @@
 //!
 //! Dependencies: `cgtc-mmg`, `cgtc-cells`, `cgtc-fit` (root finding), `cgtc-world` (scenarios,
 //! exact checks, bounds), `cgtc-colregs` (the judge), `nalgebra` (geometry), `serde` + `ron`,
-//! `serde_json` (plan.json, written here so that every front end writes the same bytes).
+//! `serde_json` (plan.json, written here so that every front end writes the same bytes),
+//! `cgtc-plot` (dependency-free: the page of [`replay`], `replay.html`).
 #![deny(missing_docs)]
 
 mod attempt;
@@ -45,6 +46,7 @@ mod grid;
 mod method;
 mod output;
 mod plan;
+pub mod replay;
 mod search;
 mod stats;
 mod step_rule;

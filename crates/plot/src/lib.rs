@@ -6,9 +6,15 @@
 //! `plotters` because every figure here is simple, deterministic text output is wanted (figures
 //! are committed and compared), and `plotters`' SVG backend pulls in font handling for text.
 //! It knows nothing of ships.
+//!
+//! [`replay`] writes the other view of a run, `replay.html`: one self-contained page with a time
+//! slider that moves every body to the same instant (its script and style are files of this
+//! crate, `src/replay/`, inlined into the page).
 #![deny(missing_docs)]
 
 use std::fmt::Write as _;
+
+pub mod replay;
 
 /// A colour and width for lines.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -350,6 +350,10 @@ impl PlanResult {
             .map_err(plan_err)?;
         serde_json::to_string(&doc).map_err(|e| bad("plan", e.to_string(), None))
     }
+    /// replay.html's text: the plan played back in time, one self-contained page.
+    fn replay_html(&self) -> String {
+        cgtc_planner::replay::plan_replay_html(&self.plan, &self.scenario, self.domain_m)
+    }
     /// The resolved (metric) scenario the plan is for, as JSON.
     fn scenario_json(&self) -> String {
         self.scenario.to_json()
@@ -537,8 +541,9 @@ fn bundled_vessels() -> Vec<String> {
         .collect()
 }
 
-/// The closed loop (`cgtc-sim`): summary.json, events.jsonl and tracks.csv, as `cgtc simulate
-/// --no-timing` writes them when `timing` is false.
+/// The closed loop (`cgtc-sim`): summary.json, events.jsonl, tracks.csv, plot.svg,
+/// plan.geojson and replay.html, as `cgtc simulate --no-timing` writes them when `timing` is
+/// false.
 #[pyfunction]
 #[pyo3(signature = (scenario_json, seed=0, library=None, origin="<dict>", timing=true))]
 fn closed_loop(
@@ -548,7 +553,7 @@ fn closed_loop(
     library: Option<&Library>,
     origin: &str,
     timing: bool,
-) -> PyResult<(String, String, String, String, String)> {
+) -> PyResult<(String, String, String, String, String, String)> {
     let scenario = Scenario::from_json(scenario_json, origin).map_err(plan_err)?;
     let library = library.map(|l| (*l.inner).clone());
     let origin = origin.to_string();
@@ -571,6 +576,7 @@ fn closed_loop(
         cgtc_sim::tracks_csv(&run),
         cgtc_sim::run_svg(&scenario, &run),
         geojson.to_string(),
+        cgtc_sim::run_replay_html(&scenario, &run),
     ))
 }
 

@@ -23,6 +23,7 @@ def test_the_closed_loop_gives_the_clis_files(cli, repo, tmp_path):
         assert run["events"] == [json.loads(line) for line in lines]
         assert run["plot_svg"] == (out / "plot.svg").read_text()
         assert run["geojson"] == json.loads((out / "plan.geojson").read_text())
+        assert run["replay_html"] == (out / "replay.html").read_text()
     # The surprise: replanned on the prediction, and clear of the domain; three-ships: the
     # first plan sailed, judged by both of cgtc's judges.
     s = cgtc.closed_loop(repo / "scenarios" / "closed-loop" / "surprise-turn.ron", timing=False)

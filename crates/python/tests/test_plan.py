@@ -35,6 +35,7 @@ def test_a_bundled_scenario_gives_the_clis_plan_byte_for_byte(cli, repo, tmp_pat
     assert p.json(no_timing=True) == (out / "plan.json").read_text()
     assert p.trajectory_csv() == (out / "trajectory.csv").read_text()
     assert p._native.geojson() == (out / "plan.geojson").read_text()
+    assert p.replay_html() == (out / "replay.html").read_text()
     # And from the file path, as the CLI reads it.
     q = cgtc.plan(repo / "scenarios" / f"{name}.ron", planner=planner)
     assert q.json(no_timing=True) == p.json(no_timing=True)

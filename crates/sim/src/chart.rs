@@ -1,5 +1,6 @@
-//! The executed run drawn: `plot.svg` (the tracks as sailed) and `plan.geojson` (the same as
-//! GeoJSON, in WGS84 where the scenario has an origin), for `cgtc simulate --out`.
+//! The executed run drawn: `plot.svg` (the tracks as sailed), `plan.geojson` (the same as
+//! GeoJSON, in WGS84 where the scenario has an origin) and `replay.html` (the run played back
+//! in time, `cgtc-plot`'s replay page), for `cgtc simulate --out`.
 //!
 //! The plot: obstacles with their clearance rings, the destination and its arrival circle, the
 //! own ship's executed track coloured by its rudder (blue to port, red to starboard: the plans'
@@ -9,12 +10,14 @@
 
 use cgtc_mmg::TrackPoint;
 use cgtc_planner::geojson::{feature, round, GeoWriter};
+use cgtc_planner::replay::{replay_discs, replay_samples};
 use cgtc_planner::{PlanError, Scenario};
+use cgtc_plot::replay::{Body, Happening, Mark, Replay, TimedPath};
 use cgtc_plot::{padded_extent, signed_color, Figure, Style};
 use serde_json::{json, Value};
 
 use crate::events::Event;
-use crate::run::Run;
+use crate::run::{judge_executed, Run};
 
 /// The rudder angle at which the track's colour saturates (deg), as in the plans' plots.
 const RUDDER_SPAN_DEG: f64 = 35.0;
@@ -240,4 +243,187 @@ pub fn run_geojson(scenario: &Scenario, run: &Run) -> Result<Value, PlanError> {
     }
     features.extend(w.scenario_features()?);
     w.collection(features)
+}
+
+/// The replay of an executed run (`replay.html` of `cgtc simulate --out`): the own ship on its
+/// executed track (`tracks.csv`'s samples) with its domain, every ship on its executed track
+/// with its domain, each plan in force (dashed) while it was, the cells' ends of each, and as
+/// they happen the replans and emergencies (every planning ship's too), each ship's closest
+/// approach and — where the judges apply (every ship on a straight line) — the COLREGs
+/// judge's story of each encounter, and the arrival.
+pub fn run_replay(scenario: &Scenario, run: &Run) -> Replay {
+    let bodies = std::iter::once(Body {
+        name: "own ship".into(),
+        color: "#1f77b4".into(),
+        own: true,
+        domain_m: run.own_domain_m,
+        track: replay_samples(&run.own),
+    })
+    .chain(run.ships.iter().enumerate().map(|(j, track)| Body {
+        name: ship_name(run, j),
+        color: "#8c564b".into(),
+        own: false,
+        domain_m:
+            (run.domain_sum_per_ship_m.get(j).copied().unwrap_or(0.0) - run.own_domain_m).max(0.0),
+        track: replay_samples(track),
+    }))
+    .collect();
+    let own_at = |t: f64| at(&run.own, t).map(|p| (p.x_east_m, p.y_north_m));
+    let mut events = Vec::new();
+    let mut push = |t_s: f64, kind: &str, text: String, place: Option<(f64, f64)>| {
+        events.push(Happening {
+            t_s,
+            kind: kind.into(),
+            text,
+            at: place,
+        });
+    };
+    let describe = |e: &Event| match e {
+        Event::Replan {
+            t_s,
+            trigger,
+            start_t_s,
+            ..
+        } => (
+            *t_s,
+            "replan",
+            format!(
+                "replan ({}): a new plan from {start_t_s:.0} s",
+                serde_json::to_value(trigger)
+                    .ok()
+                    .and_then(|v| v.as_str().map(str::to_string))
+                    .unwrap_or_default()
+            ),
+        ),
+        Event::ReplanFailedKept { t_s, reason, .. } => (
+            *t_s,
+            "replan-failed",
+            format!("no new plan ({reason}); the plan in force is kept"),
+        ),
+        Event::Emergency { t_s, reason, .. } => (
+            *t_s,
+            "emergency",
+            format!("emergency: rudder hard to starboard ({reason})"),
+        ),
+    };
+    for e in &run.events {
+        let (t, kind, text) = describe(e);
+        push(t, kind, text, own_at(t));
+    }
+    for p in &run.planners {
+        for e in &p.events {
+            let (t, kind, text) = describe(e);
+            let place = run
+                .ships
+                .get(p.ship)
+                .and_then(|tr| at(tr, t))
+                .map(|q| (q.x_east_m, q.y_north_m));
+            push(
+                t,
+                &format!("ship-{kind}"),
+                format!("{}: {text}", p.name),
+                place,
+            );
+        }
+    }
+    match judge_executed(scenario, run) {
+        Some((reports, _)) => {
+            for r in &reports {
+                let t_cpa = run.min_distance_t_s.get(r.ship).copied().unwrap_or(0.0);
+                for m in r.timeline(&ship_name(run, r.ship), t_cpa) {
+                    let place = if m.kind == "colregs" {
+                        None
+                    } else {
+                        own_at(m.t_s)
+                    };
+                    push(m.t_s, m.kind, m.text, place);
+                }
+            }
+        }
+        None => {
+            for (j, d) in run.min_distance_per_ship_m.iter().enumerate() {
+                let t = run.min_distance_t_s.get(j).copied().unwrap_or(0.0);
+                let sum = run.domain_sum_per_ship_m.get(j).copied().unwrap_or(0.0);
+                let inside = run.domain_violations.contains(&j);
+                push(
+                    t,
+                    if inside { "domain-violation" } else { "cpa" },
+                    format!(
+                        "{}: least distance {d:.0} m (the domains' sum {sum:.0} m)",
+                        ship_name(run, j)
+                    ),
+                    own_at(t),
+                );
+            }
+        }
+    }
+    push(
+        run.end_t_s,
+        "end",
+        format!(
+            "{} ({})",
+            if run.reached {
+                "reached"
+            } else {
+                "not reached"
+            },
+            run.reason
+        ),
+        own_at(run.end_t_s),
+    );
+    events.sort_by(|a, b| a.t_s.total_cmp(&b.t_s));
+    let mut paths = Vec::new();
+    let mut marks = Vec::new();
+    for (k, p) in run.plans.iter().enumerate() {
+        let until = run.plans.get(k + 1).map_or(run.end_t_s, |n| n.from_t_s);
+        if p.track.is_empty() {
+            continue;
+        }
+        paths.push(TimedPath {
+            label: format!("plan {k}, from {:.0} s", p.from_t_s),
+            from_t_s: p.from_t_s,
+            until_t_s: until,
+            points: p.track.iter().map(|q| (q.x_east_m, q.y_north_m)).collect(),
+        });
+        for &e in p.cell_ends_t_s.iter().filter(|&&e| e <= until) {
+            if let Some(q) = at(&p.track, e) {
+                marks.push(Mark {
+                    t_s: e,
+                    x_east_m: q.x_east_m,
+                    y_north_m: q.y_north_m,
+                });
+            }
+        }
+    }
+    let replans = run
+        .events
+        .iter()
+        .filter(|e| matches!(e, Event::Replan { .. }))
+        .count();
+    Replay {
+        title: format!("{} (closed loop)", run.scenario),
+        subtitle: format!(
+            "{} ({}); {} replans, domains entered {}, clearance not kept at {} obstacles",
+            if run.reached {
+                "reached"
+            } else {
+                "not reached"
+            },
+            run.reason,
+            replans,
+            run.domain_violations.len(),
+            run.clearance_violations.len()
+        ),
+        end_t_s: run.end_t_s,
+        discs: replay_discs(scenario),
+        bodies,
+        paths,
+        marks,
+        events,
+    }
+}
+
+/// `replay.html` of an executed run ([`run_replay`]). Deterministic text.
+pub fn run_replay_html(scenario: &Scenario, run: &Run) -> String {
+    cgtc_plot::replay::replay_html(&run_replay(scenario, run))
 }

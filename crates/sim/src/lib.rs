@@ -44,10 +44,10 @@ pub mod surprise;
 pub mod traffic;
 pub mod variation;
 
-pub use chart::{run_geojson, run_svg};
+pub use chart::{run_geojson, run_replay, run_replay_html, run_svg};
 pub use events::{Event, Trigger};
 pub use output::{colregs_json, events_jsonl, summary_json, tracks_csv};
-pub use run::{judge_executed, simulate, simulate_recording, PlannerShip, Run};
+pub use run::{judge_executed, simulate, simulate_recording, PlanInForce, PlannerShip, Run};
 pub use surprise::with_surprises;
 pub use variation::{with_current, with_planners};
 

@@ -69,6 +69,9 @@ pub struct Run {
     pub current_estimate_mps: [f64; 2],
     /// The events, in time order.
     pub events: Vec<Event>,
+    /// The own ship's plans in force, in time order: the first, then one from each replan or
+    /// emergency that replaced the one before (for the replay).
+    pub plans: Vec<PlanInForce>,
     /// Every planning time (µs), the first plan's included.
     pub plan_times_us: Vec<u128>,
     /// The own ship's domain radius (m) and speed (m/s) the plans were made with.
@@ -77,6 +80,38 @@ pub struct Run {
     pub own_speed_mps: f64,
     /// Every planning ship ([`cgtc_world::Behaviour::Planner`]), in the order of the ships.
     pub planners: Vec<PlannerShip>,
+}
+
+/// A plan of the own ship in force from a time on.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PlanInForce {
+    /// When it took over (s): the start, or the replan's or emergency's trigger.
+    pub from_t_s: f64,
+    /// Its planned track from then on (absolute times; empty for an emergency, which sails
+    /// no plan); rudder 0 in every sample.
+    pub track: Vec<TrackPoint>,
+    /// The ends of its cells from then on (absolute s).
+    pub cell_ends_t_s: Vec<f64>,
+}
+
+impl PlanInForce {
+    fn of(in_force: &crate::in_force::InForce, from_t_s: f64) -> PlanInForce {
+        PlanInForce {
+            from_t_s,
+            track: in_force
+                .track
+                .iter()
+                .filter(|p| p.t_s >= from_t_s)
+                .copied()
+                .collect(),
+            cell_ends_t_s: in_force
+                .cell_ends
+                .iter()
+                .copied()
+                .filter(|&e| e > from_t_s)
+                .collect(),
+        }
+    }
 }
 
 /// How a planning ship fared.
@@ -316,6 +351,7 @@ fn simulate_inner(
         current_mps: [current.east_mps, current.north_mps],
         current_estimate_mps: own.nav.current_mps(),
         events: Vec::new(),
+        plans: Vec::new(),
         plan_times_us: Vec::new(),
         own_domain_m: domain_m,
         own_speed_mps: speed_mps,
@@ -331,6 +367,7 @@ fn simulate_inner(
     }
     own.in_force = in_force_of(&first, 0.0, sensor.latest());
     own.in_force.current_mps = scenario.settings.current.planned_mps();
+    run.plans.push(PlanInForce::of(&own.in_force, 0.0));
 
     // The planning ships, each with its first plan (a ship with none sails straight and tries
     // again every period).
@@ -546,6 +583,14 @@ fn simulate_inner(
                 if let Some(e) = look.event {
                     if matches!(e, Event::Replan { .. }) {
                         run.current_estimate_mps = own.in_force.current_mps;
+                    }
+                    if matches!(e, Event::Replan { .. } | Event::Emergency { .. }) {
+                        let mut p = PlanInForce::of(&own.in_force, t);
+                        if matches!(e, Event::Emergency { .. }) {
+                            p.track.clear();
+                            p.cell_ends_t_s.clear();
+                        }
+                        run.plans.push(p);
                     }
                     events.push(e);
                 }

@@ -45,10 +45,14 @@ fn plan_writes_the_three_files_and_the_json_contract() {
     }
     assert_eq!(v["status"], "reached");
     assert_eq!(v["audit"]["passed"], true);
-    for f in ["plan.json", "trajectory.csv", "plot.svg"] {
+    for f in ["plan.json", "trajectory.csv", "plot.svg", "replay.html"] {
         let text = std::fs::read_to_string(dir.path().join(f)).expect(f);
         assert!(text.len() > 100, "{f}");
     }
+    // The replay: one page holding its data (tested in a browser by
+    // crates/python/tests_replay).
+    let html = std::fs::read_to_string(dir.path().join("replay.html")).expect("replay");
+    assert!(html.starts_with("<!DOCTYPE html>") && html.contains("id=\"replay-data\""));
     let svg = std::fs::read_to_string(dir.path().join("plot.svg")).expect("svg");
     assert!(svg.starts_with("<svg") && svg.contains("polyline"));
 }

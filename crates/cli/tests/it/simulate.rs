@@ -43,6 +43,8 @@ fn a_closed_loop_run_writes_its_files_and_exits_0_when_it_arrives_clear() {
     // The executed tracks drawn and as GeoJSON.
     let svg = std::fs::read_to_string(dir.path().join("plot.svg")).expect("plot");
     assert!(svg.contains("(closed loop)"));
+    let html = std::fs::read_to_string(dir.path().join("replay.html")).expect("replay");
+    assert!(html.contains("<title>surprise-turn (closed loop) — replay</title>"));
     let geo: serde_json::Value = serde_json::from_str(
         &std::fs::read_to_string(dir.path().join("plan.geojson")).expect("geojson"),
     )

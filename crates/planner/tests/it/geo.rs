@@ -324,3 +324,45 @@ fn a_metric_plan_says_its_geojson_is_not_wgs84_and_the_antimeridian_is_refused()
         other => panic!("{other:?}"),
     }
 }
+
+#[test]
+fn a_plans_replay_holds_the_planned_track_and_every_ship_on_its_course() {
+    use cgtc_planner::replay::plan_replay;
+    let scenario = cgtc_planner::bundled_scenario("three-ships").expect("bundled");
+    let plan = plan_with(
+        PlannerKind::Search,
+        scenario.clone(),
+        std::sync::Arc::new(cgtc_cells::default_library().expect("library")),
+        "three-ships",
+    )
+    .expect("plan");
+    let r = plan_replay(&plan, &scenario, 600.0);
+    let own: Vec<&TrackPoint> = plan.steps.iter().flat_map(|s| s.track.iter()).collect();
+    assert_eq!(r.bodies.len(), 1 + scenario.ships.len());
+    assert_eq!(r.bodies[0].track.len(), own.len());
+    assert!(r.bodies[0]
+        .track
+        .iter()
+        .zip(&own)
+        .all(|(a, b)| a.t_s == b.t_s && a.x_east_m == b.x_east_m && a.y_north_m == b.y_north_m));
+    // Each ship where its course and speed put it, worked out here from the scenario.
+    for (j, sh) in scenario.ships.iter().enumerate() {
+        let (s, c) = sh.course_deg.to_radians().sin_cos();
+        for q in &r.bodies[j + 1].track {
+            let x = sh.x_east_m + sh.speed_mps * q.t_s * s;
+            let y = sh.y_north_m + sh.speed_mps * q.t_s * c;
+            assert!((q.x_east_m - x).hypot(q.y_north_m - y) < 1e-6);
+        }
+        assert_eq!(r.bodies[j + 1].domain_m, sh.domain_radius_m);
+    }
+    // One mark per cell at its end; the encounter's story for every ship the judge reports.
+    assert_eq!(r.marks.len(), plan.steps.len());
+    for e in &plan.encounters {
+        let name = &scenario.ships[e.ship].name;
+        assert!(r
+            .events
+            .iter()
+            .any(|h| h.kind == "cpa" && h.text.starts_with(&format!("{name}: closest approach"))));
+    }
+    assert!(r.events.windows(2).all(|w| w[0].t_s <= w[1].t_s));
+}

@@ -365,6 +365,12 @@ class Plan:
         """The plan as a GeoJSON FeatureCollection (WGS84 with a scenario origin)."""
         return json.loads(self._native.geojson())
 
+    def replay_html(self) -> str:
+        """replay.html's text (``cgtc plan --out``): the plan played back in time, every ship at
+        the same instant with its domain, the COLREGs events as they happen; one self-contained
+        page that opens in a browser with no network."""
+        return self._native.replay_html()
+
     @property
     def scenario(self) -> Scenario:
         """The (metric, validated) scenario the plan is for."""
@@ -425,19 +431,23 @@ def closed_loop(
     errors of ``settings.simulation.sensing`` seeded by ``seed``, replanned when the world is
     not as predicted. Returns a dict: ``summary`` (summary.json's content), ``events`` (a list
     of dicts, events.jsonl's lines), ``tracks_csv`` (tracks.csv's text), ``plot_svg``
-    (plot.svg's text) and ``geojson`` (plan.geojson's content: the executed tracks). ``timing=False``
+    (plot.svg's text), ``geojson`` (plan.geojson's content: the executed tracks) and
+    ``replay_html`` (replay.html's text: the run played back in time). ``timing=False``
     writes 0 for the planning times, for byte-identical results. (Named so because
     :func:`simulate` is the ship model's free run.) The GIL is released while it runs.
     """
     native_lib = library._native if library is not None else None
     text, origin = _scenario_text(scenario)
-    summary, events, tracks, svg, geojson = _cgtc.closed_loop(text, seed, native_lib, origin, timing)
+    summary, events, tracks, svg, geojson, replay = _cgtc.closed_loop(
+        text, seed, native_lib, origin, timing
+    )
     return {
         "summary": json.loads(summary),
         "events": [json.loads(line) for line in events.splitlines() if line],
         "tracks_csv": tracks,
         "plot_svg": svg,
         "geojson": json.loads(geojson),
+        "replay_html": replay,
     }
 
 

@@ -322,3 +322,65 @@ fn the_executed_run_is_drawn_and_written_as_geojson_point_for_point() {
         "title"
     );
 }
+
+#[test]
+fn the_replay_shows_each_plan_while_in_force_and_every_ship_as_sailed() {
+    let s = surprise();
+    let run = simulate(&s, None, 0, false, "surprise").expect("run");
+    let replans: Vec<f64> = run
+        .events
+        .iter()
+        .filter_map(|e| match e {
+            Event::Replan { t_s, .. } => Some(*t_s),
+            _ => None,
+        })
+        .collect();
+    assert!(!replans.is_empty(), "the surprise replans");
+    // One plan in force from the start and one from each replan, at its trigger.
+    let from: Vec<f64> = run.plans.iter().map(|p| p.from_t_s).collect();
+    assert_eq!(
+        from,
+        std::iter::once(0.0).chain(replans).collect::<Vec<_>>()
+    );
+    let r = cgtc_sim::run_replay(&s, &run);
+    // The paths follow each other without gap or overlap, from 0 to the run's end.
+    assert_eq!(r.paths.len(), run.plans.len());
+    assert_eq!(r.paths[0].from_t_s, 0.0);
+    for w in r.paths.windows(2) {
+        assert_eq!(w[0].until_t_s, w[1].from_t_s);
+    }
+    assert_eq!(r.paths.last().map(|p| p.until_t_s), Some(run.end_t_s));
+    // Each plan in force starts where the own ship then was to within the loop's off-plan
+    // allowance: the spliced track is the old plan up to the new plan's start.
+    for p in &run.plans {
+        let own = run
+            .own
+            .iter()
+            .find(|q| q.t_s >= p.from_t_s)
+            .expect("own sample");
+        let first = p.track.first().expect("a plan's track");
+        assert!(first.t_s >= p.from_t_s && first.t_s - p.from_t_s < 10.0);
+        let d = (first.x_east_m - own.x_east_m).hypot(first.y_north_m - own.y_north_m);
+        assert!(
+            d <= s.settings.simulation.off_plan_m,
+            "plan from {} s starts {d} m off the ship",
+            p.from_t_s
+        );
+    }
+    // Bodies: the own ship and each ship on its executed track, sample for sample.
+    assert_eq!(r.bodies.len(), 1 + run.ships.len());
+    assert_eq!(r.bodies[0].track.len(), run.own.len());
+    assert_eq!(r.bodies[1].track.len(), run.ships[0].len());
+    assert!(r.bodies[1]
+        .track
+        .iter()
+        .zip(&run.ships[0])
+        .all(|(a, b)| a.t_s == b.t_s && a.x_east_m == b.x_east_m && a.y_north_m == b.y_north_m));
+    // The events in time order, every replan among them, the end last.
+    assert!(r.events.windows(2).all(|w| w[0].t_s <= w[1].t_s));
+    assert_eq!(
+        r.events.iter().filter(|e| e.kind == "replan").count(),
+        run.plans.len() - 1
+    );
+    assert_eq!(r.events.last().map(|e| e.kind.as_str()), Some("end"));
+}
