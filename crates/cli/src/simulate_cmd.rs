@@ -92,7 +92,11 @@ pub fn run(args: SimulateArgs) -> Result<ExitCode> {
         );
     }
     Ok(
-        if run.reached && run.domain_violations.is_empty() && run.clearance_violations.is_empty() {
+        if run.reached
+            && run.domain_violations.is_empty()
+            && run.clearance_violations.is_empty()
+            && run.polygon_clearance_violations.is_empty()
+        {
             ExitCode::SUCCESS
         } else {
             ExitCode::from(EXIT_PLAN_FAILED)

@@ -55,6 +55,7 @@ pub fn free_water_scenario(heading_deg: f64, radius_m: f64, relations: Relations
             arrival_tolerance_m: ARRIVAL_TOLERANCE_M,
         },
         obstacles: Vec::new(),
+        polygons: Vec::new(),
         ships: Vec::new(),
         settings,
     }

@@ -4,8 +4,15 @@
 use cgtc_planner::{Plan, Scenario};
 use cgtc_plot::{padded_extent, Figure, Style};
 
-/// The scenario's obstacle circles, filled, each with its clearance ring dashed.
+/// The scenario's obstacle circles, filled, each with its clearance ring dashed, and its
+/// polygon keep-outs, filled (the land's colour).
 pub fn draw_obstacles(f: &mut Figure, scenario: &Scenario) {
+    for pg in &scenario.polygons {
+        let rings: Vec<Vec<(f64, f64)>> = std::iter::once(pg.points.clone())
+            .chain(pg.holes.iter().cloned())
+            .collect();
+        f.polygon(&rings, Style::filled("#7a6a4f", "#d9cba3", 0.9));
+    }
     for ob in &scenario.obstacles {
         f.circle(
             ob.x_east_m,

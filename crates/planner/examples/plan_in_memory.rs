@@ -44,6 +44,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             y_north_m: 3_000.0,
             radius_m: 300.0,
         }],
+        polygons: Vec::new(),
         ships: vec![MovingShip {
             name: "crosser".into(),
             x_east_m: 4_860.0,

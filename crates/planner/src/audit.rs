@@ -228,12 +228,28 @@ fn measure(
     for (j, d) in dist.iter().enumerate() {
         min_margin = min_margin.min(d - world.domain_sum_m(j));
     }
+    let land = margins.polygon_distance_m;
+    for c in &land {
+        min_margin = min_margin.min(c - clearance);
+    }
     let mut failures = Vec::new();
     for (k, c) in clear.iter().enumerate() {
         if *c < clearance {
             failures.push(format!(
                 "the re-simulated track comes within {c:.1} m of obstacle {k} (clearance {clearance} m)"
             ));
+        }
+    }
+    for (k, c) in land.iter().enumerate() {
+        if *c < clearance {
+            let name = &scenario.polygons[k].name;
+            failures.push(if *c < 0.0 {
+                format!("the re-simulated track enters polygon {k} `{name}`")
+            } else {
+                format!(
+                    "the re-simulated track comes within {c:.1} m of polygon {k} `{name}` (clearance {clearance} m)"
+                )
+            });
         }
     }
     for (j, d) in dist.iter().enumerate() {
@@ -302,6 +318,7 @@ fn measure(
         max_stitch_error_m: max_stitch,
         max_stitch_heading_error_deg: max_heading,
         clearance_per_obstacle_m: clear,
+        clearance_per_polygon_m: land,
         distance_per_ship_m: dist,
         final_distance_m: final_distance,
         failures,

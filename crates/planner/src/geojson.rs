@@ -103,6 +103,33 @@ impl<'a> GeoWriter<'a> {
         Ok(json!({"type": "Polygon", "coordinates": [ring]}))
     }
 
+    /// A polygon keep-out as a GeoJSON Polygon: each ring closed, the outer counterclockwise
+    /// and the holes clockwise (RFC 7946 §3.1.6; the plane's and the map's senses agree, east
+    /// right and north up).
+    pub fn polygon(&self, pg: &cgtc_world::Polygon) -> Result<Value, PlanError> {
+        let mut rings = Vec::with_capacity(1 + pg.holes.len());
+        for (r, ring) in std::iter::once(&pg.points).chain(&pg.holes).enumerate() {
+            let area2: f64 = (0..ring.len())
+                .map(|k| {
+                    let (a, b) = (ring[k], ring[(k + 1) % ring.len()]);
+                    a.0 * b.1 - b.0 * a.1
+                })
+                .sum();
+            let ccw_wanted = r == 0;
+            let mut pts: Vec<(f64, f64)> = ring.clone();
+            if (area2 > 0.0) != ccw_wanted {
+                pts.reverse();
+            }
+            pts.push(pts[0]);
+            rings.push(
+                pts.into_iter()
+                    .map(|(x, y)| self.position(x, y))
+                    .collect::<Result<Vec<_>, _>>()?,
+            );
+        }
+        Ok(json!({"type": "Polygon", "coordinates": rings}))
+    }
+
     /// A LineString of plane points.
     pub fn line(&self, points: impl IntoIterator<Item = (f64, f64)>) -> Result<Value, PlanError> {
         let coords = points
@@ -127,6 +154,12 @@ impl<'a> GeoWriter<'a> {
             features.push(feature(
                 self.circle(ob.x_east_m, ob.y_north_m, ob.radius_m)?,
                 json!({"kind": "obstacle", "index": i, "name": ob.name, "radius_m": ob.radius_m, "clearance_m": clearance}),
+            ));
+        }
+        for (i, pg) in self.scenario.polygons.iter().enumerate() {
+            features.push(feature(
+                self.polygon(pg)?,
+                json!({"kind": "polygon", "index": i, "name": pg.name, "clearance_m": clearance}),
             ));
         }
         Ok(features)

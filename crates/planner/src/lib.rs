@@ -149,6 +149,7 @@ pub fn bundled_scenario(name: &str) -> Result<Scenario, PlanError> {
 ///         y_north_m: 3_000.0,
 ///         radius_m: 300.0,
 ///     }],
+///     polygons: Vec::new(),
 ///     ships: Vec::new(),
 ///     settings: PlannerSettings::default(),
 /// };

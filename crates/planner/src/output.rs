@@ -88,7 +88,7 @@ pub fn plan_json(plan: &Plan, scenario: &Scenario) -> Value {
         .collect();
     let min = |v: &[f64]| v.iter().copied().fold(f64::INFINITY, f64::min);
     let audit = plan.audit.as_ref().map(|a| {
-        json!({
+        let mut v = json!({
             "passed": a.passed,
             "min_margin_m": a.min_margin_m,
             "max_stitch_error_m": a.max_stitch_error_m,
@@ -97,7 +97,16 @@ pub fn plan_json(plan: &Plan, scenario: &Scenario) -> Value {
             "distance_per_ship_m": a.distance_per_ship_m.iter().map(|v| finite(*v)).collect::<Vec<_>>(),
             "final_distance_m": a.final_distance_m,
             "failures": a.failures,
-        })
+        });
+        // Only with polygons, so a scenario without any writes the bytes it always did.
+        if !a.clearance_per_polygon_m.is_empty() {
+            v["clearance_per_polygon_m"] = json!(a
+                .clearance_per_polygon_m
+                .iter()
+                .map(|v| finite(*v))
+                .collect::<Vec<_>>());
+        }
+        v
     });
     let s = &plan.summary;
     json!({

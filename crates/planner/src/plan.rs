@@ -54,6 +54,16 @@ pub enum StepReason {
         /// Side of the obstacle the ship passes on (the tangent's side).
         side: Side,
     },
+    /// Past a vertex of a polygon keep-out, at the clearance (the search's aim past land, as a
+    /// tangent is past a circle).
+    PastVertex {
+        /// Index into the scenario's polygons.
+        polygon: usize,
+        /// The vertex's index in the polygon's rings (outer ring first, then each hole).
+        vertex: usize,
+        /// Side of the vertex the ship passes on.
+        side: Side,
+    },
     /// Along the tangent of the virtual static disc standing in for a moving ship.
     VirtualObstacle {
         /// Index into the scenario's ships.
@@ -115,6 +125,11 @@ impl StepReason {
             StepReason::Tangent { obstacle, side } => {
                 format!("tangent_obstacle_{obstacle}_{side:?}").to_lowercase()
             }
+            StepReason::PastVertex {
+                polygon,
+                vertex,
+                side,
+            } => format!("past_vertex_polygon_{polygon}_{vertex}_{side:?}").to_lowercase(),
             StepReason::VirtualObstacle { ship, side, .. } => {
                 format!("virtual_obstacle_ship_{ship}_{side:?}").to_lowercase()
             }
@@ -214,6 +229,9 @@ pub struct AuditReport {
     pub max_stitch_heading_error_deg: f64,
     /// Smallest distance of the re-simulated track to each obstacle's circle (m).
     pub clearance_per_obstacle_m: Vec<f64>,
+    /// Per polygon: smallest distance to its boundary (m), negative where the track enters it.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub clearance_per_polygon_m: Vec<f64>,
     /// Smallest distance to each ship (m).
     pub distance_per_ship_m: Vec<f64>,
     /// Distance of the re-simulated end from the destination (m).

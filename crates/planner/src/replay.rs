@@ -50,6 +50,20 @@ pub fn replay_discs(scenario: &Scenario) -> Vec<cgtc_plot::replay::Disc> {
     discs
 }
 
+/// The scenario's polygon keep-outs as a replay's shapes.
+pub fn replay_shapes(scenario: &Scenario) -> Vec<cgtc_plot::replay::Shape> {
+    scenario
+        .polygons
+        .iter()
+        .map(|pg| cgtc_plot::replay::Shape {
+            name: pg.name.clone(),
+            rings: std::iter::once(pg.points.clone())
+                .chain(pg.holes.iter().cloned())
+                .collect(),
+        })
+        .collect()
+}
+
 /// A track as a replay body's samples.
 pub fn replay_samples(track: &[crate::TrackPoint]) -> Vec<cgtc_plot::replay::Sample> {
     track
@@ -158,6 +172,7 @@ pub fn plan_replay(plan: &Plan, scenario: &Scenario, domain_m: f64) -> cgtc_plot
         ),
         end_t_s: end_t,
         discs: replay_discs(scenario),
+        shapes: replay_shapes(scenario),
         bodies,
         paths: vec![TimedPath {
             label: "the plan".into(),

@@ -238,6 +238,34 @@ impl Figure {
         self
     }
 
+    /// A filled polygon of data rings (the first the outer, the others holes: filled by the
+    /// even-odd rule), each closed implicitly.
+    pub fn polygon(&mut self, rings: &[Vec<(f64, f64)>], style: Style<'_>) -> &mut Self {
+        let mut d = String::new();
+        for ring in rings.iter().filter(|r| r.len() >= 3) {
+            for (k, (x, y)) in ring.iter().enumerate() {
+                let _ = write!(
+                    d,
+                    "{}{:.2},{:.2} ",
+                    if k == 0 { "M" } else { "L" },
+                    self.px(*x),
+                    self.py(*y)
+                );
+            }
+            d.push_str("Z ");
+        }
+        if d.is_empty() {
+            return self;
+        }
+        let _ = writeln!(
+            self.body,
+            "<path d=\"{}\" fill-rule=\"evenodd\" {} stroke-linejoin=\"round\"/>",
+            d.trim_end(),
+            Self::style_attr(&style)
+        );
+        self
+    }
+
     /// A circle of data radius `r` (equal-aspect figures) at a data point.
     pub fn circle(&mut self, x: f64, y: f64, r: f64, style: Style<'_>) -> &mut Self {
         let rp = (self.px(x + r) - self.px(x)).abs();

@@ -67,6 +67,15 @@ pub struct Disc {
     pub goal: bool,
 }
 
+/// A fixed polygon (land): an outer ring and holes, filled by the even-odd rule.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Shape {
+    /// Its name, shown at its first vertex.
+    pub name: String,
+    /// Its rings (east, north; m), the outer first, each closed implicitly.
+    pub rings: Vec<Vec<(f64, f64)>>,
+}
+
 /// A path shown while it is in force: a plan from the time it took over until it was replaced.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TimedPath {
@@ -116,6 +125,8 @@ pub struct Replay {
     pub end_t_s: f64,
     /// Obstacles and the destination.
     pub discs: Vec<Disc>,
+    /// Polygon keep-outs (land).
+    pub shapes: Vec<Shape>,
     /// The moving bodies; the own ship first.
     pub bodies: Vec<Body>,
     /// The plans, each while in force (dashed).
@@ -229,6 +240,15 @@ pub fn replay_json(r: &Replay) -> String {
             .num("r", d.radius_m)
             .num("ring", d.ring_m)
             .bool("goal", d.goal);
+        o.end();
+    });
+    array(o.key("shapes"), &r.shapes, |out, s| {
+        let mut o = Obj::new(out);
+        o.str("name", &s.name);
+        array(o.key("rings"), &s.rings, |out, ring| {
+            let xy: Vec<f64> = ring.iter().flat_map(|&(x, y)| [x, y]).collect();
+            numbers(out, &xy);
+        });
         o.end();
     });
     array(o.key("bodies"), &r.bodies, |out, b| {

@@ -10,7 +10,7 @@
 
 use cgtc_mmg::TrackPoint;
 use cgtc_planner::geojson::{feature, round, GeoWriter};
-use cgtc_planner::replay::{replay_discs, replay_samples};
+use cgtc_planner::replay::{replay_discs, replay_samples, replay_shapes};
 use cgtc_planner::{PlanError, Scenario};
 use cgtc_plot::replay::{Body, Happening, Mark, Replay, TimedPath};
 use cgtc_plot::{padded_extent, signed_color, Figure, Style};
@@ -56,6 +56,12 @@ pub fn run_svg(scenario: &Scenario, run: &Run) -> String {
     }
     let (x_range, y_range) = padded_extent(&xs, &ys, 0.6 * run.own_domain_m.max(100.0));
     let mut f = Figure::new(900.0, 760.0, x_range, y_range, true);
+    for pg in &scenario.polygons {
+        let rings: Vec<Vec<(f64, f64)>> = std::iter::once(pg.points.clone())
+            .chain(pg.holes.iter().cloned())
+            .collect();
+        f.polygon(&rings, Style::filled("#7a6a4f", "#d9cba3", 0.9));
+    }
     let replans = run
         .events
         .iter()
@@ -416,6 +422,7 @@ pub fn run_replay(scenario: &Scenario, run: &Run) -> Replay {
         ),
         end_t_s: run.end_t_s,
         discs: replay_discs(scenario),
+        shapes: replay_shapes(scenario),
         bodies,
         paths,
         marks,

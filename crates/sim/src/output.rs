@@ -107,6 +107,8 @@ pub fn summary_json(run: &Run, colregs: Option<Value>) -> Value {
         "min_clearance_per_obstacle_m": run.min_clearance_per_obstacle_m,
         "clearance_m": run.clearance_m,
         "clearance_violations": run.clearance_violations,
+        "min_clearance_per_polygon_m": run.min_clearance_per_polygon_m,
+        "polygon_clearance_violations": run.polygon_clearance_violations,
         "max_off_plan_m": run.max_off_plan_m,
         "current_mps": run.current_mps,
         "current_estimate_mps": run.current_estimate_mps,

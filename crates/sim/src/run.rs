@@ -59,6 +59,11 @@ pub struct Run {
     pub clearance_m: f64,
     /// The obstacles whose clearance the run did not keep.
     pub clearance_violations: Vec<usize>,
+    /// The least distance of the own ship's track from each polygon keep-out (m, exact between
+    /// the loop's steps; 0 where it touched or entered it).
+    pub min_clearance_per_polygon_m: Vec<f64>,
+    /// The polygons whose clearance the run did not keep (or that it entered).
+    pub polygon_clearance_violations: Vec<usize>,
     /// The largest distance of the own ship from the plan in force at the same time over the
     /// run (m, at the loop's steps; the plan's track linear between its samples).
     pub max_off_plan_m: f64,
@@ -261,6 +266,12 @@ fn simulate_inner(
         .map(|o| (Point2::new(o.x_east_m, o.y_north_m), o.radius_m))
         .collect();
     let clearance_m = scenario.settings.clearance_m;
+    let rings: Vec<_> = scenario
+        .polygons
+        .iter()
+        .map(cgtc_world::Polygon::rings)
+        .collect();
+    let land = cgtc_world::land::Land::new(&rings, 1000.0);
 
     // The own ship's model, its RK4 step a whole fraction of the loop's step.
     let base = Simulator::governed(Ship::new(vessel.clone())?)?;
@@ -347,6 +358,10 @@ fn simulate_inner(
             .collect(),
         clearance_m,
         clearance_violations: Vec::new(),
+        min_clearance_per_polygon_m: (0..land.len())
+            .map(|k| land.boundary_distance(k, &start))
+            .collect(),
+        polygon_clearance_violations: Vec::new(),
         max_off_plan_m: 0.0,
         current_mps: [current.east_mps, current.north_mps],
         current_estimate_mps: own.nav.current_mps(),
@@ -525,6 +540,22 @@ fn simulate_inner(
             }
         }
         if !own.arrived {
+            if !land.is_empty() {
+                // Every polygon within the clearance (and a margin) of this step's segment,
+                // exactly; one entered counts 0.
+                let (a, b) = (point_of(&before), own.point());
+                let lo = Point2::new(a.x.min(b.x), a.y.min(b.y));
+                let hi = Point2::new(a.x.max(b.x), a.y.max(b.y));
+                let m = &mut run.min_clearance_per_polygon_m;
+                land.all_edges_near(&lo, &hi, clearance_m + 100.0, |e| {
+                    let d = cgtc_world::land::segment_segment_distance(&a, &b, &e.a, &e.b);
+                    m[e.polygon] = m[e.polygon].min(d);
+                    true
+                });
+                if let Some(k) = land.inside(&b) {
+                    m[k] = 0.0;
+                }
+            }
             for (k, (c, r)) in obstacles.iter().enumerate() {
                 let d = segment_point_distance(&point_of(&before), &own.point(), c).0 - r;
                 run.min_clearance_per_obstacle_m[k] = run.min_clearance_per_obstacle_m[k].min(d);
@@ -662,6 +693,13 @@ fn simulate_inner(
         .iter()
         .enumerate()
         .filter(|(_, &d)| d < clearance_m)
+        .map(|(k, _)| k)
+        .collect();
+    run.polygon_clearance_violations = run
+        .min_clearance_per_polygon_m
+        .iter()
+        .enumerate()
+        .filter(|(_, &d)| d < clearance_m || d <= 0.0)
         .map(|(k, _)| k)
         .collect();
     run.events = events;

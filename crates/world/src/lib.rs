@@ -59,6 +59,7 @@ pub mod bounds;
 mod error;
 pub mod geo;
 mod geometry;
+pub mod land;
 mod scenario;
 mod settings;
 pub mod sight;
@@ -71,7 +72,8 @@ pub use error::WorldError;
 pub use geo::{Ellipsoid, GeoError, GeoFrame, LatLon};
 pub use geometry::{chord_allowance_m, closest_approach, segment_point_distance};
 pub use scenario::{
-    Behaviour, CourseChange, Destination, MovingShip, Obstacle, OwnShip, Scenario, MAX_COORDINATE_M,
+    Behaviour, CourseChange, Destination, MovingShip, Obstacle, OwnShip, Polygon, Scenario,
+    MAX_COORDINATE_M, MAX_POLYGON_VERTICES,
 };
 pub use settings::{
     ColregsSettings, Current, HeadingRule, PassageSettings, PlannerSettings, Relations,

@@ -134,13 +134,25 @@ impl PlanContext {
     }
 }
 
-/// Refuses a known current that is not still water: for the planners that plan in still
-/// water only (the paper's step rule, the grid baseline), named `planner`.
+/// Refuses what the paper's planners cannot plan (the step rule, the grid baseline, named
+/// `planner`): polygon keep-outs, and a known current that is not still water.
 pub(crate) fn still_water_only(
     scenario: &Scenario,
     planner: &str,
     origin: &str,
 ) -> Result<(), crate::error::PlanError> {
+    if !scenario.polygons.is_empty() {
+        return Err(crate::error::PlanError::World(
+            cgtc_world::WorldError::InvalidField {
+                origin: origin.to_string(),
+                field: "polygons".into(),
+                value: scenario.polygons.len() as f64,
+                requirement: format!(
+                    "the {planner} keeps out of circles only (the paper's abstraction): plan polygon keep-outs with the search planner (--planner search, the default)"
+                ),
+            },
+        ));
+    }
     if scenario.settings.current.planned_mps() == [0.0; 2] {
         return Ok(());
     }

@@ -3,7 +3,7 @@
 
 use cgtc_cells::{Pose, TrackPoint};
 use cgtc_mmg::frame::{bearing_rad, deg_to_rad, heading_unit, rad_to_deg, wrap_180_deg};
-use nalgebra::Vector2;
+use nalgebra::{Point2, Vector2};
 
 use super::*;
 use crate::context::{cut_at_closest_approach, tangent_span, ARRIVAL_FRACTION};
@@ -68,6 +68,8 @@ impl<'a> SearchPlanner<'a> {
                 focused.push(self.heading_action(ctx, node, direct + r, k, Side::Starboard));
             }
         }
+        // Past the land between here and the destination.
+        self.land_actions(ctx, node, &mut focused);
         // The first tangent of the shortest way round the discs.
         if let Some((k, t, starboard)) = ctx.graph.as_ref().and_then(|g| g.next_waypoint(&here)) {
             let side = if starboard {
@@ -132,6 +134,147 @@ impl<'a> SearchPlanner<'a> {
             }
         }
         out
+    }
+
+    /// The aims past polygon keep-outs that block the straight line from `node` to the
+    /// destination (within the clearance and the search's buffer): for each blocking polygon
+    /// (the nearest [`FOCUSED_BLOCKING_CIRCLES`]), its vertices near the line seen at the
+    /// extreme bearings on each side, and the two ends of the first edge the line meets, each
+    /// aimed past at the clearance (the tangent of a circle of the clearance and the buffer round
+    /// the vertex), turned onto once more from the end of the first cell as a circle's tangent is.
+    fn land_actions(&self, ctx: &Ctx<'_>, node: &Node, focused: &mut Vec<(f64, StepReason)>) {
+        let land = self.world.land();
+        if land.is_empty() {
+            return;
+        }
+        let here = node.pose.point();
+        let dest = self.world.destination();
+        let keep = self.world.clearance_m() + self.buffer(ctx, node.sailed_m + ctx.r_m);
+        let lo = Point2::new(here.x.min(dest.x), here.y.min(dest.y));
+        let hi = Point2::new(here.x.max(dest.x), here.y.max(dest.y));
+        // The edges the line comes within `keep` of: the nearest along it per polygon.
+        let mut blocking: Vec<(f64, usize, usize)> = Vec::new(); // (along, polygon, edge)
+        land.all_edge_ids_near(&lo, &hi, keep, |k| {
+            let e = &land.edges()[k];
+            if cgtc_world::land::segment_segment_distance(&here, &dest, &e.a, &e.b) < keep {
+                let along = (cgtc_world::segment_point_distance(&here, &dest, &e.a).1)
+                    .min(cgtc_world::segment_point_distance(&here, &dest, &e.b).1);
+                blocking.push((along, e.polygon, k));
+            }
+            true
+        });
+        if blocking.is_empty() {
+            return;
+        }
+        blocking.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.2.cmp(&b.2)));
+        let mut polygons: Vec<usize> = Vec::new();
+        for &(_, k, _) in &blocking {
+            if !polygons.contains(&k) {
+                polygons.push(k);
+            }
+        }
+        polygons.truncate(FOCUSED_BLOCKING_CIRCLES);
+        let direct = rad_to_deg(bearing_rad(&here, &dest));
+        // The vertices near the way: those of edges within a band round the line as wide as
+        // the way is long (a coastline's far vertices cannot be the way past its near part).
+        let band = (dest - here).norm().max(ctx.r_m);
+        let ring_index = |k: usize, edge: usize| -> usize {
+            // Edges are laid polygon by polygon, ring by ring, one per vertex: the vertex's
+            // index within its polygon is the edge's offset from the polygon's first edge.
+            let first = land.edges().partition_point(|e| e.polygon < k);
+            edge - first
+        };
+        let radius = keep + 0.1 * ctx.r_m;
+        for &k in &polygons {
+            let mut port: Option<(f64, usize)> = None;
+            let mut stbd: Option<(f64, usize)> = None;
+            land.all_edge_ids_near(&lo, &hi, band, |id| {
+                let e = &land.edges()[id];
+                if e.polygon != k {
+                    return true;
+                }
+                let rel = wrap_180_deg(rad_to_deg(bearing_rad(&here, &e.a)) - direct);
+                if rel.abs() < 150.0 {
+                    if port.is_none_or(|p| rel < p.0) {
+                        port = Some((rel, id));
+                    }
+                    if stbd.is_none_or(|s| rel > s.0) {
+                        stbd = Some((rel, id));
+                    }
+                }
+                true
+            });
+            let first_edge = blocking.iter().find(|b| b.1 == k).map(|b| b.2);
+            let mut aims: Vec<(usize, Side)> = Vec::new();
+            if let Some((_, id)) = port {
+                aims.push((id, Side::Port));
+            }
+            if let Some((_, id)) = stbd {
+                aims.push((id, Side::Starboard));
+            }
+            if let Some(id) = first_edge {
+                // Both ends of the first edge met, each on both sides.
+                let next = land
+                    .edges()
+                    .get(id + 1)
+                    .filter(|n| n.polygon == k && n.a == land.edges()[id].b)
+                    .map(|_| id + 1);
+                for v in std::iter::once(id).chain(next) {
+                    aims.push((v, Side::Port));
+                    aims.push((v, Side::Starboard));
+                }
+            }
+            for (id, side) in aims {
+                let vertex = land.edges()[id].a;
+                focused.push(self.vertex_action(
+                    ctx,
+                    node,
+                    &vertex,
+                    radius,
+                    side,
+                    StepReason::PastVertex {
+                        polygon: k,
+                        vertex: ring_index(k, id),
+                        side,
+                    },
+                ));
+            }
+        }
+    }
+
+    /// The rudder that turns past `vertex` at `radius_m` on `side` (the tangent of that circle
+    /// round it), taken once more from the end of the first cell.
+    fn vertex_action(
+        &self,
+        ctx: &Ctx<'_>,
+        node: &Node,
+        vertex: &Point2<f64>,
+        radius_m: f64,
+        side: Side,
+        reason: StepReason,
+    ) -> (f64, StepReason) {
+        let p = ctx.planner;
+        let aim = |from: &Point2<f64>| -> Option<f64> {
+            if (vertex - from).norm() <= radius_m {
+                return None;
+            }
+            let direct = rad_to_deg(bearing_rad(from, vertex));
+            let (l, r) = tangent_span(from, vertex, radius_m, direct);
+            Some(p.heading_making_good(direct + if side == Side::Port { l } else { r }))
+        };
+        let Some(h) = aim(&node.pose.point()) else {
+            return (f64::NAN, reason);
+        };
+        let (mut rudder, _) =
+            p.rudder_for_heading_at(&node.pose, wrap_180_deg(h - node.pose.heading_deg));
+        if let Ok(c) = p.library().generate(&node.pose, rudder) {
+            if let Some(h2) = aim(&c.end.point()) {
+                rudder = p
+                    .rudder_for_heading_at(&node.pose, wrap_180_deg(h2 - node.pose.heading_deg))
+                    .0;
+            }
+        }
+        (rudder, reason)
     }
 
     /// The rudder that turns onto world heading `heading_deg` (as a tangent of obstacle `k`),

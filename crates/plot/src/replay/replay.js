@@ -32,6 +32,8 @@
   data.paths.forEach(function (p) {
     for (var i = 0; i + 1 < p.xy.length; i += 2) { xs.push(p.xy[i]); ys.push(p.xy[i + 1]); }
   });
+  // Land does not widen the view (a coastline may run far beyond the route); it is drawn
+  // where the view holds it.
   if (xs.length === 0) { xs.push(-100, 100); ys.push(-100, 100); }
   var x0 = Math.min.apply(null, xs), x1 = Math.max.apply(null, xs);
   var y0 = Math.min.apply(null, ys), y1 = Math.max.apply(null, ys);
@@ -61,6 +63,15 @@
     text(overlay, W - MARGIN - 10, MARGIN, "N ↑");
   })();
 
+  // Land, filled by the even-odd rule (a hole is water).
+  data.shapes.forEach(function (sh, k) {
+    var d = "";
+    sh.rings.forEach(function (ring) {
+      for (var i = 0; i + 1 < ring.length; i += 2) { d += (i === 0 ? "M" : "L") + ring[i] + "," + ring[i + 1] + " "; }
+      d += "Z ";
+    });
+    el("path", withThin({ d: d, "fill-rule": "evenodd", fill: "#d9cba3", stroke: "#7a6a4f", "class": "land", id: "land-" + k }), world);
+  });
   // Obstacles (with their clearance rings) and the destination.
   data.discs.forEach(function (d) {
     if (d.goal) {

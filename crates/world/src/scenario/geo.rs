@@ -4,7 +4,7 @@
 
 use serde::Deserialize;
 
-use super::{Destination, MovingShip, Obstacle, OwnShip, Scenario};
+use super::{Destination, MovingShip, Obstacle, OwnShip, Polygon, Scenario};
 use crate::error::WorldError;
 use crate::geo::{max_extent_m, GeoFrame, LatLon, MAX_SCALE_ERROR};
 use crate::settings::PlannerSettings;
@@ -12,6 +12,13 @@ use crate::settings::PlannerSettings;
 /// A coordinate that may be left out, written as a plain number (not `Some(..)`) when given.
 fn given<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Option<f64>, D::Error> {
     f64::deserialize(d).map(Some)
+}
+
+/// A list that may be left out, written plainly (not `Some(..)`) when given.
+fn given_list<'de, D: serde::Deserializer<'de>, T: Deserialize<'de>>(
+    d: D,
+) -> Result<Option<Vec<T>>, D::Error> {
+    Vec::<T>::deserialize(d).map(Some)
 }
 
 /// A position as the file gives it: `x_east_m`/`y_north_m`, or `lat_deg`/`lon_deg`.
@@ -64,6 +71,31 @@ struct RawObstacle {
     radius_m: f64,
 }
 
+/// A polygon as the file gives it: rings in metres (`points`, `holes`) or in latitude/longitude
+/// (`lat_lon`, `holes_lat_lon`: (lat_deg, lon_deg) pairs, with a scenario origin).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields, rename = "Polygon")]
+struct RawPolygon {
+    #[serde(default)]
+    name: String,
+    #[serde(default, deserialize_with = "given_list")]
+    points: Option<Vec<(f64, f64)>>,
+    #[serde(default, deserialize_with = "given_list")]
+    holes: Option<Vec<Vec<(f64, f64)>>>,
+    #[serde(default, deserialize_with = "given_list")]
+    lat_lon: Option<Vec<(f64, f64)>>,
+    #[serde(default, deserialize_with = "given_list")]
+    holes_lat_lon: Option<Vec<Vec<(f64, f64)>>>,
+}
+
+/// A ring with its first vertex repeated at the end (as GeoJSON closes rings) opened.
+fn opened(mut ring: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
+    if ring.len() > 3 && ring.first() == ring.last() {
+        ring.pop();
+    }
+    ring
+}
+
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields, rename = "MovingShip")]
 struct RawShip {
@@ -97,6 +129,8 @@ pub(crate) struct RawScenario {
     destination: RawDestination,
     #[serde(default)]
     obstacles: Vec<RawObstacle>,
+    #[serde(default)]
+    polygons: Vec<RawPolygon>,
     #[serde(default)]
     ships: Vec<RawShip>,
     #[serde(default)]
@@ -254,6 +288,66 @@ impl RawScenario {
                 radius_m: ob.radius_m,
             });
         }
+        let mut polygons = Vec::with_capacity(self.polygons.len());
+        for (i, pg) in self.polygons.into_iter().enumerate() {
+            let at = format!("polygons[{i}]");
+            let geo_ring =
+                |field: String, ring: Vec<(f64, f64)>| -> Result<Vec<(f64, f64)>, WorldError> {
+                    ring.into_iter()
+                        .enumerate()
+                        .map(|(k, (lat, lon))| {
+                            r.position(&format!("{field}[{k}]"), [None, None, Some(lat), Some(lon)])
+                                .map(|(x, y, _)| (x, y))
+                        })
+                        .collect()
+                };
+            let (points, holes) = match (pg.points, pg.lat_lon) {
+                (Some(points), None) => {
+                    if pg.holes_lat_lon.is_some() {
+                        return Err(r.err(
+                            format!("{at}.holes_lat_lon"),
+                            f64::NAN,
+                            "holes in latitude/longitude go with an outer ring in latitude/longitude (lat_lon); in metres write holes".into(),
+                        ));
+                    }
+                    (points, pg.holes.unwrap_or_default())
+                }
+                (None, Some(lat_lon)) => {
+                    if pg.holes.is_some() {
+                        return Err(r.err(
+                            format!("{at}.holes"),
+                            f64::NAN,
+                            "holes in metres go with an outer ring in metres (points); with lat_lon write holes_lat_lon".into(),
+                        ));
+                    }
+                    let outer = geo_ring(format!("{at}.lat_lon"), lat_lon)?;
+                    let mut holes = Vec::new();
+                    for (h, ring) in pg.holes_lat_lon.unwrap_or_default().into_iter().enumerate() {
+                        holes.push(geo_ring(format!("{at}.holes_lat_lon[{h}]"), ring)?);
+                    }
+                    (outer, holes)
+                }
+                (None, None) => {
+                    return Err(r.err(
+                        format!("{at}.points"),
+                        f64::NAN,
+                        "missing: give points [(x_east_m, y_north_m), …], or lat_lon [(lat_deg, lon_deg), …] with a scenario origin".into(),
+                    ))
+                }
+                (Some(_), Some(_)) => {
+                    return Err(r.err(
+                        format!("{at}.lat_lon"),
+                        f64::NAN,
+                        "the ring is given twice: points or lat_lon, not both".into(),
+                    ))
+                }
+            };
+            polygons.push(Polygon {
+                name: pg.name,
+                points: opened(points),
+                holes: holes.into_iter().map(opened).collect(),
+            });
+        }
         let mut ships = Vec::with_capacity(self.ships.len());
         for (i, sh) in self.ships.into_iter().enumerate() {
             let at = format!("ships[{i}]");
@@ -288,6 +382,7 @@ impl RawScenario {
             own_ship,
             destination,
             obstacles,
+            polygons,
             ships,
             settings: self.settings,
         };

@@ -9,6 +9,8 @@ use crate::settings::{PlannerSettings, MAX_SHIP_SPEED_LIMIT_MPS};
 mod behaviour;
 mod check;
 mod geo;
+mod polygons;
+pub use polygons::MAX_POLYGON_VERTICES;
 
 pub use behaviour::{Behaviour, CourseChange};
 use check::Check;
@@ -34,6 +36,10 @@ pub struct Scenario {
     /// Static obstacles (circles to keep out of).
     #[serde(default)]
     pub obstacles: Vec<Obstacle>,
+    /// Polygon keep-outs (land, islands, shoals, harbour walls), kept out of by the clearance
+    /// as the circles are. Not written when empty.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub polygons: Vec<Polygon>,
     /// Other ships on constant course and speed.
     #[serde(default)]
     pub ships: Vec<MovingShip>,
@@ -87,6 +93,37 @@ pub struct Obstacle {
     pub y_north_m: f64,
     /// Radius (m).
     pub radius_m: f64,
+}
+
+/// A polygon keep-out: an outer ring and any holes, in metres (x east, y north), each ring at
+/// least three vertices, simple (no edge crosses another), the first vertex not repeated at the
+/// end (a closed ring, as GeoJSON writes it, is opened when read). Inside is by the even-odd
+/// rule: a hole is water.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Polygon {
+    /// Name for reports.
+    #[serde(default)]
+    pub name: String,
+    /// The outer ring's vertices (m, east and north).
+    pub points: Vec<(f64, f64)>,
+    /// Holes (rings of water inside the outer ring). Not written when empty.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub holes: Vec<Vec<(f64, f64)>>,
+}
+
+impl Polygon {
+    /// The rings as points, the outer first.
+    pub fn rings(&self) -> Vec<Vec<nalgebra::Point2<f64>>> {
+        std::iter::once(&self.points)
+            .chain(&self.holes)
+            .map(|r| {
+                r.iter()
+                    .map(|&(x, y)| nalgebra::Point2::new(x, y))
+                    .collect()
+            })
+            .collect()
+    }
 }
 
 /// Another ship on a constant course and speed.
@@ -149,6 +186,7 @@ impl Scenario {
                 arrival_tolerance_m: 300.0,
             },
             obstacles: Vec::new(),
+            polygons: Vec::new(),
             ships: Vec::new(),
             settings: PlannerSettings::default(),
         }
@@ -209,6 +247,7 @@ impl Scenario {
         // memory and the per-cell safety checks.
         const MAX_ANGLE_DEG: f64 = 3600.0;
         const MAX_OBSTACLES: usize = 10_000;
+        const MAX_POLYGONS: usize = 10_000;
         const MAX_SHIPS: usize = 1_000;
         let c = Check { origin };
         let angle = |field: &str, v: f64| -> Result<(), WorldError> {
@@ -221,6 +260,7 @@ impl Scenario {
         };
         for (field, n, max) in [
             ("obstacles", self.obstacles.len(), MAX_OBSTACLES),
+            ("polygons", self.polygons.len(), MAX_POLYGONS),
             ("ships", self.ships.len(), MAX_SHIPS),
         ] {
             if n > max {
@@ -258,6 +298,7 @@ impl Scenario {
             c.positive(format!("obstacles[{i}].radius_m"), ob.radius_m)?;
             c.coordinate(format!("obstacles[{i}].radius_m"), ob.radius_m)?;
         }
+        polygons::check_fields(&c, &self.polygons)?;
         for (i, sh) in self.ships.iter().enumerate() {
             c.coordinate(format!("ships[{i}].x_east_m"), sh.x_east_m)?;
             c.coordinate(format!("ships[{i}].y_north_m"), sh.y_north_m)?;
@@ -360,6 +401,7 @@ impl Scenario {
                 )));
             }
         }
+        polygons::check_ends(self, &infeasible)?;
         let grown: Vec<crate::sight::Circle> = self
             .obstacles
             .iter()

@@ -156,6 +156,37 @@ impl World {
         if !clear_of_discs {
             return false;
         }
+        if !self.land.is_empty() {
+            // Outside at the start, and no segment within the clearance of an edge (one that
+            // entered would cross an edge: distance 0).
+            let keep = self.clearance_m + buffer_m;
+            let mut near = false;
+            self.land
+                .all_edge_ids_near(&lo, &hi, keep + worst_allow, |_| {
+                    near = true;
+                    false
+                });
+            if self.land.inside(&first.point()).is_some() {
+                return false;
+            }
+            if near {
+                for i in 0..n_seg {
+                    let sg = seg(i);
+                    let slo = Point2::new(sg.a.x.min(sg.b.x), sg.a.y.min(sg.b.y));
+                    let shi = Point2::new(sg.a.x.max(sg.b.x), sg.a.y.max(sg.b.y));
+                    let mut ok = true;
+                    self.land
+                        .all_edges_near(&slo, &shi, keep + worst_allow, |e| {
+                            let d = crate::land::segment_segment_distance(&sg.a, &sg.b, &e.a, &e.b);
+                            ok = d > 0.0 && keeps(d, keep, i, &sg);
+                            ok
+                        });
+                    if !ok {
+                        return false;
+                    }
+                }
+            }
+        }
         let t_end = t0_s + track.last().map_or(0.0, |p| p.t_s);
         let c = Point2::new(0.5 * (lo.x + hi.x), 0.5 * (lo.y + hi.y));
         let half = 0.5 * (hi - lo).norm();
@@ -206,7 +237,14 @@ impl World {
             let d = &self.discs[k];
             (d.center - p).norm() >= d.radius_m + self.clearance_m + buffer_m - POINT_ROUNDING_M
         });
+        let keep = self.clearance_m + buffer_m - POINT_ROUNDING_M;
+        let on_land = !self.land.is_empty()
+            && (self.land.inside(p).is_some()
+                || !self.land.all_edges_near(p, p, keep.max(0.0), |e| {
+                    segment_point_distance(&e.a, &e.b, p).0 >= keep
+                }));
         !clear_of_discs
+            || on_land
             || self.ships.iter().enumerate().any(|(j, s)| {
                 (s.position_at(t_s) - p).norm() < self.domain_sum_m(j) + buffer_m - POINT_ROUNDING_M
             })
@@ -233,6 +271,16 @@ impl World {
             });
         if !clear_of_discs {
             return false;
+        }
+        if !self.land.is_empty() {
+            // No edge within reach of the circle, and its centre outside: then all of it is.
+            let keep = radius_m + self.clearance_m + buffer_m;
+            let clear_of_edges = self.land.all_edges_near(center, center, keep, |e| {
+                segment_point_distance(&e.a, &e.b, center).0 >= keep
+            });
+            if !clear_of_edges || self.land.inside(center).is_some() {
+                return false;
+            }
         }
         let mid = 0.5 * (t0_s + t1_s);
         self.ships.iter().enumerate().all(|(j, s)| {

@@ -12,6 +12,10 @@ pub struct Margins {
     pub obstacle_distance_m: Vec<f64>,
     /// Per ship: smallest distance between the ships (m), chord allowance subtracted.
     pub ship_distance_m: Vec<f64>,
+    /// Per polygon: smallest distance to its boundary (m), chord allowance subtracted;
+    /// negative when the track enters it (minus a depth it reaches inside,
+    /// [`crate::land::Land::signed_distance`]).
+    pub polygon_distance_m: Vec<f64>,
 }
 
 impl World {
@@ -97,10 +101,62 @@ impl World {
                 )
             })
             .collect();
+        let pg = (0..self.land.len())
+            .map(|k| self.polygon_margin(k, track, &segs))
+            .collect();
         Margins {
             obstacle_distance_m: ob,
             ship_distance_m: sh,
+            polygon_distance_m: pg,
         }
+    }
+}
+
+impl World {
+    /// Polygon `k`'s margin of [`World::margins`]: the least distance to its edges less each
+    /// segment's allowance, found through the edge grid with the reach shrinking to the best
+    /// so far (from the first point's distance on); where the track enters it, the signed
+    /// distance (negative).
+    fn polygon_margin(&self, k: usize, track: &[TrackPoint], segs: &[Segment]) -> f64 {
+        let land = &self.land;
+        let Some(first) = track.first() else {
+            return f64::INFINITY;
+        };
+        let points: Vec<Point2<f64>> = track.iter().map(TrackPoint::point).collect();
+        let bbox = |a: &Point2<f64>, b: &Point2<f64>| {
+            (
+                Point2::new(a.x.min(b.x), a.y.min(b.y)),
+                Point2::new(a.x.max(b.x), a.y.max(b.y)),
+            )
+        };
+        let mut entered = land.inside_polygon(k, &first.point());
+        for (a, b, _, _, _) in segs {
+            if entered {
+                break;
+            }
+            let (lo, hi) = bbox(a, b);
+            land.all_edges_near(&lo, &hi, 0.0, |e| {
+                if e.polygon == k && crate::land::segments_intersect(a, b, &e.a, &e.b) {
+                    entered = true;
+                }
+                !entered
+            });
+        }
+        if entered {
+            return land.signed_distance(k, &points);
+        }
+        let mut best = land.boundary_distance(k, &first.point());
+        for (a, b, _, _, allow) in segs {
+            let (lo, hi) = bbox(a, b);
+            land.all_edges_near(&lo, &hi, best + allow, |e| {
+                if e.polygon == k {
+                    best =
+                        best.min(crate::land::segment_segment_distance(a, b, &e.a, &e.b) - allow);
+                }
+                true
+            });
+        }
+        best
     }
 }
 

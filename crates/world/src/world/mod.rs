@@ -11,6 +11,10 @@
 //! [`chord_allowance_m`] computes from the heading change and adds to every required distance,
 //! so a "clear" answer holds for the curved track too.
 //!
+//! Polygons (`crate::land`) are kept out of by the clearance as the discs are: a track's first
+//! point outside every polygon and every segment the clearance (plus its chord allowance) from
+//! every edge, exactly per segment pair.
+//!
 //! A uniform grid over the obstacle discs (bucket = the cell radius R) keeps crowded water cheap:
 //! a piece of track is measured only against the discs whose buckets its bounding box touches.
 //! A uniform grid rather than an R-tree (`rstar`): the discs of one scenario are of one scale and
@@ -97,6 +101,7 @@ pub struct World {
     own_domain_m: f64,
     clearance_m: f64,
     index: DiscIndex,
+    land: crate::land::Land,
 }
 
 impl World {
@@ -119,6 +124,12 @@ impl World {
             1000.0
         };
         let index = DiscIndex::new(&discs, clearance_m, bucket_m);
+        let rings: Vec<_> = scenario
+            .polygons
+            .iter()
+            .map(crate::scenario::Polygon::rings)
+            .collect();
+        let land = crate::land::Land::new(&rings, bucket_m);
         World {
             discs,
             ships,
@@ -130,7 +141,13 @@ impl World {
             own_domain_m,
             clearance_m,
             index,
+            land,
         }
+    }
+
+    /// The polygon keep-outs with their edges indexed.
+    pub fn land(&self) -> &crate::land::Land {
+        &self.land
     }
 
     /// The obstacles whose clearance-grown discs may reach the box `lo`–`hi` grown by `pad_m`,
