@@ -604,6 +604,7 @@ const USAGE: &str = "tasks:
   generate-encounters --held-out [--seed N] [--count N] --dir DIR
   generate-static-fields [--check]    scenarios/static
   generate-static-fields --held-out [--seed N] [--count N] --dir DIR
+  generate-polygon-fields [--seed N] [--count N] --dir DIR   seeded polygon islands (seed 1: the suite)
   layers                              fail if any crate's modules import each other in a circle
   ci                                  fmt, clippy, every --check, the workspace tests";
 
@@ -635,6 +636,13 @@ enum Task {
         count: usize,
         dir: std::path::PathBuf,
     },
+    /// `generate-polygon-fields`: seeded fields of polygon islands, written outside the
+    /// repository.
+    PolygonFields {
+        seed: u64,
+        count: usize,
+        dir: std::path::PathBuf,
+    },
     Layers,
     Ci,
 }
@@ -649,6 +657,7 @@ fn parse_task(args: &[String]) -> Result<Task> {
         "generate-fields" | "ci" | "layers" => (&[], &[]),
         "generate-encounters" => (&["--held-out"], &["--seed", "--count", "--dir"]),
         "generate-static-fields" => (&["--check", "--held-out"], &["--seed", "--count", "--dir"]),
+        "generate-polygon-fields" => (&[], &["--seed", "--count", "--dir"]),
         _ => bail!("unknown task {task:?}\n{USAGE}"),
     };
     let mut on: Vec<&str> = Vec::new();
@@ -670,6 +679,20 @@ fn parse_task(args: &[String]) -> Result<Task> {
     let has = |f: &str| on.contains(&f);
     let value = |f: &str| values.iter().rev().find(|(k, _)| *k == f).map(|(_, v)| *v);
     let held_out = has("--held-out");
+    if task == "generate-polygon-fields" {
+        let Some(dir) = value("--dir") else {
+            bail!("`{task}` needs --dir DIR (the fields are generated, not committed); nothing was run\n{USAGE}");
+        };
+        return Ok(Task::PolygonFields {
+            seed: value("--seed")
+                .map_or(Ok(1), str::parse)
+                .context("--seed")?,
+            count: value("--count")
+                .map_or(Ok(1000), str::parse)
+                .context("--count")?,
+            dir: dir.into(),
+        });
+    }
     if !held_out {
         if let Some((f, _)) = values.first() {
             bail!("`{task}`: {f} is a flag of `--held-out` (without it the task rewrites the committed suite); nothing was run\n{USAGE}");
@@ -746,6 +769,18 @@ fn main() -> Result<()> {
             count,
             dir,
         } => held_out_static_fields(seed, count, &dir),
+        Task::PolygonFields { seed, count, dir } => {
+            std::fs::create_dir_all(&dir)?;
+            for k in 0..count {
+                let (name, text) = cgtc_testkit::polygon_field(seed, k);
+                write_whole(&dir.join(format!("{name}.ron")), &text)?;
+            }
+            eprintln!(
+                "wrote {count} polygon fields (seed {seed}) to {}",
+                dir.display()
+            );
+            Ok(())
+        }
         Task::Layers => layers::run(&root()),
         Task::Ci => ci(),
     }

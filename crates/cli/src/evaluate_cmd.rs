@@ -146,8 +146,92 @@ fn recheck(plan: &Plan, scenario: &Scenario, own_domain_m: f64) -> Vec<String> {
             }
         }
     }
+    bad.extend(recheck_polygons(&pts, scenario));
     bad.sort();
     bad.dedup_by(|a, b| a.split(':').next() == b.split(':').next());
+    bad
+}
+
+/// The plan's samples against every polygon by brute force, written here apart from
+/// `cgtc-world`'s edge grid: the first sample outside every polygon (a ray cast over all edges),
+/// no segment meeting an edge (orientation tests), and every segment at least the clearance from
+/// every edge (the least of the four end-to-segment distances of two disjoint segments).
+fn recheck_polygons(pts: &[TrackPoint], scenario: &Scenario) -> Vec<String> {
+    let mut bad = Vec::new();
+    let clearance = scenario.settings.clearance_m;
+    let orient = |a: (f64, f64), b: (f64, f64), c: (f64, f64)| {
+        let v = (b.0 - a.0) * (c.1 - a.1) - (b.1 - a.1) * (c.0 - a.0);
+        if v > 0.0 {
+            1
+        } else if v < 0.0 {
+            -1
+        } else {
+            0
+        }
+    };
+    let point_seg = |p: (f64, f64), a: (f64, f64), b: (f64, f64)| {
+        let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+        let l2 = dx * dx + dy * dy;
+        let f = if l2 > 0.0 {
+            (((p.0 - a.0) * dx + (p.1 - a.1) * dy) / l2).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        (a.0 + f * dx - p.0).hypot(a.1 + f * dy - p.1)
+    };
+    for (k, pg) in scenario.polygons.iter().enumerate() {
+        let rings: Vec<&Vec<(f64, f64)>> = std::iter::once(&pg.points).chain(&pg.holes).collect();
+        if let Some(first) = pts.first() {
+            let p = (first.x_east_m, first.y_north_m);
+            let mut odd = false;
+            for ring in &rings {
+                for i in 0..ring.len() {
+                    let (a, b) = (ring[i], ring[(i + 1) % ring.len()]);
+                    if (a.1 > p.1) != (b.1 > p.1)
+                        && a.0 + (p.1 - a.1) * (b.0 - a.0) / (b.1 - a.1) > p.0
+                    {
+                        odd = !odd;
+                    }
+                }
+            }
+            if odd {
+                bad.push(format!("polygon {k}: the track starts inside it"));
+            }
+        }
+        for w in pts.windows(2) {
+            let (a, b) = (
+                (w[0].x_east_m, w[0].y_north_m),
+                (w[1].x_east_m, w[1].y_north_m),
+            );
+            for ring in &rings {
+                for i in 0..ring.len() {
+                    let (c, d) = (ring[i], ring[(i + 1) % ring.len()]);
+                    let meets = orient(a, b, c) * orient(a, b, d) <= 0
+                        && orient(c, d, a) * orient(c, d, b) <= 0
+                        && (orient(a, b, c) != 0
+                            || orient(a, b, d) != 0
+                            || (a.0.max(b.0) >= c.0.min(d.0)
+                                && c.0.max(d.0) >= a.0.min(b.0)
+                                && a.1.max(b.1) >= c.1.min(d.1)
+                                && c.1.max(d.1) >= a.1.min(b.1)));
+                    let dist = if meets {
+                        0.0
+                    } else {
+                        point_seg(a, c, d)
+                            .min(point_seg(b, c, d))
+                            .min(point_seg(c, a, b))
+                            .min(point_seg(d, a, b))
+                    };
+                    if dist < clearance || meets {
+                        bad.push(format!(
+                            "polygon {k}: {dist:.1} m from its edge {i} at t = {:.0} s",
+                            w[0].t_s
+                        ));
+                    }
+                }
+            }
+        }
+    }
     bad
 }
 

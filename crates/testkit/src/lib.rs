@@ -16,7 +16,11 @@
 //!   without the crate's own code.
 //!
 //! Uniform draws take the top 53 bits of a 64-bit output: `(x >> 11) / 2⁵³`, in [0, 1).
+//! * [`polygon_field`] — seeded fields of polygon islands (convex, star-shaped, bays).
 #![deny(missing_docs)]
+
+mod polygon_fields;
+pub use polygon_fields::{polygon_field, POLYGON_FIELD_CLEARANCE_M};
 
 /// 2⁵³, the scale of a 53-bit uniform draw.
 const TWO_POW_53: f64 = (1u64 << 53) as f64;

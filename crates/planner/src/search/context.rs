@@ -38,6 +38,9 @@ pub(super) struct Ctx<'a> {
     /// The shortest ways to the destination among the discs grown by the clearance and the
     /// least buffer, when there are few enough discs ([`GOAL_GRAPH_MAX_DISCS`]).
     pub(super) graph: Option<GoalDistances>,
+    /// The shortest ways to the destination round the polygon keep-outs, when they have few
+    /// enough vertices ([`cgtc_world::bounds::LAND_GRAPH_MAX_VERTICES`]).
+    pub(super) land_graph: Option<cgtc_world::bounds::LandDistances>,
     pub(super) planner: &'a PlanContext,
 }
 
@@ -168,6 +171,7 @@ impl<'a> SearchPlanner<'a> {
                 })
                 .collect(),
             graph: None,
+            land_graph: None,
             planner: p,
         };
         let dest = self.world.destination();
@@ -194,6 +198,17 @@ impl<'a> SearchPlanner<'a> {
         {
             ctx.graph = GoalDistances::new(&dest, &grown);
         }
+        // As for the discs: the tolerance is subtracted only when no land reaches into it.
+        let land = self.world.land();
+        if self.settings.visibility_graph
+            && !land.is_empty()
+            && land.all_edges_near(&dest, &dest, tol, |e| {
+                cgtc_world::segment_point_distance(&e.a, &e.b, &dest).0 >= tol
+            })
+            && land.inside(&dest).is_none()
+        {
+            ctx.land_graph = cgtc_world::bounds::LandDistances::new(land, &dest);
+        }
         Some(ctx)
     }
 }
@@ -217,7 +232,13 @@ impl Ctx<'_> {
             .graph
             .as_ref()
             .map_or(0.0, |g| g.lower_bound_m(&q) - tol);
-        (dist - tol + turn).max(around)
+        // Round the land; a point that sees no way (walled off, or inside) keeps the others.
+        let ashore = self
+            .land_graph
+            .as_ref()
+            .map_or(0.0, |g| g.lower_bound_m(&q) - tol);
+        let ashore = if ashore.is_finite() { ashore } else { 0.0 };
+        (dist - tol + turn).max(around).max(ashore)
     }
 
     /// The duplicate-detection bucket of a node.
