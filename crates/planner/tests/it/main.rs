@@ -10,6 +10,7 @@ mod fuzz;
 mod geo;
 mod graze;
 mod look_ahead;
+mod polygons;
 mod properties;
 mod scenarios;
 mod schedule;
@@ -87,6 +88,33 @@ pub fn independent_check(s: &Scenario, plan: &cgtc_planner::Plan, domain_m: f64)
                 bad.push(format!(
                     "t {:.0}: {d:.1} m from obstacle {k} (r {})",
                     p.t_s, ob.radius_m
+                ));
+            }
+        }
+        // Every polygon by brute force: outside (a ray cast over every ring) and the clearance
+        // from every edge (point to segment), at every re-simulated sample.
+        for (k, pg) in s.polygons.iter().enumerate() {
+            let (px, py) = (p.x_east_m, p.y_north_m);
+            let mut odd = false;
+            let mut least = f64::INFINITY;
+            for ring in std::iter::once(&pg.points).chain(&pg.holes) {
+                for i in 0..ring.len() {
+                    let (a, b) = (ring[i], ring[(i + 1) % ring.len()]);
+                    if (a.1 > py) != (b.1 > py) && a.0 + (py - a.1) * (b.0 - a.0) / (b.1 - a.1) > px
+                    {
+                        odd = !odd;
+                    }
+                    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+                    let f =
+                        (((px - a.0) * dx + (py - a.1) * dy) / (dx * dx + dy * dy)).clamp(0.0, 1.0);
+                    least = least.min((a.0 + f * dx - px).hypot(a.1 + f * dy - py));
+                }
+            }
+            if odd || least < s.settings.clearance_m {
+                bad.push(format!(
+                    "t {:.0}: {least:.1} m from polygon {k}{}",
+                    p.t_s,
+                    if odd { ", inside it" } else { "" }
                 ));
             }
         }

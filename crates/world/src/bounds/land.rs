@@ -10,7 +10,8 @@
 //! path that keeps the clearance keeps out of them too, so it is no shorter), and "sees" is
 //! lenient: a segment is blocked only when it properly crosses an edge (its ends on strictly
 //! opposite sides, and the edge's ends on opposite sides of it) or its midpoint lies inside a
-//! polygon — both prove it enters the polygon. A segment called clear that is not can only
+//! polygon, off its boundary — both prove it enters the polygon's interior; a segment along an
+//! edge is clear. A segment called clear that is not can only
 //! shorten the graph's paths, so the value stays a lower bound.
 
 use std::cmp::Ordering;
@@ -24,6 +25,10 @@ use crate::land::Land;
 /// the polygons whose boxes the segment's box meets (some milliseconds at 300 vertices of a
 /// field of islands); a coastline of thousands of vertices is left to the other bounds.
 pub const LAND_GRAPH_MAX_VERTICES: usize = 300;
+
+/// A midpoint nearer a polygon's boundary than this (m) is taken as on it, not inside: far
+/// below any clearance, far above the rounding of a point on an edge.
+const BOUNDARY_TOLERANCE_M: f64 = 1e-6;
 
 fn cross(a: &Point2<f64>, b: &Point2<f64>, c: &Point2<f64>) -> f64 {
     (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x)
@@ -115,7 +120,11 @@ impl LandDistances {
                     }
                 }
             }
-            if self.land.inside_polygon(k, &nalgebra::center(a, b)) {
+            // Strictly inside: a midpoint on the boundary (a segment along an edge) is not.
+            let m = nalgebra::center(a, b);
+            if self.land.inside_polygon(k, &m)
+                && self.land.boundary_distance(k, &m) > BOUNDARY_TOLERANCE_M
+            {
                 return false;
             }
         }
@@ -185,8 +194,8 @@ mod tests {
         let want = 2.0 * 2f64.sqrt() * 1000.0 + 2000.0;
         let got = g.lower_bound_m(&Point2::new(0.0, 0.0));
         assert!((got - want).abs() < 1e-9, "{got} ≠ {want}");
-        // Beside the square the goal is seen: the straight distance.
-        let p = Point2::new(3000.0, 0.0);
+        // North-west of the square the goal is seen: the straight distance.
+        let p = Point2::new(-3000.0, 5000.0);
         assert!((g.lower_bound_m(&p) - (Point2::new(0.0, 4000.0) - p).norm()).abs() < 1e-9);
     }
 

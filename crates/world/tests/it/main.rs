@@ -1,0 +1,3 @@
+//! cgtc-world's integration tests (one binary).
+
+mod polygons;
