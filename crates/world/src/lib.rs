@@ -2,7 +2,8 @@
 //!
 //! The layer between the ship model and any planner. A [`Scenario`] (RON or JSON, positions in
 //! metres or in latitude/longitude about an origin) says where the own ship starts, where it
-//! goes, which circles to keep out of and which ships move where, with every setting a planner
+//! goes, which circles and polygons (land, from the file or a GeoJSON chart) to keep out of and
+//! which ships move where, with every setting a planner
 //! reads. A [`World`] is built from it with no I/O: the keep-out discs with a spatial index, the
 //! moving ships as functions of time, the own domain and the clearance; it answers the exact
 //! safety questions every planner and every judge of a track asks — is this track clear of the
@@ -16,10 +17,11 @@
 //! ship model (`cgtc-mmg`: the frame conversions, the track sample [`TrackPoint`], file reading,
 //! and the turning test behind [`bounds::full_rudder_turn_radius_of`]).
 //!
-//! The modules are private and their public items re-exported here, except three toolkits a
+//! The modules are private and their public items re-exported here, except four toolkits a
 //! user reaches into, each a public module whose doc says why: [`bounds`] (lower bounds of a
-//! path's length), [`sight`] (lines of sight among circles) and [`geo`] (the WGS84 tangent
-//! plane).
+//! path's length), [`sight`] (lines of sight among circles), [`geo`] (the WGS84 tangent
+//! plane) and [`land`] (polygon keep-outs: their edge grid and exact distances, for a user
+//! checking a track of their own against a coastline).
 //!
 //! ```
 //! use cgtc_world::{Scenario, World};

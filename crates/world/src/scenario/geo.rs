@@ -240,7 +240,11 @@ impl Resolver<'_> {
 
 impl RawScenario {
     /// Positions onto the plane, then [`Scenario::validate`].
-    pub(crate) fn finish(self, origin: &str) -> Result<Scenario, WorldError> {
+    pub(crate) fn finish(
+        self,
+        origin: &str,
+        base: &std::path::Path,
+    ) -> Result<Scenario, WorldError> {
         let frame = match self.origin {
             None => None,
             Some(o) => Some(GeoFrame::new(o).map_err(|e| WorldError::InvalidField {
@@ -375,7 +379,7 @@ impl RawScenario {
                 },
             });
         }
-        let s = Scenario {
+        let mut s = Scenario {
             name: self.name,
             description: self.description,
             origin: self.origin,
@@ -386,6 +390,7 @@ impl RawScenario {
             ships,
             settings: self.settings,
         };
+        super::chart::apply_chart(&mut s, base, origin)?;
         s.validate(origin)?;
         Ok(s)
     }

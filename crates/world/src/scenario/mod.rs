@@ -3,10 +3,13 @@
 
 use serde::{Deserialize, Serialize};
 
+use std::path::Path;
+
 use crate::error::WorldError;
 use crate::settings::{PlannerSettings, MAX_SHIP_SPEED_LIMIT_MPS};
 
 mod behaviour;
+mod chart;
 mod check;
 mod geo;
 mod polygons;
@@ -192,8 +195,14 @@ impl Scenario {
         }
     }
 
-    /// Parses and validates a scenario; `origin` names it in errors.
+    /// Parses and validates a scenario; `origin` names it in errors. A chart
+    /// (`settings.chart`) is read relative to the working directory.
     pub fn from_ron(text: &str, origin: &str) -> Result<Scenario, WorldError> {
+        Self::from_ron_at(text, origin, Path::new("."))
+    }
+
+    /// [`Scenario::from_ron`] with a chart (`settings.chart`) read relative to `base`.
+    pub fn from_ron_at(text: &str, origin: &str, base: &Path) -> Result<Scenario, WorldError> {
         let s: geo::RawScenario = ron::from_str(text).map_err(|e| {
             // RON's words for a bare value where an option is declared do not say what to write.
             let hint = if e.to_string().contains("Expected option") {
@@ -207,7 +216,7 @@ impl Scenario {
                 hint,
             }
         })?;
-        s.finish(origin)
+        s.finish(origin, base)
     }
 
     /// Parses and validates a scenario written as JSON (the same fields as the RON format; what
@@ -217,7 +226,7 @@ impl Scenario {
             origin: origin.to_string(),
             source: std::sync::Arc::new(e),
         })?;
-        s.finish(origin)
+        s.finish(origin, Path::new("."))
     }
 
     /// The scenario as JSON (the same fields as the RON format, positions in metres).
@@ -230,7 +239,12 @@ impl Scenario {
         let origin = path.display().to_string();
         let text = cgtc_mmg::read_text_file(path, cgtc_mmg::MAX_INPUT_FILE_BYTES)
             .map_err(cgtc_mmg::MmgError::from)?;
-        Self::from_ron(&text, &origin)
+        // A chart is read relative to the scenario file's folder.
+        let base = path
+            .parent()
+            .filter(|p| !p.as_os_str().is_empty())
+            .unwrap_or(Path::new("."));
+        Self::from_ron_at(&text, &origin, base)
     }
 
     /// The scenario as pretty RON.

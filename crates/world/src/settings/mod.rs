@@ -29,6 +29,13 @@ pub const MAX_SHIP_SPEED_LIMIT_MPS: f64 = 500.0;
 pub struct PlannerSettings {
     /// Cell library file; `None` for the embedded default.
     pub library: Option<String>,
+    /// A GeoJSON chart of land (Polygon and MultiPolygon features, WGS84 longitude/latitude),
+    /// read with the scenario into its `polygons` (those whose box meets the route's area) and
+    /// then cleared: a scenario read is metric and self-contained. A relative path is taken
+    /// from the scenario file's folder (from the working directory for a scenario given as
+    /// text). Needs the scenario's `origin`. Not written when `None`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub chart: Option<String>,
     /// Distance the track must keep outside every static obstacle circle (m).
     pub clearance_m: f64,
     /// Largest number of cells.
@@ -104,6 +111,7 @@ impl Default for PlannerSettings {
     fn default() -> Self {
         PlannerSettings {
             library: None,
+            chart: None,
             clearance_m: 50.0,
             max_steps: 200,
             max_plan_time_ms: 60_000,

@@ -287,3 +287,72 @@ fn inside_through_the_grid_agrees_with_a_plain_ray_cast() {
         }
     }
 }
+
+#[test]
+fn a_chart_named_by_a_scenario_becomes_its_polygons() {
+    let dir = std::env::temp_dir().join(format!("cgtc-chart-test-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    // A square island 0.01° on a side north of the start, as a closed GeoJSON ring; a
+    // MultiPolygon of two far islands (one near the route, one 100 km off: left out); a Point
+    // (a buoy: passed over).
+    let chart = r#"{"type": "FeatureCollection", "features": [
+        {"type": "Feature", "properties": {"name": "isle"}, "geometry": {"type": "Polygon",
+         "coordinates": [[[-1.005, 50.03], [-0.995, 50.03], [-0.995, 50.04], [-1.005, 50.04], [-1.005, 50.03]]]}},
+        {"type": "Feature", "properties": {}, "geometry": {"type": "MultiPolygon",
+         "coordinates": [[[[-1.05, 50.05], [-1.04, 50.05], [-1.04, 50.06]]],
+                         [[[0.4, 50.05], [0.41, 50.05], [0.41, 50.06]]]]}},
+        {"type": "Feature", "properties": {"name": "buoy"}, "geometry": {"type": "Point", "coordinates": [-1.0, 50.02]}}
+    ]}"#;
+    std::fs::write(dir.join("land.geojson"), chart).expect("write");
+    let text = |chart: &str, origin: &str| {
+        format!(
+            r#"Scenario(
+    name: "c",
+    {origin}
+    own_ship: OwnShip(vessel: "paper-usv", lat_deg: 50.0, lon_deg: -1.0, heading_deg: 0.0),
+    destination: Destination(lat_deg: 50.09, lon_deg: -1.0, arrival_tolerance_m: 300.0),
+    settings: (chart: Some("{chart}")),
+)"#
+        )
+    };
+    let origin = "origin: Some((lat_deg: 50.0, lon_deg: -1.0)),";
+    std::fs::write(dir.join("c.ron"), text("land.geojson", origin)).expect("write");
+    // Loaded from the file: the chart is taken from the file's folder.
+    let s = Scenario::load(&dir.join("c.ron")).expect("loaded");
+    let names: Vec<&str> = s.polygons.iter().map(|p| p.name.as_str()).collect();
+    assert_eq!(names, ["isle", "chart feature 1 (0)"]);
+    assert_eq!(s.polygons[0].points.len(), 4, "the closed ring opened");
+    assert!(s.settings.chart.is_none(), "the setting is resolved");
+    // Written out, the scenario is self-contained: polygons, no chart.
+    let written = s.to_ron();
+    assert!(!written.contains("chart:") && written.contains("isle"));
+    assert_eq!(Scenario::from_ron(&written, "again").expect("again"), s);
+    // Refusals: no origin; a missing file; a file that is not GeoJSON.
+    let metric = format!("{HEAD}\n    settings: (chart: Some(\"land.geojson\")),\n)");
+    let e = Scenario::from_ron_at(&metric, "no origin", &dir)
+        .expect_err("refused")
+        .to_string();
+    assert!(e.contains("settings.chart") && e.contains("origin"), "{e}");
+    let e = Scenario::from_ron_at(&text("none.geojson", origin), "missing", &dir)
+        .expect_err("refused")
+        .to_string();
+    assert!(
+        e.contains("settings.chart") && e.contains("none.geojson"),
+        "{e}"
+    );
+    std::fs::write(dir.join("bad.geojson"), "{\"type\": \"Topology\"}").expect("write");
+    let e = Scenario::from_ron_at(&text("bad.geojson", origin), "bad", &dir)
+        .expect_err("refused")
+        .to_string();
+    assert!(e.contains("FeatureCollection"), "{e}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn the_bundled_charts_load_with_their_scenarios() {
+    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenarios/geo/");
+    for (name, polygons) in [("solent", 3), ("oresund", 2)] {
+        let s = Scenario::load(std::path::Path::new(&format!("{root}{name}.ron"))).expect(name);
+        assert_eq!(s.polygons.len(), polygons, "{name}");
+    }
+}
