@@ -211,5 +211,61 @@ fn search(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, planning, audits, grid_vs_cgtc, crowding, search);
+/// Polygon keep-outs: the whole plan (search and audit) of the first nine seeded island fields
+/// (`cgtc_testkit::polygon_field`, seed 1: docs/polygons.md) and of a coast of 20 000 vertices
+/// with a headland across the way (`coast_scenario`).
+fn polygons(c: &mut Criterion) {
+    let lib = std::sync::Arc::new(cgtc_cells::default_library().expect("library"));
+    let mut g = c.benchmark_group("polygons");
+    g.sample_size(10);
+    let mut problems: Vec<(String, Scenario)> = (0..9)
+        .map(|k| {
+            let (name, text) = cgtc_testkit::polygon_field(1, k);
+            (
+                name.clone(),
+                Scenario::from_ron(&text, &name).expect("field"),
+            )
+        })
+        .collect();
+    let coast = cgtc_testkit::coast_scenario(20_000);
+    problems.push((
+        "coast_20000".into(),
+        Scenario::from_ron(&coast, "coast").expect("coast"),
+    ));
+    for (label, s) in problems {
+        let plan = cgtc_planner::plan_with(
+            cgtc_planner::PlannerKind::Search,
+            s.clone(),
+            std::sync::Arc::clone(&lib),
+            &label,
+        )
+        .expect("plan");
+        eprintln!(
+            "{label}: {:?}, {:.0} m",
+            plan.status, plan.summary.distance_m
+        );
+        g.bench_function(format!("{label}/plan_with_audit"), |b| {
+            b.iter(|| {
+                cgtc_planner::plan_with(
+                    cgtc_planner::PlannerKind::Search,
+                    s.clone(),
+                    std::sync::Arc::clone(&lib),
+                    &label,
+                )
+                .expect("plan")
+            })
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(
+    benches,
+    planning,
+    audits,
+    grid_vs_cgtc,
+    crowding,
+    search,
+    polygons
+);
 criterion_main!(benches);

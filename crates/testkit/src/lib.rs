@@ -20,7 +20,7 @@
 #![deny(missing_docs)]
 
 mod polygon_fields;
-pub use polygon_fields::{polygon_field, POLYGON_FIELD_CLEARANCE_M};
+pub use polygon_fields::{coast_scenario, polygon_field, POLYGON_FIELD_CLEARANCE_M};
 
 /// 2⁵³, the scale of a 53-bit uniform draw.
 const TWO_POW_53: f64 = (1u64 << 53) as f64;

@@ -156,3 +156,25 @@ pub fn polygon_field(seed: u64, k: usize) -> (String, String) {
     ));
     (name, text)
 }
+
+/// A long coast of `n` vertices (at least 4): land south of a wavy line 40 km long (waves of
+/// 300, 100 and 30 m on periods of 4.4 km, 610 m and 82 m), with a headland rising 4 km at its
+/// middle; the own ship 3 km north of the mean line at its west end, bound for the east end,
+/// the headland across the way. For the checks' and the search's cost on a coastline of many
+/// short edges (20 000 vertices: 2 m apart).
+pub fn coast_scenario(n: usize) -> String {
+    let n = n.max(4);
+    let mut ring = String::new();
+    for k in 0..n - 2 {
+        let x = -20_000.0 + 40_000.0 * k as f64 / (n - 3) as f64;
+        let y = 4000.0 * (-(x / 3000.0) * (x / 3000.0)).exp()
+            + 300.0 * (x / 700.0).sin()
+            + 100.0 * (x / 97.0).sin()
+            + 30.0 * (x / 13.0).sin();
+        ring.push_str(&format!("({x:.2}, {y:.2}), "));
+    }
+    ring.push_str("(20000.0, -5000.0), (-20000.0, -5000.0)");
+    format!(
+        "Scenario(\n    name: \"coast-{n}\",\n    own_ship: OwnShip(vessel: \"paper-usv\", x_east_m: -18000.0, y_north_m: 3000.0, heading_deg: 90.0),\n    destination: Destination(x_east_m: 18000.0, y_north_m: 3000.0, arrival_tolerance_m: 300.0),\n    polygons: [Polygon(name: \"coast\", points: [{ring}])],\n)\n"
+    )
+}

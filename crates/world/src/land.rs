@@ -23,6 +23,12 @@ use crate::geometry::segment_point_distance;
 /// Most buckets the edge grid may have; a chart spread wider gets larger buckets.
 const MAX_LAND_BUCKETS: usize = 1 << 20;
 
+/// A bucket is at most this many median edge lengths wide.
+const EDGES_PER_BUCKET: f64 = 8.0;
+
+/// Nor narrower than this (m): a chart of metre-long edges does not need centimetre buckets.
+const MIN_BUCKET_M: f64 = 20.0;
+
 /// Twice the signed area of the triangle a, b, c (> 0 when counter-clockwise).
 fn cross(a: &Point2<f64>, b: &Point2<f64>, c: &Point2<f64>) -> f64 {
     (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x)
@@ -126,16 +132,27 @@ impl Land {
             }
             boxes.push((lo, hi));
         }
+        // Buckets of at most `bucket_m`, and no larger than EDGES_PER_BUCKET edges of the
+        // median length side by side: a coastline of short edges gets small buckets, so a
+        // piece of track meets a handful of edges, not hundreds.
+        let mut lengths: Vec<f64> = edges.iter().map(|e| (e.b - e.a).norm()).collect();
+        let median = if lengths.is_empty() {
+            f64::INFINITY
+        } else {
+            let mid = lengths.len() / 2;
+            *lengths.select_nth_unstable_by(mid, f64::total_cmp).1
+        };
+        let requested = if bucket_m.is_finite() && bucket_m > 0.0 {
+            bucket_m
+        } else {
+            1000.0
+        };
         let mut land = Land {
             edges,
             rings: polygons.to_vec(),
             boxes,
             origin: Point2::origin(),
-            bucket_m: if bucket_m.is_finite() && bucket_m > 0.0 {
-                bucket_m
-            } else {
-                1000.0
-            },
+            bucket_m: requested.min((EDGES_PER_BUCKET * median).max(MIN_BUCKET_M)),
             nx: 0,
             ny: 0,
             starts: vec![0],

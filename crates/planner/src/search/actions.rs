@@ -11,6 +11,10 @@ use crate::plan::{Side, Step, StepReason};
 use cgtc_world::sight::{self, Circle};
 use cgtc_world::track_length_m;
 
+/// The band round the way to the destination in which vertices of the land are aimed past, in
+/// cell radii R.
+const LAND_BAND_RATIO: f64 = 5.0;
+
 impl<'a> SearchPlanner<'a> {
     /// The rudders of the focused cells tried from `node` (the fan is tried apart), each within
     /// the library's range, deduplicated by rudder against each other and the fan.
@@ -174,10 +178,13 @@ impl<'a> SearchPlanner<'a> {
             }
         }
         polygons.truncate(FOCUSED_BLOCKING_CIRCLES);
-        let direct = rad_to_deg(bearing_rad(&here, &dest));
         // The vertices near the way: those of edges within a band round the line as wide as
-        // the way is long (a coastline's far vertices cannot be the way past its near part).
-        let band = (dest - here).norm().max(ctx.r_m);
+        // the way is long, at most LAND_BAND_RATIO cell radii (a coastline's far vertices are
+        // not the way past its near part, and a band of the whole way would scan a long coast
+        // at every expansion).
+        let band = (dest - here)
+            .norm()
+            .clamp(ctx.r_m, LAND_BAND_RATIO * ctx.r_m);
         let ring_index = |k: usize, edge: usize| -> usize {
             // Edges are laid polygon by polygon, ring by ring, one per vertex: the vertex's
             // index within its polygon is the edge's offset from the polygon's first edge.
@@ -185,6 +192,7 @@ impl<'a> SearchPlanner<'a> {
             edge - first
         };
         let radius = keep + 0.1 * ctx.r_m;
+        let u = (dest - here) / (dest - here).norm().max(1e-9);
         for &k in &polygons {
             let mut port: Option<(f64, usize)> = None;
             let mut stbd: Option<(f64, usize)> = None;
@@ -193,8 +201,14 @@ impl<'a> SearchPlanner<'a> {
                 if e.polygon != k {
                     return true;
                 }
-                let rel = wrap_180_deg(rad_to_deg(bearing_rad(&here, &e.a)) - direct);
-                if rel.abs() < 150.0 {
+                // The vertex's bearing from the way, as a pseudo-angle (monotone in the angle,
+                // no trigonometry: a long coast has many vertices), within 150° of the way.
+                let v = e.a - here;
+                let (c, d) = (u.x * v.y - u.y * v.x, u.dot(&v));
+                if d > -0.866 * v.norm() && v.norm() > 0.0 {
+                    let t = c / (c.abs() + d.abs());
+                    // Clockwise from the way (starboard) positive, as bearings are.
+                    let rel = -if d >= 0.0 { t } else { c.signum() * 2.0 - t };
                     if port.is_none_or(|p| rel < p.0) {
                         port = Some((rel, id));
                     }

@@ -90,3 +90,18 @@ fn a_bay_opening_away_from_the_ship_is_sailed_round_not_into() {
         plan.summary.distance_m
     );
 }
+
+#[test]
+fn a_long_coast_of_short_edges_is_sailed_round_its_headland() {
+    // The headland rises about 4 km north at x = 0; the ship bound from (−18, 3) km to
+    // (18, 3) km must pass north of its tip keeping the clearance: the independent check
+    // measures every re-simulated sample against all 2500 edges (16 m apart; the benchmark
+    // `polygons/coast_20000` takes 20 000).
+    let text = cgtc_testkit::coast_scenario(2500);
+    let s = Scenario::from_ron(&text, "coast").expect("valid");
+    let plan = plan_with(PlannerKind::Search, s.clone(), Arc::new(lib()), "coast").expect("plan");
+    assert_eq!(plan.status, Status::Reached, "{}", plan.reason);
+    assert!(plan.audit.as_ref().is_some_and(|a| a.passed));
+    let bad = independent_check(&s, &plan, 600.0);
+    assert!(bad.is_empty(), "{bad:?}");
+}

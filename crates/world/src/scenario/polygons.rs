@@ -33,8 +33,14 @@ pub(super) fn check_fields(c: &Check<'_>, polygons: &[Polygon]) -> Result<(), Wo
             }
             total += ring.len();
             for (k, &(x, y)) in ring.iter().enumerate() {
-                c.coordinate(format!("{at}[{k}].0 (x_east_m)"), x)?;
-                c.coordinate(format!("{at}[{k}].1 (y_north_m)"), y)?;
+                // The field's name is formed only for an error (a coastline has many vertices).
+                let fine = |v: f64| v.is_finite() && v.abs() <= super::MAX_COORDINATE_M;
+                if !fine(x) {
+                    c.coordinate(format!("{at}[{k}].0 (x_east_m)"), x)?;
+                }
+                if !fine(y) {
+                    c.coordinate(format!("{at}[{k}].1 (y_north_m)"), y)?;
+                }
                 let (nx, ny) = ring[(k + 1) % ring.len()];
                 if (nx, ny) == (x, y) {
                     return Err(c.err(
