@@ -85,6 +85,9 @@ pub(crate) struct Graph<'a> {
     pub(crate) owner: Vec<usize>,
     pub(crate) edges: Vec<Vec<(usize, f64)>>,
     pub(crate) on_circle: Vec<Vec<OnCircle>>,
+    /// Segments blocked besides the discs (polygons), if any: a lenient test, true only for a
+    /// segment that surely enters a blocker.
+    pub(crate) blocked: Option<&'a dyn Fn(&Point2<f64>, &Point2<f64>) -> bool>,
 }
 
 impl Graph<'_> {
@@ -125,6 +128,7 @@ impl Graph<'_> {
         skip_b: usize,
     ) -> bool {
         segment_clear(self.circles, &self.live, self.tol_m, a, b, (skip_a, skip_b))
+            && !self.blocked.is_some_and(|f| f(a, b))
     }
 
     /// Joins an end point to the two tangent points of every live circle it sees.
@@ -249,7 +253,20 @@ pub fn shortest_path_among_circles(
     goal: &Point2<f64>,
     circles: &[Circle],
 ) -> Option<f64> {
+    shortest_path_among_circles_blocked(start, goal, circles, None)
+}
+
+/// [`shortest_path_among_circles`] with segments also refused where `blocked` says so (a
+/// lenient test of other obstacles, true only for a segment that surely enters one: then the
+/// value stays a lower bound of a path that keeps out of them as well).
+pub fn shortest_path_among_circles_blocked(
+    start: &Point2<f64>,
+    goal: &Point2<f64>,
+    circles: &[Circle],
+    blocked: Option<&dyn Fn(&Point2<f64>, &Point2<f64>) -> bool>,
+) -> Option<f64> {
     let mut g = Graph::new(circles, &[*start, *goal]);
+    g.blocked = blocked;
     if g.inside(start, usize::MAX) || g.inside(goal, usize::MAX) {
         return None;
     }
@@ -298,6 +315,7 @@ impl<'a> Graph<'a> {
             owner: Vec::new(),
             edges: Vec::new(),
             on_circle: vec![Vec::new(); circles.len()],
+            blocked: None,
         }
     }
 

@@ -56,7 +56,7 @@ pub use crate::tangents::{shortest_path_among_circles, GRAZE_TOLERANCE_RELATIVE}
 pub use crate::walls::{walling_group, WALL_CHECK_MAX_DISCS};
 pub use dubins::dubins_to_point;
 pub use goal::GoalDistances;
-pub use land::{LandDistances, LAND_GRAPH_MAX_VERTICES};
+pub use land::{grown_shortest_path, sees, LandDistances, LAND_GRAPH_MAX_VERTICES};
 
 /// The lower bound of a path's length from a start pose to a goal point.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -73,9 +73,10 @@ pub struct LowerBound {
 /// The lower bound from `start` (heading `start_heading_deg`) to `goal` in `world` (the
 /// obstacle discs grown by the world's clearance) for a ship whose tightest turning radius is
 /// `turn_radius_m`. `None` when the start or the goal lies inside a grown disc, or the discs
-/// (or the polygons) wall the goal off. Polygon keep-outs enter through [`LandDistances`] (the
-/// polygons not grown by the clearance: a weaker bound than the discs', still a bound), when
-/// they have at most [`LAND_GRAPH_MAX_VERTICES`] vertices.
+/// (or the polygons) wall the goal off. Polygon keep-outs enter through
+/// [`grown_shortest_path`] (the polygons grown by the clearance, with the discs) when they have
+/// at most [`LAND_GRAPH_MAX_VERTICES`] convex vertices, else through [`LandDistances`] (the
+/// polygons as they are, a weaker bound).
 pub fn lower_bound(
     world: &World,
     start: &Point2<f64>,
@@ -92,13 +93,23 @@ pub fn lower_bound(
         })
         .collect();
     let mut visibility_m = shortest_path_among_circles(start, goal, &circles)?;
-    // Round the polygons as they are (a path keeping their clearance keeps out of them too).
-    if let Some(g) = LandDistances::new(world.land(), goal) {
-        let v = g.lower_bound_m(start);
-        if !v.is_finite() {
-            return None;
+    if !world.land().is_empty() {
+        // Round the polygons grown by the clearance with the discs; where they have too many
+        // vertices for that, round the polygons as they are (a path keeping their clearance
+        // keeps out of them too).
+        let grown = grown_shortest_path(world.land(), world.clearance_m(), &circles, start, goal);
+        match grown {
+            Some(v) => visibility_m = visibility_m.max(v),
+            None => {
+                if let Some(g) = LandDistances::new(world.land(), goal) {
+                    let v = g.lower_bound_m(start);
+                    if !v.is_finite() {
+                        return None;
+                    }
+                    visibility_m = visibility_m.max(v);
+                }
+            }
         }
-        visibility_m = visibility_m.max(v);
     }
     let curvature_m = dubins_to_point(start, start_heading_deg, goal, turn_radius_m);
     Some(LowerBound {
