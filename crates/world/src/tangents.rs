@@ -71,6 +71,9 @@ pub(crate) fn segment_clear(
     })
 }
 
+/// A test of segments against obstacles other than the discs: true when a–b surely enters one.
+pub type SegmentBlocked<'a> = &'a dyn Fn(&Point2<f64>, &Point2<f64>) -> bool;
+
 /// A node of the tangent graph on a circle: its angle on the circle and its index.
 type OnCircle = (f64, usize);
 
@@ -87,7 +90,7 @@ pub(crate) struct Graph<'a> {
     pub(crate) on_circle: Vec<Vec<OnCircle>>,
     /// Segments blocked besides the discs (polygons), if any: a lenient test, true only for a
     /// segment that surely enters a blocker.
-    pub(crate) blocked: Option<&'a dyn Fn(&Point2<f64>, &Point2<f64>) -> bool>,
+    pub(crate) blocked: Option<SegmentBlocked<'a>>,
 }
 
 impl Graph<'_> {
@@ -263,7 +266,7 @@ pub fn shortest_path_among_circles_blocked(
     start: &Point2<f64>,
     goal: &Point2<f64>,
     circles: &[Circle],
-    blocked: Option<&dyn Fn(&Point2<f64>, &Point2<f64>) -> bool>,
+    blocked: Option<SegmentBlocked<'_>>,
 ) -> Option<f64> {
     let mut g = Graph::new(circles, &[*start, *goal]);
     g.blocked = blocked;
