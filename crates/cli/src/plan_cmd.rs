@@ -244,7 +244,7 @@ pub fn run(args: PlanArgs) -> Result<ExitCode> {
         );
         if let Some(dir) = &args.out {
             outln!(
-                "  wrote plan.json, trajectory.csv, plot.svg, plan.geojson to {}",
+                "  wrote plan.json, trajectory.csv, plot.svg, plan.geojson, replay.html to {}",
                 dir.display()
             );
         }

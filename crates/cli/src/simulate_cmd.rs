@@ -90,6 +90,16 @@ pub fn run(args: SimulateArgs) -> Result<ExitCode> {
                 .collect::<Vec<_>>(),
             run.clearance_violations
         );
+        if !run.min_clearance_per_polygon_m.is_empty() {
+            outln!(
+                "  least distance to each polygon {:?} m, clearance not kept at polygons {:?}",
+                run.min_clearance_per_polygon_m
+                    .iter()
+                    .map(|d| d.round())
+                    .collect::<Vec<_>>(),
+                run.polygon_clearance_violations
+            );
+        }
     }
     Ok(
         if run.reached

@@ -90,6 +90,9 @@ fn plan_failure(e: impl Into<PlanError>) -> Failure {
         | PlanError::UnknownScenario { .. } => ("parse", None),
         PlanError::World(WorldError::InvalidField { field, .. }) => ("invalid_field", Some(field)),
         PlanError::World(WorldError::Infeasible { .. }) => ("infeasible", None),
+        PlanError::World(WorldError::Chart { .. }) => {
+            ("invalid_field", Some("settings.chart".to_string()))
+        }
         // A kind added later: reported with its message, as the least specific kind.
         _ => ("infeasible", None),
     };

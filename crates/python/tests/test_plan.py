@@ -137,3 +137,32 @@ def test_planning_releases_the_gil():
         count += 1
     worker.join()
     assert count > 10_000, count
+
+
+def test_polygons_from_a_dict_and_a_chart_from_a_file(repo):
+    # A square island 1 km on a side across the way, as a dict: planned round it, the audit's
+    # clearance from it at least the scenario's, the island a Polygon feature of the GeoJSON.
+    island = [[-500.0, 3000.0], [500.0, 3000.0], [500.0, 4000.0], [-500.0, 4000.0]]
+    s = {
+        "name": "isle",
+        "own_ship": {"vessel": "paper-usv", "x_east_m": 0.0, "y_north_m": 0.0, "heading_deg": 0.0},
+        "destination": {"x_east_m": 0.0, "y_north_m": 8000.0, "arrival_tolerance_m": 300.0},
+        "polygons": [{"name": "isle", "points": island}],
+    }
+    p = cgtc.plan(s)
+    doc = json.loads(p.json(no_timing=True))
+    assert doc["status"] == "reached"
+    assert doc["audit"]["clearance_per_polygon_m"][0] >= 50.0
+    # The way round the square: at least |(0,0)→(±500,3000)| + 1000 + |(±500,4000)→(0,8000)|
+    # less the arrival tolerance.
+    least = (500.0**2 + 3000.0**2) ** 0.5 + 1000.0 + (500.0**2 + 4000.0**2) ** 0.5 - 300.0
+    assert doc["distance_m"] >= least
+    kinds = [f["properties"]["kind"] for f in p.geojson()["features"]]
+    assert kinds.count("polygon") == 1
+    # The step rule refuses polygons, naming them.
+    with pytest.raises(cgtc.InvalidFieldError, match="polygons"):
+        cgtc.plan(s, planner="step")
+    # A scenario file naming a chart: read relative to the file, into polygons.
+    solent = cgtc.plan(repo / "scenarios" / "geo" / "solent.ron")
+    assert solent.status == "reached"
+    assert len(solent.scenario["polygons"]) == 3 and "chart" not in solent.scenario["settings"]

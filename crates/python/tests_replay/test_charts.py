@@ -72,3 +72,20 @@ def test_the_replay_opens_on_the_chart(name, tmp_path, run_cgtc, open_page):
     page.slide_to(1000.0)
     assert page.errors == [], page.errors
     assert all(u.startswith("file://") for u in page.requests), page.requests
+
+
+@pytest.mark.parametrize("name", SCENARIOS)
+def test_the_plans_geojson_holds_the_chart(name, tmp_path, run_cgtc):
+    # plan.geojson carries every land polygon back in WGS84: the same shapes as the chart's
+    # (each vertex within 1e-6° after the round trip through the plane), one feature each.
+    _, _, chart, _ = scenario_facts(name)
+    run_cgtc("plan", ROOT / "scenarios" / "geo" / f"{name}.ron", "--out", tmp_path, "--no-timing")
+    doc = json.loads((tmp_path / "plan.geojson").read_text())
+    land = [f for f in doc["features"] if f["properties"]["kind"] == "polygon"]
+    source = json.loads(chart.read_text())["features"]
+    assert len(land) == len(source)
+    for mine, theirs in zip(land, source):
+        a = shape(mine["geometry"])
+        b = shape(theirs["geometry"])
+        assert a.is_valid
+        assert a.symmetric_difference(b).area < 1e-9 * max(b.area, 1e-12) + 1e-10, mine["properties"]["name"]

@@ -43,6 +43,16 @@ pub enum WorldError {
         /// What the field must satisfy.
         requirement: String,
     },
+    /// The chart a scenario names (`settings.chart`) cannot be used: unreadable, not GeoJSON,
+    /// or holding a ring that is no polygon.
+    Chart {
+        /// The scenario's origin.
+        origin: String,
+        /// The chart's path as resolved.
+        chart: String,
+        /// What is wrong, naming the feature.
+        message: String,
+    },
     /// A scenario that is inconsistent as a whole (start inside an obstacle, …).
     Infeasible {
         /// The scenario's origin (or its name, for an output that cannot be written).
@@ -77,6 +87,11 @@ impl std::fmt::Display for WorldError {
                 "{origin}: field `{field}` = {}: {requirement}",
                 Compact(*value)
             ),
+            WorldError::Chart {
+                origin,
+                chart,
+                message,
+            } => write!(f, "{origin}: settings.chart {chart}: {message}"),
             WorldError::Infeasible { origin, message } => write!(f, "{origin}: {message}"),
         }
     }
@@ -88,7 +103,9 @@ impl std::error::Error for WorldError {
             WorldError::Mmg(e) => e.source(),
             WorldError::Parse { source, .. } => Some(&**source),
             WorldError::Json { source, .. } => Some(&**source),
-            WorldError::InvalidField { .. } | WorldError::Infeasible { .. } => None,
+            WorldError::InvalidField { .. }
+            | WorldError::Chart { .. }
+            | WorldError::Infeasible { .. } => None,
         }
     }
 }
@@ -150,6 +167,18 @@ impl PartialEq for WorldError {
                     message: mb,
                 },
             ) => a == b && ma == mb,
+            (
+                E::Chart {
+                    origin: a,
+                    chart: ca,
+                    message: ma,
+                },
+                E::Chart {
+                    origin: b,
+                    chart: cb,
+                    message: mb,
+                },
+            ) => a == b && ca == cb && ma == mb,
             _ => false,
         }
     }

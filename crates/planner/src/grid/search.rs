@@ -62,6 +62,8 @@ pub struct GridPlanner<'a> {
     units: &'a GridUnits,
     world: World,
     domain_m: f64,
+    /// The scenario's origin (a path or a name), for errors.
+    origin: String,
 }
 
 impl<'a> GridPlanner<'a> {
@@ -90,6 +92,7 @@ impl<'a> GridPlanner<'a> {
             vessel,
             units,
             domain_m,
+            origin: origin.to_string(),
         })
     }
 
@@ -108,7 +111,7 @@ impl<'a> GridPlanner<'a> {
     /// Plans with the grid baseline and audits the result (`audit_time_us` is the audit's
     /// share of `plan_time_us`).
     pub fn plan(&self) -> Result<Plan, PlanError> {
-        crate::context::still_water_only(self.scenario, "grid baseline", "the scenario")?;
+        crate::context::still_water_only(self.scenario, "grid baseline", &self.origin)?;
         let (plan, audit_us) = crate::audit::measure_audits(|| self.plan_unmeasured());
         plan.map(|mut p| {
             p.audit_time_us = audit_us;

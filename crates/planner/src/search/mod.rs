@@ -355,11 +355,14 @@ pub fn plan_search(planner: &PlanContext) -> Result<Plan, PlanError> {
         "search: {:?}, {} expansions, {} cells checked: {:?} ({})",
         stats.outcome, stats.expansions, stats.cells_checked, plan.status, plan.reason
     )];
-    if plan.status != Status::Reached && planner.current_mps() == [0.0; 2] {
+    if plan.status != Status::Reached
+        && planner.current_mps() == [0.0; 2]
+        && planner.scenario().polygons.is_empty()
+    {
         // The step rule's choices are among the search's actions, but a budget can run out
         // before the search finds them: its audited plan, when it reaches, is the answer then,
-        // and the plan says so. (It plans in still water: in a known current there is no
-        // fallback.)
+        // and the plan says so. (It plans in still water among circles: in a known current or
+        // among polygons there is no fallback, and the search's own failure is the answer.)
         let step = crate::step_rule::StepRulePlanner::new(planner).plan()?;
         attempts.extend(step.attempts.iter().map(|a| format!("step rule: {a}")));
         if step.status == Status::Reached {

@@ -105,3 +105,16 @@ fn a_long_coast_of_short_edges_is_sailed_round_its_headland() {
     let bad = independent_check(&s, &plan, 600.0);
     assert!(bad.is_empty(), "{bad:?}");
 }
+
+#[test]
+fn a_search_that_fails_among_polygons_says_why_and_does_not_fall_back_to_the_step_rule() {
+    // Was: a failed search in still water fell back to the step rule, whose refusal of
+    // polygons came back as bad input (exit 2) instead of the search's failure (exit 3).
+    let (name, text) = cgtc_testkit::polygon_field(1, 0);
+    let mut s = Scenario::from_ron(&text, &name).expect("valid");
+    s.settings.search.max_expansions = 2;
+    let plan = plan_with(PlannerKind::Search, s, Arc::new(lib()), &name).expect("a plan, failed");
+    assert_eq!(plan.status, Status::Failed);
+    assert!(plan.reason.contains("search"), "{}", plan.reason);
+    assert!(!plan.reason.contains("polygons"), "{}", plan.reason);
+}

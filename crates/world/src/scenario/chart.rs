@@ -2,10 +2,11 @@
 //! scenario's plane, those near the route kept, added to `polygons`.
 //!
 //! A chart is data from elsewhere, so it is read leniently where nothing is lost — rings written
-//! closed are opened, a vertex repeated by the next dropped, a ring left with fewer than three
-//! vertices dropped, features other than Polygon and MultiPolygon (a buoy's Point, a LineString)
-//! passed over — and strictly where a plan would be wrong: a polygon that is not simple is
-//! refused by the scenario's own checks, naming it.
+//! closed are opened, a vertex repeated by the next dropped, features other than Polygon and
+//! MultiPolygon (a buoy's Point, a LineString) passed over — and strictly where a plan could be
+//! wrong: a ring of fewer than three distinct vertices (land that cannot be kept out of as a
+//! polygon) is refused naming its feature, and a polygon that is not simple is refused by the
+//! scenario's own checks, named by its feature's name.
 
 use std::path::Path;
 
@@ -24,37 +25,29 @@ pub(crate) fn apply_chart(s: &mut Scenario, base: &Path, origin: &str) -> Result
     let Some(chart) = s.settings.chart.take() else {
         return Ok(());
     };
-    let bad = |requirement: String| WorldError::InvalidField {
+    let path = base.join(&chart);
+    let bad = |message: String| WorldError::Chart {
         origin: origin.to_string(),
-        field: "settings.chart".into(),
-        value: f64::NAN,
-        requirement,
+        chart: path.display().to_string(),
+        message,
     };
+    let text = cgtc_mmg::read_text_file(&path, cgtc_mmg::MAX_INPUT_FILE_BYTES)
+        .map_err(|e| bad(format!("cannot be read: {e}")))?;
     let Some(o) = s.origin else {
-        return Err(bad(format!(
-            "the chart {chart:?} is in latitude/longitude: the scenario needs an origin (origin: Some((lat_deg: …, lon_deg: …)))"
-        )));
+        return Err(bad(
+            "is in latitude/longitude: the scenario needs an origin (origin: Some((lat_deg: …, lon_deg: …)))".into(),
+        ));
     };
     let frame = GeoFrame::new(o).map_err(|e| bad(e.to_string()))?;
-    let path = base.join(&chart);
-    let text = cgtc_mmg::read_text_file(&path, cgtc_mmg::MAX_INPUT_FILE_BYTES)
-        .map_err(|e| bad(format!("cannot read the chart {}: {e}", path.display())))?;
-    let doc: Value = serde_json::from_str(&text).map_err(|e| WorldError::Json {
-        origin: path.display().to_string(),
-        source: std::sync::Arc::new(e),
-    })?;
+    let doc: Value =
+        serde_json::from_str(&text).map_err(|e| bad(format!("is not valid JSON: {e}")))?;
     let features: Vec<&Value> = match doc["type"].as_str() {
         Some("FeatureCollection") => doc["features"]
             .as_array()
             .map(|a| a.iter().collect())
             .unwrap_or_default(),
         Some("Feature") => vec![&doc],
-        _ => {
-            return Err(bad(format!(
-                "the chart {} is not a GeoJSON FeatureCollection or Feature",
-                path.display()
-            )))
-        }
+        _ => return Err(bad("is not a GeoJSON FeatureCollection or Feature".into())),
     };
     let (ox, oy) = (s.own_ship.x_east_m, s.own_ship.y_north_m);
     let (dx, dy) = (s.destination.x_east_m, s.destination.y_north_m);
@@ -78,7 +71,7 @@ pub(crate) fn apply_chart(s: &mut Scenario, base: &Path, origin: &str) -> Result
             .as_str()
             .map_or_else(|| format!("chart feature {i}"), str::to_string);
         for (p, part) in parts.iter().enumerate() {
-            let at = format!("{} features[{i}] part {p}", path.display());
+            let at = format!("features[{i}] `{name}` part {p}");
             let mut rings: Vec<Vec<(f64, f64)>> = Vec::new();
             for (r, ring) in part.as_array().into_iter().flatten().enumerate() {
                 let mut pts: Vec<(f64, f64)> = Vec::new();
@@ -101,11 +94,13 @@ pub(crate) fn apply_chart(s: &mut Scenario, base: &Path, origin: &str) -> Result
                 if pts.len() > 1 && pts.first() == pts.last() {
                     pts.pop();
                 }
-                if pts.len() >= 3 {
-                    rings.push(pts);
-                } else if r == 0 {
-                    break;
+                if pts.len() < 3 {
+                    return Err(bad(format!(
+                        "{at} ring {r} has {} distinct vertices: a polygon's ring needs at least three",
+                        pts.len()
+                    )));
                 }
+                rings.push(pts);
             }
             let Some(outer) = rings.first() else {
                 continue;

@@ -139,7 +139,12 @@ fn simple(c: &Check<'_>, i: usize, p: &Polygon) -> Result<(), WorldError> {
                 format!("polygons[{i}].{}[{k}]", name(r)),
                 a.x,
                 &format!(
-                    "the edge from vertex {k} meets the edge from {}[{k2}]: a polygon's rings must be simple and must not touch",
+                    "{}the edge from vertex {k} meets the edge from {}[{k2}]: a polygon's rings must be simple and must not touch",
+                    if p.name.is_empty() {
+                        String::new()
+                    } else {
+                        format!("in `{}`, ", p.name)
+                    },
                     name(r2)
                 ),
             ));

@@ -340,6 +340,17 @@ fn a_chart_named_by_a_scenario_becomes_its_polygons() {
         e.contains("settings.chart") && e.contains("none.geojson"),
         "{e}"
     );
+    // A ring of two distinct vertices (a line of land) is refused, naming its feature.
+    std::fs::write(
+        dir.join("line.geojson"),
+        r#"{"type": "Feature", "properties": {"name": "mole"}, "geometry": {"type": "Polygon",
+            "coordinates": [[[-1.0, 50.03], [-0.99, 50.03], [-1.0, 50.03]]]}}"#,
+    )
+    .expect("write");
+    let e = Scenario::from_ron_at(&text("line.geojson", origin), "line", &dir)
+        .expect_err("refused")
+        .to_string();
+    assert!(e.contains("`mole`") && e.contains("2 distinct"), "{e}");
     std::fs::write(dir.join("bad.geojson"), "{\"type\": \"Topology\"}").expect("write");
     let e = Scenario::from_ron_at(&text("bad.geojson", origin), "bad", &dir)
         .expect_err("refused")
