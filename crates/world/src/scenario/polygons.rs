@@ -219,5 +219,39 @@ pub(super) fn check_ends(
             )));
         }
     }
+    // Walled off: a ring that holds one end and not the other (the start in a lagoon, the
+    // destination beyond the atoll) separates them whatever its size; and, where the land is
+    // small enough for the vertex graph, no way through its vertices at all (polygons that
+    // together close a harbour).
+    let start = Point2::new(s.own_ship.x_east_m, s.own_ship.y_north_m);
+    let goal = Point2::new(s.destination.x_east_m, s.destination.y_north_m);
+    for k in 0..land.len() {
+        // Holes first: a start in a lagoon is in the outer ring too, and the hole says why.
+        for (r, ring) in land.rings(k).iter().enumerate().rev() {
+            let ring_land = Land::new(&[vec![ring.clone()]], f64::INFINITY);
+            let (a, b) = (ring_land.inside(&start), ring_land.inside(&goal));
+            if a.is_some() != b.is_some() {
+                let which = if r == 0 {
+                    "outer ring".to_string()
+                } else {
+                    format!("hole {}", r - 1)
+                };
+                return Err(infeasible(format!(
+                    "the destination cannot be reached: {} of {} holds the {} and not the {}: the land walls one off from the other",
+                    which,
+                    label(k),
+                    if a.is_some() { "start" } else { "destination" },
+                    if a.is_some() { "destination" } else { "start" },
+                )));
+            }
+        }
+    }
+    if let Some(g) = crate::land::LandDistances::new(&land, &goal) {
+        if !g.lower_bound_m(&start).is_finite() {
+            return Err(infeasible(
+                "the destination cannot be reached: the polygons together wall it off from the start (no way round them through their vertices)".into(),
+            ));
+        }
+    }
     Ok(())
 }

@@ -367,3 +367,28 @@ fn the_bundled_charts_load_with_their_scenarios() {
         assert_eq!(s.polygons.len(), polygons, "{name}");
     }
 }
+
+#[test]
+fn a_destination_walled_off_by_land_is_refused_naming_the_land() {
+    // The start in an atoll's lagoon, the destination beyond it.
+    refused(
+        "Polygon(name: \"atoll\", points: [(-5000.0, -5000.0), (5000.0, -5000.0), (5000.0, 5000.0), (-5000.0, 5000.0)], holes: [[(-3000.0, -3000.0), (3000.0, -3000.0), (3000.0, 3000.0), (-3000.0, 3000.0)]])",
+        "",
+        &["cannot be reached", "hole 0", "`atoll`", "start"],
+    );
+    // A harbour closed by two overlapping breakwaters round the start: no ring holds one end
+    // alone, the vertex graph finds no way out.
+    refused(
+        "Polygon(name: \"west\", points: [(-3000.0, -3000.0), (500.0, -3000.0), (500.0, -2000.0), (-2000.0, -2000.0), (-2000.0, 2000.0), (500.0, 2000.0), (500.0, 3000.0), (-3000.0, 3000.0)]),
+         Polygon(name: \"east\", points: [(-500.0, -3000.0), (3000.0, -3000.0), (3000.0, 3000.0), (-500.0, 3000.0), (-500.0, 2000.0), (2000.0, 2000.0), (2000.0, -2000.0), (-500.0, -2000.0)])",
+        "",
+        &["cannot be reached", "wall it off"],
+    );
+    // The same breakwaters apart, a 600 m gap at the north: reachable.
+    scenario(
+        "Polygon(name: \"west\", points: [(-3000.0, -3000.0), (500.0, -3000.0), (500.0, -2000.0), (-2000.0, -2000.0), (-2000.0, 2000.0), (-300.0, 2000.0), (-300.0, 3000.0), (-3000.0, 3000.0)]),
+         Polygon(name: \"east\", points: [(-500.0, -3000.0), (3000.0, -3000.0), (3000.0, 3000.0), (300.0, 3000.0), (300.0, 2000.0), (2000.0, 2000.0), (2000.0, -2000.0), (-500.0, -2000.0)])",
+        "",
+    )
+    .expect("a way out through the gap");
+}

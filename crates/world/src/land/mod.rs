@@ -20,6 +20,9 @@ use nalgebra::{Point2, Vector2};
 
 use crate::geometry::segment_point_distance;
 
+pub(crate) mod graph;
+pub use graph::{sees, LandDistances, LAND_GRAPH_MAX_VERTICES};
+
 /// Most buckets the edge grid may have; a chart spread wider gets larger buckets.
 const MAX_LAND_BUCKETS: usize = 1 << 20;
 
