@@ -10,8 +10,17 @@ use cgtc_planner::{plan_with, PlannerKind, Scenario, Status, World};
 
 use super::{independent_check, lib};
 
-/// Fields of the suite's seed (1) and of a seed no figure was tuned on (97).
-const FIELDS: &[(u64, std::ops::Range<usize>)] = &[(1, 0..16), (97, 0..8)];
+/// Fields of the suite's seed (1) and of a seed no figure was tuned on (97): 16 and 8, or
+/// `CGTC_POLYGON_FIELDS` of each (1000 for the full run, some minutes).
+fn fields() -> Vec<(u64, std::ops::Range<usize>)> {
+    match std::env::var("CGTC_POLYGON_FIELDS")
+        .ok()
+        .and_then(|v| v.parse::<usize>().ok())
+    {
+        Some(n) => vec![(1, 0..n), (97, 0..n)],
+        None => vec![(1, 0..16), (97, 0..8)],
+    }
+}
 
 #[test]
 fn seeded_island_fields_are_reached_clear_of_the_land_and_near_the_bound() {
@@ -19,9 +28,9 @@ fn seeded_island_fields_are_reached_clear_of_the_land_and_near_the_bound() {
     let radius = library.settings().radius_m;
     let turn = full_rudder_turn_radius_m(&library).expect("turn radius");
     let mut worst: f64 = 0.0;
-    for (seed, range) in FIELDS {
-        for k in range.clone() {
-            let (name, text) = cgtc_testkit::polygon_field(*seed, k);
+    for (seed, range) in fields() {
+        for k in range {
+            let (name, text) = cgtc_testkit::polygon_field(seed, k);
             let s = Scenario::from_ron(&text, &name).expect("a valid field");
             let plan = plan_with(PlannerKind::Search, s.clone(), Arc::clone(&library), &name)
                 .expect("plan");
