@@ -61,6 +61,7 @@ pub mod bounds;
 mod error;
 pub mod geo;
 mod geometry;
+mod grid;
 pub mod land;
 mod scenario;
 mod settings;

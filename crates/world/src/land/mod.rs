@@ -9,16 +9,17 @@
 //! the polygon would cross an edge (distance 0), and one that stays off every edge stays on the
 //! side where it began.
 //!
-//! The edges sit in a dense uniform grid, as the discs do (`world/index.rs`): a coastline of
+//! The edges sit in the crate's dense uniform grid (`crate::grid`), as the discs do: a coastline of
 //! tens of thousands of short edges, each in the buckets its box touches, and a query touches
 //! the buckets of its own box only. A grid rather than an R-tree (`rstar`): the queries are
 //! pieces of track of about one bucket, the edges of a chart are short beside it, and the grid
 //! answers the point-inside question too, by walking one row of buckets (each crossing counted
 //! in the one bucket that holds its crossing point, so an edge in several buckets counts once).
 
-use nalgebra::{Point2, Vector2};
+use nalgebra::Point2;
 
 use crate::geometry::segment_point_distance;
+use crate::grid::BoxGrid;
 
 pub(crate) mod graph;
 pub use graph::{sees, LandDistances, LAND_GRAPH_MAX_VERTICES};
@@ -101,12 +102,8 @@ pub struct Land {
     rings: Vec<Vec<Vec<Point2<f64>>>>,
     /// Each polygon's bounding box.
     boxes: Vec<(Point2<f64>, Point2<f64>)>,
-    origin: Point2<f64>,
-    bucket_m: f64,
-    nx: usize,
-    ny: usize,
-    starts: Vec<u32>,
-    items: Vec<u32>,
+    /// The edges' boxes in the crate's uniform grid.
+    grid: BoxGrid,
 }
 
 impl Land {
@@ -150,73 +147,22 @@ impl Land {
         } else {
             1000.0
         };
-        let mut land = Land {
-            edges,
-            rings: polygons.to_vec(),
-            boxes,
-            origin: Point2::origin(),
-            bucket_m: requested.min((EDGES_PER_BUCKET * median).max(MIN_BUCKET_M)),
-            nx: 0,
-            ny: 0,
-            starts: vec![0],
-            items: Vec::new(),
-        };
-        if land.edges.is_empty() {
-            return land;
-        }
-        let (mut lo, mut hi) = land.boxes[0];
-        for (l, h) in &land.boxes {
-            lo = Point2::new(lo.x.min(l.x), lo.y.min(l.y));
-            hi = Point2::new(hi.x.max(h.x), hi.y.max(h.y));
-        }
-        // Coordinates are bounded by validation (±1e7 m), so the counts are finite.
-        let dims = |b: f64| {
-            (
-                ((hi.x - lo.x) / b).floor() as usize + 1,
-                ((hi.y - lo.y) / b).floor() as usize + 1,
-            )
-        };
-        while dims(land.bucket_m).0.saturating_mul(dims(land.bucket_m).1) > MAX_LAND_BUCKETS {
-            land.bucket_m *= 2.0;
-        }
-        (land.nx, land.ny) = dims(land.bucket_m);
-        land.origin = lo;
-        let ranges: Vec<_> = land
-            .edges
+        let edge_boxes: Vec<_> = edges
             .iter()
             .map(|e| {
-                land.range(
-                    &Point2::new(e.a.x.min(e.b.x), e.a.y.min(e.b.y)),
-                    &Point2::new(e.a.x.max(e.b.x), e.a.y.max(e.b.y)),
+                (
+                    Point2::new(e.a.x.min(e.b.x), e.a.y.min(e.b.y)),
+                    Point2::new(e.a.x.max(e.b.x), e.a.y.max(e.b.y)),
                 )
             })
             .collect();
-        let (nx, ny) = (land.nx, land.ny);
-        let mut counts = vec![0u32; nx * ny + 1];
-        for &(i0, i1, j0, j1) in &ranges {
-            for j in j0..=j1 {
-                for i in i0..=i1 {
-                    counts[j * nx + i + 1] += 1;
-                }
-            }
+        let bucket = requested.min((EDGES_PER_BUCKET * median).max(MIN_BUCKET_M));
+        Land {
+            grid: BoxGrid::new(&edge_boxes, bucket, MAX_LAND_BUCKETS),
+            edges,
+            rings: polygons.to_vec(),
+            boxes,
         }
-        for b in 1..counts.len() {
-            counts[b] += counts[b - 1];
-        }
-        let mut fill = counts.clone();
-        let mut items = vec![0u32; counts[nx * ny] as usize];
-        for (k, &(i0, i1, j0, j1)) in ranges.iter().enumerate() {
-            for j in j0..=j1 {
-                for i in i0..=i1 {
-                    let b = j * nx + i;
-                    items[fill[b] as usize] = k as u32;
-                    fill[b] += 1;
-                }
-            }
-        }
-        land.starts = counts;
-        land.items = items;
-        land
     }
 
     /// No polygon.
@@ -244,28 +190,6 @@ impl Land {
         self.boxes[k]
     }
 
-    fn column(&self, x: f64) -> usize {
-        ((x - self.origin.x) / self.bucket_m)
-            .floor()
-            .clamp(0.0, (self.nx - 1) as f64) as usize
-    }
-
-    fn row(&self, y: f64) -> usize {
-        ((y - self.origin.y) / self.bucket_m)
-            .floor()
-            .clamp(0.0, (self.ny - 1) as f64) as usize
-    }
-
-    /// The buckets (i0, i1, j0, j1) a box touches, clamped to the grid.
-    fn range(&self, lo: &Point2<f64>, hi: &Point2<f64>) -> (usize, usize, usize, usize) {
-        (
-            self.column(lo.x),
-            self.column(hi.x),
-            self.row(lo.y),
-            self.row(hi.y),
-        )
-    }
-
     /// Calls `f` on every edge that may come within `pad_m` of the box `lo`–`hi` (an edge may
     /// come more than once) until `f` returns false; false then, true otherwise.
     pub fn all_edges_near(
@@ -284,39 +208,16 @@ impl Land {
         lo: &Point2<f64>,
         hi: &Point2<f64>,
         pad_m: f64,
-        mut f: impl FnMut(usize) -> bool,
+        f: impl FnMut(usize) -> bool,
     ) -> bool {
-        if self.nx == 0 {
-            return true;
-        }
-        let pad = Vector2::new(pad_m, pad_m);
-        let (lo, hi) = (lo - pad, hi + pad);
-        let ext = Point2::new(
-            self.origin.x + self.nx as f64 * self.bucket_m,
-            self.origin.y + self.ny as f64 * self.bucket_m,
-        );
-        if hi.x < self.origin.x || hi.y < self.origin.y || lo.x > ext.x || lo.y > ext.y {
-            return true;
-        }
-        let (i0, i1, j0, j1) = self.range(&lo, &hi);
-        for j in j0..=j1 {
-            for i in i0..=i1 {
-                let b = j * self.nx + i;
-                for &k in &self.items[self.starts[b] as usize..self.starts[b + 1] as usize] {
-                    if !f(k as usize) {
-                        return false;
-                    }
-                }
-            }
-        }
-        true
+        self.grid.all_near(lo, hi, pad_m, f)
     }
 
     /// The polygon `p` lies inside (strictly or on its boundary's crossing rule; the first by
     /// index), if any: the crossings of the ray from `p` to the east with every ring, counted per
     /// polygon, odd inside.
     pub fn inside(&self, p: &Point2<f64>) -> Option<usize> {
-        if self.nx == 0 {
+        if self.grid.is_empty() {
             return None;
         }
         let candidates: Vec<usize> = (0..self.rings.len())
@@ -329,10 +230,9 @@ impl Land {
             return None;
         }
         let mut parity = vec![false; self.rings.len()];
-        let j = self.row(p.y);
-        for i in self.column(p.x)..self.nx {
-            let b = j * self.nx + i;
-            for &k in &self.items[self.starts[b] as usize..self.starts[b + 1] as usize] {
+        let j = self.grid.row(p.y);
+        for i in self.grid.column(p.x)..self.grid.columns() {
+            for &k in self.grid.bucket(i, j) {
                 let e = &self.edges[k as usize];
                 // Half-open in y, so a ray through a vertex counts one of its two edges.
                 if (e.a.y > p.y) == (e.b.y > p.y) {
@@ -343,7 +243,7 @@ impl Land {
                 let x = (e.a.x + (p.y - e.a.y) * (e.b.x - e.a.x) / (e.b.y - e.a.y))
                     .clamp(e.a.x.min(e.b.x), e.a.x.max(e.b.x));
                 // Counted in the one bucket that holds the crossing point.
-                if x > p.x && self.column(x) == i {
+                if x > p.x && self.grid.column(x) == i {
                     parity[e.polygon] ^= true;
                 }
             }
