@@ -275,10 +275,18 @@ pub fn replay_json(r: &Replay) -> String {
         numbers(o.key("xy"), &xy);
         o.end();
     });
-    array(o.key("marks"), &r.marks, |out, m| {
+    // A time that is no number cannot be placed on the slider: such marks and events are left
+    // out (the page would otherwise meet a null where it reads a time).
+    let marks: Vec<&Mark> = r
+        .marks
+        .iter()
+        .filter(|m| m.t_s.is_finite() && m.x_east_m.is_finite() && m.y_north_m.is_finite())
+        .collect();
+    let events: Vec<&Happening> = r.events.iter().filter(|e| e.t_s.is_finite()).collect();
+    array(o.key("marks"), &marks, |out, m| {
         numbers(out, &[m.t_s, m.x_east_m, m.y_north_m]);
     });
-    array(o.key("events"), &r.events, |out, e| {
+    array(o.key("events"), &events, |out, e| {
         let mut o = Obj::new(out);
         o.num("t", e.t_s).str("kind", &e.kind).str("text", &e.text);
         match e.at {
@@ -406,5 +414,23 @@ mod tests {
             );
         }
         assert_eq!(html, replay_html(&r), "deterministic");
+        // An event or a mark with no time is left out, not written as null.
+        let mut odd = r.clone();
+        odd.events.push(Happening {
+            t_s: f64::NAN,
+            kind: "cpa".into(),
+            text: "never".into(),
+            at: None,
+        });
+        odd.marks.push(Mark {
+            t_s: f64::INFINITY,
+            x_east_m: 0.0,
+            y_north_m: 0.0,
+        });
+        let json = replay_json(&odd);
+        assert!(
+            !json.contains("never") && json.contains("\"marks\":[]"),
+            "{json}"
+        );
     }
 }

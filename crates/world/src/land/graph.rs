@@ -198,13 +198,7 @@ impl Ord for Entry {
 mod tests {
     use super::*;
 
-    fn land(rings: Vec<Vec<(f64, f64)>>) -> Land {
-        let rings: Vec<Vec<Point2<f64>>> = rings
-            .into_iter()
-            .map(|r| r.into_iter().map(|(x, y)| Point2::new(x, y)).collect())
-            .collect();
-        Land::new(&[rings], 100.0)
-    }
+    use crate::land::tests_support::land;
 
     #[test]
     fn round_a_square_by_hand() {

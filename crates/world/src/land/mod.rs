@@ -22,6 +22,22 @@ use crate::geometry::segment_point_distance;
 use crate::grid::BoxGrid;
 
 pub(crate) mod graph;
+
+/// What the land's tests and the bounds' share.
+#[cfg(test)]
+pub(crate) mod tests_support {
+    use super::Land;
+    use nalgebra::Point2;
+
+    /// One polygon of `rings` ((x, y) pairs, the outer first) in buckets of 100 m.
+    pub(crate) fn land(rings: Vec<Vec<(f64, f64)>>) -> Land {
+        let rings: Vec<Vec<Point2<f64>>> = rings
+            .into_iter()
+            .map(|r| r.into_iter().map(|(x, y)| Point2::new(x, y)).collect())
+            .collect();
+        Land::new(&[rings], 100.0)
+    }
+}
 pub use graph::{sees, LandDistances, LAND_GRAPH_MAX_VERTICES};
 
 /// Most buckets the edge grid may have; a chart spread wider gets larger buckets.
