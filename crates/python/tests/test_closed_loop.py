@@ -42,3 +42,24 @@ def test_bad_behaviours_raise_naming_the_field(repo):
         assert e.field == "ships[0].behaviour.changes[0].t_s"
     else:
         raise AssertionError("accepted")
+
+
+def test_a_monte_carlo_study_on_dask_equals_a_sequential_one_seed_for_seed(repo):
+    # cgtc.montecarlo on a LocalCluster of two process workers: the same runs, in seed order,
+    # as one after another here; and the seeds matter (sensing noise on), so the comparison
+    # could fail.
+    from dask.distributed import Client, LocalCluster
+
+    import cgtc.montecarlo as mc
+
+    s = cgtc.load_scenario(repo / "scenarios" / "closed-loop" / "surprise-turn.ron")
+    s["settings"]["simulation"]["sensing"]["position_sigma_m"] = 30.0
+    s["settings"]["simulation"]["sensing"]["course_sigma_deg"] = 2.0
+    seeds = [3, 0, 7, 1]
+    here = mc.closed_loop_runs(None, s, seeds)
+    with LocalCluster(n_workers=2, processes=True, threads_per_worker=1, dashboard_address=None) as cluster:
+        with Client(cluster) as client:
+            there = mc.closed_loop_runs(client, s, seeds)
+    assert there == here
+    assert [r["summary"] for r in here] == [cgtc.closed_loop(s, seed=k, timing=False)["summary"] for k in seeds]
+    assert len({json.dumps(r["summary"], sort_keys=True) for r in here}) > 1
