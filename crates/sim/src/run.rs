@@ -60,7 +60,7 @@ pub struct Run {
     /// The obstacles whose clearance the run did not keep.
     pub clearance_violations: Vec<usize>,
     /// The least distance of the own ship's track from each polygon keep-out (m, exact between
-    /// the loop's steps; 0 where it touched or entered it).
+    /// the loop's steps; negative where it entered one).
     pub min_clearance_per_polygon_m: Vec<f64>,
     /// The polygons whose clearance the run did not keep (or that it entered).
     pub polygon_clearance_violations: Vec<usize>,
@@ -359,7 +359,7 @@ fn simulate_inner(
         clearance_m,
         clearance_violations: Vec::new(),
         min_clearance_per_polygon_m: (0..land.len())
-            .map(|k| land.boundary_distance(k, &start))
+            .map(|k| land.polyline_margin(k, &[start], &[]))
             .collect(),
         polygon_clearance_violations: Vec::new(),
         max_off_plan_m: 0.0,
@@ -540,22 +540,6 @@ fn simulate_inner(
             }
         }
         if !own.arrived {
-            if !land.is_empty() {
-                // Every polygon within the clearance (and a margin) of this step's segment,
-                // exactly; one entered counts 0.
-                let (a, b) = (point_of(&before), own.point());
-                let lo = Point2::new(a.x.min(b.x), a.y.min(b.y));
-                let hi = Point2::new(a.x.max(b.x), a.y.max(b.y));
-                let m = &mut run.min_clearance_per_polygon_m;
-                land.all_edges_near(&lo, &hi, clearance_m + 100.0, |e| {
-                    let d = cgtc_world::land::segment_segment_distance(&a, &b, &e.a, &e.b);
-                    m[e.polygon] = m[e.polygon].min(d);
-                    true
-                });
-                if let Some(k) = land.inside(&b) {
-                    m[k] = 0.0;
-                }
-            }
             for (k, (c, r)) in obstacles.iter().enumerate() {
                 let d = segment_point_distance(&point_of(&before), &own.point(), c).0 - r;
                 run.min_clearance_per_obstacle_m[k] = run.min_clearance_per_obstacle_m[k].min(d);
@@ -694,6 +678,12 @@ fn simulate_inner(
         .enumerate()
         .filter(|(_, &d)| d < clearance_m)
         .map(|(k, _)| k)
+        .collect();
+    // Each polygon's least distance over the executed track, exact between the loop's steps
+    // (negative where it entered one).
+    let executed: Vec<Point2<f64>> = run.own.iter().map(TrackPoint::point).collect();
+    run.min_clearance_per_polygon_m = (0..land.len())
+        .map(|k| land.polyline_margin(k, &executed, &[]))
         .collect();
     run.polygon_clearance_violations = run
         .min_clearance_per_polygon_m

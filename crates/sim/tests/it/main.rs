@@ -384,3 +384,39 @@ fn the_replay_shows_each_plan_while_in_force_and_every_ship_as_sailed() {
     );
     assert_eq!(r.events.last().map(|e| e.kind.as_str()), Some("end"));
 }
+
+#[test]
+fn the_runs_least_distance_to_each_polygon_is_the_brute_force_one() {
+    // Was: only edges within the clearance + 100 m of a step were measured, so a polygon the run
+    // passed farther off kept its distance at the start. Measured here against every edge of
+    // every polygon, segment by segment (the world's segment distance, no grid).
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../scenarios/geo/oresund.ron"
+    );
+    let s = Scenario::load(std::path::Path::new(path)).expect("scenario");
+    let run = simulate(&s, None, 0, false, "oresund").expect("run");
+    assert!(run.reached, "{}", run.reason);
+    for (k, pg) in s.polygons.iter().enumerate() {
+        let rings = pg.rings();
+        let mut least = f64::INFINITY;
+        for w in run.own.windows(2) {
+            for ring in &rings {
+                for i in 0..ring.len() {
+                    least = least.min(cgtc_world::land::segment_segment_distance(
+                        &w[0].point(),
+                        &w[1].point(),
+                        &ring[i],
+                        &ring[(i + 1) % ring.len()],
+                    ));
+                }
+            }
+        }
+        let got = run.min_clearance_per_polygon_m[k];
+        assert!(
+            (got - least).abs() < 1e-9,
+            "polygon {k}: {got} against {least}"
+        );
+    }
+    assert!(run.polygon_clearance_violations.is_empty());
+}

@@ -351,6 +351,49 @@ impl Land {
         }
     }
 
+    /// The least distance of the polyline `points` from polygon `k`'s edges (m), less each
+    /// segment's allowance `allow[i]` (missing ones 0), exact per segment: the reach of the edge
+    /// grid shrinks to the best found so far, starting from the first point's distance; where
+    /// the polyline enters the polygon (its first point inside, or a segment meeting an edge)
+    /// the signed distance ([`Land::signed_distance`], negative). +∞ for no points.
+    pub fn polyline_margin(&self, k: usize, points: &[Point2<f64>], allow: &[f64]) -> f64 {
+        let Some(first) = points.first() else {
+            return f64::INFINITY;
+        };
+        let bbox = |a: &Point2<f64>, b: &Point2<f64>| {
+            (
+                Point2::new(a.x.min(b.x), a.y.min(b.y)),
+                Point2::new(a.x.max(b.x), a.y.max(b.y)),
+            )
+        };
+        let mut entered = self.inside_polygon(k, first);
+        for w in points.windows(2) {
+            if entered {
+                break;
+            }
+            let (lo, hi) = bbox(&w[0], &w[1]);
+            self.all_edges_near(&lo, &hi, 0.0, |e| {
+                entered = e.polygon == k && segments_intersect(&w[0], &w[1], &e.a, &e.b);
+                !entered
+            });
+        }
+        if entered {
+            return self.signed_distance(k, points);
+        }
+        let mut best = self.boundary_distance(k, first);
+        for (i, w) in points.windows(2).enumerate() {
+            let al = allow.get(i).copied().unwrap_or(0.0);
+            let (lo, hi) = bbox(&w[0], &w[1]);
+            self.all_edges_near(&lo, &hi, best + al, |e| {
+                if e.polygon == k {
+                    best = best.min(segment_segment_distance(&w[0], &w[1], &e.a, &e.b) - al);
+                }
+                true
+            });
+        }
+        best
+    }
+
     /// Whether `p` lies inside polygon `k` (even-odd over its rings, all its edges: for
     /// measurements, not the checks).
     pub fn inside_polygon(&self, k: usize, p: &Point2<f64>) -> bool {

@@ -118,45 +118,9 @@ impl World {
     /// so far (from the first point's distance on); where the track enters it, the signed
     /// distance (negative).
     fn polygon_margin(&self, k: usize, track: &[TrackPoint], segs: &[Segment]) -> f64 {
-        let land = &self.land;
-        let Some(first) = track.first() else {
-            return f64::INFINITY;
-        };
         let points: Vec<Point2<f64>> = track.iter().map(TrackPoint::point).collect();
-        let bbox = |a: &Point2<f64>, b: &Point2<f64>| {
-            (
-                Point2::new(a.x.min(b.x), a.y.min(b.y)),
-                Point2::new(a.x.max(b.x), a.y.max(b.y)),
-            )
-        };
-        let mut entered = land.inside_polygon(k, &first.point());
-        for (a, b, _, _, _) in segs {
-            if entered {
-                break;
-            }
-            let (lo, hi) = bbox(a, b);
-            land.all_edges_near(&lo, &hi, 0.0, |e| {
-                if e.polygon == k && crate::land::segments_intersect(a, b, &e.a, &e.b) {
-                    entered = true;
-                }
-                !entered
-            });
-        }
-        if entered {
-            return land.signed_distance(k, &points);
-        }
-        let mut best = land.boundary_distance(k, &first.point());
-        for (a, b, _, _, allow) in segs {
-            let (lo, hi) = bbox(a, b);
-            land.all_edges_near(&lo, &hi, best + allow, |e| {
-                if e.polygon == k {
-                    best =
-                        best.min(crate::land::segment_segment_distance(a, b, &e.a, &e.b) - allow);
-                }
-                true
-            });
-        }
-        best
+        let allow: Vec<f64> = segs.iter().map(|s| s.4).collect();
+        self.land.polyline_margin(k, &points, &allow)
     }
 }
 
