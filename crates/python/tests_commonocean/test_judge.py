@@ -122,3 +122,19 @@ def test_a_track_that_starts_later_is_judged_in_absolute_time(straight_through):
     assert r["steps"] == 91
     assert r["rules"]["R_G1"] == straight_through["rules"]["R_G1"]
     assert r["failed_rules"] == ["R_G1"]
+
+
+# Encounters of the suite where every candidate's direct return toward the destination pointed
+# the bow into a near ship's cone (the monitor's velocity obstacle round the ship's present
+# position), so that the plan failed the monitor while cgtc's judges passed it: overtaking and
+# crossing give-way (enc-018), two ships overtaken by the own ship (enc-098), crossing give-way
+# with an overtaken ship (enc-221), crossing stand-on (enc-332). The search's quiet return
+# (crates/planner/src/search/manoeuvre/quiet.rs) brings them home outside the cones; the monitor
+# itself, not the planner's reading of it, is the judge here.
+@pytest.mark.parametrize("name", ["enc-018", "enc-098", "enc-221", "enc-332"])
+def test_plans_homed_by_the_quiet_return_pass_the_monitor(repo, name):
+    p = cgtc.plan(str(repo / "scenarios" / "encounters" / f"{name}.ron"))
+    assert p.reached, p.reason
+    assert "seaman's manoeuvre" in p.reason, p.reason
+    r = co.judge(p)
+    assert r["passed"], r["failed_rules"]

@@ -6,8 +6,10 @@
 //! passage ([`colregs::judge_passage`]) — against the domains grown by the passage's planning
 //! margin, and by the constant-velocity projection over the whole track (no collision course
 //! within `soon_s`, also after the ship is past and clear, as TUM's R_G1 reads it). The
-//! cheapest candidate that every judge passes is the plan; where none does, the lattice search
-//! runs as before.
+//! cheapest candidate that every judge passes is the plan, preferring one on which TUM's
+//! monitor's reading stays quiet ([`monitor`]); where no direct return is quiet, the quiet
+//! return ([`quiet`]) and the two-cell alterations ([`candidates`]) are tried; where no
+//! candidate passes, the lattice search runs as before.
 //!
 //! Why a pattern and not only costs: the duties are about the whole passage (an early and large
 //! alteration, held until past and clear), which the lattice's per-cell costs see only in part;
@@ -16,12 +18,14 @@
 use super::*;
 use colregs::Role;
 
+mod candidates;
 mod judge;
 mod monitor;
+mod quiet;
 mod tracks;
 
-use judge::{Judge, Verdict};
-use tracks::{clear_in_s, track_of};
+use candidates::Tried;
+use judge::Judge;
 
 /// Cells sailed straight on before the alteration, at most (the candidates of a stand-on ship
 /// wait for its action to be permitted; a give-way ship's stop once it would be late).
@@ -104,7 +108,6 @@ impl SearchPlanner<'_> {
         }
         let p = ctx.planner;
         let sc = p.scenario();
-        let max_steps = sc.settings.max_steps;
         let pass = &self.colregs.passage;
         let risky: Vec<usize> = (0..self.world.ships().len())
             .filter(|&j| ctx.rules.kinds[j].role() != Role::None)
@@ -117,147 +120,23 @@ impl SearchPlanner<'_> {
                 .map(|&j| self.world.domain_sum_m(j))
                 .fold(0.0, f64::max);
         let judge_world = World::new(sc, p.domain_m() + margin_m, p.radius_m());
-        let min_turn = pass.apparent_deg + ALTERATION_PLANNING_MARGIN_DEG;
-        let turns: Vec<&FanCell> = ctx
-            .fan
-            .iter()
-            .filter(|f| f.cell.heading_change_deg.abs() >= min_turn)
-            .collect();
-        // Every (wait, turn) laid as far as its alteration, with a lower bound of its cost: what
-        // it has cost so far, the hold until past and clear, and the straight way from the
-        // hold's end to the arrival disc. Tried in the bound's order (ties: the order made).
-        let mut starts: Vec<(f64, Laid, f64)> = Vec::new();
-        let mut prefix = Laid {
-            pose: ctx.start,
-            t_s: 0.0,
-            sailed_m: 0.0,
-            cost: 0.0,
-            steps: Vec::new(),
-        };
-        let dest = self.world.destination();
-        let tol = self.world.arrival_tolerance_m();
-        let max_bound = MAX_DETOUR_RATIO * ((dest - ctx.start.point()).norm() - tol).max(0.0)
-            + MAX_DETOUR_CELLS * p.radius_m();
-        for wait in 0..=MAX_WAIT_CELLS.min(max_steps) {
-            if wait > 0 {
-                if !self.lay(ctx, &mut prefix, &ctx.zero, 0.0, StepReason::Goal) {
-                    break;
-                }
-                // Standing on into a collision course: no later alteration mends it.
-                let track: Vec<TrackPoint> = track_of(&prefix.steps);
-                if risky.iter().any(|&j| {
-                    colregs::projected_approach_m(&track, 0.0, &judge_world.ships()[j], pass.soon_s)
-                        < judge_world.domain_sum_m(j)
-                }) {
-                    break;
-                }
-            }
-            // A give-way ship of a head-on or crossing encounter, not yet past and clear, takes
-            // the first action to starboard (rules 14, 15): a port turn fails both judges.
-            let starboard_only = risky.iter().any(|&j| {
-                ctx.rules.kinds[j].starboard_required()
-                    && clear_in_s(&self.world, j, &prefix.pose, prefix.t_s, ctx.speed_mps) > 0.0
-            });
-            for fc in turns
-                .iter()
-                .filter(|f| !starboard_only || f.cell.heading_change_deg > 0.0)
-            {
-                let mut c = prefix.clone();
-                let reason = StepReason::SearchFan {
-                    heading_change_deg: fc.cell.heading_change_deg,
-                };
-                if !self.lay(ctx, &mut c, &fc.cell, fc.rudder_deg, reason) {
-                    continue;
-                }
-                // Held straight until every risky ship is past and clear.
-                let hold_s = risky
-                    .iter()
-                    .map(|&j| clear_in_s(&judge_world, j, &c.pose, c.t_s, ctx.speed_mps))
-                    .fold(0.0, f64::max);
-                if !hold_s.is_finite() {
-                    continue;
-                }
-                let u =
-                    cgtc_mmg::frame::heading_unit(cgtc_mmg::frame::deg_to_rad(c.pose.heading_deg));
-                let held_end = c.pose.point() + u * (hold_s * ctx.speed_mps);
-                let bound =
-                    c.cost + hold_s * ctx.speed_mps + ((dest - held_end).norm() - tol).max(0.0);
-                if bound <= max_bound {
-                    starts.push((bound, c, hold_s));
-                }
-            }
-        }
-        starts.sort_by(|a, b| a.0.total_cmp(&b.0));
-        // The cheapest candidate both judges pass and the monitor's reading finds quiet
-        // ([`monitor_quiet`]), and the cheapest both judges pass.
-        let mut best: Option<(f64, Vec<Step>)> = None;
-        let mut loose: Option<(f64, Vec<Step>)> = None;
-        let mut tails = 0usize;
         let judge = Judge {
             world: &judge_world,
             risky: &risky,
             hold_deg: pass.hold_deg,
         };
-        for (bound, mut c, hold_s) in starts {
-            if best.as_ref().is_some_and(|b| b.0 <= bound) {
+        let mut tried = Tried::default();
+        // One alteration of a fan cell; where no candidate is quiet, an alteration of the
+        // largest fan cell and another on the same side (a bow swept past a near ship's cone
+        // at once, [`candidates`]).
+        for two_cells in [false, true] {
+            let starts = self.starts(ctx, &judge, two_cells);
+            self.try_starts(ctx, &judge, starts, &mut tried);
+            if tried.best.is_some() {
                 break;
             }
-            let until = c.t_s + hold_s;
-            let mut ok = true;
-            while c.t_s < until {
-                if c.steps.len() + 2 >= max_steps
-                    || !self.lay(ctx, &mut c, &ctx.zero, 0.0, StepReason::Goal)
-                {
-                    ok = false;
-                    break;
-                }
-            }
-            if !ok {
-                continue;
-            }
-            let held = c.clone();
-            let mut taken = false;
-            for extra in 0..=MAX_EXTRA_QUIET_CELLS {
-                // Past the usual extra hold only while the judges pass a return the monitor
-                // would flag: a longer hold may bring the ships out of its reach.
-                if extra > MAX_EXTRA_HOLD_CELLS && !taken {
-                    break;
-                }
-                if let Some(done) = self.finish(ctx, &c, max_steps) {
-                    if best.as_ref().is_some_and(|b| b.0 <= done.0) {
-                        break;
-                    }
-                    match self.consider(ctx, &judge, done, &mut best, &mut loose) {
-                        Verdict::Quiet => break,
-                        Verdict::Loud => {
-                            taken = true;
-                            // A return in two legs may keep the bow off the ships.
-                            let quiet = self.dogleg(ctx, &c, max_steps).is_some_and(|d| {
-                                self.consider(ctx, &judge, d, &mut best, &mut loose)
-                                    == Verdict::Quiet
-                            });
-                            if quiet {
-                                break;
-                            }
-                        }
-                        Verdict::Failed => {}
-                    }
-                }
-                if c.steps.len() + 2 >= max_steps
-                    || !self.lay(ctx, &mut c, &ctx.zero, 0.0, StepReason::Goal)
-                {
-                    break;
-                }
-            }
-            // No direct return passes, and no candidate has yet: the lattice from the hold's end
-            // (obstacles, another ship in the way home), judged as every candidate is.
-            if !taken && tails < MAX_TAIL_SEARCHES && best.is_none() && loose.is_none() {
-                tails += 1;
-                if let Some(done) = self.tail_search(ctx, &held) {
-                    self.consider(ctx, &judge, done, &mut best, &mut loose);
-                }
-            }
         }
+        let Tried { best, loose, .. } = tried;
         best.or(loose)
     }
 

@@ -42,17 +42,91 @@ pub(super) enum Loud {
     Turned { ship: usize, t_s: f64 },
 }
 
+/// The monitor's horizon of `collision_possible_soon` (R_G1), s.
+pub(super) const SOON_S: f64 = 300.0;
+/// The monitor's horizon of `collision_possible` (the situations of R_G3–R_G6), s.
+pub(super) const SITUATION_S: f64 = 420.0;
+
+/// What the monitor reads toward one ship at one instant (see [`monitor_quiet`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct Reading {
+    /// `collision_possible_soon`: the own velocity in the cone, the range covered within
+    /// [`SOON_S`].
+    pub(super) soon: bool,
+    /// `collision_possible`: the same within [`SITUATION_S`].
+    pub(super) situation: bool,
+    /// R_G6's second `keep`: the ship overtaking the own ship as the monitor reads it from the
+    /// ship's side.
+    pub(super) overtaking: bool,
+}
+
+/// The own ship at one instant, as the monitor reads it.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct OwnAt {
+    pub(super) point: nalgebra::Point2<f64>,
+    pub(super) heading_deg: f64,
+    /// Speed over ground (m/s).
+    pub(super) sog_mps: f64,
+    pub(super) t_s: f64,
+}
+
+/// The monitor's reading toward ship `j` of `world` with the own ship `own`; `None` when no
+/// relative speed can cover the range within [`SITUATION_S`] (nothing is possible). `own_unit`
+/// holds the heading's unit vector once formed (only once some ship is within reach). The cone
+/// is that of the domain sum times `sum_ratio` (1 for the monitor's own reading).
+pub(super) fn read_ship(
+    world: &World,
+    j: usize,
+    own: &OwnAt,
+    own_unit: &mut Option<nalgebra::Vector2<f64>>,
+    sum_ratio: f64,
+) -> Option<Reading> {
+    let OwnAt {
+        point,
+        heading_deg,
+        sog_mps,
+        t_s,
+    } = *own;
+    let ship = &world.ships()[j];
+    let los = ship.position_at(t_s) - point;
+    let d = los.norm();
+    if d > (ship.speed_mps + sog_mps) * SITUATION_S {
+        return None;
+    }
+    let own_unit = *own_unit.get_or_insert_with(|| {
+        cgtc_mmg::frame::heading_unit(cgtc_mmg::frame::deg_to_rad(heading_deg))
+    });
+    let astern_cos = (135.0f64).to_radians().cos();
+    let sum = world.domain_sum_m(j) * sum_ratio;
+    let v = own_unit * sog_mps;
+    let half_angle_cos = (1.0 - (sum / d).powi(2)).max(0.0).sqrt();
+    let into_cone = |u: &nalgebra::Vector2<f64>, toward: &nalgebra::Vector2<f64>| {
+        let n = u.norm();
+        d <= sum || (n > 0.0 && u.dot(toward) / (n * d) > half_angle_cos)
+    };
+    let in_cone = into_cone(&v, &los);
+    let rel = (ship.velocity - v).norm();
+    let overtaking = d > 0.0
+        && own_unit.dot(&los) / d <= astern_cos
+        && wrap_180_deg(ship.course_deg - heading_deg).abs() < 67.5
+        && ship.speed_mps > sog_mps
+        && into_cone(&ship.velocity, &(-los))
+        && rel * SITUATION_S >= d;
+    Some(Reading {
+        soon: in_cone && rel * SOON_S >= d,
+        situation: in_cone && rel * SITUATION_S >= d,
+        overtaking,
+    })
+}
+
 /// The first reason TUM's monitor would flag `track`, as [`monitor_quiet`] reads it; `None`
 /// when it stays quiet.
 pub(super) fn monitor_reading(world: &World, track: &[TrackPoint], hold_deg: f64) -> Option<Loud> {
-    const SOON_S: f64 = 300.0;
-    const SITUATION_S: f64 = 420.0;
     let ships = world.ships();
     // Per ship: the heading at which a situation began and still holds.
     let mut began: Vec<Option<f64>> = vec![None; ships.len()];
     // Per ship: the heading before the other ship's overtaking (R_G6's second `keep`) began.
     let mut overtaken: Vec<Option<f64>> = vec![None; ships.len()];
-    let astern_cos = (135.0f64).to_radians().cos();
     for (i, p) in track.iter().enumerate() {
         let q = track.get(i + 1).unwrap_or(p);
         let prev = if i > 0 { &track[i - 1] } else { p };
@@ -62,37 +136,20 @@ pub(super) fn monitor_reading(world: &World, track: &[TrackPoint], hold_deg: f64
         } else {
             0.0
         };
-        // The own heading's unit vector, formed only once some ship is within reach.
-        let mut unit_own: Option<nalgebra::Vector2<f64>> = None;
-        for (j, ship) in ships.iter().enumerate() {
-            let los = ship.position_at(p.t_s) - p.point();
-            let d = los.norm();
-            // No relative speed can cover the range within the horizon: nothing possible.
-            if d > (ship.speed_mps + sog) * SITUATION_S {
+        let mut own_unit = None;
+        let own = OwnAt {
+            point: p.point(),
+            heading_deg: p.heading_deg,
+            sog_mps: sog,
+            t_s: p.t_s,
+        };
+        for j in 0..ships.len() {
+            let Some(r) = read_ship(world, j, &own, &mut own_unit, 1.0) else {
                 began[j] = None;
                 overtaken[j] = None;
                 continue;
-            }
-            let sum = world.domain_sum_m(j);
-            let own_unit = *unit_own.get_or_insert_with(|| {
-                cgtc_mmg::frame::heading_unit(cgtc_mmg::frame::deg_to_rad(p.heading_deg))
-            });
-            let v = own_unit * sog;
-            let half_angle_cos = (1.0 - (sum / d).powi(2)).max(0.0).sqrt();
-            let into_cone = |u: &nalgebra::Vector2<f64>, toward: &nalgebra::Vector2<f64>| {
-                let n = u.norm();
-                d <= sum || (n > 0.0 && u.dot(toward) / (n * d) > half_angle_cos)
             };
-            let in_cone = into_cone(&v, &los);
-            let rel = (ship.velocity - v).norm();
-            // R_G6's second reading: the other ship overtaking, from its side.
-            let overtaking = d > 0.0
-                && own_unit.dot(&los) / d <= astern_cos
-                && wrap_180_deg(ship.course_deg - p.heading_deg).abs() < 67.5
-                && ship.speed_mps > sog
-                && into_cone(&ship.velocity, &(-los))
-                && rel * SITUATION_S >= d;
-            match (overtaking, overtaken[j]) {
+            match (r.overtaking, overtaken[j]) {
                 (true, None) => {
                     let h0 = prev.heading_deg;
                     if wrap_180_deg(p.heading_deg - h0).abs() >= hold_deg {
@@ -112,14 +169,13 @@ pub(super) fn monitor_reading(world: &World, track: &[TrackPoint], hold_deg: f64
                 (false, _) => overtaken[j] = None,
                 _ => {}
             }
-            let possible = |horizon_s: f64| in_cone && rel * horizon_s >= d;
-            if possible(SOON_S) {
+            if r.soon {
                 return Some(Loud::Soon {
                     ship: j,
                     t_s: p.t_s,
                 });
             }
-            match (possible(SITUATION_S), began[j]) {
+            match (r.situation, began[j]) {
                 (true, None) if i > 0 => {
                     return Some(Loud::Began {
                         ship: j,
