@@ -13,8 +13,9 @@ use cgtc_world::World;
 /// (`VO.translate_rotate` returns a new polygon that `collision_possible` does not keep), so a
 /// collision is "possible" there when the own velocity itself points into the cone of the
 /// domain sum around the other ship's present position and the relative speed would cover the
-/// range within the horizon (300 s soon, 420 s for the situations). Checked at every track
-/// sample against `world`'s domain sums (grown by the planning margin there).
+/// range within the horizon (300 s soon, 420 s for the situations). Read where the monitor
+/// reads the track, at t = k · 10 s ([`on_monitor_grid`]), against `world`'s domain sums (grown
+/// by the planning margin there); the step before a situation is the one 10 s earlier.
 ///
 /// R_G6's stand-on situation (`keep`) holds also while the other ship is overtaking the own
 /// ship as the monitor reads it from the other's side: the other dead astern within 45°
@@ -119,6 +120,44 @@ pub(super) fn read_ship(
     })
 }
 
+/// The time step of TUM's monitor as `cgtc.commonocean` feeds it (s): the own track is
+/// interpolated to t = k · 10 s and every predicate read there.
+const MONITOR_DT_S: f64 = 10.0;
+
+/// `track` where the monitor reads it: at every t = k · [`MONITOR_DT_S`] within its span, the
+/// position and the heading linear between the samples on either side (the heading the short
+/// way round), with the speed over ground of the segment between them.
+fn on_monitor_grid(track: &[TrackPoint]) -> Vec<(TrackPoint, f64)> {
+    let (Some(first), Some(last)) = (track.first(), track.last()) else {
+        return Vec::new();
+    };
+    let k0 = (first.t_s / MONITOR_DT_S - 1e-9).ceil() as i64;
+    let k1 = (last.t_s / MONITOR_DT_S + 1e-9).floor() as i64;
+    let mut out = Vec::with_capacity((k1 - k0 + 1).max(0) as usize);
+    let mut seg = 0usize;
+    for k in k0..=k1 {
+        let t = k as f64 * MONITOR_DT_S;
+        while seg + 2 < track.len() && track[seg + 1].t_s <= t {
+            seg += 1;
+        }
+        let (a, b) = (&track[seg], &track[(seg + 1).min(track.len() - 1)]);
+        let dt = b.t_s - a.t_s;
+        let f = if dt > 0.0 {
+            ((t - a.t_s) / dt).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        let pa = a.point();
+        let pb = b.point();
+        let x = pa.x + f * (pb.x - pa.x);
+        let y = pa.y + f * (pb.y - pa.y);
+        let h = a.heading_deg + f * wrap_180_deg(b.heading_deg - a.heading_deg);
+        let sog = if dt > 0.0 { (pb - pa).norm() / dt } else { 0.0 };
+        out.push((TrackPoint::new(t, x, y, h, a.rudder_deg), sog));
+    }
+    out
+}
+
 /// The first reason TUM's monitor would flag `track`, as [`monitor_quiet`] reads it; `None`
 /// when it stays quiet.
 pub(super) fn monitor_reading(world: &World, track: &[TrackPoint], hold_deg: f64) -> Option<Loud> {
@@ -127,15 +166,9 @@ pub(super) fn monitor_reading(world: &World, track: &[TrackPoint], hold_deg: f64
     let mut began: Vec<Option<f64>> = vec![None; ships.len()];
     // Per ship: the heading before the other ship's overtaking (R_G6's second `keep`) began.
     let mut overtaken: Vec<Option<f64>> = vec![None; ships.len()];
-    for (i, p) in track.iter().enumerate() {
-        let q = track.get(i + 1).unwrap_or(p);
-        let prev = if i > 0 { &track[i - 1] } else { p };
-        let (a, b) = if q.t_s > p.t_s { (p, q) } else { (prev, p) };
-        let sog = if b.t_s > a.t_s {
-            (b.point() - a.point()).norm() / (b.t_s - a.t_s)
-        } else {
-            0.0
-        };
+    let grid = on_monitor_grid(track);
+    for (i, &(p, sog)) in grid.iter().enumerate() {
+        let prev = if i > 0 { &grid[i - 1].0 } else { &p };
         let mut own_unit = None;
         let own = OwnAt {
             point: p.point(),
@@ -233,13 +266,17 @@ mod tests {
         // no collision course. The monitor's reading: at t = 125 s the ship is at (625, 3000),
         // the own ship at (0, 750): range √(625² + 2250²) = 2335 m, 15.5° off the bow, inside
         // the cone of asin(1500 / 2335) = 40°, and 300 s of the relative speed √61 = 7.81 m/s
-        // cover 2343 m ≥ 2335 m: "possible soon" (it was not at 120 s: 2358 m > 2343 m).
+        // cover 2343 m ≥ 2335 m: "possible soon" (it was not at 120 s: 2358 m > 2343 m). The
+        // monitor reads every 10 s: a track ending at 125 s is read up to 120 s, one ending at
+        // 130 s at 130 s too (range √(650² + 2220²) = 2313 m, 16.3° off the bow, inside the
+        // cone of 40.4°).
         let w = world(
             r#"(name: "crosser", x_east_m: 0.0, y_north_m: 3000.0, course_deg: 90.0,
                speed_mps: 5.0, domain_radius_m: 900.0)"#,
         );
         assert!(monitor_quiet(&w, &north(120.0), 10.0));
-        assert!(!monitor_quiet(&w, &north(125.0), 10.0));
+        assert!(monitor_quiet(&w, &north(125.0), 10.0));
+        assert!(!monitor_quiet(&w, &north(130.0), 10.0));
     }
 
     #[test]
@@ -252,13 +289,14 @@ mod tests {
         assert!(monitor_quiet(&abeam, &north(600.0), 10.0));
         // Dead ahead 9000 m, stopped: the relative speed 6 m/s covers the range within 420 s
         // once it is 2520 m, at t = (9000 − 2520) / 6 = 1080 s — a situation begins after the
-        // start, which the monitor's R_G3–R_G6 take as one needing action.
+        // start, which the monitor's R_G3–R_G6 take as one needing action. Read every 10 s:
+        // quiet up to 1070 s, begun at 1090 s (2460 m).
         let ahead = world(
             r#"(name: "stopped", x_east_m: 0.0, y_north_m: 9000.0, course_deg: 0.0,
                speed_mps: 0.0, domain_radius_m: 900.0)"#,
         );
         assert!(monitor_quiet(&ahead, &north(1075.0), 10.0));
-        assert!(!monitor_quiet(&ahead, &north(1085.0), 10.0));
+        assert!(!monitor_quiet(&ahead, &north(1095.0), 10.0));
     }
 
     /// The own ship north at 6 m/s from the origin; from `turn_at_s` on it turns to starboard at
@@ -310,5 +348,63 @@ mod tests {
             monitor_reading(&slower, &north_then_turn(300.0, 400.0), 10.0),
             None
         );
+    }
+
+    /// The own ship north at 6 m/s from the origin; from `turn_at_s` on it turns to starboard at
+    /// `rate_dps` up to `total_deg`. Integrated and sampled every 1 s (as a cell's track is) up
+    /// to `until_s`.
+    fn north_then_turn_at(
+        turn_at_s: f64,
+        rate_dps: f64,
+        total_deg: f64,
+        until_s: f64,
+    ) -> Vec<TrackPoint> {
+        let (mut x, mut y, mut h) = (0.0f64, 0.0f64, 0.0f64);
+        let mut out = Vec::new();
+        for t in 0..=until_s as usize {
+            let t = t as f64;
+            out.push(TrackPoint::new(
+                t,
+                x,
+                y,
+                h,
+                if t >= turn_at_s && h < total_deg {
+                    10.0
+                } else {
+                    0.0
+                },
+            ));
+            if t >= turn_at_s {
+                h = (h + rate_dps).min(total_deg);
+            }
+            x += 6.0 * h.to_radians().sin();
+            y += 6.0 * h.to_radians().cos();
+        }
+        out
+    }
+
+    #[test]
+    fn a_keep_that_begins_mid_turn_counts_the_turn_since_the_monitors_step_before() {
+        // The overtaker of the test above (2000 m dead astern, north at 9 m/s, sum 700 m). The
+        // own ship turns to starboard at 1.5°/s from 229 s to 15° (reached at 239 s). The turn
+        // raises the relative speed, √(117 − 108 cos h) m/s, so R_G6's `keep` begins while it
+        // turns: at 234 s (heading 7.5°: 420 s of 3.15 m/s cover 1323 m, the range 1296 m; at
+        // 233 s 1301 m < 1304 m). From the sample before (233 s, 6.0°) the turn adds 9° < 10°,
+        // but the monitor reads every 10 s: `keep` first holds at its step 240 s, and
+        // `no_turning` sums the change from the step before, 230 s (1.5°), to 15°: 13.5° ≥ 10°.
+        let w = world(
+            r#"(name: "overtaker", x_east_m: 0.0, y_north_m: -2000.0, course_deg: 0.0,
+               speed_mps: 9.0, domain_radius_m: 100.0)"#,
+        );
+        match monitor_reading(&w, &north_then_turn_at(229.0, 1.5, 15.0, 300.0), 10.0) {
+            Some(Loud::Turned { ship: 0, t_s }) => assert_eq!(t_s, 240.0),
+            other => panic!("expected the turn flagged at 240 s, got {other:?}"),
+        }
+        // The same turn begun at 249 s, well after `keep` began (at 246.7 s straight on, held
+        // since the step 240 s at 0°): by the step 260 s the heading is 15° off: flagged there.
+        match monitor_reading(&w, &north_then_turn_at(249.0, 1.5, 15.0, 300.0), 10.0) {
+            Some(Loud::Turned { ship: 0, t_s }) => assert_eq!(t_s, 260.0),
+            other => panic!("expected the turn flagged at 260 s, got {other:?}"),
+        }
     }
 }
