@@ -55,10 +55,13 @@ def main() -> None:
             continue
         if not l.get("passage_compliant", True):
             why = reason(l)
-        elif "manoeuvre" in l.get("reason", ""):
+        elif "as the search reads it" in l.get("reason", ""):
             why = ("TUM's monitor only: no candidate of the manoeuvre keeps the monitor's reading "
                    "quiet (a bow on a near ship's present position, a situation arising after the "
                    "start); cgtc's judge, on the true motion, passes it")
+        elif "manoeuvre" in l.get("reason", ""):
+            why = ("TUM's monitor only: the search's reading of the monitor finds the plan quiet, "
+                   "the monitor does not (a gap in the reading)")
         else:
             why = "TUM's monitor only; planned by the lattice (no candidate of the manoeuvre passed)"
         counts[why] = counts.get(why, 0) + 1

@@ -553,3 +553,34 @@ fn the_three_ship_encounter_is_planned_by_the_seamans_manoeuvre() {
         serde_json::to_string(&plan.steps).expect("json")
     );
 }
+
+#[test]
+fn a_manoeuvre_the_monitor_would_flag_says_so_in_its_reason() {
+    // enc-026: a ship crossing from starboard at 7.8 m/s, 5.9 km off on the starboard beam. The
+    // give-way ship's starboard turn sweeps its bow across the ship's present position while
+    // the relative speed covers the range within TUM's 420 s, so every candidate that both of
+    // cgtc's judges pass is one on which the monitor would see a situation begin: the plan is
+    // taken, and its reason says what the monitor would read. The three-ship encounter's plan
+    // keeps the reading quiet, and says nothing of it.
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/encounters");
+    let s = Scenario::load(&root.join("enc-026.ron")).expect("scenario");
+    let plan = search(&s);
+    assert_eq!(plan.status, Status::Reached, "{}", plan.reason);
+    assert_eq!(
+        plan.search.as_ref().map(|x| x.phase),
+        Some(SearchPhase::Manoeuvre)
+    );
+    assert!(
+        plan.reason
+            .contains("TUM's monitor, as the search reads it, would see a situation with ships[0]"),
+        "{}",
+        plan.reason
+    );
+    let quiet = search(&cgtc_planner::bundled_scenario("three-ships").expect("bundled"));
+    assert!(
+        quiet.reason.contains("seaman's manoeuvre"),
+        "{}",
+        quiet.reason
+    );
+    assert!(!quiet.reason.contains("TUM's monitor"), "{}", quiet.reason);
+}

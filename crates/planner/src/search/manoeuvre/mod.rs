@@ -26,6 +26,7 @@ mod tracks;
 
 use candidates::Tried;
 use judge::Judge;
+use tracks::track_of;
 
 /// Cells sailed straight on before the alteration, at most (the candidates of a stand-on ship
 /// wait for its action to be permitted; a give-way ship's stop once it would be late).
@@ -83,11 +84,17 @@ impl Laid {
 impl SearchPlanner<'_> {
     /// The plan of [`Self::manoeuvre`], unaudited, with what the search did (no expansion).
     pub(super) fn manoeuvre_plan(&self, ctx: &Ctx<'_>) -> Option<(Plan, SearchStats)> {
-        let (cost, steps) = self.manoeuvre(ctx)?;
+        let (cost, steps, loud) = self.manoeuvre(ctx)?;
+        let note = loud.map_or(String::new(), |l| {
+            format!(
+                "; TUM's monitor, as the search reads it, would see {}",
+                l.describe()
+            )
+        });
         let plan = ctx.planner.finish_plan(
             steps,
             Ok(format!(
-                "arrived (search: the seaman's manoeuvre, cost {cost:.0})"
+                "arrived (search: the seaman's manoeuvre, cost {cost:.0}{note})"
             )),
         );
         let stats = SearchStats {
@@ -100,9 +107,10 @@ impl SearchPlanner<'_> {
         Some((plan, stats))
     }
 
-    /// The cheapest seaman's manoeuvre every judge passes: (cost, steps); `None` when the rules
-    /// are off, no ship carries a duty, or no candidate passes.
-    fn manoeuvre(&self, ctx: &Ctx<'_>) -> Option<(f64, Vec<Step>)> {
+    /// The cheapest seaman's manoeuvre every judge passes: (cost, steps, and where no candidate
+    /// keeps the monitor's reading quiet the first thing it reads); `None` when the rules are
+    /// off, no ship carries a duty, or no candidate passes.
+    fn manoeuvre(&self, ctx: &Ctx<'_>) -> Option<(f64, Vec<Step>, Option<monitor::Loud>)> {
         if !ctx.rules.active() || !self.settings.manoeuvre {
             return None;
         }
@@ -137,7 +145,13 @@ impl SearchPlanner<'_> {
             }
         }
         let Tried { best, loose, .. } = tried;
-        best.or(loose)
+        if let Some((cost, steps)) = best {
+            return Some((cost, steps, None));
+        }
+        let (cost, steps) = loose?;
+        let track = tracks::straight_runs_merged(&track_of(&steps));
+        let loud = monitor::monitor_reading(&judge_world, &track, pass.hold_deg);
+        Some((cost, steps, loud))
     }
 
     /// Lays `cell` (rudder `rudder_deg`) at the candidate's pose if its track is clear of every

@@ -158,6 +158,23 @@ fn on_monitor_grid(track: &[TrackPoint]) -> Vec<(TrackPoint, f64)> {
     out
 }
 
+impl Loud {
+    /// In words, for a plan's reason: what the monitor would read, toward which ship, when.
+    pub(super) fn describe(&self) -> String {
+        match *self {
+            Loud::Soon { ship, t_s } => {
+                format!("a collision possible soon with ships[{ship}] at {t_s:.0} s (R_G1)")
+            }
+            Loud::Began { ship, t_s } => format!(
+                "a situation with ships[{ship}] begin at {t_s:.0} s, after the start (R_G3–R_G5)"
+            ),
+            Loud::Turned { ship, t_s } => format!(
+                "a turn at {t_s:.0} s while it reads the own ship as stand-on to ships[{ship}] (R_G6)"
+            ),
+        }
+    }
+}
+
 /// The first reason TUM's monitor would flag `track`, as [`monitor_quiet`] reads it; `None`
 /// when it stays quiet.
 pub(super) fn monitor_reading(world: &World, track: &[TrackPoint], hold_deg: f64) -> Option<Loud> {
