@@ -7,7 +7,10 @@
 //! same side: where a give-way ship must turn to starboard toward a fast crossing ship, a turn
 //! of one cell leaves the bow inside the cone around the ship's present position, which the
 //! monitor reads as a collision possible; two cells sweep it past the cone early, while the
-//! range is still more than the relative speed covers within the monitor's horizon.
+//! range is still more than the relative speed covers within the monitor's horizon. The third
+//! pass, where still none is quiet, tries the one-cell alterations half a cell later (a straight
+//! half cell before the waits): a stand-on ship's permission to act, or the moment a ship comes
+//! within the monitor's reach, may fall between the whole cells' times.
 
 use super::judge::{Judge, Verdict};
 use super::tracks::{clear_in_s, track_of};
@@ -22,6 +25,49 @@ pub(super) struct Tried {
     tails: usize,
 }
 
+/// The kinds of candidate, tried in this order while none is quiet.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Pass {
+    /// One fan cell after 0 to [`MAX_WAIT_CELLS`] cells straight on.
+    OneCell,
+    /// The side's largest fan cell and another on the same side.
+    TwoCells,
+    /// One fan cell after half a cell and 0 to [`MAX_WAIT_CELLS`] cells straight on: the
+    /// alteration timed between the whole cells' (a stand-on ship's permission to act, or a
+    /// ship's reach, may fall in between).
+    HalfCellLater,
+}
+
+/// The straight cell `w` cut at half its duration (steady straight running throughout, so the
+/// next cell starts from the same steady state).
+fn half_cell(mut w: WorldCell) -> WorldCell {
+    let t = 0.5 * w.duration_s;
+    let k = w
+        .track
+        .iter()
+        .position(|p| p.t_s >= t)
+        .unwrap_or(w.track.len() - 1);
+    let (a, b) = (w.track[k.saturating_sub(1)], w.track[k]);
+    let f = if b.t_s > a.t_s {
+        (t - a.t_s) / (b.t_s - a.t_s)
+    } else {
+        0.0
+    };
+    let lerp = |x: f64, y: f64| x + (y - x) * f;
+    let cut = TrackPoint::new(
+        t,
+        lerp(a.x_east_m, b.x_east_m),
+        lerp(a.y_north_m, b.y_north_m),
+        lerp(a.heading_deg, b.heading_deg),
+        0.0,
+    );
+    w.track.truncate(k);
+    w.track.push(cut);
+    w.duration_s = t;
+    w.end = Pose::new(cut.x_east_m, cut.y_north_m, cut.heading_deg).in_current(w.end.current_mps);
+    w
+}
+
 /// A candidate laid as far as its alteration: its cost's lower bound, the candidate, the hold
 /// until every risky ship is past and clear (s).
 pub(super) type Start = (f64, Laid, f64);
@@ -30,8 +76,10 @@ impl SearchPlanner<'_> {
     /// Every (wait, alteration) laid as far as its alteration, with a lower bound of its cost:
     /// what it has cost so far, the hold until past and clear, and the straight way from the
     /// hold's end to the arrival disc; sorted by the bound (ties: the order made). With
-    /// `two_cells`, the alterations of two cells on one side (the module's doc).
-    pub(super) fn starts(&self, ctx: &Ctx<'_>, judge: &Judge<'_>, two_cells: bool) -> Vec<Start> {
+    /// `kind`: the alterations of one cell, or of two on one side, or of one cell after waits
+    /// half a cell later (the module's doc).
+    pub(super) fn starts(&self, ctx: &Ctx<'_>, judge: &Judge<'_>, kind: Pass) -> Vec<Start> {
+        let two_cells = kind == Pass::TwoCells;
         let p = ctx.planner;
         let max_steps = p.scenario().settings.max_steps;
         let pass = &self.colregs.passage;
@@ -82,8 +130,14 @@ impl SearchPlanner<'_> {
         let tol = self.world.arrival_tolerance_m();
         let max_bound = MAX_DETOUR_RATIO * ((dest - ctx.start.point()).norm() - tol).max(0.0)
             + MAX_DETOUR_CELLS * p.radius_m();
+        if kind == Pass::HalfCellLater {
+            let w = half_cell(ctx.zero.lay_at(&prefix.pose));
+            if !self.lay_cell(ctx, &mut prefix, w, 0.0, StepReason::Goal) {
+                return Vec::new();
+            }
+        }
         for wait in 0..=MAX_WAIT_CELLS.min(max_steps) {
-            if wait > 0 {
+            if wait > 0 || kind == Pass::HalfCellLater {
                 if !self.lay(ctx, &mut prefix, &ctx.zero, 0.0, StepReason::Goal) {
                     break;
                 }
@@ -227,5 +281,40 @@ impl SearchPlanner<'_> {
                 self.consider(ctx, judge, d, best, loose);
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn half_a_straight_cell_ends_halfway_in_the_same_steady_state() {
+        // North at 6 m/s for 97 s, sampled every 10 s and at the end: cut at 48.5 s, the end
+        // 291 m north (between the samples at 40 and 50 s), heading and helm unchanged.
+        let mut track: Vec<TrackPoint> = (0..=9)
+            .map(|k| TrackPoint::new(10.0 * k as f64, 0.0, 60.0 * k as f64, 0.0, 0.0))
+            .collect();
+        track.push(TrackPoint::new(97.0, 0.0, 582.0, 0.0, 0.0));
+        let w = WorldCell {
+            rudder_deg: 0.0,
+            heading_change_deg: 0.0,
+            central_angle_deg: 0.0,
+            start: Pose::new(0.0, 0.0, 0.0),
+            end: Pose::new(0.0, 582.0, 0.0),
+            duration_s: 97.0,
+            release_s: 0.0,
+            track,
+        };
+        let h = half_cell(w);
+        assert_eq!(h.duration_s, 48.5);
+        let last = h.track.last().expect("a sample");
+        assert_eq!(
+            (last.t_s, last.x_east_m, last.heading_deg),
+            (48.5, 0.0, 0.0)
+        );
+        assert!((last.y_north_m - 291.0).abs() < 1e-9);
+        assert_eq!(h.track.len(), 6); // 0, 10, 20, 30, 40 s and the cut
+        assert!((h.end.y_north_m - 291.0).abs() < 1e-9 && h.end.heading_deg == 0.0);
     }
 }

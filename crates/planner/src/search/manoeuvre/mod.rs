@@ -24,7 +24,7 @@ mod monitor;
 mod quiet;
 mod tracks;
 
-use candidates::Tried;
+use candidates::{Pass, Tried};
 use judge::Judge;
 use tracks::track_of;
 
@@ -137,8 +137,8 @@ impl SearchPlanner<'_> {
         // One alteration of a fan cell; where no candidate is quiet, an alteration of the
         // largest fan cell and another on the same side (a bow swept past a near ship's cone
         // at once, [`candidates`]).
-        for two_cells in [false, true] {
-            let starts = self.starts(ctx, &judge, two_cells);
+        for pass in [Pass::OneCell, Pass::TwoCells, Pass::HalfCellLater] {
+            let starts = self.starts(ctx, &judge, pass);
             self.try_starts(ctx, &judge, starts, &mut tried);
             if tried.best.is_some() {
                 break;
