@@ -316,25 +316,6 @@ mod tests {
         assert!(!monitor_quiet(&ahead, &north(1095.0), 10.0));
     }
 
-    /// The own ship north at 6 m/s from the origin; from `turn_at_s` on it turns to starboard at
-    /// 1°/s up to 20°. Integrated at 1 s, sampled every 5 s for `until_s`.
-    fn north_then_turn(turn_at_s: f64, until_s: f64) -> Vec<TrackPoint> {
-        let (mut x, mut y, mut h) = (0.0f64, 0.0f64, 0.0f64);
-        let mut out = Vec::new();
-        for t in 0..=until_s as usize {
-            let t = t as f64;
-            if t % 5.0 == 0.0 {
-                out.push(TrackPoint::new(t, x, y, h, 0.0));
-            }
-            if t >= turn_at_s {
-                h = (h + 1.0).min(20.0);
-            }
-            x += 6.0 * h.to_radians().sin();
-            y += 6.0 * h.to_radians().cos();
-        }
-        out
-    }
-
     #[test]
     fn a_turn_while_a_faster_ship_overtakes_from_astern_is_what_r_g6_flags() {
         // A ship 2000 m dead astern, north at 9 m/s, domain 100 m (sum 700 m). From its side
@@ -352,7 +333,7 @@ mod tests {
         // (relative bearing 170°), 10° apart in heading, its velocity 0.3° off the line to the
         // own ship (the cone's half angle asin(700 / 1070) = 41°), the relative speed
         // |(−1.04, 3.09)| = 3.26 m/s covering 1369 m ≥ 1070 m within 420 s.
-        match monitor_reading(&w, &north_then_turn(300.0, 400.0), 10.0) {
+        match monitor_reading(&w, &north_then_turn_at(300.0, 1.0, 20.0, 5.0, 400.0), 10.0) {
             Some(Loud::Turned { ship: 0, t_s }) => assert_eq!(t_s, 310.0),
             other => panic!("expected the turn flagged at 310 s, got {other:?}"),
         }
@@ -362,35 +343,39 @@ mod tests {
                speed_mps: 5.0, domain_radius_m: 100.0)"#,
         );
         assert_eq!(
-            monitor_reading(&slower, &north_then_turn(300.0, 400.0), 10.0),
+            monitor_reading(
+                &slower,
+                &north_then_turn_at(300.0, 1.0, 20.0, 5.0, 400.0),
+                10.0
+            ),
             None
         );
     }
 
     /// The own ship north at 6 m/s from the origin; from `turn_at_s` on it turns to starboard at
-    /// `rate_dps` up to `total_deg`. Integrated and sampled every 1 s (as a cell's track is) up
-    /// to `until_s`.
+    /// `rate_dps` up to `total_deg`. Integrated every 1 s, sampled every `every_s` (1 s as a
+    /// cell's track is) up to `until_s`; the helm 10° while it turns.
     fn north_then_turn_at(
         turn_at_s: f64,
         rate_dps: f64,
         total_deg: f64,
+        every_s: f64,
         until_s: f64,
     ) -> Vec<TrackPoint> {
         let (mut x, mut y, mut h) = (0.0f64, 0.0f64, 0.0f64);
         let mut out = Vec::new();
         for t in 0..=until_s as usize {
             let t = t as f64;
-            out.push(TrackPoint::new(
-                t,
-                x,
-                y,
-                h,
-                if t >= turn_at_s && h < total_deg {
-                    10.0
-                } else {
-                    0.0
-                },
-            ));
+            if t % every_s == 0.0 {
+                let turning = t >= turn_at_s && h < total_deg;
+                out.push(TrackPoint::new(
+                    t,
+                    x,
+                    y,
+                    h,
+                    if turning { 10.0 } else { 0.0 },
+                ));
+            }
             if t >= turn_at_s {
                 h = (h + rate_dps).min(total_deg);
             }
@@ -405,21 +390,22 @@ mod tests {
         // The overtaker of the test above (2000 m dead astern, north at 9 m/s, sum 700 m). The
         // own ship turns to starboard at 1.5°/s from 229 s to 15° (reached at 239 s). The turn
         // raises the relative speed, √(117 − 108 cos h) m/s, so R_G6's `keep` begins while it
-        // turns: at 234 s (heading 7.5°: 420 s of 3.15 m/s cover 1323 m, the range 1296 m; at
-        // 233 s 1301 m < 1304 m). From the sample before (233 s, 6.0°) the turn adds 9° < 10°,
+        // turns: at 234 s (heading 7.5°: 420 s of 3.15 m/s cover 1323 m, the range 1298 m; at
+        // 233 s, 6.0°, 1300.8 m against 1300.9 m). From the sample before (233 s) the turn adds
+        // 9° < 10°, which a reading at the planner's samples would let pass,
         // but the monitor reads every 10 s: `keep` first holds at its step 240 s, and
         // `no_turning` sums the change from the step before, 230 s (1.5°), to 15°: 13.5° ≥ 10°.
         let w = world(
             r#"(name: "overtaker", x_east_m: 0.0, y_north_m: -2000.0, course_deg: 0.0,
                speed_mps: 9.0, domain_radius_m: 100.0)"#,
         );
-        match monitor_reading(&w, &north_then_turn_at(229.0, 1.5, 15.0, 300.0), 10.0) {
+        match monitor_reading(&w, &north_then_turn_at(229.0, 1.5, 15.0, 1.0, 300.0), 10.0) {
             Some(Loud::Turned { ship: 0, t_s }) => assert_eq!(t_s, 240.0),
             other => panic!("expected the turn flagged at 240 s, got {other:?}"),
         }
         // The same turn begun at 249 s, well after `keep` began (at 246.7 s straight on, held
         // since the step 240 s at 0°): by the step 260 s the heading is 15° off: flagged there.
-        match monitor_reading(&w, &north_then_turn_at(249.0, 1.5, 15.0, 300.0), 10.0) {
+        match monitor_reading(&w, &north_then_turn_at(249.0, 1.5, 15.0, 1.0, 300.0), 10.0) {
             Some(Loud::Turned { ship: 0, t_s }) => assert_eq!(t_s, 260.0),
             other => panic!("expected the turn flagged at 260 s, got {other:?}"),
         }
