@@ -25,6 +25,13 @@ pub(super) struct Tried {
     tails: usize,
 }
 
+/// A quiet return is taken only where it costs at most this many times the cheapest candidate
+/// in hand that both judges pass (where there is one), and at most this many times the straight
+/// way to the arrival disc plus [`MAX_DETOUR_CELLS`] cell radii: a seaman keeps clear of a
+/// ship's bow, he does not sail twice the way for it.
+const MAX_QUIET_COST_RATIO: f64 = 1.3;
+const MAX_QUIET_DETOUR_RATIO: f64 = 2.0;
+
 /// The kinds of candidate, tried in this order while none is quiet.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(super) enum Pass {
@@ -273,11 +280,24 @@ impl SearchPlanner<'_> {
                 }
             }
         }
+        let dest = self.world.destination();
+        let quiet_bound = MAX_QUIET_DETOUR_RATIO
+            * ((dest - ctx.start.point()).norm() - self.world.arrival_tolerance_m()).max(0.0)
+            + MAX_DETOUR_CELLS * ctx.planner.radius_m();
         for c in pending {
             if best.is_some() {
                 break;
             }
             if let Some(d) = self.quiet_return(ctx, judge.world, judge.hold_deg, &c, max_steps) {
+                // A quiet return far longer than the plan in hand, or than the way, is not
+                // worth its length.
+                if loose
+                    .as_ref()
+                    .is_some_and(|l| d.0 > MAX_QUIET_COST_RATIO * l.0)
+                    || d.0 > quiet_bound
+                {
+                    continue;
+                }
                 self.consider(ctx, judge, d, best, loose);
             }
         }

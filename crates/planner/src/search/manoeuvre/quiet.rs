@@ -16,7 +16,7 @@ use super::monitor::{monitor_quiet, read_ship, OwnAt};
 use super::*;
 
 /// Cells laid by the quiet return, at most, before the completion.
-const MAX_QUIET_CELLS: usize = 24;
+const MAX_QUIET_CELLS: usize = 48;
 
 /// The pilot's cones are those of the domain sums times this: a return along the tangent of the
 /// sum itself would close on a ship it overtakes until it lies alongside at the sum, where every
