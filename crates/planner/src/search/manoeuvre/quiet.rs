@@ -2,9 +2,12 @@
 //! destination points the bow into a near ship's cone ([`super::monitor`]), the own ship comes
 //! home cell by cell, each cell the fan's one whose heading lies nearest the destination's
 //! bearing among those that keep the bow out of every cone (the cone of the domain sum around
-//! each near ship's present position, the tangents of a disc as in the paper's step rule) for
-//! the cell and one straight cell after it. Once no ship is within the monitor's reach the
-//! search's completion takes over, as in the direct return.
+//! each near ship's present position, widened by [`PILOT_CONE_RATIO`]: the tangents of a disc,
+//! as in the paper's step rule) for the cell and 100 s straight on after it, and from whose end
+//! no ship's constant-velocity projection comes within that widened sum for [`PROJECTION_S`].
+//! After every cell the search's completion is tried, as in the direct return, and taken once
+//! the monitor's reading of the whole track stays quiet. Where the result is taken, and the cap
+//! on its cost: [`super::candidates`].
 //!
 //! Why: after an overtaking ship has drawn clear abeam, or a crossing ship has passed ahead, the
 //! direct return converges on the ship again while it is still within reach — the monitor then
