@@ -58,7 +58,7 @@ pub(crate) fn closest_approach_on_track(
 /// approach is within `tol_m`: the track ends at the interpolated closest sample, the end pose
 /// and duration with it.
 pub(crate) fn cut_at_closest_approach(
-    mut cell: WorldCell,
+    cell: WorldCell,
     target: &Point2<f64>,
     tol_m: f64,
 ) -> Option<WorldCell> {
@@ -66,6 +66,29 @@ pub(crate) fn cut_at_closest_approach(
     if d > tol_m {
         return None;
     }
+    Some(cut_cell(cell, at, frac))
+}
+
+/// `cell` cut at `t_s` from its start (within its duration): the track ends at the sample
+/// interpolated there, the end pose and duration with it.
+pub(crate) fn cut_at_time(cell: WorldCell, t_s: f64) -> WorldCell {
+    let tr = &cell.track;
+    let k = tr
+        .iter()
+        .position(|p| p.t_s >= t_s)
+        .unwrap_or(tr.len() - 1)
+        .max(1);
+    let (a, b) = (tr[k - 1], tr[k]);
+    let frac = if b.t_s > a.t_s {
+        (t_s - a.t_s) / (b.t_s - a.t_s)
+    } else {
+        0.0
+    };
+    cut_cell(cell, k - 1, frac)
+}
+
+/// `cell` ending `frac` of the way along its track's segment `at`.
+fn cut_cell(mut cell: WorldCell, at: usize, frac: f64) -> WorldCell {
     let (a, b) = (cell.track[at], cell.track[at + 1]);
     let lerp = |a: f64, b: f64| a + (b - a) * frac;
     let cut = TrackPoint::new(
@@ -80,7 +103,7 @@ pub(crate) fn cut_at_closest_approach(
     cell.duration_s = cut.t_s;
     cell.end =
         Pose::new(cut.x_east_m, cut.y_north_m, cut.heading_deg).in_current(cell.end.current_mps);
-    Some(cell)
+    cell
 }
 
 /// The first root of a heading residual `g` (deg) on [lo, hi]: scanned in 36 pieces, a sign

@@ -47,32 +47,9 @@ pub(super) enum Pass {
 
 /// The straight cell `w` cut at half its duration (steady straight running throughout, so the
 /// next cell starts from the same steady state).
-fn half_cell(mut w: WorldCell) -> WorldCell {
+fn half_cell(w: WorldCell) -> WorldCell {
     let t = 0.5 * w.duration_s;
-    let k = w
-        .track
-        .iter()
-        .position(|p| p.t_s >= t)
-        .unwrap_or(w.track.len() - 1);
-    let (a, b) = (w.track[k.saturating_sub(1)], w.track[k]);
-    let f = if b.t_s > a.t_s {
-        (t - a.t_s) / (b.t_s - a.t_s)
-    } else {
-        0.0
-    };
-    let lerp = |x: f64, y: f64| x + (y - x) * f;
-    let cut = TrackPoint::new(
-        t,
-        lerp(a.x_east_m, b.x_east_m),
-        lerp(a.y_north_m, b.y_north_m),
-        lerp(a.heading_deg, b.heading_deg),
-        0.0,
-    );
-    w.track.truncate(k);
-    w.track.push(cut);
-    w.duration_s = t;
-    w.end = Pose::new(cut.x_east_m, cut.y_north_m, cut.heading_deg).in_current(w.end.current_mps);
-    w
+    crate::context::geometry::cut_at_time(w, t)
 }
 
 /// A candidate laid as far as its alteration: its cost's lower bound, the candidate, the hold

@@ -248,7 +248,7 @@ pub(super) fn monitor_reading(world: &World, track: &[TrackPoint], hold_deg: f64
 }
 
 #[cfg(test)]
-mod tests {
+pub(super) mod tests {
     use super::*;
     use cgtc_world::Scenario;
 
@@ -262,7 +262,9 @@ mod tests {
             .collect()
     }
 
-    fn world(ship: &str) -> World {
+    /// The own ship (domain 600 m) at the origin heading north for a destination 20 km on, and
+    /// `ship` (a `MovingShip` in RON).
+    pub(in crate::search::manoeuvre) fn world(ship: &str) -> World {
         let s = Scenario::from_ron(
             &format!(
                 r#"(name: "monitor", own_ship: (vessel: "paper-usv", x_east_m: 0.0,

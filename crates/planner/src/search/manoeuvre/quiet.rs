@@ -155,17 +155,17 @@ fn cell_is_quiet(world: &World, w: &WorldCell, t0_s: f64, speed_mps: f64) -> boo
     let t_end = t0_s + w.duration_s;
     // Straight on from the cell's end, no ship comes within its domain sum (times the pilot's
     // ratio) within the look-ahead of the projection.
-    let v = u * speed_mps;
+    let ahead = w.end.point() + u * (speed_mps * PROJECTION_S);
     let clear = world.ships().iter().enumerate().all(|(j, ship)| {
-        let r0 = ship.position_at(t_end) - w.end.point();
-        let rel = ship.velocity - v;
-        let w2 = rel.norm_squared();
-        let tc = if w2 > 0.0 {
-            (-r0.dot(&rel) / w2).clamp(0.0, PROJECTION_S)
-        } else {
-            0.0
-        };
-        (r0 + rel * tc).norm() >= PILOT_CONE_RATIO * world.domain_sum_m(j)
+        let (d, _) = cgtc_world::closest_approach(
+            &w.end.point(),
+            &ahead,
+            t_end,
+            t_end + PROJECTION_S,
+            &ship.position_at(0.0),
+            &ship.velocity,
+        );
+        d >= PILOT_CONE_RATIO * world.domain_sum_m(j)
     });
     if !clear {
         return false;
@@ -187,23 +187,14 @@ fn cell_is_quiet(world: &World, w: &WorldCell, t0_s: f64, speed_mps: f64) -> boo
 #[cfg(test)]
 mod tests {
     use super::*;
-    use cgtc_world::Scenario;
 
     /// A world with one stopped ship at (`x_m`, `y_m`) (domain 900 m; the own 600 m: sum
-    /// 1500 m, the pilot's cone 1800 m).
+    /// 1500 m, the pilot's cone 1800 m): the monitor's tests' world.
     fn world(x_m: f64, y_m: f64) -> World {
-        let s = Scenario::from_ron(
-            &format!(
-                r#"(name: "quiet", own_ship: (vessel: "paper-usv", x_east_m: 0.0,
-                y_north_m: 0.0, heading_deg: 0.0, domain_radius_m: Some(600.0)),
-                destination: (x_east_m: 0.0, y_north_m: 20000.0, arrival_tolerance_m: 300.0),
-                ships: [(name: "buoy-like", x_east_m: {x_m}, y_north_m: {y_m}, course_deg: 0.0,
-                         speed_mps: 0.0, domain_radius_m: 900.0)])"#
-            ),
-            "test",
-        )
-        .expect("scenario");
-        World::new(&s, 600.0, 600.0)
+        super::super::monitor::tests::world(&format!(
+            r#"(name: "buoy-like", x_east_m: {x_m}, y_north_m: {y_m}, course_deg: 0.0,
+               speed_mps: 0.0, domain_radius_m: 900.0)"#
+        ))
     }
 
     /// A straight cell north from the origin at 6 m/s for 100 s, sampled every 10 s.
