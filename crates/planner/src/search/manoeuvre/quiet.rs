@@ -240,8 +240,8 @@ mod tests {
         assert!(!cell_is_quiet(&w, &north_cell(), 0.0, 6.0));
         // Laid 9000 m short of the ship (the ship at (0, 9600) m as seen from the cell's end):
         // the range at the look-ahead's end is 9600 − 1200 = 8400 m, nothing within reach, and
-        // the ship lies dead ahead, so the projection meets it (0 m) only after 8400 / 6 =
-        // 1400 s, beyond the 600 s looked at: quiet.
+        // the ship lies dead ahead, so the projection from the cell's end meets it (0 m) only
+        // after 9000 / 6 = 1500 s, beyond the 600 s looked at (5400 m off at their end): quiet.
         let w = world(0.0, 9600.0);
         assert!(cell_is_quiet(&w, &north_cell(), 0.0, 6.0));
     }
