@@ -119,7 +119,6 @@ impl<'a> SearchPlanner<'a> {
     fn attempt_plan(&self) -> (Plan, SearchStats) {
         let started = Instant::now();
         let p = self.planner;
-        let max_steps = p.scenario().settings.max_steps;
         let Some(mut ctx) = self.context() else {
             return (
                 p.finish_plan(Vec::new(), Err(FailureReason::NoStraightCell)),
@@ -132,14 +131,34 @@ impl<'a> SearchPlanner<'a> {
                 },
             );
         };
-        let weight = ctx.weight;
         // The seaman's manoeuvre alters course at the service speed: not from a slower order.
-        if let Some(found) = (p.start_order() == 0)
+        let manoeuvre = (p.start_order() == 0)
             .then(|| self.manoeuvre_plan(&ctx))
-            .flatten()
-        {
-            return found;
+            .flatten();
+        match manoeuvre {
+            Some((plan, stats, false)) => (plan, stats),
+            // Met late, and the monitor would flag the manoeuvre: the lattice's plan where it
+            // keeps every duty but the collision course and the monitor stays quiet on it.
+            Some((plan, stats, true)) => {
+                let lattice = self.lattice_plan(&mut ctx, started);
+                if lattice.0.status == Status::Reached
+                    && self.keeps_all_but_collision_course(&ctx, &lattice.0.steps)
+                {
+                    lattice
+                } else {
+                    (plan, stats)
+                }
+            }
+            None => self.lattice_plan(&mut ctx, started),
         }
+    }
+
+    /// The lattice searched in its phases (compliant first, the rules as weighted costs, the
+    /// fallback weight) and, in static water, refined and shortened: the plan, unaudited.
+    fn lattice_plan(&self, ctx: &mut Ctx<'_>, started: Instant) -> (Plan, SearchStats) {
+        let p = self.planner;
+        let max_steps = p.scenario().settings.max_steps;
+        let weight = ctx.weight;
         // The phases, each a fresh search on what is left of the expansion budget: compliant
         // first (when some ship carries a duty), then the rules as weighted costs, then the
         // same with the fallback weight, which finds some safe plan where the first weight
@@ -240,7 +259,7 @@ impl<'a> SearchPlanner<'a> {
             .settings
             .refine_max_expansions
             .min(total.saturating_sub(expansions));
-        if let Some(again) = self.shorten(&mut ctx, started, result.as_ref(), budget) {
+        if let Some(again) = self.shorten(ctx, started, result.as_ref(), budget) {
             expansions += again.expansions;
             checked += again.checked;
             let first_length = result

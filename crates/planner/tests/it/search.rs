@@ -584,3 +584,103 @@ fn a_manoeuvre_the_monitor_would_flag_says_so_in_its_reason() {
     );
     assert!(!quiet.reason.contains("TUM's monitor"), "{}", quiet.reason);
 }
+
+#[test]
+fn an_encounter_met_late_is_met_by_an_alteration_at_once_that_ends_the_collision_course() {
+    // enc-004: two faster ships overtaking from astern, the first already on a collision course
+    // at the start (its constant-velocity closest approach within 300 s is 1396 m against the
+    // 600 + 900 m domains), so no plan keeps "never on a collision course". The manoeuvre then
+    // acts at once: its first step steers from t = 0, and from the end of that alteration on,
+    // the projection from both ships' present velocities never again falls below the domain
+    // sum — checked here by a brute force of its own (1 s steps along the planned track, each
+    // ship's velocity from its course and speed, the closest approach within 300 s in closed
+    // form), not by the judge's code. Every other duty of the passage judge holds.
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/encounters");
+    let s = Scenario::load(&root.join("enc-004.ron")).expect("scenario");
+    let plan = search(&s);
+    assert_eq!(plan.status, Status::Reached, "{}", plan.reason);
+    assert_eq!(
+        plan.search.as_ref().map(|x| x.phase),
+        Some(SearchPhase::Manoeuvre)
+    );
+    assert!(plan.reason.contains("the encounter met late"), "{}", plan.reason);
+    let first = &plan.steps[0];
+    assert!(first.rudder_deg != 0.0 && first.start_t_s == 0.0, "{first:?}");
+    let acted_s = plan
+        .steps
+        .iter()
+        .take_while(|st| st.rudder_deg != 0.0)
+        .last()
+        .map(|st| st.end_t_s)
+        .expect("an alteration");
+    let track: Vec<TrackPoint> = plan
+        .steps
+        .iter()
+        .flat_map(|st| st.track.iter().copied())
+        .collect();
+    // The own position and velocity at t, linear between samples.
+    let own_at = |t: f64| -> ([f64; 2], [f64; 2]) {
+        let k = track
+            .windows(2)
+            .position(|w| w[0].t_s <= t && t <= w[1].t_s && w[1].t_s > w[0].t_s)
+            .expect("inside the track");
+        let (a, b) = (&track[k], &track[k + 1]);
+        let f = (t - a.t_s) / (b.t_s - a.t_s);
+        let dt = b.t_s - a.t_s;
+        (
+            [
+                a.x_east_m + f * (b.x_east_m - a.x_east_m),
+                a.y_north_m + f * (b.y_north_m - a.y_north_m),
+            ],
+            [
+                (b.x_east_m - a.x_east_m) / dt,
+                (b.y_north_m - a.y_north_m) / dt,
+            ],
+        )
+    };
+    let own_domain_m = s.own_ship.domain_radius_m.expect("domain");
+    let end_s = track.last().expect("track").t_s;
+    let mut at_start = f64::INFINITY;
+    for ship in &s.ships {
+        let c = ship.course_deg.to_radians();
+        let v = [ship.speed_mps * c.sin(), ship.speed_mps * c.cos()];
+        let sum_m = own_domain_m + ship.domain_radius_m;
+        let projection = |t: f64| {
+            let (p, u) = own_at(t);
+            let r = [
+                ship.x_east_m + v[0] * t - p[0],
+                ship.y_north_m + v[1] * t - p[1],
+            ];
+            let w = [v[0] - u[0], v[1] - u[1]];
+            let w2 = w[0] * w[0] + w[1] * w[1];
+            let tau = if w2 > 0.0 {
+                (-(r[0] * w[0] + r[1] * w[1]) / w2).clamp(0.0, 300.0)
+            } else {
+                0.0
+            };
+            ((r[0] + w[0] * tau).powi(2) + (r[1] + w[1] * tau).powi(2)).sqrt()
+        };
+        at_start = at_start.min(projection(0.0) - sum_m);
+        let mut t = acted_s;
+        while t < end_s {
+            let d = projection(t);
+            assert!(d >= sum_m, "{}: {d:.1} m at {t:.0} s < {sum_m} m", ship.name);
+            t += 1.0;
+        }
+    }
+    assert!(at_start < 0.0, "a collision course at the start: {at_start:.1} m");
+    let world = World::new(&s, own_domain_m, 600.0);
+    let speed = PlanContext::new(s.clone(), lib(), "test")
+        .expect("planner")
+        .speed_mps();
+    for r in cgtc_planner::colregs::judge_passage(&world, &track, speed, &s.settings.colregs) {
+        for d in r.duties.iter().filter(|d| !d.held) {
+            assert!(
+                d.duty == cgtc_planner::colregs::Duty::NoCollisionCourse
+                    && d.t_s.is_some_and(|t| t <= acted_s),
+                "ships[{}]: {d:?}",
+                r.ship
+            );
+        }
+    }
+}

@@ -121,6 +121,10 @@ impl SearchPlanner<'_> {
             }
         }
         for wait in 0..=MAX_WAIT_CELLS.min(max_steps) {
+            // An encounter met late: the alteration begun at once only.
+            if judge.late && (wait > 0 || kind == Pass::HalfCellLater) {
+                break;
+            }
             if wait > 0 || kind == Pass::HalfCellLater {
                 if !self.lay(ctx, &mut prefix, &ctx.zero, 0.0, StepReason::Goal) {
                     break;

@@ -6,11 +6,32 @@ use super::tracks::{straight_runs_merged, track_of};
 use super::*;
 
 /// What a candidate is judged against: the grown world, the ships that pose a risk, the
-/// passage's `hold_deg`.
+/// passage's `hold_deg`, and whether the encounter was met late ([`Judge::late`]).
 pub(super) struct Judge<'a> {
     pub(super) world: &'a World,
     pub(super) risky: &'a [usize],
     pub(super) hold_deg: f64,
+    /// The encounter met late: no candidate keeps every ship off a collision course from the
+    /// start (a ship already on one, or one whose projection the first turn cannot help
+    /// crossing — a head-on ship fine on the starboard bow, met inside the look-ahead). A
+    /// candidate then acts at once (its first step an alteration) and a collision course is
+    /// excused while that alteration is under way, never after it; every other duty of both
+    /// judges holds as before. The passage judge still reports the collision course.
+    pub(super) late: bool,
+}
+
+/// The end (s) of a candidate's first alteration where it begins at once — its first steps
+/// steering, from the start of the track — or `None` where it does not.
+pub(super) fn immediate_alteration_end_s(steps: &[Step]) -> Option<f64> {
+    let first = steps.first()?;
+    if first.rudder_deg == 0.0 {
+        return None;
+    }
+    steps
+        .iter()
+        .take_while(|s| s.rudder_deg != 0.0)
+        .last()
+        .map(|s| s.end_t_s)
 }
 
 /// A judged candidate.
@@ -38,6 +59,15 @@ impl SearchPlanner<'_> {
         if best.as_ref().is_some_and(|b| b.0 <= done.0) {
             return Verdict::Failed;
         }
+        // Met late: a collision course is excused until the end of an alteration begun at once.
+        let excused_until_s = if judge.late {
+            match immediate_alteration_end_s(&done.1) {
+                Some(t_s) => Some(t_s),
+                None => return Verdict::Failed,
+            }
+        } else {
+            None
+        };
         let track = straight_runs_merged(&track_of(&done.1));
         let quiet = monitor_quiet(judge.world, &track, judge.hold_deg);
         // A candidate the monitor would flag, no cheaper than the one in hand that both judges
@@ -45,7 +75,7 @@ impl SearchPlanner<'_> {
         if !quiet && loose.as_ref().is_some_and(|b| b.0 <= done.0) {
             return Verdict::Failed;
         }
-        if !self.passes(ctx, judge.world, judge.risky, &track) {
+        if !self.passes(ctx, judge.world, judge.risky, &track, excused_until_s) {
             return Verdict::Failed;
         }
         if quiet {

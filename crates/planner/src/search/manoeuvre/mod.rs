@@ -84,15 +84,24 @@ impl Laid {
 }
 
 impl SearchPlanner<'_> {
-    /// The plan of [`Self::manoeuvre`], unaudited, with what the search did (no expansion).
-    pub(super) fn manoeuvre_plan(&self, ctx: &Ctx<'_>) -> Option<(Plan, SearchStats)> {
-        let (cost, steps, loud) = self.manoeuvre(ctx)?;
-        let note = loud.map_or(String::new(), |l| {
+    /// The plan of [`Self::manoeuvre`], unaudited, with what the search did (no expansion), and
+    /// whether it is of an encounter met late that TUM's monitor, as the search reads it, would
+    /// flag (where the lattice's plan may do better: [`Self::keeps_all_but_collision_course`]).
+    pub(super) fn manoeuvre_plan(&self, ctx: &Ctx<'_>) -> Option<(Plan, SearchStats, bool)> {
+        let (cost, steps, loud, late) = self.manoeuvre(ctx)?;
+        let late_and_loud = late.is_some() && loud.is_some();
+        let mut note = late.map_or(String::new(), |t_s| {
             format!(
-                "; TUM's monitor, as the search reads it, would see {}",
-                l.describe()
+                "; the encounter met late, a collision course from the start: the alteration \
+                 begun at once ends it by {t_s:.0} s"
             )
         });
+        if let Some(l) = loud {
+            note.push_str(&format!(
+                "; TUM's monitor, as the search reads it, would see {}",
+                l.describe()
+            ));
+        }
         let plan = ctx.planner.finish_plan(
             steps,
             Ok(format!(
@@ -106,54 +115,96 @@ impl SearchPlanner<'_> {
             cost: Some(cost),
             phase: SearchPhase::Manoeuvre,
         };
-        Some((plan, stats))
+        Some((plan, stats, late_and_loud))
     }
 
-    /// The cheapest seaman's manoeuvre every judge passes: (cost, steps, and where no candidate
-    /// keeps the monitor's reading quiet the first thing it reads); `None` when the rules are
-    /// off, no ship carries a duty, or no candidate passes.
-    fn manoeuvre(&self, ctx: &Ctx<'_>) -> Option<(f64, Vec<Step>, Option<monitor::Loud>)> {
-        if !ctx.rules.active() || !self.settings.manoeuvre {
-            return None;
-        }
+    /// True when the plan's track keeps every duty of both judges but the collision course,
+    /// and TUM's monitor, as the search reads it, stays quiet on it: in an encounter met late,
+    /// the lattice's plan that does so (a stand-on ship holding on, say) is preferred to a
+    /// manoeuvre the monitor would flag.
+    pub(super) fn keeps_all_but_collision_course(&self, ctx: &Ctx<'_>, steps: &[Step]) -> bool {
+        let (judge_world, risky) = self.judge_world(ctx);
+        let track = tracks::straight_runs_merged(&track_of(steps));
+        monitor::monitor_quiet(&judge_world, &track, self.colregs.passage.hold_deg)
+            && self.passes(ctx, &judge_world, &risky, &track, Some(f64::INFINITY))
+    }
+
+    /// The judges' world — the own domain grown by the planning margin of the largest sum, so
+    /// that the sailed (re-simulated) track passes where the planned one does — and the ships
+    /// that pose a risk.
+    fn judge_world(&self, ctx: &Ctx<'_>) -> (World, Vec<usize>) {
         let p = ctx.planner;
-        let sc = p.scenario();
-        let pass = &self.colregs.passage;
         let risky: Vec<usize> = (0..self.world.ships().len())
             .filter(|&j| ctx.rules.kinds[j].role() != Role::None)
             .collect();
-        // The judges' world: the own domain grown by the planning margin of the largest sum,
-        // so that the sailed (re-simulated) track passes where the planned one does.
-        let margin_m = pass.planning_margin_ratio
+        let margin_m = self.colregs.passage.planning_margin_ratio
             * risky
                 .iter()
                 .map(|&j| self.world.domain_sum_m(j))
                 .fold(0.0, f64::max);
-        let judge_world = World::new(sc, p.domain_m() + margin_m, p.radius_m());
-        let judge = Judge {
+        let judge_world = World::new(p.scenario(), p.domain_m() + margin_m, p.radius_m());
+        (judge_world, risky)
+    }
+
+    /// The cheapest seaman's manoeuvre every judge passes: (cost, steps, where no candidate
+    /// keeps the monitor's reading quiet the first thing it reads, and where the encounter was
+    /// met late the end of the alteration that ends its collision course); `None` when the
+    /// rules are off, no ship carries a duty, or no candidate passes.
+    #[allow(clippy::type_complexity)]
+    fn manoeuvre(
+        &self,
+        ctx: &Ctx<'_>,
+    ) -> Option<(f64, Vec<Step>, Option<monitor::Loud>, Option<f64>)> {
+        if !ctx.rules.active() || !self.settings.manoeuvre {
+            return None;
+        }
+        let pass = &self.colregs.passage;
+        let (judge_world, risky) = self.judge_world(ctx);
+        let mut judge = Judge {
             world: &judge_world,
             risky: &risky,
             hold_deg: pass.hold_deg,
+            late: false,
         };
         let mut tried = Tried::default();
         // One alteration of a fan cell; where no candidate is quiet, an alteration of the
         // largest fan cell and another on the same side (a bow swept past a near ship's cone
-        // at once, [`candidates`]).
-        for pass in [Pass::OneCell, Pass::TwoCells, Pass::HalfCellLater] {
+        // at once, [`candidates`]). Where none passes at all, the encounter is taken as met
+        // late ([`Judge::late`]): the alterations begun at once, of one cell and of two.
+        for (late, pass) in [
+            (false, Pass::OneCell),
+            (false, Pass::TwoCells),
+            (false, Pass::HalfCellLater),
+            (true, Pass::OneCell),
+            (true, Pass::TwoCells),
+        ] {
+            if late && (tried.best.is_some() || tried.loose.is_some()) {
+                break;
+            }
+            judge.late = late;
             let starts = self.starts(ctx, &judge, pass);
             self.try_starts(ctx, &judge, starts, &mut tried);
             if tried.best.is_some() {
                 break;
             }
         }
+        let late = judge.late.then(|| {
+            let steps = tried.best.as_ref().or(tried.loose.as_ref()).map(|b| &b.1);
+            steps.and_then(|s| judge::immediate_alteration_end_s(s))
+        });
         let Tried { best, loose, .. } = tried;
-        if let Some((cost, steps)) = best {
-            return Some((cost, steps, None));
-        }
-        let (cost, steps) = loose?;
-        let track = tracks::straight_runs_merged(&track_of(&steps));
-        let loud = monitor::monitor_reading(&judge_world, &track, pass.hold_deg);
-        Some((cost, steps, loud))
+        let (cost, steps, quiet) = match (best, loose) {
+            (Some((cost, steps)), _) => (cost, steps, true),
+            (None, Some((cost, steps))) => (cost, steps, false),
+            (None, None) => return None,
+        };
+        let loud = if quiet {
+            None
+        } else {
+            let track = tracks::straight_runs_merged(&track_of(&steps));
+            monitor::monitor_reading(&judge_world, &track, pass.hold_deg)
+        };
+        Some((cost, steps, loud, late.flatten()))
     }
 
     /// Lays `cell` (rudder `rudder_deg`) at the candidate's pose if its track is clear of every
@@ -259,21 +310,32 @@ impl SearchPlanner<'_> {
         Some((cost, steps))
     }
 
-    /// True when every judge passes the candidate's whole track.
+    /// True when every judge passes the candidate's whole track; with `excused_until_s` (an
+    /// encounter met late, [`Judge::late`]) a collision course before that time is excused —
+    /// the projection is checked from it on, and the passage judge's collision-course duty may
+    /// fail only where its first breach comes before it.
     fn passes(
         &self,
         ctx: &Ctx<'_>,
         judge_world: &World,
         risky: &[usize],
         track: &[TrackPoint],
+        excused_until_s: Option<f64>,
     ) -> bool {
         let st = &self.colregs;
+        let from = excused_until_s.map_or(0, |t_s| track.partition_point(|p| p.t_s < t_s));
+        let checked = &track[from.min(track.len())..];
         if risky.iter().any(|&j| {
-            colregs::projected_approach_m(track, 0.0, &judge_world.ships()[j], st.passage.soon_s)
+            colregs::projected_approach_m(checked, 0.0, &judge_world.ships()[j], st.passage.soon_s)
                 < judge_world.domain_sum_m(j)
         }) {
             return false;
         }
+        let excused = |d: &colregs::DutyCheck| {
+            d.held
+                || (d.duty == colregs::Duty::NoCollisionCourse
+                    && excused_until_s.is_some_and(|until| d.t_s.is_some_and(|t| t <= until)))
+        };
         // Against the grown domains (the margins of distance) and the true ones (a stand-on
         // ship's permission to act comes later with smaller domains: no margin there).
         [judge_world, &self.world].iter().all(|w| {
@@ -282,7 +344,7 @@ impl SearchPlanner<'_> {
                 .all(|e| e.compliant)
                 && colregs::judge_passage(w, track, ctx.speed_mps, st)
                     .iter()
-                    .all(|r| r.compliant)
+                    .all(|r| r.compliant || r.duties.iter().all(excused))
         })
     }
 }
