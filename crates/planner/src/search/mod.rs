@@ -205,7 +205,7 @@ impl<'a> SearchPlanner<'a> {
             }
             // What earlier phases left unused (a lattice closed early) goes to this one.
             let budget = budget + spare;
-            let r = self.run(&ctx, started, strict, w, budget, None, None);
+            let r = self.run(ctx, started, strict, w, budget, None, None);
             spare = budget.saturating_sub(r.expansions);
             expansions += r.expansions;
             checked += r.checked;
@@ -238,7 +238,7 @@ impl<'a> SearchPlanner<'a> {
             .refine_max_expansions
             .min(total.saturating_sub(expansions));
         if let Some(cost) = refine.filter(|_| weight > 1.0 && budget > 0) {
-            let again = self.run(&ctx, started, false, 1.0, budget, Some(cost), None);
+            let again = self.run(ctx, started, false, 1.0, budget, Some(cost), None);
             expansions += again.expansions;
             checked += again.checked;
             // Only a plan better on both counts replaces the first: cheaper, and shorter,
@@ -336,7 +336,7 @@ impl<'a> SearchPlanner<'a> {
         for &n in &chain {
             let node = &nodes[n];
             let parent = &nodes[node.parent];
-            if let Some(step) = self.step_of(&ctx, node, parent) {
+            if let Some(step) = self.step_of(ctx, node, parent) {
                 steps.push(step);
             }
         }

@@ -603,9 +603,16 @@ fn an_encounter_met_late_is_met_by_an_alteration_at_once_that_ends_the_collision
         plan.search.as_ref().map(|x| x.phase),
         Some(SearchPhase::Manoeuvre)
     );
-    assert!(plan.reason.contains("the encounter met late"), "{}", plan.reason);
+    assert!(
+        plan.reason.contains("the encounter met late"),
+        "{}",
+        plan.reason
+    );
     let first = &plan.steps[0];
-    assert!(first.rudder_deg != 0.0 && first.start_t_s == 0.0, "{first:?}");
+    assert!(
+        first.rudder_deg != 0.0 && first.start_t_s == 0.0,
+        "{first:?}"
+    );
     let acted_s = plan
         .steps
         .iter()
@@ -664,11 +671,18 @@ fn an_encounter_met_late_is_met_by_an_alteration_at_once_that_ends_the_collision
         let mut t = acted_s;
         while t < end_s {
             let d = projection(t);
-            assert!(d >= sum_m, "{}: {d:.1} m at {t:.0} s < {sum_m} m", ship.name);
+            assert!(
+                d >= sum_m,
+                "{}: {d:.1} m at {t:.0} s < {sum_m} m",
+                ship.name
+            );
             t += 1.0;
         }
     }
-    assert!(at_start < 0.0, "a collision course at the start: {at_start:.1} m");
+    assert!(
+        at_start < 0.0,
+        "a collision course at the start: {at_start:.1} m"
+    );
     let world = World::new(&s, own_domain_m, 600.0);
     let speed = PlanContext::new(s.clone(), lib(), "test")
         .expect("planner")
