@@ -64,6 +64,20 @@ pub fn replay_shapes(scenario: &Scenario) -> Vec<cgtc_plot::replay::Shape> {
         .collect()
 }
 
+/// An engine order rung, in words: "engine order: slowing from 6.17 to 3.09 m/s (50 % of the
+/// service speed)".
+pub fn engine_order_text(from_mps: f64, to_mps: f64, service_mps: f64) -> String {
+    let how = if to_mps < from_mps {
+        "slowing"
+    } else {
+        "speeding up"
+    };
+    format!(
+        "engine order: {how} from {from_mps:.2} to {to_mps:.2} m/s ({:.0} % of the service speed)",
+        100.0 * to_mps / service_mps
+    )
+}
+
 /// A track as a replay body's samples.
 pub fn replay_samples(track: &[crate::TrackPoint]) -> Vec<cgtc_plot::replay::Sample> {
     track
@@ -147,6 +161,22 @@ pub fn plan_replay(plan: &Plan, scenario: &Scenario, domain_m: f64) -> cgtc_plot
                 kind: m.kind.into(),
                 text: m.text,
                 at: place,
+            });
+        }
+    }
+    // The engine orders as they are rung (the speed changes; the plot marks them too).
+    let service_mps = plan.service_speed_mps.unwrap_or(f64::NAN);
+    for s in &plan.steps {
+        if let crate::StepReason::SpeedChange {
+            from_speed_mps,
+            to_speed_mps,
+        } = s.reason
+        {
+            events.push(Happening {
+                t_s: s.start_t_s,
+                kind: "speed".into(),
+                text: engine_order_text(from_speed_mps, to_speed_mps, service_mps),
+                at: Some((s.start.x_east_m, s.start.y_north_m)),
             });
         }
     }

@@ -10,7 +10,9 @@
 
 use cgtc_mmg::TrackPoint;
 use cgtc_planner::geojson::{feature, round, GeoWriter};
-use cgtc_planner::replay::{replay_discs, replay_samples, replay_shapes};
+use cgtc_planner::replay::{
+    engine_order_text as order_text, replay_discs, replay_samples, replay_shapes,
+};
 use cgtc_planner::{PlanError, Scenario};
 use cgtc_plot::replay::{Body, Happening, Mark, Replay, TimedPath};
 use cgtc_plot::{padded_extent, signed_color, Figure, Style};
@@ -377,6 +379,28 @@ pub fn run_replay(scenario: &Scenario, run: &Run) -> Replay {
         ),
         own_at(run.end_t_s),
     );
+    // The engine orders as they were rung: each plan's while it was in force, where the
+    // governor's target changes (the service speed before any order).
+    let mut order_mps = run.own_speed_mps;
+    for (k, p) in run.plans.iter().enumerate() {
+        let until = run.plans.get(k + 1).map_or(run.end_t_s, |n| n.from_t_s);
+        let orders: Vec<(f64, f64)> = if p.speed_orders.is_empty() && !p.track.is_empty() {
+            vec![(p.from_t_s, run.own_speed_mps)]
+        } else {
+            p.speed_orders.clone()
+        };
+        for (t, u) in orders.into_iter().filter(|&(t, _)| t < until) {
+            if u != order_mps {
+                push(
+                    t,
+                    "speed",
+                    order_text(order_mps, u, run.own_speed_mps),
+                    own_at(t),
+                );
+                order_mps = u;
+            }
+        }
+    }
     events.sort_by(|a, b| a.t_s.total_cmp(&b.t_s));
     let mut paths = Vec::new();
     let mut marks = Vec::new();

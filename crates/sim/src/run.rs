@@ -97,11 +97,32 @@ pub struct PlanInForce {
     pub track: Vec<TrackPoint>,
     /// The ends of its cells from then on (absolute s).
     pub cell_ends_t_s: Vec<f64>,
+    /// Its engine orders from then on — (absolute time from which each holds (s), the
+    /// governor's target speed (m/s)), the first at `from_t_s` — where some order is not the
+    /// service speed; empty (and not written) for a plan at the service speed throughout.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub speed_orders: Vec<(f64, f64)>,
 }
 
 impl PlanInForce {
-    fn of(in_force: &crate::in_force::InForce, from_t_s: f64) -> PlanInForce {
+    fn of(in_force: &crate::in_force::InForce, from_t_s: f64, service_mps: f64) -> PlanInForce {
+        let mut speed_orders: Vec<(f64, f64)> = in_force
+            .speed_at(from_t_s)
+            .map(|u| (from_t_s, u))
+            .into_iter()
+            .chain(
+                in_force
+                    .speeds
+                    .iter()
+                    .copied()
+                    .filter(|&(t, _)| t > from_t_s),
+            )
+            .collect();
+        if speed_orders.iter().all(|&(_, u)| u == service_mps) {
+            speed_orders.clear();
+        }
         PlanInForce {
+            speed_orders,
             from_t_s,
             track: in_force
                 .track
@@ -386,7 +407,8 @@ fn simulate_inner(
     }
     own.in_force = in_force_of(&first, 0.0, sensor.latest(), speed_mps);
     own.in_force.current_mps = scenario.settings.current.planned_mps();
-    run.plans.push(PlanInForce::of(&own.in_force, 0.0));
+    run.plans
+        .push(PlanInForce::of(&own.in_force, 0.0, speed_mps));
 
     // The planning ships, each with its first plan (a ship with none sails straight and tries
     // again every period).
@@ -604,7 +626,7 @@ fn simulate_inner(
                         run.current_estimate_mps = own.in_force.current_mps;
                     }
                     if matches!(e, Event::Replan { .. } | Event::Emergency { .. }) {
-                        let mut p = PlanInForce::of(&own.in_force, t);
+                        let mut p = PlanInForce::of(&own.in_force, t, speed_mps);
                         if matches!(e, Event::Emergency { .. }) {
                             p.track.clear();
                             p.cell_ends_t_s.clear();

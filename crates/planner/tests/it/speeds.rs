@@ -117,6 +117,22 @@ fn a_channel_crossing_is_passed_astern_by_slowing_down() {
     assert_eq!(orders.last().map(|o| o.1), Some(service));
     let audit = p.audit.as_ref().expect("audited");
     assert!(audit.passed, "{:?}", audit.failures);
+    // replay.html marks each order as it is rung, where the speed change begins.
+    let replay = cgtc_planner::replay::plan_replay(&p, &s, 600.0);
+    let marked: Vec<_> = replay.events.iter().filter(|e| e.kind == "speed").collect();
+    assert_eq!(marked.len(), changes.len());
+    for (e, st) in marked.iter().zip(&changes) {
+        assert_eq!(e.t_s, st.start_t_s);
+        assert_eq!(e.at, Some((st.start.x_east_m, st.start.y_north_m)));
+        let StepReason::SpeedChange { to_speed_mps, .. } = st.reason else {
+            unreachable!("filtered above")
+        };
+        assert!(
+            e.text.contains(&format!("to {to_speed_mps:.2} m/s")),
+            "{}",
+            e.text
+        );
+    }
     // The other ship's domain is kept by the audit's re-simulated track.
     let sum = s.own_ship.domain_radius_m.expect("own domain") + s.ships[0].domain_radius_m;
     assert!(audit.distance_per_ship_m[0] >= sum);

@@ -55,6 +55,25 @@ fn the_loop_sails_a_slowing_plan_at_its_orders_speeds() {
         orders.iter().any(|u| (slowest - u).abs() < 0.01 * u),
         "slowest {slowest} m/s is no order"
     );
+    // replay.html marks the orders as they were rung: a slowing below the service speed, and
+    // the return to it, each at a time the plans in force name.
+    let replay = cgtc_sim::run_replay(&s, &run);
+    let marked: Vec<_> = replay.events.iter().filter(|e| e.kind == "speed").collect();
+    assert!(marked.len() >= 2, "{marked:?}");
+    assert!(marked[0].text.contains("slowing"), "{}", marked[0].text);
+    assert!(
+        marked
+            .last()
+            .is_some_and(|e| e.text.contains("speeding up")
+                && e.text.contains(&format!("to {service:.2} m/s"))),
+        "{marked:?}"
+    );
+    let rung: Vec<f64> = run
+        .plans
+        .iter()
+        .flat_map(|p| p.speed_orders.iter().map(|o| o.0))
+        .collect();
+    assert!(marked.iter().all(|e| rung.contains(&e.t_s)), "{marked:?}");
     let last = speeds.last().expect("speeds").1;
     assert!(
         (last - service).abs() < 0.02 * service,
