@@ -83,31 +83,27 @@ pub fn evaluate(
             .filter(|c| track[c.begin].t_s < t_cpa)
             .filter(|c| !give_way || c.to_mps <= apparent * own_speed_mps);
         // Range, TCPA and the stand-on excuses at sample `k`, on its heading at the own speed.
+        // The speed then: the engine order in force (a course alteration after a slowing is
+        // timed at the slower speed).
         let moment = |k: usize| {
             let begin = &track[k];
             let t_begin = begin.t_s;
             let here = begin.point();
+            let u = speeds.speed_at(k, settings.detect_speed_ratio);
             let q = s.position_at(t_begin) - here;
-            let w = s.velocity - heading_unit(deg_to_rad(begin.heading_deg)) * own_speed_mps;
+            let w = s.velocity - heading_unit(deg_to_rad(begin.heading_deg)) * u;
             let excused = stand_on_excused(
                 world,
                 &kinds,
                 j,
                 &here,
                 begin.heading_deg,
-                own_speed_mps,
+                u,
                 t_begin,
                 settings,
             );
-            let may_act = stand_on_action_permitted(
-                world,
-                j,
-                &here,
-                begin.heading_deg,
-                own_speed_mps,
-                t_begin,
-                settings,
-            );
+            let may_act =
+                stand_on_action_permitted(world, j, &here, begin.heading_deg, u, t_begin, settings);
             At {
                 t_s: t_begin,
                 range_m: q.norm(),

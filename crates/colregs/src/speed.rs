@@ -210,6 +210,21 @@ impl SpeedProfile {
             .map(|w| (w.start, w.speed_mps))
     }
 
+    /// The engine order in force at sample `k` (m/s through the water): the speed of the last
+    /// steady window that ends by `k` where it differs from the start speed by at least `ratio`
+    /// of it (a change of speed, as [`Self::first_change`] reads one), else the start speed.
+    /// What "the present course and speed" means for a moment after a change of speed: a
+    /// course alteration begun after a slowing is timed at the slower speed.
+    pub(crate) fn speed_at(&self, k: usize, ratio: f64) -> f64 {
+        self.windows
+            .iter()
+            .filter(|w| w.end <= k)
+            .max_by_key(|w| w.end)
+            .map(|w| w.speed_mps)
+            .filter(|v| (v - self.u0).abs() >= ratio * self.u0)
+            .unwrap_or(self.u0)
+    }
+
     /// The first sample at or after `k` from which the track runs straight (the end of a turn
     /// that is under way at `k`); the last sample if it never does.
     pub(crate) fn straight_from(&self, k: usize) -> usize {

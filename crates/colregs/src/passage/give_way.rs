@@ -14,22 +14,22 @@ use crate::{
     TrackPoint, ALTERATION_TOLERANCE_DEG, RUDDER_ORDER_DEG, SPEED_REDUCTION_TOLERANCE_RATIO,
 };
 
-/// The TCPA of ship `j` when a first action begins at `begin` (on its heading at the own
-/// speed), and whether it was begun at once in an encounter met inside `early_tcpa_s`.
+/// The TCPA of ship `j` when a first action begins at `begin` (on its heading at `begin_mps`,
+/// the engine order then in force), and whether it was begun at once in an encounter met
+/// inside `early_tcpa_s` (the start on its heading at `own_speed_mps`).
 fn timing(
     world: &World,
     track: &[TrackPoint],
     own_speed_mps: f64,
     settings: &ColregsSettings,
     j: usize,
-    begin: &TrackPoint,
+    (begin, begin_mps): (&TrackPoint, f64),
 ) -> (f64, bool) {
-    let tcpa_at = |q: &TrackPoint| {
-        range_and_tcpa(world, j, &q.point(), q.heading_deg, own_speed_mps, q.t_s).1
-    };
-    let at_once = tcpa_at(&track[0]) < settings.passage.early_tcpa_s
+    let tcpa_at =
+        |q: &TrackPoint, u: f64| range_and_tcpa(world, j, &q.point(), q.heading_deg, u, q.t_s).1;
+    let at_once = tcpa_at(&track[0], own_speed_mps) < settings.passage.early_tcpa_s
         && begin.t_s <= track[0].t_s + settings.immediate_action_s;
-    (tcpa_at(begin), at_once)
+    (tcpa_at(begin, begin_mps), at_once)
 }
 
 /// 8(d), enough by itself: from sample `end` (at `t_end`), once the action is done (`steady`
@@ -83,7 +83,7 @@ impl Passage<'_> {
         let u0 = self.own_speed_mps;
         let sum = self.world.domain_sum_m(self.j);
         let begin = &track[c.begin];
-        let (tcpa_begin, at_once) = timing(self.world, track, u0, st, self.j, begin);
+        let (tcpa_begin, at_once) = timing(self.world, track, u0, st, self.j, (begin, u0));
         report.duties.push(DutyCheck {
             duty: Duty::EarlyAction,
             rule: "8(a), 8(e), 16",
@@ -231,7 +231,9 @@ pub(super) fn give_way(
         return;
     };
     let begin = &track[action.begin];
-    let (tcpa_begin, at_once) = timing(world, track, own_speed_mps, settings, j, begin);
+    let begin_mps = speeds.speed_at(action.begin, settings.detect_speed_ratio);
+    let (tcpa_begin, at_once) =
+        timing(world, track, own_speed_mps, settings, j, (begin, begin_mps));
     report.duties.push(DutyCheck {
         duty: Duty::EarlyAction,
         rule: "8(a), 16",

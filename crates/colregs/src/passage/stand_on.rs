@@ -145,12 +145,15 @@ pub(super) fn stand_on(
         return;
     };
     let begin = &track[k0 + action.begin];
+    // Timed at the engine order then in force (an alteration after a change of speed that
+    // 17(a) allowed: begun before the situation stood).
+    let begin_mps = speeds.speed_at(k0 + action.begin, settings.detect_speed_ratio);
     let Departure {
         range,
         extremis,
         permitted,
         conflict,
-    } = departure(world, own_speed_mps, settings, kinds, j, begin);
+    } = departure(world, begin_mps, settings, kinds, j, begin);
     report.conflict_with = conflict;
     report.duties.push(DutyCheck {
         duty: Duty::CourseHeld,

@@ -351,3 +351,42 @@ fn a_stand_on_ship_that_slows_once_the_situation_stands_breaks_17a() {
     let r = judge_passage(&world, &before, SPEED_MPS, &settings).remove(0);
     assert!(duty(&r, Duty::CourseHeld).held, "{r:#?}");
 }
+
+#[test]
+fn a_course_alteration_after_a_slowing_is_timed_at_the_slower_speed() {
+    // Slowing from 6 to 4.8 m/s at 100 s (20 %: a change of speed, not readily apparent — 0.8 of
+    // the start speed > 0.51 — so not the first action), then the helm to starboard at 220 s:
+    // the alteration is the first action, and its TCPA is taken on the present course and
+    // speed. At 220 s the own ship is at (0, 600 + 4.8·120) = (0, 1176), the ship at (3000 −
+    // 5·220, 3600) = (1900, 3600): q = (1900, 2424), and at 4.8 m/s north w = (−5, −4.8), TCPA
+    // (1900·5 + 2424·4.8)/(25 + 23.04) = 21 135.2/48.04 = 439.95 s ≥ 420: early. At the start
+    // speed it would read (9500 + 2424·6)/61 = 394.16 s: late.
+    let mut y = 0.0f64;
+    let mut x = 0.0f64;
+    let mut track = Vec::new();
+    let mut h = 0.0f64;
+    for k in 0..=200 {
+        let t = 10.0 * k as f64;
+        // 15° a sample from 220 s to 250 s, the helm over from 220 s until 250 s.
+        let turning = (220.0..250.0).contains(&t);
+        track.push(TrackPoint::new(
+            t,
+            x,
+            y,
+            h,
+            if turning { 15.0 } else { 0.0 },
+        ));
+        let u = if t < 100.0 { 6.0 } else { 4.8 };
+        let next_h = if turning { h + 15.0 } else { h };
+        let mid = (0.5 * (h + next_h)).to_radians();
+        x += 10.0 * u * mid.sin();
+        y += 10.0 * u * mid.cos();
+        h = next_h;
+    }
+    let r = judge(CROSSING_FROM_STARBOARD, &track);
+    assert_eq!(r.kind, EncounterKind::CrossingGiveWay);
+    let early = duty(&r, Duty::EarlyAction);
+    assert_eq!(early.t_s, Some(220.0), "{early:?}");
+    close(early.measured_value, 21_135.2 / 48.04, 1e-6);
+    assert!(early.held, "{early:?}");
+}
