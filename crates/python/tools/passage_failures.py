@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Lists every reached plan that fails cgtc's whole-passage judge or TUM's monitor, with the
 duties and rules it fails and why: on a collision course at the start (no plan can keep that
-duty), duties in conflict (rule 2(b)), or the search found no seaman's manoeuvre that passes and
-its lattice plan does not either (not shown impossible).
+duty), met late (the turn the rules ask crosses the projection at once; the manoeuvre begun at
+once ends the collision course), duties in conflict (rule 2(b)), or the search found no seaman's
+manoeuvre that passes and its lattice plan does not either (not shown impossible).
 
     cgtc evaluate --dir scenarios/encounters --no-timing --jsonl enc.jsonl
     python crates/python/tools/passage_failures.py enc.jsonl [--tum co.jsonl] [--title T]
@@ -20,8 +21,15 @@ from typing import Dict, List
 
 
 def reason(line: dict) -> str:
+    late = "the encounter met late" in line.get("reason", "")
     if line.get("collision_course_at_start"):
+        if late:
+            return ("on a collision course at the start: no plan can keep that duty; the "
+                    "manoeuvre, begun at once, ends it")
         return "on a collision course at the start: no plan can keep that duty"
+    if late:
+        return ("met late: no candidate keeps the projection off the domains from the start "
+                "(the turn the rules ask crosses it); the manoeuvre, begun at once, ends it")
     if any("duties in conflict" in f for f in line.get("passage_failed", [])):
         return "duties in conflict (rule 2(b)): the own ship held to another ship's duty"
     if "manoeuvre" not in line.get("reason", ""):

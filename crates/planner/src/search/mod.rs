@@ -136,13 +136,12 @@ impl<'a> SearchPlanner<'a> {
             .then(|| self.manoeuvre_plan(&ctx))
             .flatten();
         match manoeuvre {
-            Some((plan, stats, false)) => (plan, stats),
-            // Met late, and the monitor would flag the manoeuvre: the lattice's plan where it
-            // keeps every duty but the collision course and the monitor stays quiet on it.
-            Some((plan, stats, true)) => {
+            Some((plan, stats, None)) => (plan, stats),
+            // Met late: the lattice's plan where it does better ([`Self::lattice_does_better`]).
+            Some((plan, stats, Some(loud))) => {
                 let lattice = self.lattice_plan(&mut ctx, started);
                 if lattice.0.status == Status::Reached
-                    && self.keeps_all_but_collision_course(&ctx, &lattice.0.steps)
+                    && self.lattice_does_better(&ctx, &lattice.0.steps, loud)
                 {
                     lattice
                 } else {

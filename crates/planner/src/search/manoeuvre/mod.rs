@@ -85,11 +85,15 @@ impl Laid {
 
 impl SearchPlanner<'_> {
     /// The plan of [`Self::manoeuvre`], unaudited, with what the search did (no expansion), and
-    /// whether it is of an encounter met late that TUM's monitor, as the search reads it, would
-    /// flag (where the lattice's plan may do better: [`Self::keeps_all_but_collision_course`]).
-    pub(super) fn manoeuvre_plan(&self, ctx: &Ctx<'_>) -> Option<(Plan, SearchStats, bool)> {
+    /// where it is of an encounter met late whether TUM's monitor, as the search reads it, would
+    /// flag it (`Some(loud)`; the lattice's plan may then do better:
+    /// [`Self::lattice_does_better`]).
+    pub(super) fn manoeuvre_plan(
+        &self,
+        ctx: &Ctx<'_>,
+    ) -> Option<(Plan, SearchStats, Option<bool>)> {
         let (cost, steps, loud, late) = self.manoeuvre(ctx)?;
-        let late_and_loud = late.is_some() && loud.is_some();
+        let late_and_loud = late.map(|_| loud.is_some());
         let mut note = late.map_or(String::new(), |t_s| {
             format!(
                 "; the encounter met late, a collision course from the start: the alteration \
@@ -118,15 +122,23 @@ impl SearchPlanner<'_> {
         Some((plan, stats, late_and_loud))
     }
 
-    /// True when the plan's track keeps every duty of both judges but the collision course,
-    /// and TUM's monitor, as the search reads it, stays quiet on it: in an encounter met late,
-    /// the lattice's plan that does so (a stand-on ship holding on, say) is preferred to a
-    /// manoeuvre the monitor would flag.
-    pub(super) fn keeps_all_but_collision_course(&self, ctx: &Ctx<'_>, steps: &[Step]) -> bool {
+    /// In an encounter met late, whether the lattice's plan (`steps`) is to be taken over the
+    /// manoeuvre (which the monitor would flag where `manoeuvre_loud`): where it keeps every
+    /// duty of both judges — the lattice, with engine orders, may slow down where no alteration
+    /// begun at once can keep the collision-course duty — or, against a loud manoeuvre, every
+    /// duty but the collision course with the monitor quiet on it (a stand-on ship holding on).
+    pub(super) fn lattice_does_better(
+        &self,
+        ctx: &Ctx<'_>,
+        steps: &[Step],
+        manoeuvre_loud: bool,
+    ) -> bool {
         let (judge_world, risky) = self.judge_world(ctx);
         let track = tracks::straight_runs_merged(&track_of(steps));
-        monitor::monitor_quiet(&judge_world, &track, self.colregs.passage.hold_deg)
-            && self.passes(ctx, &judge_world, &risky, &track, Some(f64::INFINITY))
+        self.passes(ctx, &judge_world, &risky, &track, None)
+            || (manoeuvre_loud
+                && monitor::monitor_quiet(&judge_world, &track, self.colregs.passage.hold_deg)
+                && self.passes(ctx, &judge_world, &risky, &track, Some(f64::INFINITY)))
     }
 
     /// The judges' world — the own domain grown by the planning margin of the largest sum, so
