@@ -22,6 +22,9 @@ use super::*;
 pub(super) struct Tried {
     pub(super) best: Option<(f64, Vec<Step>)>,
     pub(super) loose: Option<(f64, Vec<Step>)>,
+    /// The cheapest loud one on which the monitor would break none of its rules outright
+    /// ([`super::monitor::monitor_breach`]).
+    pub(super) mild: Option<(f64, Vec<Step>)>,
     tails: usize,
 }
 
@@ -191,7 +194,12 @@ impl SearchPlanner<'_> {
         tried: &mut Tried,
     ) {
         let max_steps = ctx.planner.scenario().settings.max_steps;
-        let Tried { best, loose, tails } = tried;
+        let Tried {
+            best,
+            loose,
+            mild,
+            tails,
+        } = tried;
         let mut pending: Vec<Laid> = Vec::new();
         for (bound, mut c, hold_s) in starts {
             if best.as_ref().is_some_and(|b| b.0 <= bound) {
@@ -227,13 +235,13 @@ impl SearchPlanner<'_> {
                     if best.as_ref().is_some_and(|b| b.0 <= done.0) {
                         break;
                     }
-                    match self.consider(ctx, judge, done, best, loose) {
+                    match self.consider(ctx, judge, done, best, loose, mild) {
                         Verdict::Quiet => break,
                         Verdict::Loud => {
                             taken = true;
                             // A return in two legs may keep the bow off the ships.
                             let quiet = self.dogleg(ctx, &c, max_steps).is_some_and(|d| {
-                                self.consider(ctx, judge, d, best, loose) == Verdict::Quiet
+                                self.consider(ctx, judge, d, best, loose, mild) == Verdict::Quiet
                             });
                             if quiet {
                                 break;
@@ -257,7 +265,7 @@ impl SearchPlanner<'_> {
             if !taken && *tails < MAX_TAIL_SEARCHES && best.is_none() && loose.is_none() {
                 *tails += 1;
                 if let Some(done) = self.tail_search(ctx, &held) {
-                    self.consider(ctx, judge, done, best, loose);
+                    self.consider(ctx, judge, done, best, loose, mild);
                 }
             }
         }
@@ -279,7 +287,7 @@ impl SearchPlanner<'_> {
                 {
                     continue;
                 }
-                self.consider(ctx, judge, d, best, loose);
+                self.consider(ctx, judge, d, best, loose, mild);
             }
         }
     }

@@ -1,7 +1,7 @@
 //! A completed candidate judged (quiet, loud or failed) and kept where it is the cheapest of its
 //! kind, and the return in two legs tried where a direct return is loud.
 
-use super::monitor::monitor_quiet;
+use super::monitor::{monitor_breach, monitor_quiet};
 use super::tracks::{straight_runs_merged, track_of};
 use super::*;
 
@@ -55,6 +55,7 @@ impl SearchPlanner<'_> {
         done: (f64, Vec<Step>),
         best: &mut Option<(f64, Vec<Step>)>,
         loose: &mut Option<(f64, Vec<Step>)>,
+        mild: &mut Option<(f64, Vec<Step>)>,
     ) -> Verdict {
         if best.as_ref().is_some_and(|b| b.0 <= done.0) {
             return Verdict::Failed;
@@ -70,9 +71,17 @@ impl SearchPlanner<'_> {
         };
         let track = straight_runs_merged(&track_of(&done.1));
         let quiet = monitor_quiet(judge.world, &track, judge.hold_deg);
-        // A candidate the monitor would flag, no cheaper than the one in hand that both judges
-        // pass, is not judged.
-        if !quiet && loose.as_ref().is_some_and(|b| b.0 <= done.0) {
+        // Of those it would flag, one that breaks none of its rules outright (only a situation
+        // begun after the start, which a plan may meet) is preferred: `mild`.
+        let gentle = !quiet && monitor_breach(judge.world, &track, judge.hold_deg).is_none();
+        // A candidate the monitor would flag, no cheaper than the one in hand of its kind that
+        // both judges pass (or, breaking a rule outright, where a gentler one is in hand), is
+        // not judged.
+        let cheaper = |slot: &Option<(f64, Vec<Step>)>| slot.as_ref().is_none_or(|b| done.0 < b.0);
+        if !quiet && !(cheaper(loose) || (gentle && cheaper(mild))) {
+            return Verdict::Failed;
+        }
+        if !quiet && !gentle && mild.is_some() {
             return Verdict::Failed;
         }
         if !self.passes(ctx, judge.world, judge.risky, &track, excused_until_s) {
@@ -82,7 +91,12 @@ impl SearchPlanner<'_> {
             *best = Some(done);
             Verdict::Quiet
         } else {
-            *loose = Some(done);
+            if gentle && cheaper(mild) {
+                *mild = Some(done.clone());
+            }
+            if cheaper(loose) {
+                *loose = Some(done);
+            }
             Verdict::Loud
         }
     }

@@ -201,11 +201,19 @@ impl SearchPlanner<'_> {
             }
         }
         let late = judge.late.then(|| {
-            let steps = tried.best.as_ref().or(tried.loose.as_ref()).map(|b| &b.1);
+            let steps = tried
+                .best
+                .as_ref()
+                .or(tried.mild.as_ref())
+                .or(tried.loose.as_ref())
+                .map(|b| &b.1);
             steps.and_then(|s| judge::immediate_alteration_end_s(s))
         });
-        let Tried { best, loose, .. } = tried;
-        let (cost, steps, quiet) = match (best, loose) {
+        let Tried {
+            best, loose, mild, ..
+        } = tried;
+        // Quiet, else loud breaking none of the monitor's rules outright, else the cheapest.
+        let (cost, steps, quiet) = match (best, mild.or(loose)) {
             (Some((cost, steps)), _) => (cost, steps, true),
             (None, Some((cost, steps))) => (cost, steps, false),
             (None, None) => return None,

@@ -178,6 +178,21 @@ impl Loud {
 /// The first reason TUM's monitor would flag `track`, as [`monitor_quiet`] reads it; `None`
 /// when it stays quiet.
 pub(super) fn monitor_reading(world: &World, track: &[TrackPoint], hold_deg: f64) -> Option<Loud> {
+    scan(world, track, hold_deg, false)
+}
+
+/// The first thing on `track` that breaks one of the monitor's rules outright, as
+/// [`monitor_quiet`] reads it: a collision possible soon (R_G1) or a turn while a stand-on
+/// situation holds (R_G6). A situation that begins after the start ([`Loud::Began`]) is passed
+/// over (taken as begun there): R_G3–R_G5 then ask for a manoeuvre within 120 s and the
+/// situation's end within 180 s, which a plan may give. `None` when nothing does: among the
+/// candidates no return keeps quiet, the manoeuvre prefers such a one.
+pub(super) fn monitor_breach(world: &World, track: &[TrackPoint], hold_deg: f64) -> Option<Loud> {
+    scan(world, track, hold_deg, true)
+}
+
+/// [`monitor_reading`], or with `past_began` [`monitor_breach`].
+fn scan(world: &World, track: &[TrackPoint], hold_deg: f64, past_began: bool) -> Option<Loud> {
     let ships = world.ships();
     // Per ship: the heading at which a situation began and still holds.
     let mut began: Vec<Option<f64>> = vec![None; ships.len()];
@@ -226,7 +241,7 @@ pub(super) fn monitor_reading(world: &World, track: &[TrackPoint], hold_deg: f64
                 });
             }
             match (r.situation, began[j]) {
-                (true, None) if i > 0 => {
+                (true, None) if i > 0 && !past_began => {
                     return Some(Loud::Began {
                         ship: j,
                         t_s: p.t_s,
