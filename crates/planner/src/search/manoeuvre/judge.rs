@@ -78,7 +78,7 @@ impl SearchPlanner<'_> {
         // both judges pass (or, breaking a rule outright, where a gentler one is in hand), is
         // not judged.
         let cheaper = |slot: &Option<(f64, Vec<Step>)>| slot.as_ref().is_none_or(|b| done.0 < b.0);
-        if !quiet && !(cheaper(loose) || (gentle && cheaper(mild))) {
+        if !(quiet || cheaper(loose) || (gentle && cheaper(mild))) {
             return Verdict::Failed;
         }
         if !quiet && !gentle && mild.is_some() {
