@@ -294,6 +294,43 @@ pub(super) mod tests {
     }
 
     #[test]
+    fn a_situation_begun_after_the_start_is_loud_but_no_breach() {
+        // A ship 4000 m dead ahead, east at 5 m/s; the own ship north at 6 m/s (relative speed
+        // √61 = 7.81 m/s: 420 s cover 3280.5 m, 300 s 2343.2 m). Range² = 25t² + (4000 − 6t)²:
+        // at 130 s √(650² + 3220²) = 3284.9 m (out of reach), at 140 s √(700² + 3160²) =
+        // 3236.6 m, the bow 12.5° off the bearing, inside the cone of asin(1500/3236.6) = 27.6°:
+        // a situation begins at 140 s, after the start. The range is least at 48000/122 =
+        // 393.4 s, √(25·393.4² + (4000 − 2360.7)²) = 2559 m > 2343 m: never "possible soon",
+        // and the heading never turns. Loud (R_G3–R_G5 would look for a manoeuvre), no rule
+        // broken outright. The 3000 m crosser of the test below is possible soon at 130 s: a
+        // breach.
+        let w = world(
+            r#"(name: "crosser", x_east_m: 0.0, y_north_m: 4000.0, course_deg: 90.0,
+               speed_mps: 5.0, domain_radius_m: 900.0)"#,
+        );
+        let track = north(600.0);
+        assert_eq!(
+            monitor_reading(&w, &track, 10.0),
+            Some(Loud::Began {
+                ship: 0,
+                t_s: 140.0
+            })
+        );
+        assert_eq!(monitor_breach(&w, &track, 10.0), None);
+        let near = world(
+            r#"(name: "crosser", x_east_m: 0.0, y_north_m: 3000.0, course_deg: 90.0,
+               speed_mps: 5.0, domain_radius_m: 900.0)"#,
+        );
+        assert_eq!(
+            monitor_breach(&near, &north(130.0), 10.0),
+            Some(Loud::Soon {
+                ship: 0,
+                t_s: 130.0
+            })
+        );
+    }
+
+    #[test]
     fn a_bow_on_the_present_position_of_a_near_ship_is_a_collision_possible_soon() {
         // A ship 3000 m dead ahead, east at 5 m/s (domains 600 + 900 m). The true relative
         // motion, (5, −6) m/s from (0, 3000) m, passes |(1475, 1230)| = 1920 m off at 295 s:
