@@ -75,13 +75,9 @@ impl SearchPlanner<'_> {
         // begun after the start, which a plan may meet) is preferred: `mild`.
         let gentle = !quiet && monitor_breach(judge.world, &track, judge.hold_deg).is_none();
         // A candidate the monitor would flag, no cheaper than the one in hand of its kind that
-        // both judges pass (or, breaking a rule outright, where a gentler one is in hand), is
-        // not judged.
+        // both judges pass, is not judged.
         let cheaper = |slot: &Option<(f64, Vec<Step>)>| slot.as_ref().is_none_or(|b| done.0 < b.0);
         if !(quiet || cheaper(loose) || (gentle && cheaper(mild))) {
-            return Verdict::Failed;
-        }
-        if !quiet && !gentle && mild.is_some() {
             return Verdict::Failed;
         }
         if !self.passes(ctx, judge.world, judge.risky, &track, excused_until_s) {
@@ -89,15 +85,19 @@ impl SearchPlanner<'_> {
         }
         if quiet {
             *best = Some(done);
-            Verdict::Quiet
-        } else {
-            if gentle && cheaper(mild) {
-                *mild = Some(done.clone());
-            }
-            if cheaper(loose) {
-                *loose = Some(done);
-            }
+            return Verdict::Quiet;
+        }
+        if gentle && cheaper(mild) {
+            *mild = Some(done.clone());
+        }
+        // Loud only where it is the cheapest of the loud (what the candidates' search goes on
+        // from: the dogleg, the longer holds, the quiet return); a costlier gentle one is kept
+        // aside and changes nothing of that search.
+        if cheaper(loose) {
+            *loose = Some(done);
             Verdict::Loud
+        } else {
+            Verdict::Failed
         }
     }
 
