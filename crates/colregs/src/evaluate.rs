@@ -82,7 +82,8 @@ pub fn evaluate(
             .first_change(track, end_s, settings.detect_speed_ratio, give_way)
             .filter(|c| track[c.begin].t_s < t_cpa)
             .filter(|c| !give_way || c.to_mps <= apparent * own_speed_mps);
-        // Range, TCPA and the stand-on excuses at sample `k`, on its heading at the own speed.
+        // Range, TCPA and the stand-on excuses at sample `k`, on its heading at the steady
+        // speed then.
         // The speed then: the engine order in force (a course alteration after a slowing is
         // timed at the slower speed).
         let moment = |k: usize| {

@@ -210,11 +210,13 @@ impl SpeedProfile {
             .map(|w| (w.start, w.speed_mps))
     }
 
-    /// The engine order in force at sample `k` (m/s through the water): the speed of the last
-    /// steady window that ends by `k` where it differs from the start speed by at least `ratio`
-    /// of it (a change of speed, as [`Self::first_change`] reads one), else the start speed.
-    /// What "the present course and speed" means for a moment after a change of speed: a
-    /// course alteration begun after a slowing is timed at the slower speed.
+    /// The steady speed at sample `k` (m/s through the water): that of the last steady window
+    /// that ends by `k` where it differs from the start speed by at least `ratio` of it (a
+    /// change of speed, as [`Self::first_change`] reads one), else the start speed — the last
+    /// steady speed measured, not the order rung: during a change that has shown no steady
+    /// window yet it is still the speed before. What "the present course and speed" means for
+    /// a moment after a change of speed: a course alteration begun after a slowing is timed at
+    /// the slower speed.
     pub(crate) fn speed_at(&self, k: usize, ratio: f64) -> f64 {
         self.windows
             .iter()

@@ -138,3 +138,31 @@ def test_plans_homed_by_the_quiet_return_pass_the_monitor(repo, name):
     assert "seaman's manoeuvre" in p.reason, p.reason
     r = co.judge(p)
     assert r["passed"], r["failed_rules"]
+
+
+# Encounters where no candidate keeps the monitor's reading quiet and the cheapest loud one
+# would break a rule outright (a collision possible soon): the search prefers a costlier one on
+# which the monitor sees only a situation begin after the start, met by its manoeuvre
+# (crates/planner/src/search/manoeuvre/monitor.rs, `monitor_breach`): a fast crosser from
+# starboard (enc-026), two crossing ships from starboard (enc-421). Before that preference they
+# failed the monitor's R_G1 (and enc-421 its R_G3; docs/validation.md); the monitor itself is
+# the judge here.
+@pytest.mark.parametrize("name", ["enc-026", "enc-421"])
+def test_plans_that_prefer_no_outright_breach_pass_the_monitor(repo, name):
+    p = cgtc.plan(str(repo / "scenarios" / "encounters" / f"{name}.ron"))
+    assert p.reached, p.reason
+    assert "TUM's monitor, as the search reads it, would see a situation" in p.reason, p.reason
+    r = co.judge(p)
+    assert r["passed"], r["failed_rules"]
+
+
+# Encounters met late (a ship already on a collision course at the start): the manoeuvre acts
+# at once (crates/planner/src/search/manoeuvre/judge.rs, `Judge::late`); before, the lattice's
+# plan failed the monitor (enc-004: two overtakers, R_G1 and R_G3; enc-223: R_G1).
+@pytest.mark.parametrize("name", ["enc-004", "enc-223"])
+def test_encounters_met_late_and_met_at_once_pass_the_monitor(repo, name):
+    p = cgtc.plan(str(repo / "scenarios" / "encounters" / f"{name}.ron"))
+    assert p.reached, p.reason
+    assert "the encounter met late" in p.reason, p.reason
+    r = co.judge(p)
+    assert r["passed"], r["failed_rules"]

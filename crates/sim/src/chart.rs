@@ -384,7 +384,7 @@ pub fn run_replay(scenario: &Scenario, run: &Run) -> Replay {
     let mut order_mps = run.own_speed_mps;
     for (k, p) in run.plans.iter().enumerate() {
         let until = run.plans.get(k + 1).map_or(run.end_t_s, |n| n.from_t_s);
-        let orders: Vec<(f64, f64)> = if p.speed_orders.is_empty() && !p.track.is_empty() {
+        let orders: Vec<(f64, f64)> = if p.speed_orders.is_empty() {
             vec![(p.from_t_s, run.own_speed_mps)]
         } else {
             p.speed_orders.clone()

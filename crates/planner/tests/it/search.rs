@@ -613,13 +613,16 @@ fn an_encounter_met_late_is_met_by_an_alteration_at_once_that_ends_the_collision
         first.rudder_deg != 0.0 && first.start_t_s == 0.0,
         "{first:?}"
     );
-    let acted_s = plan
+    // The alteration: the plan's first fan cell (one, or a side's two) — read from the steps'
+    // reasons, whatever the planner took as the window.
+    let fans = plan
         .steps
         .iter()
-        .take_while(|st| st.rudder_deg != 0.0)
-        .last()
-        .map(|st| st.end_t_s)
-        .expect("an alteration");
+        .take(2)
+        .take_while(|st| matches!(st.reason, cgtc_planner::StepReason::SearchFan { .. }))
+        .count();
+    assert!(fans >= 1, "{:?}", plan.steps[0].reason);
+    let acted_s = plan.steps[fans - 1].end_t_s;
     let track: Vec<TrackPoint> = plan
         .steps
         .iter()

@@ -25,7 +25,7 @@ pub(super) struct Tried {
     /// The cheapest loud one on which the monitor would break none of its rules outright
     /// ([`super::monitor::monitor_breach`]).
     pub(super) mild: Option<(f64, Vec<Step>)>,
-    tails: usize,
+    pub(super) tails: usize,
 }
 
 /// A quiet return is taken only where it costs at most this many times the cheapest candidate
@@ -125,7 +125,7 @@ impl SearchPlanner<'_> {
         }
         for wait in 0..=MAX_WAIT_CELLS.min(max_steps) {
             // An encounter met late: the alteration begun at once only.
-            if judge.late && (wait > 0 || kind == Pass::HalfCellLater) {
+            if judge.late.is_some() && (wait > 0 || kind == Pass::HalfCellLater) {
                 break;
             }
             if wait > 0 || kind == Pass::HalfCellLater {

@@ -11,27 +11,27 @@ pub(super) struct Judge<'a> {
     pub(super) world: &'a World,
     pub(super) risky: &'a [usize],
     pub(super) hold_deg: f64,
-    /// The encounter met late: no candidate keeps every ship off a collision course from the
-    /// start (a ship already on one, or one whose projection the first turn cannot help
-    /// crossing — a head-on ship fine on the starboard bow, met inside the look-ahead). A
-    /// candidate then acts at once (its first step an alteration) and a collision course is
-    /// excused while that alteration is under way, never after it; every other duty of both
-    /// judges holds as before. The passage judge still reports the collision course.
-    pub(super) late: bool,
+    /// The encounter met late, with the number of cells of the alteration tried (1, or 2 for
+    /// a side's largest fan cell and another): no candidate keeps every ship off a collision
+    /// course from the start (a ship already on one, or one whose projection the first turn
+    /// cannot help crossing — a head-on ship fine on the starboard bow, met inside the
+    /// look-ahead). A candidate then acts at once (its first steps the alteration) and a
+    /// collision course is excused while that alteration is under way, never after it; every
+    /// other duty of both judges holds as before. The passage judge still reports the
+    /// collision course. `None`: the usual judging.
+    pub(super) late: Option<usize>,
 }
 
-/// The end (s) of a candidate's first alteration where it begins at once — its first steps
-/// steering, from the start of the track — or `None` where it does not.
-pub(super) fn immediate_alteration_end_s(steps: &[Step]) -> Option<f64> {
-    let first = steps.first()?;
-    if first.rudder_deg == 0.0 {
-        return None;
-    }
-    steps
-        .iter()
-        .take_while(|s| s.rudder_deg != 0.0)
-        .last()
-        .map(|s| s.end_t_s)
+/// The end (s) of a candidate's alteration of `cells` cells where it begins at once — its
+/// first `cells` steps the alteration's fan cells, steering, from the start of the track —
+/// or `None` where it does not.
+pub(super) fn immediate_alteration_end_s(steps: &[Step], cells: usize) -> Option<f64> {
+    let alteration = steps.get(..cells)?;
+    let steering = |s: &Step| {
+        matches!(s.reason, StepReason::SearchFan { .. })
+            && s.rudder_deg.abs() >= crate::NEGLIGIBLE_RUDDER_DEG
+    };
+    (cells > 0 && alteration.iter().all(steering)).then(|| alteration[cells - 1].end_t_s)
 }
 
 /// A judged candidate.
@@ -61,13 +61,12 @@ impl SearchPlanner<'_> {
             return Verdict::Failed;
         }
         // Met late: a collision course is excused until the end of an alteration begun at once.
-        let excused_until_s = if judge.late {
-            match immediate_alteration_end_s(&done.1) {
+        let excused_until_s = match judge.late {
+            Some(cells) => match immediate_alteration_end_s(&done.1, cells) {
                 Some(t_s) => Some(t_s),
                 None => return Verdict::Failed,
-            }
-        } else {
-            None
+            },
+            None => None,
         };
         let track = straight_runs_merged(&track_of(&done.1));
         let quiet = monitor_quiet(judge.world, &track, judge.hold_deg);

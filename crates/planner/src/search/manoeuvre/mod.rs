@@ -7,9 +7,12 @@
 //! margin, and by the constant-velocity projection over the whole track (no collision course
 //! within `soon_s`, also after the ship is past and clear, as TUM's R_G1 reads it). The
 //! cheapest candidate that every judge passes is the plan, preferring one on which TUM's
-//! monitor's reading stays quiet ([`monitor`]); where no direct return is quiet, the quiet
+//! monitor's reading stays quiet ([`monitor`]), else one on which it would break none of its
+//! rules outright ([`monitor::monitor_breach`]); where no direct return is quiet, the quiet
 //! return ([`quiet`]) and the two-cell alterations ([`candidates`]) are tried; where no
-//! candidate passes, the lattice search runs as before.
+//! candidate passes, the encounter is taken as met late ([`judge::Judge::late`]: an
+//! alteration begun at once, the collision course excused while it is under way), and where
+//! none passes even so, the lattice search runs as before.
 //!
 //! Why a pattern and not only costs: the duties are about the whole passage (an early and large
 //! alteration, held until past and clear), which the lattice's per-cell costs see only in part;
@@ -96,8 +99,8 @@ impl SearchPlanner<'_> {
         let late_and_loud = late.map(|_| loud.is_some());
         let mut note = late.map_or(String::new(), |t_s| {
             format!(
-                "; the encounter met late, a collision course from the start: the alteration \
-                 begun at once ends it by {t_s:.0} s"
+                "; the encounter met late (a collision course from the start or in the first \
+                 turn): an alteration begun at once, its first cell done at {t_s:.0} s"
             )
         });
         if let Some(l) = loud {
@@ -176,22 +179,28 @@ impl SearchPlanner<'_> {
             world: &judge_world,
             risky: &risky,
             hold_deg: pass.hold_deg,
-            late: false,
+            late: None,
         };
         let mut tried = Tried::default();
         // One alteration of a fan cell; where no candidate is quiet, an alteration of the
         // largest fan cell and another on the same side (a bow swept past a near ship's cone
         // at once, [`candidates`]). Where none passes at all, the encounter is taken as met
         // late ([`Judge::late`]): the alterations begun at once, of one cell and of two.
-        for (late, pass) in [
-            (false, Pass::OneCell),
-            (false, Pass::TwoCells),
-            (false, Pass::HalfCellLater),
-            (true, Pass::OneCell),
-            (true, Pass::TwoCells),
-        ] {
-            if late && (tried.best.is_some() || tried.loose.is_some()) {
-                break;
+        let passes = [
+            (None, Pass::OneCell),
+            (None, Pass::TwoCells),
+            (None, Pass::HalfCellLater),
+            (Some(1), Pass::OneCell),
+            (Some(2), Pass::TwoCells),
+        ];
+        for (late, pass) in passes {
+            if late.is_some() && judge.late.is_none() {
+                // Into the late tier only where nothing passed at all; its own budget of
+                // tail searches.
+                if tried.best.is_some() || tried.loose.is_some() {
+                    break;
+                }
+                tried.tails = 0;
             }
             judge.late = late;
             let starts = self.starts(ctx, &judge, pass);
@@ -200,31 +209,29 @@ impl SearchPlanner<'_> {
                 break;
             }
         }
-        let late = judge.late.then(|| {
-            let steps = tried
-                .best
-                .as_ref()
-                .or(tried.mild.as_ref())
-                .or(tried.loose.as_ref())
-                .map(|b| &b.1);
-            steps.and_then(|s| judge::immediate_alteration_end_s(s))
-        });
         let Tried {
             best, loose, mild, ..
         } = tried;
-        // Quiet, else loud breaking none of the monitor's rules outright, else the cheapest.
+        // Quiet, else loud breaking none of the monitor's rules outright, else the cheapest
+        // loud one. No cap on what the gentler one may cost beyond the candidates' own detour
+        // bound: capped at 1.3 × (the quiet return's ratio) it lost 7 plans TUM's monitor
+        // passes on held-out seed 7 and 1 of the suite, and gained none.
         let (cost, steps, quiet) = match (best, mild.or(loose)) {
             (Some((cost, steps)), _) => (cost, steps, true),
             (None, Some((cost, steps))) => (cost, steps, false),
             (None, None) => return None,
         };
+        // Met late: where the alteration's first cell, begun at once, ends.
+        let late = judge
+            .late
+            .and_then(|_| judge::immediate_alteration_end_s(&steps, 1));
         let loud = if quiet {
             None
         } else {
             let track = tracks::straight_runs_merged(&track_of(&steps));
             monitor::monitor_reading(&judge_world, &track, pass.hold_deg)
         };
-        Some((cost, steps, loud, late.flatten()))
+        Some((cost, steps, loud, late))
     }
 
     /// Lays `cell` (rudder `rudder_deg`) at the candidate's pose if its track is clear of every
@@ -364,7 +371,11 @@ impl SearchPlanner<'_> {
                 .all(|e| e.compliant)
                 && colregs::judge_passage(w, track, ctx.speed_mps, st)
                     .iter()
-                    .all(|r| r.compliant || r.duties.iter().all(excused))
+                    // Excused only toward the ships the projection is checked for after the
+                    // alteration (a ship the grown domains alone make a risk is not).
+                    .all(|r| {
+                        r.compliant || (risky.contains(&r.ship) && r.duties.iter().all(excused))
+                    })
         })
     }
 }

@@ -39,7 +39,8 @@ pub(super) enum Loud {
     Soon { ship: usize, t_s: f64 },
     /// A situation with `ship` (R_G3–R_G6) begins after the start, at `t_s`.
     Began { ship: usize, t_s: f64 },
-    /// The heading leaves the held course while a stand-on situation with `ship` holds.
+    /// The heading leaves the held course while a situation with `ship` holds (R_G6's `keep`
+    /// where the own ship stands on; read so for every situation, conservatively).
     Turned { ship: usize, t_s: f64 },
 }
 
@@ -169,7 +170,8 @@ impl Loud {
                 "a situation with ships[{ship}] begin at {t_s:.0} s, after the start (R_G3–R_G5)"
             ),
             Loud::Turned { ship, t_s } => format!(
-                "a turn at {t_s:.0} s while it reads the own ship as stand-on to ships[{ship}] (R_G6)"
+                "a turn at {t_s:.0} s while it reads a situation with ships[{ship}] (R_G6 where \
+                 the own ship stands on)"
             ),
         }
     }
@@ -182,11 +184,12 @@ pub(super) fn monitor_reading(world: &World, track: &[TrackPoint], hold_deg: f64
 }
 
 /// The first thing on `track` that breaks one of the monitor's rules outright, as
-/// [`monitor_quiet`] reads it: a collision possible soon (R_G1) or a turn while a stand-on
-/// situation holds (R_G6). A situation that begins after the start ([`Loud::Began`]) is passed
-/// over (taken as begun there): R_G3–R_G5 then ask for a manoeuvre within 120 s and the
-/// situation's end within 180 s, which a plan may give. `None` when nothing does: among the
-/// candidates no return keeps quiet, the manoeuvre prefers such a one.
+/// [`monitor_quiet`] reads it: a collision possible soon (R_G1), or a turn of more than
+/// `hold_deg` while a situation holds — one from the start, or one begun after it, which is
+/// passed over as such ([`Loud::Began`]: R_G3–R_G5 then ask for a manoeuvre within 120 s and
+/// the situation's end within 180 s, which a plan may give) but whose turn with the bow still
+/// in the cone is counted ([`Loud::Turned`]). `None` when nothing does: among the candidates
+/// no return keeps quiet, the manoeuvre prefers such a one.
 pub(super) fn monitor_breach(world: &World, track: &[TrackPoint], hold_deg: f64) -> Option<Loud> {
     scan(world, track, hold_deg, true)
 }
@@ -194,7 +197,12 @@ pub(super) fn monitor_breach(world: &World, track: &[TrackPoint], hold_deg: f64)
 /// [`monitor_reading`], or with `past_began` [`monitor_breach`].
 fn scan(world: &World, track: &[TrackPoint], hold_deg: f64, past_began: bool) -> Option<Loud> {
     let ships = world.ships();
-    // Per ship: the heading at which a situation began and still holds.
+    // Per ship: the heading at which a situation began and still holds. With `past_began` a
+    // situation begun after the start is taken as begun there, and a turn of more than
+    // `hold_deg` while it holds still counts: a plan whose manoeuvre for it turns on while the
+    // bow stays in the cone reads, to the monitor, as one still standing into the situation
+    // (measured: not counting those turns chose gentler candidates on held-out seed 7 that the
+    // monitor failed in 7 plans, and in 1 of the suite's).
     let mut began: Vec<Option<f64>> = vec![None; ships.len()];
     // Per ship: the heading before the other ship's overtaking (R_G6's second `keep`) began.
     let mut overtaken: Vec<Option<f64>> = vec![None; ships.len()];
