@@ -131,13 +131,19 @@ def test_a_track_that_starts_later_is_judged_in_absolute_time(straight_through):
 # with an overtaken ship (enc-221), crossing stand-on (enc-332). The search's quiet return
 # (crates/planner/src/search/manoeuvre/quiet.rs) brings them home outside the cones; the monitor
 # itself, not the planner's reading of it, is the judge here.
-@pytest.mark.parametrize("name", ["enc-018", "enc-098", "enc-221", "enc-332"])
-def test_plans_homed_by_the_quiet_return_pass_the_monitor(repo, name):
+def _suite_plan_passes_the_monitor(repo, name: str, says: str) -> None:
+    """Plans `name` of the encounter suite, checks that its reason says `says` (how the search
+    made it), and has TUM's monitor judge it: every rule of F_0 passes."""
     p = cgtc.plan(str(repo / "scenarios" / "encounters" / f"{name}.ron"))
     assert p.reached, p.reason
-    assert "seaman's manoeuvre" in p.reason, p.reason
+    assert says in p.reason, p.reason
     r = co.judge(p)
     assert r["passed"], r["failed_rules"]
+
+
+@pytest.mark.parametrize("name", ["enc-018", "enc-098", "enc-221", "enc-332"])
+def test_plans_homed_by_the_quiet_return_pass_the_monitor(repo, name):
+    _suite_plan_passes_the_monitor(repo, name, "seaman's manoeuvre")
 
 
 # Encounters where no candidate keeps the monitor's reading quiet and the cheapest loud one
@@ -149,11 +155,9 @@ def test_plans_homed_by_the_quiet_return_pass_the_monitor(repo, name):
 # the judge here.
 @pytest.mark.parametrize("name", ["enc-026", "enc-421"])
 def test_plans_that_prefer_no_outright_breach_pass_the_monitor(repo, name):
-    p = cgtc.plan(str(repo / "scenarios" / "encounters" / f"{name}.ron"))
-    assert p.reached, p.reason
-    assert "TUM's monitor, as the search reads it, would see a situation" in p.reason, p.reason
-    r = co.judge(p)
-    assert r["passed"], r["failed_rules"]
+    _suite_plan_passes_the_monitor(
+        repo, name, "TUM's monitor, as the search reads it, would see a situation"
+    )
 
 
 # Encounters met late (a ship already on a collision course at the start): the manoeuvre acts
@@ -161,8 +165,4 @@ def test_plans_that_prefer_no_outright_breach_pass_the_monitor(repo, name):
 # plan failed the monitor (enc-004: two overtakers, R_G1 and R_G3; enc-223: R_G1).
 @pytest.mark.parametrize("name", ["enc-004", "enc-223"])
 def test_encounters_met_late_and_met_at_once_pass_the_monitor(repo, name):
-    p = cgtc.plan(str(repo / "scenarios" / "encounters" / f"{name}.ron"))
-    assert p.reached, p.reason
-    assert "the encounter met late" in p.reason, p.reason
-    r = co.judge(p)
-    assert r["passed"], r["failed_rules"]
+    _suite_plan_passes_the_monitor(repo, name, "the encounter met late")

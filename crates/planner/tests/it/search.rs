@@ -554,6 +554,20 @@ fn the_three_ship_encounter_is_planned_by_the_seamans_manoeuvre() {
     );
 }
 
+/// Encounter `name` of the suite (`scenarios/encounters`) and its search plan, which must be
+/// reached by the seaman's manoeuvre.
+fn suite_manoeuvre(name: &str) -> (Scenario, cgtc_planner::Plan) {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/encounters");
+    let s = Scenario::load(&root.join(format!("{name}.ron"))).expect("scenario");
+    let plan = search(&s);
+    assert_eq!(plan.status, Status::Reached, "{}", plan.reason);
+    assert_eq!(
+        plan.search.as_ref().map(|x| x.phase),
+        Some(SearchPhase::Manoeuvre)
+    );
+    (s, plan)
+}
+
 #[test]
 fn a_manoeuvre_the_monitor_would_flag_says_so_in_its_reason() {
     // enc-026: a ship crossing from starboard at 7.8 m/s, 5.9 km off on the starboard beam. The
@@ -562,14 +576,7 @@ fn a_manoeuvre_the_monitor_would_flag_says_so_in_its_reason() {
     // cgtc's judges pass is one on which the monitor would see a situation begin: the plan is
     // taken, and its reason says what the monitor would read. The three-ship encounter's plan
     // keeps the reading quiet, and says nothing of it.
-    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/encounters");
-    let s = Scenario::load(&root.join("enc-026.ron")).expect("scenario");
-    let plan = search(&s);
-    assert_eq!(plan.status, Status::Reached, "{}", plan.reason);
-    assert_eq!(
-        plan.search.as_ref().map(|x| x.phase),
-        Some(SearchPhase::Manoeuvre)
-    );
+    let (_, plan) = suite_manoeuvre("enc-026");
     assert!(
         plan.reason
             .contains("TUM's monitor, as the search reads it, would see a situation with ships[0]"),
@@ -588,21 +595,15 @@ fn a_manoeuvre_the_monitor_would_flag_says_so_in_its_reason() {
 #[test]
 fn an_encounter_met_late_is_met_by_an_alteration_at_once_that_ends_the_collision_course() {
     // enc-004: two faster ships overtaking from astern, the first already on a collision course
-    // at the start (its constant-velocity closest approach within 300 s is 1396 m against the
-    // 600 + 900 m domains), so no plan keeps "never on a collision course". The manoeuvre then
+    // at the start (its constant-velocity closest approach within 300 s below the 600 + 900 m
+    // domains: asserted below from the test's own projection), so no plan keeps "never on a
+    // collision course". The manoeuvre then
     // acts at once: its first step steers from t = 0, and from the end of that alteration on,
     // the projection from both ships' present velocities never again falls below the domain
     // sum — checked here by a brute force of its own (1 s steps along the planned track, each
     // ship's velocity from its course and speed, the closest approach within 300 s in closed
     // form), not by the judge's code. Every other duty of the passage judge holds.
-    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/encounters");
-    let s = Scenario::load(&root.join("enc-004.ron")).expect("scenario");
-    let plan = search(&s);
-    assert_eq!(plan.status, Status::Reached, "{}", plan.reason);
-    assert_eq!(
-        plan.search.as_ref().map(|x| x.phase),
-        Some(SearchPhase::Manoeuvre)
-    );
+    let (s, plan) = suite_manoeuvre("enc-004");
     assert!(
         plan.reason.contains("the encounter met late"),
         "{}",
