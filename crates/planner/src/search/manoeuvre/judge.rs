@@ -70,13 +70,16 @@ impl SearchPlanner<'_> {
         };
         let track = straight_runs_merged(&track_of(&done.1));
         let quiet = monitor_quiet(judge.world, &track, judge.hold_deg);
+        let cheaper = |slot: &Option<(f64, Vec<Step>)>| slot.as_ref().is_none_or(|b| done.0 < b.0);
         // Of those it would flag, one that breaks none of its rules outright (only a situation
-        // begun after the start, which a plan may meet) is preferred: `mild`.
-        let gentle = !quiet && monitor_breach(judge.world, &track, judge.hold_deg).is_none();
+        // begun after the start, which a plan may meet) is kept aside as `mild` where it is the
+        // cheapest such: read only then (the second scan of the track is not needed otherwise).
+        let gentle = !quiet
+            && cheaper(mild)
+            && monitor_breach(judge.world, &track, judge.hold_deg).is_none();
         // A candidate the monitor would flag, no cheaper than the one in hand of its kind that
         // both judges pass, is not judged.
-        let cheaper = |slot: &Option<(f64, Vec<Step>)>| slot.as_ref().is_none_or(|b| done.0 < b.0);
-        if !(quiet || cheaper(loose) || (gentle && cheaper(mild))) {
+        if !(quiet || cheaper(loose) || gentle) {
             return Verdict::Failed;
         }
         if !self.passes(ctx, judge.world, judge.risky, &track, excused_until_s) {
@@ -86,7 +89,7 @@ impl SearchPlanner<'_> {
             *best = Some(done);
             return Verdict::Quiet;
         }
-        if gentle && cheaper(mild) {
+        if gentle {
             *mild = Some(done.clone());
         }
         // Loud only where it is the cheapest of the loud (what the candidates' search goes on
