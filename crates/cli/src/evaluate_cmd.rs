@@ -331,6 +331,7 @@ pub fn run(args: EvaluateArgs) -> Result<ExitCode> {
     let errors = count(&|l| l["status"] == "error");
     let reached = count(&|l| l["status"] == "reached");
     let false_safe = count(&|l| l["false_safe"] == true);
+    let unavoidable = count(&|l| l["unavoidable"] == true);
     let with_duty = count(&|l| l["status"] == "reached" && l["has_duty"] == true);
     let compliant =
         count(&|l| l["status"] == "reached" && l["has_duty"] == true && l["compliant"] == true);
@@ -343,9 +344,11 @@ pub fn run(args: EvaluateArgs) -> Result<ExitCode> {
         .collect();
     times.sort_unstable();
     crate::write::err_line(&format!(
-        "{total} scenarios: {reached} reached ({:.1} %), {} failed, {errors} bad input; false-safe {false_safe}; COLREGs compliant {compliant}/{with_duty} ({:.1} %) of the reached with a duty; plan time p50 {} µs, p90 {} µs, p99 {} µs, max {} µs",
+        "{total} scenarios: {reached} reached ({:.1} %), {} failed ({unavoidable} of them shown unavoidable: {reached} of {} reached, {:.1} %), {errors} bad input; false-safe {false_safe}; COLREGs compliant {compliant}/{with_duty} ({:.1} %) of the reached with a duty; plan time p50 {} µs, p90 {} µs, p99 {} µs, max {} µs",
         pct(reached, total),
         total - reached - errors,
+        total - errors - unavoidable,
+        pct(reached, total - errors - unavoidable),
         pct(compliant, with_duty),
         percentile(&times, 0.5),
         percentile(&times, 0.9),
@@ -679,6 +682,8 @@ fn evaluate_one(path: &Path, kind: PlannerKind, libraries: &Libraries, no_timing
         "scenario": plan.scenario,
         "status": if reached { "reached" } else { "failed" },
         "reason": plan.reason,
+        // A failure no plan could have avoided (cgtc_world::bounds::reach).
+        "unavoidable": matches!(plan.failure(), Some(cgtc_planner::FailureReason::Unavoidable { .. })),
         "distance_m": s.distance_m,
         "steering_count": s.steering_count,
         "min_clearance_m": fin(min(&s.min_clearance_per_obstacle_m)),

@@ -72,12 +72,20 @@ fn one(file: &Path, seed: u64, b: &Batch) -> Value {
         Err(e) => fail(e.to_string()),
         Ok(run) => {
             let s = cgtc_sim::summary_json(&run, None);
+            let unavoidable: Vec<Value> = cgtc_sim::surprise::unavoidable_entries(&run, &scenario)
+                .into_iter()
+                .map(|(ship, t_s, proof)| {
+                    json!({"ship": ship, "altered_t_s": t_s, "shown": proof.is_some(),
+                        "proof": proof.map(|p| p.to_string())})
+                })
+                .collect();
             json!({
                 "file": name, "seed": seed, "status": if run.reached { "reached" } else { "not_reached" },
                 "reason": run.reason, "end_t_s": run.end_t_s,
                 "min_distance_per_ship_m": run.min_distance_per_ship_m,
                 "domain_sum_per_ship_m": run.domain_sum_per_ship_m,
                 "domain_violations": run.domain_violations,
+                "unavoidable": unavoidable,
                 "replans": s["replans"], "replans_failed_kept": s["replans_failed_kept"],
                 "emergencies": s["emergencies"], "reaction_s_max": s["reaction_s_max"],
                 "plan_time_us": s["plan_time_us"],
@@ -137,6 +145,14 @@ pub fn run(b: Batch) -> Result<ExitCode> {
             .as_array()
             .is_some_and(|a| !a.is_empty())
     });
+    // Runs whose every domain entry is shown unavoidable from the ship's alteration on.
+    let shown = count(&|l| {
+        let entered = l["domain_violations"].as_array().map_or(0, |a| a.len());
+        let proven = l["unavoidable"]
+            .as_array()
+            .map_or(0, |a| a.iter().filter(|u| u["shown"] == true).count());
+        entered > 0 && proven == entered
+    });
     let off_plan = lines
         .iter()
         .filter_map(|l| l["max_off_plan_m"].as_f64())
@@ -169,7 +185,7 @@ pub fn run(b: Batch) -> Result<ExitCode> {
         .filter_map(|l| l["domain_violations"].as_array().map(|a| a.len()))
         .sum();
     crate::write::err_line(&format!(
-        "{n} closed-loop runs: {reached} reached ({:.1} %), {bad} bad input; runs with a domain entered {violated} ({ship_violations} of {ships} ships), with an obstacle's clearance not kept {too_close}; replans {replans}, emergencies {emergencies}; the own ship at most {off_plan:.1} m from its plan in force",
+        "{n} closed-loop runs: {reached} reached ({:.1} %), {bad} bad input; runs with a domain entered {violated} ({ship_violations} of {ships} ships; {shown} of those runs shown unavoidable after the alteration), with an obstacle's clearance not kept {too_close}; replans {replans}, emergencies {emergencies}; the own ship at most {off_plan:.1} m from its plan in force",
         100.0 * reached as f64 / n.max(1) as f64
     ));
     if !planner_ships.is_empty() {

@@ -103,6 +103,14 @@ pub enum FailureReason {
     },
     /// An attempt without steps: nothing to audit, nothing reached.
     NothingPlanned,
+    /// The planner failed, and no planner could have passed: every track the ship can sail
+    /// enters one keep-out circle (`cgtc_world::bounds::reach`; [`crate::Plan::failure`]).
+    Unavoidable {
+        /// Why the planner stopped.
+        planner: Box<FailureReason>,
+        /// The proof: the circle, the time, how far the ship's reach extends in it.
+        proof: cgtc_world::bounds::reach::Unavoidable,
+    },
     /// The planner arrived, but the independent re-simulation failed a check.
     AuditFailed {
         /// What failed, one line each ([`crate::AuditReport::failures`]).
@@ -191,6 +199,7 @@ impl fmt::Display for FailureReason {
             R::NothingPlanned => {
                 f.write_str("nothing was planned: an attempt without steps reaches nothing")
             }
+            R::Unavoidable { planner, proof } => write!(f, "{planner}; {proof}"),
             R::AuditFailed { failures } => {
                 write!(f, "the audit failed: {}", failures.join("; "))
             }

@@ -50,6 +50,7 @@ pub mod replay;
 mod search;
 mod stats;
 mod step_rule;
+mod unavoidable;
 
 pub use attempt::Attempt;
 pub use audit::audit;

@@ -12,6 +12,7 @@ use cgtc_world::Scenario;
 
 use crate::context::PlanContext;
 use crate::error::PlanError;
+use crate::failure::FailureReason;
 use crate::grid::{GridPlanner, GridUnits};
 use crate::method::{Planner, PlannerKind};
 use crate::plan::{Plan, Status};
@@ -83,6 +84,15 @@ pub fn plan_in(kind: PlannerKind, ctx: &PlanContext, origin: &str) -> Result<Pla
     });
     let mut plan = plan?;
     plan.audit_time_us = audit_us;
+    if let Some(failure) = plan.failure().cloned() {
+        // Whether any plan could have passed (the reason says so where none could).
+        if let Some(proof) = crate::unavoidable::unavoidable(ctx) {
+            plan.fail(FailureReason::Unavoidable {
+                planner: Box::new(failure),
+                proof,
+            });
+        }
+    }
     Ok(plan)
 }
 

@@ -49,6 +49,97 @@ pub fn with_surprises(scenario: &Scenario, own_speed_mps: f64, seed: u64) -> Sce
     s
 }
 
+/// Whether a run's domain entries could have been avoided by any manoeuvre after the ship's
+/// alteration: for each ship in [`Run::domain_violations`] that altered (a
+/// [`Behaviour::Course`] change before its closest approach), the outer bound of every track
+/// the own ship could sail from where it was at the alteration (`cgtc_world::bounds::reach`,
+/// the envelope for any state: at full rate of turn at once, at any speed down to 0) against
+/// every ship's domain sum about its executed track (hindsight: the alteration known exactly)
+/// and every obstacle grown by the clearance. `(ship, the alteration's time, the proof)`; a
+/// `None` proof is "not shown", not "avoidable".
+pub fn unavoidable_entries(
+    run: &crate::Run,
+    scenario: &Scenario,
+) -> Vec<(usize, f64, Option<cgtc_world::bounds::reach::Unavoidable>)> {
+    use cgtc_world::bounds::reach::{
+        first_unavoidable, KeepOutCircle, ReachEnvelope, ENVELOPE_HORIZON_S,
+    };
+    let Ok(vessel) = cgtc_mmg::Vessel::load(&scenario.own_ship.vessel) else {
+        return Vec::new();
+    };
+    let Ok(steady) = ReachEnvelope::from_steady_start(&vessel, run.own_speed_mps) else {
+        return Vec::new();
+    };
+    let env = ReachEnvelope::from_any_state(&steady);
+    let mut out = Vec::new();
+    for &j in &run.domain_violations {
+        let closest_t = run
+            .min_distance_t_s
+            .get(j)
+            .copied()
+            .unwrap_or(f64::INFINITY);
+        let Some(Behaviour::Course { changes }) = scenario.ships.get(j).map(|s| &s.behaviour)
+        else {
+            continue;
+        };
+        let Some(t_alt) = changes.iter().map(|c| c.t_s).rfind(|&t| t < closest_t) else {
+            continue;
+        };
+        let k = run.own.partition_point(|p| p.t_s < t_alt);
+        if k + 1 >= run.own.len() {
+            out.push((j, t_alt, None));
+            continue;
+        }
+        let (a, b) = (&run.own[k], &run.own[k + 1]);
+        let course_deg = (b.x_east_m - a.x_east_m)
+            .atan2(b.y_north_m - a.y_north_m)
+            .to_degrees();
+        let start = Point2::new(a.x_east_m, a.y_north_m);
+        let t0 = a.t_s;
+        let mut circles: Vec<KeepOutCircle<'_>> = Vec::new();
+        for (i, track) in run.ships.iter().enumerate() {
+            let name = run.ship_names.get(i).cloned().unwrap_or_default();
+            circles.push(KeepOutCircle {
+                name: format!("the domain of ships[{i}] ({name})"),
+                radius_m: run.domain_sum_per_ship_m.get(i).copied().unwrap_or(0.0),
+                center_at: Box::new(move |t| position_on(track, t0 + t)),
+            });
+        }
+        for (i, o) in scenario.obstacles.iter().enumerate() {
+            let c = Point2::new(o.x_east_m, o.y_north_m);
+            circles.push(KeepOutCircle {
+                name: format!("obstacles[{i}] ({}) grown by the clearance", o.name),
+                radius_m: o.radius_m + run.clearance_m,
+                center_at: Box::new(move |_| c),
+            });
+        }
+        let horizon = ((run.end_t_s - t0).max(0.0) as usize).min(ENVELOPE_HORIZON_S);
+        out.push((
+            j,
+            t_alt,
+            first_unavoidable(&env, &start, course_deg, horizon, &circles),
+        ));
+    }
+    out
+}
+
+/// A ship's position on its executed track at `t_s` (linear between samples; the last sample
+/// held after the end, the first before the start).
+fn position_on(track: &[cgtc_mmg::TrackPoint], t_s: f64) -> Point2<f64> {
+    let k = track.partition_point(|p| p.t_s < t_s);
+    match (k.checked_sub(1).and_then(|i| track.get(i)), track.get(k)) {
+        (Some(a), Some(b)) if b.t_s > a.t_s => {
+            let f = (t_s - a.t_s) / (b.t_s - a.t_s);
+            Point2::new(
+                a.x_east_m + f * (b.x_east_m - a.x_east_m),
+                a.y_north_m + f * (b.y_north_m - a.y_north_m),
+            )
+        }
+        (_, Some(p)) | (Some(p), None) => Point2::new(p.x_east_m, p.y_north_m),
+        (None, None) => Point2::origin(),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -9,7 +9,8 @@
 //! safety questions every planner and every judge of a track asks — is this track clear of the
 //! obstacles and of each ship's domain, how close does it come ([`Margins`]), where does a
 //! straight run first enter a circle, from where is a point in clear view ([`sight`]). The
-//! [`bounds`] give independent lower bounds of a path's length.
+//! [`bounds`] give independent lower bounds of a path's length, and an outer bound of the
+//! ship's reach that shows where no plan can exist ([`bounds::reach`]).
 //!
 //! Why a crate of its own: a user who wants to check the track of a planner of their own against
 //! a scenario, or to read scenarios and convert latitude/longitude, should not compile a cell
@@ -19,7 +20,7 @@
 //!
 //! The modules are private and their public items re-exported here, except four toolkits a
 //! user reaches into, each a public module whose doc says why: [`bounds`] (lower bounds of a
-//! path's length), [`sight`] (lines of sight among circles), [`geo`] (the WGS84 tangent
+//! path's length, the reach bound), [`sight`] (lines of sight among circles), [`geo`] (the WGS84 tangent
 //! plane) and [`land`] (polygon keep-outs: their edge grid and exact distances, for a user
 //! checking a track of their own against a coastline).
 //!

@@ -282,3 +282,51 @@ fn every_static_field_starts_and_ends_in_open_water_and_has_a_bound() {
     }
     assert!(n >= 1000, "{n} fields");
 }
+
+/// A ship overtaking at twice the own speed from 1600 m dead astern, the domains summing to
+/// 1500 m: it closes at about 6.2 m/s and is inside the sum within 20 s on the straight course;
+/// turning away takes the own ship across at most a few hundred metres first (the full-rudder
+/// turn reaches 90° of course in about 60 s). The plan fails, and its reason says that no
+/// plan could pass, naming the ship (`cgtc_world::bounds::reach`, whose own tests sail random
+/// rudder programmes against the bound). The same ship 8 km astern: the plan is not called
+/// unavoidable (it reaches, or fails for a reason of its own).
+#[test]
+fn a_plan_that_no_track_could_make_says_so() {
+    use cgtc_planner::{plan_with, FailureReason, MovingShip, PlannerKind};
+    let overtaken = |astern_m: f64| {
+        let mut s = free(0.0, (0.0, 12_000.0));
+        s.own_ship.domain_radius_m = Some(600.0);
+        s.ships.push(MovingShip {
+            name: "fast overtaker".into(),
+            x_east_m: 0.0,
+            y_north_m: -astern_m,
+            course_deg: 0.0,
+            speed_mps: 12.35,
+            domain_radius_m: 900.0,
+            behaviour: Default::default(),
+        });
+        s
+    };
+    let plan = plan_with(PlannerKind::Search, overtaken(1600.0), lib(), "test").expect("plan");
+    assert_eq!(plan.status, Status::Failed);
+    match plan.failure() {
+        Some(FailureReason::Unavoidable { proof, .. }) => {
+            assert_eq!(proof.circles, vec![0]);
+            assert!(proof.depth_m > 0.0);
+        }
+        other => panic!("not shown unavoidable: {other:?}"),
+    }
+    assert!(
+        plan.reason.contains(
+            "no track the ship can sail keeps out of the domain of ships[0] (fast overtaker)"
+        ),
+        "{}",
+        plan.reason
+    );
+    let far = plan_with(PlannerKind::Search, overtaken(8000.0), lib(), "test").expect("plan");
+    assert!(
+        !matches!(far.failure(), Some(FailureReason::Unavoidable { .. })),
+        "{}",
+        far.reason
+    );
+}

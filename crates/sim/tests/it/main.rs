@@ -421,3 +421,55 @@ fn the_runs_least_distance_to_each_polygon_is_the_brute_force_one() {
     }
     assert!(run.polygon_clearance_violations.is_empty());
 }
+
+/// The suite's enc-319 with surprise seed 1: ship 0 alters 235° at 2310 m and comes within
+/// 12 m of the own ship (measured, `cgtc evaluate --simulate --surprise 1`). The entry is shown
+/// unavoidable after the alteration, and the proof is checked against what happened: the own
+/// ship's executed track is one of the tracks the bound holds, so at the proof's time it must
+/// lie inside the circle the proof names.
+#[test]
+fn a_domain_entry_after_a_surprise_is_shown_unavoidable_and_the_executed_track_agrees() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../scenarios/encounters/enc-319.ron"
+    );
+    let base = Scenario::load(std::path::Path::new(path)).expect("scenario");
+    let speed = cgtc_mmg::Vessel::bundled("paper-usv")
+        .expect("vessel")
+        .service_speed_mps;
+    let s = cgtc_sim::with_surprises(&base, speed, 1);
+    let run = simulate(&s, None, 0, false, "enc-319").expect("run");
+    assert!(
+        run.domain_violations.contains(&0),
+        "{:?}",
+        run.domain_violations
+    );
+    let entries = cgtc_sim::surprise::unavoidable_entries(&run, &s);
+    let (ship, t_alt, proof) = entries
+        .iter()
+        .find(|(j, _, _)| *j == 0)
+        .expect("an entry for ship 0");
+    assert_eq!(*ship, 0);
+    let Behaviour::Course { changes } = &s.ships[0].behaviour else {
+        panic!("a surprise is a course change");
+    };
+    assert_eq!(*t_alt, changes[0].t_s);
+    let proof = proof.as_ref().expect("shown unavoidable");
+    assert_eq!(proof.circles.len(), 1);
+    let j = proof.circles[0];
+    // The proof's time is counted from the own ship's sample at the alteration.
+    let k = run.own.partition_point(|p| p.t_s < *t_alt);
+    let t = run.own[k].t_s + proof.t_s;
+    let at = |tr: &[cgtc_mmg::TrackPoint]| {
+        let i = tr.partition_point(|p| p.t_s < t - 1e-9);
+        (tr[i].x_east_m, tr[i].y_north_m, tr[i].t_s)
+    };
+    let (ox, oy, ot) = at(&run.own);
+    let (sx, sy, st) = at(&run.ships[j]);
+    assert!(
+        (ot - t).abs() < 1e-6 && (st - t).abs() < 1e-6,
+        "samples at {ot} and {st}, not {t}"
+    );
+    let d = (ox - sx).hypot(oy - sy);
+    assert!(d < run.domain_sum_per_ship_m[j], "{d} m at {t} s");
+}

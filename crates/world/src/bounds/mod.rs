@@ -1,6 +1,8 @@
 //! Independent lower bounds of a path's length, to judge how close a planner's paths come to
 //! the shortest possible: no planner code is used, only the obstacle circles, the start pose, the
-//! goal point and the ship's tightest turning radius.
+//! goal point and the ship's tightest turning radius. And, in [`reach`], an outer bound of
+//! where the ship can be at each time, to show that no plan exists (every track it can sail
+//! enters some keep-out circle).
 //!
 //! Two bounds, each a true lower bound on the length of any path the ship can sail, so their
 //! maximum is one too:
@@ -51,6 +53,7 @@ use crate::world::World;
 mod dubins;
 mod goal;
 mod land;
+pub mod reach;
 
 pub use crate::tangents::{shortest_path_among_circles, GRAZE_TOLERANCE_RELATIVE};
 pub use crate::walls::{walling_group, WALL_CHECK_MAX_DISCS};

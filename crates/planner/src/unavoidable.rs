@@ -1,0 +1,79 @@
+//! Where a plan fails, whether any plan could have passed: the outer bound of every track the
+//! own ship can sail (`cgtc_world::bounds::reach`, measured on its MMG model) against each
+//! ship's domain sum about its predicted position and each obstacle grown by the clearance.
+//! Where the bound lies wholly inside one of them at some time, the failure is no planner's:
+//! the plan's reason says so ([`crate::FailureReason::Unavoidable`]). Not shown is not
+//! "avoidable": the bound tests one circle at a time (the module `cgtc_world::bounds::reach`).
+
+use std::sync::{Arc, Mutex, OnceLock};
+
+use cgtc_world::bounds::reach::{
+    first_unavoidable, KeepOutCircle, ReachEnvelope, Unavoidable, ENVELOPE_HORIZON_S,
+};
+use cgtc_world::Scenario;
+use nalgebra::Point2;
+
+use crate::context::PlanContext;
+
+/// Envelopes measured so far, by vessel and start speed (measuring one sails the MMG model
+/// for about 0.2 s; a batch or a closed loop asks for the same one again and again).
+fn envelope(vessel: &cgtc_mmg::Vessel, speed_mps: f64) -> Option<Arc<ReachEnvelope>> {
+    type Cache = Mutex<Vec<(String, u64, Arc<ReachEnvelope>)>>;
+    static CACHE: OnceLock<Cache> = OnceLock::new();
+    let key = format!("{vessel:?}");
+    let bits = speed_mps.to_bits();
+    let cache = CACHE.get_or_init(|| Mutex::new(Vec::new()));
+    if let Ok(held) = cache.lock() {
+        if let Some((_, _, e)) = held.iter().find(|(k, b, _)| *k == key && *b == bits) {
+            return Some(e.clone());
+        }
+    }
+    let env = Arc::new(ReachEnvelope::from_steady_start(vessel, speed_mps).ok()?);
+    if let Ok(mut held) = cache.lock() {
+        held.push((key, bits, env.clone()));
+    }
+    Some(env)
+}
+
+/// The proof, for the context's scenario, that no track of the own ship keeps out of some
+/// ship's domain sum or some grown obstacle; `None` where not shown. The own ship starts in
+/// steady straight running at the library's speed (every plan does); a start at a slower
+/// engine order is not tried (the ship may speed up, which the envelope does not hold).
+pub(crate) fn unavoidable(ctx: &PlanContext) -> Option<Unavoidable> {
+    if ctx.start_order() != 0 {
+        return None;
+    }
+    let env = envelope(ctx.vessel(), ctx.speed_mps())?;
+    prove(&env, ctx.scenario(), ctx.world())
+}
+
+fn prove(
+    env: &ReachEnvelope,
+    scenario: &Scenario,
+    world: &cgtc_world::World,
+) -> Option<Unavoidable> {
+    let mut circles: Vec<KeepOutCircle<'_>> = Vec::new();
+    for (j, (ship, target)) in scenario.ships.iter().zip(world.ships()).enumerate() {
+        circles.push(KeepOutCircle {
+            name: format!("the domain of ships[{j}] ({})", ship.name),
+            radius_m: world.domain_sum_m(j),
+            center_at: Box::new(move |t| target.position_at(t)),
+        });
+    }
+    for (i, (obstacle, disc)) in scenario.obstacles.iter().zip(world.discs()).enumerate() {
+        let center = disc.center;
+        circles.push(KeepOutCircle {
+            name: format!("obstacles[{i}] ({}) grown by the clearance", obstacle.name),
+            radius_m: disc.radius_m + world.clearance_m(),
+            center_at: Box::new(move |_| center),
+        });
+    }
+    let own = &scenario.own_ship;
+    first_unavoidable(
+        env,
+        &Point2::new(own.x_east_m, own.y_north_m),
+        own.heading_deg,
+        ENVELOPE_HORIZON_S,
+        &circles,
+    )
+}
