@@ -204,6 +204,7 @@ pub(crate) fn pilot_of(
         domain_m: sh.domain_radius_m,
         floors: Vec::new(),
         arrived: false,
+        keepouts: Default::default(),
     }))
 }
 

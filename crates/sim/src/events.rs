@@ -51,8 +51,9 @@ pub enum Event {
         /// Planning time (µs).
         plan_us: u128,
     },
-    /// A replan found no plan and the plan in force is not safe on the prediction: the rudder
-    /// hard over to starboard until a plan is found.
+    /// A replan found no plan and the plan in force is not safe on the prediction: the
+    /// emergency manoeuvre (`crate::evasive`, chosen again every period) until a plan is
+    /// found; the reason names the manoeuvre chosen first.
     Emergency {
         /// When (s).
         t_s: f64,

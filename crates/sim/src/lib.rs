@@ -11,7 +11,9 @@
 //! ended short of the destination. A new plan (the search planner, audited as every plan is)
 //! starts where the cell being sailed ends, a steady straight-running state, and takes over
 //! from there; when none is found the plan in force is kept while it stays safe on the
-//! prediction, else the rudder goes hard over to starboard (the emergency manoeuvre, logged)
+//! prediction, else an emergency manoeuvre is sailed — of a few rudder programmes sailed ahead
+//! on the ship's model, the one keeping the largest least margin to the predicted ships, the
+//! obstacles and the polygons (`evasive`; logged)
 //! until a plan is found. Nothing panics; every such turn is an [`Event`].
 //!
 //! A replan with unchanged inputs would make the same plan (the planners are deterministic),
@@ -33,6 +35,7 @@
 
 pub mod agents;
 pub mod chart;
+mod evasive;
 pub mod events;
 mod in_force;
 pub mod nav;

@@ -65,6 +65,8 @@ pub(crate) struct Pilot {
     pub(crate) limit_deg: f64,
     /// Arrived (and, for a planning ship, out of the scene).
     pub(crate) arrived: bool,
+    /// The template's obstacles and polygons for the emergency manoeuvre (read on first use).
+    pub(crate) keepouts: std::cell::OnceCell<crate::evasive::KeepOuts>,
 }
 
 /// What one look for a reason to replan did.
@@ -227,7 +229,7 @@ impl Pilot {
     /// Looks for a reason to plan again at `t` on the observations `obs`, and plans if there is
     /// one: the new plan starts where the cell being sailed ends, or now in steady straight
     /// running; when none is found the plan in force is kept while it stays safe, else the
-    /// rudder goes hard over to starboard. `record`: hand back the scenario planned.
+    /// emergency manoeuvre of [`crate::evasive`]. `record`: hand back the scenario planned.
     #[allow(clippy::too_many_arguments)]
     pub(crate) fn look(
         &mut self,
@@ -408,10 +410,39 @@ impl Pilot {
                         plan_us: us,
                     });
                 } else {
+                    // The emergency manoeuvre, chosen again at every look while it lasts
+                    // (`crate::evasive`): the ship as it knows itself (its fix, its own
+                    // motion), the ships as it sees them, the keep-outs, the water's set.
+                    let k = self.model()?;
+                    let model = match k {
+                        None => &self.sim,
+                        Some(k) => &self.governed[k].1,
+                    };
+                    let mut from = self.state;
+                    from.x_east_m = here.x;
+                    from.y_north_m = here.y;
+                    let keepouts = self
+                        .keepouts
+                        .get_or_init(|| crate::evasive::KeepOuts::of(&self.template));
+                    let e = crate::evasive::choose(
+                        model,
+                        &from,
+                        t,
+                        obs,
+                        &self.sums,
+                        keepouts,
+                        Vector2::new(pe, pn),
+                        self.limit_deg,
+                    );
                     if !self.emergency {
                         look.event = Some(Event::Emergency {
                             t_s: t,
-                            reason,
+                            reason: format!(
+                                "{reason}; the emergency manoeuvre: rudder {:+.1}° {}, its least margin on the prediction {:.0} m",
+                                e.rudder_deg,
+                                e.hold_s.map_or("held".to_string(), |h| format!("for {h:.0} s")),
+                                e.margin_m
+                            ),
                             plan_us: us,
                         });
                     }
@@ -420,8 +451,14 @@ impl Pilot {
                     f.orders.commands.retain(|c| c.t_s < t);
                     f.orders.commands.push(RudderCommand {
                         t_s: t,
-                        rudder_deg: self.limit_deg,
+                        rudder_deg: e.rudder_deg,
                     });
+                    if let Some(h) = e.hold_s.filter(|&h| h > 0.0) {
+                        f.orders.commands.push(RudderCommand {
+                            t_s: t + h,
+                            rudder_deg: 0.0,
+                        });
+                    }
                     f.cell_ends = vec![t];
                     f.track.retain(|p| p.t_s <= t);
                 }

@@ -338,6 +338,7 @@ fn simulate_inner(
         limit_deg: vessel.steering.limit_deg,
         floors: Vec::new(),
         arrived: false,
+        keepouts: Default::default(),
     };
 
     let mut traffic = Traffic::new(&scenario.ships, &settings, domain_m);

@@ -50,10 +50,12 @@ pub fn with_surprises(scenario: &Scenario, own_speed_mps: f64, seed: u64) -> Sce
 }
 
 /// Whether a run's domain entries could have been avoided by any manoeuvre after the ship's
-/// alteration: for each ship in [`Run::domain_violations`] that altered (a
-/// [`Behaviour::Course`] change before its closest approach), the outer bound of every track
+/// alteration: for each ship in [`Run::domain_violations`] that altered before its closest
+/// approach (a [`Behaviour::Course`] change; for any other ship its executed course leaving
+/// its start course by more than 1°), the outer bound of every track
 /// the own ship could sail from where it was at the alteration (`cgtc_world::bounds::reach`,
-/// the envelope for any state: at full rate of turn at once, at any speed down to 0) against
+/// the envelope from a state mid-manoeuvre: the full rate of turn at once, the speed falling
+/// from the one it had no faster than the model's fastest loss of speed) against
 /// every ship's domain sum about its executed track (hindsight: the alteration known exactly)
 /// and every obstacle grown by the clearance. `(ship, the alteration's time, the proof)`; a
 /// `None` proof is "not shown", not "avoidable".
@@ -70,7 +72,6 @@ pub fn unavoidable_entries(
     let Ok(steady) = ReachEnvelope::from_steady_start(&vessel, run.own_speed_mps) else {
         return Vec::new();
     };
-    let env = ReachEnvelope::from_any_state(&steady);
     let mut out = Vec::new();
     for &j in &run.domain_violations {
         let closest_t = run
@@ -78,11 +79,23 @@ pub fn unavoidable_entries(
             .get(j)
             .copied()
             .unwrap_or(f64::INFINITY);
-        let Some(Behaviour::Course { changes }) = scenario.ships.get(j).map(|s| &s.behaviour)
-        else {
-            continue;
+        // The alteration: a scripted one's last change before the closest approach; any other
+        // ship's first departure from its start course by more than 1° on its executed track
+        // (a rule-following ship giving way, a planning ship's turn).
+        let t_alt = match scenario.ships.get(j).map(|s| &s.behaviour) {
+            Some(Behaviour::Course { changes }) => {
+                changes.iter().map(|c| c.t_s).rfind(|&t| t < closest_t)
+            }
+            Some(_) => run.ships.get(j).and_then(|tr| {
+                let h0 = tr.first()?.heading_deg;
+                tr.iter()
+                    .take_while(|p| p.t_s < closest_t)
+                    .find(|p| cgtc_mmg::frame::wrap_180_deg(p.heading_deg - h0).abs() > 1.0)
+                    .map(|p| p.t_s)
+            }),
+            None => None,
         };
-        let Some(t_alt) = changes.iter().map(|c| c.t_s).rfind(|&t| t < closest_t) else {
+        let Some(t_alt) = t_alt else {
             continue;
         };
         let k = run.own.partition_point(|p| p.t_s < t_alt);
@@ -94,6 +107,18 @@ pub fn unavoidable_entries(
         let course_deg = (b.x_east_m - a.x_east_m)
             .atan2(b.y_north_m - a.y_north_m)
             .to_degrees();
+        // The course and speed over ground from the chord of one loop step (at most 1 s): the
+        // chord's direction is the course at some instant of the step, so at most the largest
+        // course rate (2.83°/s for the paper's USV, the envelope's) times the step off the
+        // course at its start: the course change widened by that; the speed taken 0.1 m/s low
+        // (a step changes it by less).
+        let chord_mps =
+            (b.x_east_m - a.x_east_m).hypot(b.y_north_m - a.y_north_m) / (b.t_s - a.t_s).max(1e-9);
+        let mut env = ReachEnvelope::from_state(&steady, (chord_mps - 0.1).max(0.0));
+        let chord_off_rad = steady.max_course_rate_radps * (b.t_s - a.t_s);
+        for c in &mut env.course_change_rad {
+            *c = (*c + chord_off_rad).min(std::f64::consts::PI);
+        }
         let start = Point2::new(a.x_east_m, a.y_north_m);
         let t0 = a.t_s;
         let mut circles: Vec<KeepOutCircle<'_>> = Vec::new();

@@ -180,6 +180,26 @@ impl ReachEnvelope {
         }
     }
 
+    /// The envelope for a ship mid-manoeuvre sailing at `speed_mps` over ground: the course
+    /// may change at the full rate from the start; the speed falls no faster than from steady
+    /// running it falls once down to `speed_mps` (the steady start's lowest-speed table taken
+    /// from the second at which it reaches `speed_mps`). The assumption: no state at a given
+    /// speed loses speed faster than the fastest-losing rudder programme from steady running
+    /// does when it passes that speed, whose rudder is hard over and propeller stopped by
+    /// then, within the 0.85 margin; the tests sail random programmes from mid-turn states.
+    pub fn from_state(steady: &ReachEnvelope, speed_mps: f64) -> ReachEnvelope {
+        let n = steady.course_change_rad.len();
+        let k0 = steady
+            .min_speed_mps
+            .iter()
+            .position(|&v| v <= speed_mps)
+            .unwrap_or(n);
+        ReachEnvelope {
+            min_speed_mps: (0..n).map(|k| steady.low_by(k0 + k)).collect(),
+            ..Self::from_any_state(steady)
+        }
+    }
+
     /// The course change allowed by `k` whole seconds (π past the horizon).
     fn change_by(&self, k: usize) -> f64 {
         self.course_change_rad.get(k).copied().unwrap_or(PI)
@@ -684,6 +704,78 @@ mod tests {
             outside_a && outside_b,
             "each circle alone leaves part of the bound out"
         );
+    }
+
+    /// The mid-manoeuvre envelope against the MMG model: random rudder programmes sailed for a
+    /// random time first (so the start is mid-turn, at a lower speed, with yaw rate and
+    /// drift), then on; every later position at each whole second inside the bound made from
+    /// that state's position, course over ground and speed ([`ReachEnvelope::from_state`]).
+    #[test]
+    fn tracks_from_mid_manoeuvre_states_stay_inside_the_bound_from_there() {
+        let (v, env) = usv();
+        let ship = Ship::new(v.clone()).expect("ship");
+        let u0 = v.service_speed_mps;
+        let limit = v.steering.limit_deg.to_radians();
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut rnd = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let horizon = 240usize;
+        for run in 0..24 {
+            let mode = if run % 3 == 2 {
+                PropellerMode::Constant { rps: 0.0 }
+            } else {
+                PropellerMode::Governor(ship.speed_governor(u0).expect("governor"))
+            };
+            let sim = Simulator::new(ship.clone(), 0.25, mode).expect("sim");
+            let split = (20.0 + 200.0 * rnd()).round();
+            let mut switches = vec![(0.0, (2.0 * rnd() - 1.0) * limit)];
+            let mut t = 0.0;
+            while t < split + horizon as f64 {
+                t += 5.0 + 50.0 * rnd();
+                let angle = if rnd() < 0.5 {
+                    limit
+                } else {
+                    (2.0 * rnd() - 1.0) * limit
+                };
+                switches.push((t, if rnd() < 0.5 { angle } else { -angle }));
+            }
+            let start = ShipState::straight(0.0, 0.0, 0.0, u0);
+            let track = sim
+                .run(
+                    start,
+                    |s| {
+                        let i = switches.partition_point(|(ts, _)| *ts <= s.t_s);
+                        Helm::Hold(switches[i.max(1) - 1].1)
+                    },
+                    |_| false,
+                    split + horizon as f64,
+                )
+                .expect("run");
+            let i0 = track.partition_point(|s| s.t_s < split - 1e-9);
+            let s0 = track[i0];
+            let vel = cgtc_mmg::frame::body_to_world_velocity(s0.u_mps, s0.v_mps, s0.heading_rad);
+            let from = ReachEnvelope::from_state(&env, vel.norm());
+            let course_deg = vel.x.atan2(vel.y).to_degrees();
+            let bound = ReachBound::new(&from, course_deg, horizon);
+            for s in &track[i0..] {
+                let dt = s.t_s - s0.t_s;
+                let k = dt.round() as usize;
+                if (dt - k as f64).abs() > 1e-6 || k == 0 || k > horizon {
+                    continue;
+                }
+                let p = Vector2::new(s.x_east_m - s0.x_east_m, s.y_north_m - s0.y_north_m);
+                assert!(
+                    inside(&bound.polygons[k - 1], &p),
+                    "run {run}: {k} s after {split} s, ({:.1}, {:.1}) outside",
+                    p.x,
+                    p.y
+                );
+            }
+        }
     }
 
     /// The envelope's basic shape: the course change never falls and reaches 90° within the
