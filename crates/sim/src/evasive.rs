@@ -225,6 +225,18 @@ mod tests {
         }
     }
 
+    /// The choice at t = 0 in still water.
+    fn pick(
+        sim: &Simulator,
+        s: &ShipState,
+        ships: &[Observation],
+        sums: &[f64],
+        keepouts: &KeepOuts,
+        limit: f64,
+    ) -> Evasion {
+        choose(sim, s, 0.0, ships, sums, keepouts, Vector2::zeros(), limit)
+    }
+
     fn empty() -> KeepOuts {
         KeepOuts {
             discs: Vec::new(),
@@ -238,7 +250,7 @@ mod tests {
     #[test]
     fn with_nothing_near_the_course_is_kept() {
         let (sim, s, limit) = usv();
-        let e = choose(&sim, &s, 0.0, &[], &[], &empty(), Vector2::zeros(), limit);
+        let e = pick(&sim, &s, &[], &[], &empty(), limit);
         assert_eq!((e.rudder_deg, e.hold_s), (0.0, Some(0.0)));
     }
 
@@ -251,16 +263,7 @@ mod tests {
     fn a_ship_coming_down_the_course_is_turned_away_from_not_circled_in_front_of() {
         let (sim, s, limit) = usv();
         let ships = [seen(0.0, 1600.0, 180.0, 6.0)];
-        let e = choose(
-            &sim,
-            &s,
-            0.0,
-            &ships,
-            &[1500.0],
-            &empty(),
-            Vector2::zeros(),
-            limit,
-        );
+        let e = pick(&sim, &s, &ships, &[1500.0], &empty(), limit);
         assert!(e.hold_s.is_some() && e.rudder_deg != 0.0, "{e:?}");
         // The two it was chosen over, scored the same way by hand-made runs.
         let score = |rudder_deg: f64, hold: f64| {
@@ -317,32 +320,14 @@ mod tests {
         };
         for ahead_m in [3200.0, 1600.0] {
             let ships = [seen(0.0, ahead_m, 180.0, 6.0)];
-            let free = choose(
-                &sim,
-                &s,
-                0.0,
-                &ships,
-                &[1500.0],
-                &empty(),
-                Vector2::zeros(),
-                limit,
-            );
+            let free = pick(&sim, &s, &ships, &[1500.0], &empty(), limit);
             let at = sail(&free)[89];
             let rock = KeepOuts {
                 discs: vec![(at, 200.0)],
                 land: None,
                 clearance_m: 50.0,
             };
-            let e = choose(
-                &sim,
-                &s,
-                0.0,
-                &ships,
-                &[1500.0],
-                &rock,
-                Vector2::zeros(),
-                limit,
-            );
+            let e = pick(&sim, &s, &ships, &[1500.0], &rock, limit);
             assert_ne!((e.rudder_deg, e.hold_s), (free.rudder_deg, free.hold_s));
             let least = sail(&e)
                 .iter()

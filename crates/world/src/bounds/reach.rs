@@ -518,20 +518,9 @@ mod tests {
         let horizon = 300usize;
         let bound = ReachBound::new(&env, 30.0, horizon);
         let limit = v.steering.limit_deg.to_radians();
-        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
-        let mut rnd = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rnd = xorshift(0x9e37_79b9_7f4a_7c15);
         for run in 0..24 {
-            let mode = if run % 3 == 2 {
-                PropellerMode::Constant { rps: 0.0 }
-            } else {
-                PropellerMode::Governor(ship.speed_governor(u0).expect("governor"))
-            };
-            let sim = Simulator::new(ship.clone(), 0.25, mode).expect("sim");
+            let sim = programme_sim(&ship, u0, run);
             let mut switches = Vec::new();
             let mut t = 0.0;
             while t < horizon as f64 {
@@ -568,6 +557,27 @@ mod tests {
                     p.y
                 );
             }
+        }
+    }
+
+    /// The model a random programme is sailed with: every third run with the propeller
+    /// stopped, the others with the governor at `u0`; RK4 at 0.25 s.
+    fn programme_sim(ship: &Ship, u0: f64, run: usize) -> Simulator {
+        let mode = if run % 3 == 2 {
+            PropellerMode::Constant { rps: 0.0 }
+        } else {
+            PropellerMode::Governor(ship.speed_governor(u0).expect("governor"))
+        };
+        Simulator::new(ship.clone(), 0.25, mode).expect("sim")
+    }
+
+    /// A seeded xorshift64 stream of uniform numbers in [0, 1).
+    fn xorshift(mut seed: u64) -> impl FnMut() -> f64 {
+        move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
         }
     }
 
@@ -716,21 +726,10 @@ mod tests {
         let ship = Ship::new(v.clone()).expect("ship");
         let u0 = v.service_speed_mps;
         let limit = v.steering.limit_deg.to_radians();
-        let mut seed = 0x2545_f491_4f6c_dd1du64;
-        let mut rnd = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rnd = xorshift(0x2545_f491_4f6c_dd1d);
         let horizon = 240usize;
         for run in 0..24 {
-            let mode = if run % 3 == 2 {
-                PropellerMode::Constant { rps: 0.0 }
-            } else {
-                PropellerMode::Governor(ship.speed_governor(u0).expect("governor"))
-            };
-            let sim = Simulator::new(ship.clone(), 0.25, mode).expect("sim");
+            let sim = programme_sim(&ship, u0, run);
             let split = (20.0 + 200.0 * rnd()).round();
             let mut switches = vec![(0.0, (2.0 * rnd() - 1.0) * limit)];
             let mut t = 0.0;
