@@ -39,8 +39,11 @@ fn envelope(vessel: &cgtc_mmg::Vessel, speed_mps: f64) -> Option<Arc<ReachEnvelo
 /// ship's domain sum or some grown obstacle; `None` where not shown. The own ship starts in
 /// steady straight running at the library's speed (every plan does); a start at a slower
 /// engine order is not tried (the ship may speed up, which the envelope does not hold).
+///
+/// Not tried in a current: the envelope bounds the track through the water, and the ships and
+/// obstacles would have to be carried into the water's frame.
 pub(crate) fn unavoidable(ctx: &PlanContext) -> Option<Unavoidable> {
-    if ctx.start_order() != 0 {
+    if ctx.start_order() != 0 || !ctx.scenario().settings.current.is_still() {
         return None;
     }
     let env = envelope(ctx.vessel(), ctx.speed_mps())?;
@@ -69,11 +72,11 @@ fn prove(
         });
     }
     let own = &scenario.own_ship;
-    first_unavoidable(
-        env,
-        &Point2::new(own.x_east_m, own.y_north_m),
-        own.heading_deg,
-        ENVELOPE_HORIZON_S,
-        &circles,
-    )
+    let start = Point2::new(own.x_east_m, own.y_north_m);
+    // A plan ends on arrival: only the seconds before any track can be within the arrival
+    // tolerance count (after that a track may have arrived, and nothing it meets later counts).
+    let d = &scenario.destination;
+    let to_go_m = (Point2::new(d.x_east_m, d.y_north_m) - start).norm() - d.arrival_tolerance_m;
+    let horizon = ((to_go_m / env.max_speed_mps).floor().max(0.0) as usize).min(ENVELOPE_HORIZON_S);
+    first_unavoidable(env, &start, own.heading_deg, horizon, &circles)
 }

@@ -50,15 +50,17 @@ pub fn with_surprises(scenario: &Scenario, own_speed_mps: f64, seed: u64) -> Sce
 }
 
 /// Whether a run's domain entries could have been avoided by any manoeuvre after the ship's
-/// alteration: for each ship in [`Run::domain_violations`] that altered before its closest
-/// approach (a [`Behaviour::Course`] change; for any other ship its executed course leaving
-/// its start course by more than 1°), the outer bound of every track
+/// alteration: for each ship in [`Run::domain_violations`] with a scripted alteration
+/// ([`Behaviour::Course`]) before its closest approach, the outer bound of every track
 /// the own ship could sail from where it was at the alteration (`cgtc_world::bounds::reach`,
 /// the envelope from a state mid-manoeuvre: the full rate of turn at once, the speed falling
-/// from the one it had no faster than the model's fastest loss of speed) against
-/// every ship's domain sum about its executed track (hindsight: the alteration known exactly)
-/// and every obstacle grown by the clearance. `(ship, the alteration's time, the proof)`; a
-/// `None` proof is "not shown", not "avoidable".
+/// from the one it had no faster than the model's fastest loss of speed) against the domain
+/// sum of every ship that does not steer by the own ship (straight or scripted) about its
+/// executed track (hindsight: the alteration known exactly) and every obstacle grown by the
+/// clearance, over the seconds before any track could have arrived. `(ship, the alteration's
+/// time, the proof)`, the proof kept only where it names this ship's domain alone; a `None`
+/// proof is "not shown", not "avoidable". Nothing is tried in a current (the envelope bounds
+/// the track through the water).
 pub fn unavoidable_entries(
     run: &crate::Run,
     scenario: &Scenario,
@@ -69,6 +71,10 @@ pub fn unavoidable_entries(
     let Ok(vessel) = cgtc_mmg::Vessel::load(&scenario.own_ship.vessel) else {
         return Vec::new();
     };
+    // The envelope bounds the track through the water: in a current nothing is tried.
+    if run.current_mps != [0.0, 0.0] {
+        return Vec::new();
+    }
     let Ok(steady) = ReachEnvelope::from_steady_start(&vessel, run.own_speed_mps) else {
         return Vec::new();
     };
@@ -79,26 +85,20 @@ pub fn unavoidable_entries(
             .get(j)
             .copied()
             .unwrap_or(f64::INFINITY);
-        // The alteration: a scripted one's last change before the closest approach; any other
-        // ship's first departure from its start course by more than 1° on its executed track
-        // (a rule-following ship giving way, a planning ship's turn).
+        // The alteration: a scripted one's last change before the closest approach. Ships
+        // that steer by the own ship (rule-following, planning) are not tried: had the own ship
+        // done otherwise, their tracks would differ, so their executed tracks prove nothing.
         let t_alt = match scenario.ships.get(j).map(|s| &s.behaviour) {
             Some(Behaviour::Course { changes }) => {
                 changes.iter().map(|c| c.t_s).rfind(|&t| t < closest_t)
             }
-            Some(_) => run.ships.get(j).and_then(|tr| {
-                let h0 = tr.first()?.heading_deg;
-                tr.iter()
-                    .take_while(|p| p.t_s < closest_t)
-                    .find(|p| cgtc_mmg::frame::wrap_180_deg(p.heading_deg - h0).abs() > 1.0)
-                    .map(|p| p.t_s)
-            }),
-            None => None,
+            _ => None,
         };
         let Some(t_alt) = t_alt else {
             continue;
         };
-        let k = run.own.partition_point(|p| p.t_s < t_alt);
+        // The own ship's last sample before the alteration.
+        let k = run.own.partition_point(|p| p.t_s < t_alt).saturating_sub(1);
         if k + 1 >= run.own.len() {
             out.push((j, t_alt, None));
             continue;
@@ -110,7 +110,7 @@ pub fn unavoidable_entries(
         // The course and speed over ground from the chord of one loop step (at most 1 s): the
         // chord's direction is the course at some instant of the step, so at most the largest
         // course rate (2.83°/s for the paper's USV, the envelope's) times the step off the
-        // course at its start: the course change widened by that; the speed taken 0.1 m/s low
+        // course at its start: the course change widened by that; the speed taken as the chord's
         // (a step changes it by less).
         let chord_mps =
             (b.x_east_m - a.x_east_m).hypot(b.y_north_m - a.y_north_m) / (b.t_s - a.t_s).max(1e-9);
@@ -122,8 +122,18 @@ pub fn unavoidable_entries(
         let start = Point2::new(a.x_east_m, a.y_north_m);
         let t0 = a.t_s;
         let mut circles: Vec<KeepOutCircle<'_>> = Vec::new();
+        // The ship each circle is (`None`: an obstacle).
+        let mut ship_of: Vec<Option<usize>> = Vec::new();
         for (i, track) in run.ships.iter().enumerate() {
+            let scripted = matches!(
+                scenario.ships.get(i).map(|s| &s.behaviour),
+                Some(Behaviour::Straight | Behaviour::Course { .. })
+            );
+            if !scripted {
+                continue;
+            }
             let name = run.ship_names.get(i).cloned().unwrap_or_default();
+            ship_of.push(Some(i));
             circles.push(KeepOutCircle {
                 name: format!("the domain of ships[{i}] ({name})"),
                 radius_m: run.domain_sum_per_ship_m.get(i).copied().unwrap_or(0.0),
@@ -132,18 +142,23 @@ pub fn unavoidable_entries(
         }
         for (i, o) in scenario.obstacles.iter().enumerate() {
             let c = Point2::new(o.x_east_m, o.y_north_m);
+            ship_of.push(None);
             circles.push(KeepOutCircle {
                 name: format!("obstacles[{i}] ({}) grown by the clearance", o.name),
                 radius_m: o.radius_m + run.clearance_m,
                 center_at: Box::new(move |_| c),
             });
         }
-        let horizon = ((run.end_t_s - t0).max(0.0) as usize).min(ENVELOPE_HORIZON_S);
-        out.push((
-            j,
-            t_alt,
-            first_unavoidable(&env, &start, course_deg, horizon, &circles),
-        ));
+        // Only the seconds before any track could have arrived, and before the run ended.
+        let d = &scenario.destination;
+        let to_go_m = (Point2::new(d.x_east_m, d.y_north_m) - start).norm() - d.arrival_tolerance_m;
+        let horizon = ((to_go_m / env.max_speed_mps).floor().max(0.0) as usize)
+            .min((run.end_t_s - t0).max(0.0) as usize)
+            .min(ENVELOPE_HORIZON_S);
+        // Shown for this entry only where the proof names this ship's domain alone.
+        let proof = first_unavoidable(&env, &start, course_deg, horizon, &circles)
+            .filter(|p| p.circles.len() == 1 && ship_of.get(p.circles[0]) == Some(&Some(j)));
+        out.push((j, t_alt, proof));
     }
     out
 }

@@ -71,6 +71,8 @@ pub struct ReachEnvelope {
     pub course_change_rad: Vec<f64>,
     /// `min_speed_mps[k]`: the smallest speed over ground by `k` s (m/s, never rising).
     pub min_speed_mps: Vec<f64>,
+    /// The largest rate of change of the speed over ground, either way (m/s², ×1.2).
+    pub max_speed_change_mps2: f64,
 }
 
 /// One rudder programme of the envelope: the angle at time t for a full-rudder limit.
@@ -116,6 +118,7 @@ impl ReachEnvelope {
         let mut low = vec![speed_mps; n];
         let mut high = speed_mps;
         let mut rate = 0.0f64;
+        let mut dspeed = 0.0f64;
         for sim in [&governed, &stopped] {
             for k in 0..PROGRAMMES {
                 let start = ShipState::straight(0.0, 0.0, 0.0, speed_mps);
@@ -127,6 +130,7 @@ impl ReachEnvelope {
                 )?;
                 let mut course = 0.0f64;
                 let mut last: Option<(f64, f64)> = None;
+                let mut last_speed: Option<f64> = None;
                 for s in &track {
                     let v =
                         cgtc_mmg::frame::body_to_world_velocity(s.u_mps, s.v_mps, s.heading_rad);
@@ -139,7 +143,13 @@ impl ReachEnvelope {
                             rate = rate.max(d.abs() / (s.t_s - t0));
                         }
                     }
+                    if let (Some((t0, _)), Some(v0)) = (last, last_speed) {
+                        if s.t_s > t0 {
+                            dspeed = dspeed.max((speed - v0).abs() / (s.t_s - t0));
+                        }
+                    }
                     last = Some((s.t_s, chi));
+                    last_speed = Some(speed);
                     // Whole second at or after this sample: the tables hold "by k s".
                     let k_s = (s.t_s.ceil() as usize).min(n - 1);
                     change[k_s] = change[k_s].max(course.abs());
@@ -162,6 +172,7 @@ impl ReachEnvelope {
             max_course_rate_radps: rate * m_rate,
             course_change_rad: change,
             min_speed_mps: low,
+            max_speed_change_mps2: dspeed * m_rate,
         })
     }
 
@@ -177,6 +188,7 @@ impl ReachEnvelope {
                 .map(|k| (steady.max_course_rate_radps * k as f64).min(PI))
                 .collect(),
             min_speed_mps: vec![0.0; n],
+            max_speed_change_mps2: steady.max_speed_change_mps2,
         }
     }
 
