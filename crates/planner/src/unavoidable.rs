@@ -5,35 +5,11 @@
 //! the plan's reason says so ([`crate::FailureReason::Unavoidable`]). Not shown is not
 //! "avoidable": the bound tests one circle at a time (the module `cgtc_world::bounds::reach`).
 
-use std::sync::{Arc, Mutex, OnceLock};
-
-use cgtc_world::bounds::reach::{
-    first_unavoidable, KeepOutCircle, ReachEnvelope, Unavoidable, ENVELOPE_HORIZON_S,
-};
+use cgtc_world::bounds::reach::{first_unavoidable, KeepOutCircle, ReachEnvelope, Unavoidable};
 use cgtc_world::Scenario;
 use nalgebra::Point2;
 
 use crate::context::PlanContext;
-
-/// Envelopes measured so far, by vessel and start speed (measuring one sails the MMG model
-/// for about 0.2 s; a batch or a closed loop asks for the same one again and again).
-fn envelope(vessel: &cgtc_mmg::Vessel, speed_mps: f64) -> Option<Arc<ReachEnvelope>> {
-    type Cache = Mutex<Vec<(String, u64, Arc<ReachEnvelope>)>>;
-    static CACHE: OnceLock<Cache> = OnceLock::new();
-    let key = format!("{vessel:?}");
-    let bits = speed_mps.to_bits();
-    let cache = CACHE.get_or_init(|| Mutex::new(Vec::new()));
-    if let Ok(held) = cache.lock() {
-        if let Some((_, _, e)) = held.iter().find(|(k, b, _)| *k == key && *b == bits) {
-            return Some(e.clone());
-        }
-    }
-    let env = Arc::new(ReachEnvelope::from_steady_start(vessel, speed_mps).ok()?);
-    if let Ok(mut held) = cache.lock() {
-        held.push((key, bits, env.clone()));
-    }
-    Some(env)
-}
 
 /// The proof, for the context's scenario, that no track of the own ship keeps out of some
 /// ship's domain sum or some grown obstacle; `None` where not shown. The own ship starts in
@@ -46,7 +22,7 @@ pub(crate) fn unavoidable(ctx: &PlanContext) -> Option<Unavoidable> {
     if ctx.start_order() != 0 || !ctx.scenario().settings.current.is_still() {
         return None;
     }
-    let env = envelope(ctx.vessel(), ctx.speed_mps())?;
+    let env = ReachEnvelope::shared(ctx.vessel(), ctx.speed_mps()).ok()?;
     prove(&env, ctx.scenario(), ctx.world())
 }
 
@@ -73,10 +49,11 @@ fn prove(
     }
     let own = &scenario.own_ship;
     let start = Point2::new(own.x_east_m, own.y_north_m);
-    // A plan ends on arrival: only the seconds before any track can be within the arrival
-    // tolerance count (after that a track may have arrived, and nothing it meets later counts).
     let d = &scenario.destination;
-    let to_go_m = (Point2::new(d.x_east_m, d.y_north_m) - start).norm() - d.arrival_tolerance_m;
-    let horizon = ((to_go_m / env.max_speed_mps).floor().max(0.0) as usize).min(ENVELOPE_HORIZON_S);
+    let horizon = env.seconds_before_arrival(
+        &start,
+        &Point2::new(d.x_east_m, d.y_north_m),
+        d.arrival_tolerance_m,
+    );
     first_unavoidable(env, &start, own.heading_deg, horizon, &circles)
 }

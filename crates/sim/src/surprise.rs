@@ -65,17 +65,15 @@ pub fn unavoidable_entries(
     run: &crate::Run,
     scenario: &Scenario,
 ) -> Vec<(usize, f64, Option<cgtc_world::bounds::reach::Unavoidable>)> {
-    use cgtc_world::bounds::reach::{
-        first_unavoidable, KeepOutCircle, ReachEnvelope, ENVELOPE_HORIZON_S,
-    };
+    use cgtc_world::bounds::reach::{first_unavoidable, KeepOutCircle, ReachEnvelope};
+    // The envelope bounds the track through the water: in a current nothing is tried.
+    if run.domain_violations.is_empty() || run.current_mps != [0.0, 0.0] {
+        return Vec::new();
+    }
     let Ok(vessel) = cgtc_mmg::Vessel::load(&scenario.own_ship.vessel) else {
         return Vec::new();
     };
-    // The envelope bounds the track through the water: in a current nothing is tried.
-    if run.current_mps != [0.0, 0.0] {
-        return Vec::new();
-    }
-    let Ok(steady) = ReachEnvelope::from_steady_start(&vessel, run.own_speed_mps) else {
+    let Ok(steady) = ReachEnvelope::shared(&vessel, run.own_speed_mps) else {
         return Vec::new();
     };
     let mut out = Vec::new();
@@ -109,13 +107,14 @@ pub fn unavoidable_entries(
             .to_degrees();
         // The course and speed over ground from the chord of one loop step (at most 1 s): the
         // chord's direction is the course at some instant of the step, so at most the largest
-        // course rate (2.83°/s for the paper's USV, the envelope's) times the step off the
-        // course at its start: the course change widened by that; the speed taken as the chord's
-        // (a step changes it by less).
-        let chord_mps =
-            (b.x_east_m - a.x_east_m).hypot(b.y_north_m - a.y_north_m) / (b.t_s - a.t_s).max(1e-9);
-        let mut env = ReachEnvelope::from_state(&steady, (chord_mps - 0.1).max(0.0));
-        let chord_off_rad = steady.max_course_rate_radps * (b.t_s - a.t_s);
+        // course rate times the step off the course at its start — the course change is widened
+        // by that; the chord's speed is the mean over the step, so the speed at its start is at
+        // least that less the envelope's largest change of speed over the step.
+        let step_s = (b.t_s - a.t_s).max(1e-9);
+        let chord_mps = (b.x_east_m - a.x_east_m).hypot(b.y_north_m - a.y_north_m) / step_s;
+        let low_mps = (chord_mps - steady.max_speed_change_mps2 * step_s).max(0.0);
+        let mut env = ReachEnvelope::from_state(&steady, low_mps);
+        let chord_off_rad = steady.max_course_rate_radps * step_s;
         for c in &mut env.course_change_rad {
             *c = (*c + chord_off_rad).min(std::f64::consts::PI);
         }
@@ -151,10 +150,13 @@ pub fn unavoidable_entries(
         }
         // Only the seconds before any track could have arrived, and before the run ended.
         let d = &scenario.destination;
-        let to_go_m = (Point2::new(d.x_east_m, d.y_north_m) - start).norm() - d.arrival_tolerance_m;
-        let horizon = ((to_go_m / env.max_speed_mps).floor().max(0.0) as usize)
-            .min((run.end_t_s - t0).max(0.0) as usize)
-            .min(ENVELOPE_HORIZON_S);
+        let horizon = env
+            .seconds_before_arrival(
+                &start,
+                &Point2::new(d.x_east_m, d.y_north_m),
+                d.arrival_tolerance_m,
+            )
+            .min((run.end_t_s - t0).max(0.0) as usize);
         // Shown for this entry only where the proof names this ship's domain alone.
         let proof = first_unavoidable(&env, &start, course_deg, horizon, &circles)
             .filter(|p| p.circles.len() == 1 && ship_of.get(p.circles[0]) == Some(&Some(j)));

@@ -43,6 +43,7 @@
 //! shown; a `None` means "not shown", never "avoidable".
 
 use std::f64::consts::PI;
+use std::sync::{Arc, Mutex, OnceLock};
 
 use cgtc_mmg::frame::wrap_pi;
 use cgtc_mmg::{Helm, MmgError, PropellerMode, Ship, ShipState, Simulator, Vessel};
@@ -210,6 +211,40 @@ impl ReachEnvelope {
             min_speed_mps: (0..n).map(|k| steady.low_by(k0 + k)).collect(),
             ..Self::from_any_state(steady)
         }
+    }
+
+    /// [`Self::from_steady_start`] measured once per process for each vessel and speed
+    /// (measuring sails the MMG model for about 0.2 s; a batch or a closed loop asks for the same
+    /// envelope again and again).
+    pub fn shared(vessel: &Vessel, speed_mps: f64) -> Result<Arc<ReachEnvelope>, MmgError> {
+        type Cache = Mutex<Vec<(String, u64, Arc<ReachEnvelope>)>>;
+        static CACHE: OnceLock<Cache> = OnceLock::new();
+        let key = format!("{vessel:?}");
+        let bits = speed_mps.to_bits();
+        let cache = CACHE.get_or_init(|| Mutex::new(Vec::new()));
+        if let Ok(held) = cache.lock() {
+            if let Some((_, _, e)) = held.iter().find(|(k, b, _)| *k == key && *b == bits) {
+                return Ok(e.clone());
+            }
+        }
+        let env = Arc::new(Self::from_steady_start(vessel, speed_mps)?);
+        if let Ok(mut held) = cache.lock() {
+            held.push((key, bits, env.clone()));
+        }
+        Ok(env)
+    }
+
+    /// The whole seconds before any track from `start` can be within the arrival tolerance of
+    /// the destination (at most [`ENVELOPE_HORIZON_S`]): a plan ends on arrival, so nothing met
+    /// later counts against it.
+    pub fn seconds_before_arrival(
+        &self,
+        start: &Point2<f64>,
+        destination: &Point2<f64>,
+        arrival_tolerance_m: f64,
+    ) -> usize {
+        let to_go_m = (destination - start).norm() - arrival_tolerance_m;
+        ((to_go_m / self.max_speed_mps).floor().max(0.0) as usize).min(ENVELOPE_HORIZON_S)
     }
 
     /// The course change allowed by `k` whole seconds (π past the horizon).
@@ -787,6 +822,36 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// The seconds before arrival: a destination already within its tolerance gives 0; one
+    /// 300 m + 40.5 s of the largest speed away gives 40 (the whole seconds before the track can
+    /// be in the tolerance); one far away is capped at the envelope's horizon.
+    #[test]
+    fn the_seconds_before_any_track_can_arrive() {
+        let (_, env) = usv();
+        let o = Point2::origin();
+        assert_eq!(
+            env.seconds_before_arrival(&o, &Point2::new(100.0, 0.0), 300.0),
+            0
+        );
+        let d = 300.0 + 40.5 * env.max_speed_mps;
+        assert_eq!(
+            env.seconds_before_arrival(&o, &Point2::new(0.0, d), 300.0),
+            40
+        );
+        assert_eq!(
+            env.seconds_before_arrival(&o, &Point2::new(0.0, 1.0e6), 300.0),
+            ENVELOPE_HORIZON_S
+        );
+        // The cache hands back the envelope measured once.
+        let v = Vessel::bundled("paper-usv").expect("bundled");
+        let shared = ReachEnvelope::shared(&v, v.service_speed_mps).expect("shared");
+        assert_eq!(*shared, env);
+        assert!(std::sync::Arc::ptr_eq(
+            &shared,
+            &ReachEnvelope::shared(&v, v.service_speed_mps).expect("again")
+        ));
     }
 
     /// The envelope's basic shape: the course change never falls and reaches 90° within the
