@@ -25,7 +25,8 @@
 //! every hull the loop sails; where it is unknown the loop estimates it from the own ship's fixes
 //! ([`nav`]). The executed run is drawn ([`run_svg`]) and written as GeoJSON ([`run_geojson`]).
 //!
-//! Not yet here (issue 26): a model of the rule-following ships that the loop anticipates; an MMG
+//! Not yet here (issue 26): a prediction of the rule-following ships' response (the loop sees
+//! their alterations as prediction errors and replans); an MMG
 //! model of the kinematic ships; a current that varies in space or time; a new plan from a
 //! state that is not steady (a new plan always starts at a cell's end or in steady running).
 //!

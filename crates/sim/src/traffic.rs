@@ -7,15 +7,28 @@
 //! A rule-following ship ([`Behaviour::Colregs`]) reads the own ship every step as a seaman
 //! would from its bridge, on the two ships' present velocities: it is the give-way ship where
 //! the own ship bears 5°–112.5° on its starboard bow and beam (a crossing, rule 15), within 6°
-//! of its bow on a reciprocal course within 10° (head-on, rule 14), or where it is faster with
-//! the own ship within 22.5° of its bow on a course within 67.5° of its own (overtaking, rule
-//! 13, read more narrowly than the rule's sector abaft the beam). Given way when the closest approach is below the domain sum and comes
-//! in 0–600 s ([`ACT_TCPA_S`]): 30° ([`ALTERATION_DEG`]) to starboard, held until the own ship
-//! is past and clear (the range opening and at least the domain sum), then back to the course
-//! it had. Otherwise it stands on. The values are the example (30° at 10 minutes). Not an MMG model of the other ship (a
-//! scenario gives another ship a speed and a domain, no hull); what the own ship's planner
-//! must cope with is the alteration itself, unannounced.
-
+//! of its bow on a reciprocal course within 10° (head-on, rule 14), or where it comes up on the
+//! own ship from more than 22.5° abaft its beam, faster, on a course within 67.5° of its own
+//! (overtaking, rule 13, which comes before the others: "notwithstanding"). Where the own ship
+//! comes up on it so, it is overtaken and stands on. Either overtaking is found once the two
+//! close toward a closest approach below the domain sum, and lasts until past and clear,
+//! whatever the bearing does after (rule 13(d)). It gives way when the closest
+//! approach is below the domain sum and comes in 0–600 s ([`ACT_TCPA_S`], the 10
+//! minutes): an alteration of at least 30° ([`ALTERATION_DEG`], readily apparent, rule 8(b)),
+//! and as much more, in steps of 10° up to 90° ([`MAX_ALTERATION_DEG`]), as it takes to pass at
+//! the domain sum and a tenth more ([`CLEAR_RATIO`]; rule 8(d), "at a safe distance", and rule
+//! 16, "keep well clear"), judged from where the turn at `other_turn_rate_dps` ends. Head-on and
+//! crossing it turns to starboard (rules 14, 15); overtaking, away from the ship it overtakes —
+//! to port where that ship bears to starboard of its bow, else to starboard (rule 13 names no
+//! side, and a turn across the bow of the ship overtaken is what rules 8 and 15 keep a ship
+//! from). While it gives way it reads the own ship again every step and turns further, within
+//! the same 90°, where the own ship's motion has brought the closest approach below the sum
+//! again. It holds the new course until the own ship is past and clear (the range opening, at
+//! least the domain sum, and the course it had would pass at the sum and a tenth more), then
+//! resumes that course. Otherwise it stands on.
+//!
+//! Not an MMG model of the other ship (a scenario gives another ship a speed and a domain, no
+//! hull); what the own ship's planner must cope with is the alteration itself, unannounced.
 use cgtc_mmg::frame::{
     bearing_rad, deg_to_rad, heading_unit, rad_to_deg, wrap_180_deg, wrap_360_deg,
 };
@@ -24,8 +37,14 @@ use nalgebra::{Point2, Vector2};
 
 /// A rule-following ship gives way once the closest approach comes within this (s).
 pub const ACT_TCPA_S: f64 = 600.0;
-/// Its alteration to starboard (deg).
+/// Its least alteration (deg): readily apparent (rule 8(b)).
 pub const ALTERATION_DEG: f64 = 30.0;
+/// Its largest alteration from the course it had (deg).
+pub const MAX_ALTERATION_DEG: f64 = 90.0;
+/// The steps in which it makes the alteration larger (deg).
+pub const ALTERATION_STEP_DEG: f64 = 10.0;
+/// The closest approach it alters for: the domain sum times this (rule 16, "well clear").
+pub const CLEAR_RATIO: f64 = 1.1;
 
 /// One other ship's state.
 #[derive(Debug, Clone, PartialEq)]
@@ -65,6 +84,13 @@ struct Moving {
     target_speed_mps: f64,
     /// A rule-following ship giving way: the course it resumes once clear.
     giving_way_from_deg: Option<f64>,
+    /// The side it gives way to: +1 starboard, −1 port.
+    giving_way_side: f64,
+    /// An overtaking with the own ship, found while the own ship or this ship came up from
+    /// abaft the other's beam: [`Overtaking::Overtaken`] (this ship stands on) or
+    /// [`Overtaking::Overtaking`] (it keeps out of the way); it lasts until past and clear
+    /// whatever the bearing does after (rule 13(d)).
+    overtaking: Option<Overtaking>,
     /// The domain sum with the own ship (m).
     sum_m: f64,
 }
@@ -88,6 +114,8 @@ impl Traffic {
                     target_course_deg: wrap_360_deg(s.course_deg),
                     target_speed_mps: s.speed_mps,
                     giving_way_from_deg: None,
+                    giving_way_side: 1.0,
+                    overtaking: None,
                     sum_m: s.domain_radius_m + own_domain_m,
                 })
                 .collect(),
@@ -122,7 +150,7 @@ impl Traffic {
                         m.next += 1;
                     }
                 }
-                Behaviour::Colregs => rule_following(m, own, own_v),
+                Behaviour::Colregs => rule_following(m, own, own_v, self.turn_rate_dps),
                 // Sailed by its own model in the loop.
                 Behaviour::Planner { .. } => continue,
                 _ => {}
@@ -140,38 +168,168 @@ impl Traffic {
     }
 }
 
+/// The closest approach (m) and its time (s from now, never negative) of two ships moving
+/// from `r` (the own ship's position less the other's) with relative velocity `w`.
+fn cpa(r: &Vector2<f64>, w: &Vector2<f64>) -> (f64, f64) {
+    let w2 = w.norm_squared();
+    let t = if w2 > 0.0 {
+        (-r.dot(w) / w2).max(0.0)
+    } else {
+        0.0
+    };
+    ((r + w * t).norm(), t)
+}
+
+/// The closest approach (m) to the own ship (at `own`, moving at `own_v`) if the ship at `m`
+/// turns now onto `course_deg` at `rate_dps` and holds it: the turn sailed as the loop sails
+/// it (the shorter way at the rate, 1 s steps, the mean velocity of each), the closest approach
+/// of the straight lines from where it ends (or the least range during the turn).
+fn approach_after_turn(
+    m: &Moving,
+    course_deg: f64,
+    rate_dps: f64,
+    own: &Point2<f64>,
+    own_v: &Vector2<f64>,
+) -> f64 {
+    let (mut p, mut c) = (m.now.position, m.now.course_deg);
+    let mut q = *own;
+    let mut least = f64::INFINITY;
+    let speed = m.now.speed_mps;
+    let steps = (wrap_180_deg(course_deg - c).abs() / rate_dps.max(1e-9)).ceil() as usize;
+    for _ in 0..steps.min(3600) {
+        let v0 = heading_unit(deg_to_rad(c)) * speed;
+        let turn = wrap_180_deg(course_deg - c);
+        c = wrap_360_deg(c + turn.clamp(-rate_dps, rate_dps));
+        let v1 = heading_unit(deg_to_rad(c)) * speed;
+        p += (v0 + v1) * 0.5;
+        q += own_v;
+        least = least.min((q - p).norm());
+    }
+    let v = heading_unit(deg_to_rad(course_deg)) * speed;
+    least.min(cpa(&(q - p), &(own_v - v)).0)
+}
+
+/// The course a giving-way ship steers: the smallest alteration from `from_deg` to `side`, at
+/// least `least_deg`, in steps of [`ALTERATION_STEP_DEG`] up to [`MAX_ALTERATION_DEG`], that
+/// passes the own ship at the domain sum × [`CLEAR_RATIO`]; the largest where none does.
+fn give_way_course(
+    m: &Moving,
+    from_deg: f64,
+    side: f64,
+    least_deg: f64,
+    rate_dps: f64,
+    own: &Point2<f64>,
+    own_v: &Vector2<f64>,
+) -> f64 {
+    let mut a = least_deg;
+    loop {
+        let course = wrap_360_deg(from_deg + side * a);
+        if a >= MAX_ALTERATION_DEG
+            || approach_after_turn(m, course, rate_dps, own, own_v) >= CLEAR_RATIO * m.sum_m
+        {
+            return course;
+        }
+        a = (a + ALTERATION_STEP_DEG).min(MAX_ALTERATION_DEG);
+    }
+}
+
+/// Who overtakes whom, between a rule-following ship and the own ship.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Overtaking {
+    /// The own ship overtakes this ship.
+    Overtaken,
+    /// This ship overtakes the own ship.
+    Overtaking,
+}
+
+/// Whether the ship at `p` (course `c_deg`, speed `u_mps`) comes up on the ship at `q` (course
+/// `d_deg`, speed `v_mps`) as rule 13 reads it: from more than 22.5° abaft its beam, faster,
+/// on a course within 67.5° of its own.
+fn overtakes(
+    p: &Point2<f64>,
+    c_deg: f64,
+    u_mps: f64,
+    q: &Point2<f64>,
+    d_deg: f64,
+    v_mps: f64,
+) -> bool {
+    let aspect = wrap_180_deg(rad_to_deg(bearing_rad(q, p)) - d_deg);
+    aspect.abs() >= 112.5 && wrap_180_deg(c_deg - d_deg).abs() <= 67.5 && u_mps > v_mps
+}
+
 /// A rule-following ship's decision for this step (the model of [`Behaviour::Colregs`]).
-fn rule_following(m: &mut Moving, own: &Point2<f64>, own_v: &Vector2<f64>) {
+fn rule_following(m: &mut Moving, own: &Point2<f64>, own_v: &Vector2<f64>, rate_dps: f64) {
     let r = own - m.now.position;
     let range = r.norm();
     let w = own_v - m.now.velocity();
     let opening = r.dot(&w) > 0.0;
-    if let Some(course) = m.giving_way_from_deg {
-        if opening && range >= m.sum_m {
-            m.target_course_deg = course;
+    let (dcpa, tcpa) = cpa(&r, &w);
+    let course = m.now.course_deg;
+    let own_course = rad_to_deg(own_v.x.atan2(own_v.y));
+    // An overtaking is found wherever the two are closing toward a closest approach below the
+    // sum, and held until past and clear.
+    if opening && range >= m.sum_m {
+        m.overtaking = None;
+    } else if m.overtaking.is_none() && tcpa > 0.0 && dcpa < m.sum_m {
+        let (p, u) = (m.now.position, m.now.speed_mps);
+        if overtakes(own, own_course, own_v.norm(), &p, course, u) {
+            m.overtaking = Some(Overtaking::Overtaken);
+        } else if overtakes(&p, course, u, own, own_course, own_v.norm()) {
+            m.overtaking = Some(Overtaking::Overtaking);
+        }
+    }
+    if let Some(from) = m.giving_way_from_deg {
+        // Past and clear: the range opening, at least the sum, and the course it had would
+        // not bring it below the sum again.
+        if opening
+            && range >= m.sum_m
+            && approach_after_turn(m, from, rate_dps, own, own_v) >= CLEAR_RATIO * m.sum_m
+        {
+            m.target_course_deg = from;
             m.giving_way_from_deg = None;
+            return;
+        }
+        // The own ship's motion has brought the closest approach (on the course steered, once
+        // the turn onto it is done) below the sum again: further, within the same 90°.
+        let steered = wrap_180_deg(m.target_course_deg - from).abs();
+        let ahead = approach_after_turn(m, m.target_course_deg, rate_dps, own, own_v) < m.sum_m;
+        if !opening && ahead && steered < MAX_ALTERATION_DEG {
+            m.target_course_deg = give_way_course(
+                m,
+                from,
+                m.giving_way_side,
+                steered + ALTERATION_STEP_DEG,
+                rate_dps,
+                own,
+                own_v,
+            );
         }
         return;
     }
-    let tcpa = if w.norm_squared() > 0.0 {
-        -r.dot(&w) / w.norm_squared()
-    } else {
-        f64::INFINITY
-    };
-    let dcpa = (r + w * tcpa.max(0.0)).norm();
     if !(tcpa > 0.0 && tcpa <= ACT_TCPA_S && dcpa < m.sum_m) {
         return;
     }
-    let course = m.now.course_deg;
+    // Overtaken: it stands on.
+    if m.overtaking == Some(Overtaking::Overtaken) {
+        return;
+    }
     let bearing = wrap_180_deg(rad_to_deg(bearing_rad(&m.now.position, own)) - course);
-    let own_course = rad_to_deg(own_v.x.atan2(own_v.y));
     let apart = wrap_180_deg(own_course - course);
-    let crossing = (5.0..=112.5).contains(&bearing);
-    let head_on = bearing.abs() <= 6.0 && (apart.abs() - 180.0).abs() <= 10.0;
-    let overtaking = bearing.abs() <= 22.5 && apart.abs() <= 67.5 && m.now.speed_mps > own_v.norm();
+    // Overtaking (rule 13) comes first: "notwithstanding" the crossing rule.
+    let overtaking = m.overtaking == Some(Overtaking::Overtaking);
+    let crossing = !overtaking && (5.0..=112.5).contains(&bearing);
+    let head_on = !overtaking && bearing.abs() <= 6.0 && (apart.abs() - 180.0).abs() <= 10.0;
     if crossing || head_on || overtaking {
-        m.giving_way_from_deg = Some(m.target_course_deg);
-        m.target_course_deg = wrap_360_deg(course + ALTERATION_DEG);
+        // Overtaking: away from the ship overtaken (to port where it bears to starboard).
+        let side = if overtaking && bearing > 0.0 {
+            -1.0
+        } else {
+            1.0
+        };
+        let from = m.target_course_deg;
+        m.giving_way_from_deg = Some(from);
+        m.giving_way_side = side;
+        m.target_course_deg = give_way_course(m, from, side, ALTERATION_DEG, rate_dps, own, own_v);
     }
 }
 
@@ -273,5 +431,77 @@ mod tests {
         let r = own - t.ship(0).position;
         assert!(r.norm() >= 1500.0 && r.dot(&(own_v - t.ship(0).velocity())) > 0.0);
         assert_eq!(t.ships[0].target_course_deg, 180.0);
+    }
+
+    /// Sails `ship` against the own ship running north at 6 m/s from the origin for `secs`:
+    /// the least range.
+    fn sail(s: MovingShip, secs: usize) -> f64 {
+        let settings = SimulationSettings::default();
+        let mut t = Traffic::new(&[s], &settings, 600.0);
+        let own_v = Vector2::new(0.0, 6.0);
+        let mut least = f64::INFINITY;
+        for k in 0..secs {
+            let own = Point2::new(0.0, 6.0 * k as f64);
+            least = least.min((own - t.ship(0).position).norm());
+            t.advance(k as f64, 1.0, &own, &own_v);
+        }
+        least
+    }
+
+    #[test]
+    fn a_rule_following_crossing_ship_alters_to_starboard_as_far_as_it_takes_to_pass_well_clear() {
+        // Crossing from the own ship's port side: east at 3 m/s from (−1800, 3600), the own ship
+        // north at 6 m/s from the origin; both reach (0, 3600) at 600 s, so the closest approach
+        // (0 m) is 600 s ahead at t = 0 and the other, which has the own ship 26.6° on its
+        // starboard bow, gives way at once. Domains 500 + 600 m: it must pass at 1210 m, which
+        // a slow ship's 30° does not give (the own ship's 6 m/s is most of the relative motion).
+        let mut s = ship(Behaviour::Colregs);
+        (s.x_east_m, s.y_north_m, s.course_deg, s.speed_mps) = (-1800.0, 3600.0, 90.0, 3.0);
+        let least = sail(s.clone(), 3000);
+        assert!(least >= 1.1 * 1100.0, "passed at {least} m");
+        // The alteration it chose, read from its course while giving way.
+        let settings = SimulationSettings::default();
+        let mut first = Traffic::new(&[s.clone()], &settings, 600.0);
+        first.advance(0.0, 1.0, &Point2::origin(), &Vector2::new(0.0, 6.0));
+        let chosen = wrap_180_deg(first.ships[0].target_course_deg - 90.0).round();
+        assert!(chosen > 30.0 && chosen <= 90.0, "{chosen}");
+        assert_eq!(chosen % 10.0, 0.0);
+        // Ten degrees less, scripted at t = 0 and sailed the same way (a second path through
+        // the kinematics), does not pass well clear: the alteration is the smallest that does.
+        {
+            let mut less = s;
+            less.behaviour = Behaviour::Course {
+                changes: vec![CourseChange {
+                    t_s: 0.0,
+                    course_deg: 90.0 + chosen - 10.0,
+                    speed_mps: 6.0,
+                }],
+            };
+            let least_less = sail(less, 3000);
+            assert!(
+                least_less < 1.1 * 1100.0,
+                "{least_less} m at {}°",
+                chosen - 10.0
+            );
+        }
+    }
+
+    #[test]
+    fn a_rule_following_overtaking_ship_turns_away_from_the_ship_it_overtakes() {
+        // Overtaking from the own ship's port quarter: course 5° at 10 m/s, set to meet the own
+        // ship (north at 6 m/s) at (0, 3000) at 500 s: from (−500 sin 5° · 10, 3000 − 500 cos 5°
+        // · 10). The own ship bears 7.4° on its starboard bow (a crossing by the bearing alone,
+        // but overtaking comes first, rule 13): it turns to port, away, and passes clear.
+        let mut s = ship(Behaviour::Colregs);
+        let (sn, cs) = (5.0_f64.to_radians().sin(), 5.0_f64.to_radians().cos());
+        (s.x_east_m, s.y_north_m, s.course_deg, s.speed_mps) =
+            (-5000.0 * sn, 3000.0 - 5000.0 * cs, 5.0, 10.0);
+        let settings = SimulationSettings::default();
+        let mut t = Traffic::new(&[s.clone()], &settings, 600.0);
+        t.advance(0.0, 1.0, &Point2::origin(), &Vector2::new(0.0, 6.0));
+        let turn = wrap_180_deg(t.ships[0].target_course_deg - 5.0);
+        assert!(turn <= -30.0, "turned {turn}° (port is negative)");
+        let least = sail(s, 3000);
+        assert!(least >= 1100.0, "passed at {least} m");
     }
 }

@@ -473,3 +473,35 @@ fn a_domain_entry_after_a_surprise_is_shown_unavoidable_and_the_executed_track_a
     let d = (ox - sx).hypot(oy - sy);
     assert!(d < run.domain_sum_per_ship_m[j], "{d} m at {t} s");
 }
+
+#[test]
+fn rule_following_ships_give_way_clear_of_the_own_ship_and_stand_on_when_overtaken() {
+    // Encounters of the suite in which, with every ship `Colregs`, the own ship entered a
+    // domain while the rule-following model turned a fixed 30° to starboard whatever the
+    // situation (measured 2026-12-25 on 28c4d05, `cgtc evaluate --simulate --colregs`, 11 runs
+    // in all): an overtaker on the own port quarter turning across its bow (enc-154: 1346 m of
+    // 1500 m), and enc-079, -320, -422 (1392, 1149, 1443 m). And two that a first version of
+    // the model now in `cgtc_sim::traffic` entered: a ship the own ship overtakes taking itself
+    // for a crossing give-way ship once the own ship drew abeam (enc-209: 1358 m; now the
+    // overtaking is held until past and clear), a slow crossing ship resuming its course as soon
+    // as the range opened and closing again (enc-322: 1432 m; now it resumes only onto a course
+    // that passes well clear). None is entered now.
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenarios/encounters");
+    for name in [
+        "enc-079", "enc-154", "enc-209", "enc-320", "enc-322", "enc-422",
+    ] {
+        let path = std::path::Path::new(dir).join(format!("{name}.ron"));
+        let mut s = Scenario::load(&path).expect("scenario");
+        s.ships
+            .iter_mut()
+            .for_each(|sh| sh.behaviour = Behaviour::Colregs);
+        let run = simulate(&s, None, 0, false, name).expect("run");
+        assert!(run.reached, "{name}: {}", run.reason);
+        assert!(
+            run.domain_violations.is_empty(),
+            "{name}: least distances {:?} against {:?}",
+            run.min_distance_per_ship_m,
+            run.domain_sum_per_ship_m
+        );
+    }
+}

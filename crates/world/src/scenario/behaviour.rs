@@ -22,9 +22,11 @@ pub enum Behaviour {
     },
     /// A rule-following ship toward the own ship: where it is the give-way ship (the own ship
     /// crossing from its starboard, head-on, or being overtaken by it) and the two are on a
-    /// collision course, it alters 30° to starboard once the time to the closest approach is
-    /// 10 minutes, holds until the own ship is past and clear, then resumes its course;
-    /// otherwise it stands on (`cgtc-sim`'s `traffic` says the model and its values).
+    /// collision course, it alters once the time to the closest approach is 10 minutes — to
+    /// starboard (away from the own ship when it overtakes), at least 30° and as much more (to
+    /// 90°) as passing well clear takes — holds until the own ship is past and clear, then
+    /// resumes its course; otherwise (the own ship overtaking it included) it stands on
+    /// (`cgtc-sim`'s `traffic` says the model and its values).
     Colregs,
     /// The ship runs cgtc itself: it sails by the MMG model (the own ship's vessel at this
     /// ship's speed, its cells built for that speed), plans for `destination` with the search
