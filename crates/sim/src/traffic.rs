@@ -23,9 +23,9 @@
 //! side, and a turn across the bow of the ship overtaken is what rules 8 and 15 keep a ship
 //! from). While it gives way it reads the own ship again every step and turns further, within
 //! the same 90°, where the own ship's motion has brought the closest approach below the sum
-//! again. It holds the new course until the own ship is past and clear (the range opening, at
-//! least the domain sum, and the course it had would pass at the sum and a tenth more), then
-//! resumes that course. Otherwise it stands on.
+//! again. It holds the new course until the own ship is past and clear (abaft its beam, the
+//! range opening and at least the domain sum, and the course it had would pass at the sum and
+//! a tenth more), then resumes that course. Otherwise it stands on.
 //!
 //! Not an MMG model of the other ship (a scenario gives another ship a speed and a domain, no
 //! hull); what the own ship's planner must cope with is the alteration itself, unannounced.
@@ -279,10 +279,13 @@ fn rule_following(m: &mut Moving, own: &Point2<f64>, own_v: &Vector2<f64>, rate_
         }
     }
     if let Some(from) = m.giving_way_from_deg {
-        // Past and clear: the range opening, at least the sum, and the course it had would
-        // not bring it below the sum again.
+        // Past and clear: the own ship abaft the beam, the range opening, at least the sum, and
+        // the course it had would pass well clear too.
+        let abaft =
+            wrap_180_deg(rad_to_deg(bearing_rad(&m.now.position, own)) - course).abs() > 90.0;
         if opening
             && range >= m.sum_m
+            && abaft
             && approach_after_turn(m, from, rate_dps, own, own_v) >= CLEAR_RATIO * m.sum_m
         {
             m.target_course_deg = from;
