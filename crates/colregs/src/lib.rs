@@ -108,7 +108,9 @@ pub use classify::{
     stand_on_excused, stand_on_excused_by,
 };
 pub use evaluate::{crossing_of_course_line, evaluate, in_action_window, passing_side};
-pub use passage::{judge_passage, projected_approach_m, Duty, DutyCheck, PassageReport};
+pub use passage::{
+    judge_passage, projected_approach_below, projected_approach_m, Duty, DutyCheck, PassageReport,
+};
 pub use report::{
     ActionKind, EncounterKind, EncounterReport, Moment, Passed, Role, SpeedChange, Violation,
 };

@@ -57,8 +57,8 @@ mod stand_on;
 
 pub use duty::{Duty, DutyCheck, PassageReport};
 use give_way::give_way;
-pub use motion::projected_approach_m;
 use motion::RelSegment;
+pub use motion::{projected_approach_below, projected_approach_m};
 use stand_on::stand_on;
 
 /// Judges the whole passage of `track` (absolute times, starting steady at `own_speed_mps`)

@@ -178,6 +178,59 @@ pub fn projected_approach_m(
     least
 }
 
+/// Whether [`projected_approach_m`] of the same arguments is below `below_m`, found without
+/// measuring every segment: a segment (or the whole piece) whose range less the most the
+/// relative motion can close over it and the look-ahead is still at least `below_m` cannot
+/// bring the projection below it (the triangle inequality: the own ship moves at most its
+/// fastest segment's speed, the other at its speed), so it is passed over; the first segment
+/// measured below answers. The same answer as comparing [`projected_approach_m`] (a margin of
+/// 1e-9 relative keeps the bounds clear of rounding), for a planner that needs only the answer.
+pub fn projected_approach_below(
+    track: &[TrackPoint],
+    origin_s: f64,
+    ship: &Target,
+    soon_s: f64,
+    below_m: f64,
+) -> bool {
+    let (Some(first), Some(last)) = (track.first(), track.last()) else {
+        return false;
+    };
+    let slack = 1e-9 * (1.0 + below_m.abs());
+    let v_ship = ship.velocity.norm();
+    let mut v2_own: f64 = 0.0;
+    for p in track.windows(2) {
+        let dt_s = p[1].t_s - p[0].t_s;
+        if dt_s > 0.0 {
+            v2_own = v2_own.max((p[1].point() - p[0].point()).norm_squared() / (dt_s * dt_s));
+        }
+    }
+    let w_most = v_ship + v2_own.sqrt();
+    let r_first = (ship.position_at(origin_s + first.t_s) - first.point()).norm();
+    if r_first - w_most * (last.t_s - first.t_s + soon_s) >= below_m + slack {
+        return false;
+    }
+    for p in track.windows(2) {
+        let dt_s = p[1].t_s - p[0].t_s;
+        if dt_s <= 0.0 {
+            continue;
+        }
+        let t0_s = origin_s + p[0].t_s;
+        let seg = RelSegment {
+            r0: ship.position_at(t0_s) - p[0].point(),
+            w: ship.velocity - (p[1].point() - p[0].point()) / dt_s,
+            t0_s,
+            dt_s,
+        };
+        if seg.r0.norm() - seg.w.norm() * (dt_s + soon_s) >= below_m + slack {
+            continue;
+        }
+        if seg.projected_min(soon_s).0 < below_m {
+            return true;
+        }
+    }
+    false
+}
+
 /// The heading at `t_s` on the track, interpolated along the shorter way round between the two
 /// samples about it (the first or last sample's outside the track).
 pub(crate) fn heading_at(track: &[TrackPoint], t_s: f64) -> f64 {
@@ -299,5 +352,81 @@ mod tests {
         assert_eq!(heading_at(&track, -1.0), 350.0);
         assert_eq!(heading_at(&track, 11.0), 10.0);
         assert_eq!(position_at(&track, 5.0), Point2::new(0.0, 30.0));
+    }
+
+    #[test]
+    fn the_quick_answer_is_the_measured_one() {
+        // Random tracks (a turn of random rate, 5–60 samples, some repeated in time) against
+        // ships anywhere within 12 km at 0–12 m/s, each with thresholds about the measured
+        // projection (just below, at, just above it) and far from it: the answer of
+        // `projected_approach_below` is `projected_approach_m < threshold` every time; the
+        // piece is passed over whole in many cases and measured segment by segment in many.
+        let mut rng = cgtc_testkit::SplitMix64::new(25);
+        let (mut whole, mut measured) = (0, 0);
+        for _ in 0..4000 {
+            let n = 5 + rng.below(56);
+            let (mut x, mut y, mut h) = (
+                rng.range(-500.0, 500.0),
+                rng.range(-500.0, 500.0),
+                rng.range(0.0, 360.0),
+            );
+            let rate = rng.range(-1.0, 1.0);
+            let mut t = 0.0;
+            let mut track = Vec::with_capacity(n);
+            for _ in 0..n {
+                track.push(TrackPoint::new(t, x, y, h, 0.0));
+                let dt = if rng.uniform() < 0.05 {
+                    0.0
+                } else {
+                    rng.range(1.0, 20.0)
+                };
+                h += rate * dt;
+                x += 6.0 * dt * h.to_radians().sin();
+                y += 6.0 * dt * h.to_radians().cos();
+                t += dt;
+            }
+            let speed = rng.range(0.0, 12.0);
+            let course = rng.range(0.0, 360.0);
+            let ship = Target {
+                start: Point2::new(
+                    rng.range(-12_000.0, 12_000.0),
+                    rng.range(-12_000.0, 12_000.0),
+                ),
+                velocity: Vector2::new(course.to_radians().sin(), course.to_radians().cos())
+                    * speed,
+                course_deg: course,
+                speed_mps: speed,
+                domain_radius_m: 900.0,
+            };
+            let origin = rng.range(0.0, 600.0);
+            let soon = [0.0, 120.0, 300.0][rng.below(3)];
+            let least = projected_approach_m(&track, origin, &ship, soon);
+            for below in [
+                least - 1e-6,
+                least,
+                least + 1e-6,
+                least * 0.5,
+                least * 2.0 + 1.0,
+                1500.0,
+            ] {
+                assert_eq!(
+                    projected_approach_below(&track, origin, &ship, soon, below),
+                    least < below,
+                    "least {least} m, threshold {below} m"
+                );
+            }
+            // Which short cut a 1500 m question takes (for the count).
+            let w_most = speed + 6.0;
+            let r = (ship.position_at(origin) - track[0].point()).norm();
+            if r - w_most * (track[n - 1].t_s + soon) >= 1500.0 {
+                whole += 1;
+            } else {
+                measured += 1;
+            }
+        }
+        assert!(
+            whole > 100 && measured > 100,
+            "{whole} passed over whole, {measured} measured"
+        );
     }
 }

@@ -165,7 +165,8 @@ impl Rules {
                 }
             };
             if pass.weight > 0.0 && !clear {
-                if colregs::projected_approach_m(track, origin_s, s, pass.soon_s) < sum + margin {
+                if colregs::projected_approach_below(track, origin_s, s, pass.soon_s, sum + margin)
+                {
                     passage += pass.weight * self.r_m;
                 }
                 if kind.role() == Role::GiveWay && bits & bit != 0 && departure() > pass.hold_deg {

@@ -135,8 +135,13 @@ impl SearchPlanner<'_> {
                 // Standing on into a collision course: no later alteration mends it.
                 let track: Vec<TrackPoint> = track_of(&prefix.steps);
                 if risky.iter().any(|&j| {
-                    colregs::projected_approach_m(&track, 0.0, &judge_world.ships()[j], pass.soon_s)
-                        < judge_world.domain_sum_m(j)
+                    colregs::projected_approach_below(
+                        &track,
+                        0.0,
+                        &judge_world.ships()[j],
+                        pass.soon_s,
+                        judge_world.domain_sum_m(j),
+                    )
                 }) {
                     break;
                 }

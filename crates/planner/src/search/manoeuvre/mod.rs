@@ -353,8 +353,13 @@ impl SearchPlanner<'_> {
         let from = excused_until_s.map_or(0, |t_s| track.partition_point(|p| p.t_s < t_s));
         let checked = &track[from.min(track.len())..];
         if risky.iter().any(|&j| {
-            colregs::projected_approach_m(checked, 0.0, &judge_world.ships()[j], st.passage.soon_s)
-                < judge_world.domain_sum_m(j)
+            colregs::projected_approach_below(
+                checked,
+                0.0,
+                &judge_world.ships()[j],
+                st.passage.soon_s,
+                judge_world.domain_sum_m(j),
+            )
         }) {
             return false;
         }
