@@ -174,6 +174,15 @@ pub fn run(b: Batch) -> Result<ExitCode> {
                 .is_some_and(|a| !a.is_empty())
         })
         .count();
+    // Those whose every entry is into the sum of a ship they started within.
+    let planners_started_within = planner_ships
+        .iter()
+        .filter(|p| {
+            let entered = p["domain_violations"].as_array().map_or(0, |a| a.len());
+            let within = p["started_within"].as_array().map_or(0, |a| a.len());
+            entered > 0 && within == entered
+        })
+        .count();
     let replans: u64 = lines.iter().filter_map(|l| l["replans"].as_u64()).sum();
     let emergencies: u64 = lines.iter().filter_map(|l| l["emergencies"].as_u64()).sum();
     let ships: usize = lines
@@ -190,11 +199,12 @@ pub fn run(b: Batch) -> Result<ExitCode> {
     ));
     if !planner_ships.is_empty() {
         crate::write::err_line(&format!(
-            "planning ships: {} of {} reached ({:.1} %), {} came within a domain sum of another",
+            "planning ships: {} of {} reached ({:.1} %), {} came within a domain sum of another ({} of them only within the sums of ships they started within)",
             planners_reached,
             planner_ships.len(),
             100.0 * planners_reached as f64 / planner_ships.len() as f64,
-            planners_entered
+            planners_entered,
+            planners_started_within
         ));
     }
     Ok(if bad > 0 {

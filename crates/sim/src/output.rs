@@ -129,6 +129,7 @@ pub fn summary_json(run: &Run, colregs: Option<Value>) -> Value {
                 "ship": p.ship, "name": p.name, "reached": p.reached, "end_t_s": p.end_t_s,
                 "min_distance_m": p.min_distance_m, "domain_sum_m": p.domain_sum_m,
                 "domain_violations": p.domain_violations,
+                "started_within": p.started_within,
                 "replans": p.events.iter().filter(|e| matches!(e, Event::Replan { .. })).count(),
                 "emergencies": p.events.iter().filter(|e| matches!(e, Event::Emergency { .. })).count(),
                 "plan_time_us": {"median": quantile(&times, 0.5), "p99": quantile(&times, 0.99),

@@ -9,7 +9,7 @@ use cgtc_cells::{CellLibrary, SpeedLibrary};
 use cgtc_mmg::frame::{rad_to_deg, wrap_360_deg};
 use cgtc_mmg::{Helm, PropellerMode, RudderCommand, ShipState, Simulator, Vessel};
 use cgtc_planner::{plan_search, plan_with, Plan, PlanContext, PlanError, PlannerKind, Scenario};
-use cgtc_world::{Current, SimulationSettings};
+use cgtc_world::{Current, MovingShip, SimulationSettings};
 use nalgebra::{Point2, Vector2};
 
 use crate::events::{Event, Trigger};
@@ -343,6 +343,7 @@ impl Pilot {
             // the range is at the domain sum.
             let range = (p - start_at).norm();
             let k = ships.len() + gone;
+            let mut floor_m = None;
             if range < s.domain_radius_m + self.domain_m {
                 // The least range allowed: set when the ship is first found inside, lowered only
                 // where the range has closed below it (else the planners would refuse).
@@ -351,15 +352,40 @@ impl Pilot {
                     _ => GET_CLEAR_FRACTION * range,
                 };
                 self.floors[k] = Some(floor);
-                let shrunk = floor - self.domain_m;
-                if shrunk >= 1.0 {
-                    s.domain_radius_m = shrunk;
-                }
+                floor_m = Some(floor);
             } else {
                 self.floors[k] = None;
             }
-            ships.push(s);
+            ships.push((s, floor_m));
         }
+        // The domain sums the plan keeps: a floor for a ship found inside, the full sum for the
+        // rest. A floor below the ship's own domain (two ships closer than it, as planning
+        // ships may start) cannot be met by shrinking the other's domain alone: the own domain
+        // is shrunk for this plan to half the least floor and every other ship's grown by as
+        // much, so that their sums stay what they are.
+        let least_floor = ships
+            .iter()
+            .filter_map(|(_, f)| *f)
+            .fold(f64::INFINITY, f64::min);
+        let own_m = if least_floor - self.domain_m >= 1.0 {
+            self.domain_m
+        } else {
+            (0.5 * least_floor).max(0.5).min(self.domain_m)
+        };
+        let grow = self.domain_m - own_m;
+        if grow > 0.0 {
+            next.own_ship.domain_radius_m = Some(own_m);
+        }
+        let ships: Vec<MovingShip> = ships
+            .into_iter()
+            .map(|(mut s, floor)| {
+                s.domain_radius_m = match floor {
+                    Some(f) if f - own_m >= 1.0 => f - own_m,
+                    _ => s.domain_radius_m + grow,
+                };
+                s
+            })
+            .collect();
         next.ships = ships;
         if record {
             look.asked = Some(next.clone());

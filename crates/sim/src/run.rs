@@ -158,6 +158,10 @@ pub struct PlannerShip {
     pub domain_sum_m: Vec<f64>,
     /// Whom it came within the domain sum of (`own` or a ship's name).
     pub domain_violations: Vec<String>,
+    /// Of those, whom it was already within the domain sum of at the start (ships placed
+    /// against the own ship alone, as the suite's are, may start so close to each other): an
+    /// entry no plan of either could avoid.
+    pub started_within: Vec<String>,
     /// Its events.
     pub events: Vec<Event>,
     /// Its planning times (µs; 0 with timing off), the first plan's included.
@@ -453,6 +457,7 @@ fn simulate_inner(
                 .map(|d| d + scenario.ships[j].domain_radius_m)
                 .collect(),
             domain_violations: Vec::new(),
+            started_within: Vec::new(),
             events: Vec::new(),
             plan_times_us: vec![us],
         };
@@ -682,14 +687,29 @@ fn simulate_inner(
                 ship_label(scenario, slot - 1)
             }
         };
-        o.domain_violations = o
+        let entered: Vec<usize> = o
             .min_distance_m
             .iter()
             .zip(&o.domain_sum_m)
             .enumerate()
             .filter(|(slot, (d, s))| *slot != j + 1 && d.is_some_and(|d| d < **s))
-            .map(|(slot, _)| label(slot))
+            .map(|(slot, _)| slot)
             .collect();
+        // Where each vessel was at the start: the own ship, then the ships.
+        let at_start = |slot: usize| -> Point2<f64> {
+            if slot == 0 {
+                start
+            } else {
+                let sh = &scenario.ships[slot - 1];
+                Point2::new(sh.x_east_m, sh.y_north_m)
+            }
+        };
+        o.started_within = entered
+            .iter()
+            .filter(|&&slot| (at_start(slot) - at_start(j + 1)).norm() < o.domain_sum_m[slot])
+            .map(|&slot| label(slot))
+            .collect();
+        o.domain_violations = entered.into_iter().map(label).collect();
     }
     run.domain_violations = run
         .min_distance_per_ship_m

@@ -209,9 +209,13 @@ pub fn projected_approach_below(
     if r_first - w_most * (last.t_s - first.t_s + soon_s) >= below_m + slack {
         return false;
     }
+    // Segments ending by `skip_until_s` (track time) are passed over: from a segment measured
+    // at range d at its start t, no moment τ with τ − t ≤ (d − below)/w_most − soon can bring
+    // the projection below.
+    let mut skip_until_s = f64::NEG_INFINITY;
     for p in track.windows(2) {
         let dt_s = p[1].t_s - p[0].t_s;
-        if dt_s <= 0.0 {
+        if dt_s <= 0.0 || p[1].t_s <= skip_until_s {
             continue;
         }
         let t0_s = origin_s + p[0].t_s;
@@ -221,7 +225,12 @@ pub fn projected_approach_below(
             t0_s,
             dt_s,
         };
-        if seg.r0.norm() - seg.w.norm() * (dt_s + soon_s) >= below_m + slack {
+        let room_m = seg.r0.norm() - below_m - slack;
+        if room_m >= w_most * (dt_s + soon_s) {
+            if w_most <= 0.0 {
+                return false;
+            }
+            skip_until_s = p[0].t_s + room_m / w_most - soon_s;
             continue;
         }
         if seg.projected_min(soon_s).0 < below_m {

@@ -95,3 +95,43 @@ fn with_planners_sends_every_ship_beyond_the_own_route_on_its_course() {
     }
     p.validate("t").expect("valid");
 }
+
+#[test]
+fn two_planning_ships_that_start_inside_each_others_domains_open_the_range_instead_of_closing_it() {
+    // Two planning ships 15 km east of the own ship's way, both bound north: t1 1000 m astern
+    // of t0 and overtaking it at 7 m/s against 4, their domains 900 m each, inside each
+    // other's 1800 m sum from the start (as ships placed against the own ship alone may start:
+    // the suite's enc-453, 996 m apart). Neither can plan with the full sum (the planners
+    // refuse a start inside a domain), and the loop's floor (the sum shrunk to 90 % of the
+    // range when the ship is found inside) cannot be met by shrinking the other's domain
+    // alone: 900 m is not below the ship's own 900 m. Before the own domain was shrunk for
+    // such a plan (and every other ship's grown by as much), each sailed on with no plan and t1
+    // ran through t0 (enc-453: 68 m, measured 2026-12-25 on 28c4d05). Now t1 keeps above the
+    // floor of its first replans (about 900 m; enc-453: 918 m); checked at 80 % of the start.
+    let s = Scenario::from_ron(
+        r#"(name: "overtaking planners", own_ship: (vessel: "paper-usv", x_east_m: 0.0,
+        y_north_m: 0.0, heading_deg: 0.0, domain_radius_m: Some(600.0)), destination: (x_east_m:
+        0.0, y_north_m: 6000.0, arrival_tolerance_m: 300.0), ships: [
+          (name: "t0", x_east_m: 15000.0, y_north_m: 0.0, course_deg: 0.0, speed_mps: 4.0,
+           domain_radius_m: 900.0, behaviour: Planner(destination: (x_east_m: 15000.0,
+           y_north_m: 8000.0, arrival_tolerance_m: 300.0))),
+          (name: "t1", x_east_m: 15000.0, y_north_m: -1000.0, course_deg: 0.0, speed_mps: 7.0,
+           domain_radius_m: 900.0, behaviour: Planner(destination: (x_east_m: 15000.0,
+           y_north_m: 11000.0, arrival_tolerance_m: 300.0)))])"#,
+        "t",
+    )
+    .expect("scenario");
+    let run = simulate(&s, None, 0, false, "t").expect("run");
+    assert!(run.reached, "{}", run.reason);
+    let (t0, t1) = (&run.planners[0], &run.planners[1]);
+    assert!(t0.reached && t1.reached, "{:?} {:?}", t0.events, t1.events);
+    let between = t0.min_distance_m[2].expect("t1 seen by t0");
+    assert!(
+        between >= 800.0,
+        "t0 and t1 came within {between} m of each other"
+    );
+    // Inside the sum, as at the start: an entry each, and said to be one from the start.
+    assert_eq!(t0.domain_violations, vec![t1.name.clone()]);
+    assert_eq!(t0.started_within, t0.domain_violations);
+    assert_eq!(t1.started_within, vec![t0.name.clone()]);
+}
