@@ -5,6 +5,7 @@ use cgtc_cells::{Pose, TrackPoint};
 use cgtc_mmg::frame::{bearing_rad, deg_to_rad, heading_unit, rad_to_deg, wrap_180_deg};
 use nalgebra::{Point2, Vector2};
 
+use super::context::ArrivalCell;
 use super::*;
 use crate::context::{cut_at_closest_approach, tangent_span, ARRIVAL_FRACTION};
 use crate::plan::{Side, Step, StepReason};
@@ -471,7 +472,7 @@ impl<'a> SearchPlanner<'a> {
         &self,
         ctx: &Ctx<'_>,
         lib: &cgtc_cells::CellLibrary,
-        order: &[usize],
+        order: &[ArrivalCell],
         pose: &Pose,
         t0: f64,
         sailed: f64,
@@ -479,8 +480,25 @@ impl<'a> SearchPlanner<'a> {
         let p = ctx.planner;
         let dest = self.world.destination();
         let tol = ARRIVAL_FRACTION * self.world.arrival_tolerance_m();
-        for &k in order {
-            let Some(w) = cut_at_closest_approach(lib.cells()[k].lay_at(pose), &dest, tol) else {
+        // The destination in the cells' frame at `pose` (as a cell is laid: x to starboard, y
+        // ahead): in still water a laid sample is the frame's sample moved by at most the
+        // carried state's shift, so a cell whose circle of samples stays farther than the
+        // tolerance and that shift cannot arrive (its closest approach is measured on the laid
+        // track all the same).
+        let local = pose.is_still().then(|| {
+            let fwd = heading_unit(deg_to_rad(pose.heading_deg));
+            let d = dest - pose.point();
+            (d.x * fwd.y - d.y * fwd.x, d.dot(&fwd))
+        });
+        for a in order {
+            let cell = &lib.cells()[a.index];
+            if let Some((x, y)) = local {
+                let room = tol + cell.carry_shift_m(pose) + 1e-6;
+                if (x - a.centre_x_m).hypot(y - a.centre_y_m) - a.radius_m > room {
+                    continue;
+                }
+            }
+            let Some(w) = cut_at_closest_approach(cell.lay_at(pose), &dest, tol) else {
                 continue;
             };
             let len = track_length_m(&w.track);

@@ -24,8 +24,8 @@ pub(super) struct Ctx<'a> {
     pub(super) fan: Vec<FanCell>,
     /// The δ = 0 cell, for the straight runs of the completions.
     pub(super) zero: Cell,
-    /// Library cell indices by |δ|, the arrival's order of preference.
-    pub(super) arrival_order: Vec<usize>,
+    /// Library cells by |δ|, the arrival's order of preference.
+    pub(super) arrival_order: Vec<ArrivalCell>,
     pub(super) rules: Rules,
     pub(super) penalty_m: f64,
     /// The rudder term's weight (`settings.rudder_weight`; 0 in the shortening search).
@@ -57,7 +57,47 @@ pub(super) struct SlowOrder<'a> {
     pub(super) library: &'a cgtc_cells::CellLibrary,
     pub(super) fan: Vec<FanCell>,
     /// Its cells by |δ|, the arrival's order of preference.
-    pub(super) arrival_order: Vec<usize>,
+    pub(super) arrival_order: Vec<ArrivalCell>,
+}
+
+/// A library cell as the arrival tries it: its index and a circle holding every sample of its
+/// track in the cell's frame (x to starboard, y ahead of the start; m), so that a cell whose
+/// track cannot come within the tolerance of the destination is passed over unlaid.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct ArrivalCell {
+    pub(super) index: usize,
+    pub(super) centre_x_m: f64,
+    pub(super) centre_y_m: f64,
+    pub(super) radius_m: f64,
+}
+
+impl ArrivalCell {
+    fn of(index: usize, cell: &cgtc_cells::Cell) -> ArrivalCell {
+        let (xs, ys) = (&cell.track.x_m, &cell.track.y_m);
+        let span = |v: &[f64]| {
+            v.iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &a| {
+                    (lo.min(a), hi.max(a))
+                })
+        };
+        let ((x0, x1), (y0, y1)) = (span(xs), span(ys));
+        let (cx, cy) = if xs.is_empty() {
+            (0.0, 0.0)
+        } else {
+            (0.5 * (x0 + x1), 0.5 * (y0 + y1))
+        };
+        let radius_m = xs
+            .iter()
+            .zip(ys)
+            .map(|(x, y)| (x - cx).hypot(y - cy))
+            .fold(0.0, f64::max);
+        ArrivalCell {
+            index,
+            centre_x_m: cx,
+            centre_y_m: cy,
+            radius_m,
+        }
+    }
 }
 
 impl<'a> SearchPlanner<'a> {
@@ -229,7 +269,7 @@ impl<'a> SearchPlanner<'a> {
 }
 
 /// The library's cell indices by |δ|: the arrival's order of preference.
-fn by_rudder_size(lib: &cgtc_cells::CellLibrary) -> Vec<usize> {
+fn by_rudder_size(lib: &cgtc_cells::CellLibrary) -> Vec<ArrivalCell> {
     let mut order: Vec<usize> = (0..lib.cells().len()).collect();
     order.sort_by(|&a, &b| {
         lib.cells()[a]
@@ -238,6 +278,9 @@ fn by_rudder_size(lib: &cgtc_cells::CellLibrary) -> Vec<usize> {
             .total_cmp(&lib.cells()[b].rudder_deg.abs())
     });
     order
+        .into_iter()
+        .map(|k| ArrivalCell::of(k, &lib.cells()[k]))
+        .collect()
 }
 
 impl<'a> SearchPlanner<'a> {
@@ -361,5 +404,36 @@ impl Ctx<'_> {
             acted,
             order,
         )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn each_arrival_circle_holds_its_cells_track_and_is_no_larger_than_it_must_be() {
+        // The embedded library: every sample of every cell within its circle (the arrival
+        // passes a cell over on it), and the circle touched by some sample (the smallest about
+        // the box's centre), in the order of |δ|.
+        let lib = cgtc_cells::default_library().expect("library");
+        let order = by_rudder_size(&lib);
+        assert_eq!(order.len(), lib.cells().len());
+        for w in order.windows(2) {
+            let (a, b) = (&lib.cells()[w[0].index], &lib.cells()[w[1].index]);
+            assert!(a.rudder_deg.abs() <= b.rudder_deg.abs());
+        }
+        for a in &order {
+            let c = &lib.cells()[a.index];
+            let far = c
+                .track
+                .x_m
+                .iter()
+                .zip(&c.track.y_m)
+                .map(|(x, y)| (x - a.centre_x_m).hypot(y - a.centre_y_m))
+                .fold(0.0, f64::max);
+            assert!(far <= a.radius_m, "{far} > {}", a.radius_m);
+            assert!(far >= a.radius_m - 1e-9, "{far} < {}", a.radius_m);
+        }
     }
 }
