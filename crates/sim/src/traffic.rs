@@ -29,6 +29,7 @@
 //!
 //! Not an MMG model of the other ship (a scenario gives another ship a speed and a domain, no
 //! hull); what the own ship's planner must cope with is the alteration itself, unannounced.
+use cgtc_colregs::cpa;
 use cgtc_mmg::frame::{
     bearing_rad, deg_to_rad, heading_unit, rad_to_deg, wrap_180_deg, wrap_360_deg,
 };
@@ -166,18 +167,6 @@ impl Traffic {
             m.now.position += (v0 + v1) * (0.5 * dt_s);
         }
     }
-}
-
-/// The closest approach (m) and its time (s from now, never negative) of two ships moving
-/// from `r` (the own ship's position less the other's) with relative velocity `w`.
-fn cpa(r: &Vector2<f64>, w: &Vector2<f64>) -> (f64, f64) {
-    let w2 = w.norm_squared();
-    let t = if w2 > 0.0 {
-        (-r.dot(w) / w2).max(0.0)
-    } else {
-        0.0
-    };
-    ((r + w * t).norm(), t)
 }
 
 /// The closest approach (m) to the own ship (at `own`, moving at `own_v`) if the ship at `m`

@@ -37,6 +37,22 @@ impl RelSegment {
             .collect()
     }
 
+    /// The segment between the samples `p[0]` and `p[1]` of a track whose times count from
+    /// `origin_s`; `None` where the second is not later than the first.
+    fn of(p: &[TrackPoint], origin_s: f64, ship: &Target) -> Option<RelSegment> {
+        let dt_s = p[1].t_s - p[0].t_s;
+        if dt_s <= 0.0 {
+            return None;
+        }
+        let t0_s = origin_s + p[0].t_s;
+        Some(RelSegment {
+            r0: ship.position_at(t0_s) - p[0].point(),
+            w: ship.velocity - (p[1].point() - p[0].point()) / dt_s,
+            t0_s,
+            dt_s,
+        })
+    }
+
     /// The relative position `tau_s` into the segment.
     pub(crate) fn at(&self, tau_s: f64) -> Vector2<f64> {
         self.r0 + self.w * tau_s
@@ -160,22 +176,11 @@ pub fn projected_approach_m(
     ship: &Target,
     soon_s: f64,
 ) -> f64 {
-    let mut least = f64::INFINITY;
-    for p in track.windows(2) {
-        let dt_s = p[1].t_s - p[0].t_s;
-        if dt_s <= 0.0 {
-            continue;
-        }
-        let t0_s = origin_s + p[0].t_s;
-        let seg = RelSegment {
-            r0: ship.position_at(t0_s) - p[0].point(),
-            w: ship.velocity - (p[1].point() - p[0].point()) / dt_s,
-            t0_s,
-            dt_s,
-        };
-        least = least.min(seg.projected_min(soon_s).0);
-    }
-    least
+    track
+        .windows(2)
+        .filter_map(|p| RelSegment::of(p, origin_s, ship))
+        .map(|seg| seg.projected_min(soon_s).0)
+        .fold(f64::INFINITY, f64::min)
 }
 
 /// Whether [`projected_approach_m`] of the same arguments is below `below_m`, found without
@@ -214,17 +219,13 @@ pub fn projected_approach_below(
     // the projection below.
     let mut skip_until_s = f64::NEG_INFINITY;
     for p in track.windows(2) {
-        let dt_s = p[1].t_s - p[0].t_s;
-        if dt_s <= 0.0 || p[1].t_s <= skip_until_s {
+        if p[1].t_s <= skip_until_s {
             continue;
         }
-        let t0_s = origin_s + p[0].t_s;
-        let seg = RelSegment {
-            r0: ship.position_at(t0_s) - p[0].point(),
-            w: ship.velocity - (p[1].point() - p[0].point()) / dt_s,
-            t0_s,
-            dt_s,
+        let Some(seg) = RelSegment::of(p, origin_s, ship) else {
+            continue;
         };
+        let dt_s = seg.dt_s;
         let room_m = seg.r0.norm() - below_m - slack;
         if room_m >= w_most * (dt_s + soon_s) {
             if w_most <= 0.0 {
