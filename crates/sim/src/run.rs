@@ -160,7 +160,8 @@ pub struct PlannerShip {
     pub domain_violations: Vec<String>,
     /// Of those, whom it was already within the domain sum of at the start (ships placed
     /// against the own ship alone, as the suite's are, may start so close to each other): an
-    /// entry no plan of either could avoid.
+    /// entry no plan of either could avoid at the start, though the least distance may come
+    /// after it, once the pair has opened and closed again.
     pub started_within: Vec<String>,
     /// Its events.
     pub events: Vec<Event>,

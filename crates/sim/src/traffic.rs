@@ -210,7 +210,7 @@ fn give_way_course(
     own: &Point2<f64>,
     own_v: &Vector2<f64>,
 ) -> f64 {
-    let mut a = least_deg;
+    let mut a = least_deg.min(MAX_ALTERATION_DEG);
     loop {
         let course = wrap_360_deg(from_deg + side * a);
         if a >= MAX_ALTERATION_DEG
@@ -285,7 +285,8 @@ fn rule_following(m: &mut Moving, own: &Point2<f64>, own_v: &Vector2<f64>, rate_
         // the turn onto it is done) below the sum again: further, within the same 90°.
         let steered = wrap_180_deg(m.target_course_deg - from).abs();
         let ahead = approach_after_turn(m, m.target_course_deg, rate_dps, own, own_v) < m.sum_m;
-        if !opening && ahead && steered < MAX_ALTERATION_DEG {
+        // (The wraps round a full alteration to 89.999…°: not a reason to turn further.)
+        if !opening && ahead && steered < MAX_ALTERATION_DEG - 1e-6 {
             m.target_course_deg = give_way_course(
                 m,
                 from,
@@ -495,5 +496,46 @@ mod tests {
         assert!(turn <= -30.0, "turned {turn}° (port is negative)");
         let least = sail(s, 3000);
         assert!(least >= 1100.0, "passed at {least} m");
+    }
+
+    #[test]
+    fn a_ship_at_its_largest_alteration_turns_no_further_however_the_wraps_round_it() {
+        // A very slow crossing ship (1 m/s, domain 900 m: a sum of 1500 m) against the own ship
+        // at 6 m/s, the closest approach 0 m 600 s ahead: no alteration up to 90° passes at
+        // 1.1 × the sum (the own ship's motion is nearly all of the relative motion), so it
+        // takes 90°, and the approach stays below the sum while the range closes. Every step
+        // after, from start courses all round (the wraps through radians round 90° to
+        // 89.999…° for some), the alteration stays within 90° of the course it had.
+        let mut at_most = 0;
+        for k in 0..72 {
+            // Courses all round, not whole degrees (whole ones wrap exactly).
+            let course = 4.987 * k as f64 + 0.31;
+            // The own ship north at 6 m/s from the origin; the other set to meet it at (0, 3600)
+            // at 600 s on `course`: from 600 m back along its course from the meeting point.
+            let (sn, cs) = (course.to_radians().sin(), course.to_radians().cos());
+            let mut s = ship(Behaviour::Colregs);
+            (s.x_east_m, s.y_north_m, s.course_deg, s.speed_mps) =
+                (-600.0 * sn, 3600.0 - 600.0 * cs, course, 1.0);
+            s.domain_radius_m = 900.0;
+            let settings = SimulationSettings::default();
+            let mut t = Traffic::new(&[s], &settings, 600.0);
+            let own_v = Vector2::new(0.0, 6.0);
+            let mut largest: f64 = 0.0;
+            for step in 0..600 {
+                let own = Point2::new(0.0, 6.0 * step as f64);
+                t.advance(step as f64, 1.0, &own, &own_v);
+                if let Some(from) = t.ships[0].giving_way_from_deg {
+                    let turn = wrap_180_deg(t.ships[0].target_course_deg - from).abs();
+                    assert!(
+                        turn <= MAX_ALTERATION_DEG + 1e-9,
+                        "course {course}: {turn}°"
+                    );
+                    largest = largest.max(turn);
+                }
+            }
+            at_most += usize::from(largest > MAX_ALTERATION_DEG - 1e-6);
+        }
+        // The case is met: many of the courses take the full 90°.
+        assert!(at_most >= 10, "{at_most} courses at 90°");
     }
 }
