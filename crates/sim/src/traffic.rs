@@ -156,16 +156,33 @@ impl Traffic {
                 Behaviour::Planner { .. } => continue,
                 _ => {}
             }
-            let v0 = m.now.velocity();
-            let turn = wrap_180_deg(m.target_course_deg - m.now.course_deg);
-            let max_turn = self.turn_rate_dps * dt_s;
-            m.now.course_deg = wrap_360_deg(m.now.course_deg + turn.clamp(-max_turn, max_turn));
-            let dv = m.target_speed_mps - m.now.speed_mps;
-            let max_dv = self.acceleration_mps2 * dt_s;
-            m.now.speed_mps += dv.clamp(-max_dv, max_dv);
-            let v1 = m.now.velocity();
-            m.now.position += (v0 + v1) * (0.5 * dt_s);
+            let (course, speed) = (m.target_course_deg, m.target_speed_mps);
+            let rates = (self.turn_rate_dps, self.acceleration_mps2);
+            m.now.steer_toward(course, speed, rates, dt_s);
         }
+    }
+}
+
+impl ShipNow {
+    /// One kinematic step of `dt_s` toward `course_deg` and `speed_mps`: the course turned the
+    /// shorter way at most `turn_rate_dps` × `dt_s`, the speed changed at most
+    /// `acceleration_mps2` × `dt_s`, the position advanced by the step's mean velocity.
+    fn steer_toward(
+        &mut self,
+        course_deg: f64,
+        speed_mps: f64,
+        (turn_rate_dps, acceleration_mps2): (f64, f64),
+        dt_s: f64,
+    ) {
+        let v0 = self.velocity();
+        let turn = wrap_180_deg(course_deg - self.course_deg);
+        let max_turn = turn_rate_dps * dt_s;
+        self.course_deg = wrap_360_deg(self.course_deg + turn.clamp(-max_turn, max_turn));
+        let dv = speed_mps - self.speed_mps;
+        let max_dv = acceleration_mps2 * dt_s;
+        self.speed_mps += dv.clamp(-max_dv, max_dv);
+        let v1 = self.velocity();
+        self.position += (v0 + v1) * (0.5 * dt_s);
     }
 }
 
@@ -180,22 +197,19 @@ fn approach_after_turn(
     own: &Point2<f64>,
     own_v: &Vector2<f64>,
 ) -> f64 {
-    let (mut p, mut c) = (m.now.position, m.now.course_deg);
+    let mut ship = m.now.clone();
     let mut q = *own;
     let mut least = f64::INFINITY;
-    let speed = m.now.speed_mps;
-    let steps = (wrap_180_deg(course_deg - c).abs() / rate_dps.max(1e-9)).ceil() as usize;
+    let speed = ship.speed_mps;
+    let steps =
+        (wrap_180_deg(course_deg - ship.course_deg).abs() / rate_dps.max(1e-9)).ceil() as usize;
     for _ in 0..steps.min(3600) {
-        let v0 = heading_unit(deg_to_rad(c)) * speed;
-        let turn = wrap_180_deg(course_deg - c);
-        c = wrap_360_deg(c + turn.clamp(-rate_dps, rate_dps));
-        let v1 = heading_unit(deg_to_rad(c)) * speed;
-        p += (v0 + v1) * 0.5;
+        ship.steer_toward(course_deg, speed, (rate_dps, 0.0), 1.0);
         q += own_v;
-        least = least.min((q - p).norm());
+        least = least.min((q - ship.position).norm());
     }
     let v = heading_unit(deg_to_rad(course_deg)) * speed;
-    least.min(cpa(&(q - p), &(own_v - v)).0)
+    least.min(cpa(&(q - ship.position), &(own_v - v)).0)
 }
 
 /// The course a giving-way ship steers: the smallest alteration from `from_deg` to `side`, at
@@ -284,9 +298,11 @@ fn rule_following(m: &mut Moving, own: &Point2<f64>, own_v: &Vector2<f64>, rate_
         // The own ship's motion has brought the closest approach (on the course steered, once
         // the turn onto it is done) below the sum again: further, within the same 90°.
         let steered = wrap_180_deg(m.target_course_deg - from).abs();
-        let ahead = approach_after_turn(m, m.target_course_deg, rate_dps, own, own_v) < m.sum_m;
         // (The wraps round a full alteration to 89.999…°: not a reason to turn further.)
-        if !opening && ahead && steered < MAX_ALTERATION_DEG - 1e-6 {
+        if !opening
+            && steered < MAX_ALTERATION_DEG - 1e-6
+            && approach_after_turn(m, m.target_course_deg, rate_dps, own, own_v) < m.sum_m
+        {
             m.target_course_deg = give_way_course(
                 m,
                 from,

@@ -425,8 +425,15 @@ mod tests {
                     "least {least} m, threshold {below} m"
                 );
             }
-            // Which short cut a 1500 m question takes (for the count).
-            let w_most = speed + 6.0;
+            // Which way a 1500 m question goes (for the count): passed over whole where the
+            // range less the most the two can close (the ship's speed and the track's fastest
+            // segment) over the piece and the look-ahead is still at 1500 m.
+            let own_most = track
+                .windows(2)
+                .filter(|p| p[1].t_s > p[0].t_s)
+                .map(|p| (p[1].point() - p[0].point()).norm() / (p[1].t_s - p[0].t_s))
+                .fold(0.0, f64::max);
+            let w_most = speed + own_most;
             let r = (ship.position_at(origin) - track[0].point()).norm();
             if r - w_most * (track[n - 1].t_s + soon) >= 1500.0 {
                 whole += 1;
